@@ -1,0 +1,36 @@
+cmake_minimum_required(VERSION 3.25)
+project(zbuf VERSION 0.1.0 LANGUAGES CXX)
+
+# Options and the language standard are set per target (see zbuf_set_target_options),
+# never globally, so that an embedding project keeps its own.
+option(ZBUF_BUILD_TESTS "Build the Catch2 test suites" ON)
+option(ZBUF_BUILD_REFERENCE "Build the OSMesa reference renderer (needs libosmesa6-dev)" ON)
+option(ZBUF_WARNINGS_AS_ERRORS "Treat warnings in zbuf's own code as errors" OFF)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+include(ZbufTargetOptions)
+
+find_package(glm REQUIRED)
+# Debian 12's OpenImageIOConfig.cmake names /usr/include/opencv4 among its include
+# directories, which exists only when libopencv-dev is installed; its pkg-config file is
+# correct, so the target comes from there.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OpenImageIO REQUIRED IMPORTED_TARGET OpenImageIO)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+
+add_subdirectory(renderer)
+set(ZBUF_HAVE_REFERENCE OFF)
+if(ZBUF_BUILD_REFERENCE)
+  add_subdirectory(reference)
+endif()
+add_subdirectory(cli)
+
+if(ZBUF_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

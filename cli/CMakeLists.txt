@@ -1,0 +1,1 @@
+add_executable(zbuf main.cpp)

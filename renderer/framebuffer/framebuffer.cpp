@@ -1,0 +1,55 @@
+// Stage: framebuffer. See framebuffer.h.
+#include "renderer/framebuffer/framebuffer.h"
+
+#include <algorithm>
+
+namespace zbuf {
+
+std::optional<DepthFormat> parseDepthFormat(std::string_view name) {
+  if (name == "f32") return DepthFormat::F32;
+  if (name == "z24") return DepthFormat::Z24;
+  return std::nullopt;
+}
+
+std::string_view toString(DepthFormat format) { return format == DepthFormat::F32 ? "f32" : "z24"; }
+
+void Framebuffer::reset(int w, int h, DepthFormat format) {
+  width = w;
+  height = h;
+  depthFormat = format;
+  const std::size_t n = static_cast<std::size_t>(w) * static_cast<std::size_t>(h);
+  color.resize(n);
+  if (format == DepthFormat::F32) {
+    depthF32.resize(n);
+    depthZ24.clear();
+  } else {
+    depthZ24.resize(n);
+    depthF32.clear();
+  }
+  clear();
+}
+
+void Framebuffer::clear() {
+  std::fill(color.begin(), color.end(), 0u);
+  std::fill(depthF32.begin(), depthF32.end(), 1.0f);
+  std::fill(depthZ24.begin(), depthZ24.end(), kZ24Max);
+}
+
+std::vector<float> Framebuffer::depthAsFloat() const {
+  if (depthFormat == DepthFormat::F32) return depthF32;
+  std::vector<float> out(depthZ24.size());
+  for (std::size_t i = 0; i < out.size(); ++i)
+    out[i] = static_cast<float>(double(depthZ24[i]) / double(kZ24Max));
+  return out;
+}
+
+void Framebuffer::toRgb8(std::vector<std::uint8_t>& rgb) const {
+  rgb.resize(color.size() * 3);
+  for (std::size_t i = 0; i < color.size(); ++i) {
+    rgb[3 * i + 0] = static_cast<std::uint8_t>(color[i] >> 16);
+    rgb[3 * i + 1] = static_cast<std::uint8_t>(color[i] >> 8);
+    rgb[3 * i + 2] = static_cast<std::uint8_t>(color[i]);
+  }
+}
+
+}  // namespace zbuf

@@ -1,0 +1,43 @@
+// Stage: framebuffer. The colour and depth planes the rasterizer writes, in raster order
+// (top row first, see pipeline/viewport.h): colour as packed 0xRRGGBB words, depth as
+// float (f32) or as 24-bit integers (z24), with the clear and the conversion to RGB8.
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+#include <optional>
+#include <string_view>
+#include <vector>
+
+namespace zbuf {
+
+enum class DepthFormat { F32, Z24 };
+
+std::optional<DepthFormat> parseDepthFormat(std::string_view name);
+std::string_view toString(DepthFormat format);
+
+constexpr std::uint32_t kZ24Max = (1u << 24) - 1;
+
+// round(z * (2^24 - 1)) for z in [0, 1], ties away from zero.
+inline std::uint32_t toZ24(float z) {
+  return static_cast<std::uint32_t>(std::nearbyint(z * float(kZ24Max)));
+}
+
+struct Framebuffer {
+  int width = 0, height = 0;
+  DepthFormat depthFormat = DepthFormat::Z24;
+  std::vector<std::uint32_t> color;    // 0xRRGGBB, background 0
+  std::vector<float> depthF32;         // used when depthFormat == F32, cleared to 1.0
+  std::vector<std::uint32_t> depthZ24; // used when depthFormat == Z24, cleared to 2^24 - 1
+
+  // Sizes the planes (reusing their storage) and clears them.
+  void reset(int width, int height, DepthFormat format);
+  void clear();
+
+  // Window z of every pixel (raster order): the float, or the integer / (2^24 - 1).
+  std::vector<float> depthAsFloat() const;
+  // RGB8, top row first, as image files store it.
+  void toRgb8(std::vector<std::uint8_t>& rgb) const;
+};
+
+}  // namespace zbuf

@@ -1,0 +1,62 @@
+// Stage: output. See image_io.h.
+#include "renderer/io/image_io.h"
+
+#include <memory>
+
+#include <OpenImageIO/imageio.h>
+
+namespace zbuf {
+namespace {
+
+void write(const std::string& path, const OIIO::ImageSpec& spec, const void* data) {
+  std::unique_ptr<OIIO::ImageOutput> out = OIIO::ImageOutput::create(path);
+  if (!out) throw ImageError(path + ": cannot write this kind of image (" + OIIO::geterror() + ")");
+  if (!out->open(path, spec)) throw ImageError(path + ": " + out->geterror());
+  if (!out->write_image(spec.format, data)) throw ImageError(path + ": " + out->geterror());
+  if (!out->close()) throw ImageError(path + ": " + out->geterror());
+}
+
+}  // namespace
+
+void writeRgb8(const std::string& path, int width, int height, const std::vector<std::uint8_t>& rgb) {
+  write(path, OIIO::ImageSpec(width, height, 3, OIIO::TypeDesc::UINT8), rgb.data());
+}
+
+void writeDepth(const std::string& path, int width, int height, const std::vector<float>& depth) {
+  OIIO::ImageSpec spec(width, height, 1, OIIO::TypeDesc::FLOAT);
+  spec.channelnames = {"Z"};
+  spec.z_channel = 0;
+  write(path, spec, depth.data());
+}
+
+Image readImage(const std::string& path) {
+  std::unique_ptr<OIIO::ImageInput> in = OIIO::ImageInput::open(path);
+  if (!in) throw ImageError(path + ": cannot read (" + OIIO::geterror() + ")");
+  const OIIO::ImageSpec& spec = in->spec();
+  Image img;
+  img.width = spec.width;
+  img.height = spec.height;
+  img.channels = spec.nchannels;
+  img.pixels.resize(std::size_t(img.width) * img.height * img.channels);
+  if (!in->read_image(0, 0, 0, img.channels, OIIO::TypeDesc::FLOAT, img.pixels.data()))
+    throw ImageError(path + ": " + in->geterror());
+  return img;
+}
+
+std::vector<std::uint8_t> readRgb8(const std::string& path, int& width, int& height) {
+  std::unique_ptr<OIIO::ImageInput> in = OIIO::ImageInput::open(path);
+  if (!in) throw ImageError(path + ": cannot read (" + OIIO::geterror() + ")");
+  const OIIO::ImageSpec& spec = in->spec();
+  width = spec.width;
+  height = spec.height;
+  const int nc = spec.nchannels;
+  std::vector<std::uint8_t> all(std::size_t(width) * height * nc);
+  if (!in->read_image(0, 0, 0, nc, OIIO::TypeDesc::UINT8, all.data()))
+    throw ImageError(path + ": " + in->geterror());
+  std::vector<std::uint8_t> rgb(std::size_t(width) * height * 3);
+  for (std::size_t i = 0; i < std::size_t(width) * height; ++i)
+    for (int c = 0; c < 3; ++c) rgb[3 * i + c] = all[i * nc + std::min(c, nc - 1)];
+  return rgb;
+}
+
+}  // namespace zbuf

@@ -1,0 +1,30 @@
+// Stage: output. Images to and from files through OpenImageIO, any format it knows, chosen
+// by the file's extension. Colour is RGB8, depth a single float channel "Z"; both top row
+// first, as files store them.
+#pragma once
+
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace zbuf {
+
+struct ImageError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+struct Image {
+  int width = 0, height = 0, channels = 0;
+  std::vector<float> pixels;  // channels per pixel, top row first, 8-bit values as 0..1
+};
+
+void writeRgb8(const std::string& path, int width, int height, const std::vector<std::uint8_t>& rgb);
+void writeDepth(const std::string& path, int width, int height, const std::vector<float>& depth);
+
+// Throws ImageError naming the file.
+Image readImage(const std::string& path);
+// RGB8 of an 8-bit image file (the first three channels; grey is repeated).
+std::vector<std::uint8_t> readRgb8(const std::string& path, int& width, int& height);
+
+}  // namespace zbuf

@@ -1,0 +1,34 @@
+// Stage: math. The matrix package of contract section 1: translation, rotation about x, y
+// and z in degrees, the Haeberli-Akeley window() (glFrustum) and perspective() matrices, and
+// the sub-pixel shifted frustum of their accumulation-buffer paper.
+// In: plain numbers (double). Out: glm::dmat4, column-major, for column vectors (p' = M p),
+// so a matrix goes to glLoadMatrixd unchanged. Haeberli and Akeley print IRIS GL row-vector
+// matrices; every matrix here is their matrix transposed.
+#pragma once
+
+#include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
+
+namespace zbuf {
+
+glm::dmat4 translation(const glm::dvec3& t);
+glm::dmat4 rotationX(double degrees);
+glm::dmat4 rotationY(double degrees);
+glm::dmat4 rotationZ(double degrees);
+
+// The perspective frustum with the near-plane window [left, right] x [bottom, top] at
+// distance zNear, far plane at zFar (both positive): glFrustum's matrix, Haeberli-Akeley's
+// window(left, right, bottom, top, near, far).
+glm::dmat4 frustum(double left, double right, double bottom, double top, double zNear, double zFar);
+
+// Symmetric frustum from the full vertical field of view in degrees (gluPerspective,
+// Haeberli-Akeley perspective()).
+glm::dmat4 perspective(double fovyDegrees, double aspect, double zNear, double zFar);
+
+// The frustum whose image is shifted by (pixdx, pixdy) pixels on a width x height canvas
+// (Haeberli-Akeley subpixwindow, the Red Book's accFrustum): the window moves by
+// -pixdx (right-left)/width and -pixdy (top-bottom)/height.
+glm::dmat4 subpixelFrustum(double left, double right, double bottom, double top, double zNear,
+                           double zFar, double pixdx, double pixdy, int width, int height);
+
+}  // namespace zbuf

@@ -1,0 +1,43 @@
+// Stage: render. What a render takes and what it gives back, shared by the software
+// renderer (render/software_renderer.h) and the OpenGL reference (reference/), so the two
+// are called the same way and their results compare field by field.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <glm/mat4x4.hpp>
+
+#include "renderer/framebuffer/framebuffer.h"
+#include "renderer/pipeline/counts.h"
+
+namespace zbuf {
+
+struct RenderJob {
+  int width = 0, height = 0;
+  glm::dmat4 eyeFromWorld{1.0};  // V, the modelview
+  glm::dmat4 clipFromEye{1.0};   // P, the projection of this pass
+  DepthFormat depthFormat = DepthFormat::Z24;
+};
+
+struct RenderResult {
+  int width = 0, height = 0;
+  DepthFormat depthFormat = DepthFormat::Z24;
+  std::vector<std::uint8_t> rgb;       // RGB8, top row first
+  std::vector<float> depth;            // window z, top row first; 1.0 where nothing drew
+  std::vector<std::uint32_t> depthZ24; // the integers, for depth format z24
+  Counts counts;
+  std::string renderer;                // "zbuf", or the GL renderer and version string
+
+  // Colour and depth at pixel (i, j) of contract section 3: j = 0 is the bottom row.
+  std::uint32_t colorAt(int i, int j) const {
+    const std::size_t k = 3 * (std::size_t(height - 1 - j) * std::size_t(width) + std::size_t(i));
+    return std::uint32_t(rgb[k]) << 16 | std::uint32_t(rgb[k + 1]) << 8 | rgb[k + 2];
+  }
+  float depthAt(int i, int j) const {
+    return depth[std::size_t(height - 1 - j) * std::size_t(width) + std::size_t(i)];
+  }
+};
+
+}  // namespace zbuf

@@ -1,0 +1,141 @@
+// Stage: scene. See generators.h.
+#include "renderer/scene/generators.h"
+
+#include <charconv>
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+#include "renderer/scene/triangulate.h"
+
+namespace zbuf {
+namespace {
+
+// SplitMix64 (Steele, Lea and Flood 2014): tiny, well mixed, and fully specified, where
+// the standard library's distributions are not.
+struct SplitMix64 {
+  std::uint64_t state;
+  std::uint64_t next() {
+    std::uint64_t z = (state += 0x9E3779B97F4A7C15ull);
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    return z ^ (z >> 31);
+  }
+  // Uniform in [-1, 1): 24 random bits, exact in float.
+  float symmetric() { return static_cast<float>(next() >> 40) * (2.0f / 16777216.0f) - 1.0f; }
+};
+
+std::vector<std::string_view> split(std::string_view s, char sep) {
+  std::vector<std::string_view> parts;
+  std::size_t start = 0;
+  for (std::size_t i = 0; i <= s.size(); ++i)
+    if (i == s.size() || s[i] == sep) {
+      parts.push_back(s.substr(start, i - start));
+      start = i + 1;
+    }
+  return parts;
+}
+
+[[noreturn]] void fail(std::string_view spec, const std::string& what) {
+  throw GeneratorError("scene '" + std::string(spec) + "': " + what);
+}
+
+template <typename T>
+T parseNumber(std::string_view spec, std::string_view text, std::string_view what) {
+  T value{};
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (ec != std::errc() || end != text.data() + text.size())
+    fail(spec, "expected " + std::string(what) + ", found '" + std::string(text) + "'");
+  return value;
+}
+
+std::pair<int, int> parseDims(std::string_view spec, std::string_view text) {
+  const auto x = text.find('x');
+  if (x == std::string_view::npos) fail(spec, "expected AxB, found '" + std::string(text) + "'");
+  const int a = parseNumber<int>(spec, text.substr(0, x), "a whole number");
+  const int b = parseNumber<int>(spec, text.substr(x + 1), "a whole number");
+  return {a, b};
+}
+
+PolySet trianglesToPolySet(const std::vector<glm::vec3>& tris) {
+  PolySet ps;
+  ps.type = PolySetType::TriMesh;
+  ps.positions = tris;
+  ps.polygonStart.resize(tris.size() / 3 + 1);
+  for (std::size_t p = 0; p < ps.polygonStart.size(); ++p)
+    ps.polygonStart[p] = static_cast<std::uint32_t>(3 * p);
+  return ps;
+}
+
+Object makeObject(std::string name, PolySet ps) {
+  Object o;
+  o.name = std::move(name);
+  o.materials.push_back(Material{});
+  o.shape = std::move(ps);
+  return o;
+}
+
+constexpr long long kMaxTriangles = 50'000'000;
+
+}  // namespace
+
+bool isGeneratorSpec(std::string_view spec) {
+  return spec.starts_with("random:") || spec.starts_with("sphere:") || spec.starts_with("grid:");
+}
+
+Scene generateScene(std::string_view spec) {
+  const std::vector<std::string_view> parts = split(spec, ':');
+  if (parts.size() < 2) fail(spec, "expected NAME:PARAMETERS");
+  Scene scene;
+  std::vector<glm::vec3> tris;
+  if (parts[0] == "random") {
+    const long long n = parseNumber<long long>(spec, parts[1], "a triangle count");
+    if (n < 0 || n > kMaxTriangles)
+      fail(spec, "the triangle count must be between 0 and " + std::to_string(kMaxTriangles));
+    std::uint64_t seed = 1;
+    float size = 0.1f;
+    for (std::size_t i = 2; i < parts.size(); ++i) {
+      if (parts[i].starts_with("seed="))
+        seed = parseNumber<std::uint64_t>(spec, parts[i].substr(5), "a seed");
+      else if (parts[i].starts_with("size="))
+        size = parseNumber<float>(spec, parts[i].substr(5), "a size");
+      else
+        fail(spec, "unknown parameter '" + std::string(parts[i]) + "' (seed=, size=)");
+    }
+    if (!(size > 0) || !std::isfinite(size)) fail(spec, "size must be positive");
+    SplitMix64 rng{seed};
+    tris.reserve(static_cast<std::size_t>(3 * n));
+    for (long long t = 0; t < n; ++t) {
+      const glm::vec3 c(rng.symmetric(), rng.symmetric(), rng.symmetric());
+      for (int v = 0; v < 3; ++v)
+        tris.push_back(c + size * glm::vec3(rng.symmetric(), rng.symmetric(), rng.symmetric()));
+    }
+    scene.objects.push_back(makeObject("random", trianglesToPolySet(tris)));
+  } else if (parts[0] == "sphere") {
+    if (parts.size() != 2) fail(spec, "expected sphere:SLICESxSTACKS");
+    const auto [slices, stacks] = parseDims(spec, parts[1]);
+    if (slices < 3 || stacks < 2 || 2LL * slices * stacks > kMaxTriangles)
+      fail(spec, "expected at least 3 slices and 2 stacks, and fewer than 50 million triangles");
+    tris = tessellateSphere(Sphere{}, slices, stacks);
+    scene.objects.push_back(makeObject("sphere", trianglesToPolySet(tris)));
+  } else if (parts[0] == "grid") {
+    if (parts.size() != 2) fail(spec, "expected grid:NxM");
+    const auto [nx, ny] = parseDims(spec, parts[1]);
+    if (nx < 1 || ny < 1 || 2LL * nx * ny > kMaxTriangles)
+      fail(spec, "expected at least 1x1 and fewer than 50 million triangles");
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i) {
+        auto p = [&](int a, int b) {
+          return glm::vec3(-1.0f + 2.0f * float(a) / float(nx), -1.0f + 2.0f * float(b) / float(ny), 0.0f);
+        };
+        const glm::vec3 a = p(i, j), b = p(i + 1, j), c = p(i + 1, j + 1), d = p(i, j + 1);
+        tris.insert(tris.end(), {a, b, c, a, c, d});
+      }
+    scene.objects.push_back(makeObject("grid", trianglesToPolySet(tris)));
+  } else {
+    fail(spec, "unknown generator '" + std::string(parts[0]) + "' (random, sphere, grid)");
+  }
+  return scene;
+}
+
+}  // namespace zbuf

@@ -1,0 +1,31 @@
+// Stage: scene. Built-in scenes that need no file, named on the command line:
+//   random:N[:seed=S][:size=X]  N triangles; triangle t's centre is uniform in [-1, 1]^3 and
+//                               each vertex is the centre plus size * (a point uniform in
+//                               [-1, 1]^3); size defaults to 0.1, seed to 1. Roughly half face
+//                               away from the observer.
+//   sphere:SLICESxSTACKS        a closed unit sphere, tessellated as triangulate.h documents
+//   grid:NxM                    a flat grid of N x M squares on [-1, 1]^2 at z = 0, each cut
+//                               into (a, b, c), (a, c, d), all facing +z
+// The numbers come from SplitMix64, so every platform draws the same scene.
+#pragma once
+
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+
+#include "renderer/scene/scene.h"
+
+namespace zbuf {
+
+struct GeneratorError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// True when `spec` names a generator (it starts with "random:", "sphere:" or "grid:").
+bool isGeneratorSpec(std::string_view spec);
+
+// Throws GeneratorError with a one-line message for a malformed spec.
+Scene generateScene(std::string_view spec);
+
+}  // namespace zbuf

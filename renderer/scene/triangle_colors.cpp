@@ -1,0 +1,81 @@
+// Stage: scene. See triangle_colors.h.
+#include "renderer/scene/triangle_colors.h"
+
+#include <algorithm>
+
+namespace zbuf {
+namespace {
+
+// Multiplicative inverses mod 2^24 of the two odd multipliers (Newton's iteration).
+constexpr std::uint32_t inverseMod24(std::uint32_t a) {
+  std::uint32_t x = a;  // correct to 3 bits for odd a
+  for (int i = 0; i < 5; ++i) x = (x * (2 - a * x)) & 0xFFFFFF;
+  return x;
+}
+
+// Undoes x ^= x >> s on 24 bits.
+constexpr std::uint32_t unxorshift(std::uint32_t y, int s) {
+  std::uint32_t x = y;
+  for (int i = 0; i < 24 / s + 1; ++i) x = y ^ (x >> s);
+  return x & 0xFFFFFF;
+}
+
+}  // namespace
+
+std::optional<ColorMode> parseColorMode(std::string_view name) {
+  if (name == "random") return ColorMode::Random;
+  if (name == "id") return ColorMode::Id;
+  if (name == "material") return ColorMode::Material;
+  return std::nullopt;
+}
+
+std::string_view toString(ColorMode mode) {
+  switch (mode) {
+    case ColorMode::Random: return "random";
+    case ColorMode::Id: return "id";
+    case ColorMode::Material: return "material";
+  }
+  return "random";
+}
+
+std::uint32_t unmix24(std::uint32_t c) {
+  constexpr std::uint32_t inv1 = inverseMod24(0x9E3779u), inv2 = inverseMod24(0x5BD1E9u);
+  static_assert(((0x9E3779u * inv1) & 0xFFFFFF) == 1 && ((0x5BD1E9u * inv2) & 0xFFFFFF) == 1);
+  std::uint32_t x = unxorshift(c & 0xFFFFFF, 11);
+  x = (x * inv2) & 0xFFFFFF;
+  x = unxorshift(x, 12);
+  return (x * inv1) & 0xFFFFFF;
+}
+
+std::uint32_t triangleColor(ColorMode mode, std::uint32_t index, std::uint32_t materialRgb) {
+  switch (mode) {
+    case ColorMode::Id: return (index + 1) & 0xFFFFFF;
+    case ColorMode::Random: return mix24(index + 1);
+    case ColorMode::Material: {
+      const std::uint32_t m = mix24(index + 1);
+      std::uint32_t out = 0;
+      for (int c = 0; c < 3; ++c) {
+        const int base = static_cast<int>((materialRgb >> (8 * c)) & 0xFF);
+        const int offset = static_cast<int>((m >> (8 * c)) & 15) - 8;
+        out |= static_cast<std::uint32_t>(std::clamp(base + offset, 0, 255)) << (8 * c);
+      }
+      return out;
+    }
+  }
+  return 0;
+}
+
+std::optional<std::uint32_t> triangleOfColor(ColorMode mode, std::uint32_t colour) {
+  colour &= 0xFFFFFF;
+  if (colour == 0 || mode == ColorMode::Material) return std::nullopt;
+  return (mode == ColorMode::Id ? colour : unmix24(colour)) - 1;
+}
+
+std::vector<std::uint32_t> triangleColors(const TriangleSoup& soup, ColorMode mode) {
+  std::vector<std::uint32_t> out(soup.size());
+  for (std::size_t t = 0; t < soup.size(); ++t)
+    out[t] = triangleColor(mode, soup.index[t], soup.materialRgb[t]);
+  return out;
+}
+
+}  // namespace zbuf

@@ -1,0 +1,44 @@
+// Stage: scene. Triangle index (and material colour) in, the 24-bit flat colour of
+// contract section 5 out. Shared by the software renderer and the OpenGL reference, so a
+// pixel's colour names the same triangle in both.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string_view>
+#include <vector>
+
+#include "renderer/scene/triangle_soup.h"
+
+namespace zbuf {
+
+enum class ColorMode { Random, Id, Material };
+
+std::optional<ColorMode> parseColorMode(std::string_view name);
+std::string_view toString(ColorMode mode);
+
+// x = x * 0x9E3779; x ^= x >> 12; x = x * 0x5BD1E9; x ^= x >> 11, all mod 2^24.
+// Every step is invertible, so distinct inputs give distinct colours.
+constexpr std::uint32_t mix24(std::uint32_t x) {
+  x &= 0xFFFFFF;
+  x = (x * 0x9E3779u) & 0xFFFFFF;
+  x ^= x >> 12;
+  x = (x * 0x5BD1E9u) & 0xFFFFFF;
+  x ^= x >> 11;
+  return x;
+}
+
+// The inverse of mix24, so that a tool can say which triangle a pixel shows.
+std::uint32_t unmix24(std::uint32_t colour);
+
+// The colour of scene triangle `index`. Material mode: each channel of the diffuse colour
+// moved by ((m >> 8c) & 15) - 8, m = mix24(index + 1), clamped to [0, 255]: a small, fixed
+// perturbation, so adjacent triangles of one material stay distinguishable.
+std::uint32_t triangleColor(ColorMode mode, std::uint32_t index, std::uint32_t materialRgb);
+
+// The triangle a colour names in Random or Id mode, or nullopt for the background.
+std::optional<std::uint32_t> triangleOfColor(ColorMode mode, std::uint32_t colour);
+
+std::vector<std::uint32_t> triangleColors(const TriangleSoup& soup, ColorMode mode);
+
+}  // namespace zbuf

@@ -1,0 +1,35 @@
+// Stage: scene. The triangles the pipeline draws: three float32 world-space vertices per
+// kept triangle, each with its scene-wide triangle index (contract section 5) and the
+// diffuse colour of its material. Degenerate triangles were dropped on the way in and are
+// counted here (contract section 4, step 1).
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "renderer/math/camera.h"
+
+namespace zbuf {
+
+struct TriangleSoup {
+  std::vector<glm::vec3> positions;         // 3 per triangle, world space
+  std::vector<std::uint32_t> index;         // scene triangle index, one per triangle
+  std::vector<std::uint32_t> materialRgb;   // 0xRRGGBB diffuse colour, one per triangle
+  std::uint64_t input = 0;                  // every triangle of the scene, dropped ones too
+  std::uint64_t degenerate3d = 0;           // zero area or a non-finite coordinate
+  std::uint64_t degeneratePolygons = 0;     // polygons of fewer than 3 vertices (no index)
+  Bounds3 bounds;                           // of every finite vertex of the scene
+
+  std::size_t size() const { return index.size(); }
+
+  // Appends the scene triangle with the next index, or counts it as degenerate_3d.
+  void add(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c, std::uint32_t rgb);
+};
+
+// Contract section 4, step 1: zero area (|cross| at or below 1e-12 of the longest edge
+// squared, in double) or a coordinate that is not finite.
+bool isDegenerate3d(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c);
+
+}  // namespace zbuf

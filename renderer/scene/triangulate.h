@@ -1,0 +1,42 @@
+// Stage: scene. Scene model in, TriangleSoup out: the triangle order that fixes every
+// triangle's index and so its colour (contract section 5). The order, documented in
+// docs/triangle-order.md:
+//  - objects in file order, polygons in order;
+//  - a convex polygon of k vertices: the fan (v0, vj, vj+1), j = 1 .. k-2 (quads too);
+//  - a non-convex polygon: ear clipping (see earClip below), still k-2 triangles;
+//  - a polygon of fewer than 3 vertices: no triangle, counted in degeneratePolygons;
+//  - a sphere: a latitude-longitude grid of `slices` x `stacks`, see tessellateSphere.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "renderer/scene/scene.h"
+#include "renderer/scene/triangle_soup.h"
+
+namespace zbuf {
+
+struct TessellationOptions {
+  int sphereSlices = 32;  // around the sphere's z axis
+  int sphereStacks = 16;  // from the +z pole to the -z pole
+};
+
+TriangleSoup triangulate(const Scene& scene, const TessellationOptions& options = {});
+
+// Triangles of one polygon as index triples into `polygon`, in the documented order:
+// the fan when the polygon is convex, ear clipping otherwise. Always k-2 triangles for
+// k >= 3 vertices.
+std::vector<std::uint32_t> triangulatePolygon(const std::vector<glm::vec3>& polygon);
+
+// The sphere's triangles, three vertices each, outward faces counter-clockwise: stack by
+// stack from the +z pole, within a stack slice by slice in increasing longitude; a cap
+// stack gives one triangle per slice, an inner stack two (a, b, c) and (a, c, d) for the
+// quad a = (i, j), b = (i + 1, j), c = (i + 1, j + 1), d = (i, j + 1).
+std::vector<glm::vec3> tessellateSphere(const Sphere& sphere, int slices, int stacks);
+
+// 0xRRGGBB of a material's diffuse colour, each channel round(255 * clamp(c, 0, 1)).
+std::uint32_t packRgb(const glm::vec3& colour);
+
+}  // namespace zbuf

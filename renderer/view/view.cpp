@@ -1,0 +1,89 @@
+// Stage: view. See view.h; the formulas are contract section 2, in double precision.
+#include "renderer/view/view.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <sstream>
+
+#include <glm/geometric.hpp>
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "renderer/math/transform.h"
+
+namespace zbuf {
+namespace {
+
+std::string num(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+}  // namespace
+
+void validate(const ViewParams& p) {
+  const double all[] = {p.d1, p.d2, p.fov, p.rx, p.ry, p.rz, p.tx, p.ty, p.tz};
+  for (double v : all)
+    if (!std::isfinite(v)) throw ViewError("view parameters must be finite numbers");
+  if (!(p.d1 > 0)) throw ViewError("d1 must be positive (d1 = " + num(p.d1) + ")");
+  if (!(p.d2 > 0)) throw ViewError("d2 must be positive (d2 = " + num(p.d2) + ")");
+  if (!(p.d1 - p.d2 / 2 > 0))
+    throw ViewError("d2 must be less than 2*d1 (d1 = " + num(p.d1) + ", d2 = " + num(p.d2) + ")");
+  if (!(p.fov > 0 && p.fov < 180))
+    throw ViewError("fov must be between 0 and 180 degrees, exclusive (fov = " + num(p.fov) + ")");
+  if (p.width <= 0 || p.height <= 0)
+    throw ViewError("the canvas must be at least 1x1 (it is " + std::to_string(p.width) + "x" +
+                    std::to_string(p.height) + ")");
+  // Sub-pixel coordinates are 8 fractional bits in 32-bit integers, and edge functions are
+  // products of two of them in 64 bits: 16384 pixels leaves room for both.
+  if (p.width > 16384 || p.height > 16384)
+    throw ViewError("the canvas may be at most 16384 pixels on a side (it is " +
+                    std::to_string(p.width) + "x" + std::to_string(p.height) + ")");
+}
+
+ViewMatrices makeViewMatrices(const ViewParams& p, const std::optional<Camera>& camera,
+                              glm::dvec2 pixelShift) {
+  validate(p);
+  const double n = p.d1 - p.d2 / 2, f = p.d1 + p.d2 / 2;
+  const double top = n * std::tan(p.fov * (std::numbers::pi / 180.0) / 2);
+  const double right = top * (double(p.width) / p.height);
+  Frustum fr{-right, right, -top, top, n, f};
+
+  glm::dmat4 anchor(1.0);  // puts the pivot, the point the scene turns about, at the origin
+  if (camera) {
+    const glm::dvec3 eye = camera->position;
+    const glm::dvec3 centre = eye + glm::dvec3(camera->viewDirection);
+    anchor = translation({0, 0, camera->focalDistance}) *
+             glm::lookAtRH(eye, centre, glm::dvec3(camera->orthoUp));
+  }
+  ViewMatrices m;
+  m.eyeFromWorld = translation({p.tx, p.ty, p.tz}) * translation({0, 0, -p.d1}) *
+                   rotationZ(p.rz) * rotationY(p.ry) * rotationX(p.rx) * anchor;
+  m.clipFromEye = subpixelFrustum(fr.left, fr.right, fr.bottom, fr.top, n, f, pixelShift.x,
+                                  pixelShift.y, p.width, p.height);
+  m.frustum = fr;
+  return m;
+}
+
+ViewParams viewForCamera(const Camera& camera, const Bounds3& bounds, ViewParams base) {
+  ViewParams p = base;
+  p.d1 = camera.focalDistance;
+  p.fov = double(camera.verticalFov) * (180.0 / std::numbers::pi);
+  p.rx = p.ry = p.rz = p.tx = p.ty = p.tz = 0;
+  p.d2 = p.d1;
+  if (!bounds.empty()) {
+    const glm::dvec3 c = (bounds.lo + bounds.hi) * 0.5;
+    const double rho = glm::length(bounds.hi - bounds.lo) * 0.5;
+    const glm::dvec3 eye = camera.position;
+    const glm::dmat4 eyeFromWorld =
+        glm::lookAtRH(eye, eye + glm::dvec3(camera.viewDirection), glm::dvec3(camera.orthoUp));
+    const double s = -(eyeFromWorld * glm::dvec4(c, 1.0)).z;
+    double d2 = 2.02 * std::max(p.d1 - (s - rho), (s + rho) - p.d1);
+    d2 = std::min(d2, 2 * p.d1 * (1 - 1e-3));
+    if (d2 > 0 && std::isfinite(d2)) p.d2 = d2;
+  }
+  return p;
+}
+
+}  // namespace zbuf

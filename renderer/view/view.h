@@ -1,0 +1,53 @@
+// Stage: view. The slider parameters of contract section 2 (d1, d2, fov, rotations,
+// translations, canvas size) and an optional camera anchor, in; the modelview
+// (eyeFromWorld), the projection (clipFromEye) and the frustum planes, out.
+#pragma once
+
+#include <optional>
+#include <stdexcept>
+#include <string>
+
+#include <glm/mat4x4.hpp>
+#include <glm/vec2.hpp>
+
+#include "renderer/math/camera.h"
+
+namespace zbuf {
+
+// Thrown for parameters the contract calls user errors; what() is one line for the user.
+struct ViewError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+struct ViewParams {
+  double d1 = 5;     // observer to the frustum centre
+  double d2 = 4;     // near plane to far plane
+  double fov = 40;   // full vertical field of view, degrees
+  double rx = 0, ry = 0, rz = 0;  // degrees, applied x, then y, then z
+  double tx = 0, ty = 0, tz = 0;
+  int width = 400, height = 300;
+};
+
+struct Frustum {
+  double left, right, bottom, top, zNear, zFar;
+};
+
+struct ViewMatrices {
+  glm::dmat4 eyeFromWorld;  // the modelview V
+  glm::dmat4 clipFromEye;   // the projection P (shifted when a sub-pixel offset was given)
+  Frustum frustum;          // the unshifted frustum
+};
+
+// Throws ViewError naming the parameter, e.g. "d2 must be less than 2*d1 (d1 = 1, d2 = 3)".
+void validate(const ViewParams& params);
+
+// V and P for the parameters, anchored at the camera when one is loaded (contract
+// section 2), with the projection shifted by pixelShift (in pixels) for a sample pass.
+ViewMatrices makeViewMatrices(const ViewParams& params, const std::optional<Camera>& camera,
+                              glm::dvec2 pixelShift = {0, 0});
+
+// The view a freshly loaded camera gives: d1 = focalDistance, fov = verticalFOV, no rotation
+// or translation, d2 fitted to the scene's bounds (contract section 2). Keeps the canvas size.
+ViewParams viewForCamera(const Camera& camera, const Bounds3& sceneBounds, ViewParams base);
+
+}  // namespace zbuf
