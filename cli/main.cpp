@@ -1,1 +1,41 @@
-int main(){}
+// zbuf: the command-line front end. Every subcommand reports a user error as one line on
+// stderr and exits with status 2; a failed check (a later `compare` or `conform`) exits 1.
+#include <cstdio>
+#include <exception>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "cli/render_command.h"
+#include "cli/view_options.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"zbuf: a software Z-buffer renderer checked pixel by pixel against OpenGL"};
+  app.require_subcommand(1);
+  int exitCode = 0;
+  zbuf::cli::addRenderCommand(app, exitCode);
+  std::string names;
+  bool known = false;
+  for (const CLI::App* sub : app.get_subcommands({})) {
+    names += (names.empty() ? "" : ", ") + sub->get_name();
+    known = known || (argc > 1 && sub->get_name() == argv[1]);
+  }
+  if (argc > 1 && argv[1][0] != '-' && !known) {
+    std::fprintf(stderr, "zbuf: unknown command '%s' (commands: %s)\n", argv[1], names.c_str());
+    return 2;
+  }
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::fprintf(stderr, "zbuf: %s (see zbuf --help)\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "zbuf: %s\n", e.what());
+    return 2;
+  }
+  return exitCode;
+}

@@ -10,6 +10,7 @@ add_library(zbuf_core STATIC
   scene/triangulate.cpp
   scene/triangle_colors.cpp
   scene/generators.cpp
+  scene/load_scene.cpp
   framebuffer/framebuffer.cpp
   framebuffer/depth_visualization.cpp
   pipeline/vertex_transform.cpp

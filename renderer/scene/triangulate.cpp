@@ -103,11 +103,14 @@ std::vector<std::uint32_t> triangulatePolygon(const std::vector<glm::vec3>& poly
 std::vector<glm::vec3> tessellateSphere(const Sphere& s, int slices, int stacks) {
   slices = std::max(slices, 3);
   stacks = std::max(stacks, 2);
+  // Longitude `slices` is longitude 0 again, and each pole is one point, so that the
+  // seam and the poles are watertight (sin(pi) is not 0 in floating point).
   auto point = [&](int i, int j) {
-    const double theta = std::numbers::pi * i / stacks;   // from the +z pole
-    const double phi = 2 * std::numbers::pi * j / slices;  // longitude
-    const double x = std::sin(theta) * std::cos(phi), y = std::sin(theta) * std::sin(phi),
-                 z = std::cos(theta);
+    const double theta = std::numbers::pi * i / stacks;                // from the +z pole
+    const double phi = 2 * std::numbers::pi * (j % slices) / slices;  // longitude
+    const bool pole = i == 0 || i == stacks;
+    const double x = pole ? 0.0 : std::sin(theta) * std::cos(phi),
+                 y = pole ? 0.0 : std::sin(theta) * std::sin(phi), z = i == 0 ? 1.0 : i == stacks ? -1.0 : std::cos(theta);
     const glm::dvec3 p = glm::dvec3(s.origin) +
                          double(s.radius) * (x * double(s.xlength) * glm::dvec3(s.xaxis) +
                                              y * double(s.ylength) * glm::dvec3(s.yaxis) +

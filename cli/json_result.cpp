@@ -1,0 +1,73 @@
+// The --json document. See json_result.h.
+#include "cli/json_result.h"
+
+#include <algorithm>
+#include <fstream>
+#include <stdexcept>
+
+namespace zbuf::cli {
+namespace {
+
+nlohmann::json columnMajor(const glm::dmat4& m) {
+  nlohmann::json out = nlohmann::json::array();
+  for (int c = 0; c < 4; ++c)
+    for (int r = 0; r < 4; ++r) out.push_back(m[c][r]);
+  return out;
+}
+
+}  // namespace
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+nlohmann::json countsJson(const Counts& c) {
+  return {{"input", c.input},
+          {"degenerate_3d", c.degenerate3d},
+          {"outside", c.outside},
+          {"backfacing", c.backfacing},
+          {"degenerate_2d", c.degenerate2d},
+          {"rasterized", c.rasterized},
+          {"fragments_tested", c.fragmentsTested},
+          {"fragments_written", c.fragmentsWritten}};
+}
+
+nlohmann::json renderJson(const PreparedRender& p, const std::string& sceneName,
+                          const Counts& counts, const std::string& renderer,
+                          const std::vector<double>& redrawMs) {
+  const ViewParams& v = p.view;
+  nlohmann::json doc;
+  doc["renderer"] = renderer;
+  doc["scene"] = sceneName;
+  doc["size"] = {p.job.width, p.job.height};
+  doc["view"] = {{"d1", v.d1}, {"d2", v.d2}, {"fov", v.fov}, {"rx", v.rx}, {"ry", v.ry},
+                 {"rz", v.rz}, {"tx", v.tx}, {"ty", v.ty}, {"tz", v.tz},
+                 {"camera", p.camera.has_value()}};
+  const Frustum& f = p.matrices.frustum;
+  doc["frustum"] = {{"left", f.left}, {"right", f.right}, {"bottom", f.bottom},
+                    {"top", f.top}, {"near", f.zNear}, {"far", f.zFar}};
+  doc["colors"] = std::string(toString(p.colorMode));
+  doc["depth_format"] = std::string(toString(p.job.depthFormat));
+  doc["frustum_mode"] = "discard";
+  doc["modelview"] = columnMajor(p.job.eyeFromWorld);
+  doc["projection"] = columnMajor(p.job.clipFromEye);
+  doc["counts"] = countsJson(counts);
+  doc["degenerate_polygons"] = p.soup.degeneratePolygons;
+  if (!redrawMs.empty()) {
+    doc["redraw_ms"] = {{"median", median(redrawMs)},
+                        {"min", *std::min_element(redrawMs.begin(), redrawMs.end())},
+                        {"all", redrawMs}};
+  }
+  return doc;
+}
+
+void writeJson(const std::string& path, const nlohmann::json& doc) {
+  std::ofstream out(path);
+  out << doc.dump(2) << "\n";
+  if (!out) throw std::runtime_error(path + ": cannot write");
+}
+
+}  // namespace zbuf::cli

@@ -1,0 +1,27 @@
+// The --json document of a render: size, view parameters, the modelview and projection
+// (column-major, 16 numbers each), the counts and the redraw times. Shared by every
+// subcommand that renders, so their results read the same.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "cli/view_options.h"
+#include "renderer/pipeline/counts.h"
+
+namespace zbuf::cli {
+
+nlohmann::json countsJson(const Counts& counts);
+nlohmann::json renderJson(const PreparedRender& prepared, const std::string& sceneName,
+                          const Counts& counts, const std::string& renderer,
+                          const std::vector<double>& redrawMs);
+
+// Writes the document, or throws std::runtime_error naming the file.
+void writeJson(const std::string& path, const nlohmann::json& doc);
+
+// Median and minimum of redraw times.
+double median(std::vector<double> values);
+
+}  // namespace zbuf::cli

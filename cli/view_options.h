@@ -1,0 +1,52 @@
+// The CLI's scene and view options, shared by every subcommand that renders (render now;
+// reference, compare and bench share them too): SCENE, --cam, --size, the sliders, the
+// colour mode and the depth format, resolved into what the renderer takes.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "renderer/framebuffer/framebuffer.h"
+#include "renderer/render/render_job.h"
+#include "renderer/scene/scene.h"
+#include "renderer/scene/triangle_colors.h"
+#include "renderer/scene/triangle_soup.h"
+#include "renderer/view/view.h"
+
+namespace zbuf::cli {
+
+struct ViewOptions {
+  std::string scene;
+  std::string camFile;
+  std::string size = "400x300";
+  std::optional<double> d1, d2, fov, rx, ry, rz, tx, ty, tz;
+  std::string colors = "random";
+  std::string depthFormat = "z24";
+
+  void addTo(CLI::App& app);
+};
+
+// Everything a render needs, loaded and checked.
+struct PreparedRender {
+  Scene scene;
+  TriangleSoup soup;
+  std::vector<std::uint32_t> colors;
+  ColorMode colorMode;
+  ViewParams view;
+  std::optional<Camera> camera;
+  ViewMatrices matrices;
+  RenderJob job;
+};
+
+// Throws UsageError for a bad option value, SceneError for a bad scene, ViewError for a
+// bad view.
+PreparedRender prepare(const ViewOptions& options);
+
+struct UsageError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+}  // namespace zbuf::cli

@@ -1,0 +1,39 @@
+# The Catch2 suites, discovered by CTest one test case at a time.
+find_package(Catch2 2 REQUIRED)
+include(Catch)
+
+add_library(zbuf_test_main STATIC support/test_main.cpp)
+target_link_libraries(zbuf_test_main PUBLIC Catch2::Catch2)
+zbuf_set_target_options(zbuf_test_main)
+
+# zbuf_add_suite(name sources... LIBS libs...)
+function(zbuf_add_suite name)
+  cmake_parse_arguments(S "" "" "LIBS" ${ARGN})
+  add_executable(${name} ${S_UNPARSED_ARGUMENTS})
+  target_include_directories(${name} PRIVATE "${PROJECT_SOURCE_DIR}")
+  target_link_libraries(${name} PRIVATE zbuf_test_main ${S_LIBS})
+  zbuf_set_target_options(${name})
+  catch_discover_tests(${name} TEST_PREFIX "${name}: ")
+endfunction()
+
+zbuf_add_suite(test_math math/test_transform.cpp LIBS zbuf::core)
+zbuf_add_suite(test_view view/test_view.cpp LIBS zbuf::core)
+zbuf_add_suite(test_scene scene/test_colors.cpp scene/test_triangulate.cpp LIBS zbuf::core)
+zbuf_add_suite(test_pipeline
+  pipeline/test_fill_rule.cpp
+  pipeline/test_zbuffer.cpp
+  pipeline/test_rejection.cpp
+  LIBS zbuf::renderer)
+zbuf_add_suite(test_cli cli/test_cli.cpp LIBS zbuf::imageio nlohmann_json::nlohmann_json)
+target_compile_definitions(test_cli PRIVATE ZBUF_EXE="$<TARGET_FILE:zbuf>")
+add_dependencies(test_cli zbuf)
+
+# Suites against the OpenGL reference: reported skipped, never passed, where OSMesa is absent.
+if(ZBUF_HAVE_REFERENCE)
+  zbuf_add_suite(test_reference reference/test_llvmpipe_agreement.cpp LIBS zbuf::renderer zbuf::reference)
+else()
+  add_test(NAME "test_reference: skipped (OSMesa not found)"
+           COMMAND ${CMAKE_COMMAND} -E echo "skipped: zbuf was configured without OSMesa")
+  set_tests_properties("test_reference: skipped (OSMesa not found)" PROPERTIES
+                       SKIP_REGULAR_EXPRESSION "skipped:")
+endif()

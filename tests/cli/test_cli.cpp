@@ -1,0 +1,109 @@
+// The CLI as a user drives it: run `zbuf render`, read the picture back, check the counts
+// in the JSON, and check that bad input is one line on stderr and exit status 2.
+#include <catch2/catch.hpp>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "renderer/io/image_io.h"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Run {
+  int status;
+  std::string err;
+};
+
+// Runs zbuf with `args` (a shell word list), capturing stderr.
+Run runZbuf(const std::string& args) {
+  const fs::path dir = fs::temp_directory_path() / "zbuf-cli-test";
+  fs::create_directories(dir);
+  const fs::path errFile = dir / "stderr.txt";
+  const std::string cmd = std::string("'") + ZBUF_EXE + "' " + args + " 2> '" + errFile.string() + "' > /dev/null";
+  const int raw = std::system(cmd.c_str());
+  std::ifstream in(errFile);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, ss.str()};
+}
+
+fs::path outDir() {
+  const fs::path dir = fs::temp_directory_path() / "zbuf-cli-test";
+  fs::create_directories(dir);
+  return dir;
+}
+
+}  // namespace
+
+TEST_CASE("zbuf render writes the picture, the depth and a JSON result whose counts add up", "[cli]") {
+  const fs::path dir = outDir();
+  const std::string png = (dir / "c.png").string(), exr = (dir / "d.exr").string(),
+                    vis = (dir / "v.png").string(), json = (dir / "r.json").string();
+  fs::remove(png), fs::remove(json);
+  const Run r = runZbuf("render random:2000:seed=3 --size 160x120 -o '" + png + "' --depth '" + exr +
+                     "' --depth-vis '" + vis + "' --json '" + json + "' --repeat 3");
+  REQUIRE(r.status == 0);
+  int w = 0, h = 0;
+  const std::vector<std::uint8_t> rgb = zbuf::readRgb8(png, w, h);
+  CHECK(w == 160);
+  CHECK(h == 120);
+  std::ifstream in(json);
+  const nlohmann::json doc = nlohmann::json::parse(in);
+  const auto& c = doc["counts"];
+  CHECK(c["input"] == 2000);
+  CHECK(c["degenerate_3d"].get<int>() + c["outside"].get<int>() + c["backfacing"].get<int>() +
+            c["degenerate_2d"].get<int>() + c["rasterized"].get<int>() == 2000);
+  CHECK(doc["modelview"].size() == 16);
+  CHECK(doc["projection"].size() == 16);
+  CHECK(doc["redraw_ms"]["all"].size() == 3);
+  // Every written fragment of the last pixel to be written is on screen: count the
+  // coloured pixels and compare with what the depth image says was covered.
+  std::size_t coloured = 0;
+  for (std::size_t i = 0; i < rgb.size(); i += 3) coloured += (rgb[i] | rgb[i + 1] | rgb[i + 2]) != 0;
+  const zbuf::Image depth = zbuf::readImage(exr);
+  std::size_t covered = 0;
+  for (float z : depth.pixels) covered += z < 1.0f;
+  CHECK(coloured == covered);
+  CHECK(coloured > 1000);
+  CHECK(coloured <= c["fragments_written"].get<std::size_t>());
+}
+
+TEST_CASE("bad options and values exit with status 2 and one line naming the problem", "[cli][errors]") {
+  struct Case {
+    const char* args;
+    const char* message;
+  };
+  const Case cases[] = {
+      {"render random:10 --d1 1 --d2 5", "d2 must be less than 2*d1"},
+      {"render random:10 --fov 180", "fov must be between 0 and 180"},
+      {"render random:10 --size 100", "--size: expected WIDTHxHEIGHT"},
+      {"render random:10 --colors blue", "--colors: expected random, id or material"},
+      {"render random:10 --depth-format z16", "--depth-format: expected z24 or f32"},
+      {"render random:10 --repeat 0", "--repeat"},
+      {"render random:ten", "expected a triangle count"},
+      {"render /no/such/scene.sc", "/no/such/scene.sc: no such file"},
+      {"render random:10 --no-such-option", "--no-such-option"},
+      {"render", "SCENE"},
+      {"frobnicate", "frobnicate"},
+  };
+  for (const Case& c : cases) {
+    CAPTURE(c.args);
+    const Run r = runZbuf(c.args);
+    CHECK(r.status == 2);
+    CHECK(r.err.find(c.message) != std::string::npos);
+    CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+  }
+}
+
+TEST_CASE("zbuf --help and zbuf render --help explain the options and exit 0", "[cli]") {
+  CHECK(runZbuf("--help").status == 0);
+  CHECK(runZbuf("render --help").status == 0);
+}

@@ -1,0 +1,115 @@
+// Unit tests of the view (renderer/view/view.h): the slider parameters of contract
+// section 2, their validation, and the camera anchor.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "renderer/math/transform.h"
+#include "renderer/view/view.h"
+
+using namespace zbuf;
+
+namespace {
+bool near(const glm::dmat4& a, const glm::dmat4& b, double tol = 1e-9) {
+  for (int c = 0; c < 4; ++c)
+    for (int r = 0; r < 4; ++r)
+      if (std::abs(a[c][r] - b[c][r]) > tol * std::max(1.0, std::abs(b[c][r]))) return false;
+  return true;
+}
+}  // namespace
+
+TEST_CASE("near and far planes sit d2/2 either side of the frustum centre", "[view]") {
+  ViewParams p;
+  p.d1 = 10, p.d2 = 6, p.fov = 60, p.width = 400, p.height = 200;
+  const ViewMatrices m = makeViewMatrices(p, std::nullopt);
+  CHECK(m.frustum.zNear == 7);
+  CHECK(m.frustum.zFar == 13);
+  CHECK(m.frustum.top == Approx(7 * std::tan(30 * 3.14159265358979 / 180)));
+  CHECK(m.frustum.right == Approx(2 * m.frustum.top));
+  CHECK(near(m.clipFromEye, glm::perspective(60 * 3.14159265358979323846 / 180, 2.0, 7.0, 13.0)));
+}
+
+TEST_CASE("the modelview is T(t) T(0,0,-d1) Rz Ry Rx, turning the scene about the frustum centre", "[view]") {
+  ViewParams p;
+  p.d1 = 8, p.d2 = 4, p.rx = 10, p.ry = 20, p.rz = 30, p.tx = 1, p.ty = 2, p.tz = 3;
+  const ViewMatrices m = makeViewMatrices(p, std::nullopt);
+  const glm::dmat4 expected = translation({1, 2, 3}) * translation({0, 0, -8}) * rotationZ(30) *
+                              rotationY(20) * rotationX(10);
+  CHECK(near(m.eyeFromWorld, expected));
+  // The world origin, the pivot, stays at the frustum centre whatever the rotation.
+  ViewParams q = p;
+  q.tx = q.ty = q.tz = 0;
+  const glm::dvec4 centre = makeViewMatrices(q, std::nullopt).eyeFromWorld * glm::dvec4(0, 0, 0, 1);
+  CHECK(centre.x == Approx(0).margin(1e-12));
+  CHECK(centre.y == Approx(0).margin(1e-12));
+  CHECK(centre.z == Approx(-8));
+}
+
+TEST_CASE("bad view parameters are user errors that name the parameter", "[view][errors]") {
+  ViewParams p;
+  p.d1 = 1, p.d2 = 2;
+  CHECK_THROWS_WITH(validate(p), Catch::Contains("d2 must be less than 2*d1"));
+  p = ViewParams{};
+  p.d1 = 0;
+  CHECK_THROWS_WITH(validate(p), Catch::Contains("d1 must be positive"));
+  p = ViewParams{};
+  p.d2 = -1;
+  CHECK_THROWS_WITH(validate(p), Catch::Contains("d2 must be positive"));
+  for (double fov : {0.0, 180.0, -5.0, 200.0}) {
+    p = ViewParams{};
+    p.fov = fov;
+    CHECK_THROWS_WITH(validate(p), Catch::Contains("fov must be between 0 and 180"));
+  }
+  p = ViewParams{};
+  p.width = 0;
+  CHECK_THROWS_WITH(validate(p), Catch::Contains("canvas must be at least 1x1"));
+  p = ViewParams{};
+  p.rx = std::nan("");
+  CHECK_THROWS_WITH(validate(p), Catch::Contains("finite"));
+  CHECK_NOTHROW(validate(ViewParams{}));
+}
+
+TEST_CASE("with a camera loaded, d1 = focal distance and no sliders give the camera's own view", "[view][camera]") {
+  Camera cam;
+  cam.position = {3, 4, 5};
+  cam.viewDirection = {-0.5f, -0.6f, -0.7f};
+  cam.orthoUp = {0, 1, 0};
+  cam.focalDistance = 6;
+  cam.verticalFov = 0.6f;
+  Bounds3 bounds;
+  bounds.add(glm::dvec3(-1, -1, -1));
+  bounds.add(glm::dvec3(1, 1, 1));
+  const ViewParams p = viewForCamera(cam, bounds, ViewParams{});
+  CHECK(p.d1 == 6);
+  CHECK(p.fov == Approx(0.6 * 180 / 3.14159265358979));
+  const ViewMatrices m = makeViewMatrices(p, cam);
+  const glm::dvec3 eye(cam.position);
+  const glm::dmat4 lookAt = glm::lookAtRH(eye, eye + glm::dvec3(cam.viewDirection), glm::dvec3(0, 1, 0));
+  CHECK(near(m.eyeFromWorld, lookAt));
+}
+
+TEST_CASE("the fitted d2 keeps the scene's bounding sphere between near and far", "[view][camera]") {
+  Camera cam;
+  cam.position = {0, 0, 10};
+  cam.viewDirection = {0, 0, -1};
+  cam.focalDistance = 10;
+  Bounds3 bounds;
+  bounds.add(glm::dvec3(-1, -2, -3));
+  bounds.add(glm::dvec3(1, 2, 3));
+  const ViewParams p = viewForCamera(cam, bounds, ViewParams{});
+  const double rho = std::sqrt(1 + 4 + 9.0);
+  CHECK(p.d2 == Approx(2.02 * rho));
+  CHECK(p.d1 - p.d2 / 2 < 10 - rho);
+  CHECK(p.d1 + p.d2 / 2 > 10 + rho);
+  SECTION("capped so that the near plane stays in front of the observer") {
+    cam.focalDistance = 1;
+    const ViewParams q = viewForCamera(cam, bounds, ViewParams{});
+    CHECK(q.d2 == Approx(2 * 1 * (1 - 1e-3)));
+    CHECK_NOTHROW(validate(q));
+  }
+  SECTION("no scene: d2 = d1") {
+    CHECK(viewForCamera(cam, Bounds3{}, ViewParams{}).d2 == 10);
+  }
+}
