@@ -7,6 +7,7 @@
 #include <CLI/CLI.hpp>
 
 #include "cli/render_command.h"
+#include "cli/scene_commands.h"
 #include "cli/view_options.h"
 
 int main(int argc, char** argv) {
@@ -14,6 +15,8 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   int exitCode = 0;
   zbuf::cli::addRenderCommand(app, exitCode);
+  zbuf::cli::addInfoCommand(app, exitCode);
+  zbuf::cli::addConvertCommand(app, exitCode);
   std::string names;
   bool known = false;
   for (const CLI::App* sub : app.get_subcommands({})) {

@@ -3,13 +3,13 @@
 
 #include <charconv>
 
+#include "renderer/scene/assimp_mesh.h"
 #include "renderer/scene/load_scene.h"
 #include "renderer/scene/triangulate.h"
 
 namespace zbuf::cli {
-namespace {
 
-std::pair<int, int> parseSize(const std::string& s) {
+std::pair<int, int> parseDims(const std::string& s, const std::string& what) {
   const auto x = s.find('x');
   int w = 0, h = 0;
   bool ok = x != std::string::npos;
@@ -18,11 +18,18 @@ std::pair<int, int> parseSize(const std::string& s) {
     const auto [e2, r2] = std::from_chars(s.data() + x + 1, s.data() + s.size(), h);
     ok = r1 == std::errc() && r2 == std::errc() && e1 == s.data() + x && e2 == s.data() + s.size();
   }
-  if (!ok) throw UsageError("--size: expected WIDTHxHEIGHT such as 400x300, found '" + s + "'");
+  if (!ok) throw UsageError(what + ", found '" + s + "'");
   return {w, h};
 }
 
-}  // namespace
+Scene loadAnyScene(const std::string& name, const std::string& legacyLayout) {
+  LoadOptions options;
+  const auto layout = BinaryLayout::parse(legacyLayout);
+  if (!layout) throw UsageError("--binary-layout: expected be32, le32, be64 or le64, found '" + legacyLayout + "'");
+  options.legacyLayout = *layout;
+  options.foreignMeshes = loadAssimpScene;
+  return loadScene(name, options);
+}
 
 void ViewOptions::addTo(CLI::App& app) {
   app.add_option("SCENE", scene,
@@ -43,6 +50,10 @@ void ViewOptions::addTo(CLI::App& app) {
   app.add_option("--colors", colors, "Triangle colours: random, id or material")->capture_default_str();
   app.add_option("--depth-format", depthFormat, "Depth buffer: z24 (24-bit integers) or f32")
       ->capture_default_str();
+  app.add_option("--sphere-res", sphereRes, "Sphere tessellation SLICESxSTACKS")->capture_default_str();
+  app.add_option("--binary-layout", binaryLayout,
+                 "Byte order and long size of binary Composer files older than 2.1 (be32, le32, be64, le64)")
+      ->capture_default_str();
 }
 
 PreparedRender prepare(const ViewOptions& o) {
@@ -51,15 +62,17 @@ PreparedRender prepare(const ViewOptions& o) {
   if (!mode) throw UsageError("--colors: expected random, id or material, found '" + o.colors + "'");
   const auto format = parseDepthFormat(o.depthFormat);
   if (!format) throw UsageError("--depth-format: expected z24 or f32, found '" + o.depthFormat + "'");
-  const auto [w, h] = parseSize(o.size);
+  const auto [w, h] = parseDims(o.size, "--size: expected WIDTHxHEIGHT such as 400x300");
+  const auto [slices, stacks] = parseDims(o.sphereRes, "--sphere-res: expected SLICESxSTACKS such as 32x16");
+  if (slices < 3 || stacks < 2) throw UsageError("--sphere-res: expected at least 3 slices and 2 stacks");
 
-  p.scene = loadScene(o.scene);
+  p.scene = loadAnyScene(o.scene, o.binaryLayout);
   if (!o.camFile.empty()) {
-    Scene camScene = loadScene(o.camFile);
+    Scene camScene = loadAnyScene(o.camFile, o.binaryLayout);
     if (!camScene.camera) throw SceneError(o.camFile + ": holds no camera");
     p.scene.camera = camScene.camera;
   }
-  p.soup = triangulate(p.scene);
+  p.soup = triangulate(p.scene, TessellationOptions{slices, stacks});
   p.colorMode = *mode;
   p.colors = triangleColors(p.soup, *mode);
   p.camera = p.scene.camera;

@@ -25,9 +25,18 @@ struct ViewOptions {
   std::optional<double> d1, d2, fov, rx, ry, rz, tx, ty, tz;
   std::string colors = "random";
   std::string depthFormat = "z24";
+  std::string sphereRes = "32x16";
+  std::string binaryLayout = "be32";
 
   void addTo(CLI::App& app);
 };
+
+// Loads a scene or camera file (or generator) with the loaders the CLI has: Composer,
+// Assimp for foreign meshes; legacyLayout for binary files older than 2.1.
+Scene loadAnyScene(const std::string& name, const std::string& legacyLayout);
+
+// "AxB" as two positive whole numbers; `what` names the option in the message.
+std::pair<int, int> parseDims(const std::string& text, const std::string& what);
 
 // Everything a render needs, loaded and checked.
 struct PreparedRender {

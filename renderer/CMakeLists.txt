@@ -11,6 +11,9 @@ add_library(zbuf_core STATIC
   scene/triangle_colors.cpp
   scene/generators.cpp
   scene/load_scene.cpp
+  scene/composer.cpp
+  scene/composer_ascii_reader.cpp
+  scene/composer_binary_reader.cpp
   framebuffer/framebuffer.cpp
   framebuffer/depth_visualization.cpp
   pipeline/vertex_transform.cpp
@@ -34,3 +37,10 @@ add_library(zbuf::imageio ALIAS zbuf_imageio)
 target_include_directories(zbuf_imageio PUBLIC "${PROJECT_SOURCE_DIR}")
 target_link_libraries(zbuf_imageio PRIVATE PkgConfig::OpenImageIO)
 zbuf_set_target_options(zbuf_imageio)
+
+# zbuf::assimp: foreign meshes through Assimp, plugged into loadScene by the front ends.
+pkg_check_modules(assimp REQUIRED IMPORTED_TARGET assimp)
+add_library(zbuf_assimp STATIC scene/assimp_mesh.cpp)
+add_library(zbuf::assimp ALIAS zbuf_assimp)
+target_link_libraries(zbuf_assimp PUBLIC zbuf::core PRIVATE PkgConfig::assimp)
+zbuf_set_target_options(zbuf_assimp)

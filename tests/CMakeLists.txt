@@ -18,14 +18,17 @@ endfunction()
 
 zbuf_add_suite(test_math math/test_transform.cpp LIBS zbuf::core)
 zbuf_add_suite(test_view view/test_view.cpp LIBS zbuf::core)
-zbuf_add_suite(test_scene scene/test_colors.cpp scene/test_triangulate.cpp LIBS zbuf::core)
+zbuf_add_suite(test_scene scene/test_colors.cpp scene/test_triangulate.cpp scene/test_composer.cpp LIBS zbuf::core)
+target_compile_definitions(test_scene PRIVATE ZBUF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 zbuf_add_suite(test_pipeline
   pipeline/test_fill_rule.cpp
   pipeline/test_zbuffer.cpp
   pipeline/test_rejection.cpp
   LIBS zbuf::renderer)
+zbuf_add_suite(test_assimp_models scene/test_assimp_models.cpp LIBS zbuf::assimp)
+
 zbuf_add_suite(test_cli cli/test_cli.cpp LIBS zbuf::imageio nlohmann_json::nlohmann_json)
-target_compile_definitions(test_cli PRIVATE ZBUF_EXE="$<TARGET_FILE:zbuf>")
+target_compile_definitions(test_cli PRIVATE ZBUF_EXE="$<TARGET_FILE:zbuf>" ZBUF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(test_cli zbuf)
 
 # Suites against the OpenGL reference: reported skipped, never passed, where OSMesa is absent.

@@ -1,20 +1,33 @@
 // Stage: scene. A scene name from the command line in, a Scene out: a built-in generator
-// (scene/generators.h) or a file, read by the reader its extension or header names.
+// (scene/generators.h), a Composer file (recognized by its header, whatever its
+// extension), or a foreign mesh through the loader the caller plugs in (Assimp, see
+// scene/assimp_mesh.h), so that the core needs no Assimp.
 #pragma once
 
+#include <functional>
 #include <stdexcept>
 #include <string>
 
+#include "renderer/scene/composer.h"
 #include "renderer/scene/scene.h"
 
 namespace zbuf {
 
-// A user error in a scene file or name; what() is one line, "file:line: message" where
-// the place is known.
+// A user error in a scene file or name; what() is one line, "file:line:col: message" or
+// "file: byte N: message" where the place is known.
 struct SceneError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-Scene loadScene(const std::string& nameOrPath);
+struct LoadOptions {
+  BinaryLayout legacyLayout = kLegacyLayout;               // for binary files older than 2.1
+  std::function<Scene(const std::string&)> foreignMeshes;  // for files that are not Composer
+};
+
+Scene loadScene(const std::string& nameOrPath, const LoadOptions& options = {});
+
+// True when the file is read as Composer: it starts with "Composer format", or its
+// extension is .sc or .cam.
+bool isComposerPath(const std::string& path);
 
 }  // namespace zbuf

@@ -103,6 +103,43 @@ TEST_CASE("bad options and values exit with status 2 and one line naming the pro
   }
 }
 
+TEST_CASE("zbuf render draws the example scene through its camera file", "[cli][composer]") {
+  const fs::path dir = outDir();
+  const std::string json = (dir / "table.json").string(), png = (dir / "table.png").string();
+  const std::string scene = std::string(ZBUF_SOURCE_DIR) + "/examples/table.sc";
+  const std::string cam = std::string(ZBUF_SOURCE_DIR) + "/examples/table.cam";
+  REQUIRE(runZbuf("render '" + scene + "' --cam '" + cam + "' -o '" + png + "' --json '" + json + "'").status == 0);
+  std::ifstream in(json);
+  const nlohmann::json doc = nlohmann::json::parse(in);
+  CHECK(doc["view"]["camera"] == true);
+  CHECK(doc["view"]["d1"].get<double>() == Approx(9.6566));  // the .cam's focal distance, not the .sc's 10
+  CHECK(doc["counts"]["input"] == 1012);
+  CHECK(doc["counts"]["outside"] == 0);
+  CHECK(doc["counts"]["rasterized"].get<int>() > 400);
+}
+
+TEST_CASE("zbuf convert turns ASCII to binary and back exactly, and zbuf info reads both", "[cli][composer]") {
+  const fs::path dir = outDir();
+  const std::string scene = std::string(ZBUF_SOURCE_DIR) + "/examples/table.sc";
+  const std::string bin = (dir / "table.scb").string(), back = (dir / "table-back.sc").string(),
+                    direct = (dir / "table-direct.sc").string();
+  REQUIRE(runZbuf("convert '" + scene + "' '" + bin + "' --layout be32").status == 0);
+  REQUIRE(runZbuf("convert '" + bin + "' '" + back + "'").status == 0);
+  REQUIRE(runZbuf("convert '" + scene + "' '" + direct + "' --to ascii").status == 0);
+  auto text = [](const std::string& p) {
+    std::ifstream f(p, std::ios::binary);
+    std::stringstream ss;
+    ss << f.rdbuf();
+    return ss.str();
+  };
+  CHECK(text(bin).starts_with("Composer format 2.1 binary\n"));
+  CHECK(text(back) == text(direct));
+  CHECK(runZbuf("info '" + bin + "'").status == 0);
+  const Run bad = runZbuf("info '" + std::string(ZBUF_SOURCE_DIR) + "/tests/data/composer/bad/too-few-polys.sc'");
+  CHECK(bad.status == 2);
+  CHECK(bad.err.find("too-few-polys.sc:31:1: expected 'poly', found '}'") != std::string::npos);
+}
+
 TEST_CASE("zbuf --help and zbuf render --help explain the options and exit 0", "[cli]") {
   CHECK(runZbuf("--help").status == 0);
   CHECK(runZbuf("render --help").status == 0);

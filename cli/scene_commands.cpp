@@ -1,0 +1,159 @@
+// `zbuf info` and `zbuf convert`. See scene_commands.h.
+#include "cli/scene_commands.h"
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+
+#include "cli/view_options.h"
+#include "renderer/scene/composer.h"
+#include "renderer/scene/load_scene.h"
+#include "renderer/scene/triangulate.h"
+
+namespace zbuf::cli {
+namespace {
+
+struct InfoOptions {
+  std::string file, binaryLayout = "be32", sphereRes = "32x16";
+};
+
+const char* polySetTypeName(PolySetType t) {
+  switch (t) {
+    case PolySetType::TriMesh: return "POLYSET_TRI_MESH";
+    case PolySetType::FaceSet: return "POLYSET_FACE_SET";
+    case PolySetType::QuadMesh: return "POLYSET_QUAD_MESH";
+  }
+  return "?";
+}
+
+int info(const InfoOptions& o) {
+  const auto [slices, stacks] = parseDims(o.sphereRes, "--sphere-res: expected SLICESxSTACKS such as 32x16");
+  std::string format = "generated";
+  Scene scene;
+  if (std::filesystem::is_regular_file(o.file) && isComposerPath(o.file)) {
+    const ComposerFile f = readComposerFile(o.file, *BinaryLayout::parse(o.binaryLayout));
+    format = "Composer " + std::to_string(f.versionMajor) + "." + std::to_string(f.versionMinor) +
+             (f.encoding == ComposerEncoding::Ascii ? " ascii" : " binary (" + f.layout.name() + ")");
+    scene = f.scene;
+  } else {
+    if (std::filesystem::is_regular_file(o.file)) format = "foreign mesh (Assimp)";
+    scene = loadAnyScene(o.file, o.binaryLayout);
+  }
+  const TessellationOptions tess{slices, stacks};
+  const TriangleSoup soup = triangulate(scene, tess);
+  std::printf("%s: %s\n", o.file.c_str(), format.c_str());
+  if (scene.camera) {
+    const Camera& c = *scene.camera;
+    std::printf("camera: position %g %g %g, viewDirection %g %g %g, focalDistance %g, orthoUp %g %g %g, verticalFOV %g rad\n",
+                c.position.x, c.position.y, c.position.z, c.viewDirection.x, c.viewDirection.y, c.viewDirection.z,
+                c.focalDistance, c.orthoUp.x, c.orthoUp.y, c.orthoUp.z, c.verticalFov);
+  } else {
+    std::printf("camera: none\n");
+  }
+  int kinds[3] = {0, 0, 0};
+  for (const Light& l : scene.lights) ++kinds[int(l.type)];
+  std::printf("lights: %zu (%d point, %d directional, %d spot)\n", scene.lights.size(), kinds[0], kinds[1], kinds[2]);
+  std::printf("objects: %zu\n", scene.objects.size());
+  for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+    const Object& obj = scene.objects[i];
+    Scene one;
+    one.objects.push_back(obj);
+    const TriangleSoup s = triangulate(one, tess);
+    const std::string name = obj.name ? "\"" + *obj.name + "\"" : "NULL";
+    if (const Sphere* sp = std::get_if<Sphere>(&obj.shape)) {
+      std::printf("  %zu: sphere %s, %zu material%s, radius %g, %llu triangles (%dx%d)\n", i, name.c_str(),
+                  obj.materials.size(), obj.materials.size() == 1 ? "" : "s", sp->radius,
+                  (unsigned long long)s.input, slices, stacks);
+    } else {
+      const PolySet& ps = std::get<PolySet>(obj.shape);
+      std::printf("  %zu: poly_set %s, %s, %zu material%s (%s), %zu polygons, %zu vertices, %llu triangles, %llu degenerate\n",
+                  i, name.c_str(), polySetTypeName(ps.type), obj.materials.size(), obj.materials.size() == 1 ? "" : "s",
+                  ps.materialBinding == MaterialBinding::PerVertex ? "per vertex" : "per object", ps.polygonCount(),
+                  ps.positions.size(), (unsigned long long)s.input,
+                  (unsigned long long)(s.degenerate3d + s.degeneratePolygons));
+    }
+  }
+  std::printf("triangles: %llu, of which %llu degenerate (zero area or non-finite); %llu polygons with fewer than 3 vertices\n",
+              (unsigned long long)soup.input, (unsigned long long)soup.degenerate3d,
+              (unsigned long long)soup.degeneratePolygons);
+  if (soup.bounds.empty()) {
+    std::printf("bounds: empty\n");
+  } else {
+    std::printf("bounds: %g %g %g .. %g %g %g\n", soup.bounds.lo.x, soup.bounds.lo.y, soup.bounds.lo.z,
+                soup.bounds.hi.x, soup.bounds.hi.y, soup.bounds.hi.z);
+  }
+  return 0;
+}
+
+struct ConvertOptions {
+  std::string in, out, to, layout = "le64", binaryLayout = "be32";
+};
+
+int convert(const ConvertOptions& o) {
+  const auto layout = BinaryLayout::parse(o.layout);
+  if (!layout) throw UsageError("--layout: expected le64, le32, be32 or be64, found '" + o.layout + "'");
+  if (!o.to.empty() && o.to != "ascii" && o.to != "binary")
+    throw UsageError("--to: expected ascii or binary, found '" + o.to + "'");
+  std::string to = o.to;
+  Scene scene;
+  if (std::filesystem::is_regular_file(o.in) && isComposerPath(o.in)) {
+    const ComposerFile f = readComposerFile(o.in, *BinaryLayout::parse(o.binaryLayout));
+    scene = f.scene;
+    if (to.empty()) to = f.encoding == ComposerEncoding::Ascii ? "binary" : "ascii";
+  } else {
+    scene = loadAnyScene(o.in, o.binaryLayout);
+    if (to.empty()) to = "ascii";
+  }
+  const std::string bytes = to == "ascii" ? writeComposerAscii(scene) : writeComposerBinary(scene, *layout);
+  // Written beside the target and renamed over it, so a failure never leaves half a file
+  // (nor destroys the input when OUT is IN).
+  const std::string tmp = o.out + ".zbuf-tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+    out.close();
+    if (!out) {
+      std::error_code ec;
+      std::filesystem::remove(tmp, ec);
+      throw std::runtime_error(o.out + ": cannot write");
+    }
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, o.out, ec);
+  if (ec) {
+    std::filesystem::remove(tmp, ec);
+    throw std::runtime_error(o.out + ": cannot write (" + ec.message() + ")");
+  }
+  return 0;
+}
+
+}  // namespace
+
+void addInfoCommand(CLI::App& app, int& exitCode) {
+  auto o = std::make_shared<InfoOptions>();
+  CLI::App* cmd = app.add_subcommand("info", "Print what a scene file holds: objects, polygons, triangles, "
+                                             "materials, lights, camera, bounds, degenerate counts");
+  cmd->add_option("FILE", o->file, "Composer .sc/.cam file, foreign mesh, or generator")->required();
+  cmd->add_option("--binary-layout", o->binaryLayout, "Layout of binary Composer files older than 2.1")
+      ->capture_default_str();
+  cmd->add_option("--sphere-res", o->sphereRes, "Sphere tessellation SLICESxSTACKS")->capture_default_str();
+  cmd->callback([o, &exitCode] { exitCode = info(*o); });
+}
+
+void addConvertCommand(CLI::App& app, int& exitCode) {
+  auto o = std::make_shared<ConvertOptions>();
+  CLI::App* cmd = app.add_subcommand("convert", "Convert a scene to Composer format: binary to ASCII and back "
+                                                "(exact), or any readable scene to Composer");
+  cmd->add_option("IN", o->in, "Input scene (Composer, foreign mesh, or generator)")->required();
+  cmd->add_option("OUT", o->out, "Output Composer file")->required();
+  cmd->add_option("--to", o->to, "ascii or binary (default: the other encoding; ascii for non-Composer input)");
+  cmd->add_option("--layout", o->layout, "Binary output layout: le64 (a modern Linux writer), le32, be32 "
+                                         "(the course's SGIs), be64")
+      ->capture_default_str();
+  cmd->add_option("--binary-layout", o->binaryLayout, "Layout of binary input files older than 2.1")
+      ->capture_default_str();
+  cmd->callback([o, &exitCode] { exitCode = convert(*o); });
+}
+
+}  // namespace zbuf::cli

@@ -1,0 +1,12 @@
+// `zbuf info` (what a scene file holds) and `zbuf convert` (Composer ASCII <-> binary,
+// and any readable scene to Composer).
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+namespace zbuf::cli {
+
+void addInfoCommand(CLI::App& app, int& exitCode);
+void addConvertCommand(CLI::App& app, int& exitCode);
+
+}  // namespace zbuf::cli

@@ -1,0 +1,133 @@
+// Stage: scene. Assimp meshes to the scene model. See assimp_mesh.h.
+#include "renderer/scene/assimp_mesh.h"
+
+#include <algorithm>
+#include <cerrno>
+#include <csignal>
+#include <cmath>
+#include <new>
+
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <assimp/Importer.hpp>
+#include <assimp/material.h>
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+
+#include "renderer/scene/composer.h"
+#include "renderer/scene/load_scene.h"
+
+namespace zbuf {
+namespace {
+
+constexpr unsigned kImportSeconds = 300;
+
+Scene importInProcess(const std::string& path) {
+  Assimp::Importer importer;
+  // Without aiProcess_Triangulate: polygons keep their vertices, and triangulate.h cuts them
+  // by the contract's rule.
+  const aiScene* ai = importer.ReadFile(path, aiProcess_PreTransformVertices | aiProcess_ValidateDataStructure);
+  if (!ai) {
+    // Assimp turns its own std::bad_alloc into this error string.
+    if (std::string_view(importer.GetErrorString()) == "std::bad_alloc") throw std::bad_alloc();
+    throw SceneError(path + ": " + importer.GetErrorString());
+  }
+  if (!ai->mRootNode || (ai->mFlags & AI_SCENE_FLAGS_INCOMPLETE))
+    throw SceneError(path + ": incomplete scene (" + importer.GetErrorString() + ")");
+  Scene scene;
+  for (unsigned m = 0; m < ai->mNumMeshes; ++m) {
+    const aiMesh* mesh = ai->mMeshes[m];
+    Object o;
+    if (mesh->mName.length > 0) o.name = std::string(mesh->mName.C_Str());
+    Material mat;
+    if (mesh->mMaterialIndex < ai->mNumMaterials) {
+      aiColor4D diffuse;
+      if (aiGetMaterialColor(ai->mMaterials[mesh->mMaterialIndex], AI_MATKEY_COLOR_DIFFUSE, &diffuse) == AI_SUCCESS)
+        mat.diffColor = {diffuse.r, diffuse.g, diffuse.b};
+    }
+    o.materials.push_back(mat);
+    PolySet ps;
+    ps.type = PolySetType::FaceSet;
+    for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
+      const aiFace& face = mesh->mFaces[f];
+      for (unsigned k = 0; k < face.mNumIndices; ++k) {
+        const unsigned v = face.mIndices[k];
+        if (v >= mesh->mNumVertices) throw SceneError(path + ": mesh " + std::to_string(m) + " face " + std::to_string(f) + " names vertex " + std::to_string(v) + " of " + std::to_string(mesh->mNumVertices));
+        const aiVector3D& p = mesh->mVertices[v];
+        ps.positions.push_back({p.x, p.y, p.z});
+      }
+      ps.polygonStart.push_back(static_cast<std::uint32_t>(ps.positions.size()));
+    }
+    o.shape = std::move(ps);
+    scene.objects.push_back(std::move(o));
+  }
+  return scene;
+}
+
+// The child's report: 'S' and the scene as Composer binary, or 'E' and a message.
+void writeAll(int fd, std::string_view bytes) {
+  while (!bytes.empty()) {
+    const ssize_t n = ::write(fd, bytes.data(), bytes.size());
+    if (n <= 0) return;
+    bytes.remove_prefix(std::size_t(n));
+  }
+}
+
+}  // namespace
+
+// Assimp runs in a child process with an address-space limit and an alarm: some files make
+// it allocate without bound (assimp-testmodels' invalid/OutOfMemory.off asks for 35 billion
+// vertices) or could crash it, and neither may take the user's process down or hang it.
+Scene loadAssimpScene(const std::string& path) {
+  int fds[2];
+  if (::pipe(fds) != 0) return importInProcess(path);
+  const pid_t pid = ::fork();
+  if (pid < 0) {
+    ::close(fds[0]), ::close(fds[1]);
+    return importInProcess(path);
+  }
+  if (pid == 0) {
+    ::close(fds[0]);
+    const long pages = ::sysconf(_SC_PHYS_PAGES), pageSize = ::sysconf(_SC_PAGESIZE);
+    const rlim_t half = pages > 0 && pageSize > 0 ? rlim_t(pages) * rlim_t(pageSize) / 2 : rlim_t(8) << 30;
+    const rlimit limit{std::min<rlim_t>(half, rlim_t(16) << 30), std::min<rlim_t>(half, rlim_t(16) << 30)};
+    ::setrlimit(RLIMIT_AS, &limit);
+    ::alarm(kImportSeconds);
+    std::string report;
+    try {
+      report = "S" + writeComposerBinary(importInProcess(path));
+    } catch (const std::bad_alloc&) {
+      report = "E" + path + ": the file needs more memory than the importer may use (is it corrupt?)";
+    } catch (const std::exception& e) {
+      report = std::string("E") + e.what();
+    }
+    writeAll(fds[1], report);
+    ::close(fds[1]);
+    ::_exit(0);
+  }
+  ::close(fds[1]);
+  std::string report;
+  char buf[1 << 16];
+  for (;;) {
+    const ssize_t n = ::read(fds[0], buf, sizeof buf);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) break;
+    report.append(buf, std::size_t(n));
+  }
+  ::close(fds[0]);
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  if (WIFSIGNALED(status)) {
+    if (WTERMSIG(status) == SIGALRM)
+      throw SceneError(path + ": the importer took longer than " + std::to_string(kImportSeconds) + " s");
+    throw SceneError(path + ": the importer crashed on this file (signal " + std::to_string(WTERMSIG(status)) + ")");
+  }
+  if (report.empty()) throw SceneError(path + ": the importer ended without a result");
+  if (report[0] == 'E') throw SceneError(report.substr(1));
+  return parseComposer(std::string_view(report).substr(1), path).scene;
+}
+
+}  // namespace zbuf
