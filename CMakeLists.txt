@@ -25,9 +25,7 @@ find_package(CLI11 REQUIRED)
 
 add_subdirectory(renderer)
 set(ZBUF_HAVE_REFERENCE OFF)
-if(ZBUF_BUILD_REFERENCE)
-  add_subdirectory(reference)
-endif()
+add_subdirectory(reference)
 add_subdirectory(cli)
 
 if(ZBUF_BUILD_TESTS)

@@ -6,6 +6,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "cli/conformance_commands.h"
 #include "cli/render_command.h"
 #include "cli/scene_commands.h"
 #include "cli/view_options.h"
@@ -17,6 +18,11 @@ int main(int argc, char** argv) {
   zbuf::cli::addRenderCommand(app, exitCode);
   zbuf::cli::addInfoCommand(app, exitCode);
   zbuf::cli::addConvertCommand(app, exitCode);
+#ifdef ZBUF_HAVE_REFERENCE
+  zbuf::cli::addReferenceCommand(app, exitCode);
+  zbuf::cli::addConformCommand(app, exitCode);
+#endif
+  zbuf::cli::addCompareCommand(app, exitCode);
   std::string names;
   bool known = false;
   for (const CLI::App* sub : app.get_subcommands({})) {

@@ -15,9 +15,9 @@
 #include "renderer/pipeline/vertex_transform.h"
 
 namespace zbuf {
-namespace {
-
 const char* driverName(ReferenceDriver d) { return d == ReferenceDriver::Llvmpipe ? "llvmpipe" : "softpipe"; }
+
+namespace {
 
 struct Context {
   OSMesaContext ctx = nullptr;

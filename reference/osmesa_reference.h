@@ -20,6 +20,8 @@ struct ReferenceError : std::runtime_error {
 
 enum class ReferenceDriver { Llvmpipe, Softpipe };
 
+const char* driverName(ReferenceDriver driver);  // "llvmpipe", "softpipe"
+
 // The gallium driver is chosen once per process, when the first context is made
 // (GALLIUM_DRIVER); asking for another one later in the same process throws ReferenceError.
 RenderResult renderReference(const TriangleSoup& soup, std::span<const std::uint32_t> colors,

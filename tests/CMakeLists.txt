@@ -30,10 +30,17 @@ zbuf_add_suite(test_assimp_models scene/test_assimp_models.cpp LIBS zbuf::assimp
 zbuf_add_suite(test_cli cli/test_cli.cpp LIBS zbuf::imageio nlohmann_json::nlohmann_json)
 target_compile_definitions(test_cli PRIVATE ZBUF_EXE="$<TARGET_FILE:zbuf>" ZBUF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(test_cli zbuf)
+if(ZBUF_HAVE_REFERENCE)
+  target_compile_definitions(test_cli PRIVATE ZBUF_HAVE_REFERENCE)
+endif()
 
 # Suites against the OpenGL reference: reported skipped, never passed, where OSMesa is absent.
+zbuf_add_suite(test_compare reference/test_compare.cpp LIBS zbuf::compare zbuf::renderer)
+
 if(ZBUF_HAVE_REFERENCE)
   zbuf_add_suite(test_reference reference/test_llvmpipe_agreement.cpp LIBS zbuf::renderer zbuf::reference)
+  zbuf_add_suite(test_conformance reference/test_conformance.cpp LIBS zbuf::harness)
+  target_compile_definitions(test_conformance PRIVATE ZBUF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 else()
   add_test(NAME "test_reference: skipped (OSMesa not found)"
            COMMAND ${CMAKE_COMMAND} -E echo "skipped: zbuf was configured without OSMesa")

@@ -9,6 +9,8 @@
 #include <sstream>
 #include <string>
 
+#include <unistd.h>
+
 #include <nlohmann/json.hpp>
 
 #include "renderer/io/image_io.h"
@@ -26,12 +28,16 @@ struct Run {
 Run runZbuf(const std::string& args) {
   const fs::path dir = fs::temp_directory_path() / "zbuf-cli-test";
   fs::create_directories(dir);
-  const fs::path errFile = dir / "stderr.txt";
+  // One file per call and process: CTest runs the test cases of this suite in parallel.
+  static int calls = 0;
+  const fs::path errFile = dir / ("stderr-" + std::to_string(::getpid()) + "-" + std::to_string(calls++) + ".txt");
   const std::string cmd = std::string("'") + ZBUF_EXE + "' " + args + " 2> '" + errFile.string() + "' > /dev/null";
   const int raw = std::system(cmd.c_str());
   std::ifstream in(errFile);
   std::stringstream ss;
   ss << in.rdbuf();
+  in.close();
+  fs::remove(errFile);
   return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, ss.str()};
 }
 
@@ -139,6 +145,44 @@ TEST_CASE("zbuf convert turns ASCII to binary and back exactly, and zbuf info re
   CHECK(bad.status == 2);
   CHECK(bad.err.find("too-few-polys.sc:31:1: expected 'poly', found '}'") != std::string::npos);
 }
+
+TEST_CASE("zbuf compare exits 0 for the same picture, 1 for a different one, 2 for a missing file", "[cli][compare]") {
+  const fs::path dir = outDir();
+  const std::string a = (dir / "cmp-a.png").string(), b = (dir / "cmp-b.png").string(), mask = (dir / "cmp-mask.png").string();
+  REQUIRE(runZbuf("render random:300:seed=1 --size 64x48 -o '" + a + "'").status == 0);
+  REQUIRE(runZbuf("render random:300:seed=1 --size 64x48 --tx 0.01 -o '" + b + "'").status == 0);
+  CHECK(runZbuf("compare '" + a + "' '" + a + "'").status == 0);
+  CHECK(runZbuf("compare '" + a + "' '" + b + "' --mask '" + mask + "'").status == 1);
+  CHECK(fs::exists(mask));
+  CHECK(runZbuf("compare '" + a + "' '" + b + "' --failpercent 100").status == 0);
+  const Run missing = runZbuf("compare '" + a + "' /no/such.png");
+  CHECK(missing.status == 2);
+  CHECK(missing.err.find("/no/such.png") != std::string::npos);
+}
+
+#ifdef ZBUF_HAVE_REFERENCE
+TEST_CASE("zbuf conform runs a filtered shard, writes the report and JUnit, and merges shards", "[cli][conformance]") {
+  const fs::path dir = outDir() / "conform";
+  fs::remove_all(dir);
+  const std::string s1 = (dir / "s1").string(), s2 = (dir / "s2").string(), merged = (dir / "merged").string();
+  const std::string junit = (dir / "junit.xml").string();
+  REQUIRE(runZbuf("conform --filter 'degenerate/*' --shard 1/2 --out '" + s1 + "' --junit '" + junit + "'").status == 0);
+  REQUIRE(runZbuf("conform --filter 'degenerate/*' --shard 2/2 --out '" + s2 + "'").status == 0);
+  REQUIRE(runZbuf("conform --merge '" + s1 + "' '" + s2 + "' --out '" + merged + "'").status == 0);
+  std::ifstream html(fs::path(merged) / "index.html");
+  std::stringstream text;
+  text << html.rdbuf();
+  for (const char* name : {"degenerate/zero-area-3d", "degenerate/edge-on", "degenerate/subpixel"})
+    CHECK(text.str().find(name) != std::string::npos);
+  std::ifstream xml(junit);
+  std::stringstream x;
+  x << xml.rdbuf();
+  CHECK(x.str().find("<testsuite name=\"degenerate\"") != std::string::npos);
+  CHECK(x.str().find("failures=\"0\"") != std::string::npos);
+  const Run none = runZbuf("conform --filter 'no-such/*' --out '" + (dir / "none").string() + "'");
+  CHECK(none.status == 1);
+}
+#endif
 
 TEST_CASE("zbuf --help and zbuf render --help explain the options and exit 0", "[cli]") {
   CHECK(runZbuf("--help").status == 0);

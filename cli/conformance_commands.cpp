@@ -1,0 +1,205 @@
+// `zbuf reference`, `zbuf compare` and `zbuf conform`. See conformance_commands.h.
+#include "cli/conformance_commands.h"
+
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+
+#include <unistd.h>
+
+#include "cli/json_result.h"
+#include "cli/view_options.h"
+#include "reference/compare.h"
+#ifdef ZBUF_HAVE_REFERENCE
+#include "reference/conformance_report.h"
+#include "reference/conformance_run.h"
+#include "reference/osmesa_reference.h"
+#endif
+#include "renderer/framebuffer/depth_visualization.h"
+#include "renderer/io/image_io.h"
+
+namespace fs = std::filesystem;
+
+namespace zbuf::cli {
+namespace {
+
+#ifdef ZBUF_HAVE_REFERENCE
+ReferenceDriver parseDriver(const std::string& name) {
+  if (name == "llvmpipe") return ReferenceDriver::Llvmpipe;
+  if (name == "softpipe") return ReferenceDriver::Softpipe;
+  throw UsageError("--driver: expected llvmpipe or softpipe, found '" + name + "'");
+}
+
+struct ReferenceOptions {
+  ViewOptions view;
+  std::string driver = "llvmpipe", output, depthPath, depthVisPath, jsonPath;
+};
+
+int reference(const ReferenceOptions& o) {
+  const ReferenceDriver driver = parseDriver(o.driver);
+  PreparedRender p = prepare(o.view);
+  p.job.depthFormat = DepthFormat::Z24;  // OSMesa's depth buffer is 24-bit
+  const RenderResult r = renderReference(p.soup, p.colors, p.job, driver);
+  if (!o.output.empty()) writeRgb8(o.output, r.width, r.height, r.rgb);
+  if (!o.depthPath.empty()) writeDepth(o.depthPath, r.width, r.height, r.depth);
+  if (!o.depthVisPath.empty()) writeRgb8(o.depthVisPath, r.width, r.height, visualizeDepth(r.depth));
+  if (!o.jsonPath.empty()) {
+    nlohmann::json doc = renderJson(p, o.view.scene, r.counts, r.renderer, {});
+    // What OpenGL does not report is left out rather than guessed.
+    doc["counts"] = {{"input", r.counts.input}, {"degenerate_3d", r.counts.degenerate3d},
+                     {"outside", r.counts.outside}, {"fragments_written", r.counts.fragmentsWritten}};
+    doc["driver"] = o.driver;
+    writeJson(o.jsonPath, doc);
+  }
+  std::printf("%s: %llu triangles, %llu outside (discarded on the CPU), %llu fragments written\n", r.renderer.c_str(),
+              (unsigned long long)r.counts.input, (unsigned long long)r.counts.outside,
+              (unsigned long long)r.counts.fragmentsWritten);
+  return 0;
+}
+
+#endif  // ZBUF_HAVE_REFERENCE
+
+struct CompareOptions {
+  std::string a, b, depthA, depthB, mask, jsonPath;
+  Tolerances tol;
+};
+
+RenderResult loadRender(const std::string& colour, const std::string& depth) {
+  RenderResult r;
+  r.rgb = readRgb8(colour, r.width, r.height);
+  if (!depth.empty()) {
+    const Image d = readImage(depth);
+    if (d.width != r.width || d.height != r.height)
+      throw std::runtime_error(depth + ": " + std::to_string(d.width) + "x" + std::to_string(d.height) +
+                               ", but " + colour + " is " + std::to_string(r.width) + "x" + std::to_string(r.height));
+    r.depth.resize(std::size_t(d.width) * d.height);
+    for (std::size_t i = 0; i < r.depth.size(); ++i) r.depth[i] = d.pixels[i * d.channels];
+  }
+  return r;
+}
+
+int compareImages(const CompareOptions& o) {
+  const RenderResult a = loadRender(o.a, o.depthA), b = loadRender(o.b, o.depthB);
+  const Comparison c = compare(a, b, o.tol);
+  std::printf("%llu pixels: %llu match, %llu edge (boundary moved by at most a pixel), %llu missing, %llu extra, "
+              "%llu wrong, %llu depth; %llu fail the threshold; max depth error %.3g, PSNR %.2f dB\n",
+              (unsigned long long)c.pixels, (unsigned long long)c.matching, (unsigned long long)c.edge,
+              (unsigned long long)c.missing, (unsigned long long)c.extra, (unsigned long long)c.wrong,
+              (unsigned long long)c.depth, (unsigned long long)c.failingPixels, c.maxDepthError, c.psnr);
+  if (!o.mask.empty() && !c.mask.empty()) writeRgb8(o.mask, a.width, a.height, c.mask);
+  std::printf("%s\n", c.passed ? "PASS" : ("FAIL: " + c.verdict).c_str());
+  return c.passed ? 0 : 1;
+}
+
+#ifdef ZBUF_HAVE_REFERENCE
+struct ConformOptionsCli {
+  std::string filter = "*", out = "out/conform", junit, shard = "1/1", dataDir = ZBUF_SOURCE_DIR;
+  std::vector<std::string> drivers{"llvmpipe", "softpipe"};
+  std::vector<std::string> merge;
+  bool list = false;
+};
+
+int conform(const ConformOptionsCli& o) {
+  if (o.list) {
+    for (const CaseInfo& c : conformanceCases()) std::printf("%-32s %s\n", c.name.c_str(), c.description.c_str());
+    return 0;
+  }
+  ConformResult result;
+  fs::create_directories(o.out);
+  if (!o.merge.empty()) {
+    for (const std::string& dir : o.merge) {
+      ConformResult part = readResultsJson(dir, o.out);
+      result.outcomes.insert(result.outcomes.end(), part.outcomes.begin(), part.outcomes.end());
+      result.errors.insert(result.errors.end(), part.errors.begin(), part.errors.end());
+    }
+  } else {
+    ConformOptions opts;
+    opts.filter = o.filter;
+    opts.outDir = o.out;
+    opts.context.sourceDir = o.dataDir;
+    opts.drivers.clear();
+    for (const std::string& d : o.drivers) opts.drivers.push_back(parseDriver(d));
+    const auto slash = o.shard.find('/');
+    try {
+      if (slash == std::string::npos) throw std::invalid_argument("");
+      opts.shardIndex = std::stoi(o.shard.substr(0, slash));
+      opts.shardCount = std::stoi(o.shard.substr(slash + 1));
+    } catch (const std::exception&) {
+      throw UsageError("--shard: expected K/N such as 2/4, found '" + o.shard + "'");
+    }
+    if (opts.shardCount < 1 || opts.shardIndex < 1 || opts.shardIndex > opts.shardCount)
+      throw UsageError("--shard: expected 1 <= K <= N, found '" + o.shard + "'");
+    const bool tty = ::isatty(STDERR_FILENO);
+    opts.progress = [tty](std::size_t done, std::size_t total, const std::string& what) {
+      if (tty) {
+        const int width = 30, filled = total ? int(width * done / total) : width;
+        std::fprintf(stderr, "\r[%s%s] %3zu/%zu %-50.50s", std::string(filled, '#').c_str(),
+                     std::string(width - filled, '.').c_str(), done, total, what.c_str());
+        if (done == total) std::fprintf(stderr, "\n");
+      } else if (done < total) {
+        std::fprintf(stderr, "[%zu/%zu] %s\n", done + 1, total, what.c_str());
+      }
+    };
+    result = runConformance(opts);
+  }
+  writeResultsJson(result, o.out);
+  writeHtmlReport(result, o.out);
+  if (!o.junit.empty()) writeJunit(result, o.junit);
+  std::printf("%s", summaryTable(result).c_str());
+  std::printf("report: %s\n", (fs::path(o.out) / "index.html").string().c_str());
+  return result.passed() ? 0 : 1;
+}
+
+#endif  // ZBUF_HAVE_REFERENCE
+
+}  // namespace
+
+#ifdef ZBUF_HAVE_REFERENCE
+void addReferenceCommand(CLI::App& app, int& exitCode) {
+  auto o = std::make_shared<ReferenceOptions>();
+  CLI::App* cmd = app.add_subcommand("reference", "Render a scene with OpenGL (OSMesa) exactly as the contract says");
+  o->view.addTo(*cmd);
+  cmd->add_option("--driver", o->driver, "llvmpipe (the strict oracle) or softpipe")->capture_default_str();
+  cmd->add_option("-o,--output", o->output, "Colour image to write");
+  cmd->add_option("--depth", o->depthPath, "Depth image to write (float window z from the 24-bit buffer)");
+  cmd->add_option("--depth-vis", o->depthVisPath, "Depth visualization to write");
+  cmd->add_option("--json", o->jsonPath, "Result to write as JSON");
+  cmd->callback([o, &exitCode] { exitCode = reference(*o); });
+}
+
+#endif  // ZBUF_HAVE_REFERENCE
+
+void addCompareCommand(CLI::App& app, int& exitCode) {
+  auto o = std::make_shared<CompareOptions>();
+  CLI::App* cmd = app.add_subcommand("compare", "Compare two renders pixel by pixel: exit 0 pass, 1 fail, 2 error");
+  cmd->add_option("A", o->a, "First colour image (the renderer under test)")->required();
+  cmd->add_option("B", o->b, "Second colour image (the reference)")->required();
+  cmd->add_option("--depth-a", o->depthA, "Depth image of A (float window z)");
+  cmd->add_option("--depth-b", o->depthB, "Depth image of B");
+  cmd->add_option("--fail", o->tol.failThreshold, "A channel difference above this makes a pixel fail (0..255)")->capture_default_str();
+  cmd->add_option("--failpercent", o->tol.failPercent, "Fail when more than this % of pixels fail")->capture_default_str();
+  cmd->add_option("--hardfail", o->tol.hardFail, "Fail when any channel differs by more than this");
+  cmd->add_option("--allowfailures", o->tol.allowedFailures, "Fail when more than this many pixels fail")->capture_default_str();
+  cmd->add_option("--depth-tolerance", o->tol.depthTolerance, "Largest window-z difference that still matches")->capture_default_str();
+  cmd->add_option("--mask", o->mask, "Error mask to write (a colour per pixel class)");
+  cmd->callback([o, &exitCode] { exitCode = compareImages(*o); });
+}
+
+#ifdef ZBUF_HAVE_REFERENCE
+void addConformCommand(CLI::App& app, int& exitCode) {
+  auto o = std::make_shared<ConformOptionsCli>();
+  CLI::App* cmd = app.add_subcommand("conform", "Run the conformance cases against OpenGL; write a report");
+  cmd->add_option("--filter", o->filter, "Glob over case names, e.g. 'fill/*'")->capture_default_str();
+  cmd->add_option("--driver", o->drivers, "llvmpipe and/or softpipe (repeat the option)")->capture_default_str();
+  cmd->add_option("--out", o->out, "Folder for the pictures, results.json and index.html")->capture_default_str();
+  cmd->add_option("--junit", o->junit, "JUnit XML file to write");
+  cmd->add_option("--shard", o->shard, "Run the K-th of N slices of the cases, K/N")->capture_default_str();
+  cmd->add_option("--merge", o->merge, "Join the results of earlier --out folders into one report instead of running");
+  cmd->add_option("--data-dir", o->dataDir, "Where examples/ is")->capture_default_str();
+  cmd->add_flag("--list", o->list, "List the cases and exit");
+  cmd->callback([o, &exitCode] { exitCode = conform(*o); });
+}
+
+#endif  // ZBUF_HAVE_REFERENCE
+
+}  // namespace zbuf::cli

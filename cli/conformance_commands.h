@@ -1,0 +1,13 @@
+// `zbuf reference` (render with OSMesa), `zbuf compare` (two renders, pixel by pixel) and
+// `zbuf conform` (the conformance run, its report, shards and merges).
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+namespace zbuf::cli {
+
+void addReferenceCommand(CLI::App& app, int& exitCode);
+void addCompareCommand(CLI::App& app, int& exitCode);
+void addConformCommand(CLI::App& app, int& exitCode);
+
+}  // namespace zbuf::cli

@@ -1,0 +1,244 @@
+// The comparison. See compare.h. The triangle geometry here is computed on its own, in
+// double from the contract's float32 window positions, not by the software rasterizer, so
+// that a rasterizer bug cannot hide itself in the classification.
+#include "reference/compare.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "renderer/pipeline/frustum_rule.h"
+#include "renderer/pipeline/vertex_transform.h"
+#include "renderer/pipeline/viewport.h"
+
+namespace zbuf {
+namespace {
+
+struct TriangleGeometry {
+  bool drawable = false;  // passed the frustum rule; the rest is meaningful only then
+  glm::dvec3 p[3];        // raster space: x right, y down, z window depth
+};
+
+class GeometryIndex {
+ public:
+  explicit GeometryIndex(const CompareGeometry& g) : g_(g) {
+    const glm::mat4 clipFromWorld = clipFromWorldFloat(g.job.clipFromEye, g.job.eyeFromWorld);
+    const RasterFromNdc viewport = RasterFromNdc::forCanvas(g.job.width, g.job.height);
+    tris_.resize(g.soup->size());
+    for (std::size_t t = 0; t < g.soup->size(); ++t) {
+      std::uint8_t code = 0;
+      for (int v = 0; v < 3; ++v) {
+        const glm::vec4 c = transformToClip(clipFromWorld, g.soup->positions[3 * t + v]);
+        code |= outcode(c);
+        tris_[t].p[v] = glm::dvec3(rasterFromClip(viewport, c));
+      }
+      tris_[t].drawable = code == 0;
+    }
+  }
+
+  // The geometry of the triangle a colour names, or null for the background or a colour
+  // that names no triangle of the scene.
+  const TriangleGeometry* lookup(std::uint32_t colour, std::optional<std::uint32_t>& index) const {
+    index = triangleOfColor(g_.colorMode, colour);
+    if (!index) return nullptr;
+    const auto it = std::lower_bound(g_.soup->index.begin(), g_.soup->index.end(), *index);
+    if (it == g_.soup->index.end() || *it != *index) return nullptr;
+    const TriangleGeometry& t = tris_[std::size_t(it - g_.soup->index.begin())];
+    return t.drawable ? &t : nullptr;
+  }
+
+ private:
+  const CompareGeometry& g_;
+  std::vector<TriangleGeometry> tris_;
+};
+
+double segmentDistance(glm::dvec2 q, glm::dvec2 a, glm::dvec2 b) {
+  const glm::dvec2 ab = b - a;
+  const double len2 = ab.x * ab.x + ab.y * ab.y;
+  const double t = len2 > 0 ? std::clamp(((q.x - a.x) * ab.x + (q.y - a.y) * ab.y) / len2, 0.0, 1.0) : 0.0;
+  const glm::dvec2 d = q - (a + t * ab);
+  return std::sqrt(d.x * d.x + d.y * d.y);
+}
+
+// Pixels from the centre to the triangle's nearest edge.
+double edgeDistance(const TriangleGeometry& t, glm::dvec2 q) {
+  double d = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < 3; ++i)
+    d = std::min(d, segmentDistance(q, glm::dvec2(t.p[i]), glm::dvec2(t.p[(i + 1) % 3])));
+  return d;
+}
+
+double cross(glm::dvec2 o, glm::dvec2 a, glm::dvec2 b) { return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x); }
+
+bool covers(const TriangleGeometry& t, glm::dvec2 q) {
+  const double e0 = cross(t.p[0], t.p[1], q), e1 = cross(t.p[1], t.p[2], q), e2 = cross(t.p[2], t.p[0], q);
+  return (e0 >= 0 && e1 >= 0 && e2 >= 0) || (e0 <= 0 && e1 <= 0 && e2 <= 0);
+}
+
+// Window depth of the triangle's plane at q (barycentric, in double).
+double depthAt(const TriangleGeometry& t, glm::dvec2 q) {
+  const double area = cross(t.p[0], t.p[1], t.p[2]);
+  if (area == 0) return t.p[0].z;
+  const double b0 = cross(t.p[1], t.p[2], q) / area, b1 = cross(t.p[2], t.p[0], q) / area;
+  return b0 * t.p[0].z + b1 * t.p[1].z + (1 - b0 - b1) * t.p[2].z;
+}
+
+std::uint32_t rgbAt(const RenderResult& r, std::size_t i) {
+  return std::uint32_t(r.rgb[3 * i]) << 16 | std::uint32_t(r.rgb[3 * i + 1]) << 8 | r.rgb[3 * i + 2];
+}
+
+bool neighbourHas(const RenderResult& r, int x, int y, std::uint32_t colour) {
+  for (int dy = -1; dy <= 1; ++dy)
+    for (int dx = -1; dx <= 1; ++dx) {
+      const int nx = x + dx, ny = y + dy;
+      if (nx < 0 || ny < 0 || nx >= r.width || ny >= r.height) continue;
+      if (rgbAt(r, std::size_t(ny) * r.width + nx) == colour) return true;
+    }
+  return false;
+}
+
+}  // namespace
+
+const char* toString(PixelClass c) {
+  switch (c) {
+    case PixelClass::Match: return "match";
+    case PixelClass::Edge: return "edge";
+    case PixelClass::Tie: return "tie";
+    case PixelClass::Missing: return "missing";
+    case PixelClass::Extra: return "extra";
+    case PixelClass::Wrong: return "wrong";
+    case PixelClass::Depth: return "depth";
+  }
+  return "?";
+}
+
+bool isRealError(PixelClass c) {
+  return c == PixelClass::Missing || c == PixelClass::Extra || c == PixelClass::Wrong || c == PixelClass::Depth;
+}
+
+std::uint32_t maskColor(PixelClass c, bool covered) {
+  switch (c) {
+    case PixelClass::Match: return covered ? 0x404040 : 0x000000;
+    case PixelClass::Edge: return 0x3070FF;
+    case PixelClass::Tie: return 0x20C040;
+    case PixelClass::Missing: return 0xFF2020;
+    case PixelClass::Extra: return 0xFF20FF;
+    case PixelClass::Wrong: return 0xFF9000;
+    case PixelClass::Depth: return 0xFFFF00;
+  }
+  return 0;
+}
+
+Comparison compare(const RenderResult& a, const RenderResult& b, const Tolerances& tol, const CompareGeometry* geometry) {
+  Comparison c;
+  c.width = a.width;
+  c.height = a.height;
+  if (a.width != b.width || a.height != b.height) {
+    c.verdict = "the images differ in size: " + std::to_string(a.width) + "x" + std::to_string(a.height) + " and " +
+                std::to_string(b.width) + "x" + std::to_string(b.height);
+    return c;
+  }
+  const std::size_t n = std::size_t(a.width) * a.height;
+  c.pixels = n;
+  c.mask.assign(n * 3, 0);
+  std::optional<GeometryIndex> index;
+  if (geometry && geometry->soup) index.emplace(*geometry);
+  c.classified = index.has_value();
+  const double tieTolerance = std::max(tol.depthTolerance, 2.0 / double(kZ24Max));
+  double squaredError = 0, depthErrorSum = 0;
+  std::uint64_t depthSamples = 0;
+  std::vector<PixelReport> reports;
+  for (std::size_t i = 0; i < n; ++i) {
+    const int x = int(i % std::size_t(a.width)), y = int(i / std::size_t(a.width));
+    const std::uint32_t ca = rgbAt(a, i), cb = rgbAt(b, i);
+    double channelDiff = 0;
+    for (int k = 0; k < 3; ++k) {
+      const double d = std::abs(double(a.rgb[3 * i + k]) - double(b.rgb[3 * i + k]));
+      channelDiff = std::max(channelDiff, d);
+      squaredError += d * d;
+    }
+    c.maxChannelDifference = std::max(c.maxChannelDifference, channelDiff);
+    if (channelDiff > tol.failThreshold) ++c.failingPixels;
+    const float da = a.depth.empty() ? 1.0f : a.depth[i], db = b.depth.empty() ? 1.0f : b.depth[i];
+    const bool covered = ca != 0 || cb != 0;
+    c.covered += covered;
+    PixelReport r{x, y, PixelClass::Match, ca, cb, {}, {}, da, db, 0};
+    if (ca == cb) {
+      if (ca != 0 && !a.depth.empty() && !b.depth.empty()) {
+        const double e = std::abs(double(da) - double(db));
+        c.maxDepthError = std::max(c.maxDepthError, e);
+        depthErrorSum += e;
+        ++depthSamples;
+        if (e > tol.depthTolerance) r.kind = PixelClass::Depth;
+      }
+    } else if (index) {
+      const glm::dvec2 q(x + 0.5, y + 0.5);
+      const TriangleGeometry* ta = index->lookup(ca, r.triangleA);
+      const TriangleGeometry* tb = index->lookup(cb, r.triangleB);
+      double dist = std::numeric_limits<double>::infinity();
+      if (ta) dist = std::min(dist, edgeDistance(*ta, q));
+      if (tb) dist = std::min(dist, edgeDistance(*tb, q));
+      r.edgeDistance = dist * kSubpixelOne;
+      const bool unknownColour = (ca != 0 && !ta) || (cb != 0 && !tb);
+      if (unknownColour) {
+        r.kind = PixelClass::Wrong;
+      } else if (r.edgeDistance <= tol.edgeSubpixels) {
+        r.kind = PixelClass::Edge;
+      } else if (ta && tb && covers(*ta, q) && covers(*tb, q) &&
+                 std::abs(depthAt(*ta, q) - depthAt(*tb, q)) <= tieTolerance) {
+        r.kind = PixelClass::Tie;
+      } else {
+        r.kind = ca == 0 ? PixelClass::Missing : cb == 0 ? PixelClass::Extra : PixelClass::Wrong;
+      }
+    } else {
+      // Without geometry: a boundary that moved by at most one pixel is an edge difference.
+      if ((ca != 0 && neighbourHas(b, x, y, ca)) || (cb != 0 && neighbourHas(a, x, y, cb)))
+        r.kind = PixelClass::Edge;
+      else
+        r.kind = ca == 0 ? PixelClass::Missing : cb == 0 ? PixelClass::Extra : PixelClass::Wrong;
+    }
+    switch (r.kind) {
+      case PixelClass::Match: ++c.matching; break;
+      case PixelClass::Edge: ++c.edge; break;
+      case PixelClass::Tie: ++c.tie; break;
+      case PixelClass::Missing: ++c.missing; break;
+      case PixelClass::Extra: ++c.extra; break;
+      case PixelClass::Wrong: ++c.wrong; break;
+      case PixelClass::Depth: ++c.depth; break;
+    }
+    const std::uint32_t m = maskColor(r.kind, covered);
+    c.mask[3 * i] = std::uint8_t(m >> 16), c.mask[3 * i + 1] = std::uint8_t(m >> 8), c.mask[3 * i + 2] = std::uint8_t(m);
+    if (r.kind != PixelClass::Match && reports.size() < 4096) reports.push_back(r);
+  }
+  c.meanDepthError = depthSamples ? depthErrorSum / double(depthSamples) : 0;
+  const double mse = squaredError / double(3 * std::max<std::size_t>(n, 1));
+  c.psnr = mse > 0 ? 10 * std::log10(255.0 * 255.0 / mse) : std::numeric_limits<double>::infinity();
+  // The worst: real errors first, then depth error, then edge distance (farthest first).
+  std::stable_sort(reports.begin(), reports.end(), [](const PixelReport& p, const PixelReport& q) {
+    if (isRealError(p.kind) != isRealError(q.kind)) return isRealError(p.kind);
+    const double ep = std::abs(double(p.depthA) - p.depthB), eq = std::abs(double(q.depthA) - q.depthB);
+    if (p.kind == PixelClass::Depth && q.kind == PixelClass::Depth) return ep > eq;
+    return p.edgeDistance > q.edgeDistance;
+  });
+  reports.resize(std::min<std::size_t>(reports.size(), 20));
+  c.worst = std::move(reports);
+
+  const std::uint64_t failures = c.classified ? c.realErrors() : c.failingPixels + c.depth;
+  const double allowed = std::max(double(tol.allowedFailures), tol.failPercent / 100.0 * double(n));
+  std::ostringstream why;
+  if (double(failures) > allowed) {
+    why << failures << (c.classified ? " real errors" : " failing pixels") << " (allowed " << allowed << ")";
+  } else if (c.maxChannelDifference > tol.hardFail) {
+    why << "a channel differs by " << c.maxChannelDifference << " (hard fail " << tol.hardFail << ")";
+  } else if (c.edge > tol.maxEdge) {
+    why << c.edge << " edge pixels differ (allowed " << tol.maxEdge << ")";
+  } else if (c.tie > tol.maxTie) {
+    why << c.tie << " depth-tie pixels differ (allowed " << tol.maxTie << ")";
+  }
+  c.passed = why.str().empty();
+  if (c.passed) why << "pass: " << c.realErrors() << " real errors, " << c.edge << " edge, " << c.tie << " tie";
+  c.verdict = why.str();
+  return c;
+}
+
+}  // namespace zbuf

@@ -1,0 +1,86 @@
+// The comparison of two renders (A: the renderer under test, B: the reference), pixel by
+// pixel in colour and depth. Tolerances are OpenImageIO idiff's (fail threshold, fail
+// percent, hard fail, allowed failures) plus a depth tolerance; with the scene and the job,
+// every mismatched pixel is also classified by the triangles its colours name (contract
+// section 5), the way dEQP separates ambiguous edge pixels from real errors.
+#pragma once
+
+#include <cstdint>
+#include <limits>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "renderer/render/render_job.h"
+#include "renderer/scene/triangle_colors.h"
+#include "renderer/scene/triangle_soup.h"
+
+namespace zbuf {
+
+struct Tolerances {
+  double failThreshold = 0;     // a channel difference (0..255) above this makes a pixel fail
+  double failPercent = 0;       // the comparison fails when more than this % of pixels fail
+  double hardFail = std::numeric_limits<double>::infinity();  // ... or any channel differs by more
+  std::uint64_t allowedFailures = 0;  // ... or more than this many pixels fail
+  double depthTolerance = 0;    // window z; a larger difference under the same triangle fails
+  // Triangle-aware bars (with geometry): how many pixels of each ambiguous class may differ.
+  std::uint64_t maxEdge = std::numeric_limits<std::uint64_t>::max();
+  std::uint64_t maxTie = std::numeric_limits<std::uint64_t>::max();
+  double edgeSubpixels = 2;     // the edge zone: pixel centre within this many 1/256 px of an edge
+};
+
+enum class PixelClass : std::uint8_t {
+  Match,       // same colour, depth within tolerance
+  Edge,        // the centre lies in the edge zone of a triangle either side names
+  Tie,         // both triangles cover the centre and their depths there are within tolerance
+  Missing,     // B drew a triangle, A drew background: a real error
+  Extra,       // A drew a triangle, B drew background: a real error
+  Wrong,       // both drew, different triangles (a wrong winner or a wrong colour): a real error
+  Depth,       // same triangle, depth differs beyond the tolerance: a real error
+};
+
+const char* toString(PixelClass c);
+bool isRealError(PixelClass c);
+
+struct PixelReport {
+  int x = 0, y = 0;                 // raster pixel: column, row from the top
+  PixelClass kind = PixelClass::Match;
+  std::uint32_t colorA = 0, colorB = 0;
+  std::optional<std::uint32_t> triangleA, triangleB;
+  float depthA = 1, depthB = 1;
+  double edgeDistance = 0;          // sub-pixels to the nearest edge of either triangle
+};
+
+struct Comparison {
+  int width = 0, height = 0;
+  std::uint64_t pixels = 0, covered = 0, matching = 0;
+  std::uint64_t edge = 0, tie = 0, missing = 0, extra = 0, wrong = 0, depth = 0;
+  std::uint64_t failingPixels = 0;   // idiff's count: channel difference above failThreshold
+  double maxChannelDifference = 0;
+  double maxDepthError = 0, meanDepthError = 0;  // over pixels where both drew the same triangle
+  double psnr = std::numeric_limits<double>::infinity();
+  bool classified = false;           // geometry was given
+  std::vector<PixelReport> worst;    // the real errors first, then the others, at most 20
+  std::vector<std::uint8_t> mask;    // RGB8, raster order: a colour per class (see maskColor)
+  bool passed = false;
+  std::string verdict;               // one line: why it passed or failed
+
+  std::uint64_t realErrors() const { return missing + extra + wrong + depth; }
+};
+
+// The mask's colour of a class: match grey (covered) or black (background), edge blue,
+// tie green, missing red, extra magenta, wrong orange, depth yellow.
+std::uint32_t maskColor(PixelClass c, bool covered);
+
+// The geometry that classification needs: the scene's triangles, their colour mode and the
+// render job both images came from.
+struct CompareGeometry {
+  const TriangleSoup* soup = nullptr;
+  ColorMode colorMode = ColorMode::Random;
+  RenderJob job;
+};
+
+Comparison compare(const RenderResult& a, const RenderResult& b, const Tolerances& tolerances,
+                   const CompareGeometry* geometry = nullptr);
+
+}  // namespace zbuf

@@ -1,0 +1,407 @@
+// The conformance cases. See conformance_cases.h. Cases in window coordinates use identity
+// matrices (world = clip = NDC with w = 1), so vertices land exactly where the case puts
+// them: on pixel centres, on the 1/256 lattice, on the frustum planes.
+#include "reference/conformance_cases.h"
+
+#include <cmath>
+#include <filesystem>
+#include <numbers>
+#include <random>
+#include <stdexcept>
+
+#include <glm/matrix.hpp>
+
+#include "renderer/scene/composer.h"
+#include "renderer/scene/generators.h"
+#include "renderer/scene/triangulate.h"
+#include "renderer/view/view.h"
+
+namespace zbuf {
+namespace {
+
+// Triangles placed in GL window coordinates (y up) of a width x height canvas.
+struct WindowCase {
+  int width, height;
+  TriangleSoup soup;
+  void add(glm::dvec2 a, glm::dvec2 b, glm::dvec2 c, double za = 0.5, double zb = 0.5, double zc = 0.5) {
+    soup.add(ndc(a, za), ndc(b, zb), ndc(c, zc), 0);
+  }
+  glm::vec3 ndc(glm::dvec2 p, double z) const {
+    return glm::vec3(float(2 * p.x / width - 1), float(2 * p.y / height - 1), float(2 * z - 1));
+  }
+};
+
+ConformanceCase fromWindow(WindowCase w) {
+  ConformanceCase c;
+  c.job.width = w.width;
+  c.job.height = w.height;
+  c.soup = std::move(w.soup);
+  return c;
+}
+
+ConformanceCase fromView(TriangleSoup soup, const ViewParams& view, const std::optional<Camera>& camera = {}) {
+  ConformanceCase c;
+  const ViewMatrices m = makeViewMatrices(view, camera);
+  c.job = RenderJob{view.width, view.height, m.eyeFromWorld, m.clipFromEye, DepthFormat::Z24};
+  c.soup = std::move(soup);
+  return c;
+}
+
+double lattice(std::mt19937& rng, double lo, double hi) {  // a multiple of 1/256 in [lo, hi)
+  const int steps = int((hi - lo) * 256);
+  return lo + double(std::uniform_int_distribution<int>(0, steps - 1)(rng)) / 256;
+}
+
+const glm::dvec2 kEight[8] = {{1, 0}, {1, 1}, {0, 1}, {-1, 1}, {-1, 0}, {-1, -1}, {0, -1}, {1, -1}};
+
+ConformanceCase tinyEdgePairs() {
+  WindowCase w{160, 120, {}};
+  std::mt19937 rng(11);
+  int k = 0;
+  for (int j = 4; j < 116; j += 4)
+    for (int i = 4; i < 156; i += 4, ++k) {
+      const glm::dvec2 centre(i + 0.5, j + 0.5);
+      // The eight compass directions, then arbitrary ones on the 1/256 lattice.
+      glm::dvec2 d = k % 2 == 0 ? kEight[(k / 2) % 8] * 0.75
+                                : glm::dvec2(lattice(rng, -1, 1), lattice(rng, -1, 1));
+      if (d == glm::dvec2(0)) d = {0.5, 0};
+      const glm::dvec2 left(-d.y, d.x);
+      w.add(centre - d, centre + d, centre + 0.4 * left);
+      w.add(centre + d, centre - d, centre - 0.4 * left);
+    }
+  return fromWindow(std::move(w));
+}
+
+ConformanceCase vertexFans() {
+  WindowCase w{200, 150, {}};
+  std::mt19937 rng(12);
+  for (int j = 8; j < 150; j += 16)
+    for (int i = 8; i < 200; i += 16) {
+      const glm::dvec2 centre(i + 0.5, j + 0.5);
+      const int spokes = 5 + int(rng() % 6);
+      const double phase = lattice(rng, 0, 1);
+      std::vector<glm::dvec2> ring;
+      for (int s = 0; s < spokes; ++s) {
+        const double a = 2 * std::numbers::pi * (s + phase) / spokes;
+        ring.push_back(centre + glm::round(glm::dvec2(std::cos(a), std::sin(a)) * 6.0 * 256.0) / 256.0);
+      }
+      for (int s = 0; s < spokes; ++s) w.add(centre, ring[s], ring[(s + 1) % spokes]);
+    }
+  return fromWindow(std::move(w));
+}
+
+ConformanceCase jitteredGrid(int width, int height, int n, unsigned seed) {
+  WindowCase w{width, height, {}};
+  std::mt19937 rng(seed);
+  const double x0 = 3.25, y0 = 2.75, sx = (width - 6.5) / n, sy = (height - 5.5) / n;
+  std::vector<glm::dvec2> v((n + 1) * (n + 1));
+  for (int j = 0; j <= n; ++j)
+    for (int i = 0; i <= n; ++i) {
+      glm::dvec2 p(x0 + i * sx, y0 + j * sy);
+      if (i > 0 && i < n && j > 0 && j < n)
+        p = glm::round(p * 2.0) / 2.0 + glm::dvec2(int(rng() % 3) - 1, int(rng() % 3) - 1) * 0.5;
+      v[j * (n + 1) + i] = p;
+    }
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      const glm::dvec2 a = v[j * (n + 1) + i], b = v[j * (n + 1) + i + 1], c = v[(j + 1) * (n + 1) + i + 1],
+                       d = v[(j + 1) * (n + 1) + i];
+      const double z = 0.2 + 0.6 * double(rng() % 1000) / 1000;
+      if ((i + j) % 2) {
+        w.add(a, b, c, z, z, z), w.add(a, c, d, z, z, z);
+      } else {
+        w.add(a, b, d, z, z, z), w.add(b, c, d, z, z, z);
+      }
+    }
+  return fromWindow(std::move(w));
+}
+
+ConformanceCase strips() {
+  WindowCase w{256, 192, {}};
+  for (int s = 0; s < 12; ++s) {
+    const double y = 6.5 + s * 15, h = 1 + s % 5;  // strips through pixel centres, 1 to 5 px tall
+    for (int k = 0; k < 40; ++k) {
+      const glm::dvec2 a(4.5 + k * 6, y), b(4.5 + (k + 1) * 6, y), c(4.5 + k * 6 + 3, y + h),
+          d(4.5 + (k + 1) * 6 + 3, y + h);
+      w.add(a, b, c), w.add(b, d, c);
+    }
+  }
+  return fromWindow(std::move(w));
+}
+
+ConformanceCase slivers() {
+  WindowCase w{400, 300, {}};
+  std::mt19937 rng(14);
+  for (int k = 0; k < 300; ++k) {
+    const glm::dvec2 a(lattice(rng, 2, 398), lattice(rng, 2, 298)), b(lattice(rng, 2, 398), lattice(rng, 2, 298));
+    const glm::dvec2 dir = b - a;
+    const double len = std::sqrt(dir.x * dir.x + dir.y * dir.y);
+    if (len < 1) continue;
+    const glm::dvec2 n(-dir.y / len, dir.x / len);
+    const double width = 0.05 + 0.9 * double(rng() % 100) / 100;  // under a pixel
+    const glm::dvec2 c = glm::round((0.5 * (a + b) + n * width) * 256.0) / 256.0;
+    const double z = double(rng() % 1000) / 1000 * 0.9 + 0.05;
+    w.add(a, b, c, z, 1 - z, 0.5);
+  }
+  return fromWindow(std::move(w));
+}
+
+ConformanceCase perspectiveMesh() {
+  ViewParams v;
+  v.width = 1024, v.height = 768, v.rx = 23, v.ry = -31, v.fov = 35;
+  return fromView(triangulate(generateScene("sphere:96x48")), v);
+}
+
+ConformanceCase zeroArea3d() {
+  WindowCase w{128, 128, {}};
+  std::mt19937 rng(21);
+  for (int k = 0; k < 400; ++k) {
+    const glm::dvec2 a(lattice(rng, 2, 126), lattice(rng, 2, 126)), b(lattice(rng, 2, 126), lattice(rng, 2, 126));
+    switch (k % 4) {
+      case 0: w.add(a, a, a); break;                          // a point
+      case 1: w.add(a, b, b); break;                          // a repeated vertex
+      case 2: w.add(a, b, 0.5 * (a + b)); break;              // collinear
+      default: w.add(a, b, a + glm::dvec2(3, 7), 0.3, 0.6, 0.4); break;  // a real one
+    }
+  }
+  return fromWindow(std::move(w));
+}
+
+ConformanceCase edgeOn() {
+  // Triangles in planes through the observer project onto lines; nearly edge-on ones to
+  // slivers. The observer is at world z = d1 = 5 (no rotation).
+  TriangleSoup soup;
+  std::mt19937 rng(22);
+  const glm::vec3 eye(0, 0, 5);
+  for (int k = 0; k < 300; ++k) {
+    const glm::vec3 a(float(lattice(rng, -1, 1)), float(lattice(rng, -1, 1)), float(lattice(rng, -1, 1)));
+    const glm::vec3 b(float(lattice(rng, -1, 1)), float(lattice(rng, -1, 1)), float(lattice(rng, -1, 1)));
+    const float t = 0.25f + 0.5f * float(rng() % 100) / 100;
+    glm::vec3 c = a + t * (eye - a);  // on the line from a to the eye: the plane holds the eye
+    if (k % 3 == 0) c += glm::vec3(1e-3f, 0, 0);  // nearly edge-on
+    soup.add(a, b, c, 0);
+  }
+  ViewParams v;
+  v.width = 300, v.height = 200;
+  return fromView(std::move(soup), v);
+}
+
+ConformanceCase subpixel() {
+  WindowCase w{100, 100, {}};
+  std::mt19937 rng(23);
+  for (int k = 0; k < 600; ++k) {
+    const glm::dvec2 a(lattice(rng, 2, 98), lattice(rng, 2, 98));
+    const double s = k % 2 ? 1.0 / 1024 : 0.3 + double(rng() % 60) / 100;  // below a sub-pixel, or under a pixel
+    w.add(a, a + glm::dvec2(s, 0), a + glm::dvec2(0, s));
+  }
+  return fromWindow(std::move(w));
+}
+
+ConformanceCase onPlanesClip() {
+  // Identity matrices: the frustum planes are x, y, z = -1 and +1. Each triangle has one
+  // vertex on, just inside or just outside one plane.
+  ConformanceCase c;
+  c.job.width = 256, c.job.height = 256;
+  const float steps[] = {0.0f, 1e-6f, -1e-6f, 1e-3f, -1e-3f, 0.25f};
+  int k = 0;
+  for (int axis = 0; axis < 3; ++axis)
+    for (float side : {-1.0f, 1.0f})
+      for (float s : steps) {
+        const float u = -0.8f + 0.09f * float(k % 18), vv = -0.8f + 0.3f * float(k / 18);
+        glm::vec3 a(u, vv, 0.1f), b(u + 0.08f, vv, 0.1f), p(u + 0.04f, vv + 0.2f, -0.1f);
+        p[axis] = side * (1.0f - s);
+        if (axis == 0 && side > 0) b.x = std::min(b.x, 0.9f);
+        c.soup.add(a, b, p, 0);
+        c.soup.add(b, a, p - glm::vec3(0, 0, 0.05f), 0);  // its back, drawn too
+        ++k;
+      }
+  // Triangles straddling the planes (discarded whole in mode discard).
+  c.soup.add({-1.5f, -0.2f, 0}, {0.2f, -0.2f, 0}, {0, 0.3f, 0}, 0);
+  c.soup.add({-0.2f, 0.9f, 0}, {0.2f, 0.9f, 0}, {0, 1.2f, 0}, 0);
+  c.soup.add({-0.3f, -0.3f, -2}, {0.3f, -0.3f, 0}, {0, 0.3f, 0}, 0);
+  return c;
+}
+
+ConformanceCase perspectivePlanes() {
+  // Vertices placed on the six planes of a perspective frustum in eye space, then taken
+  // back to world space; and triangles reaching behind the observer.
+  ViewParams v;
+  v.width = 500, v.height = 375, v.d1 = 6, v.d2 = 6, v.fov = 50;
+  const ViewMatrices m = makeViewMatrices(v, std::nullopt);
+  const glm::dmat4 worldFromEye = glm::inverse(m.eyeFromWorld);
+  const Frustum& f = m.frustum;
+  TriangleSoup soup;
+  auto world = [&](glm::dvec3 eye) { return glm::vec3(worldFromEye * glm::dvec4(eye, 1)); };
+  const double eps[] = {0, 1e-5, -1e-5, 1e-2, -1e-2};
+  int k = 0;
+  for (int plane = 0; plane < 6; ++plane)
+    for (double e : eps) {
+      const double z = -(f.zNear + (f.zFar - f.zNear) * (0.3 + 0.05 * (k % 7)));
+      const double sx = -z / f.zNear * f.right, sy = -z / f.zNear * f.top;
+      glm::dvec3 on;
+      switch (plane) {
+        case 0: on = {-sx * (1 - e), 0.1 * sy, z}; break;
+        case 1: on = {sx * (1 - e), -0.1 * sy, z}; break;
+        case 2: on = {0.2 * sx, -sy * (1 - e), z}; break;
+        case 3: on = {-0.2 * sx, sy * (1 - e), z}; break;
+        case 4: on = {0.05 * sx * (k % 5), 0.05 * sy, -f.zNear * (1 + e)}; break;
+        default: on = {-0.05 * sx * (k % 5), -0.05 * sy, -f.zFar * (1 - e)}; break;
+      }
+      const glm::dvec3 inner = glm::dvec3(on.x * 0.6, on.y * 0.6, (on.z - f.zNear - f.zFar) / 2 * 0.6 + on.z * 0.4);
+      soup.add(world(on), world(inner + glm::dvec3(0.3, 0, 0)), world(inner + glm::dvec3(0, 0.3, 0)), 0);
+      soup.add(world(on), world(inner + glm::dvec3(0, 0.3, 0)), world(inner + glm::dvec3(0.3, 0, 0)), 0);
+      ++k;
+    }
+  soup.add(world({-0.5, -0.5, -7}), world({0.5, -0.5, -7}), world({0, 0.5, 1}), 0);   // behind the observer
+  soup.add(world({-0.5, -0.5, -7}), world({0.5, -0.5, -7}), world({0, 0.5, 0}), 0);   // in the observer's plane
+  soup.add(world({-0.4, -0.4, -5}), world({0.4, -0.4, -5}), world({0, 0.4, -5}), 0);  // well inside
+  return fromView(std::move(soup), v);
+}
+
+ConformanceCase interpenetrating() {
+  WindowCase w{300, 300, {}};
+  std::mt19937 rng(31);
+  for (int k = 0; k < 200; ++k) {
+    const glm::dvec2 c(lattice(rng, 30, 270), lattice(rng, 30, 270));
+    auto corner = [&] { return c + glm::dvec2(lattice(rng, -30, 30), lattice(rng, -30, 30)); };
+    const double z0 = double(rng() % 1000) / 1000;
+    w.add(corner(), corner(), corner(), z0, 1 - z0, 0.5);
+  }
+  return fromWindow(std::move(w));
+}
+
+ConformanceCase coplanarTies() {
+  WindowCase w{200, 200, {}};
+  std::mt19937 rng(32);
+  for (int k = 0; k < 60; ++k) {
+    const glm::dvec2 a(lattice(rng, 5, 195), lattice(rng, 5, 195));
+    const glm::dvec2 b = a + glm::dvec2(lattice(rng, 5, 40), lattice(rng, -5, 5)), c = a + glm::dvec2(lattice(rng, -5, 5), lattice(rng, 5, 40));
+    const double z = double(rng() % 1000) / 1000;
+    w.add(a, b, c, z, z + 0.01, z);
+    w.add(a, b, c, z, z + 0.01, z);  // the same triangle again: the first drawn wins
+    w.add(a + glm::dvec2(3, 3), b + glm::dvec2(3, 3), c, z, z + 0.01, z);  // overlapping, nearly coplanar
+  }
+  return fromWindow(std::move(w));
+}
+
+ConformanceCase nearFar() {
+  WindowCase w{320, 200, {}};
+  std::mt19937 rng(33);
+  for (int k = 0; k < 300; ++k) {
+    const glm::dvec2 a(lattice(rng, 2, 300), lattice(rng, 2, 180));
+    const double s = lattice(rng, 4, 20);
+    const double z = k % 2 ? 1e-6 * double(rng() % 100) + 1e-7 : 1 - 1e-6 * double(rng() % 100) - 1e-7;
+    w.add(a, a + glm::dvec2(s, 0), a + glm::dvec2(0, s), z, z, z);
+  }
+  return fromWindow(std::move(w));
+}
+
+ConformanceCase tinyD2() {
+  ViewParams v;
+  v.width = 300, v.height = 225, v.d1 = 5, v.d2 = 0.01;
+  TriangleSoup soup;
+  std::mt19937 rng(34);
+  for (int k = 0; k < 500; ++k) {
+    const glm::vec3 c(float(lattice(rng, -1.2, 1.2)), float(lattice(rng, -0.9, 0.9)), float(lattice(rng, -0.004, 0.004)));
+    soup.add(c, c + glm::vec3(0.2f, 0.02f, 0.001f), c + glm::vec3(0.05f, 0.2f, -0.001f), 0);
+  }
+  return fromView(std::move(soup), v);
+}
+
+ConformanceCase largeD1() {
+  ViewParams v;
+  v.width = 400, v.height = 300, v.d1 = 1000, v.d2 = 10, v.fov = 0.2;
+  TriangleSoup soup = triangulate(generateScene("random:3000:seed=35:size=0.3"));
+  return fromView(std::move(soup), v);
+}
+
+ConformanceCase randomSoup(const std::string& spec, int width, int height, double rx, double ry) {
+  ViewParams v;
+  v.width = width, v.height = height, v.rx = rx, v.ry = ry;
+  return fromView(triangulate(generateScene(spec)), v);
+}
+
+ConformanceCase example(const CaseContext& ctx) {
+  const std::string dir = ctx.sourceDir + "/examples/";
+  Scene scene = readComposerFile(dir + "table.sc").scene;
+  scene.camera = readComposerFile(dir + "table.cam").scene.camera;
+  TriangleSoup soup = triangulate(scene);
+  ViewParams v;
+  v.width = 640, v.height = 480;
+  v = viewForCamera(*scene.camera, soup.bounds, v);
+  return fromView(std::move(soup), v, scene.camera);
+}
+
+struct Entry {
+  CaseInfo info;
+  std::function<ConformanceCase(const CaseContext&)> make;
+};
+
+const std::vector<Entry>& registry() {
+  static const std::vector<Entry> entries = {
+      {{"fill/tiny-edge-pairs", "fill", "pairs of sub-pixel triangles sharing an edge through a pixel centre, 8 compass and random directions, 160x120"}, [](auto&) { return tinyEdgePairs(); }},
+      {{"fill/vertex-fans", "fill", "fans of 5-10 triangles around vertices on pixel centres, 200x150"}, [](auto&) { return vertexFans(); }},
+      {{"fill/jittered-grid", "fill", "a closed grid with vertices on the half-pixel lattice, 320x240"}, [](auto&) { return jitteredGrid(320, 240, 24, 13); }},
+      {{"fill/jittered-grid-wide", "fill", "the same at 1024x768"}, [](auto&) { return jitteredGrid(1024, 768, 60, 15); }},
+      {{"fill/strips", "fill", "triangle strips 1 to 5 pixels tall through pixel centres, 256x192"}, [](auto&) { return strips(); }},
+      {{"fill/slivers", "fill", "long slivers under a pixel wide in every direction, 400x300"}, [](auto&) { return slivers(); }},
+      {{"fill/perspective-sphere", "fill", "a 96x48 sphere in perspective, shared edges everywhere, 1024x768"}, [](auto&) { return perspectiveMesh(); }},
+      {{"degenerate/zero-area-3d", "degenerate", "points, repeated vertices and collinear triangles among real ones, 128x128"}, [](auto&) { return zeroArea3d(); }},
+      {{"degenerate/edge-on", "degenerate", "triangles in planes through the observer, and nearly so, 300x200"}, [](auto&) { return edgeOn(); }},
+      {{"degenerate/subpixel", "degenerate", "triangles below a sub-pixel and under a pixel, 100x100"}, [](auto&) { return subpixel(); }},
+      {{"frustum/clip-space-planes", "frustum", "vertices on, 1e-6 and 1e-3 inside and outside each of the six planes, and straddling, 256x256"}, [](auto&) { return onPlanesClip(); }},
+      {{"frustum/perspective-planes", "frustum", "vertices on and near the six planes of a perspective frustum, behind and beside the observer, 500x375"}, [](auto&) { return perspectivePlanes(); }},
+      {{"depth/interpenetrating", "depth", "200 large triangles crossing each other in depth, 300x300"}, [](auto&) { return interpenetrating(); }},
+      {{"depth/coplanar-ties", "depth", "each triangle drawn twice, and overlapping nearly coplanar ones, 200x200"}, [](auto&) { return coplanarTies(); }},
+      {{"depth/near-far", "depth", "triangles within 1e-4 of window depth 0 and 1, 320x200"}, [](auto&) { return nearFar(); }},
+      {{"depth/tiny-d2", "depth", "d2 = 0.01: a slab of triangles in a thin frustum, 300x225"}, [](auto&) { return tinyD2(); }},
+      {{"depth/large-d1", "depth", "d1 = 1000, fov 0.2 degrees, 400x300"}, [](auto&) { return largeD1(); }},
+      {{"scale/random-10000", "scale", "random:10000 at 300x300, the handout's case"}, [](auto&) { return randomSoup("random:10000:seed=1", 300, 300, 0, 0); }},
+      {{"scale/random-100000", "scale", "random:100000:size=0.03 at 1024x768"}, [](auto&) { return randomSoup("random:100000:seed=2:size=0.03", 1024, 768, 10, 20); }},
+      {{"scale/sphere", "scale", "sphere:64x32 at 640x480"}, [](auto&) { return randomSoup("sphere:64x32", 640, 480, 30, 20); }},
+      {{"scale/example", "scale", "examples/table.sc through examples/table.cam, 640x480"}, [](const CaseContext& ctx) { return example(ctx); }},
+  };
+  return entries;
+}
+
+}  // namespace
+
+const std::vector<CaseInfo>& conformanceCases() {
+  static const std::vector<CaseInfo> infos = [] {
+    std::vector<CaseInfo> out;
+    for (const Entry& e : registry()) out.push_back(e.info);
+    return out;
+  }();
+  return infos;
+}
+
+ConformanceCase makeCase(const std::string& name, const CaseContext& context) {
+  for (const Entry& e : registry())
+    if (e.info.name == name) {
+      ConformanceCase c = e.make(context);
+      c.name = e.info.name;
+      c.family = e.info.family;
+      c.description = e.info.description;
+      return c;
+    }
+  throw std::runtime_error("no conformance case named '" + name + "'");
+}
+
+bool globMatch(const std::string& p, const std::string& t) {
+  std::size_t pi = 0, ti = 0, star = std::string::npos, mark = 0;
+  while (ti < t.size()) {
+    if (pi < p.size() && (p[pi] == '?' || p[pi] == t[ti])) {
+      ++pi, ++ti;
+    } else if (pi < p.size() && p[pi] == '*') {
+      star = pi++, mark = ti;
+    } else if (star != std::string::npos) {
+      pi = star + 1, ti = ++mark;
+    } else {
+      return false;
+    }
+  }
+  while (pi < p.size() && p[pi] == '*') ++pi;
+  return pi == p.size();
+}
+
+}  // namespace zbuf

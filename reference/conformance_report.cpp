@@ -1,0 +1,263 @@
+// The conformance run's outputs. See conformance_report.h.
+#include "reference/conformance_report.h"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <algorithm>
+#include <map>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+namespace fs = std::filesystem;
+
+namespace zbuf {
+namespace {
+
+std::string escape(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
+std::string hex(std::uint32_t c) {
+  char buf[8];
+  std::snprintf(buf, sizeof buf, "%06X", c & 0xFFFFFF);
+  return buf;
+}
+
+std::string triangleText(const std::optional<std::uint32_t>& t) { return t ? std::to_string(*t) : "-"; }
+
+std::string fmt(double v, const char* f = "%.3g") {
+  if (std::isinf(v)) return "inf";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, f, v);
+  return buf;
+}
+
+nlohmann::json pixelJson(const PixelReport& p) {
+  nlohmann::json j = {{"x", p.x}, {"y", p.y}, {"class", toString(p.kind)}, {"color_a", p.colorA},
+                      {"color_b", p.colorB}, {"depth_a", p.depthA}, {"depth_b", p.depthB},
+                      {"edge_subpixels", std::isfinite(p.edgeDistance) ? p.edgeDistance : -1.0}};
+  if (p.triangleA) j["triangle_a"] = *p.triangleA;
+  if (p.triangleB) j["triangle_b"] = *p.triangleB;
+  return j;
+}
+
+PixelReport pixelFromJson(const nlohmann::json& j) {
+  PixelReport p;
+  p.x = j["x"], p.y = j["y"];
+  const std::string k = j["class"];
+  for (PixelClass c : {PixelClass::Match, PixelClass::Edge, PixelClass::Tie, PixelClass::Missing, PixelClass::Extra,
+                       PixelClass::Wrong, PixelClass::Depth})
+    if (k == toString(c)) p.kind = c;
+  p.colorA = j["color_a"], p.colorB = j["color_b"], p.depthA = j["depth_a"], p.depthB = j["depth_b"];
+  p.edgeDistance = j["edge_subpixels"];
+  if (j.contains("triangle_a")) p.triangleA = j["triangle_a"].get<std::uint32_t>();
+  if (j.contains("triangle_b")) p.triangleB = j["triangle_b"].get<std::uint32_t>();
+  return p;
+}
+
+void writeFile(const std::string& path, const std::string& text) {
+  std::ofstream out(path);
+  out << text;
+  if (!out) throw std::runtime_error(path + ": cannot write");
+}
+
+}  // namespace
+
+void writeResultsJson(const ConformResult& r, const std::string& outDir) {
+  nlohmann::json doc;
+  doc["errors"] = r.errors;
+  doc["outcomes"] = nlohmann::json::array();
+  for (const CaseOutcome& o : r.outcomes) {
+    const Comparison& c = o.comparison;
+    nlohmann::json worst = nlohmann::json::array();
+    for (const PixelReport& p : c.worst) worst.push_back(pixelJson(p));
+    doc["outcomes"].push_back({{"case", o.caseName}, {"family", o.family}, {"driver", o.driver},
+                               {"depth_format", o.depthFormat}, {"reference_renderer", o.referenceRenderer},
+                               {"folder", o.folder}, {"width", c.width}, {"height", c.height},
+                               {"pixels", c.pixels}, {"covered", c.covered}, {"matching", c.matching},
+                               {"edge", c.edge}, {"tie", c.tie}, {"missing", c.missing}, {"extra", c.extra},
+                               {"wrong", c.wrong}, {"depth", c.depth}, {"max_depth_error", c.maxDepthError},
+                               {"mean_depth_error", c.meanDepthError},
+                               {"psnr", std::isfinite(c.psnr) ? c.psnr : -1.0}, {"passed", c.passed},
+                               {"verdict", c.verdict}, {"worst", worst},
+                               {"fragments_written", o.countsOurs.fragmentsWritten},
+                               {"reference_fragments_written", o.countsReference.fragmentsWritten}});
+  }
+  writeFile((fs::path(outDir) / "results.json").string(), doc.dump(1) + "\n");
+}
+
+ConformResult readResultsJson(const std::string& runDir, const std::string& outDir) {
+  std::ifstream in(fs::path(runDir) / "results.json");
+  if (!in) throw std::runtime_error(runDir + ": no results.json (is it a zbuf conform --out folder?)");
+  nlohmann::json doc;
+  try {
+    doc = nlohmann::json::parse(in);
+  } catch (const std::exception& e) {
+    throw std::runtime_error(runDir + "/results.json: " + e.what());
+  }
+  ConformResult r;
+  for (const auto& e : doc["errors"]) r.errors.push_back(runDir + ": " + e.get<std::string>());
+  for (const auto& j : doc["outcomes"]) {
+    CaseOutcome o;
+    o.caseName = j["case"], o.family = j["family"], o.driver = j["driver"], o.depthFormat = j["depth_format"];
+    o.referenceRenderer = j["reference_renderer"];
+    o.folder = fs::relative(fs::absolute(fs::path(runDir) / j["folder"].get<std::string>()), fs::absolute(outDir)).string();
+    Comparison& c = o.comparison;
+    c.width = j["width"], c.height = j["height"], c.pixels = j["pixels"], c.covered = j["covered"];
+    c.matching = j["matching"], c.edge = j["edge"], c.tie = j["tie"], c.missing = j["missing"];
+    c.extra = j["extra"], c.wrong = j["wrong"], c.depth = j["depth"];
+    c.maxDepthError = j["max_depth_error"], c.meanDepthError = j["mean_depth_error"];
+    c.psnr = j["psnr"].get<double>() < 0 ? INFINITY : j["psnr"].get<double>();
+    c.passed = j["passed"], c.verdict = j["verdict"], c.classified = true;
+    for (const auto& p : j["worst"]) c.worst.push_back(pixelFromJson(p));
+    o.countsOurs.fragmentsWritten = j["fragments_written"];
+    o.countsReference.fragmentsWritten = j["reference_fragments_written"];
+    r.outcomes.push_back(std::move(o));
+  }
+  return r;
+}
+
+std::string summaryTable(const ConformResult& r) {
+  std::ostringstream s;
+  char line[256];
+  std::snprintf(line, sizeof line, "%-32s %-9s %-4s %8s %6s %6s %6s %10s  %s\n", "case", "driver", "z", "pixels", "edge",
+                "tie", "real", "max dz", "verdict");
+  s << line;
+  for (const CaseOutcome& o : r.outcomes) {
+    const Comparison& c = o.comparison;
+    std::snprintf(line, sizeof line, "%-32s %-9s %-4s %8llu %6llu %6llu %6llu %10.3g  %s\n", o.caseName.c_str(),
+                  o.driver.c_str(), o.depthFormat.c_str(), (unsigned long long)c.pixels, (unsigned long long)c.edge,
+                  (unsigned long long)c.tie, (unsigned long long)c.realErrors(), c.maxDepthError,
+                  c.passed ? "PASS" : ("FAIL: " + c.verdict).c_str());
+    s << line;
+  }
+  for (const std::string& e : r.errors) s << "ERROR: " << e << "\n";
+  std::size_t passed = 0;
+  for (const CaseOutcome& o : r.outcomes) passed += o.comparison.passed;
+  s << passed << " passed, " << (r.outcomes.size() - passed) << " failed\n";
+  return s.str();
+}
+
+void writeJunit(const ConformResult& r, const std::string& path) {
+  std::map<std::string, std::vector<const CaseOutcome*>> byFamily;
+  for (const CaseOutcome& o : r.outcomes) byFamily[o.family].push_back(&o);
+  std::ostringstream x;
+  std::size_t failures = 0;
+  for (const CaseOutcome& o : r.outcomes) failures += !o.comparison.passed;
+  x << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuites name=\"zbuf conform\" tests=\"" << r.outcomes.size()
+    << "\" failures=\"" << failures << "\" errors=\"" << r.errors.size() << "\">\n";
+  for (const auto& [family, outcomes] : byFamily) {
+    std::size_t f = 0;
+    for (const CaseOutcome* o : outcomes) f += !o->comparison.passed;
+    x << "  <testsuite name=\"" << escape(family) << "\" tests=\"" << outcomes.size() << "\" failures=\"" << f << "\">\n";
+    for (const CaseOutcome* o : outcomes) {
+      const Comparison& c = o->comparison;
+      x << "    <testcase classname=\"conform." << escape(family) << "\" name=\"" << escape(o->caseName) << " ["
+        << o->driver << ", " << o->depthFormat << "]\">\n";
+      x << "      <system-out>" << c.pixels << " pixels, " << c.edge << " edge, " << c.tie << " tie, " << c.realErrors()
+        << " real, max depth error " << c.maxDepthError << "</system-out>\n";
+      if (!c.passed) x << "      <failure message=\"" << escape(c.verdict) << "\"/>\n";
+      x << "    </testcase>\n";
+    }
+    x << "  </testsuite>\n";
+  }
+  for (const std::string& e : r.errors)
+    x << "  <testsuite name=\"errors\" tests=\"1\" errors=\"1\"><testcase name=\"run\"><error message=\"" << escape(e)
+      << "\"/></testcase></testsuite>\n";
+  x << "</testsuites>\n";
+  writeFile(path, x.str());
+}
+
+void writeHtmlReport(const ConformResult& r, const std::string& outDir) {
+  std::ostringstream h;
+  std::size_t passed = 0;
+  for (const CaseOutcome& o : r.outcomes) passed += o.comparison.passed;
+  h << "<!doctype html>\n<html><head><meta charset=\"utf-8\"><title>zbuf conformance</title>\n<style>\n"
+       "body{font-family:sans-serif;margin:1.5em;background:#fafafa}table{border-collapse:collapse}"
+       "td,th{border:1px solid #ccc;padding:2px 6px;text-align:right;font-size:13px}th{background:#eee}"
+       "td.l{text-align:left}.pass{color:#070}.fail{color:#b00;font-weight:bold}"
+       "figure{display:inline-block;margin:4px;text-align:center;font-size:12px}"
+       "img{image-rendering:pixelated;border:1px solid #999;max-width:320px}"
+       ".legend span{display:inline-block;width:12px;height:12px;margin:0 4px 0 12px;vertical-align:middle}"
+       "section{border-top:2px solid #ddd;margin-top:1.5em}</style></head><body>\n";
+  h << "<h1>zbuf conformance</h1>\n<p><b>" << passed << " passed, " << (r.outcomes.size() - passed)
+    << " failed</b>";
+  if (!r.outcomes.empty()) h << " &mdash; reference: " << escape(r.outcomes.front().referenceRenderer);
+  h << "</p>\n";
+  for (const std::string& e : r.errors) h << "<p class=\"fail\">ERROR: " << escape(e) << "</p>\n";
+  h << "<p class=\"legend\">Mask:<span style=\"background:#404040\"></span>match"
+       "<span style=\"background:#3070FF\"></span>edge (ambiguous)<span style=\"background:#20C040\"></span>depth tie"
+       "<span style=\"background:#FF2020\"></span>missing<span style=\"background:#FF20FF\"></span>extra"
+       "<span style=\"background:#FF9000\"></span>wrong triangle<span style=\"background:#FFFF00\"></span>depth error</p>\n";
+  h << "<table><tr><th>case</th><th>driver</th><th>z</th><th>pixels</th><th>edge</th><th>tie</th><th>real</th>"
+       "<th>max depth error</th><th>PSNR</th><th>verdict</th></tr>\n";
+  for (std::size_t i = 0; i < r.outcomes.size(); ++i) {
+    const CaseOutcome& o = r.outcomes[i];
+    const Comparison& c = o.comparison;
+    h << "<tr><td class=\"l\"><a href=\"#case-" << escape(o.caseName) << "\">" << escape(o.caseName) << "</a></td><td>"
+      << o.driver << "</td><td>" << o.depthFormat << "</td><td>" << c.pixels << "</td><td>" << c.edge << "</td><td>"
+      << c.tie << "</td><td>" << c.realErrors() << "</td><td>" << fmt(c.maxDepthError) << "</td><td>" << fmt(c.psnr, "%.1f")
+      << "</td><td class=\"l " << (c.passed ? "pass\">PASS" : "fail\">FAIL: " + escape(c.verdict)) << "</td></tr>\n";
+  }
+  h << "</table>\n";
+  std::map<std::string, std::vector<const CaseOutcome*>> byCase;
+  std::vector<std::string> order;
+  for (const CaseOutcome& o : r.outcomes) {
+    if (!byCase.count(o.caseName)) order.push_back(o.caseName);
+    byCase[o.caseName].push_back(&o);
+  }
+  for (const std::string& name : order) {
+    const std::vector<const CaseOutcome*>& outs = byCase[name];
+    const std::string folder = outs.front()->folder;
+    h << "<section id=\"case-" << escape(name) << "\"><h2>" << escape(name) << "</h2>\n<div>";
+    auto fig = [&](const std::string& file, const std::string& caption) {
+      h << "<figure><a href=\"" << escape(folder + "/" + file) << "\"><img src=\"" << escape(folder + "/" + file)
+        << "\"></a><figcaption>" << escape(caption) << "</figcaption></figure>";
+    };
+    fig("zbuf-z24.png", "zbuf");
+    std::vector<std::string> drivers;
+    for (const CaseOutcome* o : outs)
+      if (std::find(drivers.begin(), drivers.end(), o->driver) == drivers.end()) drivers.push_back(o->driver);
+    for (const std::string& d : drivers) fig(d + ".png", d);
+    for (const CaseOutcome* o : outs) fig("mask-" + o->driver + "-" + o->depthFormat + ".png", "mask vs " + o->driver + ", " + o->depthFormat);
+    fig("zbuf-z24-depth.png", "zbuf depth");
+    for (const std::string& d : drivers) fig(d + "-depth.png", d + " depth");
+    h << "</div>\n";
+    for (const CaseOutcome* o : outs) {
+      const Comparison& c = o->comparison;
+      h << "<h3>vs " << o->driver << ", zbuf in " << o->depthFormat << ": <span class=\"" << (c.passed ? "pass" : "fail")
+        << "\">" << escape(c.verdict) << "</span></h3>\n<p>" << c.covered << " covered pixels; " << c.edge << " edge, "
+        << c.tie << " tie, " << c.missing << " missing, " << c.extra << " extra, " << c.wrong << " wrong, " << c.depth
+        << " depth; mean depth error " << fmt(c.meanDepthError) << "; fragments written: zbuf "
+        << o->countsOurs.fragmentsWritten << ".</p>\n";
+      if (!c.worst.empty()) {
+        h << "<table><tr><th>pixel (x, row from top)</th><th>class</th><th>zbuf colour</th><th>triangle</th><th>"
+          << o->driver << " colour</th><th>triangle</th><th>zbuf z</th><th>ref z</th><th>edge distance (1/256 px)</th></tr>\n";
+        for (const PixelReport& p : c.worst)
+          h << "<tr><td>" << p.x << ", " << p.y << "</td><td class=\"l\">" << toString(p.kind) << "</td><td>#" << hex(p.colorA)
+            << "</td><td>" << triangleText(p.triangleA) << "</td><td>#" << hex(p.colorB) << "</td><td>"
+            << triangleText(p.triangleB) << "</td><td>" << fmt(p.depthA, "%.8f") << "</td><td>" << fmt(p.depthB, "%.8f")
+            << "</td><td>" << fmt(p.edgeDistance, "%.2f") << "</td></tr>\n";
+        h << "</table>\n";
+      }
+    }
+    h << "</section>\n";
+  }
+  h << "</body></html>\n";
+  writeFile((fs::path(outDir) / "index.html").string(), h.str());
+}
+
+}  // namespace zbuf

@@ -1,0 +1,20 @@
+// The conformance run's outputs: results.json (what --merge reads back), the HTML report
+// that opens from disk, JUnit XML for CI systems, and the summary table for a terminal.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "reference/conformance_run.h"
+
+namespace zbuf {
+
+void writeResultsJson(const ConformResult& result, const std::string& outDir);
+// Reads a run's results.json; the outcomes' folders become relative to `outDir`.
+ConformResult readResultsJson(const std::string& runDir, const std::string& outDir);
+
+void writeHtmlReport(const ConformResult& result, const std::string& outDir);
+void writeJunit(const ConformResult& result, const std::string& path);
+std::string summaryTable(const ConformResult& result);
+
+}  // namespace zbuf

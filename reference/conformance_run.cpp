@@ -1,0 +1,214 @@
+// The conformance run. See conformance_run.h.
+#include "reference/conformance_run.h"
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <nlohmann/json.hpp>
+
+#include "renderer/framebuffer/depth_visualization.h"
+#include "renderer/io/image_io.h"
+#include "renderer/render/software_renderer.h"
+
+namespace fs = std::filesystem;
+
+namespace zbuf {
+namespace {
+
+void writeZ24(const std::string& path, int w, int h, const std::vector<std::uint32_t>& z) {
+  // As 32-bit integers, so the reference's depth comes back exactly.
+  std::vector<float> asFloat(z.size());
+  for (std::size_t i = 0; i < z.size(); ++i) asFloat[i] = float(z[i]);  // exact below 2^24
+  writeDepth(path, w, h, asFloat);
+}
+
+std::vector<std::uint32_t> readZ24(const std::string& path) {
+  const Image img = readImage(path);
+  std::vector<std::uint32_t> z(img.pixels.size());
+  for (std::size_t i = 0; i < z.size(); ++i) z[i] = std::uint32_t(img.pixels[i]);
+  return z;
+}
+
+nlohmann::json countsToJson(const Counts& c) {
+  return {{"input", c.input}, {"degenerate_3d", c.degenerate3d}, {"outside", c.outside},
+          {"fragments_written", c.fragmentsWritten}};
+}
+
+// Runs in the child: every selected case through one driver, pictures into outDir.
+int renderReferenceCases(ReferenceDriver driver, const std::vector<std::string>& names, const ConformOptions& o) {
+  for (const std::string& name : names) {
+    const fs::path dir = fs::path(o.outDir) / "cases" / name;
+    try {
+      const ConformanceCase c = makeCase(name, o.context);
+      const std::vector<std::uint32_t> colors = triangleColors(c.soup, c.colorMode);
+      const RenderResult r = renderReference(c.soup, colors, c.job, driver);
+      fs::create_directories(dir);
+      const std::string base = (dir / driverName(driver)).string();
+      writeRgb8(base + ".png", r.width, r.height, r.rgb);
+      writeZ24(base + "-z24.exr", r.width, r.height, r.depthZ24);
+      writeRgb8(base + "-depth.png", r.width, r.height, visualizeDepth(r.depth));
+      std::ofstream(base + ".json") << nlohmann::json{{"renderer", r.renderer}, {"counts", countsToJson(r.counts)}}.dump(2);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "zbuf conform: %s with %s: %s\n", name.c_str(), driverName(driver), e.what());
+      return 1;
+    }
+  }
+  return 0;
+}
+
+RenderResult loadReference(const fs::path& dir, ReferenceDriver driver, std::string& renderer, Counts& counts) {
+  const std::string base = (dir / driverName(driver)).string();
+  RenderResult r;
+  r.rgb = readRgb8(base + ".png", r.width, r.height);
+  r.depthZ24 = readZ24(base + "-z24.exr");
+  r.depth.resize(r.depthZ24.size());
+  for (std::size_t i = 0; i < r.depth.size(); ++i) r.depth[i] = float(double(r.depthZ24[i]) / double(kZ24Max));
+  std::ifstream in(base + ".json");
+  const nlohmann::json doc = nlohmann::json::parse(in);
+  renderer = doc["renderer"].get<std::string>();
+  counts.input = doc["counts"]["input"];
+  counts.degenerate3d = doc["counts"]["degenerate_3d"];
+  counts.outside = doc["counts"]["outside"];
+  counts.fragmentsWritten = doc["counts"]["fragments_written"];
+  return r;
+}
+
+}  // namespace
+
+Bar barFor(ReferenceDriver driver, DepthFormat format) {
+  Bar b;
+  Tolerances& t = b.tolerances;
+  if (driver == ReferenceDriver::Llvmpipe && format == DepthFormat::Z24) {
+    t.maxEdge = 0, t.maxTie = 0, t.depthTolerance = 0;
+    b.rationale = "llvmpipe, z24: the same snapping, fill rule, depth plane and z24 rounding, so every pixel is equal";
+  } else if (driver == ReferenceDriver::Llvmpipe) {
+    t.maxEdge = 0, t.depthTolerance = 1.0 / kZ24Max;
+    b.rationale = "llvmpipe, ours in f32: coverage equal; depth within one z24 step; only triangles whose "
+                  "depths round to the same z24 may swap (ties)";
+  } else {
+    // softpipe builds its depth plane its own way: on slivers and nearly edge-on triangles
+    // its depths differ from llvmpipe's by up to 1.5e-4 (measured, degenerate/edge-on).
+    t.depthTolerance = 2.5e-4;
+    t.edgeSubpixels = 2;
+    b.rationale = "softpipe: float scan conversion owning right and top edges, its own depth plane and truncated "
+                  "z24, so edge and tie pixels differ and are counted; depth within 2.5e-4; no missing, extra or "
+                  "wrong triangle allowed";
+  }
+  return b;
+}
+
+bool ConformResult::passed() const {
+  if (!errors.empty() || outcomes.empty()) return false;
+  for (const CaseOutcome& o : outcomes)
+    if (!o.comparison.passed) return false;
+  return true;
+}
+
+std::vector<std::string> selectCases(const std::string& filter, int shardIndex, int shardCount) {
+  std::vector<std::string> names;
+  std::size_t k = 0;
+  for (const CaseInfo& info : conformanceCases()) {
+    if (!globMatch(filter, info.name)) continue;
+    if (int(k++ % std::size_t(shardCount)) == shardIndex - 1) names.push_back(info.name);
+  }
+  return names;
+}
+
+ConformResult runConformance(const ConformOptions& options) {
+  ConformOptions o = options;
+  if (o.outDir.empty()) {
+    o.outDir = (fs::temp_directory_path() / ("zbuf-conform-" + std::to_string(::getpid()))).string();
+  }
+  fs::create_directories(o.outDir);
+  const std::vector<std::string> names = selectCases(o.filter, o.shardIndex, o.shardCount);
+  ConformResult result;
+  if (names.empty()) {
+    result.errors.push_back("no case matches '" + o.filter + "'");
+    return result;
+  }
+  // One child per driver, both at once (the machine's two cores); this process renders
+  // the software side meanwhile.
+  std::vector<std::pair<ReferenceDriver, pid_t>> children;
+  std::fflush(nullptr);
+  for (ReferenceDriver d : o.drivers) {
+    const pid_t pid = ::fork();
+    if (pid == 0) ::_exit(renderReferenceCases(d, names, o));
+    if (pid < 0) result.errors.push_back(std::string("could not start the ") + driverName(d) + " process");
+    else children.emplace_back(d, pid);
+  }
+  struct Ours {
+    ConformanceCase c;
+    std::vector<RenderResult> byFormat;
+  };
+  std::vector<Ours> ours;
+  std::size_t done = 0;
+  const std::size_t total = names.size() * (1 + o.drivers.size());
+  for (const std::string& name : names) {
+    if (o.progress) o.progress(done, total, "zbuf " + name);
+    Ours entry{makeCase(name, o.context), {}};
+    const std::vector<std::uint32_t> colors = triangleColors(entry.c.soup, entry.c.colorMode);
+    const fs::path dir = fs::path(o.outDir) / "cases" / name;
+    fs::create_directories(dir);
+    for (DepthFormat f : o.formats) {
+      RenderJob job = entry.c.job;
+      job.depthFormat = f;
+      RenderResult r = renderSoftware(entry.c.soup, colors, job);
+      const std::string base = (dir / ("zbuf-" + std::string(toString(f)))).string();
+      writeRgb8(base + ".png", r.width, r.height, r.rgb);
+      writeRgb8(base + "-depth.png", r.width, r.height, visualizeDepth(r.depth));
+      entry.byFormat.push_back(std::move(r));
+    }
+    ours.push_back(std::move(entry));
+    ++done;
+  }
+  for (const auto& [driver, pid] : children) {
+    if (o.progress) o.progress(done, total, std::string("waiting for ") + driverName(driver));
+    int status = 0;
+    ::waitpid(pid, &status, 0);
+    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+      result.errors.push_back(std::string("the ") + driverName(driver) + " process failed" +
+                              (WIFSIGNALED(status) ? " (signal " + std::to_string(WTERMSIG(status)) + ")" : ""));
+      continue;
+    }
+    for (const Ours& entry : ours) {
+      if (o.progress) o.progress(done, total, std::string("compare ") + entry.c.name + " with " + driverName(driver));
+      const fs::path dir = fs::path(o.outDir) / "cases" / entry.c.name;
+      std::string renderer;
+      Counts refCounts;
+      const RenderResult ref = loadReference(dir, driver, renderer, refCounts);
+      const CompareGeometry geometry{&entry.c.soup, entry.c.colorMode, entry.c.job};
+      for (std::size_t k = 0; k < o.formats.size(); ++k) {
+        CaseOutcome out;
+        out.caseName = entry.c.name;
+        out.family = entry.c.family;
+        out.driver = driverName(driver);
+        out.depthFormat = toString(o.formats[k]);
+        out.referenceRenderer = renderer;
+        out.comparison = compare(entry.byFormat[k], ref, barFor(driver, o.formats[k]).tolerances, &geometry);
+        out.countsOurs = entry.byFormat[k].counts;
+        out.countsReference = refCounts;
+        out.folder = "cases/" + entry.c.name;
+        // Counts the reference can see must agree too.
+        if (refCounts.outside != out.countsOurs.outside || refCounts.input != out.countsOurs.input) {
+          out.comparison.passed = false;
+          out.comparison.verdict = "counts differ: outside " + std::to_string(out.countsOurs.outside) + " vs " +
+                                   std::to_string(refCounts.outside);
+        }
+        writeRgb8((dir / ("mask-" + out.driver + "-" + out.depthFormat + ".png")).string(), ref.width, ref.height,
+                  out.comparison.mask);
+        out.comparison.mask.clear();
+        result.outcomes.push_back(std::move(out));
+      }
+      ++done;
+    }
+  }
+  if (o.progress) o.progress(total, total, "done");
+  return result;
+}
+
+}  // namespace zbuf

@@ -1,0 +1,137 @@
+// The comparison (reference/compare.h) on renders whose differences are known: every class
+// of mismatch is recognised, and the idiff-style tolerances decide as idiff does.
+#include <catch2/catch.hpp>
+
+#include "reference/compare.h"
+#include "tests/support/window_scene.h"
+
+using namespace zbuf;
+using zbuf::test::WindowScene;
+
+namespace {
+
+struct Pair {
+  WindowScene scene{32, 32};
+  CompareGeometry geometry() const { return {&scene.soup, ColorMode::Random, scene.job()}; }
+};
+
+}  // namespace
+
+TEST_CASE("identical renders match in every pixel", "[compare]") {
+  Pair p;
+  p.scene.add({2, 2}, {30, 3}, {15, 28}, 0.3f, 0.4f, 0.5f);
+  const RenderResult r = p.scene.render(ColorMode::Random);
+  const CompareGeometry g = p.geometry();
+  const Comparison c = compare(r, r, Tolerances{}, &g);
+  CHECK(c.passed);
+  CHECK(c.matching == c.pixels);
+  CHECK(c.realErrors() == 0);
+  CHECK(c.maxDepthError == 0);
+  CHECK(std::isinf(c.psnr));
+}
+
+TEST_CASE("a missing triangle is a real error, and a pixel on the edge of one is ambiguous", "[compare]") {
+  Pair p;
+  p.scene.add({2.5f, 2.5f}, {20.5f, 2.5f}, {2.5f, 20.5f});  // edges through pixel centres
+  p.scene.add({22, 22}, {30, 22}, {22, 30});
+  const RenderResult full = p.scene.render(ColorMode::Random);
+  RenderResult without = full;
+  // B loses triangle 1 entirely, and one pixel on triangle 0's left edge.
+  for (std::size_t i = 0; i < without.depth.size(); ++i) {
+    const int x = int(i % 32), row = int(i / 32), y = 31 - row;
+    const bool inSecond = x >= 22 && y >= 22 && x + y < 52;
+    if (inSecond || (x == 2 && y == 10)) {
+      without.rgb[3 * i] = without.rgb[3 * i + 1] = without.rgb[3 * i + 2] = 0;
+      without.depth[i] = 1;
+    }
+  }
+  const CompareGeometry g = p.geometry();
+  const Comparison c = compare(full, without, Tolerances{}, &g);
+  CHECK(c.edge == 1);        // (2, 10): its centre is on the edge x = 2.5
+  CHECK(c.extra > 10);       // A drew triangle 1, B did not
+  CHECK(c.missing == 0);
+  CHECK_FALSE(c.passed);
+  REQUIRE_FALSE(c.worst.empty());
+  CHECK(c.worst.front().kind == PixelClass::Extra);
+  CHECK(c.worst.front().triangleA == 1u);
+  // The mask paints the classes their colours.
+  const std::size_t edgePixel = std::size_t(31 - 10) * 32 + 2;
+  CHECK(c.mask[3 * edgePixel + 2] == (maskColor(PixelClass::Edge, true) & 0xFF));
+  // The other way round the same pixels are missing.
+  CHECK(compare(without, full, Tolerances{}, &g).missing == c.extra);
+}
+
+TEST_CASE("swapped winners of two coplanar triangles are depth ties, of separated ones real errors", "[compare]") {
+  Pair p;
+  p.scene.add({2, 2}, {30, 2}, {2, 30}, 0.5f, 0.5f, 0.5f);
+  p.scene.add({2, 2}, {30, 2}, {2, 30}, 0.5f, 0.5f, 0.5f);  // the same plane
+  const RenderResult ab = p.scene.render(ColorMode::Random);
+  WindowScene swapped(32, 32);
+  swapped.soup = p.scene.soup;
+  std::swap(swapped.soup.index[0], swapped.soup.index[1]);  // the other drawn first
+  const RenderResult ba = swapped.render(ColorMode::Random);
+  const CompareGeometry g = p.geometry();
+  const Comparison ties = compare(ab, ba, Tolerances{}, &g);
+  CHECK(ties.tie > 100);
+  CHECK(ties.realErrors() == 0);
+  Tolerances noTies;
+  noTies.maxTie = 0;
+  CHECK_FALSE(compare(ab, ba, noTies, &g).passed);
+
+  Pair q;
+  q.scene.add({2, 2}, {30, 2}, {2, 30}, 0.2f, 0.2f, 0.2f);
+  q.scene.add({2, 2}, {30, 2}, {2, 30}, 0.8f, 0.8f, 0.8f);  // well behind
+  const RenderResult right = q.scene.render(ColorMode::Random);
+  WindowScene wrongOrder(32, 32);
+  wrongOrder.add({2, 2}, {30, 2}, {2, 30}, 0.8f, 0.8f, 0.8f);
+  wrongOrder.add({2, 2}, {30, 2}, {2, 30}, 0.2f, 0.2f, 0.2f);
+  std::swap(wrongOrder.soup.index[0], wrongOrder.soup.index[1]);  // same ids, nearer one last
+  RenderResult wrong = wrongOrder.render(ColorMode::Random);
+  // Paint the far triangle's colour over the near one, as a broken depth test would.
+  for (std::size_t i = 0; i < wrong.depth.size(); ++i)
+    if (right.rgb[3 * i] | right.rgb[3 * i + 1] | right.rgb[3 * i + 2])
+      for (int k = 0; k < 3; ++k) wrong.rgb[3 * i + k] = std::uint8_t(triangleColor(ColorMode::Random, 1, 0) >> (16 - 8 * k));
+  const CompareGeometry gq = q.geometry();
+  const Comparison c = compare(right, wrong, Tolerances{}, &gq);
+  CHECK(c.wrong > 100);
+  CHECK(c.tie == 0);
+}
+
+TEST_CASE("a depth difference under the same triangle fails beyond the tolerance only", "[compare]") {
+  Pair p;
+  p.scene.add({2, 2}, {30, 2}, {2, 30}, 0.5f, 0.5f, 0.5f);
+  const RenderResult a = p.scene.render(ColorMode::Random, DepthFormat::F32);
+  RenderResult b = a;
+  for (float& z : b.depth)
+    if (z < 1) z += 1e-5f;
+  Tolerances tol;
+  tol.depthTolerance = 2e-5;
+  CHECK(compare(a, b, tol).passed);
+  tol.depthTolerance = 5e-6;
+  const Comparison c = compare(a, b, tol);
+  CHECK_FALSE(c.passed);
+  CHECK(c.depth > 100);
+  CHECK(c.maxDepthError == Approx(1e-5).epsilon(0.1));
+}
+
+TEST_CASE("without geometry, idiff's threshold, percent and allowed count decide", "[compare]") {
+  Pair p;
+  p.scene.add({2, 2}, {30, 2}, {2, 30});
+  const RenderResult a = p.scene.render(ColorMode::Random);
+  RenderResult b = a;
+  for (int k = 0; k < 10; ++k) b.rgb[3 * (5 * 32 + 5 + k)] ^= 0x10;  // ten pixels off by 16 in red
+  Tolerances tol;
+  Comparison c = compare(a, b, tol);
+  CHECK(c.failingPixels == 10);
+  CHECK_FALSE(c.passed);
+  tol.failThreshold = 16;
+  CHECK(compare(a, b, tol).passed);
+  tol.failThreshold = 0;
+  tol.allowedFailures = 10;
+  CHECK(compare(a, b, tol).passed);
+  tol.allowedFailures = 0;
+  tol.failPercent = 1;  // 1% of 1024 pixels is 10.24
+  CHECK(compare(a, b, tol).passed);
+  tol.hardFail = 8;
+  CHECK_FALSE(compare(a, b, tol).passed);
+}

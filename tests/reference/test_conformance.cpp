@@ -1,0 +1,57 @@
+// The conformance suites: every generated case (reference/conformance_cases.h), rendered by
+// zbuf in z24 and f32 and by OSMesa, compared under the bar of each (driver, format) pair
+// (reference/conformance_run.cpp, barFor). Against llvmpipe the bar is exact agreement in z24;
+// against softpipe, no missing, extra or wrong triangle. Each test prints its counts.
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+
+#include "reference/conformance_report.h"
+#include "reference/conformance_run.h"
+
+using namespace zbuf;
+
+namespace {
+
+void runFamily(const std::string& family, ReferenceDriver driver) {
+  ConformOptions o;
+  o.filter = family + "/*";
+  o.drivers = {driver};
+  o.context.sourceDir = ZBUF_SOURCE_DIR;
+  o.outDir = (std::filesystem::temp_directory_path() / ("zbuf-conformance-test-" + family + "-" + driverName(driver))).string();
+  const ConformResult r = runConformance(o);
+  INFO(summaryTable(r));
+  CHECK(r.errors.empty());
+  CHECK(r.outcomes.size() >= 2);
+  for (const CaseOutcome& out : r.outcomes) {
+    CAPTURE(out.caseName, out.driver, out.depthFormat, out.comparison.verdict);
+    CHECK(out.comparison.passed);
+    CHECK(out.comparison.realErrors() == 0);
+    if (driver == ReferenceDriver::Llvmpipe) CHECK(out.comparison.edge == 0);
+    if (driver == ReferenceDriver::Llvmpipe && out.depthFormat == "z24") CHECK(out.comparison.matching == out.comparison.pixels);
+  }
+}
+
+}  // namespace
+
+TEST_CASE("fill-rule cases agree with llvmpipe exactly", "[conformance][fill][llvmpipe]") { runFamily("fill", ReferenceDriver::Llvmpipe); }
+TEST_CASE("fill-rule cases have no real error against softpipe", "[conformance][fill][softpipe]") { runFamily("fill", ReferenceDriver::Softpipe); }
+TEST_CASE("degenerate cases agree with llvmpipe exactly", "[conformance][degenerate][llvmpipe]") { runFamily("degenerate", ReferenceDriver::Llvmpipe); }
+TEST_CASE("degenerate cases have no real error against softpipe", "[conformance][degenerate][softpipe]") { runFamily("degenerate", ReferenceDriver::Softpipe); }
+TEST_CASE("frustum-boundary cases agree with llvmpipe exactly", "[conformance][frustum][llvmpipe]") { runFamily("frustum", ReferenceDriver::Llvmpipe); }
+TEST_CASE("frustum-boundary cases have no real error against softpipe", "[conformance][frustum][softpipe]") { runFamily("frustum", ReferenceDriver::Softpipe); }
+TEST_CASE("depth cases agree with llvmpipe exactly", "[conformance][depth][llvmpipe]") { runFamily("depth", ReferenceDriver::Llvmpipe); }
+TEST_CASE("depth cases have no real error against softpipe", "[conformance][depth][softpipe]") { runFamily("depth", ReferenceDriver::Softpipe); }
+TEST_CASE("scale cases agree with llvmpipe exactly", "[conformance][scale][llvmpipe]") { runFamily("scale", ReferenceDriver::Llvmpipe); }
+TEST_CASE("scale cases have no real error against softpipe", "[conformance][scale][softpipe]") { runFamily("scale", ReferenceDriver::Softpipe); }
+
+TEST_CASE("a filter and shards select disjoint slices that cover the cases", "[conformance]") {
+  const auto all = selectCases("*", 1, 1);
+  std::size_t total = 0;
+  for (int k = 1; k <= 3; ++k) total += selectCases("*", k, 3).size();
+  CHECK(total == all.size());
+  CHECK(selectCases("fill/*", 1, 1).size() >= 5);
+  CHECK(selectCases("nothing*", 1, 1).empty());
+  CHECK(globMatch("de*/e?ge-on", "degenerate/edge-on"));
+  CHECK_FALSE(globMatch("fill/*", "depth/near-far"));
+}
