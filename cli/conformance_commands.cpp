@@ -10,6 +10,8 @@
 #include "cli/json_result.h"
 #include "cli/view_options.h"
 #include "reference/compare.h"
+#include "reference/golden.h"
+#include "renderer/render/software_renderer.h"
 #ifdef ZBUF_HAVE_REFERENCE
 #include "reference/conformance_report.h"
 #include "reference/conformance_run.h"
@@ -89,6 +91,57 @@ int compareImages(const CompareOptions& o) {
   if (!o.mask.empty() && !c.mask.empty()) writeRgb8(o.mask, a.width, a.height, c.mask);
   std::printf("%s\n", c.passed ? "PASS" : ("FAIL: " + c.verdict).c_str());
   return c.passed ? 0 : 1;
+}
+
+struct GoldenOptions {
+  std::string dir = std::string(ZBUF_SOURCE_DIR) + "/golden", dataDir = ZBUF_SOURCE_DIR;
+  bool update = false, approve = false, reference = false;
+};
+
+RenderResult renderOurs(const ConformanceCase& c) {
+  return renderSoftware(c.soup, triangleColors(c.soup, c.colorMode), c.job);
+}
+
+int golden(const GoldenOptions& o) {
+  const CaseContext ctx{o.dataDir};
+  if (o.approve) {
+    const std::vector<std::string> names = approveGoldenCandidates(o.dir);
+    for (const std::string& n : names) std::printf("approved %s\n", n.c_str());
+    std::printf("%zu golden image%s approved\n", names.size(), names.size() == 1 ? "" : "s");
+    return 0;
+  }
+#ifdef ZBUF_HAVE_REFERENCE
+  const CaseRenderer llvmpipe = [](const ConformanceCase& c) {
+    return renderReference(c.soup, triangleColors(c.soup, c.colorMode), c.job, ReferenceDriver::Llvmpipe);
+  };
+  if (o.update) {
+    std::string renderer;
+    const CaseRenderer recording = [&](const ConformanceCase& c) {
+      RenderResult r = llvmpipe(c);
+      renderer = r.renderer;
+      return r;
+    };
+    const std::vector<std::string> names = writeGoldenCandidates(o.dir, ctx, recording, renderer, "llvmpipe");
+    for (const std::string& n : names) std::printf("candidate %s\n", n.c_str());
+    std::printf("%zu candidate%s written as *.unapproved.*; approve with scripts/update-goldens --approve\n",
+                names.size(), names.size() == 1 ? "" : "s");
+    return 0;
+  }
+#else
+  if (o.update || o.reference) throw UsageError("this zbuf was built without OSMesa: no reference to render goldens with");
+#endif
+  bool ok = true;
+  auto report = [&](const char* who, const std::vector<GoldenCheck>& checks) {
+    for (const GoldenCheck& g : checks) {
+      std::printf("%-9s %-32s %s\n", who, g.name.c_str(), g.comparison.passed ? "PASS" : ("FAIL: " + g.comparison.verdict).c_str());
+      ok = ok && g.comparison.passed;
+    }
+  };
+  report("zbuf", checkGoldens(o.dir, ctx, renderOurs));
+#ifdef ZBUF_HAVE_REFERENCE
+  if (o.reference) report("llvmpipe", checkGoldens(o.dir, ctx, llvmpipe));
+#endif
+  return ok ? 0 : 1;
 }
 
 #ifdef ZBUF_HAVE_REFERENCE
@@ -183,6 +236,18 @@ void addCompareCommand(CLI::App& app, int& exitCode) {
   cmd->add_option("--depth-tolerance", o->tol.depthTolerance, "Largest window-z difference that still matches")->capture_default_str();
   cmd->add_option("--mask", o->mask, "Error mask to write (a colour per pixel class)");
   cmd->callback([o, &exitCode] { exitCode = compareImages(*o); });
+}
+
+void addGoldenCommand(CLI::App& app, int& exitCode) {
+  auto o = std::make_shared<GoldenOptions>();
+  CLI::App* cmd = app.add_subcommand("golden", "Check the renderer (and --reference, llvmpipe) against the golden "
+                                               "images, or write candidates (--update) and approve them (--approve)");
+  cmd->add_option("--dir", o->dir, "The golden folder with manifest.json")->capture_default_str();
+  cmd->add_option("--data-dir", o->dataDir, "Where examples/ is")->capture_default_str();
+  cmd->add_flag("--reference", o->reference, "Also check that llvmpipe still draws the goldens (a changed Mesa)");
+  cmd->add_flag("--update", o->update, "Render candidates with llvmpipe; write NAME.unapproved.* where they differ");
+  cmd->add_flag("--approve", o->approve, "Move the *.unapproved.* candidates in place");
+  cmd->callback([o, &exitCode] { exitCode = golden(*o); });
 }
 
 #ifdef ZBUF_HAVE_REFERENCE

@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
   zbuf::cli::addConformCommand(app, exitCode);
 #endif
   zbuf::cli::addCompareCommand(app, exitCode);
+  zbuf::cli::addGoldenCommand(app, exitCode);
   std::string names;
   bool known = false;
   for (const CLI::App* sub : app.get_subcommands({})) {

@@ -1,14 +1,15 @@
-# zbuf::compare: the per-pixel, triangle-aware comparison. Needs no OpenGL.
-add_library(zbuf_compare STATIC compare.cpp)
-add_library(zbuf::compare ALIAS zbuf_compare)
-target_link_libraries(zbuf_compare PUBLIC zbuf::core)
-zbuf_set_target_options(zbuf_compare)
-
 # zbuf::conformance: the generated conformance cases. Needs no OpenGL either.
 add_library(zbuf_conformance STATIC conformance_cases.cpp)
 add_library(zbuf::conformance ALIAS zbuf_conformance)
 target_link_libraries(zbuf_conformance PUBLIC zbuf::core)
 zbuf_set_target_options(zbuf_conformance)
+
+# zbuf::compare: the per-pixel, triangle-aware comparison and the golden images. Needs no OpenGL.
+add_library(zbuf_compare STATIC compare.cpp golden.cpp)
+add_library(zbuf::compare ALIAS zbuf_compare)
+target_link_libraries(zbuf_compare PUBLIC zbuf::core zbuf::conformance PRIVATE zbuf::imageio nlohmann_json::nlohmann_json)
+zbuf_set_target_options(zbuf_compare)
+
 
 # zbuf::reference: the OSMesa oracle. Optional: without libosmesa6-dev it is not built and
 # its tests report themselves skipped.

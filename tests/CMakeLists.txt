@@ -37,6 +37,13 @@ endif()
 # Suites against the OpenGL reference: reported skipped, never passed, where OSMesa is absent.
 zbuf_add_suite(test_compare reference/test_compare.cpp LIBS zbuf::compare zbuf::renderer)
 
+zbuf_add_suite(test_golden golden/test_golden.cpp LIBS zbuf::compare zbuf::renderer zbuf::imageio)
+target_compile_definitions(test_golden PRIVATE ZBUF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+if(ZBUF_HAVE_REFERENCE)
+  target_link_libraries(test_golden PRIVATE zbuf::reference)
+  target_compile_definitions(test_golden PRIVATE ZBUF_HAVE_REFERENCE)
+endif()
+
 if(ZBUF_HAVE_REFERENCE)
   zbuf_add_suite(test_reference reference/test_llvmpipe_agreement.cpp LIBS zbuf::renderer zbuf::reference)
   zbuf_add_suite(test_conformance reference/test_conformance.cpp LIBS zbuf::harness)
