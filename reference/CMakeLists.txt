@@ -1,7 +1,7 @@
 # zbuf::conformance: the generated conformance cases. Needs no OpenGL either.
 add_library(zbuf_conformance STATIC conformance_cases.cpp)
 add_library(zbuf::conformance ALIAS zbuf_conformance)
-target_link_libraries(zbuf_conformance PUBLIC zbuf::core)
+target_link_libraries(zbuf_conformance PUBLIC zbuf::core PRIVATE zbuf::assimp)
 zbuf_set_target_options(zbuf_conformance)
 
 # zbuf::compare: the per-pixel, triangle-aware comparison and the golden images. Needs no OpenGL.
@@ -14,7 +14,7 @@ zbuf_set_target_options(zbuf_compare)
 # zbuf::reference: the OSMesa oracle. Optional: without libosmesa6-dev it is not built and
 # its tests report themselves skipped.
 if(ZBUF_BUILD_REFERENCE)
-  pkg_check_modules(OSMesa IMPORTED_TARGET osmesa)
+  pkg_check_modules(OSMesa IMPORTED_TARGET osmesa glu)
 endif()
 if(NOT OSMesa_FOUND)
   message(STATUS "zbuf: OSMesa not found or not wanted; the reference and its tests are skipped")

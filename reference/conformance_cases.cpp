@@ -9,8 +9,10 @@
 #include <random>
 #include <stdexcept>
 
+#include <glm/geometric.hpp>
 #include <glm/matrix.hpp>
 
+#include "renderer/scene/assimp_mesh.h"
 #include "renderer/scene/composer.h"
 #include "renderer/scene/generators.h"
 #include "renderer/scene/triangulate.h"
@@ -44,6 +46,8 @@ ConformanceCase fromView(TriangleSoup soup, const ViewParams& view, const std::o
   const ViewMatrices m = makeViewMatrices(view, camera);
   c.job = RenderJob{view.width, view.height, m.eyeFromWorld, m.clipFromEye, DepthFormat::Z24};
   c.soup = std::move(soup);
+  c.view = view;
+  c.camera = camera;
   return c;
 }
 
@@ -332,6 +336,26 @@ ConformanceCase example(const CaseContext& ctx) {
   return fromView(std::move(soup), v, scene.camera);
 }
 
+// A real mesh from Debian's assimp-testmodels, seen from a camera placed in front of its
+// bounding sphere (three radii away, 40 degrees), turned by ry.
+ConformanceCase assimpModel(const std::string& path, double ry) {
+  if (!std::filesystem::exists(path)) throw std::runtime_error(path + ": missing (is assimp-testmodels installed?)");
+  TriangleSoup soup = triangulate(loadAssimpScene(path));
+  const glm::dvec3 c = (soup.bounds.lo + soup.bounds.hi) * 0.5;
+  const double rho = glm::length(soup.bounds.hi - soup.bounds.lo) * 0.5;
+  Camera cam;
+  cam.position = glm::vec3(c + glm::dvec3(0, 0, 3 * rho));
+  cam.viewDirection = {0, 0, -1};
+  cam.orthoUp = {0, 1, 0};
+  cam.focalDistance = float(3 * rho);
+  cam.verticalFov = float(40 * std::numbers::pi / 180);
+  ViewParams v;
+  v.width = 480, v.height = 360;
+  v = viewForCamera(cam, soup.bounds, v);
+  v.ry = ry;
+  return fromView(std::move(soup), v, cam);
+}
+
 struct Entry {
   CaseInfo info;
   std::function<ConformanceCase(const CaseContext&)> make;
@@ -360,6 +384,8 @@ const std::vector<Entry>& registry() {
       {{"scale/random-100000", "scale", "random:100000:size=0.03 at 1024x768"}, [](auto&) { return randomSoup("random:100000:seed=2:size=0.03", 1024, 768, 10, 20); }},
       {{"scale/sphere", "scale", "sphere:64x32 at 640x480"}, [](auto&) { return randomSoup("sphere:64x32", 640, 480, 30, 20); }},
       {{"scale/example", "scale", "examples/table.sc through examples/table.cam, 640x480"}, [](const CaseContext& ctx) { return example(ctx); }},
+      {{"scale/assimp-wuson", "scale", "assimp-testmodels PLY/Wuson.ply (3732 triangles), 480x360"}, [](auto&) { return assimpModel("/usr/share/assimp/models/PLY/Wuson.ply", 35); }},
+      {{"scale/assimp-spider", "scale", "assimp-testmodels OBJ/spider.obj (1368 triangles), 480x360"}, [](auto&) { return assimpModel("/usr/share/assimp/models/OBJ/spider.obj", -60); }},
   };
   return entries;
 }

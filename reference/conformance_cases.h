@@ -5,12 +5,14 @@
 #pragma once
 
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "renderer/render/render_job.h"
 #include "renderer/scene/triangle_colors.h"
 #include "renderer/scene/triangle_soup.h"
+#include "renderer/view/view.h"
 
 namespace zbuf {
 
@@ -19,6 +21,10 @@ struct ConformanceCase {
   TriangleSoup soup;
   ColorMode colorMode = ColorMode::Random;
   RenderJob job;  // depth format z24; the runner also renders the software side in f32
+  // The sliders the job's matrices came from, for cases built from a view (the others
+  // place triangles in window coordinates with identity matrices).
+  std::optional<ViewParams> view;
+  std::optional<Camera> camera;
 };
 
 struct CaseContext {

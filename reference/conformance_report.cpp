@@ -94,7 +94,8 @@ void writeResultsJson(const ConformResult& r, const std::string& outDir) {
                                {"psnr", std::isfinite(c.psnr) ? c.psnr : -1.0}, {"passed", c.passed},
                                {"verdict", c.verdict}, {"worst", worst},
                                {"fragments_written", o.countsOurs.fragmentsWritten},
-                               {"reference_fragments_written", o.countsReference.fragmentsWritten}});
+                               {"reference_fragments_written", o.countsReference.fragmentsWritten},
+                               {"matrix_difference", o.matrixDifference}});
   }
   writeFile((fs::path(outDir) / "results.json").string(), doc.dump(1) + "\n");
 }
@@ -125,6 +126,7 @@ ConformResult readResultsJson(const std::string& runDir, const std::string& outD
     for (const auto& p : j["worst"]) c.worst.push_back(pixelFromJson(p));
     o.countsOurs.fragmentsWritten = j["fragments_written"];
     o.countsReference.fragmentsWritten = j["reference_fragments_written"];
+    o.matrixDifference = j.value("matrix_difference", -1.0);
     r.outcomes.push_back(std::move(o));
   }
   return r;
@@ -242,7 +244,10 @@ void writeHtmlReport(const ConformResult& r, const std::string& outDir) {
         << "\">" << escape(c.verdict) << "</span></h3>\n<p>" << c.covered << " covered pixels; " << c.edge << " edge, "
         << c.tie << " tie, " << c.missing << " missing, " << c.extra << " extra, " << c.wrong << " wrong, " << c.depth
         << " depth; mean depth error " << fmt(c.meanDepthError) << "; fragments written: zbuf "
-        << o->countsOurs.fragmentsWritten << ".</p>\n";
+        << o->countsOurs.fragmentsWritten << ", " << o->driver << " (occlusion query) "
+        << o->countsReference.fragmentsWritten << "; V and P against OpenGL's matrix stacks: "
+        << (o->matrixDifference < 0 ? std::string("identity matrices (window-space case)")
+                                    : "largest relative difference " + fmt(o->matrixDifference)) << ".</p>\n";
       if (!c.worst.empty()) {
         h << "<table><tr><th>pixel (x, row from top)</th><th>class</th><th>zbuf colour</th><th>triangle</th><th>"
           << o->driver << " colour</th><th>triangle</th><th>zbuf z</th><th>ref z</th><th>edge distance (1/256 px)</th></tr>\n";

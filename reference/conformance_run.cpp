@@ -1,6 +1,8 @@
 // The conformance run. See conformance_run.h.
 #include "reference/conformance_run.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -46,13 +48,25 @@ int renderReferenceCases(ReferenceDriver driver, const std::vector<std::string>&
     try {
       const ConformanceCase c = makeCase(name, o.context);
       const std::vector<std::uint32_t> colors = triangleColors(c.soup, c.colorMode);
-      const RenderResult r = renderReference(c.soup, colors, c.job, driver);
+      ReferenceBackend& gl = osmesaBackend(driver);
+      const RenderResult r = gl.render(c.soup, colors, c.job);
+      double matrixDifference = -1;
+      if (c.view) {
+        const ViewMatrices theirs = gl.matrices(*c.view, c.camera);
+        matrixDifference = 0;
+        for (int col = 0; col < 4; ++col)
+          for (int row = 0; row < 4; ++row)
+            for (const auto& [a, b] : {std::pair{c.job.eyeFromWorld[col][row], theirs.eyeFromWorld[col][row]},
+                                       std::pair{c.job.clipFromEye[col][row], theirs.clipFromEye[col][row]}})
+              matrixDifference = std::max(matrixDifference, std::abs(a - b) / std::max(1.0, std::abs(a)));
+      }
       fs::create_directories(dir);
       const std::string base = (dir / driverName(driver)).string();
       writeRgb8(base + ".png", r.width, r.height, r.rgb);
       writeZ24(base + "-z24.exr", r.width, r.height, r.depthZ24);
       writeRgb8(base + "-depth.png", r.width, r.height, visualizeDepth(r.depth));
-      std::ofstream(base + ".json") << nlohmann::json{{"renderer", r.renderer}, {"counts", countsToJson(r.counts)}}.dump(2);
+      std::ofstream(base + ".json") << nlohmann::json{{"renderer", r.renderer}, {"counts", countsToJson(r.counts)},
+                                                      {"matrix_difference", matrixDifference}}.dump(2);
     } catch (const std::exception& e) {
       std::fprintf(stderr, "zbuf conform: %s with %s: %s\n", name.c_str(), driverName(driver), e.what());
       return 1;
@@ -61,7 +75,8 @@ int renderReferenceCases(ReferenceDriver driver, const std::vector<std::string>&
   return 0;
 }
 
-RenderResult loadReference(const fs::path& dir, ReferenceDriver driver, std::string& renderer, Counts& counts) {
+RenderResult loadReference(const fs::path& dir, ReferenceDriver driver, std::string& renderer, Counts& counts,
+                           double& matrixDifference) {
   const std::string base = (dir / driverName(driver)).string();
   RenderResult r;
   r.rgb = readRgb8(base + ".png", r.width, r.height);
@@ -75,7 +90,17 @@ RenderResult loadReference(const fs::path& dir, ReferenceDriver driver, std::str
   counts.degenerate3d = doc["counts"]["degenerate_3d"];
   counts.outside = doc["counts"]["outside"];
   counts.fragmentsWritten = doc["counts"]["fragments_written"];
+  matrixDifference = doc.value("matrix_difference", -1.0);
   return r;
+}
+
+// Mesa's matrix stack is float32 and glFrustum subtracts far - near in float, so its
+// matrix carries a relative error of about 6e-8 (f + n) / (f - n): 2.3e-5 for d2 = 0.01 at
+// d1 = 5 (measured, depth/tiny-d2). The contract's 1e-6 is scaled by that condition number.
+double matrixTolerance(const ConformanceCase& c) {
+  if (!c.view) return 1e-6;
+  const double n = c.view->d1 - c.view->d2 / 2, f = c.view->d1 + c.view->d2 / 2;
+  return 1e-6 * std::max(1.0, (f + n) / (f - n));
 }
 
 }  // namespace
@@ -180,7 +205,8 @@ ConformResult runConformance(const ConformOptions& options) {
       const fs::path dir = fs::path(o.outDir) / "cases" / entry.c.name;
       std::string renderer;
       Counts refCounts;
-      const RenderResult ref = loadReference(dir, driver, renderer, refCounts);
+      double matrixDifference = -1;
+      const RenderResult ref = loadReference(dir, driver, renderer, refCounts, matrixDifference);
       const CompareGeometry geometry{&entry.c.soup, entry.c.colorMode, entry.c.job};
       for (std::size_t k = 0; k < o.formats.size(); ++k) {
         CaseOutcome out;
@@ -193,11 +219,23 @@ ConformResult runConformance(const ConformOptions& options) {
         out.countsOurs = entry.byFormat[k].counts;
         out.countsReference = refCounts;
         out.folder = "cases/" + entry.c.name;
-        // Counts the reference can see must agree too.
+        out.matrixDifference = matrixDifference;
+        // Counts the reference can see must agree too; with llvmpipe in z24 every depth-test
+        // pass happens in both, so the occlusion query counts the same fragments.
         if (refCounts.outside != out.countsOurs.outside || refCounts.input != out.countsOurs.input) {
           out.comparison.passed = false;
           out.comparison.verdict = "counts differ: outside " + std::to_string(out.countsOurs.outside) + " vs " +
                                    std::to_string(refCounts.outside);
+        } else if (matrixDifference > matrixTolerance(entry.c)) {
+          out.comparison.passed = false;
+          out.comparison.verdict = "the matrix package differs from OpenGL's matrix stacks by " +
+                                   std::to_string(matrixDifference) + " (relative; allowed " +
+                                   std::to_string(matrixTolerance(entry.c)) + ")";
+        } else if (driver == ReferenceDriver::Llvmpipe && o.formats[k] == DepthFormat::Z24 &&
+                   refCounts.fragmentsWritten != out.countsOurs.fragmentsWritten) {
+          out.comparison.passed = false;
+          out.comparison.verdict = "fragments written differ: " + std::to_string(out.countsOurs.fragmentsWritten) +
+                                   " vs the occlusion query's " + std::to_string(refCounts.fragmentsWritten);
         }
         writeRgb8((dir / ("mask-" + out.driver + "-" + out.depthFormat + ".png")).string(), ref.width, ref.height,
                   out.comparison.mask);

@@ -26,6 +26,9 @@ struct CaseOutcome {
   Comparison comparison;
   Counts countsOurs, countsReference;
   std::string folder;  // relative to the run's output folder: the case's pictures
+  // Largest relative difference between the matrix package's V and P and OpenGL's own
+  // (glFrustum, glTranslated, glRotated, gluLookAt read back); -1 for window-space cases.
+  double matrixDifference = -1;
 };
 
 struct ConformOptions {

@@ -4,6 +4,7 @@
 
 #include <GL/osmesa.h>
 #include <GL/gl.h>
+#include <GL/glu.h>
 
 #include <cstdlib>
 #include <cstring>
@@ -19,115 +20,185 @@ const char* driverName(ReferenceDriver d) { return d == ReferenceDriver::Llvmpip
 
 namespace {
 
-struct Context {
-  OSMesaContext ctx = nullptr;
-  ReferenceDriver driver;
-};
+using GenQueries = void (*)(GLsizei, GLuint*);
+using BeginQuery = void (*)(GLenum, GLuint);
+using EndQuery = void (*)(GLenum);
+using GetQueryObjectuiv = void (*)(GLuint, GLenum, GLuint*);
+using DeleteQueries = void (*)(GLsizei, const GLuint*);
+constexpr GLenum kSamplesPassed = 0x8914, kQueryResult = 0x8866;
 
-Context& contextFor(ReferenceDriver driver) {
-  static Context context{nullptr, driver};
-  if (!context.ctx) {
+class OsmesaBackend final : public ReferenceBackend {
+ public:
+  explicit OsmesaBackend(ReferenceDriver driver) : driver_(driver) {
     setenv("GALLIUM_DRIVER", driverName(driver), 1);
-    context.ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, nullptr);
-    if (!context.ctx) throw ReferenceError("OSMesa could not create a context");
-    context.driver = driver;
-  } else if (context.driver != driver) {
-    throw ReferenceError(std::string("this process already renders with ") +
-                         driverName(context.driver) + "; run " + driverName(driver) +
-                         " in a process of its own");
+    ctx_ = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, nullptr);
+    if (!ctx_) throw ReferenceError("OSMesa could not create a context");
   }
-  return context;
-}
+  ~OsmesaBackend() override { OSMesaDestroyContext(ctx_); }
+
+  ReferenceDriver driver() const { return driver_; }
+
+  std::string description() override {
+    makeCurrent(1, 1);
+    return std::string(reinterpret_cast<const char*>(glGetString(GL_RENDERER))) + " | " +
+           reinterpret_cast<const char*>(glGetString(GL_VERSION));
+  }
+
+  ViewMatrices matrices(const ViewParams& p, const std::optional<Camera>& camera, glm::dvec2 shift) override {
+    validate(p);
+    makeCurrent(1, 1);
+    ViewMatrices m;
+    const ViewMatrices ours = makeViewMatrices(p, camera);  // only for the frustum planes
+    const Frustum& f = ours.frustum;
+    m.frustum = f;
+    const double dx = -shift.x * (f.right - f.left) / p.width, dy = -shift.y * (f.top - f.bottom) / p.height;
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    glFrustum(f.left + dx, f.right + dx, f.bottom + dy, f.top + dy, f.zNear, f.zFar);
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+    glTranslated(p.tx, p.ty, p.tz);
+    glTranslated(0, 0, -p.d1);
+    glRotated(p.rz, 0, 0, 1);
+    glRotated(p.ry, 0, 1, 0);
+    glRotated(p.rx, 1, 0, 0);
+    if (camera) {
+      glTranslated(0, 0, camera->focalDistance);
+      const glm::dvec3 eye(camera->position), centre = eye + glm::dvec3(camera->viewDirection), up(camera->orthoUp);
+      gluLookAt(eye.x, eye.y, eye.z, centre.x, centre.y, centre.z, up.x, up.y, up.z);
+    }
+    glGetDoublev(GL_PROJECTION_MATRIX, glm::value_ptr(m.clipFromEye));
+    glGetDoublev(GL_MODELVIEW_MATRIX, glm::value_ptr(m.eyeFromWorld));
+    return m;
+  }
+
+  RenderResult render(const TriangleSoup& soup, std::span<const std::uint32_t> colors, const RenderJob& job) override {
+    makeCurrent(job.width, job.height);
+    RenderResult r;
+    r.width = job.width;
+    r.height = job.height;
+    r.depthFormat = DepthFormat::Z24;
+    r.renderer = description();  // leaves the context current on a 1x1 buffer
+    makeCurrent(job.width, job.height);
+    r.counts.input = soup.input;
+    r.counts.degenerate3d = soup.degenerate3d;
+
+    // Mode discard, on the CPU: OpenGL would clip instead.
+    const glm::mat4 clipFromWorld = clipFromWorldFloat(job.clipFromEye, job.eyeFromWorld);
+    positions_.clear();
+    vertexColors_.clear();
+    for (std::size_t t = 0; t < soup.size(); ++t) {
+      std::uint8_t code = 0;
+      for (int v = 0; v < 3; ++v) code |= outcode(transformToClip(clipFromWorld, soup.positions[3 * t + v]));
+      if (code != 0) {
+        ++r.counts.outside;
+        continue;
+      }
+      for (int v = 0; v < 3; ++v) {
+        const glm::vec3& p = soup.positions[3 * t + v];
+        positions_.insert(positions_.end(), {p.x, p.y, p.z});
+        vertexColors_.insert(vertexColors_.end(),
+                             {std::uint8_t(colors[t] >> 16), std::uint8_t(colors[t] >> 8), std::uint8_t(colors[t])});
+      }
+    }
+
+    glViewport(0, 0, job.width, job.height);
+    glMatrixMode(GL_PROJECTION);
+    glLoadMatrixd(glm::value_ptr(job.clipFromEye));
+    glMatrixMode(GL_MODELVIEW);
+    glLoadMatrixd(glm::value_ptr(job.eyeFromWorld));
+    glShadeModel(GL_FLAT);
+    glDisable(GL_LIGHTING);
+    glDisable(GL_DITHER);
+    glEnable(GL_CULL_FACE);
+    glCullFace(GL_BACK);
+    glFrontFace(GL_CCW);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glDepthRange(0.0, 1.0);
+    glClearColor(0, 0, 0, 0);
+    glClearDepth(1.0);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+
+    const auto genQueries = reinterpret_cast<GenQueries>(OSMesaGetProcAddress("glGenQueries"));
+    const auto beginQuery = reinterpret_cast<BeginQuery>(OSMesaGetProcAddress("glBeginQuery"));
+    const auto endQuery = reinterpret_cast<EndQuery>(OSMesaGetProcAddress("glEndQuery"));
+    const auto getResult = reinterpret_cast<GetQueryObjectuiv>(OSMesaGetProcAddress("glGetQueryObjectuiv"));
+    const auto deleteQueries = reinterpret_cast<DeleteQueries>(OSMesaGetProcAddress("glDeleteQueries"));
+    const bool queries = genQueries && beginQuery && endQuery && getResult && deleteQueries;
+    GLuint query = 0;
+    if (queries) {
+      genQueries(1, &query);
+      beginQuery(kSamplesPassed, query);
+    }
+    glEnableClientState(GL_VERTEX_ARRAY);
+    glEnableClientState(GL_COLOR_ARRAY);
+    glVertexPointer(3, GL_FLOAT, 0, positions_.data());
+    glColorPointer(3, GL_UNSIGNED_BYTE, 0, vertexColors_.data());
+    const GLsizei vertexCount = static_cast<GLsizei>(positions_.size() / 3);
+    if (vertexCount > 0) glDrawArrays(GL_TRIANGLES, 0, vertexCount);
+    glDisableClientState(GL_VERTEX_ARRAY);
+    glDisableClientState(GL_COLOR_ARRAY);
+    if (queries) {
+      endQuery(kSamplesPassed);
+      GLuint passed = 0;
+      getResult(query, kQueryResult, &passed);
+      deleteQueries(1, &query);
+      r.counts.fragmentsWritten = passed;
+    }
+    glFinish();
+
+    // glReadPixels gives the bottom row first; RenderResult holds the top row first.
+    const std::size_t n = std::size_t(job.width) * job.height;
+    std::vector<std::uint8_t> readColor(n * 4);
+    std::vector<GLuint> readDepth(n);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, job.width, job.height, GL_RGBA, GL_UNSIGNED_BYTE, readColor.data());
+    glReadPixels(0, 0, job.width, job.height, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, readDepth.data());
+    r.rgb.resize(n * 3);
+    r.depth.resize(n);
+    r.depthZ24.resize(n);
+    for (int row = 0; row < job.height; ++row) {
+      const std::size_t src = std::size_t(job.height - 1 - row) * job.width, dst = std::size_t(row) * job.width;
+      for (int x = 0; x < job.width; ++x) {
+        for (int c = 0; c < 3; ++c) r.rgb[3 * (dst + x) + c] = readColor[4 * (src + x) + c];
+        const std::uint32_t z24 = readDepth[src + x] >> 8;
+        r.depthZ24[dst + x] = z24;
+        r.depth[dst + x] = static_cast<float>(double(z24) / double(kZ24Max));
+      }
+    }
+    return r;
+  }
+
+ private:
+  void makeCurrent(int w, int h) {
+    const std::size_t need = std::size_t(w) * std::size_t(h) * 4;
+    if (buffer_.size() < need) buffer_.resize(need);
+    if (!OSMesaMakeCurrent(ctx_, buffer_.data(), GL_UNSIGNED_BYTE, w, h))
+      throw ReferenceError("OSMesaMakeCurrent failed for a " + std::to_string(w) + "x" + std::to_string(h) + " canvas");
+  }
+
+  ReferenceDriver driver_;
+  OSMesaContext ctx_ = nullptr;
+  std::vector<std::uint8_t> buffer_;
+  std::vector<float> positions_;
+  std::vector<std::uint8_t> vertexColors_;
+};
 
 }  // namespace
 
-RenderResult renderReference(const TriangleSoup& soup, std::span<const std::uint32_t> colors,
-                             const RenderJob& job, ReferenceDriver driver) {
-  Context& context = contextFor(driver);
-  std::vector<std::uint8_t> rgba(std::size_t(job.width) * job.height * 4);
-  if (!OSMesaMakeCurrent(context.ctx, rgba.data(), GL_UNSIGNED_BYTE, job.width, job.height))
-    throw ReferenceError("OSMesaMakeCurrent failed for a " + std::to_string(job.width) + "x" +
-                         std::to_string(job.height) + " canvas");
+ReferenceBackend& osmesaBackend(ReferenceDriver driver) {
+  static std::unique_ptr<OsmesaBackend> backend;
+  if (!backend) backend = std::make_unique<OsmesaBackend>(driver);
+  if (backend->driver() != driver)
+    throw ReferenceError(std::string("this process already renders with ") + driverName(backend->driver()) + "; run " +
+                         driverName(driver) + " in a process of its own");
+  return *backend;
+}
 
-  RenderResult r;
-  r.width = job.width;
-  r.height = job.height;
-  r.depthFormat = DepthFormat::Z24;
-  r.renderer = std::string(reinterpret_cast<const char*>(glGetString(GL_RENDERER))) + " | " +
-               reinterpret_cast<const char*>(glGetString(GL_VERSION));
-  r.counts.input = soup.input;
-  r.counts.degenerate3d = soup.degenerate3d;
-
-  // Mode discard, on the CPU: OpenGL would clip instead.
-  const glm::mat4 clipFromWorld = clipFromWorldFloat(job.clipFromEye, job.eyeFromWorld);
-  std::vector<float> positions;
-  std::vector<std::uint8_t> vertexColors;
-  positions.reserve(soup.positions.size() * 3);
-  vertexColors.reserve(soup.positions.size() * 3);
-  for (std::size_t t = 0; t < soup.size(); ++t) {
-    std::uint8_t code = 0;
-    for (int v = 0; v < 3; ++v) code |= outcode(transformToClip(clipFromWorld, soup.positions[3 * t + v]));
-    if (code != 0) {
-      ++r.counts.outside;
-      continue;
-    }
-    for (int v = 0; v < 3; ++v) {
-      const glm::vec3& p = soup.positions[3 * t + v];
-      positions.insert(positions.end(), {p.x, p.y, p.z});
-      vertexColors.insert(vertexColors.end(), {std::uint8_t(colors[t] >> 16),
-                                               std::uint8_t(colors[t] >> 8),
-                                               std::uint8_t(colors[t])});
-    }
-  }
-
-  glViewport(0, 0, job.width, job.height);
-  glMatrixMode(GL_PROJECTION);
-  glLoadMatrixd(glm::value_ptr(job.clipFromEye));
-  glMatrixMode(GL_MODELVIEW);
-  glLoadMatrixd(glm::value_ptr(job.eyeFromWorld));
-  glShadeModel(GL_FLAT);
-  glDisable(GL_LIGHTING);
-  glDisable(GL_DITHER);
-  glEnable(GL_CULL_FACE);
-  glCullFace(GL_BACK);
-  glFrontFace(GL_CCW);
-  glEnable(GL_DEPTH_TEST);
-  glDepthFunc(GL_LESS);
-  glDepthRange(0.0, 1.0);
-  glClearColor(0, 0, 0, 0);
-  glClearDepth(1.0);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-
-  glEnableClientState(GL_VERTEX_ARRAY);
-  glEnableClientState(GL_COLOR_ARRAY);
-  glVertexPointer(3, GL_FLOAT, 0, positions.data());
-  glColorPointer(3, GL_UNSIGNED_BYTE, 0, vertexColors.data());
-  const GLsizei vertexCount = static_cast<GLsizei>(positions.size() / 3);
-  if (vertexCount > 0) glDrawArrays(GL_TRIANGLES, 0, vertexCount);
-  glDisableClientState(GL_VERTEX_ARRAY);
-  glDisableClientState(GL_COLOR_ARRAY);
-  glFinish();
-
-  // glReadPixels gives the bottom row first; RenderResult holds the top row first.
-  std::vector<std::uint8_t> readColor(rgba.size());
-  std::vector<GLuint> readDepth(std::size_t(job.width) * job.height);
-  glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadPixels(0, 0, job.width, job.height, GL_RGBA, GL_UNSIGNED_BYTE, readColor.data());
-  glReadPixels(0, 0, job.width, job.height, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, readDepth.data());
-  const std::size_t n = std::size_t(job.width) * job.height;
-  r.rgb.resize(n * 3);
-  r.depth.resize(n);
-  r.depthZ24.resize(n);
-  for (int row = 0; row < job.height; ++row) {
-    const std::size_t src = std::size_t(job.height - 1 - row) * job.width, dst = std::size_t(row) * job.width;
-    for (int x = 0; x < job.width; ++x) {
-      for (int c = 0; c < 3; ++c) r.rgb[3 * (dst + x) + c] = readColor[4 * (src + x) + c];
-      const std::uint32_t z24 = readDepth[src + x] >> 8;
-      r.depthZ24[dst + x] = z24;
-      r.depth[dst + x] = static_cast<float>(double(z24) / double(kZ24Max));
-    }
-  }
-  return r;
+RenderResult renderReference(const TriangleSoup& soup, std::span<const std::uint32_t> colors, const RenderJob& job,
+                             ReferenceDriver driver) {
+  return osmesaBackend(driver).render(soup, colors, job);
 }
 
 }  // namespace zbuf

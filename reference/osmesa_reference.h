@@ -3,14 +3,23 @@
 // RenderResult the software renderer gives. It never includes the software rasterizer; it
 // shares with it only the contract's own pieces (the scene, the colours, the float32
 // vertex transform and the frustum rule that it applies on the CPU in mode discard).
+//
+// OSMesa is deprecated upstream (removed in Mesa 25.1), so everything goes through the
+// small ReferenceBackend interface: an EGL surfaceless (pbuffer) backend can take its place
+// without touching a caller.
 #pragma once
 
+#include <memory>
+#include <optional>
 #include <span>
 #include <stdexcept>
 #include <string>
 
+#include <glm/vec2.hpp>
+
 #include "renderer/render/render_job.h"
 #include "renderer/scene/triangle_soup.h"
+#include "renderer/view/view.h"
 
 namespace zbuf {
 
@@ -22,8 +31,26 @@ enum class ReferenceDriver { Llvmpipe, Softpipe };
 
 const char* driverName(ReferenceDriver driver);  // "llvmpipe", "softpipe"
 
+class ReferenceBackend {
+ public:
+  virtual ~ReferenceBackend() = default;
+  // Counts: input, degenerate_3d and outside (the CPU's), and fragments_written (an
+  // occlusion query, GL_SAMPLES_PASSED); OpenGL does not report the others, left at 0.
+  virtual RenderResult render(const TriangleSoup& soup, std::span<const std::uint32_t> colors,
+                              const RenderJob& job) = 0;
+  // The view's matrices built on OpenGL's own stacks (glFrustum, glTranslated, glRotated,
+  // gluLookAt) and read back: a second path to check the matrix package against.
+  virtual ViewMatrices matrices(const ViewParams& params, const std::optional<Camera>& camera,
+                                glm::dvec2 pixelShift = {0, 0}) = 0;
+  // The GL renderer and version strings, e.g. "llvmpipe (LLVM 15.0.6, 256 bits) | 4.5 ... Mesa 22.3.6".
+  virtual std::string description() = 0;
+};
+
 // The gallium driver is chosen once per process, when the first context is made
 // (GALLIUM_DRIVER); asking for another one later in the same process throws ReferenceError.
+ReferenceBackend& osmesaBackend(ReferenceDriver driver);
+
+// osmesaBackend(driver).render(...), for callers that need nothing else.
 RenderResult renderReference(const TriangleSoup& soup, std::span<const std::uint32_t> colors,
                              const RenderJob& job, ReferenceDriver driver);
 

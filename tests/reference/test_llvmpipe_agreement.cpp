@@ -72,3 +72,54 @@ TEST_CASE("closed meshes match llvmpipe exactly, shared edges included", "[refer
     CHECK(d.depth == 0);
   }
 }
+
+TEST_CASE("the matrix package agrees with OpenGL's own matrix stacks", "[reference][matrices]") {
+  ReferenceBackend& gl = osmesaBackend(ReferenceDriver::Llvmpipe);
+  Camera cam;
+  cam.position = {-64.0f, -0.2f, 47.6f};
+  cam.viewDirection = {0.71f, -0.15f, -0.69f};
+  cam.orthoUp = {0.137f, 0.988f, -0.076f};
+  cam.focalDistance = 83.8f;
+  struct Case {
+    ViewParams view;
+    std::optional<Camera> camera;
+    glm::dvec2 shift;
+  };
+  std::vector<Case> cases;
+  ViewParams v;
+  cases.push_back({v, std::nullopt, {0, 0}});
+  v.rx = 12, v.ry = -70, v.rz = 200, v.tx = 0.5, v.ty = -1, v.tz = 2, v.width = 640, v.height = 200;
+  cases.push_back({v, std::nullopt, {0.25, -0.375}});
+  v.d1 = 1000, v.d2 = 10, v.fov = 0.5;
+  cases.push_back({v, std::nullopt, {0, 0}});
+  ViewParams c;
+  c.d1 = 83.8, c.d2 = 150, c.fov = 45, c.ry = 15;
+  cases.push_back({c, cam, {-0.5, 0.5}});
+  for (const Case& k : cases) {
+    CAPTURE(k.view.d1, k.view.rx, k.camera.has_value());
+    const ViewMatrices ours = makeViewMatrices(k.view, k.camera, k.shift);
+    const ViewMatrices theirs = gl.matrices(k.view, k.camera, k.shift);
+    // Mesa keeps its matrices in float: compare with a relative tolerance (contract section 8).
+    for (int col = 0; col < 4; ++col)
+      for (int row = 0; row < 4; ++row) {
+        CAPTURE(col, row);
+        CHECK(std::abs(ours.eyeFromWorld[col][row] - theirs.eyeFromWorld[col][row]) <=
+              1e-6 * std::max(1.0, std::abs(ours.eyeFromWorld[col][row])));
+        CHECK(std::abs(ours.clipFromEye[col][row] - theirs.clipFromEye[col][row]) <=
+              1e-6 * std::max(1.0, std::abs(ours.clipFromEye[col][row])));
+      }
+  }
+}
+
+TEST_CASE("the reference records its renderer and counts the fragments it writes", "[reference][llvmpipe]") {
+  const TriangleSoup soup = triangulate(generateScene("random:2000:seed=9"));
+  const std::vector<std::uint32_t> colors = triangleColors(soup, ColorMode::Random);
+  ViewParams view;
+  const ViewMatrices m = makeViewMatrices(view, std::nullopt);
+  const RenderJob job{view.width, view.height, m.eyeFromWorld, m.clipFromEye, DepthFormat::Z24};
+  const RenderResult gl = renderReference(soup, colors, job, ReferenceDriver::Llvmpipe);
+  CHECK(gl.renderer.find("llvmpipe") != std::string::npos);
+  CHECK(gl.renderer.find("Mesa 22") != std::string::npos);
+  CHECK(gl.counts.fragmentsWritten == renderSoftware(soup, colors, job).counts.fragmentsWritten);
+  CHECK_THROWS_AS(renderReference(soup, colors, job, ReferenceDriver::Softpipe), ReferenceError);
+}
