@@ -1,6 +1,8 @@
 // `zbuf reference`, `zbuf compare` and `zbuf conform`. See conformance_commands.h.
 #include "cli/conformance_commands.h"
 
+#include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -35,18 +37,28 @@ ReferenceDriver parseDriver(const std::string& name) {
 struct ReferenceOptions {
   ViewOptions view;
   std::string driver = "llvmpipe", output, depthPath, depthVisPath, jsonPath;
+  int repeat = 1;
 };
 
 int reference(const ReferenceOptions& o) {
   const ReferenceDriver driver = parseDriver(o.driver);
   PreparedRender p = prepare(o.view);
   p.job.depthFormat = DepthFormat::Z24;  // OSMesa's depth buffer is 24-bit
-  const RenderResult r = renderReference(p.soup, p.colors, p.job, driver);
+  if (o.repeat < 1) throw UsageError("--repeat: expected a count of at least 1");
+  for (RenderJob& pass : p.passes) pass.depthFormat = DepthFormat::Z24;
+  // Timed like the software renderer's redraw: submission, glFinish and read-back included.
+  std::vector<double> ms;
+  RenderResult r;
+  for (int i = 0; i < o.repeat; ++i) {
+    const auto t0 = std::chrono::steady_clock::now();
+    r = renderReference(p.soup, p.colors, p.passes, driver);
+    ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+  }
   if (!o.output.empty()) writeRgb8(o.output, r.width, r.height, r.rgb);
   if (!o.depthPath.empty()) writeDepth(o.depthPath, r.width, r.height, r.depth);
   if (!o.depthVisPath.empty()) writeRgb8(o.depthVisPath, r.width, r.height, visualizeDepth(r.depth));
   if (!o.jsonPath.empty()) {
-    nlohmann::json doc = renderJson(p, o.view.scene, r.counts, r.renderer, {});
+    nlohmann::json doc = renderJson(p, o.view.scene, r.counts, r.renderer, ms, r.passCounts);
     // What OpenGL does not report is left out rather than guessed.
     doc["counts"] = {{"input", r.counts.input}, {"degenerate_3d", r.counts.degenerate3d},
                      {"outside", r.counts.outside}, {"fragments_written", r.counts.fragmentsWritten}};
@@ -56,6 +68,9 @@ int reference(const ReferenceOptions& o) {
   std::printf("%s: %llu triangles, %llu outside (discarded on the CPU), %llu fragments written\n", r.renderer.c_str(),
               (unsigned long long)r.counts.input, (unsigned long long)r.counts.outside,
               (unsigned long long)r.counts.fragmentsWritten);
+  std::printf("redraw: %.3f ms median, %.3f ms min over %d redraw%s (%dx%d, %d sample%s; glFinish and read-back "
+              "included)\n", median(ms), *std::min_element(ms.begin(), ms.end()), o.repeat, o.repeat == 1 ? "" : "s",
+              p.job.width, p.job.height, p.samples, p.samples == 1 ? "" : "s");
   return 0;
 }
 
@@ -217,6 +232,7 @@ void addReferenceCommand(CLI::App& app, int& exitCode) {
   cmd->add_option("--depth", o->depthPath, "Depth image to write (float window z from the 24-bit buffer)");
   cmd->add_option("--depth-vis", o->depthVisPath, "Depth visualization to write");
   cmd->add_option("--json", o->jsonPath, "Result to write as JSON");
+  cmd->add_option("--repeat", o->repeat, "Render N times and report the median and minimum time")->capture_default_str();
   cmd->callback([o, &exitCode] { exitCode = reference(*o); });
 }
 

@@ -5,6 +5,8 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "renderer/view/sample_offsets.h"
+
 namespace zbuf::cli {
 namespace {
 
@@ -37,7 +39,7 @@ nlohmann::json countsJson(const Counts& c) {
 
 nlohmann::json renderJson(const PreparedRender& p, const std::string& sceneName,
                           const Counts& counts, const std::string& renderer,
-                          const std::vector<double>& redrawMs) {
+                          const std::vector<double>& redrawMs, const std::vector<Counts>& passCounts) {
   const ViewParams& v = p.view;
   nlohmann::json doc;
   doc["renderer"] = renderer;
@@ -55,7 +57,14 @@ nlohmann::json renderJson(const PreparedRender& p, const std::string& sceneName,
   doc["modelview"] = columnMajor(p.job.eyeFromWorld);
   doc["projection"] = columnMajor(p.job.clipFromEye);
   doc["counts"] = countsJson(counts);
+  doc["samples"] = p.samples;
+  doc["sample_offsets"] = nlohmann::json::array();
+  for (const glm::dvec2& o : sampleOffsets(p.samples)) doc["sample_offsets"].push_back({o.x, o.y});
   doc["degenerate_polygons"] = p.soup.degeneratePolygons;
+  if (passCounts.size() > 1) {
+    doc["pass_counts"] = nlohmann::json::array();
+    for (const Counts& c : passCounts) doc["pass_counts"].push_back(countsJson(c));
+  }
   if (!redrawMs.empty()) {
     doc["redraw_ms"] = {{"median", median(redrawMs)},
                         {"min", *std::min_element(redrawMs.begin(), redrawMs.end())},

@@ -1,5 +1,6 @@
-// The --json document of a render: size, view parameters, the modelview and projection
-// (column-major, 16 numbers each), the counts and the redraw times. Shared by every
+// The --json document of a render: size, view parameters, the modelview and the unshifted
+// projection (column-major, 16 numbers each), the counts (summed, and per sample pass), the
+// sample offsets and the redraw times. Shared by every
 // subcommand that renders, so their results read the same.
 #pragma once
 
@@ -16,7 +17,7 @@ namespace zbuf::cli {
 nlohmann::json countsJson(const Counts& counts);
 nlohmann::json renderJson(const PreparedRender& prepared, const std::string& sceneName,
                           const Counts& counts, const std::string& renderer,
-                          const std::vector<double>& redrawMs);
+                          const std::vector<double>& redrawMs, const std::vector<Counts>& passCounts = {});
 
 // Writes the document, or throws std::runtime_error naming the file.
 void writeJson(const std::string& path, const nlohmann::json& doc);

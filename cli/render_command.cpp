@@ -4,11 +4,13 @@
 
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 
 #include "cli/json_result.h"
 #include "cli/view_options.h"
 #include "renderer/framebuffer/depth_visualization.h"
+#include "renderer/framebuffer/sample_accumulator.h"
 #include "renderer/io/image_io.h"
 #include "renderer/render/software_renderer.h"
 
@@ -17,7 +19,7 @@ namespace {
 
 struct RenderOptions {
   ViewOptions view;
-  std::string output, depthPath, depthVisPath, jsonPath;
+  std::string output, depthPath, depthVisPath, jsonPath, progressiveDir;
   int repeat = 1;
   bool quiet = false;
 };
@@ -41,26 +43,44 @@ int run(const RenderOptions& o) {
   ms.reserve(o.repeat);
   for (int i = 0; i < o.repeat; ++i) {
     const auto t0 = std::chrono::steady_clock::now();
-    renderer.redraw(p.soup, p.colors, p.job);
+    renderer.redraw(p.soup, p.colors, p.passes);
     const auto t1 = std::chrono::steady_clock::now();
     ms.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
+  }
+  if (!o.progressiveDir.empty()) {
+    // Not timed: one image per pass count, the average of the first k passes.
+    std::filesystem::create_directories(o.progressiveDir);
+    SampleAccumulator soFar;
+    soFar.reset(p.job.width, p.job.height);
+    renderer.redraw(p.soup, p.colors, p.passes, [&](int k, const RenderResult& pass) {
+      soFar.add(pass.rgb, pass.depth);
+      std::vector<std::uint8_t> rgb;
+      std::vector<float> depth;
+      soFar.resolve(rgb, depth);
+      char name[32];
+      std::snprintf(name, sizeof name, "pass-%03d.png", k);
+      writeRgb8((std::filesystem::path(o.progressiveDir) / name).string(), p.job.width, p.job.height, rgb);
+    });
   }
   const Counts& counts = renderer.counts();
   const int w = p.job.width, h = p.job.height;
   if (!o.output.empty()) writeRgb8(o.output, w, h, renderer.rgb());
   if (!o.depthPath.empty() || !o.depthVisPath.empty()) {
-    const std::vector<float> depth = renderer.framebuffer().depthAsFloat();
+    const std::vector<float> depth = renderer.depth();
     if (!o.depthPath.empty()) writeDepth(o.depthPath, w, h, depth);
     if (!o.depthVisPath.empty()) writeRgb8(o.depthVisPath, w, h, visualizeDepth(depth));
   }
-  if (!o.jsonPath.empty()) writeJson(o.jsonPath, renderJson(p, o.view.scene, counts, "zbuf", ms));
+  if (!o.jsonPath.empty())
+    writeJson(o.jsonPath, renderJson(p, o.view.scene, counts, "zbuf", ms, renderer.passCounts()));
   if (!o.quiet) {
+    if (p.samples > 1) std::printf("counts summed over %d sample passes:\n", p.samples);
     printCounts(counts);
     if (p.soup.degeneratePolygons)
       std::printf("polygons with fewer than 3 vertices: %llu\n",
                   (unsigned long long)p.soup.degeneratePolygons);
-    std::printf("redraw: %.3f ms median, %.3f ms min over %d redraw%s (%dx%d)\n", median(ms),
-                *std::min_element(ms.begin(), ms.end()), o.repeat, o.repeat == 1 ? "" : "s", w, h);
+    std::printf("redraw: %.3f ms median, %.3f ms min over %d redraw%s (%dx%d, %d sample%s)\n", median(ms),
+                *std::min_element(ms.begin(), ms.end()), o.repeat, o.repeat == 1 ? "" : "s", w, h, p.samples,
+                p.samples == 1 ? "" : "s");
   }
   return 0;
 }
@@ -77,6 +97,8 @@ void addRenderCommand(CLI::App& app, int& exitCode) {
   cmd->add_option("--json", options->jsonPath, "Render result to write as JSON");
   cmd->add_option("--repeat", options->repeat, "Redraw N times and report the median and minimum time")
       ->capture_default_str();
+  cmd->add_option("--progressive", options->progressiveDir,
+                  "Also write the image after each sample pass, DIR/pass-001.png ... (the average so far)");
   cmd->add_flag("-q,--quiet", options->quiet, "Print nothing on success");
   cmd->callback([options, &exitCode] { exitCode = run(*options); });
 }

@@ -6,6 +6,7 @@
 #include "renderer/scene/assimp_mesh.h"
 #include "renderer/scene/load_scene.h"
 #include "renderer/scene/triangulate.h"
+#include "renderer/view/sample_offsets.h"
 
 namespace zbuf::cli {
 
@@ -50,6 +51,9 @@ void ViewOptions::addTo(CLI::App& app) {
   app.add_option("--colors", colors, "Triangle colours: random, id or material")->capture_default_str();
   app.add_option("--depth-format", depthFormat, "Depth buffer: z24 (24-bit integers) or f32")
       ->capture_default_str();
+  app.add_option("--samples", samples, "Samples per pixel, 1 to 256: shifted passes, box-filtered (Red Book jitter "
+                                      "tables for 2, 3, 4, 8, 15, 24, 66)")
+      ->capture_default_str();
   app.add_option("--sphere-res", sphereRes, "Sphere tessellation SLICESxSTACKS")->capture_default_str();
   app.add_option("--binary-layout", binaryLayout,
                  "Byte order and long size of binary Composer files older than 2.1 (be32, le32, be64, le64)")
@@ -90,6 +94,10 @@ PreparedRender prepare(const ViewOptions& o) {
   p.view = v;
   p.matrices = makeViewMatrices(v, p.camera);  // validates
   p.job = RenderJob{w, h, p.matrices.eyeFromWorld, p.matrices.clipFromEye, *format};
+  if (o.samples < 1 || o.samples > kMaxSamples)
+    throw UsageError("--samples: expected 1 to " + std::to_string(kMaxSamples) + ", found " + std::to_string(o.samples));
+  p.samples = o.samples;
+  p.passes = samplePasses(v, p.camera, o.samples, *format);
   return p;
 }
 

@@ -27,6 +27,7 @@ struct ViewOptions {
   std::string depthFormat = "z24";
   std::string sphereRes = "32x16";
   std::string binaryLayout = "be32";
+  int samples = 1;
 
   void addTo(CLI::App& app);
 };
@@ -46,8 +47,10 @@ struct PreparedRender {
   ColorMode colorMode;
   ViewParams view;
   std::optional<Camera> camera;
-  ViewMatrices matrices;
-  RenderJob job;
+  ViewMatrices matrices;     // the unshifted view
+  RenderJob job;             // the unshifted job
+  int samples = 1;
+  std::vector<RenderJob> passes;  // one per sample pass (just `job` for one sample)
 };
 
 // Throws UsageError for a bad option value, SceneError for a bad scene, ViewError for a

@@ -356,13 +356,35 @@ ConformanceCase assimpModel(const std::string& path, double ry) {
   return fromView(std::move(soup), v, cam);
 }
 
+ConformanceCase supersampled(int samples, int width, int height) {
+  ViewParams v;
+  v.width = width, v.height = height, v.rx = 25, v.ry = -15;
+  ConformanceCase c = fromView(triangulate(generateScene("random:1500:seed=51:size=0.2")), v);
+  c.samples = samples;
+  c.passes = samplePasses(v, std::nullopt, samples, DepthFormat::Z24);
+  return c;
+}
+
 struct Entry {
   CaseInfo info;
   std::function<ConformanceCase(const CaseContext&)> make;
 };
 
+std::vector<Entry> supersamplingEntries() {
+  std::vector<Entry> out;
+  for (const int n : {2, 4, 8, 15, 66})
+    for (const auto& [w, h] : {std::pair{160, 120}, std::pair{320, 240}}) {
+      const std::string size = std::to_string(w) + "x" + std::to_string(h);
+      out.push_back({{"supersampling/" + std::to_string(n) + "-samples-" + size, "supersampling",
+                      std::to_string(n) + " jittered passes (Red Book table), random:1500:size=0.2, " + size},
+                     [n, w, h](const CaseContext&) { return supersampled(n, w, h); }});
+    }
+  return out;
+}
+
 const std::vector<Entry>& registry() {
-  static const std::vector<Entry> entries = {
+  static const std::vector<Entry> entries = [] {
+    std::vector<Entry> all = {
       {{"fill/tiny-edge-pairs", "fill", "pairs of sub-pixel triangles sharing an edge through a pixel centre, 8 compass and random directions, 160x120"}, [](auto&) { return tinyEdgePairs(); }},
       {{"fill/vertex-fans", "fill", "fans of 5-10 triangles around vertices on pixel centres, 200x150"}, [](auto&) { return vertexFans(); }},
       {{"fill/jittered-grid", "fill", "a closed grid with vertices on the half-pixel lattice, 320x240"}, [](auto&) { return jitteredGrid(320, 240, 24, 13); }},
@@ -386,7 +408,10 @@ const std::vector<Entry>& registry() {
       {{"scale/example", "scale", "examples/table.sc through examples/table.cam, 640x480"}, [](const CaseContext& ctx) { return example(ctx); }},
       {{"scale/assimp-wuson", "scale", "assimp-testmodels PLY/Wuson.ply (3732 triangles), 480x360"}, [](auto&) { return assimpModel("/usr/share/assimp/models/PLY/Wuson.ply", 35); }},
       {{"scale/assimp-spider", "scale", "assimp-testmodels OBJ/spider.obj (1368 triangles), 480x360"}, [](auto&) { return assimpModel("/usr/share/assimp/models/OBJ/spider.obj", -60); }},
-  };
+    };
+    for (Entry& e : supersamplingEntries()) all.push_back(std::move(e));
+    return all;
+  }();
   return entries;
 }
 

@@ -25,6 +25,10 @@ struct ConformanceCase {
   // place triangles in window coordinates with identity matrices).
   std::optional<ViewParams> view;
   std::optional<Camera> camera;
+  // Supersampling (contract section 6): the sample passes, each job under its shifted
+  // projection; empty for one sample.
+  int samples = 1;
+  std::vector<RenderJob> passes;
 };
 
 struct CaseContext {

@@ -49,7 +49,15 @@ int renderReferenceCases(ReferenceDriver driver, const std::vector<std::string>&
       const ConformanceCase c = makeCase(name, o.context);
       const std::vector<std::uint32_t> colors = triangleColors(c.soup, c.colorMode);
       ReferenceBackend& gl = osmesaBackend(driver);
-      const RenderResult r = gl.render(c.soup, colors, c.job);
+      fs::create_directories(dir);
+      const std::string base = (dir / driverName(driver)).string();
+      const RenderResult r = c.samples > 1
+          ? gl.render(c.soup, colors, c.passes, [&](int k, const RenderResult& pass) {
+              const std::string p = base + "-pass-" + std::to_string(k);
+              writeRgb8(p + ".png", pass.width, pass.height, pass.rgb);
+              writeZ24(p + "-z24.exr", pass.width, pass.height, pass.depthZ24);
+            })
+          : gl.render(c.soup, colors, c.job);
       double matrixDifference = -1;
       if (c.view) {
         const ViewMatrices theirs = gl.matrices(*c.view, c.camera);
@@ -60,10 +68,9 @@ int renderReferenceCases(ReferenceDriver driver, const std::vector<std::string>&
                                        std::pair{c.job.clipFromEye[col][row], theirs.clipFromEye[col][row]}})
               matrixDifference = std::max(matrixDifference, std::abs(a - b) / std::max(1.0, std::abs(a)));
       }
-      fs::create_directories(dir);
-      const std::string base = (dir / driverName(driver)).string();
       writeRgb8(base + ".png", r.width, r.height, r.rgb);
-      writeZ24(base + "-z24.exr", r.width, r.height, r.depthZ24);
+      if (c.samples > 1) writeDepth(base + "-depth.exr", r.width, r.height, r.depth);  // the mean over passes
+      else writeZ24(base + "-z24.exr", r.width, r.height, r.depthZ24);
       writeRgb8(base + "-depth.png", r.width, r.height, visualizeDepth(r.depth));
       std::ofstream(base + ".json") << nlohmann::json{{"renderer", r.renderer}, {"counts", countsToJson(r.counts)},
                                                       {"matrix_difference", matrixDifference}}.dump(2);
@@ -75,14 +82,27 @@ int renderReferenceCases(ReferenceDriver driver, const std::vector<std::string>&
   return 0;
 }
 
-RenderResult loadReference(const fs::path& dir, ReferenceDriver driver, std::string& renderer, Counts& counts,
-                           double& matrixDifference) {
-  const std::string base = (dir / driverName(driver)).string();
+// One pass's pictures, or one sample's: base + ".png" and base + "-z24.exr".
+RenderResult loadPictures(const std::string& base) {
   RenderResult r;
   r.rgb = readRgb8(base + ".png", r.width, r.height);
   r.depthZ24 = readZ24(base + "-z24.exr");
   r.depth.resize(r.depthZ24.size());
   for (std::size_t i = 0; i < r.depth.size(); ++i) r.depth[i] = float(double(r.depthZ24[i]) / double(kZ24Max));
+  return r;
+}
+
+RenderResult loadReference(const fs::path& dir, ReferenceDriver driver, int samples, std::string& renderer,
+                           Counts& counts, double& matrixDifference) {
+  const std::string base = (dir / driverName(driver)).string();
+  RenderResult r;
+  if (samples > 1) {
+    r.rgb = readRgb8(base + ".png", r.width, r.height);
+    const Image d = readImage(base + "-depth.exr");
+    r.depth.assign(d.pixels.begin(), d.pixels.end());
+  } else {
+    r = loadPictures(base);
+  }
   std::ifstream in(base + ".json");
   const nlohmann::json doc = nlohmann::json::parse(in);
   renderer = doc["renderer"].get<std::string>();
@@ -101,6 +121,37 @@ double matrixTolerance(const ConformanceCase& c) {
   if (!c.view) return 1e-6;
   const double n = c.view->d1 - c.view->d2 / 2, f = c.view->d1 + c.view->d2 / 2;
   return 1e-6 * std::max(1.0, (f + n) / (f - n));
+}
+
+// Class counts summed over the sample passes; the worst pixels of the passes, real errors
+// first; passed only if every pass passed.
+Comparison aggregate(const std::vector<Comparison>& passes) {
+  Comparison sum = passes.front();
+  sum.worst.clear();
+  sum.pixels = sum.covered = sum.matching = sum.edge = sum.tie = sum.missing = sum.extra = sum.wrong = sum.depth = 0;
+  sum.failingPixels = 0;
+  double meanSum = 0;
+  for (std::size_t k = 0; k < passes.size(); ++k) {
+    const Comparison& c = passes[k];
+    sum.pixels += c.pixels, sum.covered += c.covered, sum.matching += c.matching, sum.edge += c.edge;
+    sum.tie += c.tie, sum.missing += c.missing, sum.extra += c.extra, sum.wrong += c.wrong, sum.depth += c.depth;
+    sum.failingPixels += c.failingPixels;
+    sum.maxDepthError = std::max(sum.maxDepthError, c.maxDepthError);
+    sum.maxChannelDifference = std::max(sum.maxChannelDifference, c.maxChannelDifference);
+    sum.psnr = std::min(sum.psnr, c.psnr);
+    meanSum += c.meanDepthError;
+    for (const PixelReport& p : c.worst)
+      if (sum.worst.size() < 20 && (isRealError(p.kind) || k == 0)) sum.worst.push_back(p);
+    if (!c.passed && sum.passed) {
+      sum.passed = false;
+      sum.verdict = "pass " + std::to_string(k + 1) + ": " + c.verdict;
+    }
+  }
+  sum.meanDepthError = meanSum / double(passes.size());
+  if (sum.passed)
+    sum.verdict = "pass: " + std::to_string(sum.realErrors()) + " real errors, " + std::to_string(sum.edge) +
+                  " edge, " + std::to_string(sum.tie) + " tie over " + std::to_string(passes.size()) + " passes";
+  return sum;
 }
 
 }  // namespace
@@ -168,21 +219,33 @@ ConformResult runConformance(const ConformOptions& options) {
   }
   struct Ours {
     ConformanceCase c;
-    std::vector<RenderResult> byFormat;
+    std::vector<RenderResult> byFormat;                  // the final picture per depth format
+    std::vector<std::vector<RenderResult>> passesByFormat;  // each sample pass, when several
   };
   std::vector<Ours> ours;
   std::size_t done = 0;
   const std::size_t total = names.size() * (1 + o.drivers.size());
   for (const std::string& name : names) {
     if (o.progress) o.progress(done, total, "zbuf " + name);
-    Ours entry{makeCase(name, o.context), {}};
+    Ours entry{makeCase(name, o.context), {}, {}};
     const std::vector<std::uint32_t> colors = triangleColors(entry.c.soup, entry.c.colorMode);
     const fs::path dir = fs::path(o.outDir) / "cases" / name;
     fs::create_directories(dir);
     for (DepthFormat f : o.formats) {
       RenderJob job = entry.c.job;
       job.depthFormat = f;
-      RenderResult r = renderSoftware(entry.c.soup, colors, job);
+      RenderResult r;
+      if (entry.c.samples > 1) {
+        std::vector<RenderJob> passes = entry.c.passes;
+        for (RenderJob& p : passes) p.depthFormat = f;
+        std::vector<RenderResult> perPass;
+        SoftwareRenderer renderer;
+        renderer.redraw(entry.c.soup, colors, passes, [&](int, const RenderResult& pass) { perPass.push_back(pass); });
+        r = renderer.result();
+        entry.passesByFormat.push_back(std::move(perPass));
+      } else {
+        r = renderSoftware(entry.c.soup, colors, job);
+      }
       const std::string base = (dir / ("zbuf-" + std::string(toString(f)))).string();
       writeRgb8(base + ".png", r.width, r.height, r.rgb);
       writeRgb8(base + "-depth.png", r.width, r.height, visualizeDepth(r.depth));
@@ -206,7 +269,10 @@ ConformResult runConformance(const ConformOptions& options) {
       std::string renderer;
       Counts refCounts;
       double matrixDifference = -1;
-      const RenderResult ref = loadReference(dir, driver, renderer, refCounts, matrixDifference);
+      const RenderResult ref = loadReference(dir, driver, entry.c.samples, renderer, refCounts, matrixDifference);
+      std::vector<RenderResult> refPasses;
+      for (int k = 1; k <= entry.c.samples && entry.c.samples > 1; ++k)
+        refPasses.push_back(loadPictures((dir / driverName(driver)).string() + "-pass-" + std::to_string(k)));
       const CompareGeometry geometry{&entry.c.soup, entry.c.colorMode, entry.c.job};
       for (std::size_t k = 0; k < o.formats.size(); ++k) {
         CaseOutcome out;
@@ -215,7 +281,30 @@ ConformResult runConformance(const ConformOptions& options) {
         out.driver = driverName(driver);
         out.depthFormat = toString(o.formats[k]);
         out.referenceRenderer = renderer;
-        out.comparison = compare(entry.byFormat[k], ref, barFor(driver, o.formats[k]).tolerances, &geometry);
+        const Tolerances& bar = barFor(driver, o.formats[k]).tolerances;
+        if (entry.c.samples > 1) {
+          // Each pass against the same pass, classified under its own shifted projection;
+          // then the averages, which against llvmpipe in z24 must be equal to the bit.
+          std::vector<Comparison> perPass;
+          for (int p = 0; p < entry.c.samples; ++p) {
+            const CompareGeometry g{&entry.c.soup, entry.c.colorMode, entry.c.passes[p]};
+            perPass.push_back(compare(entry.passesByFormat[k][p], refPasses[p], bar, &g));
+          }
+          out.comparison = aggregate(perPass);
+          Tolerances exact;
+          exact.depthTolerance = bar.depthTolerance;
+          const Comparison averages = compare(entry.byFormat[k], ref, exact);
+          out.comparison.mask = averages.mask;
+          if (out.comparison.passed && driver == ReferenceDriver::Llvmpipe && o.formats[k] == DepthFormat::Z24 &&
+              averages.matching != averages.pixels) {
+            out.comparison.passed = false;
+            out.comparison.verdict = "the averaged pictures differ in " + std::to_string(averages.pixels - averages.matching) + " pixels";
+          } else if (out.comparison.passed) {
+            out.comparison.verdict += "; averages differ in " + std::to_string(averages.pixels - averages.matching) + " pixels";
+          }
+        } else {
+          out.comparison = compare(entry.byFormat[k], ref, bar, &geometry);
+        }
         out.countsOurs = entry.byFormat[k].counts;
         out.countsReference = refCounts;
         out.folder = "cases/" + entry.c.name;

@@ -12,6 +12,7 @@
 
 #include <glm/gtc/type_ptr.hpp>
 
+#include "renderer/framebuffer/sample_accumulator.h"
 #include "renderer/pipeline/frustum_rule.h"
 #include "renderer/pipeline/vertex_transform.h"
 
@@ -73,6 +74,38 @@ class OsmesaBackend final : public ReferenceBackend {
   }
 
   RenderResult render(const TriangleSoup& soup, std::span<const std::uint32_t> colors, const RenderJob& job) override {
+    return renderPass(soup, colors, job, nullptr);
+  }
+
+  RenderResult render(const TriangleSoup& soup, std::span<const std::uint32_t> colors,
+                      std::span<const RenderJob> passes, const PassObserver& observer) override {
+    if (passes.size() == 1) {
+      RenderResult r = renderPass(soup, colors, passes[0], nullptr);
+      r.passCounts = {r.counts};
+      if (observer) observer(1, r);
+      return r;
+    }
+    const std::vector<std::uint8_t> discard = outsideInAnyPass(soup, passes);
+    SampleAccumulator accumulator;
+    accumulator.reset(passes[0].width, passes[0].height);
+    RenderResult out;
+    for (const RenderJob& job : passes) {
+      RenderResult pass = renderPass(soup, colors, job, &discard);
+      pass.passCounts = {pass.counts};
+      if (observer) observer(int(out.passCounts.size() + 1), pass);
+      accumulator.add(pass.rgb, pass.depth);
+      out.counts += pass.counts;
+      out.passCounts.push_back(pass.counts);
+      out.width = pass.width, out.height = pass.height, out.renderer = pass.renderer;
+    }
+    out.depthFormat = DepthFormat::Z24;
+    accumulator.resolve(out.rgb, out.depth);
+    return out;
+  }
+
+ private:
+  RenderResult renderPass(const TriangleSoup& soup, std::span<const std::uint32_t> colors, const RenderJob& job,
+                          const std::vector<std::uint8_t>* discard) {
     makeCurrent(job.width, job.height);
     RenderResult r;
     r.width = job.width;
@@ -90,7 +123,7 @@ class OsmesaBackend final : public ReferenceBackend {
     for (std::size_t t = 0; t < soup.size(); ++t) {
       std::uint8_t code = 0;
       for (int v = 0; v < 3; ++v) code |= outcode(transformToClip(clipFromWorld, soup.positions[3 * t + v]));
-      if (code != 0) {
+      if (code != 0 || (discard && (*discard)[t])) {
         ++r.counts.outside;
         continue;
       }
@@ -170,7 +203,6 @@ class OsmesaBackend final : public ReferenceBackend {
     return r;
   }
 
- private:
   void makeCurrent(int w, int h) {
     const std::size_t need = std::size_t(w) * std::size_t(h) * 4;
     if (buffer_.size() < need) buffer_.resize(need);
@@ -199,6 +231,11 @@ ReferenceBackend& osmesaBackend(ReferenceDriver driver) {
 RenderResult renderReference(const TriangleSoup& soup, std::span<const std::uint32_t> colors, const RenderJob& job,
                              ReferenceDriver driver) {
   return osmesaBackend(driver).render(soup, colors, job);
+}
+
+RenderResult renderReference(const TriangleSoup& soup, std::span<const std::uint32_t> colors,
+                             std::span<const RenderJob> passes, ReferenceDriver driver) {
+  return osmesaBackend(driver).render(soup, colors, passes);
 }
 
 }  // namespace zbuf

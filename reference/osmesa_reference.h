@@ -38,6 +38,11 @@ class ReferenceBackend {
   // occlusion query, GL_SAMPLES_PASSED); OpenGL does not report the others, left at 0.
   virtual RenderResult render(const TriangleSoup& soup, std::span<const std::uint32_t> colors,
                               const RenderJob& job) = 0;
+  // The sample passes of contract section 6, each through OpenGL, averaged on the CPU the
+  // same way as the software renderer (framebuffer/sample_accumulator.h); a triangle is
+  // submitted only if it is inside under every pass's projection.
+  virtual RenderResult render(const TriangleSoup& soup, std::span<const std::uint32_t> colors,
+                              std::span<const RenderJob> passes, const PassObserver& observer = {}) = 0;
   // The view's matrices built on OpenGL's own stacks (glFrustum, glTranslated, glRotated,
   // gluLookAt) and read back: a second path to check the matrix package against.
   virtual ViewMatrices matrices(const ViewParams& params, const std::optional<Camera>& camera,
@@ -53,5 +58,7 @@ ReferenceBackend& osmesaBackend(ReferenceDriver driver);
 // osmesaBackend(driver).render(...), for callers that need nothing else.
 RenderResult renderReference(const TriangleSoup& soup, std::span<const std::uint32_t> colors,
                              const RenderJob& job, ReferenceDriver driver);
+RenderResult renderReference(const TriangleSoup& soup, std::span<const std::uint32_t> colors,
+                             std::span<const RenderJob> passes, ReferenceDriver driver);
 
 }  // namespace zbuf

@@ -6,6 +6,7 @@
 add_library(zbuf_core STATIC
   math/transform.cpp
   view/view.cpp
+  view/sample_offsets.cpp
   scene/triangle_soup.cpp
   scene/triangulate.cpp
   scene/triangle_colors.cpp
@@ -17,6 +18,9 @@ add_library(zbuf_core STATIC
   framebuffer/framebuffer.cpp
   framebuffer/depth_visualization.cpp
   pipeline/vertex_transform.cpp
+  pipeline/frustum_rule.cpp
+  framebuffer/sample_accumulator.cpp
+  render/render_job.cpp
 )
 add_library(zbuf::core ALIAS zbuf_core)
 target_include_directories(zbuf_core PUBLIC "${PROJECT_SOURCE_DIR}")

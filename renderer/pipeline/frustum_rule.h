@@ -4,8 +4,13 @@
 #pragma once
 
 #include <cstdint>
+#include <span>
+#include <vector>
 
 #include <glm/vec4.hpp>
+
+#include "renderer/render/render_job.h"
+#include "renderer/scene/triangle_soup.h"
 
 namespace zbuf {
 
@@ -31,5 +36,9 @@ inline std::uint8_t outcode(const glm::vec4& c) {
   if (!(c.z < c.w)) code |= kOutFar;
   return code;
 }
+
+// With several sample passes a triangle is kept only if it is inside under the projection
+// of every pass (contract 4.3): one flag per soup triangle, 1 = discard.
+std::vector<std::uint8_t> outsideInAnyPass(const TriangleSoup& soup, std::span<const RenderJob> passes);
 
 }  // namespace zbuf

@@ -4,6 +4,8 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -11,6 +13,7 @@
 
 #include "renderer/framebuffer/framebuffer.h"
 #include "renderer/pipeline/counts.h"
+#include "renderer/view/view.h"
 
 namespace zbuf {
 
@@ -21,13 +24,25 @@ struct RenderJob {
   DepthFormat depthFormat = DepthFormat::Z24;
 };
 
+// One job per sample pass (contract section 6): pass k renders under the projection shifted
+// by the k-th sample offset (view/sample_offsets.h); one pass is an ordinary render.
+std::vector<RenderJob> samplePasses(const ViewParams& view, const std::optional<Camera>& camera, int samples,
+                                    DepthFormat depthFormat);
+
+struct RenderResult;
+
+// Called with each sample pass's own result (k from 1), before averaging: for progressive
+// refinement (average the first k with a SampleAccumulator) and for per-pass checks.
+using PassObserver = std::function<void(int k, const RenderResult& pass)>;
+
 struct RenderResult {
   int width = 0, height = 0;
   DepthFormat depthFormat = DepthFormat::Z24;
   std::vector<std::uint8_t> rgb;       // RGB8, top row first
   std::vector<float> depth;            // window z, top row first; 1.0 where nothing drew
   std::vector<std::uint32_t> depthZ24; // the integers, for depth format z24
-  Counts counts;
+  Counts counts;                       // summed over the passes
+  std::vector<Counts> passCounts;      // one per sample pass
   std::string renderer;                // "zbuf", or the GL renderer and version string
 
   // Colour and depth at pixel (i, j) of contract section 3: j = 0 is the bottom row.

@@ -9,13 +9,12 @@
 
 namespace zbuf {
 
-const Counts& SoftwareRenderer::redraw(const TriangleSoup& soup,
-                                       std::span<const std::uint32_t> colors,
-                                       const RenderJob& job) {
+Counts SoftwareRenderer::renderPass(const TriangleSoup& soup, std::span<const std::uint32_t> colors,
+                                    const RenderJob& job, const std::vector<std::uint8_t>* discard) {
   fb_.reset(job.width, job.height, job.depthFormat);
-  counts_ = Counts{};
-  counts_.input = soup.input;
-  counts_.degenerate3d = soup.degenerate3d;
+  Counts counts;
+  counts.input = soup.input;
+  counts.degenerate3d = soup.degenerate3d;
 
   const glm::mat4 clipFromWorld = clipFromWorldFloat(job.clipFromEye, job.eyeFromWorld);
   pClip_.resize(soup.positions.size());
@@ -25,25 +24,58 @@ const Counts& SoftwareRenderer::redraw(const TriangleSoup& soup,
   TriangleSetup setup;
   for (std::size_t t = 0; t < soup.size(); ++t) {
     const glm::vec4* c = &pClip_[3 * t];
-    if ((outcode(c[0]) | outcode(c[1]) | outcode(c[2])) != 0) {
-      ++counts_.outside;
+    if ((discard && (*discard)[t]) || (outcode(c[0]) | outcode(c[1]) | outcode(c[2])) != 0) {
+      ++counts.outside;
       continue;
     }
-    const glm::vec3 pRaster[3] = {rasterFromClip(rasterFromNdc, c[0]),
-                                  rasterFromClip(rasterFromNdc, c[1]),
+    const glm::vec3 pRaster[3] = {rasterFromClip(rasterFromNdc, c[0]), rasterFromClip(rasterFromNdc, c[1]),
                                   rasterFromClip(rasterFromNdc, c[2])};
     switch (setupTriangle(pRaster, job.width, job.height, setup)) {
-      case SetupOutcome::Degenerate2d: ++counts_.degenerate2d; break;
-      case SetupOutcome::Backfacing: ++counts_.backfacing; break;
-      case SetupOutcome::Empty: ++counts_.rasterized; break;
+      case SetupOutcome::Degenerate2d: ++counts.degenerate2d; break;
+      case SetupOutcome::Backfacing: ++counts.backfacing; break;
+      case SetupOutcome::Empty: ++counts.rasterized; break;
       case SetupOutcome::Rasterize:
-        ++counts_.rasterized;
-        rasterizeTriangle(setup, colors[t], fb_, counts_);
+        ++counts.rasterized;
+        rasterizeTriangle(setup, colors[t], fb_, counts);
         break;
     }
   }
-  fb_.toRgb8(rgb_);
+  return counts;
+}
+
+const Counts& SoftwareRenderer::redraw(const TriangleSoup& soup, std::span<const std::uint32_t> colors,
+                                       const RenderJob& job) {
+  return redraw(soup, colors, std::span<const RenderJob>(&job, 1));
+}
+
+const Counts& SoftwareRenderer::redraw(const TriangleSoup& soup, std::span<const std::uint32_t> colors,
+                                       std::span<const RenderJob> passes, const PassObserver& observer) {
+  counts_ = Counts{};
+  passCounts_.clear();
+  meanDepth_.clear();
+  if (passes.size() == 1) {
+    counts_ = renderPass(soup, colors, passes[0], nullptr);
+    passCounts_.push_back(counts_);
+    fb_.toRgb8(rgb_);
+    if (observer) observer(1, passResult(counts_));
+    return counts_;
+  }
+  const std::vector<std::uint8_t> discard = outsideInAnyPass(soup, passes);
+  accumulator_.reset(passes[0].width, passes[0].height);
+  for (std::size_t k = 0; k < passes.size(); ++k) {
+    const Counts c = renderPass(soup, colors, passes[k], &discard);
+    passCounts_.push_back(c);
+    counts_ += c;
+    fb_.toRgb8(passRgb_);
+    accumulator_.add(passRgb_, fb_.depthAsFloat());
+    if (observer) observer(int(k + 1), passResult(c));
+  }
+  accumulator_.resolve(rgb_, meanDepth_);
   return counts_;
+}
+
+std::vector<float> SoftwareRenderer::depth() const {
+  return passCounts_.size() > 1 ? meanDepth_ : fb_.depthAsFloat();
 }
 
 RenderResult SoftwareRenderer::result() const {
@@ -52,17 +84,38 @@ RenderResult SoftwareRenderer::result() const {
   r.height = fb_.height;
   r.depthFormat = fb_.depthFormat;
   r.rgb = rgb_;
-  r.depth = fb_.depthAsFloat();
-  r.depthZ24 = fb_.depthZ24;
+  r.depth = depth();
+  if (passCounts_.size() == 1) r.depthZ24 = fb_.depthZ24;
   r.counts = counts_;
+  r.passCounts = passCounts_;
   r.renderer = "zbuf";
   return r;
 }
 
-RenderResult renderSoftware(const TriangleSoup& soup, std::span<const std::uint32_t> colors,
-                            const RenderJob& job) {
+RenderResult SoftwareRenderer::passResult(const Counts& counts) const {
+  RenderResult r;
+  r.width = fb_.width;
+  r.height = fb_.height;
+  r.depthFormat = fb_.depthFormat;
+  fb_.toRgb8(r.rgb);
+  r.depth = fb_.depthAsFloat();
+  r.depthZ24 = fb_.depthZ24;
+  r.counts = counts;
+  r.passCounts = {counts};
+  r.renderer = "zbuf";
+  return r;
+}
+
+RenderResult renderSoftware(const TriangleSoup& soup, std::span<const std::uint32_t> colors, const RenderJob& job) {
   SoftwareRenderer renderer;
   renderer.redraw(soup, colors, job);
+  return renderer.result();
+}
+
+RenderResult renderSoftware(const TriangleSoup& soup, std::span<const std::uint32_t> colors,
+                            std::span<const RenderJob> passes) {
+  SoftwareRenderer renderer;
+  renderer.redraw(soup, colors, passes);
   return renderer.result();
 }
 

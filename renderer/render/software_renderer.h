@@ -1,16 +1,19 @@
-// Stage: render. The software renderer: a triangle soup, its colours and a render job in;
-// the framebuffer and the counts out. One redraw is the whole job of contract section 4:
-// clear, transform every vertex, frustum rule, divide and viewport, snap, cull, rasterize
-// with the depth test, and the conversion to RGB8.
+// Stage: render. The software renderer: a triangle soup, its colours and the render job of
+// each sample pass in; the picture, the depth and the counts out. One redraw is the whole
+// job of contract section 4, once per pass: clear, transform every vertex, frustum rule,
+// divide and viewport, snap, cull, rasterize with the depth test, conversion to RGB8; with
+// several passes, the box-filtered average of contract section 6.
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <span>
 #include <vector>
 
 #include <glm/vec4.hpp>
 
 #include "renderer/framebuffer/framebuffer.h"
+#include "renderer/framebuffer/sample_accumulator.h"
 #include "renderer/render/render_job.h"
 #include "renderer/scene/triangle_soup.h"
 
@@ -20,25 +23,38 @@ class SoftwareRenderer {
  public:
   // colors holds one 0xRRGGBB per soup triangle (scene/triangle_colors.h). Storage is kept
   // between redraws, so a redraw of the same size allocates nothing.
+  const Counts& redraw(const TriangleSoup& soup, std::span<const std::uint32_t> colors, const RenderJob& job);
   const Counts& redraw(const TriangleSoup& soup, std::span<const std::uint32_t> colors,
-                       const RenderJob& job);
+                       std::span<const RenderJob> passes, const PassObserver& observer = {});
 
-  const Framebuffer& framebuffer() const { return fb_; }
+  const Framebuffer& framebuffer() const { return fb_; }  // the last pass's
   const std::vector<std::uint8_t>& rgb() const { return rgb_; }
+  std::vector<float> depth() const;  // window z: the last pass's, or the mean over the passes
   const Counts& counts() const { return counts_; }
+  const std::vector<Counts>& passCounts() const { return passCounts_; }
 
   // The last redraw as a RenderResult (copies the planes).
   RenderResult result() const;
+  // The last pass alone (its framebuffer and counts), as the observer sees it.
+  RenderResult passResult(const Counts& counts) const;
 
  private:
+  Counts renderPass(const TriangleSoup& soup, std::span<const std::uint32_t> colors, const RenderJob& job,
+                    const std::vector<std::uint8_t>* discard);
+
   Framebuffer fb_;
   std::vector<glm::vec4> pClip_;
   std::vector<std::uint8_t> rgb_;
+  SampleAccumulator accumulator_;
+  std::vector<float> meanDepth_;  // when there were several passes
+  std::vector<std::uint8_t> passRgb_;
   Counts counts_;
+  std::vector<Counts> passCounts_;
 };
 
 // One render, for callers that draw once.
+RenderResult renderSoftware(const TriangleSoup& soup, std::span<const std::uint32_t> colors, const RenderJob& job);
 RenderResult renderSoftware(const TriangleSoup& soup, std::span<const std::uint32_t> colors,
-                            const RenderJob& job);
+                            std::span<const RenderJob> passes);
 
 }  // namespace zbuf

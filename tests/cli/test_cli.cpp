@@ -94,6 +94,8 @@ TEST_CASE("bad options and values exit with status 2 and one line naming the pro
       {"render random:10 --colors blue", "--colors: expected random, id or material"},
       {"render random:10 --depth-format z16", "--depth-format: expected z24 or f32"},
       {"render random:10 --repeat 0", "--repeat"},
+      {"render random:10 --samples 0", "--samples: expected 1 to 256"},
+      {"render random:10 --samples 300", "--samples: expected 1 to 256"},
       {"render random:ten", "expected a triangle count"},
       {"render /no/such/scene.sc", "/no/such/scene.sc: no such file"},
       {"render random:10 --no-such-option", "--no-such-option"},
@@ -144,6 +146,25 @@ TEST_CASE("zbuf convert turns ASCII to binary and back exactly, and zbuf info re
   const Run bad = runZbuf("info '" + std::string(ZBUF_SOURCE_DIR) + "/tests/data/composer/bad/too-few-polys.sc'");
   CHECK(bad.status == 2);
   CHECK(bad.err.find("too-few-polys.sc:31:1: expected 'poly', found '}'") != std::string::npos);
+}
+
+TEST_CASE("zbuf render --samples averages shifted passes and --progressive writes each stage", "[cli][samples]") {
+  const fs::path dir = outDir() / "progressive";
+  fs::remove_all(dir);
+  const std::string json = (outDir() / "samples.json").string();
+  REQUIRE(runZbuf("render sphere:16x8 --size 80x60 --samples 8 --progressive '" + dir.string() + "' --json '" + json + "'").status == 0);
+  for (int k = 1; k <= 8; ++k) {
+    char name[32];
+    std::snprintf(name, sizeof name, "pass-%03d.png", k);
+    CHECK(fs::exists(dir / name));
+  }
+  CHECK_FALSE(fs::exists(dir / "pass-009.png"));
+  std::ifstream in(json);
+  const nlohmann::json doc = nlohmann::json::parse(in);
+  CHECK(doc["samples"] == 8);
+  CHECK(doc["sample_offsets"].size() == 8);
+  CHECK(doc["pass_counts"].size() == 8);
+  CHECK(doc["counts"]["input"] == 8 * 16 * 7 * 2);  // summed over the passes
 }
 
 TEST_CASE("zbuf compare exits 0 for the same picture, 1 for a different one, 2 for a missing file", "[cli][compare]") {

@@ -1,7 +1,8 @@
 // The conformance suites: every generated case (reference/conformance_cases.h), rendered by
 // zbuf in z24 and f32 and by OSMesa, compared under the bar of each (driver, format) pair
 // (reference/conformance_run.cpp, barFor). Against llvmpipe the bar is exact agreement in z24;
-// against softpipe, no missing, extra or wrong triangle. Each test prints its counts.
+// against softpipe, no missing, extra or wrong triangle. Supersampled cases are held to it in
+// every pass, and against llvmpipe their averages must be equal too. Each test prints its counts.
 #include <catch2/catch.hpp>
 
 #include <filesystem>
@@ -44,6 +45,9 @@ TEST_CASE("depth cases agree with llvmpipe exactly", "[conformance][depth][llvmp
 TEST_CASE("depth cases have no real error against softpipe", "[conformance][depth][softpipe]") { runFamily("depth", ReferenceDriver::Softpipe); }
 TEST_CASE("scale cases agree with llvmpipe exactly", "[conformance][scale][llvmpipe]") { runFamily("scale", ReferenceDriver::Llvmpipe); }
 TEST_CASE("scale cases have no real error against softpipe", "[conformance][scale][softpipe]") { runFamily("scale", ReferenceDriver::Softpipe); }
+
+TEST_CASE("supersampled cases agree with llvmpipe in every pass and in the average", "[conformance][supersampling][llvmpipe]") { runFamily("supersampling", ReferenceDriver::Llvmpipe); }
+TEST_CASE("supersampled cases have no real error against softpipe in any pass", "[conformance][supersampling][softpipe]") { runFamily("supersampling", ReferenceDriver::Softpipe); }
 
 TEST_CASE("a filter and shards select disjoint slices that cover the cases", "[conformance]") {
   const auto all = selectCases("*", 1, 1);

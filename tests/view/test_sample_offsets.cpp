@@ -1,0 +1,96 @@
+// Supersampling's offsets (renderer/view/sample_offsets.h) and box filter
+// (renderer/framebuffer/sample_accumulator.h), contract section 6.
+#include <catch2/catch.hpp>
+
+#include <set>
+
+#include "renderer/framebuffer/sample_accumulator.h"
+#include "renderer/render/render_job.h"
+#include "renderer/render/software_renderer.h"
+#include "renderer/scene/generators.h"
+#include "renderer/scene/triangle_colors.h"
+#include "renderer/scene/triangulate.h"
+#include "renderer/view/sample_offsets.h"
+
+using namespace zbuf;
+
+TEST_CASE("one sample is the pixel centre; the Red Book's tables give 2, 3, 4, 8, 15, 24 and 66", "[view][samples]") {
+  CHECK(sampleOffsets(1) == std::vector<glm::dvec2>{{0, 0}});
+  for (int n : {2, 3, 4, 8, 15, 24, 66}) {
+    CAPTURE(n);
+    CHECK(isJitterTableSize(n));
+    CHECK(sampleOffsets(n).size() == std::size_t(n));
+  }
+  CHECK(sampleOffsets(2)[0] == glm::dvec2(0.246490, 0.249999));
+  CHECK(sampleOffsets(8)[7] == glm::dvec2(0.164216, -0.054399));
+  CHECK(sampleOffsets(66)[65] == glm::dvec2(0.145087, 0.221726));
+}
+
+TEST_CASE("every N from 1 to 256 has N distinct offsets strictly inside the pixel", "[view][samples]") {
+  for (int n = 1; n <= kMaxSamples; ++n) {
+    CAPTURE(n);
+    const std::vector<glm::dvec2> o = sampleOffsets(n);
+    REQUIRE(o.size() == std::size_t(n));
+    std::set<std::pair<double, double>> distinct;
+    for (const glm::dvec2& p : o) {
+      CHECK(p.x > -0.5);
+      CHECK(p.x < 0.5);
+      CHECK(p.y > -0.5);
+      CHECK(p.y < 0.5);
+      distinct.insert({p.x, p.y});
+    }
+    CHECK(distinct.size() == std::size_t(n));
+  }
+  CHECK_THROWS_WITH(sampleOffsets(0), Catch::Contains("samples must be between 1 and 256"));
+  CHECK_THROWS(sampleOffsets(257));
+}
+
+TEST_CASE("the box filter rounds halves up and averages depth", "[framebuffer][samples]") {
+  SampleAccumulator acc;
+  acc.reset(2, 1);
+  acc.add({10, 0, 255, 1, 2, 3}, {0.25f, 1.0f});
+  acc.add({11, 0, 0, 2, 2, 4}, {0.75f, 1.0f});
+  std::vector<std::uint8_t> rgb;
+  std::vector<float> depth;
+  acc.resolve(rgb, depth);
+  CHECK(rgb == std::vector<std::uint8_t>{11, 0, 128, 2, 2, 4});  // 10.5 -> 11, 127.5 -> 128, 1.5 -> 2, 3.5 -> 4
+  CHECK(depth == std::vector<float>{0.5f, 1.0f});
+}
+
+TEST_CASE("pass k renders under the frustum shifted by the k-th offset, and keeps only triangles inside in every pass", "[render][samples]") {
+  ViewParams view;
+  view.width = 64, view.height = 48;
+  const std::vector<RenderJob> passes = samplePasses(view, std::nullopt, 4, DepthFormat::Z24);
+  REQUIRE(passes.size() == 4);
+  for (std::size_t k = 0; k < 4; ++k)
+    CHECK(passes[k].clipFromEye == makeViewMatrices(view, std::nullopt, sampleOffsets(4)[k]).clipFromEye);
+  // A triangle whose vertex is inside the unshifted frustum by less than a sample offset.
+  const ViewMatrices m = makeViewMatrices(view, std::nullopt);
+  const double x = m.frustum.right / m.frustum.zNear * 5.0 * (1 - 0.1 / 32);  // 0.1 px inside the right edge at z = 0
+  TriangleSoup soup;
+  soup.add({float(x), 0, 0}, {0, 0.5f, 0}, {0, -0.5f, 0}, 0);
+  soup.add({-0.5f, -0.5f, 0}, {0.5f, -0.5f, 0}, {0, 0.5f, 0}, 0);
+  const std::vector<std::uint32_t> colors = {0xFF0000, 0x00FF00};
+  SoftwareRenderer r;
+  r.redraw(soup, colors, passes);
+  REQUIRE(r.passCounts().size() == 4);
+  for (const Counts& c : r.passCounts()) CHECK(c.outside == 1);  // the same in every pass
+  CHECK(r.counts().outside == 4);
+  CHECK(r.counts().input == 8);
+}
+
+TEST_CASE("supersampling antialiases an edge: a pixel it cuts gets a mixed colour", "[render][samples]") {
+  const TriangleSoup soup = triangulate(generateScene("grid:1x1"));
+  ViewParams view;
+  view.width = 40, view.height = 30, view.rz = 17;
+  const std::vector<std::uint32_t> white(soup.size(), 0xFFFFFF);
+  const RenderResult one = renderSoftware(soup, white, samplePasses(view, std::nullopt, 1, DepthFormat::Z24));
+  const RenderResult many = renderSoftware(soup, white, samplePasses(view, std::nullopt, 66, DepthFormat::Z24));
+  std::size_t partialOne = 0, partialMany = 0;
+  for (std::size_t i = 0; i < one.rgb.size(); i += 3) {
+    partialOne += one.rgb[i] != 0 && one.rgb[i] != 255;
+    partialMany += many.rgb[i] != 0 && many.rgb[i] != 255;
+  }
+  CHECK(partialOne == 0);
+  CHECK(partialMany > 40);
+}
