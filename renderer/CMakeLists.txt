@@ -27,13 +27,33 @@ target_include_directories(zbuf_core PUBLIC "${PROJECT_SOURCE_DIR}")
 target_link_libraries(zbuf_core PUBLIC glm::glm)
 zbuf_set_target_options(zbuf_core)
 
+# The pass kernel is compiled once per CPU level (render/pass_kernel.h): a portable build,
+# and on x86-64 one for x86-64-v3 (AVX2, FMA), chosen at run time.
+add_library(zbuf_kernel_portable OBJECT render/pass_kernel.cpp)
+target_compile_definitions(zbuf_kernel_portable PRIVATE ZBUF_KERNEL_NAMESPACE=kernel_portable)
+target_link_libraries(zbuf_kernel_portable PUBLIC zbuf::core)
+zbuf_set_target_options(zbuf_kernel_portable)
+set(zbuf_kernels $<TARGET_OBJECTS:zbuf_kernel_portable>)
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  add_library(zbuf_kernel_v3 OBJECT render/pass_kernel.cpp)
+  target_compile_definitions(zbuf_kernel_v3 PRIVATE ZBUF_KERNEL_NAMESPACE=kernel_x86_64_v3)
+  target_compile_options(zbuf_kernel_v3 PRIVATE -march=x86-64-v3)
+  target_link_libraries(zbuf_kernel_v3 PUBLIC zbuf::core)
+  zbuf_set_target_options(zbuf_kernel_v3)
+  list(APPEND zbuf_kernels $<TARGET_OBJECTS:zbuf_kernel_v3>)
+  set(zbuf_have_v3 ON)
+endif()
+
 add_library(zbuf_renderer STATIC
-  pipeline/triangle_setup.cpp
-  raster/rasterize_triangle.cpp
   render/software_renderer.cpp
+  render/pass_kernel_dispatch.cpp
+  ${zbuf_kernels}
 )
 add_library(zbuf::renderer ALIAS zbuf_renderer)
 target_link_libraries(zbuf_renderer PUBLIC zbuf::core)
+if(zbuf_have_v3)
+  target_compile_definitions(zbuf_renderer PRIVATE ZBUF_HAVE_X86_64_V3)
+endif()
 zbuf_set_target_options(zbuf_renderer)
 
 add_library(zbuf_imageio STATIC io/image_io.cpp)

@@ -24,6 +24,7 @@ zbuf_add_suite(test_pipeline
   pipeline/test_fill_rule.cpp
   pipeline/test_zbuffer.cpp
   pipeline/test_rejection.cpp
+  pipeline/test_kernels.cpp
   LIBS zbuf::renderer)
 zbuf_add_suite(test_assimp_models scene/test_assimp_models.cpp LIBS zbuf::assimp)
 

@@ -2,15 +2,193 @@
 // written into the framebuffer with the triangle's flat colour (contract 4.7 to 4.9).
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
+#include <type_traits>
+
+#ifdef __AVX2__
+#include <immintrin.h>
+#endif
 
 #include "renderer/framebuffer/framebuffer.h"
 #include "renderer/pipeline/counts.h"
 #include "renderer/pipeline/triangle_setup.h"
+#include "renderer/pipeline/viewport.h"
 
 namespace zbuf {
 
-void rasterizeTriangle(const TriangleSetup& setup, std::uint32_t color, Framebuffer& fb,
-                       Counts& counts);
+// The loop walks the triangle's pixel box row by row, stepping the three edge functions by
+// whole pixels; a pixel is covered when all three are non-negative (the fill rule is
+// already in their constants). Inline, like triangle setup, for the pass kernel.
+
+namespace raster_detail {
+
+// llvmpipe's fragment stage evaluates the plane with two fused multiply-adds.
+inline float depthAt(const DepthPlane& p, int px, int py) {
+  const float z = std::fma(p.dzdy, float(py), std::fma(p.dzdx, float(px), p.a0));
+  return std::clamp(z, 0.0f, 1.0f);
+}
+
+struct F32Depth {
+  float* plane;
+  float fromWindow(float z) const { return z; }
+};
+struct Z24Depth {
+  std::uint32_t* plane;
+  std::uint32_t fromWindow(float z) const { return toZ24(z); }
+};
+
+// Triangles whose box is under 64 pixels on a side (nearly all of them in a big scene):
+// edge functions relative to the box fit in 32 bits, so the row loop steps three int32s.
+// (A branch-free 8-wide version that shaded every pixel of the box measured 2x slower on
+// random:10000: most of a small triangle's box is not covered.)
+template <typename Depth>
+void rasterizeSmall(const TriangleSetup& t, std::uint32_t color, int width, std::uint32_t* colors, Depth depth,
+                    Counts& counts) {
+  const std::int64_t x0 = std::int64_t(t.minX) * kSubpixelOne;
+  const int w = t.maxX - t.minX + 1;
+  const std::int32_t s0 = std::int32_t(t.edge[0].a * kSubpixelOne), s1 = std::int32_t(t.edge[1].a * kSubpixelOne),
+                     s2 = std::int32_t(t.edge[2].a * kSubpixelOne);
+  std::uint32_t tested = 0, written = 0;
+  for (int py = t.minY; py <= t.maxY; ++py) {
+    const std::int64_t y = std::int64_t(py) * kSubpixelOne;
+    const std::int32_t f0 = std::int32_t(t.edge[0].a * x0 + t.edge[0].b * y + t.edge[0].c);
+    const std::int32_t f1 = std::int32_t(t.edge[1].a * x0 + t.edge[1].b * y + t.edge[1].c);
+    const std::int32_t f2 = std::int32_t(t.edge[2].a * x0 + t.edge[2].b * y + t.edge[2].c);
+    const std::size_t row = std::size_t(py) * std::size_t(width) + std::size_t(t.minX);
+    auto* stored = depth.plane + row;
+    std::uint32_t* pixel = colors + row;
+    const float fy = float(py);
+    std::int32_t g0 = f0, g1 = f1, g2 = f2;
+    for (int i = 0; i < w; ++i, g0 += s0, g1 += s1, g2 += s2) {
+      if ((g0 | g1 | g2) < 0) continue;
+      ++tested;
+      const float z = std::clamp(std::fma(t.depth.dzdy, fy, std::fma(t.depth.dzdx, float(t.minX + i), t.depth.a0)),
+                                 0.0f, 1.0f);
+      const auto value = depth.fromWindow(z);
+      if (value < stored[i]) {
+        stored[i] = value;
+        pixel[i] = color;
+        ++written;
+      }
+    }
+  }
+  counts.fragmentsTested += tested;
+  counts.fragmentsWritten += written;
+}
+
+#ifdef __AVX2__
+// The same loop eight pixels at a time, for the x86-64-v3 kernel: coverage as a lane mask,
+// then the depth plane, the z24 conversion and the GL_LESS test on the covered lanes only,
+// and masked stores, so that nothing outside the triangle's box is touched. Every lane does
+// exactly the scalar loop's arithmetic (fma, clamp, round to nearest even), so the bits
+// are the same.
+template <typename Depth>
+void rasterizeSmallAvx2(const TriangleSetup& t, std::uint32_t color, int width, std::uint32_t* colors, Depth depth,
+                        Counts& counts) {
+  constexpr bool z24 = std::is_same_v<Depth, Z24Depth>;
+  const std::int64_t x0 = std::int64_t(t.minX) * kSubpixelOne;
+  const int w = t.maxX - t.minX + 1;
+  const __m256i iota = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
+  const __m256i s0 = _mm256_set1_epi32(std::int32_t(t.edge[0].a * kSubpixelOne));
+  const __m256i s1 = _mm256_set1_epi32(std::int32_t(t.edge[1].a * kSubpixelOne));
+  const __m256i s2 = _mm256_set1_epi32(std::int32_t(t.edge[2].a * kSubpixelOne));
+  const __m256i s0x8 = _mm256_slli_epi32(s0, 3), s1x8 = _mm256_slli_epi32(s1, 3), s2x8 = _mm256_slli_epi32(s2, 3);
+  const __m256 dzdx = _mm256_set1_ps(t.depth.dzdx), dzdy = _mm256_set1_ps(t.depth.dzdy), a0 = _mm256_set1_ps(t.depth.a0);
+  const __m256 zero = _mm256_setzero_ps(), one = _mm256_set1_ps(1.0f), zmax = _mm256_set1_ps(float(kZ24Max));
+  const __m256i colorv = _mm256_set1_epi32(std::int32_t(color));
+  std::uint64_t tested = 0, written = 0;
+  for (int py = t.minY; py <= t.maxY; ++py) {
+    const std::int64_t y = std::int64_t(py) * kSubpixelOne;
+    __m256i g0 = _mm256_add_epi32(_mm256_set1_epi32(std::int32_t(t.edge[0].a * x0 + t.edge[0].b * y + t.edge[0].c)),
+                                  _mm256_mullo_epi32(iota, s0));
+    __m256i g1 = _mm256_add_epi32(_mm256_set1_epi32(std::int32_t(t.edge[1].a * x0 + t.edge[1].b * y + t.edge[1].c)),
+                                  _mm256_mullo_epi32(iota, s1));
+    __m256i g2 = _mm256_add_epi32(_mm256_set1_epi32(std::int32_t(t.edge[2].a * x0 + t.edge[2].b * y + t.edge[2].c)),
+                                  _mm256_mullo_epi32(iota, s2));
+    const std::size_t row = std::size_t(py) * std::size_t(width) + std::size_t(t.minX);
+    const __m256 fy = _mm256_set1_ps(float(py));
+    for (int i = 0; i < w; i += 8) {
+      const __m256i inside = _mm256_cmpgt_epi32(_mm256_set1_epi32(w - i), iota);
+      // The sign bit of g0 | g1 | g2 is set where some edge function is negative.
+      const __m256i outside = _mm256_srai_epi32(_mm256_or_si256(_mm256_or_si256(g0, g1), g2), 31);
+      const __m256i hit = _mm256_andnot_si256(outside, inside);
+      const int hitBits = _mm256_movemask_ps(_mm256_castsi256_ps(hit));
+      g0 = _mm256_add_epi32(g0, s0x8), g1 = _mm256_add_epi32(g1, s1x8), g2 = _mm256_add_epi32(g2, s2x8);
+      if (hitBits == 0) continue;
+      tested += unsigned(__builtin_popcount(unsigned(hitBits)));
+      const __m256 fx = _mm256_cvtepi32_ps(_mm256_add_epi32(_mm256_set1_epi32(t.minX + i), iota));
+      __m256 z = _mm256_fmadd_ps(dzdy, fy, _mm256_fmadd_ps(dzdx, fx, a0));
+      z = _mm256_min_ps(_mm256_max_ps(z, zero), one);
+      auto* stored = depth.plane + row + std::size_t(i);
+      __m256i pass;
+      if constexpr (z24) {
+        const __m256i value = _mm256_cvttps_epi32(_mm256_round_ps(_mm256_mul_ps(z, zmax), _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC));
+        const __m256i old = _mm256_maskload_epi32(reinterpret_cast<const int*>(stored), hit);
+        pass = _mm256_and_si256(hit, _mm256_cmpgt_epi32(old, value));
+        _mm256_maskstore_epi32(reinterpret_cast<int*>(stored), pass, value);
+      } else {
+        const __m256 old = _mm256_maskload_ps(stored, hit);
+        pass = _mm256_and_si256(hit, _mm256_castps_si256(_mm256_cmp_ps(z, old, _CMP_LT_OQ)));
+        _mm256_maskstore_ps(stored, pass, z);
+      }
+      _mm256_maskstore_epi32(reinterpret_cast<int*>(colors + row + std::size_t(i)), pass, colorv);
+      written += unsigned(__builtin_popcount(unsigned(_mm256_movemask_ps(_mm256_castsi256_ps(pass)))));
+    }
+  }
+  counts.fragmentsTested += tested;
+  counts.fragmentsWritten += written;
+}
+#endif
+
+template <typename Depth>
+void rasterize(const TriangleSetup& t, std::uint32_t color, int width, std::uint32_t* colors, Depth depth,
+               Counts& counts) {
+#ifdef __AVX2__
+  if (t.maxX - t.minX < 64 && t.maxY - t.minY < 64) return rasterizeSmallAvx2(t, color, width, colors, depth, counts);
+#else
+  if (t.maxX - t.minX < 64 && t.maxY - t.minY < 64) return rasterizeSmall(t, color, width, colors, depth, counts);
+#endif
+  const EdgeFunction& e0 = t.edge[0];
+  const EdgeFunction& e1 = t.edge[1];
+  const EdgeFunction& e2 = t.edge[2];
+  const std::int64_t x0 = std::int64_t(t.minX) * kSubpixelOne;
+  std::uint64_t tested = 0, written = 0;
+  for (int py = t.minY; py <= t.maxY; ++py) {
+    const std::int64_t y = std::int64_t(py) * kSubpixelOne;
+    std::int64_t f0 = e0.a * x0 + e0.b * y + e0.c;
+    std::int64_t f1 = e1.a * x0 + e1.b * y + e1.c;
+    std::int64_t f2 = e2.a * x0 + e2.b * y + e2.c;
+    const std::size_t row = std::size_t(py) * std::size_t(width);
+    for (int px = t.minX; px <= t.maxX; ++px) {
+      if ((f0 | f1 | f2) >= 0) {
+        ++tested;
+        const auto z = depth.fromWindow(depthAt(t.depth, px, py));
+        auto& stored = depth.plane[row + px];
+        if (z < stored) {
+          stored = z;
+          colors[row + px] = color;
+          ++written;
+        }
+      }
+      f0 += e0.a * kSubpixelOne;
+      f1 += e1.a * kSubpixelOne;
+      f2 += e2.a * kSubpixelOne;
+    }
+  }
+  counts.fragmentsTested += tested;
+  counts.fragmentsWritten += written;
+}
+
+}  // namespace raster_detail
+
+inline void rasterizeTriangle(const TriangleSetup& setup, std::uint32_t color, Framebuffer& fb,
+                       Counts& counts) {
+  if (fb.depthFormat == DepthFormat::F32)
+    raster_detail::rasterize(setup, color, fb.width, fb.color.data(), raster_detail::F32Depth{fb.depthF32.data()}, counts);
+  else
+    raster_detail::rasterize(setup, color, fb.width, fb.color.data(), raster_detail::Z24Depth{fb.depthZ24.data()}, counts);
+}
 
 }  // namespace zbuf

@@ -2,45 +2,13 @@
 #include "renderer/render/software_renderer.h"
 
 #include "renderer/pipeline/frustum_rule.h"
-#include "renderer/pipeline/triangle_setup.h"
-#include "renderer/pipeline/vertex_transform.h"
-#include "renderer/pipeline/viewport.h"
-#include "renderer/raster/rasterize_triangle.h"
+#include "renderer/render/pass_kernel.h"
 
 namespace zbuf {
 
 Counts SoftwareRenderer::renderPass(const TriangleSoup& soup, std::span<const std::uint32_t> colors,
                                     const RenderJob& job, const std::vector<std::uint8_t>* discard) {
-  fb_.reset(job.width, job.height, job.depthFormat);
-  Counts counts;
-  counts.input = soup.input;
-  counts.degenerate3d = soup.degenerate3d;
-
-  const glm::mat4 clipFromWorld = clipFromWorldFloat(job.clipFromEye, job.eyeFromWorld);
-  pClip_.resize(soup.positions.size());
-  transformToClip(clipFromWorld, soup.positions, pClip_);
-
-  const RasterFromNdc rasterFromNdc = RasterFromNdc::forCanvas(job.width, job.height);
-  TriangleSetup setup;
-  for (std::size_t t = 0; t < soup.size(); ++t) {
-    const glm::vec4* c = &pClip_[3 * t];
-    if ((discard && (*discard)[t]) || (outcode(c[0]) | outcode(c[1]) | outcode(c[2])) != 0) {
-      ++counts.outside;
-      continue;
-    }
-    const glm::vec3 pRaster[3] = {rasterFromClip(rasterFromNdc, c[0]), rasterFromClip(rasterFromNdc, c[1]),
-                                  rasterFromClip(rasterFromNdc, c[2])};
-    switch (setupTriangle(pRaster, job.width, job.height, setup)) {
-      case SetupOutcome::Degenerate2d: ++counts.degenerate2d; break;
-      case SetupOutcome::Backfacing: ++counts.backfacing; break;
-      case SetupOutcome::Empty: ++counts.rasterized; break;
-      case SetupOutcome::Rasterize:
-        ++counts.rasterized;
-        rasterizeTriangle(setup, colors[t], fb_, counts);
-        break;
-    }
-  }
-  return counts;
+  return passKernel().run(soup, colors, job, discard, fb_, scratch_);
 }
 
 const Counts& SoftwareRenderer::redraw(const TriangleSoup& soup, std::span<const std::uint32_t> colors,

@@ -14,6 +14,7 @@
 
 #include "renderer/framebuffer/framebuffer.h"
 #include "renderer/framebuffer/sample_accumulator.h"
+#include "renderer/render/pass_kernel.h"
 #include "renderer/render/render_job.h"
 #include "renderer/scene/triangle_soup.h"
 
@@ -43,7 +44,7 @@ class SoftwareRenderer {
                     const std::vector<std::uint8_t>* discard);
 
   Framebuffer fb_;
-  std::vector<glm::vec4> pClip_;
+  PassScratch scratch_;
   std::vector<std::uint8_t> rgb_;
   SampleAccumulator accumulator_;
   std::vector<float> meanDepth_;  // when there were several passes

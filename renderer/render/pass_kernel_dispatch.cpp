@@ -1,0 +1,44 @@
+// Stage: render. Picks the pass kernel the CPU can run. See pass_kernel.h.
+#include <cstdlib>
+#include <cstring>
+
+#include "renderer/render/pass_kernel.h"
+
+namespace zbuf {
+
+namespace kernel_portable {
+Counts renderPass(const TriangleSoup&, std::span<const std::uint32_t>, const RenderJob&, const std::vector<std::uint8_t>*,
+                  Framebuffer&, PassScratch&);
+}
+#ifdef ZBUF_HAVE_X86_64_V3
+namespace kernel_x86_64_v3 {
+Counts renderPass(const TriangleSoup&, std::span<const std::uint32_t>, const RenderJob&, const std::vector<std::uint8_t>*,
+                  Framebuffer&, PassScratch&);
+}
+#endif
+
+const PassKernel& portablePassKernel() {
+  static const PassKernel k{"portable", &kernel_portable::renderPass};
+  return k;
+}
+
+const PassKernel* x86_64_v3PassKernel() {
+#ifdef ZBUF_HAVE_X86_64_V3
+  static const PassKernel k{"x86-64-v3", &kernel_x86_64_v3::renderPass};
+  __builtin_cpu_init();
+  if (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma") && __builtin_cpu_supports("bmi2")) return &k;
+#endif
+  return nullptr;
+}
+
+const PassKernel& passKernel() {
+  static const PassKernel* chosen = [] {
+    const char* forced = std::getenv("ZBUF_KERNEL");
+    if (forced && std::strcmp(forced, "portable") == 0) return &portablePassKernel();
+    const PassKernel* fast = x86_64_v3PassKernel();
+    return fast ? fast : &portablePassKernel();
+  }();
+  return *chosen;
+}
+
+}  // namespace zbuf
