@@ -5,6 +5,7 @@ add_executable(zbuf
   render_command.cpp
   scene_commands.cpp
   conformance_commands.cpp
+  bench_command.cpp
 )
 target_include_directories(zbuf PRIVATE "${PROJECT_SOURCE_DIR}")
 target_link_libraries(zbuf PRIVATE zbuf::renderer zbuf::imageio zbuf::assimp CLI11::CLI11 nlohmann_json::nlohmann_json)

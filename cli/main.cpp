@@ -6,6 +6,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "cli/bench_command.h"
 #include "cli/conformance_commands.h"
 #include "cli/render_command.h"
 #include "cli/scene_commands.h"
@@ -24,6 +25,7 @@ int main(int argc, char** argv) {
 #endif
   zbuf::cli::addCompareCommand(app, exitCode);
   zbuf::cli::addGoldenCommand(app, exitCode);
+  zbuf::cli::addBenchCommand(app, exitCode);
   std::string names;
   bool known = false;
   for (const CLI::App* sub : app.get_subcommands({})) {

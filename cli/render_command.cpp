@@ -20,7 +20,7 @@ namespace {
 struct RenderOptions {
   ViewOptions view;
   std::string output, depthPath, depthVisPath, jsonPath, progressiveDir;
-  int repeat = 1;
+  int repeat = 1, threads = 1;
   bool quiet = false;
 };
 
@@ -38,7 +38,7 @@ void printCounts(const Counts& c) {
 int run(const RenderOptions& o) {
   if (o.repeat < 1) throw UsageError("--repeat: expected a count of at least 1");
   PreparedRender p = prepare(o.view);
-  SoftwareRenderer renderer;
+  SoftwareRenderer renderer(o.threads);
   std::vector<double> ms;
   ms.reserve(o.repeat);
   for (int i = 0; i < o.repeat; ++i) {
@@ -96,6 +96,8 @@ void addRenderCommand(CLI::App& app, int& exitCode) {
   cmd->add_option("--depth-vis", options->depthVisPath, "Depth visualization to write (PNG)");
   cmd->add_option("--json", options->jsonPath, "Render result to write as JSON");
   cmd->add_option("--repeat", options->repeat, "Redraw N times and report the median and minimum time")
+      ->capture_default_str();
+  cmd->add_option("--threads", options->threads, "Render threads (0: one per core); the picture is the same for any")
       ->capture_default_str();
   cmd->add_option("--progressive", options->progressiveDir,
                   "Also write the image after each sample pass, DIR/pass-001.png ... (the average so far)");

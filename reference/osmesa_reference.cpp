@@ -203,6 +203,64 @@ class OsmesaBackend final : public ReferenceBackend {
     return r;
   }
 
+  void prepare(const TriangleSoup& soup, std::span<const std::uint32_t> colors,
+               std::span<const RenderJob> passes) override {
+    prepared_.assign(passes.begin(), passes.end());
+    const std::vector<std::uint8_t> discard = outsideInAnyPass(soup, passes);
+    positions_.clear();
+    vertexColors_.clear();
+    for (std::size_t t = 0; t < soup.size(); ++t) {
+      if (discard[t]) continue;
+      for (int v = 0; v < 3; ++v) {
+        const glm::vec3& p = soup.positions[3 * t + v];
+        positions_.insert(positions_.end(), {p.x, p.y, p.z});
+        vertexColors_.insert(vertexColors_.end(),
+                             {std::uint8_t(colors[t] >> 16), std::uint8_t(colors[t] >> 8), std::uint8_t(colors[t])});
+      }
+    }
+    makeCurrent(passes[0].width, passes[0].height);
+    glShadeModel(GL_FLAT);
+    glDisable(GL_LIGHTING);
+    glDisable(GL_DITHER);
+    glEnable(GL_CULL_FACE);
+    glCullFace(GL_BACK);
+    glFrontFace(GL_CCW);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glClearColor(0, 0, 0, 0);
+    glClearDepth(1.0);
+    glEnableClientState(GL_VERTEX_ARRAY);
+    glEnableClientState(GL_COLOR_ARRAY);
+    glVertexPointer(3, GL_FLOAT, 0, positions_.data());
+    glColorPointer(3, GL_UNSIGNED_BYTE, 0, vertexColors_.data());
+  }
+
+  void redrawPrepared(std::vector<std::uint8_t>& rgb) override {
+    const RenderJob& first = prepared_.front();
+    const std::size_t n = std::size_t(first.width) * first.height;
+    readBack_.resize(4 * n);
+    if (prepared_.size() > 1) accumulator_.reset(first.width, first.height);
+    for (const RenderJob& job : prepared_) {
+      glViewport(0, 0, job.width, job.height);
+      glMatrixMode(GL_PROJECTION);
+      glLoadMatrixd(glm::value_ptr(job.clipFromEye));
+      glMatrixMode(GL_MODELVIEW);
+      glLoadMatrixd(glm::value_ptr(job.eyeFromWorld));
+      glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+      if (!positions_.empty()) glDrawArrays(GL_TRIANGLES, 0, GLsizei(positions_.size() / 3));
+      glFinish();
+      glReadPixels(0, 0, job.width, job.height, GL_RGBA, GL_UNSIGNED_BYTE, readBack_.data());
+      rgb.resize(3 * n);
+      for (std::size_t i = 0; i < n; ++i)
+        for (int c = 0; c < 3; ++c) rgb[3 * i + c] = readBack_[4 * i + c];
+      if (prepared_.size() > 1) {
+        passDepth_.assign(n, 1.0f);  // the timing needs the colour only
+        accumulator_.add(rgb, passDepth_);
+      }
+    }
+    if (prepared_.size() > 1) accumulator_.resolve(rgb, passDepth_);
+  }
+
   void makeCurrent(int w, int h) {
     const std::size_t need = std::size_t(w) * std::size_t(h) * 4;
     if (buffer_.size() < need) buffer_.resize(need);
@@ -215,6 +273,10 @@ class OsmesaBackend final : public ReferenceBackend {
   std::vector<std::uint8_t> buffer_;
   std::vector<float> positions_;
   std::vector<std::uint8_t> vertexColors_;
+  std::vector<RenderJob> prepared_;
+  std::vector<std::uint8_t> readBack_;
+  std::vector<float> passDepth_;
+  SampleAccumulator accumulator_;
 };
 
 }  // namespace

@@ -47,6 +47,13 @@ class ReferenceBackend {
   // gluLookAt) and read back: a second path to check the matrix package against.
   virtual ViewMatrices matrices(const ViewParams& params, const std::optional<Camera>& camera,
                                 glm::dvec2 pixelShift = {0, 0}) = 0;
+  // A redraw timed as an application would: prepare() once (the CPU frustum rule, the
+  // vertex arrays), then each redrawPrepared() clears, draws every pass, waits (glFinish)
+  // and reads the colour back (averaging the passes on the CPU when there are several).
+  virtual void prepare(const TriangleSoup& soup, std::span<const std::uint32_t> colors,
+                       std::span<const RenderJob> passes) = 0;
+  // rgb: RGB8 as glReadPixels gives it, bottom row first.
+  virtual void redrawPrepared(std::vector<std::uint8_t>& rgb) = 0;
   // The GL renderer and version strings, e.g. "llvmpipe (LLVM 15.0.6, 256 bits) | 4.5 ... Mesa 22.3.6".
   virtual std::string description() = 0;
 };

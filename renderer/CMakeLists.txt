@@ -36,7 +36,7 @@ zbuf_set_target_options(zbuf_kernel_portable)
 set(zbuf_kernels $<TARGET_OBJECTS:zbuf_kernel_portable>)
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   add_library(zbuf_kernel_v3 OBJECT render/pass_kernel.cpp)
-  target_compile_definitions(zbuf_kernel_v3 PRIVATE ZBUF_KERNEL_NAMESPACE=kernel_x86_64_v3)
+  target_compile_definitions(zbuf_kernel_v3 PRIVATE ZBUF_KERNEL_NAMESPACE=kernel_x86_64_v3 ZBUF_KERNEL_ABI=abi_x86_64_v3)
   target_compile_options(zbuf_kernel_v3 PRIVATE -march=x86-64-v3)
   target_link_libraries(zbuf_kernel_v3 PUBLIC zbuf::core)
   zbuf_set_target_options(zbuf_kernel_v3)
@@ -44,13 +44,15 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND CMAKE_CXX_COMPILER_ID MATCH
   set(zbuf_have_v3 ON)
 endif()
 
+find_package(Threads REQUIRED)
 add_library(zbuf_renderer STATIC
   render/software_renderer.cpp
   render/pass_kernel_dispatch.cpp
+  render/worker_pool.cpp
   ${zbuf_kernels}
 )
 add_library(zbuf::renderer ALIAS zbuf_renderer)
-target_link_libraries(zbuf_renderer PUBLIC zbuf::core)
+target_link_libraries(zbuf_renderer PUBLIC zbuf::core Threads::Threads)
 if(zbuf_have_v3)
   target_compile_definitions(zbuf_renderer PRIVATE ZBUF_HAVE_X86_64_V3)
 endif()

@@ -8,6 +8,7 @@
 #include <optional>
 #include <string_view>
 #include <vector>
+#include "renderer/pipeline/kernel_abi.h"
 
 namespace zbuf {
 
@@ -18,10 +19,14 @@ std::string_view toString(DepthFormat format);
 
 constexpr std::uint32_t kZ24Max = (1u << 24) - 1;
 
+inline namespace ZBUF_KERNEL_ABI {
+
 // round(z * (2^24 - 1)) for z in [0, 1], ties away from zero.
 inline std::uint32_t toZ24(float z) {
   return static_cast<std::uint32_t>(std::nearbyint(z * float(kZ24Max)));
 }
+
+}  // inline namespace ZBUF_KERNEL_ABI
 
 struct Framebuffer {
   int width = 0, height = 0;

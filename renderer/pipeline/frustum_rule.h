@@ -11,6 +11,7 @@
 
 #include "renderer/render/render_job.h"
 #include "renderer/scene/triangle_soup.h"
+#include "renderer/pipeline/kernel_abi.h"
 
 namespace zbuf {
 
@@ -24,6 +25,8 @@ enum OutcodeBit : std::uint8_t {
   kOutBehind = 1 << 6,  // w <= 0, or any coordinate NaN
 };
 
+inline namespace ZBUF_KERNEL_ABI {
+
 inline std::uint8_t outcode(const glm::vec4& c) {
   // Written so that a NaN fails every comparison and lands in kOutBehind.
   if (!(c.w > 0)) return kOutBehind;
@@ -36,6 +39,8 @@ inline std::uint8_t outcode(const glm::vec4& c) {
   if (!(c.z < c.w)) code |= kOutFar;
   return code;
 }
+
+}  // inline namespace ZBUF_KERNEL_ABI
 
 // With several sample passes a triangle is kept only if it is inside under the projection
 // of every pass (contract 4.3): one flag per soup triangle, 1 = discard.

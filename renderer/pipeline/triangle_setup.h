@@ -9,6 +9,7 @@
 #include <glm/vec3.hpp>
 
 #include "renderer/pipeline/viewport.h"
+#include "renderer/pipeline/kernel_abi.h"
 
 namespace zbuf {
 
@@ -36,6 +37,8 @@ enum class SetupOutcome { Rasterize, Degenerate2d, Backfacing, Empty };
 // faces are culled. Empty: a front face whose box holds no pixel centre of the canvas.
 // Defined here, inline, so that the pass kernel (render/pass_kernel.cpp) compiles it once
 // per CPU level.
+
+inline namespace ZBUF_KERNEL_ABI {
 
 namespace setup_detail {
 
@@ -92,5 +95,7 @@ inline SetupOutcome setupTriangle(const glm::vec3 p[3], int width, int height, T
   if (out.minX > out.maxX || out.minY > out.maxY) return SetupOutcome::Empty;
   return SetupOutcome::Rasterize;
 }
+
+}  // inline namespace ZBUF_KERNEL_ABI
 
 }  // namespace zbuf

@@ -9,11 +9,14 @@
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
+#include "renderer/pipeline/kernel_abi.h"
 
 namespace zbuf {
 
 // float(P) * float(V), each entry summed left to right in float, as Mesa's matmul4 does.
 glm::mat4 clipFromWorldFloat(const glm::dmat4& clipFromEye, const glm::dmat4& eyeFromWorld);
+
+inline namespace ZBUF_KERNEL_ABI {
 
 inline glm::vec4 transformToClip(const glm::mat4& clipFromWorld, const glm::vec3& pWorld) {
   glm::vec4 c = clipFromWorld[0] * pWorld.x;
@@ -21,6 +24,8 @@ inline glm::vec4 transformToClip(const glm::mat4& clipFromWorld, const glm::vec3
   c = clipFromWorld[2] * pWorld.z + c;
   return clipFromWorld[3] + c;
 }
+
+}  // inline namespace ZBUF_KERNEL_ABI
 
 void transformToClip(const glm::mat4& clipFromWorld, std::span<const glm::vec3> pWorld,
                      std::span<glm::vec4> pClip);

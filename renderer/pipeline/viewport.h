@@ -15,6 +15,7 @@
 
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
+#include "renderer/pipeline/kernel_abi.h"
 
 namespace zbuf {
 
@@ -30,6 +31,8 @@ struct RasterFromNdc {
   }
 };
 
+inline namespace ZBUF_KERNEL_ABI {
+
 // llvmpipe's vertex stage fuses the scale and offset (llvm.fmuladd on an FMA machine).
 inline glm::vec3 rasterFromClip(const RasterFromNdc& v, const glm::vec4& pClip) {
   const float invW = 1.0f / pClip.w;
@@ -43,5 +46,7 @@ inline glm::vec3 rasterFromClip(const RasterFromNdc& v, const glm::vec4& pClip) 
 inline std::int32_t snapToSubpixel(float raster) {
   return static_cast<std::int32_t>(std::nearbyint((raster - 0.5f) * float(kSubpixelOne)));
 }
+
+}  // inline namespace ZBUF_KERNEL_ABI
 
 }  // namespace zbuf

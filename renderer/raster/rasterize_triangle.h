@@ -15,12 +15,15 @@
 #include "renderer/pipeline/counts.h"
 #include "renderer/pipeline/triangle_setup.h"
 #include "renderer/pipeline/viewport.h"
+#include "renderer/pipeline/kernel_abi.h"
 
 namespace zbuf {
 
 // The loop walks the triangle's pixel box row by row, stepping the three edge functions by
 // whole pixels; a pixel is covered when all three are non-negative (the fill rule is
 // already in their constants). Inline, like triangle setup, for the pass kernel.
+
+inline namespace ZBUF_KERNEL_ABI {
 
 namespace raster_detail {
 
@@ -190,5 +193,7 @@ inline void rasterizeTriangle(const TriangleSetup& setup, std::uint32_t color, F
   else
     raster_detail::rasterize(setup, color, fb.width, fb.color.data(), raster_detail::Z24Depth{fb.depthZ24.data()}, counts);
 }
+
+}  // inline namespace ZBUF_KERNEL_ABI
 
 }  // namespace zbuf

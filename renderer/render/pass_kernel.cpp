@@ -1,5 +1,7 @@
 // Stage: render. The pass kernel's body, compiled once per CPU level into the namespace
 // ZBUF_KERNEL_NAMESPACE (see pass_kernel.h and renderer/CMakeLists.txt).
+#include <algorithm>
+
 #include "renderer/framebuffer/framebuffer.h"
 #include "renderer/pipeline/frustum_rule.h"
 #include "renderer/pipeline/triangle_setup.h"
@@ -7,42 +9,147 @@
 #include "renderer/pipeline/viewport.h"
 #include "renderer/raster/rasterize_triangle.h"
 #include "renderer/render/pass_kernel.h"
+#include "renderer/render/worker_pool.h"
 
 namespace zbuf::ZBUF_KERNEL_NAMESPACE {
+namespace {
 
-Counts renderPass(const TriangleSoup& soup, std::span<const std::uint32_t> colors, const RenderJob& job,
-                  const std::vector<std::uint8_t>* discard, Framebuffer& fb, PassScratch& scratch) {
-  fb.reset(job.width, job.height, job.depthFormat);
-  Counts counts;
-  counts.input = soup.input;
-  counts.degenerate3d = soup.degenerate3d;
+void forEach(WorkerPool* pool, std::size_t n, const std::function<void(std::size_t)>& body) {
+  if (pool) {
+    pool->parallelFor(n, body);
+  } else {
+    for (std::size_t i = 0; i < n; ++i) body(i);
+  }
+}
 
-  const glm::mat4 clipFromWorld = clipFromWorldFloat(job.clipFromEye, job.eyeFromWorld);
-  scratch.pClip.resize(soup.positions.size());
-  for (std::size_t v = 0; v < soup.positions.size(); ++v)
-    scratch.pClip[v] = transformToClip(clipFromWorld, soup.positions[v]);
-
+// Sets up triangles [first, last) and bins them into the tiles their boxes touch.
+void setupChunk(std::span<const std::uint32_t> colors, const RenderJob& job,
+                const std::vector<std::uint8_t>* discard, const std::vector<glm::vec4>& pClip, std::size_t first,
+                std::size_t last, int tilesX, int tiles, TriangleChunk& chunk) {
+  chunk.setups.clear();
+  chunk.colors.clear();
+  chunk.counts = Counts{};
   const RasterFromNdc rasterFromNdc = RasterFromNdc::forCanvas(job.width, job.height);
   TriangleSetup setup;
-  for (std::size_t t = 0; t < soup.size(); ++t) {
-    const glm::vec4* c = &scratch.pClip[3 * t];
+  for (std::size_t t = first; t < last; ++t) {
+    const glm::vec4* c = &pClip[3 * t];
     if ((discard && (*discard)[t]) || (outcode(c[0]) | outcode(c[1]) | outcode(c[2])) != 0) {
-      ++counts.outside;
+      ++chunk.counts.outside;
       continue;
     }
     const glm::vec3 pRaster[3] = {rasterFromClip(rasterFromNdc, c[0]), rasterFromClip(rasterFromNdc, c[1]),
                                   rasterFromClip(rasterFromNdc, c[2])};
     switch (setupTriangle(pRaster, job.width, job.height, setup)) {
-      case SetupOutcome::Degenerate2d: ++counts.degenerate2d; break;
-      case SetupOutcome::Backfacing: ++counts.backfacing; break;
-      case SetupOutcome::Empty: ++counts.rasterized; break;
+      case SetupOutcome::Degenerate2d: ++chunk.counts.degenerate2d; break;
+      case SetupOutcome::Backfacing: ++chunk.counts.backfacing; break;
+      case SetupOutcome::Empty: ++chunk.counts.rasterized; break;
       case SetupOutcome::Rasterize:
-        ++counts.rasterized;
-        rasterizeTriangle(setup, colors[t], fb, counts);
+        ++chunk.counts.rasterized;
+        chunk.setups.push_back(setup);
+        chunk.colors.push_back(colors[t]);
         break;
     }
   }
-  return counts;
+  // Counting sort of (tile, triangle) pairs, so each tile lists its triangles in order.
+  chunk.start.assign(std::size_t(tiles) + 1, 0);
+  for (const TriangleSetup& s : chunk.setups)
+    for (int ty = s.minY / kTileSize; ty <= s.maxY / kTileSize; ++ty)
+      for (int tx = s.minX / kTileSize; tx <= s.maxX / kTileSize; ++tx) ++chunk.start[std::size_t(ty * tilesX + tx) + 1];
+  for (int k = 0; k < tiles; ++k) chunk.start[std::size_t(k) + 1] += chunk.start[std::size_t(k)];
+  chunk.binned.resize(chunk.start.back());
+  chunk.binnedColors.resize(chunk.start.back());
+  chunk.fill.assign(chunk.start.begin(), chunk.start.end() - 1);
+  for (std::size_t i = 0; i < chunk.setups.size(); ++i) {
+    const TriangleSetup& s = chunk.setups[i];
+    for (int ty = s.minY / kTileSize; ty <= s.maxY / kTileSize; ++ty)
+      for (int tx = s.minX / kTileSize; tx <= s.maxX / kTileSize; ++tx) {
+        const std::uint32_t slot = chunk.fill[std::size_t(ty * tilesX + tx)]++;
+        chunk.binned[slot] = s;
+        chunk.binnedColors[slot] = chunk.colors[i];
+      }
+  }
+}
+
+}  // namespace
+
+Counts renderPass(const TriangleSoup& soup, std::span<const std::uint32_t> colors, const RenderJob& job,
+                  const std::vector<std::uint8_t>* discard, Framebuffer& fb, PassScratch& scratch) {
+  fb.reset(job.width, job.height, job.depthFormat);
+  WorkerPool* pool = scratch.pool && scratch.pool->threads() > 1 ? scratch.pool : nullptr;
+
+  // Phase 1: every vertex to clip space.
+  const glm::mat4 clipFromWorld = clipFromWorldFloat(job.clipFromEye, job.eyeFromWorld);
+  const std::size_t vertices = soup.positions.size();
+  scratch.pClip.resize(vertices);
+  constexpr std::size_t kVertexBlock = 16384;
+  forEach(pool, (vertices + kVertexBlock - 1) / kVertexBlock, [&](std::size_t b) {
+    const std::size_t end = std::min(vertices, (b + 1) * kVertexBlock);
+    for (std::size_t v = b * kVertexBlock; v < end; ++v)
+      scratch.pClip[v] = transformToClip(clipFromWorld, soup.positions[v]);
+  });
+
+  if (!pool) {
+    // One thread: set up and rasterize each triangle at once, in order; no binning.
+    Counts counts;
+    counts.input = soup.input;
+    counts.degenerate3d = soup.degenerate3d;
+    const RasterFromNdc rasterFromNdc = RasterFromNdc::forCanvas(job.width, job.height);
+    TriangleSetup setup;
+    for (std::size_t t = 0; t < soup.size(); ++t) {
+      const glm::vec4* c = &scratch.pClip[3 * t];
+      if ((discard && (*discard)[t]) || (outcode(c[0]) | outcode(c[1]) | outcode(c[2])) != 0) {
+        ++counts.outside;
+        continue;
+      }
+      const glm::vec3 pRaster[3] = {rasterFromClip(rasterFromNdc, c[0]), rasterFromClip(rasterFromNdc, c[1]),
+                                    rasterFromClip(rasterFromNdc, c[2])};
+      switch (setupTriangle(pRaster, job.width, job.height, setup)) {
+        case SetupOutcome::Degenerate2d: ++counts.degenerate2d; break;
+        case SetupOutcome::Backfacing: ++counts.backfacing; break;
+        case SetupOutcome::Empty: ++counts.rasterized; break;
+        case SetupOutcome::Rasterize:
+          ++counts.rasterized;
+          rasterizeTriangle(setup, colors[t], fb, counts);
+          break;
+      }
+    }
+    return counts;
+  }
+
+  // Phase 2: triangle setup and binning, chunk by chunk.
+  const int tilesX = (job.width + kTileSize - 1) / kTileSize, tilesY = (job.height + kTileSize - 1) / kTileSize;
+  const int tiles = tilesX * tilesY;
+  const std::size_t chunks = std::max<std::size_t>(1, (soup.size() + kChunkTriangles - 1) / kChunkTriangles);
+  if (scratch.chunks.size() < chunks) scratch.chunks.resize(chunks);
+  forEach(pool, chunks, [&](std::size_t c) {
+    setupChunk(colors, job, discard, scratch.pClip, c * kChunkTriangles,
+               std::min(soup.size(), (c + 1) * kChunkTriangles), tilesX, tiles, scratch.chunks[c]);
+  });
+
+  // Phase 3: tile by tile, each tile's triangles in submission order, clipped to the tile.
+  scratch.tileCounts.assign(std::size_t(tiles), Counts{});
+  forEach(pool, std::size_t(tiles), [&](std::size_t k) {
+    const int tx = int(k) % tilesX, ty = int(k) / tilesX;
+    const int x0 = tx * kTileSize, y0 = ty * kTileSize;
+    const int x1 = std::min(job.width, x0 + kTileSize) - 1, y1 = std::min(job.height, y0 + kTileSize) - 1;
+    Counts& counts = scratch.tileCounts[k];
+    for (std::size_t c = 0; c < chunks; ++c) {
+      const TriangleChunk& chunk = scratch.chunks[c];
+      for (std::uint32_t e = chunk.start[k]; e < chunk.start[k + 1]; ++e) {
+        TriangleSetup s = chunk.binned[e];
+        s.minX = std::max(s.minX, x0), s.maxX = std::min(s.maxX, x1);
+        s.minY = std::max(s.minY, y0), s.maxY = std::min(s.maxY, y1);
+        rasterizeTriangle(s, chunk.binnedColors[e], fb, counts);
+      }
+    }
+  });
+
+  Counts total;
+  total.input = soup.input;
+  total.degenerate3d = soup.degenerate3d;
+  for (std::size_t c = 0; c < chunks; ++c) total += scratch.chunks[c].counts;
+  for (const Counts& t : scratch.tileCounts) total += t;
+  return total;
 }
 
 }  // namespace zbuf::ZBUF_KERNEL_NAMESPACE

@@ -4,6 +4,12 @@
 // x86-64-v3 (AVX2, FMA), and picked at run time by what the CPU supports: the fused
 // multiply-adds and roundings that the contract fixes are single instructions on v3 and
 // library calls on the portable build. Both give the same bits (a test checks it).
+//
+// With several threads the pass runs in three phases, each split among them: transform the
+// vertices; set up the triangles chunk by chunk and bin them into 64 x 64 tiles; rasterize
+// tile by tile, each tile's triangles in submission order. A pixel belongs to one tile and
+// sees its triangles in the order they were submitted, so the picture is the same for any
+// number of threads.
 #pragma once
 
 #include <cstdint>
@@ -14,14 +20,35 @@
 
 #include "renderer/framebuffer/framebuffer.h"
 #include "renderer/pipeline/counts.h"
+#include "renderer/pipeline/triangle_setup.h"
 #include "renderer/render/render_job.h"
 #include "renderer/scene/triangle_soup.h"
 
 namespace zbuf {
 
+class WorkerPool;
+
+// A run of consecutive triangles, set up, and binned into the canvas's tiles: tile k's
+// triangles are binned[start[k] .. start[k + 1]), in submission order, stored by value so
+// that the tile pass reads them in sequence (indices into one array of setups made it
+// wait on memory: 73% of W4's time was one load).
+struct TriangleChunk {
+  std::vector<TriangleSetup> setups, binned;
+  std::vector<std::uint32_t> colors, binnedColors;
+  std::vector<std::uint32_t> start, fill;
+  Counts counts;
+};
+
+// What a pass reuses from the last one, and the threads it may use.
 struct PassScratch {
   std::vector<glm::vec4> pClip;
+  std::vector<TriangleChunk> chunks;
+  std::vector<Counts> tileCounts;
+  WorkerPool* pool = nullptr;  // null: this thread alone
 };
+
+constexpr int kTileSize = 64;                 // pixels on a side
+constexpr std::size_t kChunkTriangles = 1024;  // triangles set up and binned together
 
 using PassKernelFn = Counts (*)(const TriangleSoup& soup, std::span<const std::uint32_t> colors, const RenderJob& job,
                                 const std::vector<std::uint8_t>* discard, Framebuffer& fb, PassScratch& scratch);

@@ -1,10 +1,21 @@
 // Stage: render. See software_renderer.h.
 #include "renderer/render/software_renderer.h"
 
+#include <algorithm>
+#include <thread>
+
 #include "renderer/pipeline/frustum_rule.h"
 #include "renderer/render/pass_kernel.h"
 
 namespace zbuf {
+
+SoftwareRenderer::SoftwareRenderer(int threads) {
+  const int n = threads > 0 ? threads : int(std::max(1u, std::thread::hardware_concurrency()));
+  if (n > 1) {
+    pool_ = std::make_unique<WorkerPool>(n);
+    scratch_.pool = pool_.get();
+  }
+}
 
 Counts SoftwareRenderer::renderPass(const TriangleSoup& soup, std::span<const std::uint32_t> colors,
                                     const RenderJob& job, const std::vector<std::uint8_t>* discard) {
@@ -75,14 +86,14 @@ RenderResult SoftwareRenderer::passResult(const Counts& counts) const {
 }
 
 RenderResult renderSoftware(const TriangleSoup& soup, std::span<const std::uint32_t> colors, const RenderJob& job) {
-  SoftwareRenderer renderer;
+  SoftwareRenderer renderer(1);
   renderer.redraw(soup, colors, job);
   return renderer.result();
 }
 
 RenderResult renderSoftware(const TriangleSoup& soup, std::span<const std::uint32_t> colors,
                             std::span<const RenderJob> passes) {
-  SoftwareRenderer renderer;
+  SoftwareRenderer renderer(1);
   renderer.redraw(soup, colors, passes);
   return renderer.result();
 }

@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <span>
 #include <vector>
 
@@ -16,12 +17,19 @@
 #include "renderer/framebuffer/sample_accumulator.h"
 #include "renderer/render/pass_kernel.h"
 #include "renderer/render/render_job.h"
+#include "renderer/render/worker_pool.h"
 #include "renderer/scene/triangle_soup.h"
 
 namespace zbuf {
 
 class SoftwareRenderer {
  public:
+  // threads: how many may render a pass, this one included; 0 means one per hardware
+  // thread. The picture does not depend on it. One is the default: on the 2-core machine
+  // the tiled path's binning costs more than the second core gives back (docs/performance.md).
+  explicit SoftwareRenderer(int threads = 1);
+  int threads() const { return pool_ ? pool_->threads() : 1; }
+
   // colors holds one 0xRRGGBB per soup triangle (scene/triangle_colors.h). Storage is kept
   // between redraws, so a redraw of the same size allocates nothing.
   const Counts& redraw(const TriangleSoup& soup, std::span<const std::uint32_t> colors, const RenderJob& job);
@@ -43,6 +51,7 @@ class SoftwareRenderer {
   Counts renderPass(const TriangleSoup& soup, std::span<const std::uint32_t> colors, const RenderJob& job,
                     const std::vector<std::uint8_t>* discard);
 
+  std::unique_ptr<WorkerPool> pool_;
   Framebuffer fb_;
   PassScratch scratch_;
   std::vector<std::uint8_t> rgb_;
@@ -53,7 +62,7 @@ class SoftwareRenderer {
   std::vector<Counts> passCounts_;
 };
 
-// One render, for callers that draw once.
+// One render, for callers that draw once (one thread: no pool to start).
 RenderResult renderSoftware(const TriangleSoup& soup, std::span<const std::uint32_t> colors, const RenderJob& job);
 RenderResult renderSoftware(const TriangleSoup& soup, std::span<const std::uint32_t> colors,
                             std::span<const RenderJob> passes);

@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include "renderer/render/pass_kernel.h"
+#include "renderer/render/software_renderer.h"
 #include "renderer/scene/generators.h"
 #include "renderer/scene/triangle_colors.h"
 #include "renderer/scene/triangulate.h"
@@ -35,6 +36,33 @@ TEST_CASE("the x86-64-v3 kernel and the portable kernel give identical framebuff
       CHECK(a.depthZ24 == b.depthZ24);
       CHECK(a.depthF32 == b.depthF32);
       CHECK(cb.fragmentsWritten > 1000);
+    }
+  }
+}
+
+TEST_CASE("the picture and the counts are identical for 1, 2, 4 and 8 threads, and across runs", "[raster][threads]") {
+  for (const char* spec : {"random:30000:seed=8", "sphere:120x60", "random:2000:seed=9:size=0.8"}) {
+    CAPTURE(spec);
+    const TriangleSoup soup = triangulate(generateScene(spec));
+    const std::vector<std::uint32_t> colors = triangleColors(soup, ColorMode::Random);
+    ViewParams view;
+    view.width = 517, view.height = 301, view.ry = 33;
+    const std::vector<RenderJob> passes = samplePasses(view, std::nullopt, 2, DepthFormat::Z24);
+    SoftwareRenderer one(1);
+    one.redraw(soup, colors, passes);
+    const RenderResult reference = one.result();
+    for (int threads : {2, 4, 8}) {
+      CAPTURE(threads);
+      SoftwareRenderer many(threads);
+      REQUIRE(many.threads() == threads);
+      for (int run = 0; run < 3; ++run) {
+        many.redraw(soup, colors, passes);
+        const RenderResult r = many.result();
+        CHECK(r.rgb == reference.rgb);
+        CHECK(r.depth == reference.depth);
+        CHECK(r.counts == reference.counts);
+        CHECK(r.passCounts == reference.passCounts);
+      }
     }
   }
 }

@@ -1,0 +1,10 @@
+// Stage: pipeline. The pass kernel (render/pass_kernel.h) is compiled once per CPU level,
+// and the stages' inline functions with it. Each compilation puts them in an inline
+// namespace of its own, so that an out-of-line copy made for x86-64-v3 and one made for
+// the portable build never share a name and the linker cannot swap one for the other
+// (it did: W1 ran the portable raster loop, libm's fmaf and all, inside the v3 kernel).
+#pragma once
+
+#ifndef ZBUF_KERNEL_ABI
+#define ZBUF_KERNEL_ABI abi_portable
+#endif
