@@ -140,17 +140,7 @@ class OsmesaBackend final : public ReferenceBackend {
     glLoadMatrixd(glm::value_ptr(job.clipFromEye));
     glMatrixMode(GL_MODELVIEW);
     glLoadMatrixd(glm::value_ptr(job.eyeFromWorld));
-    glShadeModel(GL_FLAT);
-    glDisable(GL_LIGHTING);
-    glDisable(GL_DITHER);
-    glEnable(GL_CULL_FACE);
-    glCullFace(GL_BACK);
-    glFrontFace(GL_CCW);
-    glEnable(GL_DEPTH_TEST);
-    glDepthFunc(GL_LESS);
-    glDepthRange(0.0, 1.0);
-    glClearColor(0, 0, 0, 0);
-    glClearDepth(1.0);
+    applyContractState();
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
 
     const auto genQueries = reinterpret_cast<GenQueries>(OSMesaGetProcAddress("glGenQueries"));
@@ -219,16 +209,7 @@ class OsmesaBackend final : public ReferenceBackend {
       }
     }
     makeCurrent(passes[0].width, passes[0].height);
-    glShadeModel(GL_FLAT);
-    glDisable(GL_LIGHTING);
-    glDisable(GL_DITHER);
-    glEnable(GL_CULL_FACE);
-    glCullFace(GL_BACK);
-    glFrontFace(GL_CCW);
-    glEnable(GL_DEPTH_TEST);
-    glDepthFunc(GL_LESS);
-    glClearColor(0, 0, 0, 0);
-    glClearDepth(1.0);
+    applyContractState();
     glEnableClientState(GL_VERTEX_ARRAY);
     glEnableClientState(GL_COLOR_ARRAY);
     glVertexPointer(3, GL_FLOAT, 0, positions_.data());
@@ -259,6 +240,22 @@ class OsmesaBackend final : public ReferenceBackend {
       }
     }
     if (prepared_.size() > 1) accumulator_.resolve(rgb, passDepth_);
+  }
+
+  // Contract section 7's state: flat colour, back faces culled (front = counter-clockwise),
+  // GL_LESS against a depth buffer cleared to 1, no lighting, no dithering.
+  static void applyContractState() {
+    glShadeModel(GL_FLAT);
+    glDisable(GL_LIGHTING);
+    glDisable(GL_DITHER);
+    glEnable(GL_CULL_FACE);
+    glCullFace(GL_BACK);
+    glFrontFace(GL_CCW);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glDepthRange(0.0, 1.0);
+    glClearColor(0, 0, 0, 0);
+    glClearDepth(1.0);
   }
 
   void makeCurrent(int w, int h) {

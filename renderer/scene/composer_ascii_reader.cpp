@@ -141,14 +141,11 @@ class Parser {
     expect(field);
     return number(field);
   }
+  // `field` then a whole number no larger than what the rest of the file could hold.
   std::int64_t count(std::string_view field, std::int64_t max) {
     expect(field);
-    const Tokenizer::Token t = tok_.next();
-    std::int64_t v = 0;
-    const auto [p, ec] = std::from_chars(t.text.data(), t.text.data() + t.text.size(), v);
-    if (t.quoted || t.text.empty() || p != t.text.data() + t.text.size() || ec != std::errc())
-      tok_.fail(t, "expected a whole number for " + std::string(field) + ", found " + shown(t));
-    if (v < 0) tok_.fail(t, std::string(field) + " is negative: " + shown(t));
+    const Tokenizer::Token t = peek();
+    const std::int64_t v = countValue(field);
     if (v > max)
       tok_.fail(t, std::string(field) + " " + std::string(t.text) + " is more than the rest of the file can hold");
     return v;

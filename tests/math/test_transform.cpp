@@ -8,17 +8,13 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "renderer/math/transform.h"
+#include "tests/support/matrices.h"
 
 using namespace zbuf;
 
 namespace {
 
-bool near(const glm::dmat4& a, const glm::dmat4& b, double tol = 1e-12) {
-  for (int c = 0; c < 4; ++c)
-    for (int r = 0; r < 4; ++r)
-      if (std::abs(a[c][r] - b[c][r]) > tol * std::max(1.0, std::abs(b[c][r]))) return false;
-  return true;
-}
+bool near(const glm::dmat4& a, const glm::dmat4& b, double tol = 1e-12) { return test::nearlyEqual(a, b, tol); }
 
 double rad(double deg) { return deg * std::numbers::pi / 180; }
 

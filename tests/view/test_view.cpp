@@ -7,17 +7,13 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "renderer/math/transform.h"
+#include "tests/support/matrices.h"
 #include "renderer/view/view.h"
 
 using namespace zbuf;
 
 namespace {
-bool near(const glm::dmat4& a, const glm::dmat4& b, double tol = 1e-9) {
-  for (int c = 0; c < 4; ++c)
-    for (int r = 0; r < 4; ++r)
-      if (std::abs(a[c][r] - b[c][r]) > tol * std::max(1.0, std::abs(b[c][r]))) return false;
-  return true;
-}
+bool near(const glm::dmat4& a, const glm::dmat4& b, double tol = 1e-9) { return test::nearlyEqual(a, b, tol); }
 }  // namespace
 
 TEST_CASE("near and far planes sit d2/2 either side of the frustum centre", "[view]") {
