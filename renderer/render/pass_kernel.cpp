@@ -152,4 +152,16 @@ Counts renderPass(const TriangleSoup& soup, std::span<const std::uint32_t> color
   return total;
 }
 
+void toRgb8(const Framebuffer& fb, std::vector<std::uint8_t>& rgb) {
+  const std::size_t n = fb.color.size();
+  rgb.resize(3 * n);
+  const std::uint32_t* in = fb.color.data();
+  std::uint8_t* out = rgb.data();
+  for (std::size_t i = 0; i < n; ++i) {
+    out[3 * i + 0] = std::uint8_t(in[i] >> 16);
+    out[3 * i + 1] = std::uint8_t(in[i] >> 8);
+    out[3 * i + 2] = std::uint8_t(in[i]);
+  }
+}
+
 }  // namespace zbuf::ZBUF_KERNEL_NAMESPACE

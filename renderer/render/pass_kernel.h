@@ -53,9 +53,13 @@ constexpr std::size_t kChunkTriangles = 1024;  // triangles set up and binned to
 using PassKernelFn = Counts (*)(const TriangleSoup& soup, std::span<const std::uint32_t> colors, const RenderJob& job,
                                 const std::vector<std::uint8_t>* discard, Framebuffer& fb, PassScratch& scratch);
 
+// The framebuffer's packed colour to RGB8, top row first: the last step of a redraw.
+using ResolveFn = void (*)(const Framebuffer& fb, std::vector<std::uint8_t>& rgb);
+
 struct PassKernel {
   const char* name;  // "x86-64-v3" or "portable"
   PassKernelFn run;
+  ResolveFn toRgb8;
 };
 
 // The fastest kernel this CPU runs; ZBUF_KERNEL=portable in the environment forces the

@@ -35,7 +35,7 @@ const Counts& SoftwareRenderer::redraw(const TriangleSoup& soup, std::span<const
   if (passes.size() == 1) {
     counts_ = renderPass(soup, colors, passes[0], nullptr);
     passCounts_.push_back(counts_);
-    fb_.toRgb8(rgb_);
+    passKernel().toRgb8(fb_, rgb_);
     if (observer) observer(1, passResult(counts_));
     return counts_;
   }
@@ -45,7 +45,7 @@ const Counts& SoftwareRenderer::redraw(const TriangleSoup& soup, std::span<const
     const Counts c = renderPass(soup, colors, passes[k], &discard);
     passCounts_.push_back(c);
     counts_ += c;
-    fb_.toRgb8(passRgb_);
+    passKernel().toRgb8(fb_, passRgb_);
     accumulator_.add(passRgb_, fb_.depthAsFloat());
     if (observer) observer(int(k + 1), passResult(c));
   }
