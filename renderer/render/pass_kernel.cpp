@@ -22,6 +22,33 @@ void forEach(WorkerPool* pool, std::size_t n, const std::function<void(std::size
   }
 }
 
+// Steps 3 to 6 for triangles [first, last): frustum rule, divide and viewport, snap, cull.
+// Each triangle is counted under its outcome; `draw(setup, t)` gets the ones to rasterize.
+template <typename Draw>
+void setupTriangles(const RenderJob& job, const std::vector<std::uint8_t>* discard, const std::vector<glm::vec4>& pClip,
+                    std::size_t first, std::size_t last, Counts& counts, Draw&& draw) {
+  const RasterFromNdc rasterFromNdc = RasterFromNdc::forCanvas(job.width, job.height);
+  TriangleSetup setup;
+  for (std::size_t t = first; t < last; ++t) {
+    const glm::vec4* c = &pClip[3 * t];
+    if ((discard && (*discard)[t]) || (outcode(c[0]) | outcode(c[1]) | outcode(c[2])) != 0) {
+      ++counts.outside;
+      continue;
+    }
+    const glm::vec3 pRaster[3] = {rasterFromClip(rasterFromNdc, c[0]), rasterFromClip(rasterFromNdc, c[1]),
+                                  rasterFromClip(rasterFromNdc, c[2])};
+    switch (setupTriangle(pRaster, job.width, job.height, setup)) {
+      case SetupOutcome::Degenerate2d: ++counts.degenerate2d; break;
+      case SetupOutcome::Backfacing: ++counts.backfacing; break;
+      case SetupOutcome::Empty: ++counts.rasterized; break;
+      case SetupOutcome::Rasterize:
+        ++counts.rasterized;
+        draw(setup, t);
+        break;
+    }
+  }
+}
+
 // Sets up triangles [first, last) and bins them into the tiles their boxes touch.
 void setupChunk(std::span<const std::uint32_t> colors, const RenderJob& job,
                 const std::vector<std::uint8_t>* discard, const std::vector<glm::vec4>& pClip, std::size_t first,
@@ -29,27 +56,10 @@ void setupChunk(std::span<const std::uint32_t> colors, const RenderJob& job,
   chunk.setups.clear();
   chunk.colors.clear();
   chunk.counts = Counts{};
-  const RasterFromNdc rasterFromNdc = RasterFromNdc::forCanvas(job.width, job.height);
-  TriangleSetup setup;
-  for (std::size_t t = first; t < last; ++t) {
-    const glm::vec4* c = &pClip[3 * t];
-    if ((discard && (*discard)[t]) || (outcode(c[0]) | outcode(c[1]) | outcode(c[2])) != 0) {
-      ++chunk.counts.outside;
-      continue;
-    }
-    const glm::vec3 pRaster[3] = {rasterFromClip(rasterFromNdc, c[0]), rasterFromClip(rasterFromNdc, c[1]),
-                                  rasterFromClip(rasterFromNdc, c[2])};
-    switch (setupTriangle(pRaster, job.width, job.height, setup)) {
-      case SetupOutcome::Degenerate2d: ++chunk.counts.degenerate2d; break;
-      case SetupOutcome::Backfacing: ++chunk.counts.backfacing; break;
-      case SetupOutcome::Empty: ++chunk.counts.rasterized; break;
-      case SetupOutcome::Rasterize:
-        ++chunk.counts.rasterized;
-        chunk.setups.push_back(setup);
-        chunk.colors.push_back(colors[t]);
-        break;
-    }
-  }
+  setupTriangles(job, discard, pClip, first, last, chunk.counts, [&](const TriangleSetup& setup, std::size_t t) {
+    chunk.setups.push_back(setup);
+    chunk.colors.push_back(colors[t]);
+  });
   // Counting sort of (tile, triangle) pairs, so each tile lists its triangles in order.
   chunk.start.assign(std::size_t(tiles) + 1, 0);
   for (const TriangleSetup& s : chunk.setups)
@@ -93,26 +103,8 @@ Counts renderPass(const TriangleSoup& soup, std::span<const std::uint32_t> color
     Counts counts;
     counts.input = soup.input;
     counts.degenerate3d = soup.degenerate3d;
-    const RasterFromNdc rasterFromNdc = RasterFromNdc::forCanvas(job.width, job.height);
-    TriangleSetup setup;
-    for (std::size_t t = 0; t < soup.size(); ++t) {
-      const glm::vec4* c = &scratch.pClip[3 * t];
-      if ((discard && (*discard)[t]) || (outcode(c[0]) | outcode(c[1]) | outcode(c[2])) != 0) {
-        ++counts.outside;
-        continue;
-      }
-      const glm::vec3 pRaster[3] = {rasterFromClip(rasterFromNdc, c[0]), rasterFromClip(rasterFromNdc, c[1]),
-                                    rasterFromClip(rasterFromNdc, c[2])};
-      switch (setupTriangle(pRaster, job.width, job.height, setup)) {
-        case SetupOutcome::Degenerate2d: ++counts.degenerate2d; break;
-        case SetupOutcome::Backfacing: ++counts.backfacing; break;
-        case SetupOutcome::Empty: ++counts.rasterized; break;
-        case SetupOutcome::Rasterize:
-          ++counts.rasterized;
-          rasterizeTriangle(setup, colors[t], fb, counts);
-          break;
-      }
-    }
+    setupTriangles(job, discard, scratch.pClip, 0, soup.size(), counts,
+                   [&](const TriangleSetup& setup, std::size_t t) { rasterizeTriangle(setup, colors[t], fb, counts); });
     return counts;
   }
 
