@@ -43,13 +43,4 @@ std::vector<float> Framebuffer::depthAsFloat() const {
   return out;
 }
 
-void Framebuffer::toRgb8(std::vector<std::uint8_t>& rgb) const {
-  rgb.resize(color.size() * 3);
-  for (std::size_t i = 0; i < color.size(); ++i) {
-    rgb[3 * i + 0] = static_cast<std::uint8_t>(color[i] >> 16);
-    rgb[3 * i + 1] = static_cast<std::uint8_t>(color[i] >> 8);
-    rgb[3 * i + 2] = static_cast<std::uint8_t>(color[i]);
-  }
-}
-
 }  // namespace zbuf

@@ -41,8 +41,6 @@ struct Framebuffer {
 
   // Window z of every pixel (raster order): the float, or the integer / (2^24 - 1).
   std::vector<float> depthAsFloat() const;
-  // RGB8, top row first, as image files store it.
-  void toRgb8(std::vector<std::uint8_t>& rgb) const;
 };
 
 }  // namespace zbuf

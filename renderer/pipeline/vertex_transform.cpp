@@ -13,10 +13,4 @@ glm::mat4 clipFromWorldFloat(const glm::dmat4& clipFromEye, const glm::dmat4& ey
   return m;
 }
 
-void transformToClip(const glm::mat4& clipFromWorld, std::span<const glm::vec3> pWorld,
-                     std::span<glm::vec4> pClip) {
-  for (std::size_t v = 0; v < pWorld.size(); ++v)
-    pClip[v] = transformToClip(clipFromWorld, pWorld[v]);
-}
-
 }  // namespace zbuf

@@ -4,7 +4,6 @@
 // c = col0 x + col1 y + col2 z + col3 (the fixed-function MUL/MAD sequence).
 #pragma once
 
-#include <span>
 
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
@@ -26,8 +25,5 @@ inline glm::vec4 transformToClip(const glm::mat4& clipFromWorld, const glm::vec3
 }
 
 }  // inline namespace ZBUF_KERNEL_ABI
-
-void transformToClip(const glm::mat4& clipFromWorld, std::span<const glm::vec3> pWorld,
-                     std::span<glm::vec4> pClip);
 
 }  // namespace zbuf

@@ -58,16 +58,13 @@ std::vector<float> SoftwareRenderer::depth() const {
 }
 
 RenderResult SoftwareRenderer::result() const {
-  RenderResult r;
-  r.width = fb_.width;
-  r.height = fb_.height;
-  r.depthFormat = fb_.depthFormat;
+  if (passCounts_.size() <= 1) return passResult(counts_);
+  // Several passes: the averaged picture and mean depth, no integer depth.
+  RenderResult r = passResult(counts_);
   r.rgb = rgb_;
-  r.depth = depth();
-  if (passCounts_.size() == 1) r.depthZ24 = fb_.depthZ24;
-  r.counts = counts_;
+  r.depth = meanDepth_;
+  r.depthZ24.clear();
   r.passCounts = passCounts_;
-  r.renderer = "zbuf";
   return r;
 }
 
@@ -76,7 +73,7 @@ RenderResult SoftwareRenderer::passResult(const Counts& counts) const {
   r.width = fb_.width;
   r.height = fb_.height;
   r.depthFormat = fb_.depthFormat;
-  fb_.toRgb8(r.rgb);
+  passKernel().toRgb8(fb_, r.rgb);
   r.depth = fb_.depthAsFloat();
   r.depthZ24 = fb_.depthZ24;
   r.counts = counts;
