@@ -14,7 +14,6 @@
 
 #include "renderer/framebuffer/sample_accumulator.h"
 #include "renderer/pipeline/frustum_rule.h"
-#include "renderer/pipeline/vertex_transform.h"
 
 namespace zbuf {
 const char* driverName(ReferenceDriver d) { return d == ReferenceDriver::Llvmpipe ? "llvmpipe" : "softpipe"; }
@@ -117,23 +116,9 @@ class OsmesaBackend final : public ReferenceBackend {
     r.counts.degenerate3d = soup.degenerate3d;
 
     // Mode discard, on the CPU: OpenGL would clip instead.
-    const glm::mat4 clipFromWorld = clipFromWorldFloat(job.clipFromEye, job.eyeFromWorld);
-    positions_.clear();
-    vertexColors_.clear();
-    for (std::size_t t = 0; t < soup.size(); ++t) {
-      std::uint8_t code = 0;
-      for (int v = 0; v < 3; ++v) code |= outcode(transformToClip(clipFromWorld, soup.positions[3 * t + v]));
-      if (code != 0 || (discard && (*discard)[t])) {
-        ++r.counts.outside;
-        continue;
-      }
-      for (int v = 0; v < 3; ++v) {
-        const glm::vec3& p = soup.positions[3 * t + v];
-        positions_.insert(positions_.end(), {p.x, p.y, p.z});
-        vertexColors_.insert(vertexColors_.end(),
-                             {std::uint8_t(colors[t] >> 16), std::uint8_t(colors[t] >> 8), std::uint8_t(colors[t])});
-      }
-    }
+    const std::vector<std::uint8_t> ownRule = discard ? std::vector<std::uint8_t>{}
+                                                      : outsideInAnyPass(soup, std::span<const RenderJob>(&job, 1));
+    r.counts.outside = loadArrays(soup, colors, discard ? *discard : ownRule);
 
     glViewport(0, 0, job.width, job.height);
     glMatrixMode(GL_PROJECTION);
@@ -196,18 +181,7 @@ class OsmesaBackend final : public ReferenceBackend {
   void prepare(const TriangleSoup& soup, std::span<const std::uint32_t> colors,
                std::span<const RenderJob> passes) override {
     prepared_.assign(passes.begin(), passes.end());
-    const std::vector<std::uint8_t> discard = outsideInAnyPass(soup, passes);
-    positions_.clear();
-    vertexColors_.clear();
-    for (std::size_t t = 0; t < soup.size(); ++t) {
-      if (discard[t]) continue;
-      for (int v = 0; v < 3; ++v) {
-        const glm::vec3& p = soup.positions[3 * t + v];
-        positions_.insert(positions_.end(), {p.x, p.y, p.z});
-        vertexColors_.insert(vertexColors_.end(),
-                             {std::uint8_t(colors[t] >> 16), std::uint8_t(colors[t] >> 8), std::uint8_t(colors[t])});
-      }
-    }
+    loadArrays(soup, colors, outsideInAnyPass(soup, passes));
     makeCurrent(passes[0].width, passes[0].height);
     applyContractState();
     glEnableClientState(GL_VERTEX_ARRAY);
@@ -240,6 +214,28 @@ class OsmesaBackend final : public ReferenceBackend {
       }
     }
     if (prepared_.size() > 1) accumulator_.resolve(rgb, passDepth_);
+  }
+
+  // The vertex arrays (positions, and each triangle's colour on all three vertices, so GL_FLAT's
+  // provoking vertex gives it) of the triangles not marked outside. Returns how many were.
+  std::uint64_t loadArrays(const TriangleSoup& soup, std::span<const std::uint32_t> colors,
+                           const std::vector<std::uint8_t>& outside) {
+    positions_.clear();
+    vertexColors_.clear();
+    std::uint64_t skipped = 0;
+    for (std::size_t t = 0; t < soup.size(); ++t) {
+      if (outside[t]) {
+        ++skipped;
+        continue;
+      }
+      for (int v = 0; v < 3; ++v) {
+        const glm::vec3& p = soup.positions[3 * t + v];
+        positions_.insert(positions_.end(), {p.x, p.y, p.z});
+        vertexColors_.insert(vertexColors_.end(),
+                             {std::uint8_t(colors[t] >> 16), std::uint8_t(colors[t] >> 8), std::uint8_t(colors[t])});
+      }
+    }
+    return skipped;
   }
 
   // Contract section 7's state: flat colour, back faces culled (front = counter-clockwise),
