@@ -83,6 +83,7 @@ int bench(const BenchOptions& o) {
   if (o.reference) throw UsageError("--reference: this zbuf was built without OSMesa");
 #endif
   std::vector<Row> rows;
+  int threadsUsed = 1;
   for (const Workload* w : selected) {
     malloc_trim(0);  // give the last workload's memory back, so this one's peak is its own
     resetPeakMemory();
@@ -96,6 +97,7 @@ int bench(const BenchOptions& o) {
     view.width = w->width, view.height = w->height;
     const std::vector<RenderJob> passes = samplePasses(view, std::nullopt, w->samples, DepthFormat::Z24);
     SoftwareRenderer renderer(o.threads);
+    threadsUsed = renderer.threads();
     std::vector<double> ours, ref;
     auto timeOurs = [&] {
       const auto t0 = std::chrono::steady_clock::now();
@@ -150,7 +152,7 @@ int bench(const BenchOptions& o) {
                                 {"fragments_tested", r.fragments}, {"reference_median_ms", r.refMedian},
                                 {"reference_min_ms", r.refMin}, {"reference", r.refRenderer}});
   }
-  std::printf("zbuf: %d thread%s\n", SoftwareRenderer(o.threads).threads(), SoftwareRenderer(o.threads).threads() == 1 ? "" : "s");
+  std::printf("zbuf: %d thread%s\n", threadsUsed, threadsUsed == 1 ? "" : "s");
   if (o.reference && !rows.empty()) std::printf("reference: %s, its default threads; glFinish and read-back included\n", rows.front().refRenderer.c_str());
   if (!o.jsonPath.empty()) writeJson(o.jsonPath, doc);
   return 0;
