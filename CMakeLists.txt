@@ -26,6 +26,7 @@ find_package(CLI11 REQUIRED)
 add_subdirectory(renderer)
 set(ZBUF_HAVE_REFERENCE OFF)
 add_subdirectory(reference)
+add_subdirectory(harness)
 add_subdirectory(cli)
 
 if(ZBUF_BUILD_TESTS)

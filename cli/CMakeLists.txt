@@ -8,7 +8,7 @@ add_executable(zbuf
   bench_command.cpp
 )
 target_include_directories(zbuf PRIVATE "${PROJECT_SOURCE_DIR}")
-target_link_libraries(zbuf PRIVATE zbuf::renderer zbuf::imageio zbuf::assimp CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(zbuf PRIVATE zbuf::session zbuf::renderer zbuf::imageio zbuf::assimp CLI11::CLI11 nlohmann_json::nlohmann_json)
 zbuf_set_target_options(zbuf)
 target_link_libraries(zbuf PRIVATE zbuf::compare zbuf::conformance)
 target_compile_definitions(zbuf PRIVATE ZBUF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -11,12 +11,12 @@
 
 #include "cli/json_result.h"
 #include "cli/view_options.h"
-#include "reference/compare.h"
-#include "reference/golden.h"
+#include "harness/compare.h"
+#include "harness/golden.h"
 #include "renderer/render/software_renderer.h"
 #ifdef ZBUF_HAVE_REFERENCE
-#include "reference/conformance_report.h"
-#include "reference/conformance_run.h"
+#include "harness/conformance_report.h"
+#include "harness/conformance_run.h"
 #include "reference/osmesa_reference.h"
 #endif
 #include "renderer/framebuffer/depth_visualization.h"
@@ -42,7 +42,7 @@ struct ReferenceOptions {
 
 int reference(const ReferenceOptions& o) {
   const ReferenceDriver driver = parseDriver(o.driver);
-  PreparedRender p = prepare(o.view);
+  RenderRequest p = prepare(o.view);
   p.job.depthFormat = DepthFormat::Z24;  // OSMesa's depth buffer is 24-bit
   if (o.repeat < 1) throw UsageError("--repeat: expected a count of at least 1");
   for (RenderJob& pass : p.passes) pass.depthFormat = DepthFormat::Z24;
@@ -51,7 +51,7 @@ int reference(const ReferenceOptions& o) {
   RenderResult r;
   for (int i = 0; i < o.repeat; ++i) {
     const auto t0 = std::chrono::steady_clock::now();
-    r = renderReference(p.soup, p.colors, p.passes, driver);
+    r = renderReference(p.soup(), p.colors(), p.passes, driver);
     ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
   }
   if (!o.output.empty()) writeRgb8(o.output, r.width, r.height, r.rgb);

@@ -37,7 +37,7 @@ nlohmann::json countsJson(const Counts& c) {
           {"fragments_written", c.fragmentsWritten}};
 }
 
-nlohmann::json renderJson(const PreparedRender& p, const std::string& sceneName,
+nlohmann::json renderJson(const RenderRequest& p, const std::string& sceneName,
                           const Counts& counts, const std::string& renderer,
                           const std::vector<double>& redrawMs, const std::vector<Counts>& passCounts) {
   const ViewParams& v = p.view;
@@ -60,7 +60,7 @@ nlohmann::json renderJson(const PreparedRender& p, const std::string& sceneName,
   doc["samples"] = p.samples;
   doc["sample_offsets"] = nlohmann::json::array();
   for (const glm::dvec2& o : sampleOffsets(p.samples)) doc["sample_offsets"].push_back({o.x, o.y});
-  doc["degenerate_polygons"] = p.soup.degeneratePolygons;
+  doc["degenerate_polygons"] = p.soup().degeneratePolygons;
   if (passCounts.size() > 1) {
     doc["pass_counts"] = nlohmann::json::array();
     for (const Counts& c : passCounts) doc["pass_counts"].push_back(countsJson(c));

@@ -15,7 +15,7 @@
 namespace zbuf::cli {
 
 nlohmann::json countsJson(const Counts& counts);
-nlohmann::json renderJson(const PreparedRender& prepared, const std::string& sceneName,
+nlohmann::json renderJson(const RenderRequest& prepared, const std::string& sceneName,
                           const Counts& counts, const std::string& renderer,
                           const std::vector<double>& redrawMs, const std::vector<Counts>& passCounts = {});
 

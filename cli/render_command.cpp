@@ -37,13 +37,13 @@ void printCounts(const Counts& c) {
 
 int run(const RenderOptions& o) {
   if (o.repeat < 1) throw UsageError("--repeat: expected a count of at least 1");
-  PreparedRender p = prepare(o.view);
+  RenderRequest p = prepare(o.view);
   SoftwareRenderer renderer(o.threads);
   std::vector<double> ms;
   ms.reserve(o.repeat);
   for (int i = 0; i < o.repeat; ++i) {
     const auto t0 = std::chrono::steady_clock::now();
-    renderer.redraw(p.soup, p.colors, p.passes);
+    renderer.redraw(p.soup(), p.colors(), p.passes);
     const auto t1 = std::chrono::steady_clock::now();
     ms.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
   }
@@ -52,7 +52,7 @@ int run(const RenderOptions& o) {
     std::filesystem::create_directories(o.progressiveDir);
     SampleAccumulator soFar;
     soFar.reset(p.job.width, p.job.height);
-    renderer.redraw(p.soup, p.colors, p.passes, [&](int k, const RenderResult& pass) {
+    renderer.redraw(p.soup(), p.colors(), p.passes, [&](int k, const RenderResult& pass) {
       soFar.add(pass.rgb, pass.depth);
       std::vector<std::uint8_t> rgb;
       std::vector<float> depth;
@@ -75,9 +75,9 @@ int run(const RenderOptions& o) {
   if (!o.quiet) {
     if (p.samples > 1) std::printf("counts summed over %d sample passes:\n", p.samples);
     printCounts(counts);
-    if (p.soup.degeneratePolygons)
+    if (p.soup().degeneratePolygons)
       std::printf("polygons with fewer than 3 vertices: %llu\n",
-                  (unsigned long long)p.soup.degeneratePolygons);
+                  (unsigned long long)p.soup().degeneratePolygons);
     std::printf("redraw: %.3f ms median, %.3f ms min over %d redraw%s (%dx%d, %d sample%s)\n", median(ms),
                 *std::min_element(ms.begin(), ms.end()), o.repeat, o.repeat == 1 ? "" : "s", w, h, p.samples,
                 p.samples == 1 ? "" : "s");

@@ -3,9 +3,6 @@
 
 #include <charconv>
 
-#include "renderer/scene/assimp_mesh.h"
-#include "renderer/scene/load_scene.h"
-#include "renderer/scene/triangulate.h"
 #include "renderer/view/sample_offsets.h"
 
 namespace zbuf::cli {
@@ -24,12 +21,11 @@ std::pair<int, int> parseDims(const std::string& s, const std::string& what) {
 }
 
 Scene loadAnyScene(const std::string& name, const std::string& legacyLayout) {
-  LoadOptions options;
-  const auto layout = BinaryLayout::parse(legacyLayout);
-  if (!layout) throw UsageError("--binary-layout: expected be32, le32, be64 or le64, found '" + legacyLayout + "'");
-  options.legacyLayout = *layout;
-  options.foreignMeshes = loadAssimpScene;
-  return loadScene(name, options);
+  if (!BinaryLayout::parse(legacyLayout))
+    throw UsageError("--binary-layout: expected be32, le32, be64 or le64, found '" + legacyLayout + "'");
+  SceneLoadSettings settings;
+  settings.binaryLayout = legacyLayout;
+  return loadScene(name, settings.loadOptions());
 }
 
 void ViewOptions::addTo(CLI::App& app) {
@@ -60,8 +56,7 @@ void ViewOptions::addTo(CLI::App& app) {
       ->capture_default_str();
 }
 
-PreparedRender prepare(const ViewOptions& o) {
-  PreparedRender p;
+ViewingState makeViewingState(const ViewOptions& o) {
   const auto mode = parseColorMode(o.colors);
   if (!mode) throw UsageError("--colors: expected random, id or material, found '" + o.colors + "'");
   const auto format = parseDepthFormat(o.depthFormat);
@@ -69,36 +64,35 @@ PreparedRender prepare(const ViewOptions& o) {
   const auto [w, h] = parseDims(o.size, "--size: expected WIDTHxHEIGHT such as 400x300");
   const auto [slices, stacks] = parseDims(o.sphereRes, "--sphere-res: expected SLICESxSTACKS such as 32x16");
   if (slices < 3 || stacks < 2) throw UsageError("--sphere-res: expected at least 3 slices and 2 stacks");
+  if (!BinaryLayout::parse(o.binaryLayout))
+    throw UsageError("--binary-layout: expected be32, le32, be64 or le64, found '" + o.binaryLayout + "'");
+  if (o.samples < 1 || o.samples > kMaxSamples)
+    throw UsageError("--samples: expected 1 to " + std::to_string(kMaxSamples) + ", found " + std::to_string(o.samples));
 
-  p.scene = loadAnyScene(o.scene, o.binaryLayout);
-  if (!o.camFile.empty()) {
-    Scene camScene = loadAnyScene(o.camFile, o.binaryLayout);
-    if (!camScene.camera) throw SceneError(o.camFile + ": holds no camera");
-    p.scene.camera = camScene.camera;
-  }
-  p.soup = triangulate(p.scene, TessellationOptions{slices, stacks});
-  p.colorMode = *mode;
-  p.colors = triangleColors(p.soup, *mode);
-  p.camera = p.scene.camera;
+  SceneLoadSettings settings;
+  settings.binaryLayout = o.binaryLayout;
+  settings.sphereSlices = slices;
+  settings.sphereStacks = stacks;
+  ViewingState state;
+  state.setCanvasSize(w, h);
+  state.setColorMode(*mode);
+  state.setDepthFormat(*format);
+  state.setSamples(o.samples);
+  std::shared_ptr<const LoadedScene> scene = loadSceneSource(o.scene, settings);
+  if (!o.camFile.empty()) state.setCameraFile(o.camFile, loadCameraFile(o.camFile, settings));
+  state.setScene(std::move(scene));
 
-  ViewParams v;
-  v.width = w;
-  v.height = h;
-  if (p.camera) v = viewForCamera(*p.camera, p.soup.bounds, v);
+  ViewParams v = state.view();
   auto apply = [](double& field, const std::optional<double>& value) {
     if (value) field = *value;
   };
   apply(v.d1, o.d1), apply(v.d2, o.d2), apply(v.fov, o.fov);
   apply(v.rx, o.rx), apply(v.ry, o.ry), apply(v.rz, o.rz);
   apply(v.tx, o.tx), apply(v.ty, o.ty), apply(v.tz, o.tz);
-  p.view = v;
-  p.matrices = makeViewMatrices(v, p.camera);  // validates
-  p.job = RenderJob{w, h, p.matrices.eyeFromWorld, p.matrices.clipFromEye, *format};
-  if (o.samples < 1 || o.samples > kMaxSamples)
-    throw UsageError("--samples: expected 1 to " + std::to_string(kMaxSamples) + ", found " + std::to_string(o.samples));
-  p.samples = o.samples;
-  p.passes = samplePasses(v, p.camera, o.samples, *format);
-  return p;
+  state.setView(v);  // validates
+  return state;
 }
+
+RenderRequest prepare(const ViewOptions& o) { return makeViewingState(o).request(); }
 
 }  // namespace zbuf::cli

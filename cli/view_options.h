@@ -9,12 +9,7 @@
 
 #include <CLI/CLI.hpp>
 
-#include "renderer/framebuffer/framebuffer.h"
-#include "renderer/render/render_job.h"
-#include "renderer/scene/scene.h"
-#include "renderer/scene/triangle_colors.h"
-#include "renderer/scene/triangle_soup.h"
-#include "renderer/view/view.h"
+#include "renderer/session/viewing_state.h"
 
 namespace zbuf::cli {
 
@@ -32,30 +27,20 @@ struct ViewOptions {
   void addTo(CLI::App& app);
 };
 
-// Loads a scene or camera file (or generator) with the loaders the CLI has: Composer,
-// Assimp for foreign meshes; legacyLayout for binary files older than 2.1.
+// A scene or camera file (or generator) with the loaders the CLI has: Composer, Assimp for
+// foreign meshes; legacyLayout for binary files older than 2.1.
 Scene loadAnyScene(const std::string& name, const std::string& legacyLayout);
 
 // "AxB" as two positive whole numbers; `what` names the option in the message.
 std::pair<int, int> parseDims(const std::string& text, const std::string& what);
 
-// Everything a render needs, loaded and checked.
-struct PreparedRender {
-  Scene scene;
-  TriangleSoup soup;
-  std::vector<std::uint32_t> colors;
-  ColorMode colorMode;
-  ViewParams view;
-  std::optional<Camera> camera;
-  ViewMatrices matrices;     // the unshifted view
-  RenderJob job;             // the unshifted job
-  int samples = 1;
-  std::vector<RenderJob> passes;  // one per sample pass (just `job` for one sample)
-};
+// The options as a viewing state (session/viewing_state.h), loaded and checked: the one
+// type every front end drives. Throws UsageError for a bad option value, SceneError for a
+// bad scene, ViewError for a bad view.
+ViewingState makeViewingState(const ViewOptions& options);
 
-// Throws UsageError for a bad option value, SceneError for a bad scene, ViewError for a
-// bad view.
-PreparedRender prepare(const ViewOptions& options);
+// makeViewingState(options).request(): everything a render needs.
+RenderRequest prepare(const ViewOptions& options);
 
 struct UsageError : std::runtime_error {
   using std::runtime_error::runtime_error;

@@ -10,6 +10,7 @@ add_library(zbuf_core STATIC
   scene/triangle_soup.cpp
   scene/triangulate.cpp
   scene/triangle_colors.cpp
+  scene/triangle_origin.cpp
   scene/generators.cpp
   scene/load_scene.cpp
   scene/composer.cpp
@@ -70,3 +71,10 @@ add_library(zbuf_assimp STATIC scene/assimp_mesh.cpp)
 add_library(zbuf::assimp ALIAS zbuf_assimp)
 target_link_libraries(zbuf_assimp PUBLIC zbuf::core PRIVATE PkgConfig::assimp)
 zbuf_set_target_options(zbuf_assimp)
+
+# zbuf::session: the viewing state every front end drives (session/viewing_state.h): the
+# loaded scene and camera, the sliders, the modes, render requests and the command line.
+add_library(zbuf_session STATIC session/viewing_state.cpp)
+add_library(zbuf::session ALIAS zbuf_session)
+target_link_libraries(zbuf_session PUBLIC zbuf::core PRIVATE zbuf::assimp)
+zbuf_set_target_options(zbuf_session)

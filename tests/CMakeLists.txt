@@ -36,7 +36,7 @@ if(ZBUF_HAVE_REFERENCE)
 endif()
 
 # Suites against the OpenGL reference: reported skipped, never passed, where OSMesa is absent.
-zbuf_add_suite(test_compare reference/test_compare.cpp LIBS zbuf::compare zbuf::renderer)
+zbuf_add_suite(test_compare harness/test_compare.cpp LIBS zbuf::compare zbuf::renderer)
 
 zbuf_add_suite(test_golden golden/test_golden.cpp LIBS zbuf::compare zbuf::renderer zbuf::imageio)
 target_compile_definitions(test_golden PRIVATE ZBUF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -47,7 +47,7 @@ endif()
 
 if(ZBUF_HAVE_REFERENCE)
   zbuf_add_suite(test_reference reference/test_llvmpipe_agreement.cpp LIBS zbuf::renderer zbuf::reference)
-  zbuf_add_suite(test_conformance reference/test_conformance.cpp LIBS zbuf::harness)
+  zbuf_add_suite(test_conformance harness/test_conformance.cpp LIBS zbuf::harness)
   target_compile_definitions(test_conformance PRIVATE ZBUF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 else()
   add_test(NAME "test_reference: skipped (OSMesa not found)"

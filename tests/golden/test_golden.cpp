@@ -7,7 +7,7 @@
 
 #include <unistd.h>
 
-#include "reference/golden.h"
+#include "harness/golden.h"
 #include "renderer/io/image_io.h"
 #include "renderer/render/software_renderer.h"
 #ifdef ZBUF_HAVE_REFERENCE

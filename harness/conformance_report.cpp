@@ -1,5 +1,5 @@
 // The conformance run's outputs. See conformance_report.h.
-#include "reference/conformance_report.h"
+#include "harness/conformance_report.h"
 
 #include <cmath>
 #include <cstdio>

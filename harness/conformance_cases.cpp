@@ -1,7 +1,7 @@
 // The conformance cases. See conformance_cases.h. Cases in window coordinates use identity
 // matrices (world = clip = NDC with w = 1), so vertices land exactly where the case puts
 // them: on pixel centres, on the 1/256 lattice, on the frustum planes.
-#include "reference/conformance_cases.h"
+#include "harness/conformance_cases.h"
 
 #include <cmath>
 #include <filesystem>

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "reference/conformance_run.h"
+#include "harness/conformance_run.h"
 
 namespace zbuf {
 

@@ -1,5 +1,5 @@
 // Golden images. See golden.h.
-#include "reference/golden.h"
+#include "harness/golden.h"
 
 #include <cmath>
 #include <filesystem>

@@ -1,7 +1,7 @@
 // The comparison. See compare.h. The triangle geometry here is computed on its own, in
 // double from the contract's float32 window positions, not by the software rasterizer, so
 // that a rasterizer bug cannot hide itself in the classification.
-#include "reference/compare.h"
+#include "harness/compare.h"
 
 #include <algorithm>
 #include <cmath>

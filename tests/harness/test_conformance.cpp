@@ -7,8 +7,8 @@
 
 #include <filesystem>
 
-#include "reference/conformance_report.h"
-#include "reference/conformance_run.h"
+#include "harness/conformance_report.h"
+#include "harness/conformance_run.h"
 
 using namespace zbuf;
 

@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "reference/compare.h"
-#include "reference/conformance_cases.h"
+#include "harness/compare.h"
+#include "harness/conformance_cases.h"
 #include "reference/osmesa_reference.h"
 
 namespace zbuf {

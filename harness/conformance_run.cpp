@@ -1,5 +1,5 @@
 // The conformance run. See conformance_run.h.
-#include "reference/conformance_run.h"
+#include "harness/conformance_run.h"
 
 #include <algorithm>
 #include <cmath>

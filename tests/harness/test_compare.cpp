@@ -2,7 +2,7 @@
 // of mismatch is recognised, and the idiff-style tolerances decide as idiff does.
 #include <catch2/catch.hpp>
 
-#include "reference/compare.h"
+#include "harness/compare.h"
 #include "tests/support/window_scene.h"
 
 using namespace zbuf;

@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "reference/compare.h"
-#include "reference/conformance_cases.h"
+#include "harness/compare.h"
+#include "harness/conformance_cases.h"
 
 namespace zbuf {
 

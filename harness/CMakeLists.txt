@@ -1,0 +1,23 @@
+# The harness: the one place that drives both renderers. The cases and the comparison need
+# no OpenGL; the run (zbuf::harness) needs the reference.
+
+# zbuf::conformance: the generated conformance cases.
+add_library(zbuf_conformance STATIC conformance_cases.cpp)
+add_library(zbuf::conformance ALIAS zbuf_conformance)
+target_link_libraries(zbuf_conformance PUBLIC zbuf::core PRIVATE zbuf::assimp)
+zbuf_set_target_options(zbuf_conformance)
+
+# zbuf::compare: the per-pixel, triangle-aware comparison and the golden images.
+add_library(zbuf_compare STATIC compare.cpp golden.cpp)
+add_library(zbuf::compare ALIAS zbuf_compare)
+target_link_libraries(zbuf_compare PUBLIC zbuf::core zbuf::conformance PRIVATE zbuf::imageio nlohmann_json::nlohmann_json)
+zbuf_set_target_options(zbuf_compare)
+
+# zbuf::harness: the conformance run, the software renderer against the reference.
+if(ZBUF_HAVE_REFERENCE)
+  add_library(zbuf_harness STATIC conformance_run.cpp conformance_report.cpp)
+  add_library(zbuf::harness ALIAS zbuf_harness)
+  target_link_libraries(zbuf_harness PUBLIC zbuf::reference zbuf::compare zbuf::conformance
+                        PRIVATE zbuf::renderer zbuf::imageio nlohmann_json::nlohmann_json)
+  zbuf_set_target_options(zbuf_harness)
+endif()

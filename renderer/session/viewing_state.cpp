@@ -1,0 +1,178 @@
+// Stage: session. See viewing_state.h.
+#include "renderer/session/viewing_state.h"
+
+#include <charconv>
+#include <cmath>
+#include <numbers>
+
+#include <glm/geometric.hpp>
+#include <glm/mat4x4.hpp>
+#include <glm/matrix.hpp>
+
+#include "renderer/scene/assimp_mesh.h"
+#include "renderer/view/sample_offsets.h"
+
+namespace zbuf {
+
+LoadOptions SceneLoadSettings::loadOptions() const {
+  const auto layout = BinaryLayout::parse(binaryLayout);
+  if (!layout) throw SceneError("binary layout: expected be32, le32, be64 or le64, found '" + binaryLayout + "'");
+  LoadOptions options;
+  options.legacyLayout = *layout;
+  options.foreignMeshes = loadAssimpScene;
+  return options;
+}
+
+std::shared_ptr<const LoadedScene> loadSceneSource(const std::string& source, const SceneLoadSettings& settings,
+                                                   const LoadProgress& progress) {
+  if (settings.sphereSlices < 3 || settings.sphereStacks < 2)
+    throw SceneError("sphere resolution: expected at least 3 slices and 2 stacks");
+  auto loaded = std::make_shared<LoadedScene>();
+  loaded->source = source;
+  loaded->settings = settings;
+  if (progress) progress(0.0, "reading " + source);
+  loaded->scene = loadScene(source, settings.loadOptions());
+  if (progress) progress(0.5, "triangulating");
+  loaded->soup = triangulate(loaded->scene, settings.tessellation());
+  if (progress) progress(0.9, "indexing triangles");
+  loaded->origins = TriangleOrigins(loaded->scene, settings.tessellation());
+  if (progress) progress(1.0, "loaded");
+  return loaded;
+}
+
+Camera loadCameraFile(const std::string& path, const SceneLoadSettings& settings) {
+  const Scene scene = loadScene(path, settings.loadOptions());
+  if (!scene.camera) throw SceneError(path + ": holds no camera");
+  return *scene.camera;
+}
+
+ViewingState::ViewingState() : scene_(std::make_shared<LoadedScene>()) {}
+
+void ViewingState::setScene(std::shared_ptr<const LoadedScene> scene) {
+  scene_ = std::move(scene);
+  camera_ = fileCamera_ ? fileCamera_ : scene_->scene.camera;
+  colors_.reset();
+  resetView();
+}
+
+void ViewingState::setCameraFile(const std::string& path, const Camera& camera) {
+  fileCamera_ = camera;
+  cameraFile_ = path;
+  camera_ = camera;
+  resetView();
+}
+
+void ViewingState::clearCameraFile() {
+  fileCamera_.reset();
+  cameraFile_.clear();
+  camera_ = scene_->scene.camera;
+  resetView();
+}
+
+void ViewingState::resetView() {
+  ViewParams base;
+  base.width = view_.width;
+  base.height = view_.height;
+  view_ = camera_ ? viewForCamera(*camera_, scene_->soup.bounds, base) : base;
+}
+
+void ViewingState::setView(const ViewParams& view) {
+  validate(view);
+  view_ = view;
+}
+
+void ViewingState::setCanvasSize(int width, int height) {
+  ViewParams v = view_;
+  v.width = width;
+  v.height = height;
+  setView(v);
+}
+
+void ViewingState::setSamples(int samples) {
+  if (samples < 1 || samples > kMaxSamples)
+    throw ViewError("samples per pixel must be 1 to " + std::to_string(kMaxSamples) + " (it is " +
+                    std::to_string(samples) + ")");
+  samples_ = samples;
+}
+
+void ViewingState::setColorMode(ColorMode mode) { colorMode_ = mode; }
+
+RenderRequest ViewingState::request() {
+  RenderRequest r;
+  r.scene = scene_;
+  if (!colors_ || colorsMode_ != colorMode_) {
+    colors_ = std::make_shared<const std::vector<std::uint32_t>>(triangleColors(scene_->soup, colorMode_));
+    colorsMode_ = colorMode_;
+  }
+  r.colorTable = colors_;
+  r.colorMode = colorMode_;
+  r.depthFormat = depthFormat_;
+  r.view = view_;
+  r.camera = camera_;
+  r.matrices = makeViewMatrices(view_, camera_);  // validates
+  r.job = RenderJob{view_.width, view_.height, r.matrices.eyeFromWorld, r.matrices.clipFromEye, depthFormat_};
+  r.samples = samples_;
+  r.passes = samplePasses(view_, camera_, samples_, depthFormat_);
+  r.serial = ++serial_;
+  return r;
+}
+
+std::string roundTripDecimal(double value) {
+  char buf[64];
+  const auto [end, ec] = std::to_chars(buf, buf + sizeof buf, value);
+  return ec == std::errc() ? std::string(buf, end) : std::string("nan");
+}
+
+std::vector<std::string> ViewingState::renderArguments() const {
+  std::vector<std::string> a{scene_->source.empty() ? std::string("(no scene)") : scene_->source};
+  if (!cameraFile_.empty()) a.insert(a.end(), {"--cam", cameraFile_});
+  const ViewParams& v = view_;
+  a.insert(a.end(), {"--size", std::to_string(v.width) + "x" + std::to_string(v.height)});
+  const std::pair<const char*, double> sliders[] = {{"--d1", v.d1}, {"--d2", v.d2}, {"--fov", v.fov},
+                                                    {"--rx", v.rx}, {"--ry", v.ry}, {"--rz", v.rz},
+                                                    {"--tx", v.tx}, {"--ty", v.ty}, {"--tz", v.tz}};
+  for (const auto& [name, value] : sliders) a.insert(a.end(), {name, roundTripDecimal(value)});
+  a.insert(a.end(), {"--colors", std::string(toString(colorMode_))});
+  a.insert(a.end(), {"--depth-format", std::string(toString(depthFormat_))});
+  a.insert(a.end(), {"--samples", std::to_string(samples_)});
+  const SceneLoadSettings& s = scene_->settings;
+  const SceneLoadSettings defaults;
+  if (s.sphereSlices != defaults.sphereSlices || s.sphereStacks != defaults.sphereStacks)
+    a.insert(a.end(), {"--sphere-res", std::to_string(s.sphereSlices) + "x" + std::to_string(s.sphereStacks)});
+  if (s.binaryLayout != defaults.binaryLayout) a.insert(a.end(), {"--binary-layout", s.binaryLayout});
+  return a;
+}
+
+Camera ViewingState::currentCamera() const {
+  const ViewMatrices m = makeViewMatrices(view_, camera_);
+  // The eye frame in world space: V is rigid, so its inverse carries the eye's origin and
+  // axes back into the world.
+  const glm::dmat4 worldFromEye = glm::inverse(m.eyeFromWorld);
+  Camera c;
+  c.position = glm::vec3(worldFromEye * glm::dvec4(0, 0, 0, 1));
+  c.viewDirection = glm::vec3(glm::normalize(glm::dvec3(worldFromEye * glm::dvec4(0, 0, -1, 0))));
+  c.orthoUp = glm::vec3(glm::normalize(glm::dvec3(worldFromEye * glm::dvec4(0, 1, 0, 0))));
+  c.focalDistance = float(view_.d1);
+  c.verticalFov = float(view_.fov * std::numbers::pi / 180.0);
+  return c;
+}
+
+std::string shellCommand(const std::vector<std::string>& arguments) {
+  std::string out;
+  for (const std::string& arg : arguments) {
+    if (!out.empty()) out += ' ';
+    const bool plain = !arg.empty() && arg.find_first_not_of(
+                                           "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789"
+                                           "-_./:=+,@%") == std::string::npos;
+    if (plain) {
+      out += arg;
+      continue;
+    }
+    out += '\'';
+    for (char c : arg) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    out += '\'';
+  }
+  return out;
+}
+
+}  // namespace zbuf

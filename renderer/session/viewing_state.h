@@ -1,0 +1,140 @@
+// Stage: session (above render). What a front end holds between renders: the loaded scene
+// and camera, the sliders (contract section 2), the canvas size, the samples, the colour
+// mode and the depth format. In: scene and camera names (files or generator specs) and
+// slider values; out: render requests (the triangles, their colours and one job per sample
+// pass) and the `zbuf render` command line that reproduces them. The CLI, the bench, the
+// conformance runner and the viewer all drive this one type, so none of them repeats view
+// or scene logic.
+//
+// Loading is split in two so that a front end can load off its GUI thread: loadSceneSource
+// and loadCameraFile do the slow, throwing work and return immutable values; the state's
+// setters adopt them cheaply. A setter that would leave the state invalid throws and leaves
+// it as it was.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "renderer/framebuffer/framebuffer.h"
+#include "renderer/render/render_job.h"
+#include "renderer/scene/load_scene.h"
+#include "renderer/scene/scene.h"
+#include "renderer/scene/triangle_colors.h"
+#include "renderer/scene/triangle_origin.h"
+#include "renderer/scene/triangle_soup.h"
+#include "renderer/scene/triangulate.h"
+#include "renderer/view/view.h"
+
+namespace zbuf {
+
+// How scene and camera files are read: the legacy binary layout, the sphere tessellation,
+// and the foreign-mesh loader (Assimp by default where zbuf::session is linked).
+struct SceneLoadSettings {
+  std::string binaryLayout = "be32";  // for binary Composer files older than 2.1
+  int sphereSlices = 32, sphereStacks = 16;
+  LoadOptions loadOptions() const;    // throws SceneError for a bad layout name
+  TessellationOptions tessellation() const { return {sphereSlices, sphereStacks}; }
+};
+
+// A scene as loaded: immutable, shared by the state and every render in flight.
+struct LoadedScene {
+  std::string source;  // the file or generator spec it came from
+  SceneLoadSettings settings;
+  Scene scene;
+  TriangleSoup soup;
+  TriangleOrigins origins;
+};
+
+// Reporting progress (0..1) while loading; a front end may show it. May be empty.
+using LoadProgress = std::function<void(double fraction, const std::string& stage)>;
+
+// Throws SceneError naming the file and place.
+std::shared_ptr<const LoadedScene> loadSceneSource(const std::string& source, const SceneLoadSettings& settings,
+                                                   const LoadProgress& progress = {});
+// The camera of a .cam (or any Composer) file; throws SceneError when it has none.
+Camera loadCameraFile(const std::string& path, const SceneLoadSettings& settings);
+
+// One render's inputs, complete and independent of the state that made it.
+struct RenderRequest {
+  std::uint64_t serial = 0;  // increases with every request a state hands out
+  std::shared_ptr<const LoadedScene> scene;
+  std::shared_ptr<const std::vector<std::uint32_t>> colorTable;  // one 0xRRGGBB per soup triangle
+  ColorMode colorMode = ColorMode::Random;
+  DepthFormat depthFormat = DepthFormat::Z24;
+  ViewParams view;
+  std::optional<Camera> camera;
+  ViewMatrices matrices;           // the unshifted view
+  RenderJob job;                   // the unshifted job
+  int samples = 1;
+  std::vector<RenderJob> passes;   // one per sample pass (just `job` for one sample)
+
+  const TriangleSoup& soup() const { return scene->soup; }
+  const std::vector<std::uint32_t>& colors() const { return *colorTable; }
+};
+
+class ViewingState {
+ public:
+  ViewingState();
+
+  // Adopts a loaded scene. Its own camera is used unless a camera file is loaded (that one
+  // wins, contract section 2); the sliders go to the camera's view (d2 fitted to the new
+  // scene), or to the defaults without a camera. Canvas, samples and modes are kept.
+  void setScene(std::shared_ptr<const LoadedScene> scene);
+  // A camera from a file: it wins over the scene's, and the sliders reset to its view.
+  void setCameraFile(const std::string& path, const Camera& camera);
+  // Back to the scene's own camera (or none).
+  void clearCameraFile();
+  // The sliders as a loaded camera (or the defaults) sets them, keeping the canvas size.
+  void resetView();
+
+  // Throws ViewError (and keeps the old values) for a view the contract calls impossible.
+  void setView(const ViewParams& view);
+  void setCanvasSize(int width, int height);
+  void setSamples(int samples);  // throws ViewError unless 1 <= samples <= kMaxSamples
+  void setColorMode(ColorMode mode);
+  void setDepthFormat(DepthFormat format) { depthFormat_ = format; }
+
+  const std::shared_ptr<const LoadedScene>& scene() const { return scene_; }
+  const ViewParams& view() const { return view_; }
+  const std::optional<Camera>& camera() const { return camera_; }  // the camera in force
+  const std::string& cameraFile() const { return cameraFile_; }
+  int samples() const { return samples_; }
+  ColorMode colorMode() const { return colorMode_; }
+  DepthFormat depthFormat() const { return depthFormat_; }
+
+  // Everything a render needs; throws ViewError if the view is impossible.
+  RenderRequest request();
+
+  // The `zbuf render` arguments (without "zbuf render") that reproduce request()'s picture
+  // exactly: every slider as its shortest round-trip decimal.
+  std::vector<std::string> renderArguments() const;
+
+  // A Composer camera that gives the current view with no slider moved: the eye, the view
+  // direction, the up vector and the focal distance d1 (for "Save camera").
+  Camera currentCamera() const;
+
+ private:
+  std::shared_ptr<const LoadedScene> scene_;
+  std::optional<Camera> fileCamera_;
+  std::string cameraFile_;
+  std::optional<Camera> camera_;
+  ViewParams view_;
+  int samples_ = 1;
+  ColorMode colorMode_ = ColorMode::Random;
+  DepthFormat depthFormat_ = DepthFormat::Z24;
+  std::shared_ptr<const std::vector<std::uint32_t>> colors_;
+  ColorMode colorsMode_ = ColorMode::Random;
+  std::uint64_t serial_ = 0;
+};
+
+// A command line as one string, each argument quoted for a POSIX shell where it needs it.
+std::string shellCommand(const std::vector<std::string>& arguments);
+
+// Shortest decimal that reads back as the same double.
+std::string roundTripDecimal(double value);
+
+}  // namespace zbuf
