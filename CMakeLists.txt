@@ -5,6 +5,7 @@ project(zbuf VERSION 0.1.0 LANGUAGES CXX)
 # never globally, so that an embedding project keeps its own.
 option(ZBUF_BUILD_TESTS "Build the Catch2 test suites" ON)
 option(ZBUF_BUILD_REFERENCE "Build the OSMesa reference renderer (needs libosmesa6-dev)" ON)
+option(ZBUF_BUILD_VIEWER "Build zbuf-view, the Qt 6 viewer, when Qt 6 is found" ON)
 option(ZBUF_WARNINGS_AS_ERRORS "Treat warnings in zbuf's own code as errors" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
@@ -28,6 +29,10 @@ set(ZBUF_HAVE_REFERENCE OFF)
 add_subdirectory(reference)
 add_subdirectory(harness)
 add_subdirectory(cli)
+set(ZBUF_HAVE_VIEWER OFF)
+if(ZBUF_BUILD_VIEWER)
+  add_subdirectory(viewer)
+endif()
 
 if(ZBUF_BUILD_TESTS)
   enable_testing()

@@ -1,6 +1,12 @@
+# The scene and view options of every command that renders, shared with zbuf-view.
+add_library(zbuf_view_options STATIC view_options.cpp)
+add_library(zbuf::view_options ALIAS zbuf_view_options)
+target_include_directories(zbuf_view_options PUBLIC "${PROJECT_SOURCE_DIR}")
+target_link_libraries(zbuf_view_options PUBLIC zbuf::session CLI11::CLI11)
+zbuf_set_target_options(zbuf_view_options)
+
 add_executable(zbuf
   main.cpp
-  view_options.cpp
   json_result.cpp
   render_command.cpp
   scene_commands.cpp
@@ -8,7 +14,7 @@ add_executable(zbuf
   bench_command.cpp
 )
 target_include_directories(zbuf PRIVATE "${PROJECT_SOURCE_DIR}")
-target_link_libraries(zbuf PRIVATE zbuf::session zbuf::renderer zbuf::imageio zbuf::assimp CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(zbuf PRIVATE zbuf::view_options zbuf::renderer zbuf::imageio zbuf::assimp CLI11::CLI11 nlohmann_json::nlohmann_json)
 zbuf_set_target_options(zbuf)
 target_link_libraries(zbuf PRIVATE zbuf::compare zbuf::conformance)
 target_compile_definitions(zbuf PRIVATE ZBUF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -28,11 +28,11 @@ Scene loadAnyScene(const std::string& name, const std::string& legacyLayout) {
   return loadScene(name, settings.loadOptions());
 }
 
-void ViewOptions::addTo(CLI::App& app) {
+void ViewOptions::addTo(CLI::App& app, bool sceneRequired) {
   app.add_option("SCENE", scene,
                  "Scene: a file, or a generator: random:N[:seed=S][:size=X], sphere:SLICESxSTACKS, "
                  "grid:NxM")
-      ->required();
+      ->required(sceneRequired);
   app.add_option("--cam", camFile, "Camera file (.cam); its camera wins over the scene's");
   app.add_option("--size", size, "Canvas WIDTHxHEIGHT in pixels")->capture_default_str();
   app.add_option("--d1", d1, "Observer to frustum centre (default 5, or the camera's focal distance)");

@@ -24,7 +24,8 @@ struct ViewOptions {
   std::string binaryLayout = "be32";
   int samples = 1;
 
-  void addTo(CLI::App& app);
+  // sceneRequired: false for the viewer, which opens the bundled example without one.
+  void addTo(CLI::App& app, bool sceneRequired = true);
 };
 
 // A scene or camera file (or generator) with the loaders the CLI has: Composer, Assimp for

@@ -1,0 +1,61 @@
+// A canvas of the viewer. See canvas.h.
+#include "viewer/canvas.h"
+
+#include <cstring>
+
+#include <QMouseEvent>
+#include <QPainter>
+
+namespace zbuf::viewer {
+
+Canvas::Canvas(const QString& name, const QString& title, QWidget* parent) : QWidget(parent), title_(title) {
+  setObjectName("canvas-" + name);
+  setMouseTracking(true);
+  setToolTip(title);
+}
+
+void Canvas::setImage(QImage image) {
+  image_ = std::move(image);
+  setFixedSize(image_.isNull() ? QSize(100, 100) : image_.size());
+  update();
+}
+
+QSize Canvas::sizeHint() const { return image_.isNull() ? QSize(100, 100) : image_.size(); }
+
+void Canvas::paintEvent(QPaintEvent*) {
+  QPainter painter(this);
+  if (image_.isNull()) {
+    painter.fillRect(rect(), Qt::black);
+    return;
+  }
+  painter.drawImage(0, 0, image_);
+}
+
+bool Canvas::pixelAt(const QPointF& position, int& x, int& y) const {
+  x = int(position.x());
+  y = int(position.y());
+  return !image_.isNull() && x >= 0 && y >= 0 && x < image_.width() && y < image_.height();
+}
+
+void Canvas::mouseMoveEvent(QMouseEvent* event) {
+  int x, y;
+  if (pixelAt(event->position(), x, y)) emit hovered(x, y);
+}
+
+void Canvas::mousePressEvent(QMouseEvent* event) {
+  int x, y;
+  if (event->button() == Qt::LeftButton && pixelAt(event->position(), x, y)) emit clicked(x, y);
+}
+
+QImage toQImage(int width, int height, const std::vector<std::uint8_t>& rgb) {
+  QImage image(width, height, QImage::Format_RGB888);
+  if (rgb.size() < std::size_t(width) * std::size_t(height) * 3) {
+    image.fill(Qt::black);
+    return image;
+  }
+  for (int row = 0; row < height; ++row)
+    std::memcpy(image.scanLine(row), rgb.data() + std::size_t(row) * std::size_t(width) * 3, std::size_t(width) * 3);
+  return image;
+}
+
+}  // namespace zbuf::viewer

@@ -1,0 +1,135 @@
+// zbuf-view: the interactive renderer. `zbuf-view [SCENE] [--cam FILE] [zbuf render's view
+// options] [--compare] [--screenshot FILE]`; with no scene it opens the bundled example
+// with its camera. --screenshot renders, grabs the whole window into FILE and exits (the
+// README's pictures, and a script's check of the window offscreen).
+#include <cstdio>
+#include <filesystem>
+
+#include <QApplication>
+#include <QTimer>
+
+#include <CLI/CLI.hpp>
+
+#include "cli/view_options.h"
+#include "viewer/main_window.h"
+
+namespace {
+
+struct ViewerArgs {
+  zbuf::cli::ViewOptions view;
+  std::string screenshot;
+  bool compare = false, autoRedraw = false, progressive = false;
+  std::string driver = "llvmpipe";
+  int threads = 1;
+  double timeout = 600;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"zbuf-view: the interactive Z-buffer renderer, with OpenGL beside it"};
+  ViewerArgs a;
+  a.view.addTo(app, false);
+  app.add_option("--screenshot", a.screenshot, "Render, save the whole window into FILE (PNG) and exit");
+  app.add_flag("--compare", a.compare, "Turn on \"Compare with OpenGL\"");
+  app.add_option("--driver", a.driver, "OSMesa driver for the comparison: llvmpipe or softpipe (once per process)")
+      ->check(CLI::IsMember({"llvmpipe", "softpipe"}))
+      ->capture_default_str();
+  app.add_flag("--auto-redraw", a.autoRedraw, "Redraw on every slider move");
+  app.add_flag("--progressive", a.progressive, "Show each supersampling pass");
+  app.add_option("--threads", a.threads, "Render threads (0: one per core)")->capture_default_str();
+  app.add_option("--timeout", a.timeout, "With --screenshot: give up after this many seconds")->capture_default_str();
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+
+  QApplication qapp(argc, argv);
+  QApplication::setOrganizationName("zbuf");
+  QApplication::setApplicationName("zbuf-view");
+
+  // The options that do not need the scene are checked now, the rest once it is loaded.
+  std::string scene = a.view.scene, camera = a.view.camFile;
+  if (scene.empty()) {
+    const std::filesystem::path examples = std::filesystem::path(ZBUF_SOURCE_DIR) / "examples";
+    scene = (examples / "table.sc").string();
+    if (camera.empty()) camera = (examples / "table.cam").string();
+  }
+  zbuf::cli::ViewOptions check = a.view;
+  check.scene = "grid:1x1";  // validates every option but the files, without loading them
+  check.camFile.clear();
+  zbuf::ViewingState initial;
+  try {
+    initial = zbuf::cli::makeViewingState(check);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "zbuf-view: %s\n", e.what());
+    return 2;
+  }
+
+  zbuf::viewer::ViewerOptions options;
+  options.loadSettings.binaryLayout = a.view.binaryLayout;
+  const auto [slices, stacks] = zbuf::cli::parseDims(a.view.sphereRes, "--sphere-res");
+  options.loadSettings.sphereSlices = slices;
+  options.loadSettings.sphereStacks = stacks;
+  options.threads = a.threads;
+  options.compare = a.compare;
+  options.driver = a.driver;
+  options.autoRedraw = a.autoRedraw;
+  options.progressive = a.progressive;
+  zbuf::viewer::MainWindow window(options);
+  zbuf::ViewingState& state = window.state();
+  state.setCanvasSize(initial.view().width, initial.view().height);
+  state.setSamples(initial.samples());
+  state.setColorMode(initial.colorMode());
+  state.setDepthFormat(initial.depthFormat());
+  window.setCompare(a.compare);
+
+  // The sliders given on the command line apply once, after the first load.
+  bool first = true;
+  int exitCode = 0;
+  QObject::connect(&window, &zbuf::viewer::MainWindow::loadFinished, &window, [&](bool ok) {
+    if (!first) return;
+    first = false;
+    if (!ok) {
+      std::fprintf(stderr, "zbuf-view: %s\n", window.errorText().toStdString().c_str());
+      if (!a.screenshot.empty()) {
+        exitCode = 2;
+        qapp.quit();
+      }
+      return;
+    }
+    zbuf::ViewParams v = state.view();
+    auto apply = [](double& field, const std::optional<double>& value) {
+      if (value) field = *value;
+    };
+    apply(v.d1, a.view.d1), apply(v.d2, a.view.d2), apply(v.fov, a.view.fov);
+    apply(v.rx, a.view.rx), apply(v.ry, a.view.ry), apply(v.rz, a.view.rz);
+    apply(v.tx, a.view.tx), apply(v.ty, a.view.ty), apply(v.tz, a.view.tz);
+    window.applyView(v);
+    window.redraw();
+  });
+  if (!a.screenshot.empty()) {
+    QObject::connect(&window, &zbuf::viewer::MainWindow::frameShown, &window, [&](bool final) {
+      if (!final || first || !window.idle()) return;
+      QTimer::singleShot(50, &window, [&] {
+        if (!window.grab().save(QString::fromStdString(a.screenshot))) {
+          std::fprintf(stderr, "zbuf-view: %s: cannot write the screenshot\n", a.screenshot.c_str());
+          exitCode = 2;
+        } else {
+          std::printf("zbuf-view: wrote %s\n", a.screenshot.c_str());
+        }
+        qapp.quit();
+      });
+    });
+    QTimer::singleShot(int(a.timeout * 1000), &window, [&] {
+      std::fprintf(stderr, "zbuf-view: no picture after %g s\n", a.timeout);
+      exitCode = 3;
+      qapp.quit();
+    });
+  }
+  window.show();
+  window.loadBoth(QString::fromStdString(scene), QString::fromStdString(camera));
+  const int rc = qapp.exec();
+  return exitCode ? exitCode : rc;
+}

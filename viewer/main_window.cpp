@@ -1,0 +1,821 @@
+// The viewer's window. See main_window.h.
+#include "viewer/main_window.h"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <fstream>
+#include <mutex>
+
+#include <QApplication>
+#include <QClipboard>
+#include <QCloseEvent>
+#include <QDragEnterEvent>
+#include <QDropEvent>
+#include <QElapsedTimer>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QFormLayout>
+#include <QGridLayout>
+#include <QGroupBox>
+#include <QHBoxLayout>
+#include <QMenuBar>
+#include <QMimeData>
+#include <QSettings>
+#include <QSignalBlocker>
+#include <QSplitter>
+#include <QTimer>
+#include <QVBoxLayout>
+#include <QtConcurrent/QtConcurrentRun>
+
+#include <glm/geometric.hpp>
+
+#include "renderer/io/image_io.h"
+#include "renderer/scene/composer.h"
+#include "renderer/view/sample_offsets.h"
+
+#ifdef ZBUF_HAVE_REFERENCE
+#include "harness/compare.h"
+#endif
+
+namespace zbuf::viewer {
+namespace {
+
+constexpr int kRecentMax = 8;
+constexpr int kMedianOf = 10;
+
+QString q(const std::string& s) { return QString::fromStdString(s); }
+
+// What a load in progress reports, read by a timer on the GUI thread (the loader never
+// touches a widget, so a window closed mid-load is safe).
+struct LoadStatus {
+  std::mutex mutex;
+  double fraction = 0;
+  std::string stage;
+};
+
+const char* explainClass(std::uint8_t c) {
+#ifdef ZBUF_HAVE_REFERENCE
+  switch (PixelClass(c)) {
+    case PixelClass::Match: return "the same in both";
+    case PixelClass::Edge: return "edge: the centre is within 2/256 pixel of an edge, so either answer is right";
+    case PixelClass::Tie: return "depth tie: both triangles cover the centre at depths within the tolerance";
+    case PixelClass::Missing: return "missing: OpenGL drew a triangle, zbuf drew background (a real error)";
+    case PixelClass::Extra: return "extra: zbuf drew a triangle, OpenGL drew background (a real error)";
+    case PixelClass::Wrong: return "wrong: the two drew different triangles (a real error)";
+    case PixelClass::Depth: return "depth: the same triangle at depths beyond the tolerance (a real error)";
+  }
+#endif
+  (void)c;
+  return "";
+}
+
+}  // namespace
+
+MainWindow::MainWindow(ViewerOptions options, QWidget* parent)
+    : QMainWindow(parent), options_(std::move(options)), worker_(std::make_unique<RenderWorker>()) {
+  setObjectName("zbuf-view");
+  setWindowTitle("zbuf-view");
+  setAcceptDrops(true);
+  buildUi();
+  buildMenus();
+  connect(worker_.get(), &RenderWorker::frameReady, this, &MainWindow::onFrame, Qt::QueuedConnection);
+  connect(&loadWatcher_, &QFutureWatcher<Loaded>::finished, this, &MainWindow::finishLoad);
+  QSettings settings;
+  restoreGeometry(settings.value("window/geometry").toByteArray());
+  if (auto* splitter = findChild<QSplitter*>("splitter")) splitter->restoreState(settings.value("window/splitter").toByteArray());
+  rebuildRecentMenu();
+  syncWidgets(true);
+}
+
+MainWindow::~MainWindow() {
+  loadWatcher_.waitForFinished();
+  worker_.reset();  // joins the render thread before the widgets go
+}
+
+Canvas* MainWindow::canvas(const QString& name) const {
+  const auto it = canvases_.find(name);
+  return it == canvases_.end() ? nullptr : it->second;
+}
+
+bool MainWindow::idle() const { return !loading_ && !worker_->busy() && wantedSerial_ == (shown_ ? shown_->serial : 0); }
+
+void MainWindow::buildUi() {
+  auto* splitter = new QSplitter(Qt::Horizontal, this);
+  splitter->setObjectName("splitter");
+  setCentralWidget(splitter);
+
+  // The control panel.
+  auto* panelArea = new QScrollArea(splitter);
+  panelArea->setWidgetResizable(true);
+  auto* panel = new QWidget(panelArea);
+  panelArea->setWidget(panel);
+  auto* column = new QVBoxLayout(panel);
+
+  sceneLabel_ = new QLabel(panel);
+  sceneLabel_->setObjectName("scene");
+  sceneLabel_->setWordWrap(true);
+  column->addWidget(sceneLabel_);
+  error_ = new QLabel(panel);
+  error_->setObjectName("error");
+  error_->setWordWrap(true);
+  error_->setStyleSheet("color: #b00000; font-weight: bold");
+  error_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  column->addWidget(error_);
+  progress_ = new QProgressBar(panel);
+  progress_->setObjectName("progress");
+  progress_->setVisible(false);
+  column->addWidget(progress_);
+
+  auto* redrawButton = new QPushButton("Redraw", panel);
+  redrawButton->setObjectName("redraw");
+  redrawButton->setToolTip("Render the whole job now (F5 or Ctrl+R)");
+  redrawButton->setMinimumHeight(40);
+  connect(redrawButton, &QPushButton::clicked, this, &MainWindow::redraw);
+  column->addWidget(redrawButton);
+  time_ = new QLabel(panel);
+  time_->setObjectName("time");
+  time_->setWordWrap(true);
+  time_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  column->addWidget(time_);
+  auto* files = new QGroupBox("Files", panel);
+  auto* filesGrid = new QGridLayout(files);
+  auto pickScene = [this] {
+    const QString p = pickFile("Load scene", "Scenes (*.sc *.scb *.obj *.ply *.stl *.off *.gltf *.glb *.dae *.3ds);;All files (*)", false);
+    if (!p.isEmpty()) loadScene(p);
+  };
+  auto pickCamera = [this] {
+    const QString p = pickFile("Load camera", "Cameras (*.cam);;All files (*)", false);
+    if (!p.isEmpty()) loadCamera(p);
+  };
+  auto pickBoth = [this] {
+    const QString s = pickFile("Load both: the scene", "Scenes (*.sc *.scb *.obj *.ply *.stl *.off *.gltf *.glb);;All files (*)", false);
+    if (s.isEmpty()) return;
+    const QString c = pickFile("Load both: the camera", "Cameras (*.cam);;All files (*)", false);
+    if (!c.isEmpty()) loadBoth(s, c);
+  };
+  auto saveImageAs = [this] {
+    const QString p = pickFile("Save image", "Images (*.png *.tif *.exr *.jpg);;All files (*)", true);
+    if (!p.isEmpty()) saveImage(p);
+  };
+  auto saveDepthAs = [this] {
+    const QString p = pickFile("Save depth (EXR/TIFF: float window z; PNG: the visualization)",
+                               "Depth (*.exr *.tif *.png);;All files (*)", true);
+    if (!p.isEmpty()) saveDepth(p);
+  };
+  auto saveCameraAs = [this] {
+    const QString p = pickFile("Save camera", "Cameras (*.cam)", true);
+    if (!p.isEmpty()) saveCamera(p);
+  };
+  const std::vector<std::tuple<QString, QString, QKeySequence, std::function<void()>>> buttons = {
+      {"loadScene", "Load scene", QKeySequence("Ctrl+O"), pickScene},
+      {"loadCamera", "Load camera", QKeySequence("Ctrl+Shift+O"), pickCamera},
+      {"loadBoth", "Load both", QKeySequence("Ctrl+B"), pickBoth},
+      {"resetView", "Reset view", QKeySequence("Ctrl+0"), [this] { resetView(); }},
+      {"saveImage", "Save image", QKeySequence("Ctrl+S"), saveImageAs},
+      {"saveDepth", "Save depth", QKeySequence("Ctrl+D"), saveDepthAs},
+      {"saveCamera", "Save camera", QKeySequence("Ctrl+Shift+S"), saveCameraAs},
+      {"copyCommand", "Copy command line", QKeySequence("Ctrl+Shift+C"), [this] { copyCommandLine(); }},
+  };
+  int k = 0;
+  for (const auto& [name, text, key, fn] : buttons) {
+    auto* button = new QPushButton(text, files);
+    button->setObjectName(name);
+    button->setToolTip(text + " (" + key.toString(QKeySequence::NativeText) + ")");
+    auto* action = new QAction(text, this);
+    action->setObjectName("action-" + name);
+    action->setShortcut(key);
+    connect(action, &QAction::triggered, this, fn);
+    connect(button, &QPushButton::clicked, action, &QAction::trigger);
+    addAction(action);
+    filesGrid->addWidget(button, k / 2, k % 2);
+    ++k;
+  }
+  command_ = new QLineEdit(files);
+  command_->setObjectName("command");
+  command_->setReadOnly(true);
+  command_->setToolTip("The zbuf render command that reproduces the current picture");
+  filesGrid->addWidget(command_, k / 2 + 1, 0, 1, 2);
+  column->addWidget(files);
+
+  auto* view = new QGroupBox("View (contract section 2)", panel);
+  auto* viewColumn = new QVBoxLayout(view);
+  const std::vector<std::tuple<QString, QString, QString>> rows = {
+      {"d1", "d1", "Observer to the frustum centre (logarithmic track)"},
+      {"d2", "d2", "Near plane to far plane, less than 2 d1 (logarithmic track)"},
+      {"fov", "fov (deg)", "Full vertical field of view, degrees"},
+      {"rx", "rotate x", "Rotation about x, degrees, about the frustum centre"},
+      {"ry", "rotate y", "Rotation about y, degrees"},
+      {"rz", "rotate z", "Rotation about z, degrees"},
+      {"tx", "translate x", "Translation along x, after the rotations"},
+      {"ty", "translate y", "Translation along y"},
+      {"tz", "translate z", "Translation along z"},
+  };
+  for (const auto& [name, label, tip] : rows) {
+    auto* row = new SliderRow(name, label, tip, view);
+    sliders_[name] = row;
+    viewColumn->addWidget(row);
+    connect(row, &SliderRow::edited, this, [this, n = name](double v) { viewEdited(n, v); });
+    connect(row, &SliderRow::invalid, this, [this, n = name](const QString& t) { showError(n + ": '" + t + "' is not a number"); });
+  }
+  column->addWidget(view);
+
+  auto* canvasBox = new QGroupBox("Canvas and samples", panel);
+  auto* canvasColumn = new QVBoxLayout(canvasBox);
+  for (const auto& [name, label, tip] : std::vector<std::tuple<QString, QString, QString>>{
+           {"width", "width", "Canvas width in pixels"},
+           {"height", "height", "Canvas height in pixels"},
+           {"samples", "samples/pixel", "Samples per pixel: shifted passes, box-filtered (contract section 6)"}}) {
+    auto* row = new SliderRow(name, label, tip, canvasBox);
+    sliders_[name] = row;
+    canvasColumn->addWidget(row);
+    connect(row, &SliderRow::edited, this, [this, n = name](double v) { viewEdited(n, v); });
+    connect(row, &SliderRow::invalid, this, [this, n = name](const QString& t) { showError(n + ": '" + t + "' is not a number"); });
+  }
+  sizePreset_ = new QComboBox(canvasBox);
+  sizePreset_->setObjectName("sizePreset");
+  sizePreset_->addItems({"size preset...", "100 x 100", "300 x 300", "512 x 512", "1024 x 1024", "fit the window"});
+  connect(sizePreset_, &QComboBox::activated, this, [this](int index) {
+    QSize size;
+    switch (index) {
+      case 1: size = {100, 100}; break;
+      case 2: size = {300, 300}; break;
+      case 3: size = {512, 512}; break;
+      case 4: size = {1024, 1024}; break;
+      case 5: size = colorArea_->viewport()->size(); break;
+      default: return;
+    }
+    sizePreset_->setCurrentIndex(0);
+    try {
+      state_.setCanvasSize(std::max(1, size.width()), std::max(1, size.height()));
+    } catch (const ViewError& e) {
+      showError(q(e.what()));
+    }
+    syncWidgets(false);
+    changed();
+  });
+  canvasColumn->addWidget(sizePreset_);
+  column->addWidget(canvasBox);
+
+  auto* switches = new QGroupBox("Switches", panel);
+  auto* form = new QFormLayout(switches);
+  autoRedraw_ = new QCheckBox("redraw on every slider move", switches);
+  autoRedraw_->setObjectName("autoRedraw");
+  autoRedraw_->setChecked(options_.autoRedraw);
+  form->addRow("Auto-redraw", autoRedraw_);
+  progressive_ = new QCheckBox("show each supersampling pass", switches);
+  progressive_->setObjectName("progressive");
+  progressive_->setChecked(options_.progressive);
+  form->addRow("Progressive", progressive_);
+  colorMode_ = new QComboBox(switches);
+  colorMode_->setObjectName("colorMode");
+  colorMode_->addItems({"random", "id", "material"});
+  form->addRow("Colours", colorMode_);
+  depthFormat_ = new QComboBox(switches);
+  depthFormat_->setObjectName("depthFormat");
+  depthFormat_->addItems({"z24", "f32"});
+  form->addRow("Depth format", depthFormat_);
+  compare_ = new QCheckBox("Compare with OpenGL", switches);
+  compare_->setObjectName("compare");
+  compare_->setEnabled(RenderWorker::referenceAvailable());
+  if (!RenderWorker::referenceAvailable()) compare_->setToolTip("built without OSMesa");
+  driver_ = new QComboBox(switches);
+  driver_->setObjectName("driver");
+  driver_->addItems({"llvmpipe", "softpipe"});
+  driver_->setCurrentText(q(options_.driver));
+  driver_->setToolTip("OSMesa picks its driver once per process: to change it, restart with --driver");
+  auto* compareRow = new QHBoxLayout;
+  compareRow->addWidget(compare_);
+  compareRow->addWidget(driver_);
+  form->addRow("OpenGL", compareRow);
+  column->addWidget(switches);
+  connect(colorMode_, &QComboBox::currentTextChanged, this, [this](const QString& t) {
+    if (auto m = parseColorMode(t.toStdString())) state_.setColorMode(*m);
+    changed();
+  });
+  connect(depthFormat_, &QComboBox::currentTextChanged, this, [this](const QString& t) {
+    if (auto f = parseDepthFormat(t.toStdString())) state_.setDepthFormat(*f);
+    changed();
+  });
+  connect(compare_, &QCheckBox::toggled, this, [this](bool) { redraw(); });
+  connect(driver_, &QComboBox::currentTextChanged, this, [this](const QString& t) {
+    if (t.toStdString() == options_.driver) return;
+    if (compare_->isChecked() || (shown_ && shown_->comparison)) {
+      showError("OSMesa chooses its driver once per process: restart zbuf-view with --driver " + t);
+      QSignalBlocker block(driver_);
+      driver_->setCurrentText(q(options_.driver));
+      return;
+    }
+    options_.driver = t.toStdString();
+  });
+
+  auto* redrawAction = new QAction("Redraw", this);
+  redrawAction->setObjectName("action-redraw");
+  redrawAction->setShortcuts({QKeySequence("F5"), QKeySequence("Ctrl+R")});
+  connect(redrawAction, &QAction::triggered, this, &MainWindow::redraw);
+  addAction(redrawAction);
+  auto* compareAction = new QAction("Compare with OpenGL", this);
+  compareAction->setShortcut(QKeySequence("Ctrl+G"));
+  connect(compareAction, &QAction::triggered, compare_, &QCheckBox::toggle);
+  addAction(compareAction);
+
+  column->addStretch(1);
+
+  // The canvases, and under them what the last frame counted and the pixel under the mouse.
+  auto* right = new QWidget(splitter);
+  auto* rightColumn = new QVBoxLayout(right);
+  rightColumn->setContentsMargins(0, 0, 0, 0);
+  auto* canvasGrid = new QWidget(right);
+  rightColumn->addWidget(canvasGrid, 1);
+  for (auto** label : {&counts_, &compareCounts_, &pixelInfo_}) {
+    *label = new QLabel(right);
+    (*label)->setWordWrap(true);
+    (*label)->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    rightColumn->addWidget(*label);
+  }
+  counts_->setObjectName("counts");
+  compareCounts_->setObjectName("compareCounts");
+  pixelInfo_->setObjectName("pixelInfo");
+  pixelInfo_->setText("Hover over or click a pixel to see its triangle and depth.");
+  auto* grid = new QGridLayout(canvasGrid);
+  auto addCanvas = [&](const QString& name, const QString& title, int row, int col) {
+    auto* box = new QWidget(canvasGrid);
+    auto* boxLayout = new QVBoxLayout(box);
+    boxLayout->setContentsMargins(0, 0, 0, 0);
+    auto* label = new QLabel(title, box);
+    label->setObjectName("title-" + name);
+    label->setWordWrap(true);
+    boxLayout->addWidget(label);
+    auto* area = new QScrollArea(box);
+    area->setAlignment(Qt::AlignLeft | Qt::AlignTop);
+    auto* c = new Canvas(name, title, area);
+    area->setWidget(c);
+    area->setMinimumSize(200, 150);
+    boxLayout->addWidget(area, 1);
+    grid->addWidget(box, row, col);
+    canvases_[name] = c;
+    connect(c, &Canvas::hovered, this, &MainWindow::showPixel);
+    connect(c, &Canvas::clicked, this, &MainWindow::showPixel);
+    if (name == "color") colorArea_ = area;
+    return box;
+  };
+  addCanvas("color", "zbuf: colour", 0, 0);
+  addCanvas("depth", "zbuf: depth buffer (near white, far grey, background blue)", 0, 1);
+  glBox_ = addCanvas("gl", "OpenGL (OSMesa)", 1, 0);
+  maskBox_ = addCanvas("mask", "difference: grey match, blue edge, green tie, red missing, magenta extra, "
+                               "orange wrong, yellow depth", 1, 1);
+  glBox_->setVisible(false);
+  maskBox_->setVisible(false);
+  grid->setColumnStretch(0, 1);
+  grid->setColumnStretch(1, 1);
+  splitter->addWidget(panelArea);
+  splitter->addWidget(right);
+  splitter->setStretchFactor(1, 1);
+  panelArea->setMinimumWidth(420);
+  resize(1500, 980);
+}
+
+void MainWindow::buildMenus() {
+  QMenu* file = menuBar()->addMenu("&File");
+  QMenu* view = menuBar()->addMenu("&View");
+  for (QAction* a : actions()) {
+    const QString n = a->objectName();
+    (n.startsWith("action-load") || n.startsWith("action-save") || n == "action-copyCommand" ? file : view)->addAction(a);
+  }
+  recentMenu_ = file->addMenu("Recent files");
+  file->addSeparator();
+  QAction* quit = file->addAction("Quit", QKeySequence::Quit, this, &QWidget::close);
+  quit->setObjectName("action-quit");
+}
+
+QString MainWindow::pickFile(const QString& title, const QString& filter, bool save) {
+  QSettings settings;
+  const QString folder = settings.value("lastFolder").toString();
+  const QString path = save ? QFileDialog::getSaveFileName(this, title, folder, filter)
+                            : QFileDialog::getOpenFileName(this, title, folder, filter);
+  if (!path.isEmpty()) settings.setValue("lastFolder", QFileInfo(path).absolutePath());
+  return path;
+}
+
+void MainWindow::loadScene(const QString& path) { startLoad(path, {}); }
+void MainWindow::loadCamera(const QString& path) { startLoad({}, path); }
+void MainWindow::loadBoth(const QString& scenePath, const QString& cameraPath) { startLoad(scenePath, cameraPath); }
+
+void MainWindow::startLoad(const QString& scenePath, const QString& cameraPath) {
+  auto status = std::make_shared<LoadStatus>();
+  const SceneLoadSettings settings = options_.loadSettings;
+  const std::string scene = scenePath.toStdString(), camera = cameraPath.toStdString();
+  loading_ = true;
+  ++loadSerial_;
+  progress_->setVisible(true);
+  progress_->setRange(0, 0);
+  progress_->setFormat("loading");
+  // A newer load replaces the watched future: only the newest one's result is adopted.
+  loadWatcher_.setFuture(QtConcurrent::run([=]() -> Loaded {
+    Loaded r;
+    r.scenePath = QString::fromStdString(scene);
+    r.cameraPath = QString::fromStdString(camera);
+    try {
+      if (!scene.empty())
+        r.scene = loadSceneSource(scene, settings, [status](double f, const std::string& stage) {
+          std::lock_guard lock(status->mutex);
+          status->fraction = f;
+          status->stage = stage;
+        });
+      if (!camera.empty()) r.camera = loadCameraFile(camera, settings);
+    } catch (const std::exception& e) {
+      r.error = QString::fromStdString(e.what());
+    }
+    return r;
+  }));
+  auto* poll = new QTimer(this);
+  connect(poll, &QTimer::timeout, this, [this, poll, status, serial = loadSerial_] {
+    if (serial != loadSerial_ || !loading_) {
+      poll->deleteLater();
+      return;
+    }
+    std::lock_guard lock(status->mutex);
+    progress_->setRange(0, 100);
+    progress_->setValue(int(status->fraction * 100));
+    progress_->setFormat(q(status->stage) + " %p%");
+  });
+  poll->start(100);
+}
+
+void MainWindow::finishLoad() {
+  const Loaded r = loadWatcher_.result();
+  loading_ = false;
+  progress_->setVisible(false);
+  if (!r.error.isEmpty()) {
+    showError("Not loaded: " + r.error + " (the scene, camera and sliders are as they were)");
+    emit loadFinished(false);
+    return;
+  }
+  if (r.camera) state_.setCameraFile(r.cameraPath.toStdString(), *r.camera);
+  if (r.scene) state_.setScene(r.scene);
+  if (!r.scenePath.isEmpty()) addRecent(r.scenePath);
+  if (!r.cameraPath.isEmpty()) addRecent(r.cameraPath);
+  showError({});
+  syncWidgets(true);
+  redraw();
+  emit loadFinished(true);
+}
+
+void MainWindow::syncWidgets(bool recentre) {
+  const ViewParams& v = state_.view();
+  if (recentre) {
+    const LoadedScene& scene = *state_.scene();
+    double reach = v.d1;
+    if (!scene.soup.bounds.empty()) reach = 2 * 0.5 * glm::length(scene.soup.bounds.hi - scene.soup.bounds.lo);
+    if (!(reach > 0) || !std::isfinite(reach)) reach = v.d1;
+    sliders_["d1"]->setMapping(SliderMapping::logarithmic(v.d1, 50));
+    sliders_["d2"]->setMapping(SliderMapping::logarithmic(v.d2, 50));
+    sliders_["fov"]->setMapping(SliderMapping::linear(1, 179));
+    for (const char* r : {"rx", "ry", "rz"}) sliders_[r]->setMapping(SliderMapping::linear(-180, 180));
+    for (const char* t : {"tx", "ty", "tz"}) sliders_[t]->setMapping(SliderMapping::linear(-reach, reach));
+    SliderMapping size = SliderMapping::linear(100, 4096);
+    size.integer = true;
+    sliders_["width"]->setMapping(size);
+    sliders_["height"]->setMapping(size);
+    SliderMapping samples = SliderMapping::linear(1, 66);
+    samples.integer = true;
+    sliders_["samples"]->setMapping(samples);
+  }
+  const std::pair<const char*, double> values[] = {{"d1", v.d1}, {"d2", v.d2}, {"fov", v.fov}, {"rx", v.rx},
+                                                   {"ry", v.ry}, {"rz", v.rz}, {"tx", v.tx}, {"ty", v.ty},
+                                                   {"tz", v.tz}, {"width", double(v.width)},
+                                                   {"height", double(v.height)},
+                                                   {"samples", double(state_.samples())}};
+  for (const auto& [name, value] : values) sliders_[name]->setValue(value);
+  {
+    QSignalBlocker a(colorMode_), b(depthFormat_);
+    colorMode_->setCurrentText(q(std::string(toString(state_.colorMode()))));
+    depthFormat_->setCurrentText(q(std::string(toString(state_.depthFormat()))));
+  }
+  const LoadedScene& scene = *state_.scene();
+  QString text = "Scene: " + (scene.source.empty() ? QString("(none)") : q(scene.source)) + " - " +
+                 QString::number(scene.soup.input) + " triangles";
+  text += state_.cameraFile().empty() ? (state_.camera() ? QString(", its own camera") : QString(", no camera"))
+                                      : ", camera " + q(state_.cameraFile());
+  sceneLabel_->setText(text);
+  command_->setText(commandLine());
+  command_->setCursorPosition(0);
+}
+
+void MainWindow::viewEdited(const QString& name, double value) {
+  try {
+    if (name == "samples") {
+      state_.setSamples(int(value));
+    } else {
+      ViewParams v = state_.view();
+      if (name == "d1") v.d1 = value;
+      else if (name == "d2") v.d2 = value;
+      else if (name == "fov") v.fov = value;
+      else if (name == "rx") v.rx = value;
+      else if (name == "ry") v.ry = value;
+      else if (name == "rz") v.rz = value;
+      else if (name == "tx") v.tx = value;
+      else if (name == "ty") v.ty = value;
+      else if (name == "tz") v.tz = value;
+      else if (name == "width") v.width = int(value);
+      else if (name == "height") v.height = int(value);
+      state_.setView(v);
+    }
+    showError({});
+  } catch (const ViewError& e) {
+    showError(q(e.what()) + " - the view is as it was");
+    syncWidgets(false);
+    return;
+  }
+  syncWidgets(false);
+  changed();
+}
+
+void MainWindow::applyView(const ViewParams& view) {
+  try {
+    state_.setView(view);
+  } catch (const ViewError& e) {
+    showError(q(e.what()));
+  }
+  syncWidgets(false);
+}
+
+void MainWindow::setCompare(bool on) { compare_->setChecked(on); }
+
+void MainWindow::changed() {
+  command_->setText(commandLine());
+  command_->setCursorPosition(0);
+  if (autoRedraw_->isChecked()) redraw();
+}
+
+void MainWindow::showError(const QString& text) { error_->setText(text); }
+
+void MainWindow::resetView() {
+  state_.resetView();
+  showError({});
+  syncWidgets(true);
+  changed();
+}
+
+QString MainWindow::commandLine() const {
+  std::vector<std::string> args{options_.zbufCommand, "render"};
+  for (std::string& a : state_.renderArguments()) args.push_back(std::move(a));
+  return q(shellCommand(args));
+}
+
+void MainWindow::copyCommandLine() {
+  QApplication::clipboard()->setText(commandLine());
+  command_->setText(commandLine());
+  time_->setText("Copied: " + commandLine());
+}
+
+void MainWindow::redraw() {
+  RenderTask task;
+  try {
+    task.request = state_.request();
+  } catch (const ViewError& e) {
+    showError(q(e.what()));
+    return;
+  }
+  task.progressive = progressive_->isChecked();
+  task.compare = compare_->isChecked() && compare_->isEnabled();
+  task.driver = options_.driver;
+  task.threads = options_.threads;
+  wantedSerial_ = task.request.serial;
+  time_->setText("rendering...");
+  worker_->submit(std::move(task));
+}
+
+void MainWindow::onFrame(std::shared_ptr<const Frame> frame) {
+  if (frame->serial != wantedSerial_) return;  // a newer request is on its way
+  const int w = frame->result.width, h = frame->result.height;
+  if (!frame->error.empty()) showError("Render: " + q(frame->error));
+  if (frame->result.rgb.empty()) {
+    if (frame->final) {
+      shown_ = frame;
+      emit frameShown(true);
+    }
+    return;
+  }
+  QElapsedTimer display;
+  display.start();
+  canvas("color")->setImage(toQImage(w, h, frame->result.rgb));
+  canvas("depth")->setImage(toQImage(w, h, frame->depthVis));
+  if (!frame->final) {
+    canvas("color")->repaint();
+    time_->setText(QString("pass %1 of %2 (progressive)").arg(frame->passesDone).arg(frame->passes));
+    emit frameShown(false);
+    return;
+  }
+  glBox_->setVisible(frame->comparison.has_value());
+  maskBox_->setVisible(frame->comparison.has_value());
+  if (frame->comparison) {
+    canvas("gl")->setImage(toQImage(w, h, frame->comparison->rgb));
+    canvas("mask")->setImage(toQImage(w, h, frame->comparison->mask));
+  }
+  for (const auto& [name, c] : canvases_)
+    if (c->isVisible()) c->repaint();
+  const double displayMs = double(display.nsecsElapsed()) / 1e6;
+  shown_ = frame;
+
+  recentMs_.push_back(frame->redrawMs);
+  while (recentMs_.size() > kMedianOf) recentMs_.pop_front();
+  std::vector<double> sorted(recentMs_.begin(), recentMs_.end());
+  std::sort(sorted.begin(), sorted.end());
+  const std::size_t n = sorted.size();
+  const double median = n % 2 ? sorted[n / 2] : (sorted[n / 2 - 1] + sorted[n / 2]) / 2;
+  time_->setText(QString("Redraw: %1 ms (median of the last %2: %3 ms) - %4x%5, %6 sample%7%8; on screen in %9 ms")
+                     .arg(frame->redrawMs, 0, 'f', 3)
+                     .arg(n)
+                     .arg(median, 0, 'f', 3)
+                     .arg(w)
+                     .arg(h)
+                     .arg(frame->request.samples)
+                     .arg(frame->request.samples == 1 ? "" : "s")
+                     .arg(progressive_->isChecked() && frame->request.samples > 1 ? " (progressive: averaging included)" : "")
+                     .arg(displayMs, 0, 'f', 2));
+  const Counts& c = frame->result.counts;
+  counts_->setText(QString("Triangles%1: %2 input, %3 degenerate, %4 outside, %5 back-facing, %6 edge-on, "
+                           "%7 rasterized. Fragments: %8 tested, %9 written.")
+                       .arg(frame->request.samples > 1 ? QString(" (summed over %1 passes)").arg(frame->request.samples) : QString())
+                       .arg(c.input)
+                       .arg(c.degenerate3d)
+                       .arg(c.outside)
+                       .arg(c.backfacing)
+                       .arg(c.degenerate2d)
+                       .arg(c.rasterized)
+                       .arg(c.fragmentsTested)
+                       .arg(c.fragmentsWritten));
+  if (frame->comparison) {
+    const ComparisonFrame& cf = *frame->comparison;
+    compareCounts_->setText(QString("OpenGL: %1\n%2 of %3 pixels match; %4 edge, %5 tie, %6 real (missing %7, "
+                                    "extra %8, wrong %9, depth %10); %11: %12")
+                                .arg(q(cf.renderer))
+                                .arg(cf.matching)
+                                .arg(cf.pixels)
+                                .arg(cf.edge)
+                                .arg(cf.tie)
+                                .arg(cf.real)
+                                .arg(cf.missing)
+                                .arg(cf.extra)
+                                .arg(cf.wrong)
+                                .arg(cf.depthErrors)
+                                .arg(cf.passed ? "PASS" : "FAIL")
+                                .arg(q(cf.verdict)));
+  } else {
+    compareCounts_->clear();
+  }
+  emit frameShown(true);
+}
+
+void MainWindow::showPixel(int x, int y) {
+  if (!shown_ || shown_->result.rgb.empty()) return;
+  const Frame& f = *shown_;
+  const int w = f.result.width, h = f.result.height;
+  if (x < 0 || y < 0 || x >= w || y >= h) return;
+  const std::size_t k = std::size_t(y) * std::size_t(w) + std::size_t(x);
+  auto rgbAt = [k](const std::vector<std::uint8_t>& rgb) {
+    return std::uint32_t(rgb[3 * k]) << 16 | std::uint32_t(rgb[3 * k + 1]) << 8 | rgb[3 * k + 2];
+  };
+  QString s = QString("Pixel (%1, %2): column %1, row %2 from the bottom (raster row %3), colour #%4.")
+                  .arg(x)
+                  .arg(h - 1 - y)
+                  .arg(y)
+                  .arg(rgbAt(f.result.rgb), 6, 16, QChar('0'));
+  const std::uint32_t id = k < f.triangleIds.size() ? f.triangleIds[k] : 0;
+  if (id == 0) {
+    s += "\nzbuf: background.";
+  } else {
+    s += QString("\nzbuf: triangle %1").arg(id - 1);
+    if (const auto o = f.request.scene->origins.find(id - 1)) {
+      s += QString(", object %1").arg(o->object);
+      if (o->objectName) s += " '" + q(*o->objectName) + "'";
+      s += o->sphere ? QString(" (a sphere, its triangle %1)").arg(o->triangleInPolygon)
+                     : QString(", polygon %1 (its triangle %2)").arg(o->polygon).arg(o->triangleInPolygon);
+    }
+    s += ".";
+  }
+  const float z = f.result.depth[k];
+  const std::uint32_t z24 = !f.result.depthZ24.empty() ? f.result.depthZ24[k] : toZ24(std::min(z, 1.0f));
+  s += QString("\nDepth%1: z24 %2, f32 %3 (window z%4).")
+           .arg(f.request.samples > 1 ? QString(" (mean of %1 passes)").arg(f.request.samples) : QString())
+           .arg(z24)
+           .arg(double(z), 0, 'g', 9)
+           .arg(z >= 1 ? ", never written" : "");
+  if (f.comparison) {
+    const ComparisonFrame& cf = *f.comparison;
+    const std::uint32_t glColour = rgbAt(cf.rgb);
+    s += QString("\nOpenGL: colour #%1").arg(glColour, 6, 16, QChar('0'));
+    if (f.request.samples == 1 && f.request.colorMode != ColorMode::Material) {
+      const auto t = triangleOfColor(f.request.colorMode, glColour);
+      s += t ? QString(", triangle %1").arg(*t) : QString(", background");
+    }
+    const float gz = cf.depth[k];
+    s += QString(", depth z24 %1, f32 %2.").arg(std::uint32_t(std::lround(double(gz) * kZ24Max))).arg(double(gz), 0, 'g', 9);
+    if (k < cf.classes.size()) s += "\nComparison: " + QString(explainClass(cf.classes[k])) + ".";
+  }
+  pixelInfo_->setText(s);
+}
+
+bool MainWindow::saveImage(const QString& path) {
+  if (!shown_ || shown_->result.rgb.empty()) {
+    showError("Save image: nothing has been drawn yet (press Redraw)");
+    return false;
+  }
+  try {
+    writeRgb8(path.toStdString(), shown_->result.width, shown_->result.height, shown_->result.rgb);
+  } catch (const std::exception& e) {
+    showError("Save image: " + q(e.what()));
+    return false;
+  }
+  time_->setText("Saved " + path);
+  return true;
+}
+
+bool MainWindow::saveDepth(const QString& path) {
+  if (!shown_ || shown_->result.rgb.empty()) {
+    showError("Save depth: nothing has been drawn yet (press Redraw)");
+    return false;
+  }
+  const QString ext = QFileInfo(path).suffix().toLower();
+  try {
+    if (ext == "png" || ext == "jpg" || ext == "jpeg")  // 8 bits cannot hold window z: the picture of it
+      writeRgb8(path.toStdString(), shown_->result.width, shown_->result.height, shown_->depthVis);
+    else
+      writeDepth(path.toStdString(), shown_->result.width, shown_->result.height, shown_->result.depth);
+  } catch (const std::exception& e) {
+    showError("Save depth: " + q(e.what()));
+    return false;
+  }
+  time_->setText("Saved " + path);
+  return true;
+}
+
+bool MainWindow::saveCamera(const QString& path) {
+  Scene scene;
+  try {
+    scene.camera = state_.currentCamera();
+  } catch (const ViewError& e) {
+    showError("Save camera: " + q(e.what()));
+    return false;
+  }
+  std::ofstream out(path.toStdString(), std::ios::binary);
+  out << writeComposerAscii(scene);
+  out.close();
+  if (!out) {
+    showError("Save camera: " + path + ": cannot write");
+    return false;
+  }
+  time_->setText("Saved " + path + " (d2 is fitted again when it is loaded)");
+  return true;
+}
+
+void MainWindow::addRecent(const QString& path) {
+  QSettings settings;
+  QStringList recent = settings.value("recent").toStringList();
+  const QString absolute = QFileInfo(path).exists() ? QFileInfo(path).absoluteFilePath() : path;
+  recent.removeAll(absolute);
+  recent.prepend(absolute);
+  while (recent.size() > kRecentMax) recent.removeLast();
+  settings.setValue("recent", recent);
+  if (QFileInfo(path).exists()) settings.setValue("lastFolder", QFileInfo(path).absolutePath());
+  rebuildRecentMenu();
+}
+
+void MainWindow::rebuildRecentMenu() {
+  recentMenu_->clear();
+  const QStringList recent = QSettings().value("recent").toStringList();
+  for (const QString& path : recent) {
+    QAction* a = recentMenu_->addAction(path);
+    connect(a, &QAction::triggered, this, [this, path] {
+      if (path.endsWith(".cam", Qt::CaseInsensitive)) loadCamera(path);
+      else loadScene(path);
+    });
+  }
+  recentMenu_->setEnabled(!recent.isEmpty());
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+  QSettings settings;
+  settings.setValue("window/geometry", saveGeometry());
+  if (auto* splitter = findChild<QSplitter*>("splitter")) settings.setValue("window/splitter", splitter->saveState());
+  event->accept();
+}
+
+void MainWindow::dragEnterEvent(QDragEnterEvent* event) {
+  if (event->mimeData()->hasUrls()) event->acceptProposedAction();
+}
+
+void MainWindow::dropEvent(QDropEvent* event) {
+  QString scene, camera;
+  for (const QUrl& url : event->mimeData()->urls()) {
+    if (!url.isLocalFile()) continue;
+    const QString path = url.toLocalFile();
+    (path.endsWith(".cam", Qt::CaseInsensitive) ? camera : scene) = path;
+  }
+  if (scene.isEmpty() && camera.isEmpty()) return;
+  event->acceptProposedAction();
+  startLoad(scene, camera);
+}
+
+}  // namespace zbuf::viewer

@@ -1,0 +1,130 @@
+// The viewer's window: a thin layer over the viewing state (renderer/session). Widgets set
+// the state; Redraw hands its request to the render thread (viewer/render_worker.h) and the
+// canvases show the frame that comes back: the colour image, the depth visualization and,
+// with "Compare with OpenGL", the OSMesa picture and the difference mask. Scene and camera
+// files load off the GUI thread; a bad file or an impossible view is reported in the window
+// and leaves the scene, camera and sliders as they were.
+#pragma once
+
+#include <deque>
+#include <map>
+#include <memory>
+#include <optional>
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QFutureWatcher>
+#include <QLabel>
+#include <QLineEdit>
+#include <QMainWindow>
+#include <QMenu>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QScrollArea>
+#include <QSpinBox>
+
+#include "renderer/session/viewing_state.h"
+#include "viewer/canvas.h"
+#include "viewer/render_worker.h"
+#include "viewer/slider_row.h"
+
+namespace zbuf::viewer {
+
+struct ViewerOptions {
+  SceneLoadSettings loadSettings;
+  int threads = 1;
+  bool compare = false;
+  std::string driver = "llvmpipe";
+  bool autoRedraw = false;
+  bool progressive = false;
+  std::string zbufCommand = "zbuf";  // how "Copy command line" names the CLI
+};
+
+class MainWindow : public QMainWindow {
+  Q_OBJECT
+ public:
+  explicit MainWindow(ViewerOptions options, QWidget* parent = nullptr);
+  ~MainWindow() override;
+
+  ViewingState& state() { return state_; }
+  // The frame on the canvases (null before the first).
+  const std::shared_ptr<const Frame>& frame() const { return shown_; }
+  QString errorText() const { return error_->text(); }
+  QString pixelInfo() const { return pixelInfo_->text(); }
+  QString commandLine() const;  // "zbuf render ..." for the current state
+  bool idle() const;            // nothing loading, nothing rendering
+  Canvas* canvas(const QString& name) const;
+
+ public slots:
+  // What the buttons call once their dialogs have named the files. Each loads off the GUI
+  // thread and redraws when it is done; on an error the window says so and keeps the rest.
+  void loadScene(const QString& path);
+  void loadCamera(const QString& path);
+  void loadBoth(const QString& scenePath, const QString& cameraPath);
+  void redraw();
+  void resetView();
+  void copyCommandLine();
+  bool saveImage(const QString& path);
+  bool saveDepth(const QString& path);
+  bool saveCamera(const QString& path);
+  // Makes the state the main view, as --d1 etc. on the command line would.
+  void applyView(const ViewParams& view);
+  void setCompare(bool on);
+
+ signals:
+  // A whole frame is on the canvases (final: all passes; and the comparison when asked).
+  void frameShown(bool final);
+  void loadFinished(bool ok);
+
+ protected:
+  void closeEvent(QCloseEvent* event) override;
+  void dragEnterEvent(QDragEnterEvent* event) override;
+  void dropEvent(QDropEvent* event) override;
+
+ private:
+  struct Loaded {
+    std::shared_ptr<const LoadedScene> scene;
+    std::optional<Camera> camera;
+    QString scenePath, cameraPath;
+    QString error;
+  };
+  void buildUi();
+  void buildMenus();
+  void startLoad(const QString& scenePath, const QString& cameraPath);
+  void finishLoad();
+  void syncWidgets(bool recentre);
+  void viewEdited(const QString& slider, double value);
+  void changed();  // the state changed: redraw if auto-redraw is on
+  void showError(const QString& text);
+  void onFrame(std::shared_ptr<const Frame> frame);
+  void showPixel(int x, int y);
+  void addRecent(const QString& path);
+  void rebuildRecentMenu();
+  QString pickFile(const QString& title, const QString& filter, bool save);
+
+  ViewerOptions options_;
+  ViewingState state_;
+  std::unique_ptr<RenderWorker> worker_;
+  std::shared_ptr<const Frame> shown_;
+  std::uint64_t wantedSerial_ = 0;
+  std::deque<double> recentMs_;
+
+  QFutureWatcher<Loaded> loadWatcher_;
+  std::uint64_t loadSerial_ = 0;
+  bool loading_ = false;
+
+  std::map<QString, SliderRow*> sliders_;
+  QSpinBox *width_ = nullptr, *height_ = nullptr;
+  QComboBox *sizePreset_ = nullptr, *colorMode_ = nullptr, *depthFormat_ = nullptr, *driver_ = nullptr;
+  QCheckBox *autoRedraw_ = nullptr, *progressive_ = nullptr, *compare_ = nullptr;
+  QLabel *error_ = nullptr, *time_ = nullptr, *counts_ = nullptr, *compareCounts_ = nullptr, *pixelInfo_ = nullptr,
+         *sceneLabel_ = nullptr;
+  QLineEdit* command_ = nullptr;
+  QProgressBar* progress_ = nullptr;
+  QScrollArea* colorArea_ = nullptr;
+  std::map<QString, Canvas*> canvases_;
+  QWidget *glBox_ = nullptr, *maskBox_ = nullptr;
+  QMenu* recentMenu_ = nullptr;
+};
+
+}  // namespace zbuf::viewer

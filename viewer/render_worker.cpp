@@ -1,0 +1,186 @@
+// The viewer's render thread. See render_worker.h.
+#include "viewer/render_worker.h"
+
+#include <chrono>
+
+#include "renderer/framebuffer/depth_visualization.h"
+#include "renderer/framebuffer/sample_accumulator.h"
+#include "renderer/render/software_renderer.h"
+#include "renderer/scene/triangle_colors.h"
+
+#ifdef ZBUF_HAVE_REFERENCE
+#include "harness/conformance_run.h"
+#endif
+
+namespace zbuf::viewer {
+namespace {
+
+// Thrown from the pass observer when a newer request is waiting: the redraw stops there.
+struct Superseded {};
+
+std::vector<std::uint32_t> idsFromColors(const RenderResult& r, ColorMode mode) {
+  std::vector<std::uint32_t> ids(std::size_t(r.width) * std::size_t(r.height));
+  for (std::size_t k = 0; k < ids.size(); ++k) {
+    const std::uint32_t c = std::uint32_t(r.rgb[3 * k]) << 16 | std::uint32_t(r.rgb[3 * k + 1]) << 8 | r.rgb[3 * k + 2];
+    const auto t = triangleOfColor(mode, c);
+    ids[k] = t ? *t + 1 : 0;
+  }
+  return ids;
+}
+
+}  // namespace
+
+RenderWorker::RenderWorker() { thread_ = std::thread([this] { run(); }); }
+
+RenderWorker::~RenderWorker() {
+  {
+    std::lock_guard lock(mutex_);
+    stop_ = true;
+    pending_.reset();
+  }
+  wake_.notify_all();
+  thread_.join();
+}
+
+void RenderWorker::submit(RenderTask task) {
+  {
+    std::lock_guard lock(mutex_);
+    pending_ = std::move(task);
+  }
+  wake_.notify_all();
+}
+
+bool RenderWorker::busy() const {
+  std::lock_guard lock(mutex_);
+  return running_ || pending_.has_value();
+}
+
+bool RenderWorker::superseded() const {
+  std::lock_guard lock(mutex_);
+  return pending_.has_value() || stop_;
+}
+
+bool RenderWorker::referenceAvailable() {
+#ifdef ZBUF_HAVE_REFERENCE
+  return true;
+#else
+  return false;
+#endif
+}
+
+void RenderWorker::run() {
+  for (;;) {
+    RenderTask task;
+    {
+      std::unique_lock lock(mutex_);
+      running_ = false;
+      wake_.wait(lock, [&] { return stop_ || pending_.has_value(); });
+      if (stop_) return;
+      task = std::move(*pending_);
+      pending_.reset();
+      running_ = true;
+    }
+    render(std::move(task));
+  }
+}
+
+void RenderWorker::render(RenderTask task) {
+  const RenderRequest& req = task.request;
+  auto frame = std::make_shared<Frame>();
+  frame->serial = req.serial;
+  frame->request = req;
+  frame->passes = int(req.passes.size());
+  try {
+    if (!renderer_ || rendererThreads_ != task.threads) {
+      renderer_ = std::make_unique<SoftwareRenderer>(task.threads);
+      rendererThreads_ = task.threads;
+    }
+    SoftwareRenderer* renderer = renderer_.get();
+
+    PassObserver observer;
+    SampleAccumulator soFar;
+    if (req.passes.size() > 1) {
+      soFar.reset(req.job.width, req.job.height);
+      observer = [&](int k, const RenderResult& pass) {
+        if (superseded()) throw Superseded{};
+        if (!task.progressive || k == int(req.passes.size())) return;
+        soFar.add(pass.rgb, pass.depth);
+        auto partial = std::make_shared<Frame>();
+        partial->serial = req.serial;
+        partial->final = false;
+        partial->passesDone = k;
+        partial->passes = int(req.passes.size());
+        partial->request = req;
+        partial->result.width = pass.width;
+        partial->result.height = pass.height;
+        soFar.resolve(partial->result.rgb, partial->result.depth);
+        partial->depthVis = visualizeDepth(partial->result.depth);
+        emit frameReady(partial);
+      };
+    }
+    // Timed as `zbuf render --repeat` times it: the whole job, transform included. The
+    // progressive observer's averaging runs inside it, so with progressive on the time
+    // includes that work (the window says so).
+    const auto t0 = std::chrono::steady_clock::now();
+    renderer->redraw(req.soup(), req.colors(), req.passes, observer);
+    frame->redrawMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    frame->result = renderer->result();
+    frame->passesDone = int(req.passes.size());
+    frame->depthVis = visualizeDepth(frame->result.depth);
+
+    if (req.samples == 1 && req.colorMode != ColorMode::Material) {
+      frame->triangleIds = idsFromColors(frame->result, req.colorMode);
+    } else {
+      const std::vector<std::uint32_t> idColors = triangleColors(req.soup(), ColorMode::Id);
+      RenderJob idJob = req.job;
+      idJob.depthFormat = req.depthFormat;
+      frame->triangleIds = idsFromColors(renderSoftware(req.soup(), idColors, idJob), ColorMode::Id);
+    }
+    if (superseded()) return;
+
+    if (task.compare) {
+#ifdef ZBUF_HAVE_REFERENCE
+      const ReferenceDriver driver = task.driver == "softpipe" ? ReferenceDriver::Softpipe : ReferenceDriver::Llvmpipe;
+      std::vector<RenderJob> passes = req.passes;
+      for (RenderJob& p : passes) p.depthFormat = DepthFormat::Z24;  // OSMesa's depth buffer is 24-bit
+      ReferenceBackend& gl = osmesaBackend(driver);
+      const RenderResult theirs = gl.render(req.soup(), req.colors(), passes);
+      const CompareGeometry geometry{&req.scene->soup, req.colorMode, req.job};
+      const Comparison c = compare(frame->result, theirs, barFor(driver, req.depthFormat).tolerances,
+                                   req.samples == 1 ? &geometry : nullptr);
+      ComparisonFrame cf;
+      cf.renderer = theirs.renderer;
+      cf.rgb = theirs.rgb;
+      cf.depth = theirs.depth;
+      cf.mask = c.mask;
+      cf.edge = c.edge, cf.tie = c.tie, cf.real = c.realErrors();
+      cf.missing = c.missing, cf.extra = c.extra, cf.wrong = c.wrong, cf.depthErrors = c.depth;
+      cf.matching = c.matching, cf.pixels = c.pixels, cf.failingPixels = c.failingPixels;
+      cf.maxDepthError = c.maxDepthError;
+      cf.passed = c.passed;
+      cf.verdict = c.verdict;
+      cf.fragmentsWritten = theirs.counts.fragmentsWritten;
+      // Each pixel's class, read back from the mask's colours (one colour per class).
+      cf.classes.assign(std::size_t(c.width) * std::size_t(c.height), std::uint8_t(PixelClass::Match));
+      for (std::size_t k = 0; k < cf.classes.size() && 3 * k + 2 < c.mask.size(); ++k) {
+        const std::uint32_t m = std::uint32_t(c.mask[3 * k]) << 16 | std::uint32_t(c.mask[3 * k + 1]) << 8 |
+                                c.mask[3 * k + 2];
+        for (PixelClass pc : {PixelClass::Edge, PixelClass::Tie, PixelClass::Missing, PixelClass::Extra,
+                              PixelClass::Wrong, PixelClass::Depth})
+          if (m == maskColor(pc, true)) cf.classes[k] = std::uint8_t(pc);
+      }
+      frame->comparison = std::move(cf);
+#else
+      frame->error = "this zbuf-view was built without OSMesa: no OpenGL to compare with";
+#endif
+    }
+  } catch (const Superseded&) {
+    return;
+  } catch (const std::exception& e) {
+    frame->error = e.what();
+    frame->result = RenderResult{};
+  }
+  emit frameReady(frame);
+}
+
+}  // namespace zbuf::viewer

@@ -1,0 +1,102 @@
+// The viewer's render thread. In: render requests from the viewing state (with whether to
+// compare with OpenGL); out: complete frames (the picture, the depth, the triangle under
+// every pixel, the counts and the renderer's time, and the OpenGL picture with the
+// comparison when asked). One thread renders; the newest request wins: a request that is
+// superseded before it starts is dropped, and one superseded between sample passes stops
+// there. A frame is only ever sent whole, so the canvas never shows a half-drawn picture.
+//
+// OSMesa binds its context to the thread that made it current, so the reference renders on
+// this same thread, after the timed software redraw.
+#pragma once
+
+#include <condition_variable>
+#include <cstdint>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <QObject>
+
+#include "renderer/render/render_job.h"
+#include "renderer/render/software_renderer.h"
+#include "renderer/session/viewing_state.h"
+
+#ifdef ZBUF_HAVE_REFERENCE
+#include "harness/compare.h"
+#include "reference/osmesa_reference.h"
+#endif
+
+namespace zbuf::viewer {
+
+struct RenderTask {
+  RenderRequest request;
+  bool progressive = false;  // also send the average after each sample pass
+  bool compare = false;      // render the same passes with OpenGL and compare
+  std::string driver = "llvmpipe";
+  int threads = 1;
+};
+
+// What OpenGL drew and how it differs; present when the task asked for it and it ran.
+struct ComparisonFrame {
+  std::string renderer;                // GL renderer and version
+  std::vector<std::uint8_t> rgb;       // RGB8, top row first
+  std::vector<float> depth;            // window z, top row first
+  std::vector<std::uint8_t> mask;      // the classes as colours (harness/compare.h maskColor)
+  std::vector<std::uint8_t> classes;   // PixelClass per pixel, raster order
+  std::uint64_t edge = 0, tie = 0, real = 0, missing = 0, extra = 0, wrong = 0, depthErrors = 0;
+  std::uint64_t matching = 0, pixels = 0, failingPixels = 0;
+  double maxDepthError = 0;
+  bool passed = false;
+  std::string verdict;
+  std::uint64_t fragmentsWritten = 0;
+};
+
+struct Frame {
+  std::uint64_t serial = 0;
+  bool final = true;           // false: a progressive frame (the average of `passesDone`)
+  int passesDone = 0, passes = 1;
+  RenderRequest request;
+  RenderResult result;         // ours: rgb, depth (mean over passes), depthZ24 for one z24 pass
+  std::vector<std::uint8_t> depthVis;
+  // triangle index + 1 under each pixel centre of the unshifted pass (0: background),
+  // raster order: from the colours in random and id mode with one sample, else from an
+  // extra id render (not timed).
+  std::vector<std::uint32_t> triangleIds;
+  double redrawMs = 0;         // the renderer's, as `zbuf render --repeat` measures it
+  std::optional<ComparisonFrame> comparison;
+  std::string error;           // a render that could not run (e.g. OpenGL missing)
+};
+
+class RenderWorker : public QObject {
+  Q_OBJECT
+ public:
+  RenderWorker();
+  ~RenderWorker() override;
+
+  // Queues the task, replacing any that has not started; returns at once.
+  void submit(RenderTask task);
+  bool busy() const;
+  static bool referenceAvailable();
+
+ signals:
+  void frameReady(std::shared_ptr<const zbuf::viewer::Frame> frame);
+
+ private:
+  void run();
+  void render(RenderTask task);
+  bool superseded() const;
+
+  mutable std::mutex mutex_;
+  std::condition_variable wake_;
+  std::optional<RenderTask> pending_;
+  bool running_ = false, stop_ = false;
+  std::thread thread_;
+  // Used on the render thread only; remade when the thread count changes.
+  std::unique_ptr<SoftwareRenderer> renderer_;
+  int rendererThreads_ = -1;
+};
+
+}  // namespace zbuf::viewer
