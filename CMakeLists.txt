@@ -29,9 +29,17 @@ set(ZBUF_HAVE_REFERENCE OFF)
 add_subdirectory(reference)
 add_subdirectory(harness)
 add_subdirectory(cli)
+# zbuf-view is built whenever Qt 6 is found (its imported targets found here, so that the
+# viewer and its tests both see them).
 set(ZBUF_HAVE_VIEWER OFF)
 if(ZBUF_BUILD_VIEWER)
-  add_subdirectory(viewer)
+  find_package(Qt6 6.2 COMPONENTS Widgets Concurrent Test QUIET)
+  if(Qt6_FOUND)
+    set(ZBUF_HAVE_VIEWER ON)
+    add_subdirectory(viewer)
+  else()
+    message(STATUS "zbuf: Qt 6 (qt6-base-dev) not found; zbuf-view and its tests are skipped")
+  endif()
 endif()
 
 if(ZBUF_BUILD_TESTS)

@@ -55,3 +55,36 @@ else()
   set_tests_properties("test_reference: skipped (OSMesa not found)" PROPERTIES
                        SKIP_REGULAR_EXPRESSION "skipped:")
 endif()
+
+# The viewer, driven as a user drives it (QtTest, QT_QPA_PLATFORM=offscreen): one CTest test
+# per test function, read from the source so that a new function is never forgotten.
+if(ZBUF_HAVE_VIEWER)
+  add_executable(test_viewer viewer/test_viewer.cpp)
+  set_target_properties(test_viewer PROPERTIES AUTOMOC ON)
+  target_include_directories(test_viewer PRIVATE "${PROJECT_SOURCE_DIR}")
+  target_link_libraries(test_viewer PRIVATE zbuf_viewer Qt6::Test zbuf::imageio)
+  target_compile_definitions(test_viewer PRIVATE ZBUF_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                             ZBUF_EXE="$<TARGET_FILE:zbuf>" ZBUF_VIEW_EXE="$<TARGET_FILE:zbuf-view>")
+  add_dependencies(test_viewer zbuf zbuf-view)
+  zbuf_set_target_options(test_viewer)
+  file(STRINGS viewer/test_viewer.cpp viewer_test_lines REGEX "^  void [A-Za-z]+\\(\\) {")
+  foreach(line IN LISTS viewer_test_lines)
+    string(REGEX REPLACE "^  void ([A-Za-z]+)\\(\\) {.*" "\\1" fn "${line}")
+    if(fn STREQUAL "init")
+      continue()
+    endif()
+    set(name "test_viewer: ${fn}")
+    if(fn MATCHES "^theComparison" AND NOT ZBUF_HAVE_REFERENCE)
+      add_test(NAME "${name}" COMMAND ${CMAKE_COMMAND} -E echo "skipped: zbuf was configured without OSMesa")
+      set_tests_properties("${name}" PROPERTIES SKIP_REGULAR_EXPRESSION "skipped:")
+      continue()
+    endif()
+    add_test(NAME "${name}" COMMAND test_viewer ${fn})
+    set_tests_properties("${name}" PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" LABELS viewer
+                         FAIL_REGULAR_EXPRESSION "Totals: [0-9]+ passed, [1-9]")
+  endforeach()
+else()
+  add_test(NAME "test_viewer: skipped (Qt 6 not found)"
+           COMMAND ${CMAKE_COMMAND} -E echo "skipped: zbuf was configured without Qt 6")
+  set_tests_properties("test_viewer: skipped (Qt 6 not found)" PROPERTIES SKIP_REGULAR_EXPRESSION "skipped:")
+endif()

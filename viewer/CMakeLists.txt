@@ -1,12 +1,5 @@
-# zbuf-view, the interactive renderer (Qt 6 Widgets). Optional: built whenever Qt 6 is found.
-find_package(Qt6 6.2 COMPONENTS Widgets Concurrent Test QUIET)
-if(NOT Qt6_FOUND)
-  message(STATUS "zbuf: Qt 6 (qt6-base-dev) not found; zbuf-view and its tests are skipped")
-  set(ZBUF_HAVE_VIEWER OFF PARENT_SCOPE)
-  return()
-endif()
-set(ZBUF_HAVE_VIEWER ON PARENT_SCOPE)
-
+# zbuf-view, the interactive renderer (Qt 6 Widgets). Optional: the top level adds this
+# folder only where Qt 6 is found.
 # The window, its widgets and the render thread, as a library so that the QtTest suite
 # drives the very same code.
 add_library(zbuf_viewer STATIC

@@ -1,0 +1,513 @@
+// zbuf-view driven as a user drives it, under QT_QPA_PLATFORM=offscreen: loads through the
+// calls the buttons make, slider moves by key presses on the tracks, clicks on Redraw and on
+// the canvas, typed numbers, shortcuts, a dropped file. Each picture the window shows is
+// checked against what `zbuf render` (and `zbuf reference`, `zbuf compare`) make for the
+// command line the window copies.
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+#include <QApplication>
+#include <QClipboard>
+#include <QElapsedTimer>
+#include <QMimeData>
+#include <QMouseEvent>
+#include <QProcess>
+#include <QPushButton>
+#include <QSettings>
+#include <QSignalSpy>
+#include <QSlider>
+#include <QStandardPaths>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QThread>
+#include <QUrl>
+
+#include "renderer/io/image_io.h"
+#include "renderer/render/software_renderer.h"
+#include "renderer/scene/triangle_colors.h"
+#include "viewer/main_window.h"
+
+#ifdef ZBUF_HAVE_REFERENCE
+#include "harness/compare.h"
+#include "harness/conformance_run.h"
+#include "reference/osmesa_reference.h"
+#endif
+
+using zbuf::viewer::MainWindow;
+using zbuf::viewer::SliderRow;
+
+namespace {
+
+const QString kExamples = QString(ZBUF_SOURCE_DIR) + "/examples";
+const QString kScene = kExamples + "/table.sc";
+const QString kCamera = kExamples + "/table.cam";
+
+// Runs the event loop until the window has nothing loading or rendering and shows the
+// frame of its last request.
+bool waitIdle(const MainWindow& w, int ms = 60000) {
+  QElapsedTimer t;
+  t.start();
+  while (t.elapsed() < ms) {
+    QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
+    if (w.idle()) return true;
+    QThread::msleep(2);
+  }
+  return false;
+}
+
+SliderRow* slider(MainWindow& w, const char* name) { return w.findChild<SliderRow*>(QString("slider-") + name); }
+
+// `zbuf ARGS...` through the shell, as a user pastes a copied command; returns the status.
+int runShell(const QString& command) {
+  const std::string c = command.toStdString() + " > /dev/null 2>&1";
+  const int status = std::system(c.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+QString withExe(QString command) {
+  // The window names the CLI "zbuf"; the test runs the one it was built with.
+  Q_ASSERT(command.startsWith("zbuf "));
+  return QString(ZBUF_EXE) + command.mid(4);
+}
+
+// Pixel-for-pixel equality of a canvas and RGB8 rows (top row first); reports the first
+// difference.
+bool sameImage(const QImage& image, int w, int h, const std::vector<std::uint8_t>& rgb, QString& why) {
+  if (image.width() != w || image.height() != h) {
+    why = QString("size %1x%2 vs %3x%4").arg(image.width()).arg(image.height()).arg(w).arg(h);
+    return false;
+  }
+  const QImage im = image.convertToFormat(QImage::Format_RGB888);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const uchar* p = im.constScanLine(y) + 3 * x;
+      const std::uint8_t* q = rgb.data() + 3 * (std::size_t(y) * w + x);
+      if (p[0] != q[0] || p[1] != q[1] || p[2] != q[2]) {
+        why = QString("pixel (%1, %2) from the top: %3 %4 %5 vs %6 %7 %8")
+                  .arg(x).arg(y).arg(p[0]).arg(p[1]).arg(p[2]).arg(q[0]).arg(q[1]).arg(q[2]);
+        return false;
+      }
+    }
+  return true;
+}
+
+zbuf::viewer::ViewerOptions options() {
+  zbuf::viewer::ViewerOptions o;
+  return o;
+}
+
+}  // namespace
+
+class TestViewer : public QObject {
+  Q_OBJECT
+
+ private slots:
+  void init() { QSettings().clear(); }
+
+  void theExampleLoadsAndEverySliderMovesAndRedrawMatchesZbufRender() {
+    MainWindow w(options());
+    w.show();
+    w.loadBoth(kScene, kCamera);
+    QVERIFY(waitIdle(w));
+    QVERIFY2(w.errorText().isEmpty(), qPrintable(w.errorText()));
+    QVERIFY(w.frame());
+    const std::uint64_t before = w.frame()->serial;
+
+    // Every slider, one page up on its track, as the keyboard moves it.
+    for (const char* name : {"d1", "d2", "fov", "rx", "ry", "rz", "tx", "ty", "tz", "width", "height", "samples"}) {
+      SliderRow* row = slider(w, name);
+      QVERIFY2(row, name);
+      const double old = row->value();
+      row->slider()->setFocus();
+      QTest::keyClick(row->slider(), Qt::Key_PageUp);
+      QVERIFY2(row->value() != old, name);
+      QVERIFY2(w.errorText().isEmpty(), qPrintable(QString(name) + ": " + w.errorText()));
+    }
+    QCOMPARE(w.frame()->serial, before);  // auto-redraw is off: nothing drawn yet
+    QTest::mouseClick(w.findChild<QPushButton*>("redraw"), Qt::LeftButton);
+    QVERIFY(waitIdle(w));
+    QVERIFY(w.frame()->serial > before);
+    const zbuf::ViewParams& v = w.state().view();
+    QCOMPARE(w.frame()->request.view.rx, v.rx);
+    QVERIFY(w.state().samples() > 1);
+
+    // The time and the counts are shown.
+    QVERIFY(w.findChild<QLabel*>("time")->text().contains(" ms (median of the last 2"));
+    QVERIFY(w.findChild<QLabel*>("counts")->text().contains(QString::number(w.frame()->result.counts.rasterized) + " rasterized"));
+
+    // "Copy command line" gives the command; run it, and it makes the canvas's picture.
+    QTest::mouseClick(w.findChild<QPushButton*>("copyCommand"), Qt::LeftButton);
+    const QString command = QApplication::clipboard()->text();
+    QCOMPARE(command, w.commandLine());
+    QVERIFY(command.startsWith("zbuf render "));
+    QTemporaryDir dir;
+    const QString png = dir.filePath("render.png"), exr = dir.filePath("render.exr");
+    QCOMPARE(runShell(withExe(command) + " -o " + png + " --depth " + exr), 0);
+    int pw = 0, ph = 0;
+    const std::vector<std::uint8_t> rgb = zbuf::readRgb8(png.toStdString(), pw, ph);
+    QString why;
+    QVERIFY2(sameImage(w.canvas("color")->image(), pw, ph, rgb, why), qPrintable(why));
+    const zbuf::Image depth = zbuf::readImage(exr.toStdString());
+    QCOMPARE(depth.pixels.size(), w.frame()->result.depth.size());
+    QVERIFY(depth.pixels == w.frame()->result.depth);
+  }
+
+  void loadingACameraResetsTheSlidersToItsValues() {
+    MainWindow w(options());
+    w.show();
+    w.loadScene(kScene);
+    QVERIFY(waitIdle(w));
+    slider(w, "rx")->slider()->setFocus();
+    QTest::keyClick(slider(w, "rx")->slider(), Qt::Key_PageDown);
+    QVERIFY(w.state().view().rx != 0);
+    w.loadCamera(kCamera);
+    QVERIFY(waitIdle(w));
+    const zbuf::Camera cam = zbuf::loadCameraFile(kCamera.toStdString(), {});
+    QCOMPARE(slider(w, "d1")->value(), double(cam.focalDistance));
+    QCOMPARE(slider(w, "fov")->value(), double(cam.verticalFov) * 180.0 / 3.14159265358979323846);
+    for (const char* r : {"rx", "ry", "rz", "tx", "ty", "tz"}) QCOMPARE(slider(w, r)->value(), 0.0);
+    // d2 fitted to the scene (contract section 2), and the field shows the state's value.
+    const zbuf::ViewParams fitted = zbuf::viewForCamera(cam, w.state().scene()->soup.bounds, w.state().view());
+    QCOMPARE(w.state().view().d2, fitted.d2);
+    QCOMPARE(slider(w, "d2")->value(), fitted.d2);
+    QVERIFY(w.commandLine().contains("--cam " + kCamera));
+  }
+
+  void aBadSceneFileIsReportedWithItsPlaceAndTheOldSceneStays() {
+    MainWindow w(options());
+    w.show();
+    w.loadBoth(kScene, kCamera);
+    QVERIFY(waitIdle(w));
+    const QImage picture = w.canvas("color")->image();
+    const zbuf::ViewParams view = w.state().view();
+    const QString bad = QString(ZBUF_SOURCE_DIR) + "/tests/data/composer/bad/norm-instead-of-pos.sc";
+    QSignalSpy finished(&w, &MainWindow::loadFinished);
+    w.loadScene(bad);
+    QVERIFY(waitIdle(w));
+    QCOMPARE(finished.count(), 1);
+    QCOMPARE(finished.at(0).at(0).toBool(), false);
+    QVERIFY2(w.errorText().contains("norm-instead-of-pos.sc:") && w.errorText().contains("expected 'pos', found 'norm'"),
+             qPrintable(w.errorText()));
+    QCOMPARE(QString::fromStdString(w.state().scene()->source), kScene);
+    QCOMPARE(w.state().view().d1, view.d1);
+    QCOMPARE(w.state().view().d2, view.d2);
+    QCOMPARE(w.canvas("color")->image(), picture);
+    // A missing camera file too.
+    w.loadCamera(kExamples + "/no-such.cam");
+    QVERIFY(waitIdle(w));
+    QVERIFY2(w.errorText().contains("no-such.cam"), qPrintable(w.errorText()));
+    QCOMPARE(QString::fromStdString(w.state().cameraFile()), kCamera);
+    // The next good action clears the message.
+    w.loadScene(kScene);
+    QVERIFY(waitIdle(w));
+    QVERIFY(w.errorText().isEmpty());
+  }
+
+  void anImpossibleViewIsRefusedInWordsAndTheSlidersStay() {
+    MainWindow w(options());
+    w.show();
+    w.loadBoth(kScene, kCamera);
+    QVERIFY(waitIdle(w));
+    const double d1 = w.state().view().d1, d2 = w.state().view().d2;
+    QLineEdit* field = slider(w, "d2")->field();
+    field->setFocus();
+    field->selectAll();
+    QTest::keyClicks(field, QString::number(3 * d1));
+    QTest::keyClick(field, Qt::Key_Return);
+    QVERIFY2(w.errorText().contains("d2 must be less than 2*d1"), qPrintable(w.errorText()));
+    QCOMPARE(w.state().view().d2, d2);
+    QCOMPARE(slider(w, "d2")->value(), d2);
+    // Not a number at all.
+    field->selectAll();
+    QTest::keyClicks(field, "twelve");
+    QTest::keyClick(field, Qt::Key_Return);
+    QVERIFY2(w.errorText().contains("not a number"), qPrintable(w.errorText()));
+    QCOMPARE(w.state().view().d2, d2);
+    // A good number is taken exactly.
+    field->selectAll();
+    QTest::keyClicks(field, "2.5");
+    QTest::keyClick(field, Qt::Key_Return);
+    QCOMPARE(w.state().view().d2, 2.5);
+    QVERIFY(w.errorText().isEmpty());
+    QVERIFY(w.commandLine().contains("--d2 2.5 "));
+  }
+
+  void clickingAPixelNamesItsTriangleObjectPolygonAndDepth() {
+    MainWindow w(options());
+    w.show();
+    w.loadBoth(kScene, kCamera);
+    QVERIFY(waitIdle(w));
+    const zbuf::viewer::Frame& f = *w.frame();
+    // A pixel of the floor's first object, near the canvas centre.
+    int px = -1, py = -1;
+    for (int y = f.result.height / 2; y < f.result.height && px < 0; ++y)
+      for (int x = f.result.width / 2; x < f.result.width; ++x)
+        if (f.result.depth[std::size_t(y) * f.result.width + x] < 1) {
+          px = x, py = y;
+          break;
+        }
+    QVERIFY(px >= 0);
+    const std::size_t k = std::size_t(py) * f.result.width + px;
+    const std::uint32_t colour = std::uint32_t(f.result.rgb[3 * k]) << 16 | std::uint32_t(f.result.rgb[3 * k + 1]) << 8 |
+                                 f.result.rgb[3 * k + 2];
+    const auto triangle = zbuf::triangleOfColor(zbuf::ColorMode::Random, colour);
+    QVERIFY(triangle);
+    const auto origin = f.request.scene->origins.find(*triangle);
+    QVERIFY(origin);
+    QTest::mouseClick(w.canvas("color"), Qt::LeftButton, {}, QPoint(px, py));
+    const QString info = w.pixelInfo();
+    QVERIFY2(info.contains(QString("Pixel (%1, %2)").arg(px).arg(f.result.height - 1 - py)), qPrintable(info));
+    QVERIFY2(info.contains(QString("triangle %1, object %2").arg(*triangle).arg(origin->object)), qPrintable(info));
+    if (origin->objectName) QVERIFY(info.contains("'" + QString::fromStdString(*origin->objectName) + "'"));
+    QVERIFY2(info.contains(QString("z24 %1").arg(f.result.depthZ24[k])), qPrintable(info));
+    // Hovering the background says so.
+    // (QTest::mouseMove is not delivered by the offscreen platform: the event is sent as
+    // the platform would send it.)
+    QMouseEvent move(QEvent::MouseMove, QPointF(0, 0), w.canvas("color")->mapToGlobal(QPointF(0, 0)), Qt::NoButton,
+                     Qt::NoButton, Qt::NoModifier);
+    QApplication::sendEvent(w.canvas("color"), &move);
+    QVERIFY2(w.pixelInfo().contains("background"), qPrintable(w.pixelInfo()));
+  }
+
+  void theTriangleUnderAPixelIsKnownInMaterialModeAndWithSamplesToo() {
+    MainWindow w(options());
+    w.show();
+    w.state().setColorMode(zbuf::ColorMode::Material);
+    w.state().setSamples(4);
+    w.loadBoth(kScene, kCamera);
+    QVERIFY(waitIdle(w));
+    const zbuf::viewer::Frame& f = *w.frame();
+    // The ids come from an unshifted id render: they match a plain id-mode render.
+    const zbuf::RenderRequest& r = f.request;
+    const std::vector<std::uint32_t> ids = zbuf::triangleColors(r.soup(), zbuf::ColorMode::Id);
+    const zbuf::RenderResult plain = zbuf::renderSoftware(r.soup(), ids, r.job);
+    for (std::size_t k = 0; k < f.triangleIds.size(); ++k) {
+      const std::uint32_t c = std::uint32_t(plain.rgb[3 * k]) << 16 | std::uint32_t(plain.rgb[3 * k + 1]) << 8 | plain.rgb[3 * k + 2];
+      QCOMPARE(f.triangleIds[k], c);  // id colour = index + 1
+    }
+  }
+
+  void theNewestRequestWinsWhenSlidersMoveFasterThanRedraws() {
+    zbuf::viewer::ViewerOptions o = options();
+    o.autoRedraw = true;
+    MainWindow w(o);
+    w.show();
+    w.state().setCanvasSize(640, 480);
+    w.loadScene("random:200000:seed=5");
+    QVERIFY(waitIdle(w));
+    QSlider* track = slider(w, "ry")->slider();
+    track->setFocus();
+    for (int i = 0; i < 25; ++i) QTest::keyClick(track, Qt::Key_PageUp);
+    QVERIFY(waitIdle(w));
+    const zbuf::viewer::Frame& f = *w.frame();
+    QCOMPARE(f.request.view.ry, w.state().view().ry);
+    const zbuf::RenderResult expected = zbuf::renderSoftware(f.request.soup(), f.request.colors(), f.request.passes);
+    QString why;
+    QVERIFY2(sameImage(w.canvas("color")->image(), expected.width, expected.height, expected.rgb, why), qPrintable(why));
+  }
+
+  void progressiveRefinementShowsEachPassThenTheAverage() {
+    zbuf::viewer::ViewerOptions o = options();
+    o.progressive = true;
+    MainWindow w(o);
+    w.show();
+    w.state().setSamples(4);
+    QSignalSpy shown(&w, &MainWindow::frameShown);
+    w.loadBoth(kScene, kCamera);
+    QVERIFY(waitIdle(w));
+    int partial = 0, final = 0;
+    for (const QList<QVariant>& s : shown) (s.at(0).toBool() ? final : partial)++;
+    QCOMPARE(partial, 3);
+    QCOMPARE(final, 1);
+    const zbuf::RenderRequest& r = w.frame()->request;
+    const zbuf::RenderResult expected = zbuf::renderSoftware(r.soup(), r.colors(), r.passes);
+    QString why;
+    QVERIFY2(sameImage(w.canvas("color")->image(), expected.width, expected.height, expected.rgb, why), qPrintable(why));
+  }
+
+  void shortcutsDoWhatTheButtonsDo() {
+    MainWindow w(options());
+    w.show();
+    QVERIFY(QTest::qWaitForWindowActive(&w) || true);
+    w.loadBoth(kScene, kCamera);
+    QVERIFY(waitIdle(w));
+    const std::uint64_t serial = w.frame()->serial;
+    QTest::keyClick(&w, Qt::Key_F5);
+    QVERIFY(waitIdle(w));
+    QVERIFY(w.frame()->serial > serial);
+    slider(w, "rz")->slider()->setFocus();
+    QTest::keyClick(slider(w, "rz")->slider(), Qt::Key_PageUp);
+    QVERIFY(w.state().view().rz != 0);
+    QTest::keyClick(&w, Qt::Key_0, Qt::ControlModifier);  // Reset view
+    QCOMPARE(w.state().view().rz, 0.0);
+    QApplication::clipboard()->clear();
+    QTest::keyClick(&w, Qt::Key_C, Qt::ControlModifier | Qt::ShiftModifier);
+    QCOMPARE(QApplication::clipboard()->text(), w.commandLine());
+  }
+
+  void aDroppedSceneAndCameraLoadTogether() {
+    MainWindow w(options());
+    w.show();
+    QMimeData data;
+    data.setUrls({QUrl::fromLocalFile(kScene), QUrl::fromLocalFile(kCamera)});
+    QDragEnterEvent enter(QPoint(10, 10), Qt::CopyAction, &data, Qt::LeftButton, Qt::NoModifier);
+    QApplication::sendEvent(&w, &enter);
+    QVERIFY(enter.isAccepted());
+    QDropEvent drop(QPointF(10, 10), Qt::CopyAction, &data, Qt::LeftButton, Qt::NoModifier);
+    QApplication::sendEvent(&w, &drop);
+    QVERIFY(waitIdle(w));
+    QCOMPARE(QString::fromStdString(w.state().scene()->source), kScene);
+    QCOMPARE(QString::fromStdString(w.state().cameraFile()), kCamera);
+    // Both are remembered as recent files, for the next window too.
+    const QStringList recent = QSettings().value("recent").toStringList();
+    QVERIFY(recent.contains(kScene) && recent.contains(kCamera));
+  }
+
+  void savedImageDepthAndCameraReadBack() {
+    MainWindow w(options());
+    w.show();
+    w.loadBoth(kScene, kCamera);
+    QVERIFY(waitIdle(w));
+    slider(w, "ry")->slider()->setFocus();
+    for (int i = 0; i < 3; ++i) QTest::keyClick(slider(w, "ry")->slider(), Qt::Key_PageUp);
+    QTest::keyClick(&w, Qt::Key_F5);
+    QVERIFY(waitIdle(w));
+    QTemporaryDir dir;
+    QVERIFY(w.saveImage(dir.filePath("c.png")));
+    QVERIFY(w.saveDepth(dir.filePath("d.exr")));
+    QVERIFY(w.saveDepth(dir.filePath("d.png")));
+    int iw = 0, ih = 0;
+    QString why;
+    QVERIFY2(sameImage(w.canvas("color")->image(), iw = w.frame()->result.width, ih = w.frame()->result.height,
+                       zbuf::readRgb8(dir.filePath("c.png").toStdString(), iw, ih), why), qPrintable(why));
+    QVERIFY(zbuf::readImage(dir.filePath("d.exr").toStdString()).pixels == w.frame()->result.depth);
+    QVERIFY2(sameImage(w.canvas("depth")->image(), iw, ih, zbuf::readRgb8(dir.filePath("d.png").toStdString(), iw, ih), why),
+             qPrintable(why));
+    // The saved camera gives the same view with no slider moved (up to float32 camera fields).
+    const zbuf::ViewMatrices before = zbuf::makeViewMatrices(w.state().view(), w.state().camera());
+    QVERIFY(w.saveCamera(dir.filePath("v.cam")));
+    w.loadCamera(dir.filePath("v.cam"));
+    QVERIFY(waitIdle(w));
+    QVERIFY2(w.errorText().isEmpty(), qPrintable(w.errorText()));
+    QCOMPARE(w.state().view().ry, 0.0);
+    const zbuf::ViewMatrices after = zbuf::makeViewMatrices(w.state().view(), w.state().camera());
+    for (int c = 0; c < 4; ++c)
+      for (int r = 0; r < 4; ++r)
+        QVERIFY2(std::abs(before.eyeFromWorld[c][r] - after.eyeFromWorld[c][r]) < 1e-5,
+                 qPrintable(QString("V[%1][%2]: %3 vs %4").arg(c).arg(r).arg(before.eyeFromWorld[c][r]).arg(after.eyeFromWorld[c][r])));
+    // A folder that cannot be written is an error in the window, not a crash.
+    QVERIFY(!w.saveImage("/nonexistent-folder/c.png"));
+    QVERIFY(w.errorText().contains("c.png"));
+  }
+
+  void aMillionTrianglesLoadOffTheGuiThreadAndTheOldPictureStaysWhole() {
+    MainWindow w(options());
+    w.show();
+    w.loadBoth(kScene, kCamera);
+    QVERIFY(waitIdle(w));
+    const QImage picture = w.canvas("color")->image();
+    w.loadScene("random:1000000:seed=2");
+    // While it loads, the window answers: events are processed, a click lands, and the
+    // canvas still shows the last whole picture.
+    int answered = 0;
+    QCheckBox* progressive = w.findChild<QCheckBox*>("progressive");
+    while (!w.idle() && answered < 100000) {
+      QCoreApplication::processEvents(QEventLoop::AllEvents, 10);
+      if (answered++ == 0) {
+        QVERIFY(w.findChild<QProgressBar*>("progress")->isVisible());
+        QTest::mouseClick(progressive, Qt::LeftButton);
+        QVERIFY(progressive->isChecked());
+        QCOMPARE(w.canvas("color")->image(), picture);
+      }
+      QThread::msleep(5);
+    }
+    QVERIFY(waitIdle(w, 120000));
+    QCOMPARE(w.frame()->result.counts.input, std::uint64_t(1000000));
+  }
+
+#ifdef ZBUF_HAVE_REFERENCE
+  void theComparisonCanvasesAgreeWithZbufReferenceAndZbufCompare() {
+    MainWindow w(options());
+    w.show();
+    w.loadBoth(kScene, kCamera);
+    QVERIFY(waitIdle(w));
+    slider(w, "rx")->slider()->setFocus();
+    QTest::keyClick(slider(w, "rx")->slider(), Qt::Key_PageUp);
+    QTest::mouseClick(w.findChild<QCheckBox*>("compare"), Qt::LeftButton);  // redraws
+    QVERIFY(waitIdle(w));
+    const zbuf::viewer::Frame& f = *w.frame();
+    QVERIFY2(f.comparison, f.error.c_str());
+    QVERIFY(w.canvas("gl")->isVisible() && w.canvas("mask")->isVisible());
+    const zbuf::viewer::ComparisonFrame& cf = *f.comparison;
+    QVERIFY(QString::fromStdString(cf.renderer).contains("llvmpipe"));
+
+    // The OpenGL canvas is what `zbuf reference` draws for the same command line.
+    QTemporaryDir dir;
+    QString command = withExe(w.commandLine());
+    command.replace(" render ", " reference ");
+    const QString gl = dir.filePath("gl.png"), ours = dir.filePath("ours.png");
+    QCOMPARE(runShell(command + " --driver llvmpipe -o " + gl), 0);
+    int gw = 0, gh = 0;
+    const std::vector<std::uint8_t> glRgb = zbuf::readRgb8(gl.toStdString(), gw, gh);
+    QString why;
+    QVERIFY2(sameImage(w.canvas("gl")->image(), gw, gh, glRgb, why), qPrintable(why));
+
+    // The mask and the counts are the harness's comparison of the two renders, and
+    // `zbuf compare` of the two pictures agrees on which pixels differ.
+    const zbuf::RenderRequest& r = f.request;
+    const zbuf::RenderResult theirs = zbuf::renderReference(r.soup(), r.colors(), r.passes, zbuf::ReferenceDriver::Llvmpipe);
+    const zbuf::CompareGeometry geometry{&r.scene->soup, r.colorMode, r.job};
+    const zbuf::Comparison c = zbuf::compare(f.result, theirs,
+                                             zbuf::barFor(zbuf::ReferenceDriver::Llvmpipe, r.depthFormat).tolerances, &geometry);
+    QVERIFY2(sameImage(w.canvas("mask")->image(), c.width, c.height, c.mask, why), qPrintable(why));
+    QCOMPARE(cf.edge, c.edge);
+    QCOMPARE(cf.real, c.realErrors());
+    QCOMPARE(cf.matching, c.matching);
+    QVERIFY(w.findChild<QLabel*>("compareCounts")->text().contains(QString("%1 of %2 pixels match").arg(c.matching).arg(c.pixels)));
+    QVERIFY(w.saveImage(ours));
+    const int expected = c.failingPixels == 0 ? 0 : 1;
+    QCOMPARE(runShell(QString(ZBUF_EXE) + " compare " + ours + " " + gl), expected);
+
+    // A pixel's OpenGL side and class are shown.
+    QTest::mouseClick(w.canvas("color"), Qt::LeftButton, {}, QPoint(f.result.width / 2, f.result.height / 2));
+    QVERIFY2(w.pixelInfo().contains("OpenGL: colour #") && w.pixelInfo().contains("Comparison: "), qPrintable(w.pixelInfo()));
+  }
+#endif
+
+  void screenshotWritesTheWholeWindowAndABadFileExitsWithItsMessage() {
+    QTemporaryDir dir;
+    const QString shot = dir.filePath("shot.png");
+    QProcess p;
+    p.start(ZBUF_VIEW_EXE, {"--screenshot", shot, "--size", "200x150"});
+    QVERIFY(p.waitForFinished(120000));
+    QCOMPARE(p.exitCode(), 0);
+    const QImage image(shot);
+    QVERIFY(!image.isNull());
+    QVERIFY(image.width() > 400 && image.height() > 300);  // the window, not only a canvas
+
+    const QString bad = QString(ZBUF_SOURCE_DIR) + "/tests/data/composer/bad/truncated.sc";
+    p.start(ZBUF_VIEW_EXE, {bad, "--screenshot", dir.filePath("bad.png")});
+    QVERIFY(p.waitForFinished(120000));
+    QCOMPARE(p.exitCode(), 2);
+    QVERIFY2(QString(p.readAllStandardError()).contains("truncated.sc"), "no file name in the message");
+    QVERIFY(!QFileInfo::exists(dir.filePath("bad.png")));
+
+    p.start(ZBUF_VIEW_EXE, {"--d2", "-1", "--screenshot", dir.filePath("x.png")});
+    QVERIFY(p.waitForFinished(120000));
+    QCOMPARE(p.exitCode(), 2);
+  }
+};
+
+int main(int argc, char** argv) {
+  if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
+  QStandardPaths::setTestModeEnabled(true);  // settings in a test location, not the user's
+  QApplication app(argc, argv);
+  QApplication::setOrganizationName("zbuf-test");
+  QApplication::setApplicationName("zbuf-view-test");
+  TestViewer test;
+  return QTest::qExec(&test, argc, argv);
+}
+
+#include "test_viewer.moc"
