@@ -91,11 +91,16 @@ int bench(const BenchOptions& o) {
     // workload's peak is what it adds to that.
     const double baseMiB = statusMiB("VmRSS:");
     Row row{w};
-    const TriangleSoup soup = triangulate(generateScene(w->scene));
-    const std::vector<std::uint32_t> colors = triangleColors(soup, ColorMode::Random);
-    ViewParams view;
-    view.width = w->width, view.height = w->height;
-    const std::vector<RenderJob> passes = samplePasses(view, std::nullopt, w->samples, DepthFormat::Z24);
+    // The workload as a front end sets it up: the viewing state's defaults, the size and
+    // the samples (session/viewing_state.h).
+    ViewingState state;
+    state.setScene(loadSceneSource(w->scene, {}));
+    state.setCanvasSize(w->width, w->height);
+    state.setSamples(w->samples);
+    const RenderRequest request = state.request();
+    const TriangleSoup& soup = request.soup();
+    const std::vector<std::uint32_t>& colors = request.colors();
+    const std::vector<RenderJob>& passes = request.passes;
     SoftwareRenderer renderer(o.threads);
     threadsUsed = renderer.threads();
     std::vector<double> ours, ref;

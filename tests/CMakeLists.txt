@@ -88,3 +88,6 @@ else()
            COMMAND ${CMAKE_COMMAND} -E echo "skipped: zbuf was configured without Qt 6")
   set_tests_properties("test_viewer: skipped (Qt 6 not found)" PROPERTIES SKIP_REGULAR_EXPRESSION "skipped:")
 endif()
+
+zbuf_add_suite(test_session session/test_viewing_state.cpp LIBS zbuf::session zbuf::view_options)
+target_compile_definitions(test_session PRIVATE ZBUF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -18,7 +18,7 @@ TriangleOrigins::TriangleOrigins(const Scene& scene, const TessellationOptions& 
       const PolySet& ps = std::get<PolySet>(object.shape);
       range.polygonFirst.reserve(ps.polygonCount());
       for (std::size_t p = 0; p < ps.polygonCount(); ++p) {
-        range.polygonFirst.push_back(total_);
+        range.polygonFirst.push_back(std::uint32_t(total_));
         const std::uint64_t k = ps.polygonStart[p + 1] - ps.polygonStart[p];
         if (k >= 3) total_ += k - 2;
       }
@@ -42,7 +42,7 @@ std::optional<TriangleOrigin> TriangleOrigins::find(std::uint32_t triangle) cons
     o.triangleInPolygon = std::uint32_t(triangle - obj->first);
     return o;
   }
-  auto poly = std::upper_bound(obj->polygonFirst.begin(), obj->polygonFirst.end(), std::uint64_t(triangle));
+  auto poly = std::upper_bound(obj->polygonFirst.begin(), obj->polygonFirst.end(), triangle);
   --poly;
   o.polygon = std::size_t(poly - obj->polygonFirst.begin());
   o.triangleInPolygon = std::uint32_t(triangle - *poly);

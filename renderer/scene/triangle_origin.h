@@ -37,7 +37,7 @@ class TriangleOrigins {
     std::uint64_t first = 0;  // the object's first triangle index
     std::optional<std::string> name;
     bool sphere = false;
-    std::vector<std::uint64_t> polygonFirst;  // per polygon, its first triangle index (polysets)
+    std::vector<std::uint32_t> polygonFirst;  // per polygon, its first triangle index (polysets)
   };
   std::vector<ObjectRange> objects_;
   std::uint64_t total_ = 0;
