@@ -22,6 +22,7 @@ struct ViewerArgs {
   std::string driver = "llvmpipe";
   int threads = 1;
   double timeout = 600;
+  std::string pixel;  // "X,Y": shown as if clicked, for screenshots
 };
 
 }  // namespace
@@ -38,6 +39,7 @@ int main(int argc, char** argv) {
   app.add_flag("--auto-redraw", a.autoRedraw, "Redraw on every slider move");
   app.add_flag("--progressive", a.progressive, "Show each supersampling pass");
   app.add_option("--threads", a.threads, "Render threads (0: one per core)")->capture_default_str();
+  app.add_option("--pixel", a.pixel, "X,Y: show pixel (X, Y) of the colour canvas (column, row from the top) as if clicked");
   app.add_option("--timeout", a.timeout, "With --screenshot: give up after this many seconds")->capture_default_str();
   try {
     app.parse(argc, argv);
@@ -112,6 +114,10 @@ int main(int argc, char** argv) {
   if (!a.screenshot.empty()) {
     QObject::connect(&window, &zbuf::viewer::MainWindow::frameShown, &window, [&](bool final) {
       if (!final || first || !window.idle()) return;
+      if (!a.pixel.empty()) {
+        int x = 0, y = 0;
+        if (std::sscanf(a.pixel.c_str(), "%d,%d", &x, &y) == 2) window.inspectPixel(x, y);
+      }
       QTimer::singleShot(50, &window, [&] {
         if (!window.grab().save(QString::fromStdString(a.screenshot))) {
           std::fprintf(stderr, "zbuf-view: %s: cannot write the screenshot\n", a.screenshot.c_str());

@@ -70,6 +70,8 @@ class MainWindow : public QMainWindow {
   // Makes the state the main view, as --d1 etc. on the command line would.
   void applyView(const ViewParams& view);
   void setCompare(bool on);
+  // As a click on pixel (x, y) of the colour canvas (column, row from the top) does.
+  void inspectPixel(int x, int y) { showPixel(x, y); }
 
  signals:
   // A whole frame is on the canvases (final: all passes; and the comparison when asked).
