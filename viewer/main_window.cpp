@@ -717,38 +717,35 @@ void MainWindow::showPixel(int x, int y) {
   pixelInfo_->setText(s);
 }
 
-bool MainWindow::saveImage(const QString& path) {
+bool MainWindow::saveFrame(const QString& what, const QString& path,
+                           const std::function<void(const Frame&, const std::string&)>& write) {
   if (!shown_ || shown_->result.rgb.empty()) {
-    showError("Save image: nothing has been drawn yet (press Redraw)");
+    showError(what + ": nothing has been drawn yet (press Redraw)");
     return false;
   }
   try {
-    writeRgb8(path.toStdString(), shown_->result.width, shown_->result.height, shown_->result.rgb);
+    write(*shown_, path.toStdString());
   } catch (const std::exception& e) {
-    showError("Save image: " + q(e.what()));
+    showError(what + ": " + q(e.what()));
     return false;
   }
   time_->setText("Saved " + path);
   return true;
 }
 
+bool MainWindow::saveImage(const QString& path) {
+  return saveFrame("Save image", path, [](const Frame& f, const std::string& file) {
+    writeRgb8(file, f.result.width, f.result.height, f.result.rgb);
+  });
+}
+
 bool MainWindow::saveDepth(const QString& path) {
-  if (!shown_ || shown_->result.rgb.empty()) {
-    showError("Save depth: nothing has been drawn yet (press Redraw)");
-    return false;
-  }
   const QString ext = QFileInfo(path).suffix().toLower();
-  try {
-    if (ext == "png" || ext == "jpg" || ext == "jpeg")  // 8 bits cannot hold window z: the picture of it
-      writeRgb8(path.toStdString(), shown_->result.width, shown_->result.height, shown_->depthVis);
-    else
-      writeDepth(path.toStdString(), shown_->result.width, shown_->result.height, shown_->result.depth);
-  } catch (const std::exception& e) {
-    showError("Save depth: " + q(e.what()));
-    return false;
-  }
-  time_->setText("Saved " + path);
-  return true;
+  const bool picture = ext == "png" || ext == "jpg" || ext == "jpeg";  // 8 bits cannot hold window z
+  return saveFrame("Save depth", path, [picture](const Frame& f, const std::string& file) {
+    if (picture) writeRgb8(file, f.result.width, f.result.height, f.depthVis);
+    else writeDepth(file, f.result.width, f.result.height, f.result.depth);
+  });
 }
 
 bool MainWindow::saveCamera(const QString& path) {

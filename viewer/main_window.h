@@ -7,6 +7,7 @@
 #pragma once
 
 #include <deque>
+#include <functional>
 #include <map>
 #include <memory>
 #include <optional>
@@ -103,6 +104,9 @@ class MainWindow : public QMainWindow {
   void addRecent(const QString& path);
   void rebuildRecentMenu();
   QString pickFile(const QString& title, const QString& filter, bool save);
+  // Writes the frame on the canvases with `write`, or says in the window why not.
+  bool saveFrame(const QString& what, const QString& path,
+                 const std::function<void(const Frame&, const std::string&)>& write);
 
   ViewerOptions options_;
   ViewingState state_;
