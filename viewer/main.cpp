@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include <QApplication>
+#include <QLabel>
 #include <QTimer>
 
 #include <CLI/CLI.hpp>
@@ -23,6 +24,7 @@ struct ViewerArgs {
   int threads = 1;
   double timeout = 600;
   std::string pixel;  // "X,Y": shown as if clicked, for screenshots
+  int redraws = 1;    // with --screenshot: presses of Redraw before it
 };
 
 }  // namespace
@@ -40,6 +42,9 @@ int main(int argc, char** argv) {
   app.add_flag("--progressive", a.progressive, "Show each supersampling pass");
   app.add_option("--threads", a.threads, "Render threads (0: one per core)")->capture_default_str();
   app.add_option("--pixel", a.pixel, "X,Y: show pixel (X, Y) of the colour canvas (column, row from the top) as if clicked");
+  app.add_option("--redraws", a.redraws, "With --screenshot: press Redraw N times first (the median shows)")
+      ->check(CLI::Range(1, 1000))
+      ->capture_default_str();
   app.add_option("--timeout", a.timeout, "With --screenshot: give up after this many seconds")->capture_default_str();
   try {
     app.parse(argc, argv);
@@ -114,6 +119,10 @@ int main(int argc, char** argv) {
   if (!a.screenshot.empty()) {
     QObject::connect(&window, &zbuf::viewer::MainWindow::frameShown, &window, [&](bool final) {
       if (!final || first || !window.idle()) return;
+      if (--a.redraws > 0) {
+        window.redraw();
+        return;
+      }
       if (!a.pixel.empty()) {
         int x = 0, y = 0;
         if (std::sscanf(a.pixel.c_str(), "%d,%d", &x, &y) == 2) window.inspectPixel(x, y);
@@ -124,6 +133,10 @@ int main(int argc, char** argv) {
           exitCode = 2;
         } else {
           std::printf("zbuf-view: wrote %s\n", a.screenshot.c_str());
+          // What the window showed, for scripts: the time line and the counts.
+          for (const char* name : {"time", "counts", "compareCounts", "pixelInfo"})
+            if (auto* label = window.findChild<QLabel*>(name); label && !label->text().isEmpty())
+              std::printf("%s\n", label->text().toStdString().c_str());
         }
         qapp.quit();
       });

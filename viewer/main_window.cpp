@@ -98,7 +98,9 @@ Canvas* MainWindow::canvas(const QString& name) const {
   return it == canvases_.end() ? nullptr : it->second;
 }
 
-bool MainWindow::idle() const { return !loading_ && !worker_->busy() && wantedSerial_ == (shown_ ? shown_->serial : 0); }
+// The worker may still be returning to its queue after sending the frame; the frame on the
+// canvases is what counts.
+bool MainWindow::idle() const { return !loading_ && wantedSerial_ == (shown_ ? shown_->serial : 0); }
 
 void MainWindow::buildUi() {
   auto* splitter = new QSplitter(Qt::Horizontal, this);
@@ -300,7 +302,7 @@ void MainWindow::buildUi() {
   connect(compare_, &QCheckBox::toggled, this, [this](bool) { redraw(); });
   connect(driver_, &QComboBox::currentTextChanged, this, [this](const QString& t) {
     if (t.toStdString() == options_.driver) return;
-    if (compare_->isChecked() || (shown_ && shown_->comparison)) {
+    if (referenceUsed_) {
       showError("OSMesa chooses its driver once per process: restart zbuf-view with --driver " + t);
       QSignalBlocker block(driver_);
       driver_->setCurrentText(q(options_.driver));
@@ -579,6 +581,7 @@ void MainWindow::redraw() {
   }
   task.progressive = progressive_->isChecked();
   task.compare = compare_->isChecked() && compare_->isEnabled();
+  referenceUsed_ = referenceUsed_ || task.compare;
   task.driver = options_.driver;
   task.threads = options_.threads;
   wantedSerial_ = task.request.serial;

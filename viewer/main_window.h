@@ -53,7 +53,7 @@ class MainWindow : public QMainWindow {
   QString errorText() const { return error_->text(); }
   QString pixelInfo() const { return pixelInfo_->text(); }
   QString commandLine() const;  // "zbuf render ..." for the current state
-  bool idle() const;            // nothing loading, nothing rendering
+  bool idle() const;            // nothing loading, and the last request's frame is shown
   Canvas* canvas(const QString& name) const;
 
  public slots:
@@ -114,6 +114,7 @@ class MainWindow : public QMainWindow {
   std::shared_ptr<const Frame> shown_;
   std::uint64_t wantedSerial_ = 0;
   std::deque<double> recentMs_;
+  bool referenceUsed_ = false;  // OSMesa has picked its driver for this process
 
   QFutureWatcher<Loaded> loadWatcher_;
   std::uint64_t loadSerial_ = 0;

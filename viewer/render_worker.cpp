@@ -138,6 +138,16 @@ void RenderWorker::render(RenderTask task) {
     }
     if (superseded()) return;
 
+  } catch (const Superseded&) {
+    return;
+  } catch (const std::exception& e) {
+    frame->error = e.what();
+    frame->result = RenderResult{};
+    emit frameReady(frame);
+    return;
+  }
+  // OpenGL's side: a failure here leaves zbuf's picture standing, with the reason.
+  try {
     if (task.compare) {
 #ifdef ZBUF_HAVE_REFERENCE
       const ReferenceDriver driver = task.driver == "softpipe" ? ReferenceDriver::Softpipe : ReferenceDriver::Llvmpipe;
@@ -174,11 +184,8 @@ void RenderWorker::render(RenderTask task) {
       frame->error = "this zbuf-view was built without OSMesa: no OpenGL to compare with";
 #endif
     }
-  } catch (const Superseded&) {
-    return;
   } catch (const std::exception& e) {
-    frame->error = e.what();
-    frame->result = RenderResult{};
+    frame->error = std::string("OpenGL: ") + e.what();
   }
   emit frameReady(frame);
 }

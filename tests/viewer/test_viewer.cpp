@@ -402,6 +402,17 @@ class TestViewer : public QObject {
     QVERIFY(w.errorText().contains("c.png"));
   }
 
+  void theWindowLayoutIsRememberedBetweenRuns() {
+    {
+      MainWindow w(options());
+      w.show();
+      w.resize(1111, 777);
+      QVERIFY(w.close());
+    }
+    MainWindow again(options());
+    QCOMPARE(again.size(), QSize(1111, 777));
+  }
+
   void aMillionTrianglesLoadOffTheGuiThreadAndTheOldPictureStaysWhole() {
     MainWindow w(options());
     w.show();
