@@ -83,14 +83,18 @@ ViewingState makeViewingState(const ViewOptions& o) {
   state.setScene(std::move(scene));
 
   ViewParams v = state.view();
+  o.applySliders(v);
+  state.setView(v);  // validates
+  return state;
+}
+
+void ViewOptions::applySliders(ViewParams& v) const {
   auto apply = [](double& field, const std::optional<double>& value) {
     if (value) field = *value;
   };
-  apply(v.d1, o.d1), apply(v.d2, o.d2), apply(v.fov, o.fov);
-  apply(v.rx, o.rx), apply(v.ry, o.ry), apply(v.rz, o.rz);
-  apply(v.tx, o.tx), apply(v.ty, o.ty), apply(v.tz, o.tz);
-  state.setView(v);  // validates
-  return state;
+  apply(v.d1, d1), apply(v.d2, d2), apply(v.fov, fov);
+  apply(v.rx, rx), apply(v.ry, ry), apply(v.rz, rz);
+  apply(v.tx, tx), apply(v.ty, ty), apply(v.tz, tz);
 }
 
 RenderRequest prepare(const ViewOptions& o) { return makeViewingState(o).request(); }

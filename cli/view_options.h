@@ -26,6 +26,8 @@ struct ViewOptions {
 
   // sceneRequired: false for the viewer, which opens the bundled example without one.
   void addTo(CLI::App& app, bool sceneRequired = true);
+  // The sliders given (--d1 ... --tz) written over v; the others left as they are.
+  void applySliders(ViewParams& v) const;
 };
 
 // A scene or camera file (or generator) with the loaders the CLI has: Composer, Assimp for

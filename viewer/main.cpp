@@ -107,12 +107,7 @@ int main(int argc, char** argv) {
       return;
     }
     zbuf::ViewParams v = state.view();
-    auto apply = [](double& field, const std::optional<double>& value) {
-      if (value) field = *value;
-    };
-    apply(v.d1, a.view.d1), apply(v.d2, a.view.d2), apply(v.fov, a.view.fov);
-    apply(v.rx, a.view.rx), apply(v.ry, a.view.ry), apply(v.rz, a.view.rz);
-    apply(v.tx, a.view.tx), apply(v.ty, a.view.ty), apply(v.tz, a.view.tz);
+    a.view.applySliders(v);
     window.applyView(v);
     window.redraw();
   });
@@ -133,7 +128,8 @@ int main(int argc, char** argv) {
           exitCode = 2;
         } else {
           std::printf("zbuf-view: wrote %s\n", a.screenshot.c_str());
-          // What the window showed, for scripts: the time line and the counts.
+          // What the window showed, for scripts: its command line, the time line and the counts.
+          std::printf("%s\n", window.commandLine().toStdString().c_str());
           for (const char* name : {"time", "counts", "compareCounts", "pixelInfo"})
             if (auto* label = window.findChild<QLabel*>(name); label && !label->text().isEmpty())
               std::printf("%s\n", label->text().toStdString().c_str());

@@ -491,9 +491,13 @@ class TestViewer : public QObject {
     QTemporaryDir dir;
     const QString shot = dir.filePath("shot.png");
     QProcess p;
-    p.start(ZBUF_VIEW_EXE, {"--screenshot", shot, "--size", "200x150"});
+    p.start(ZBUF_VIEW_EXE, {"--screenshot", shot, "--size", "200x150", "--rx", "30", "--samples", "3"});
     QVERIFY(p.waitForFinished(120000));
     QCOMPARE(p.exitCode(), 0);
+    // The view options of the command line are in force: they are in the window's command.
+    const QString out = p.readAllStandardOutput();
+    QVERIFY2(out.contains("--size 200x150 ") && out.contains("--rx 30 ") && out.contains("--samples 3") &&
+                 out.contains("Redraw: "), qPrintable(out));
     const QImage image(shot);
     QVERIFY(!image.isNull());
     QVERIFY(image.width() > 400 && image.height() > 300);  // the window, not only a canvas
