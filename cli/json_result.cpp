@@ -54,6 +54,11 @@ nlohmann::json renderJson(const RenderRequest& p, const std::string& sceneName,
   doc["colors"] = std::string(toString(p.colorMode));
   doc["depth_format"] = std::string(toString(p.job.depthFormat));
   doc["frustum_mode"] = "discard";
+  const ProjectionParams& q = v.projection;
+  doc["projection"] = {{"kind", std::string(toString(q.kind))}};
+  if (q.kind == Projection::Axonometric) doc["projection"].update({{"alpha", q.alpha}, {"beta", q.beta}});
+  if (q.kind == Projection::Oblique)
+    doc["projection"].update({{"length", q.length}, {"phi", q.phi}, {"face", std::string(toString(q.face))}});
   doc["modelview"] = columnMajor(p.job.eyeFromWorld);
   doc["projection"] = columnMajor(p.job.clipFromEye);
   doc["counts"] = countsJson(counts);

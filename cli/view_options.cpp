@@ -50,6 +50,19 @@ void ViewOptions::addTo(CLI::App& app, bool sceneRequired) {
   app.add_option("--samples", samples, "Samples per pixel, 1 to 256: shifted passes, box-filtered (Red Book jitter "
                                       "tables for 2, 3, 4, 8, 15, 24, 66)")
       ->capture_default_str();
+  app.add_option("--projection", projection,
+                 "perspective, orthographic, axonometric or oblique (parallel volumes: the frustum's "
+                 "cross-section at the centre plane)")
+      ->capture_default_str();
+  app.add_option("--axonometric", axonometric,
+                 "With --projection axonometric: isometric, dimetric:ALPHA,BETA or trimetric:ALPHA,BETA "
+                 "(Q = Rx(ALPHA) Ry(BETA), degrees)")
+      ->capture_default_str();
+  app.add_option("--oblique", oblique,
+                 "With --projection oblique: cavalier, cabinet or L[,PHI] (foreshortening, angle in degrees)")
+      ->capture_default_str();
+  app.add_option("--face", face, "With --projection oblique: the face parallel to the picture plane, xy, zy or xz")
+      ->capture_default_str();
   app.add_option("--sphere-res", sphereRes, "Sphere tessellation SLICESxSTACKS")->capture_default_str();
   app.add_option("--binary-layout", binaryLayout,
                  "Byte order and long size of binary Composer files older than 2.1 (be32, le32, be64, le64)")
@@ -69,6 +82,21 @@ ViewingState makeViewingState(const ViewOptions& o) {
   if (o.samples < 1 || o.samples > kMaxSamples)
     throw UsageError("--samples: expected 1 to " + std::to_string(kMaxSamples) + ", found " + std::to_string(o.samples));
 
+  ProjectionParams projection;
+  const auto kind = parseProjection(o.projection);
+  if (!kind)
+    throw UsageError("--projection: expected perspective, orthographic, axonometric or oblique, found '" +
+                     o.projection + "'");
+  projection.kind = *kind;
+  if (!parseAxonometric(o.axonometric, projection))
+    throw UsageError("--axonometric: expected isometric, dimetric:ALPHA,BETA or trimetric:ALPHA,BETA, found '" +
+                     o.axonometric + "'");
+  if (!parseOblique(o.oblique, projection))
+    throw UsageError("--oblique: expected cavalier, cabinet or L[,PHI], found '" + o.oblique + "'");
+  const auto face = parseObliqueFace(o.face);
+  if (!face) throw UsageError("--face: expected xy, zy or xz, found '" + o.face + "'");
+  projection.face = *face;
+
   SceneLoadSettings settings;
   settings.binaryLayout = o.binaryLayout;
   settings.sphereSlices = slices;
@@ -78,6 +106,7 @@ ViewingState makeViewingState(const ViewOptions& o) {
   state.setColorMode(*mode);
   state.setDepthFormat(*format);
   state.setSamples(o.samples);
+  state.setProjection(projection);
   std::shared_ptr<const LoadedScene> scene = loadSceneSource(o.scene, settings);
   if (!o.camFile.empty()) state.setCameraFile(o.camFile, loadCameraFile(o.camFile, settings));
   state.setScene(std::move(scene));

@@ -23,6 +23,10 @@ struct ViewOptions {
   std::string sphereRes = "32x16";
   std::string binaryLayout = "be32";
   int samples = 1;
+  std::string projection = "perspective";
+  std::string axonometric = "isometric";
+  std::string oblique = "cavalier";
+  std::string face = "xy";
 
   // sceneRequired: false for the viewer, which opens the bundled example without one.
   void addTo(CLI::App& app, bool sceneRequired = true);

@@ -365,10 +365,74 @@ ConformanceCase supersampled(int samples, int width, int height) {
   return c;
 }
 
+// A parallel projection of contract section 2b: the same sliders, P = glOrtho's matrix (times
+// the oblique shear) and the orientation Q; `samples` passes when more than one.
+ConformanceCase projected(TriangleSoup soup, ViewParams v, const std::optional<Camera>& camera, int samples = 1) {
+  ConformanceCase c = fromView(std::move(soup), v, camera);
+  if (samples > 1) {
+    c.samples = samples;
+    c.passes = samplePasses(v, camera, samples, DepthFormat::Z24);
+  }
+  return c;
+}
+
+ConformanceCase projectedExample(const CaseContext& ctx, const ProjectionParams& q, int samples = 1) {
+  ConformanceCase c = example(ctx);
+  ViewParams v = *c.view;
+  v.width = 480, v.height = 360;
+  v.projection = q;
+  return projected(std::move(c.soup), v, c.camera, samples);
+}
+
+ConformanceCase projectedScene(const std::string& spec, int w, int h, const ProjectionParams& q, double rx, double ry,
+                               int samples = 1) {
+  ViewParams v;
+  v.width = w, v.height = h, v.rx = rx, v.ry = ry;
+  v.projection = q;
+  return projected(triangulate(generateScene(spec)), v, std::nullopt, samples);
+}
+
+ProjectionParams parallel(Projection kind, const char* axonometric = "isometric", const char* oblique = "cavalier",
+                          ObliqueFace face = ObliqueFace::XY) {
+  ProjectionParams q;
+  q.kind = kind;
+  parseAxonometric(axonometric, q);
+  parseOblique(oblique, q);
+  q.face = face;
+  return q;
+}
+
 struct Entry {
   CaseInfo info;
   std::function<ConformanceCase(const CaseContext&)> make;
 };
+
+std::vector<Entry> projectionEntries() {
+  using P = Projection;
+  return {
+      {{"projection/orthographic-example", "projection", "examples/table.sc through its camera, orthographic (the frustum's cross-section at the centre plane), 480x360"},
+       [](const CaseContext& ctx) { return projectedExample(ctx, parallel(P::Orthographic)); }},
+      {{"projection/isometric-sphere", "projection", "sphere:48x24, isometric (Rx(35.26) Ry(45)), 400x300"},
+       [](auto&) { return projectedScene("sphere:48x24", 400, 300, parallel(P::Axonometric), 0, 0); }},
+      {{"projection/trimetric-random", "projection", "random:3000:size=0.2, trimetric:20,-30, turned rx 10 ry 25, 400x300"},
+       [](auto&) { return projectedScene("random:3000:seed=61:size=0.2", 400, 300, parallel(P::Axonometric, "trimetric:20,-30"), 10, 25); }},
+      {{"projection/cavalier-example", "projection", "examples/table.sc through its camera, oblique cavalier (L = 1, 45 degrees), 480x360"},
+       [](const CaseContext& ctx) { return projectedExample(ctx, parallel(P::Oblique)); }},
+      {{"projection/cabinet-zy-example", "projection", "examples/table.sc, oblique cabinet (L = 1/2) with the zy face parallel to the picture, 480x360"},
+       [](const CaseContext& ctx) { return projectedExample(ctx, parallel(P::Oblique, "isometric", "cabinet", ObliqueFace::ZY)); }},
+      {{"projection/oblique-xz-4-samples", "projection", "random:1500:size=0.2, oblique 0.7,30 with the xz face, 4 samples, 320x240"},
+       [](auto&) { return projectedScene("random:1500:seed=62:size=0.2", 320, 240, parallel(P::Oblique, "isometric", "0.7,30", ObliqueFace::XZ), 0, 0, 4); }},
+      {{"projection/isometric-8-samples", "projection", "examples/table.sc, isometric, 8 samples, 480x360"},
+       [](const CaseContext& ctx) { return projectedExample(ctx, parallel(P::Axonometric), 8); }},
+      {{"projection/orthographic-behind-observer", "projection", "d1 = 1, d2 = 4: a parallel volume from 1 behind the observer to 3 in front, random:2000:size=0.2, 300x300"},
+       [](auto&) {
+         ViewParams v;
+         v.width = 300, v.height = 300, v.d1 = 1, v.d2 = 4, v.fov = 90, v.ry = 30;
+         v.projection = parallel(P::Orthographic);
+         return projected(triangulate(generateScene("random:2000:seed=63:size=0.2")), v, std::nullopt);
+       }},
+  };
+}
 
 std::vector<Entry> supersamplingEntries() {
   std::vector<Entry> out;
@@ -410,6 +474,7 @@ const std::vector<Entry>& registry() {
       {{"scale/assimp-spider", "scale", "assimp-testmodels OBJ/spider.obj (1368 triangles), 480x360"}, [](auto&) { return assimpModel("/usr/share/assimp/models/OBJ/spider.obj", -60); }},
     };
     for (Entry& e : supersamplingEntries()) all.push_back(std::move(e));
+    for (Entry& e : projectionEntries()) all.push_back(std::move(e));
     return all;
   }();
   return entries;

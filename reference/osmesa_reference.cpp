@@ -13,6 +13,7 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include "renderer/framebuffer/sample_accumulator.h"
+#include "renderer/math/transform.h"
 #include "renderer/pipeline/frustum_rule.h"
 
 namespace zbuf {
@@ -54,7 +55,17 @@ class OsmesaBackend final : public ReferenceBackend {
     const double dx = -shift.x * (f.right - f.left) / p.width, dy = -shift.y * (f.top - f.bottom) / p.height;
     glMatrixMode(GL_PROJECTION);
     glLoadIdentity();
-    glFrustum(f.left + dx, f.right + dx, f.bottom + dy, f.top + dy, f.zNear, f.zFar);
+    const ProjectionParams& q = p.projection;
+    if (!q.parallel()) {
+      glFrustum(f.left + dx, f.right + dx, f.bottom + dy, f.top + dy, f.zNear, f.zFar);
+    } else {
+      glOrtho(f.left + dx, f.right + dx, f.bottom + dy, f.top + dy, f.zNear, f.zFar);
+      if (q.kind == Projection::Oblique) {
+        // OpenGL has no oblique call: the shear goes on the stack as a matrix.
+        const glm::dmat4 shear = obliqueShear(q.length, q.phi, p.d1);
+        glMultMatrixd(glm::value_ptr(shear));
+      }
+    }
     glMatrixMode(GL_MODELVIEW);
     glLoadIdentity();
     glTranslated(p.tx, p.ty, p.tz);
@@ -62,6 +73,14 @@ class OsmesaBackend final : public ReferenceBackend {
     glRotated(p.rz, 0, 0, 1);
     glRotated(p.ry, 0, 1, 0);
     glRotated(p.rx, 1, 0, 0);
+    if (q.kind == Projection::Axonometric) {
+      glRotated(q.alpha, 1, 0, 0);
+      glRotated(q.beta, 0, 1, 0);
+    } else if (q.kind == Projection::Oblique && q.face == ObliqueFace::ZY) {
+      glRotated(-90, 0, 1, 0);
+    } else if (q.kind == Projection::Oblique && q.face == ObliqueFace::XZ) {
+      glRotated(90, 1, 0, 0);
+    }
     if (camera) {
       glTranslated(0, 0, camera->focalDistance);
       const glm::dvec3 eye(camera->position), centre = eye + glm::dvec3(camera->viewDirection), up(camera->orthoUp);

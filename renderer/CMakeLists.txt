@@ -7,6 +7,7 @@ add_library(zbuf_core STATIC
   math/transform.cpp
   view/view.cpp
   view/sample_offsets.cpp
+  view/projection.cpp
   scene/triangle_soup.cpp
   scene/triangulate.cpp
   scene/triangle_colors.cpp

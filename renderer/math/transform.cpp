@@ -77,4 +77,26 @@ glm::dmat4 subpixelFrustum(double l, double r, double b, double t, double n, dou
   return frustum(l + dx, r + dx, b + dy, t + dy, n, f);
 }
 
+glm::dmat4 ortho(double l, double r, double b, double t, double n, double f) {
+  return fromRows(2 / (r - l), 0, 0, -(r + l) / (r - l),  //
+                  0, 2 / (t - b), 0, -(t + b) / (t - b),  //
+                  0, 0, -2 / (f - n), -(f + n) / (f - n),  //
+                  0, 0, 0, 1);
+}
+
+glm::dmat4 subpixelOrtho(double l, double r, double b, double t, double n, double f, double pixdx, double pixdy,
+                         int width, int height) {
+  const double dx = -pixdx * (r - l) / width;
+  const double dy = -pixdy * (t - b) / height;
+  return ortho(l + dx, r + dx, b + dy, t + dy, n, f);
+}
+
+glm::dmat4 obliqueShear(double length, double phiDegrees, double d1) {
+  const double a = length * std::cos(radians(phiDegrees)), b = length * std::sin(radians(phiDegrees));
+  return fromRows(1, 0, -a, -a * d1,  //
+                  0, 1, -b, -b * d1,  //
+                  0, 0, 1, 0,         //
+                  0, 0, 0, 1);
+}
+
 }  // namespace zbuf

@@ -31,4 +31,16 @@ glm::dmat4 perspective(double fovyDegrees, double aspect, double zNear, double z
 glm::dmat4 subpixelFrustum(double left, double right, double bottom, double top, double zNear,
                            double zFar, double pixdx, double pixdy, int width, int height);
 
+// The parallel volume [left, right] x [bottom, top] x [-zNear, -zFar] in eye space (glOrtho's
+// matrix); zNear may be zero or negative.
+glm::dmat4 ortho(double left, double right, double bottom, double top, double zNear, double zFar);
+
+// ortho() with its image shifted by (pixdx, pixdy) pixels, as subpixelFrustum shifts a frustum.
+glm::dmat4 subpixelOrtho(double left, double right, double bottom, double top, double zNear, double zFar,
+                         double pixdx, double pixdy, int width, int height);
+
+// The oblique shear of contract section 2b: points on the plane z_eye = -d1 stay, a point a
+// distance d behind it moves by L d (cos phi, sin phi) (phi in degrees).
+glm::dmat4 obliqueShear(double length, double phiDegrees, double d1);
+
 }  // namespace zbuf

@@ -70,15 +70,22 @@ void ViewingState::clearCameraFile() {
 }
 
 void ViewingState::resetView() {
-  ViewParams base;
+  ViewParams base;  // the canvas and the projection are kept; the sliders reset
   base.width = view_.width;
   base.height = view_.height;
+  base.projection = view_.projection;
   view_ = camera_ ? viewForCamera(*camera_, scene_->soup.bounds, base) : base;
 }
 
 void ViewingState::setView(const ViewParams& view) {
   validate(view);
   view_ = view;
+}
+
+void ViewingState::setProjection(const ProjectionParams& projection) {
+  ViewParams v = view_;
+  v.projection = projection;
+  setView(v);
 }
 
 void ViewingState::setCanvasSize(int width, int height) {
@@ -132,6 +139,11 @@ std::vector<std::string> ViewingState::renderArguments() const {
                                                     {"--rx", v.rx}, {"--ry", v.ry}, {"--rz", v.rz},
                                                     {"--tx", v.tx}, {"--ty", v.ty}, {"--tz", v.tz}};
   for (const auto& [name, value] : sliders) a.insert(a.end(), {name, roundTripDecimal(value)});
+  const ProjectionParams& q = v.projection;
+  if (q.parallel()) a.insert(a.end(), {"--projection", std::string(toString(q.kind))});
+  if (q.kind == Projection::Axonometric) a.insert(a.end(), {"--axonometric", axonometricArgument(q)});
+  if (q.kind == Projection::Oblique)
+    a.insert(a.end(), {"--oblique", obliqueArgument(q), "--face", std::string(toString(q.face))});
   a.insert(a.end(), {"--colors", std::string(toString(colorMode_))});
   a.insert(a.end(), {"--depth-format", std::string(toString(depthFormat_))});
   a.insert(a.end(), {"--samples", std::to_string(samples_)});

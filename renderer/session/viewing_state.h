@@ -94,6 +94,8 @@ class ViewingState {
   // Throws ViewError (and keeps the old values) for a view the contract calls impossible.
   void setView(const ViewParams& view);
   void setCanvasSize(int width, int height);
+  // Perspective or a parallel projection (contract 2b); kept when the sliders reset.
+  void setProjection(const ProjectionParams& projection);
   void setSamples(int samples);  // throws ViewError unless 1 <= samples <= kMaxSamples
   void setColorMode(ColorMode mode);
   void setDepthFormat(DepthFormat format) { depthFormat_ = format; }

@@ -28,8 +28,12 @@ void validate(const ViewParams& p) {
     if (!std::isfinite(v)) throw ViewError("view parameters must be finite numbers");
   if (!(p.d1 > 0)) throw ViewError("d1 must be positive (d1 = " + num(p.d1) + ")");
   if (!(p.d2 > 0)) throw ViewError("d2 must be positive (d2 = " + num(p.d2) + ")");
-  if (!(p.d1 - p.d2 / 2 > 0))
+  // A parallel volume may reach behind the observer (contract 2b); a frustum may not.
+  if (!p.projection.parallel() && !(p.d1 - p.d2 / 2 > 0))
     throw ViewError("d2 must be less than 2*d1 (d1 = " + num(p.d1) + ", d2 = " + num(p.d2) + ")");
+  const ProjectionParams& q = p.projection;
+  for (double v : {q.alpha, q.beta, q.length, q.phi})
+    if (!std::isfinite(v)) throw ViewError("projection parameters must be finite numbers");
   if (!(p.fov > 0 && p.fov < 180))
     throw ViewError("fov must be between 0 and 180 degrees, exclusive (fov = " + num(p.fov) + ")");
   if (p.width <= 0 || p.height <= 0)
@@ -46,7 +50,10 @@ ViewMatrices makeViewMatrices(const ViewParams& p, const std::optional<Camera>& 
                               glm::dvec2 pixelShift) {
   validate(p);
   const double n = p.d1 - p.d2 / 2, f = p.d1 + p.d2 / 2;
-  const double top = n * std::tan(p.fov * (std::numbers::pi / 180.0) / 2);
+  const double tanHalf = std::tan(p.fov * (std::numbers::pi / 180.0) / 2);
+  // Perspective: the window on the near plane. Parallel: the frustum's cross-section at the
+  // centre plane, so that switching keeps the scene's size there.
+  const double top = (p.projection.parallel() ? p.d1 : n) * tanHalf;
   const double right = top * (double(p.width) / p.height);
   Frustum fr{-right, right, -top, top, n, f};
 
@@ -59,9 +66,24 @@ ViewMatrices makeViewMatrices(const ViewParams& p, const std::optional<Camera>& 
   }
   ViewMatrices m;
   m.eyeFromWorld = translation({p.tx, p.ty, p.tz}) * translation({0, 0, -p.d1}) *
-                   rotationZ(p.rz) * rotationY(p.ry) * rotationX(p.rx) * anchor;
-  m.clipFromEye = subpixelFrustum(fr.left, fr.right, fr.bottom, fr.top, n, f, pixelShift.x,
-                                  pixelShift.y, p.width, p.height);
+                   rotationZ(p.rz) * rotationY(p.ry) * rotationX(p.rx) *
+                   projectionOrientation(p.projection) * anchor;
+  switch (p.projection.kind) {
+    case Projection::Perspective:
+      m.clipFromEye = subpixelFrustum(fr.left, fr.right, fr.bottom, fr.top, n, f, pixelShift.x, pixelShift.y,
+                                      p.width, p.height);
+      break;
+    case Projection::Orthographic:
+    case Projection::Axonometric:
+      m.clipFromEye = subpixelOrtho(fr.left, fr.right, fr.bottom, fr.top, n, f, pixelShift.x, pixelShift.y,
+                                    p.width, p.height);
+      break;
+    case Projection::Oblique:
+      m.clipFromEye = subpixelOrtho(fr.left, fr.right, fr.bottom, fr.top, n, f, pixelShift.x, pixelShift.y,
+                                    p.width, p.height) *
+                      obliqueShear(p.projection.length, p.projection.phi, p.d1);
+      break;
+  }
   m.frustum = fr;
   return m;
 }

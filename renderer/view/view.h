@@ -11,6 +11,7 @@
 #include <glm/vec2.hpp>
 
 #include "renderer/math/camera.h"
+#include "renderer/view/projection.h"
 
 namespace zbuf {
 
@@ -26,8 +27,11 @@ struct ViewParams {
   double rx = 0, ry = 0, rz = 0;  // degrees, applied x, then y, then z
   double tx = 0, ty = 0, tz = 0;
   int width = 400, height = 300;
+  ProjectionParams projection;  // perspective unless asked (contract section 2b)
 };
 
+// The view volume: the near-plane window of a perspective frustum, or the parallel volume's
+// cross-section (the frustum's at the centre plane) for a parallel projection.
 struct Frustum {
   double left, right, bottom, top, zNear, zFar;
 };
@@ -43,6 +47,7 @@ void validate(const ViewParams& params);
 
 // V and P for the parameters, anchored at the camera when one is loaded (contract
 // section 2), with the projection shifted by pixelShift (in pixels) for a sample pass.
+// V = T(t) T(0,0,-d1) Rz Ry Rx Q A; P = frustum, or ortho (times the oblique shear).
 ViewMatrices makeViewMatrices(const ViewParams& params, const std::optional<Camera>& camera,
                               glm::dvec2 pixelShift = {0, 0});
 

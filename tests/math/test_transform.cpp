@@ -5,7 +5,9 @@
 #include <cmath>
 #include <numbers>
 
+#include <glm/gtc/epsilon.hpp>
 #include <glm/gtc/matrix_transform.hpp>
+#include <glm/vector_relational.hpp>
 
 #include "renderer/math/transform.h"
 #include "tests/support/matrices.h"
@@ -91,4 +93,29 @@ TEST_CASE("the sub-pixel frustum shifts the image by exactly the asked fraction 
     CHECK(dyPixels == Approx(-0.375));
   }
   CHECK(near(subpixelFrustum(l, r, b, t, n, f, 0, 0, w, h), base));
+}
+
+TEST_CASE("ortho matches glm::ortho and maps its volume onto the NDC cube", "[math][projection]") {
+  CHECK(near(ortho(-2, 3, -1, 1.5, -0.5, 7), glm::ortho(-2.0, 3.0, -1.0, 1.5, -0.5, 7.0)));
+  const glm::dmat4 p = ortho(-2, 3, -1, 1.5, -0.5, 7);
+  CHECK(glm::all(glm::epsilonEqual(p * glm::dvec4(-2, -1, 0.5, 1), glm::dvec4(-1, -1, -1, 1), 1e-12)));
+  CHECK(glm::all(glm::epsilonEqual(p * glm::dvec4(3, 1.5, -7, 1), glm::dvec4(1, 1, 1, 1), 1e-12)));
+  // The sub-pixel shift moves the image by (pixdx, pixdy) pixels.
+  const glm::dmat4 s = subpixelOrtho(-2, 3, -1, 1.5, -0.5, 7, 0.25, -0.5, 100, 50);
+  const glm::dvec4 a = p * glm::dvec4(0.3, 0.2, -1, 1), b = s * glm::dvec4(0.3, 0.2, -1, 1);
+  CHECK((b.x - a.x) * 100 / 2 == Approx(0.25));
+  CHECK((b.y - a.y) * 50 / 2 == Approx(-0.5));
+}
+
+TEST_CASE("the oblique shear keeps the centre plane and moves depth along (cos phi, sin phi)",
+          "[math][projection]") {
+  const double d1 = 4, L = 0.5, phi = 30;
+  const glm::dmat4 s = obliqueShear(L, phi, d1);
+  const glm::dvec4 onPlane = s * glm::dvec4(1.25, -0.5, -d1, 1);
+  CHECK(glm::all(glm::epsilonEqual(onPlane, glm::dvec4(1.25, -0.5, -d1, 1), 1e-12)));
+  const double d = 3;  // behind the centre plane
+  const glm::dvec4 behind = s * glm::dvec4(1.25, -0.5, -d1 - d, 1);
+  CHECK(behind.x - 1.25 == Approx(L * d * std::cos(rad(phi))));
+  CHECK(behind.y + 0.5 == Approx(L * d * std::sin(rad(phi))));
+  CHECK(behind.z == -d1 - d);
 }

@@ -111,6 +111,49 @@ TEST_CASE("the matrix package agrees with OpenGL's own matrix stacks", "[referen
   }
 }
 
+TEST_CASE("parallel projections agree with glOrtho and the orientation on OpenGL's own stacks",
+          "[reference][matrices][projection]") {
+  ReferenceBackend& gl = osmesaBackend(ReferenceDriver::Llvmpipe);
+  Camera cam;
+  cam.position = {3.0f, 2.0f, 9.0f};
+  cam.viewDirection = {-0.3f, -0.2f, -0.93f};
+  cam.orthoUp = {0.0f, 1.0f, 0.0f};
+  cam.focalDistance = 9.5f;
+  std::vector<std::pair<ProjectionParams, std::optional<Camera>>> cases;
+  for (const char* axo : {"isometric", "trimetric:20,-30"}) {
+    ProjectionParams q;
+    q.kind = Projection::Axonometric;
+    parseAxonometric(axo, q);
+    cases.push_back({q, std::nullopt});
+  }
+  for (ObliqueFace face : {ObliqueFace::XY, ObliqueFace::ZY, ObliqueFace::XZ}) {
+    ProjectionParams q;
+    q.kind = Projection::Oblique;
+    parseOblique(face == ObliqueFace::ZY ? "cabinet" : "0.7,30", q);
+    q.face = face;
+    cases.push_back({q, cam});
+  }
+  ProjectionParams ortho;
+  ortho.kind = Projection::Orthographic;
+  cases.push_back({ortho, cam});
+  for (const auto& [q, camera] : cases) {
+    ViewParams v;
+    v.rx = 15, v.ry = -40, v.tx = 0.25, v.width = 320, v.height = 200, v.d1 = 1, v.d2 = 5;  // n < 0
+    v.projection = q;
+    CAPTURE(toString(q.kind), toString(q.face), camera.has_value());
+    const ViewMatrices ours = makeViewMatrices(v, camera, {0.25, -0.375});
+    const ViewMatrices theirs = gl.matrices(v, camera, {0.25, -0.375});
+    for (int col = 0; col < 4; ++col)
+      for (int row = 0; row < 4; ++row) {
+        CAPTURE(col, row);
+        CHECK(std::abs(ours.eyeFromWorld[col][row] - theirs.eyeFromWorld[col][row]) <=
+              1e-6 * std::max(1.0, std::abs(ours.eyeFromWorld[col][row])));
+        CHECK(std::abs(ours.clipFromEye[col][row] - theirs.clipFromEye[col][row]) <=
+              1e-6 * std::max(1.0, std::abs(ours.clipFromEye[col][row])));
+      }
+  }
+}
+
 TEST_CASE("the reference records its renderer and counts the fragments it writes", "[reference][llvmpipe]") {
   const TriangleSoup soup = triangulate(generateScene("random:2000:seed=9"));
   const std::vector<std::uint32_t> colors = triangleColors(soup, ColorMode::Random);

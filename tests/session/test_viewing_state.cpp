@@ -49,6 +49,11 @@ TEST_CASE("A state's command line, parsed back by zbuf render's options, gives t
   v.tx = u(rng) / 3, v.ty = u(rng) / 7, v.tz = u(rng) / 9;
   v.width = 100 + int(seed) * 37, v.height = 80 + int(seed) * 11;
   state.setView(v);
+  ProjectionParams q;
+  q.kind = Projection(seed % 4);
+  q.alpha = 30 * u(rng), q.beta = 60 * u(rng), q.length = 0.5 + u(rng) / 4, q.phi = 45 + 20 * u(rng);
+  q.face = ObliqueFace(seed % 3);
+  state.setProjection(q);
   state.setSamples(int(seed % 4) + 1);
   state.setColorMode(seed % 3 ? ColorMode::Random : ColorMode::Material);
   state.setDepthFormat(seed % 2 ? DepthFormat::Z24 : DepthFormat::F32);
@@ -56,6 +61,7 @@ TEST_CASE("A state's command line, parsed back by zbuf render's options, gives t
   const RenderRequest parsed = parseAndPrepare(state.renderArguments());
   CHECK(parsed.view.d1 == ours.view.d1);
   CHECK(parsed.view.rz == ours.view.rz);
+  CHECK(parsed.view.projection.kind == ours.view.projection.kind);
   CHECK(parsed.job.eyeFromWorld == ours.job.eyeFromWorld);
   CHECK(parsed.job.clipFromEye == ours.job.clipFromEye);
   REQUIRE(parsed.passes.size() == ours.passes.size());

@@ -109,3 +109,58 @@ TEST_CASE("the fitted d2 keeps the scene's bounding sphere between near and far"
     CHECK(viewForCamera(cam, Bounds3{}, ViewParams{}).d2 == 10);
   }
 }
+
+TEST_CASE("A parallel projection keeps the scene's size on the centre plane", "[view][projection]") {
+  ViewParams v;
+  v.width = 400, v.height = 300, v.d1 = 6, v.d2 = 3, v.fov = 50;
+  const ViewMatrices persp = makeViewMatrices(v, std::nullopt);
+  for (Projection kind : {Projection::Orthographic, Projection::Oblique}) {
+    ViewParams w = v;
+    w.projection.kind = kind;
+    const ViewMatrices par = makeViewMatrices(w, std::nullopt);
+    // A point at the frustum centre's depth (world z = 0 with no rotation) lands where the
+    // perspective puts it.
+    for (const glm::dvec4 p : {glm::dvec4(0.7, -0.4, 0, 1), glm::dvec4(-1.9, 1.1, 0, 1)}) {
+      const glm::dvec4 a = persp.clipFromEye * persp.eyeFromWorld * p, b = par.clipFromEye * par.eyeFromWorld * p;
+      CHECK(b.w == 1);
+      CHECK(b.x == Approx(a.x / a.w));
+      CHECK(b.y == Approx(a.y / a.w));
+    }
+  }
+}
+
+TEST_CASE("A parallel volume may reach behind the observer, a frustum may not", "[view][projection]") {
+  ViewParams v;
+  v.d1 = 1, v.d2 = 4;
+  CHECK_THROWS_WITH(makeViewMatrices(v, std::nullopt), Catch::Contains("d2 must be less than 2*d1"));
+  v.projection.kind = Projection::Orthographic;
+  const ViewMatrices m = makeViewMatrices(v, std::nullopt);
+  CHECK(m.frustum.zNear == -1);
+  // Eye z = +0.5 (behind the observer) is inside: z_ndc in (-1, 1).
+  const glm::dvec4 c = m.clipFromEye * glm::dvec4(0, 0, 0.5, 1);
+  CHECK(c.z > -1);
+  CHECK(c.z < 1);
+}
+
+TEST_CASE("Projection options parse and print back", "[view][projection]") {
+  ProjectionParams q;
+  CHECK(parseAxonometric("isometric", q));
+  CHECK(q.alpha == Approx(std::atan(1 / std::sqrt(2.0)) * 180 / 3.14159265358979323846));
+  CHECK(axonometricArgument(q) == "isometric");
+  CHECK(parseAxonometric("dimetric:20,45", q));
+  CHECK(q.alpha == 20);
+  CHECK(parseAxonometric(axonometricArgument(q), q));
+  CHECK(q.beta == 45);
+  CHECK_FALSE(parseAxonometric("dimetric:20", q));
+  CHECK(parseOblique("cabinet", q));
+  CHECK(q.length == 0.5);
+  CHECK(obliqueArgument(q) == "cabinet");
+  CHECK(parseOblique("0.7,30", q));
+  CHECK(obliqueArgument(q) == "0.7,30");
+  CHECK(parseOblique("2", q));
+  CHECK(q.phi == 45);
+  CHECK_FALSE(parseOblique("far", q));
+  CHECK(parseProjection("oblique") == Projection::Oblique);
+  CHECK_FALSE(parseProjection("fisheye"));
+  CHECK(parseObliqueFace("zy") == ObliqueFace::ZY);
+}

@@ -1,0 +1,51 @@
+// Stage: view. The projections of contract sections 2 and 2b: perspective (the default),
+// orthographic, axonometric and oblique, with their parameters and the names the command
+// line and the viewer use for them. In: option text; out: the parameters, and the
+// orientation Q and the projection P they give (view.cpp composes them with the sliders).
+#pragma once
+
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include <glm/mat4x4.hpp>
+
+namespace zbuf {
+
+enum class Projection { Perspective, Orthographic, Axonometric, Oblique };
+// The model's face parallel to the picture plane in an oblique view.
+enum class ObliqueFace { XY, ZY, XZ };
+
+constexpr double kIsometricAlpha = 35.26438968275466;  // atan(1 / sqrt 2), degrees
+constexpr double kIsometricBeta = 45;
+
+struct ProjectionParams {
+  Projection kind = Projection::Perspective;
+  double alpha = kIsometricAlpha, beta = kIsometricBeta;  // axonometric: Q = Rx(alpha) Ry(beta)
+  double length = 1, phi = 45;                            // oblique: foreshortening L, angle phi (degrees)
+  ObliqueFace face = ObliqueFace::XY;
+
+  bool parallel() const { return kind != Projection::Perspective; }
+  bool operator==(const ProjectionParams&) const = default;
+};
+
+std::optional<Projection> parseProjection(std::string_view name);  // perspective, orthographic, ...
+std::string_view toString(Projection p);
+std::optional<ObliqueFace> parseObliqueFace(std::string_view name);  // xy, zy, xz
+std::string_view toString(ObliqueFace f);
+
+// `--axonometric isometric|dimetric:ALPHA,BETA|trimetric:ALPHA,BETA` into alpha and beta;
+// false for text of another shape.
+bool parseAxonometric(std::string_view text, ProjectionParams& out);
+// `--oblique cavalier|cabinet|L[,PHI]` into length and phi; false for text of another shape.
+bool parseOblique(std::string_view text, ProjectionParams& out);
+
+// The option values that give these parameters back exactly (shortest round-trip decimals).
+std::string axonometricArgument(const ProjectionParams& p);
+std::string obliqueArgument(const ProjectionParams& p);
+
+// Q of contract section 2b: identity for perspective and orthographic, Rx(alpha) Ry(beta)
+// for axonometric, the face's turn for oblique.
+glm::dmat4 projectionOrientation(const ProjectionParams& p);
+
+}  // namespace zbuf
