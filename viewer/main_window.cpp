@@ -259,6 +259,63 @@ void MainWindow::buildUi() {
   canvasColumn->addWidget(sizePreset_);
   column->addWidget(canvasBox);
 
+  // The projection (contract 2b): the kind, its parameters, and presets.
+  auto* projectionBox = new QGroupBox("Projection (contract section 2b)", panel);
+  auto* projectionColumn = new QVBoxLayout(projectionBox);
+  auto* projectionRow = new QHBoxLayout;
+  projection_ = new QComboBox(projectionBox);
+  projection_->setObjectName("projection");
+  projection_->addItems({"perspective", "orthographic", "axonometric", "oblique"});
+  projectionPreset_ = new QComboBox(projectionBox);
+  projectionPreset_->setObjectName("projectionPreset");
+  projectionPreset_->addItems({"preset...", "front", "side", "top", "isometric", "cavalier", "cabinet"});
+  projectionPreset_->setToolTip("front: orthographic; side and top: axonometric (0, -90) and (90, 0), the model's zy "
+                                "and xz faces; isometric; cavalier and cabinet: oblique on the xy face");
+  face_ = new QComboBox(projectionBox);
+  face_->setObjectName("face");
+  face_->addItems({"xy", "zy", "xz"});
+  face_->setToolTip("Oblique: the model's face parallel to the picture plane");
+  projectionRow->addWidget(projection_, 1);
+  projectionRow->addWidget(projectionPreset_, 1);
+  projectionRow->addWidget(new QLabel("face", projectionBox));
+  projectionRow->addWidget(face_);
+  projectionColumn->addLayout(projectionRow);
+  for (const auto& [name, label, tip] : std::vector<std::tuple<QString, QString, QString>>{
+           {"alpha", "axo. alpha", "Axonometric: Q = Rx(alpha) Ry(beta); the turn about x, degrees"},
+           {"beta", "axo. beta", "Axonometric: the turn about y, degrees"},
+           {"length", "oblique L", "Oblique: the foreshortening of receding lines (cavalier 1, cabinet 1/2)"},
+           {"phi", "oblique phi", "Oblique: the angle of receding lines, degrees"}}) {
+    auto* row = new SliderRow(name, label, tip, projectionBox);
+    sliders_[name] = row;
+    projectionColumn->addWidget(row);
+    connect(row, &SliderRow::edited, this, [this, n = name](double v) { viewEdited(n, v); });
+    connect(row, &SliderRow::invalid, this, [this, n = name](const QString& t) { showError(n + ": '" + t + "' is not a number"); });
+  }
+  column->addWidget(projectionBox);
+  connect(projection_, &QComboBox::currentTextChanged, this, [this](const QString& t) {
+    ProjectionParams q = state_.view().projection;
+    if (auto kind = parseProjection(t.toStdString())) q.kind = *kind;
+    setProjection(q);
+  });
+  connect(face_, &QComboBox::currentTextChanged, this, [this](const QString& t) {
+    ProjectionParams q = state_.view().projection;
+    if (auto face = parseObliqueFace(t.toStdString())) q.face = *face;
+    setProjection(q);
+  });
+  connect(projectionPreset_, &QComboBox::activated, this, [this](int index) {
+    const QString preset = projectionPreset_->itemText(index);
+    projectionPreset_->setCurrentIndex(0);
+    ProjectionParams q = state_.view().projection;
+    q.face = ObliqueFace::XY;
+    if (preset == "front") q.kind = Projection::Orthographic;
+    else if (preset == "side") q.kind = Projection::Axonometric, q.alpha = 0, q.beta = -90;
+    else if (preset == "top") q.kind = Projection::Axonometric, q.alpha = 90, q.beta = 0;
+    else if (preset == "isometric") q.kind = Projection::Axonometric, parseAxonometric("isometric", q);
+    else if (preset == "cavalier" || preset == "cabinet") q.kind = Projection::Oblique, parseOblique(preset.toStdString(), q);
+    else return;
+    setProjection(q);
+  });
+
   auto* switches = new QGroupBox("Switches", panel);
   auto* form = new QFormLayout(switches);
   autoRedraw_ = new QCheckBox("redraw on every slider move", switches);
@@ -479,6 +536,10 @@ void MainWindow::syncWidgets(bool recentre) {
     size.integer = true;
     sliders_["width"]->setMapping(size);
     sliders_["height"]->setMapping(size);
+    sliders_["alpha"]->setMapping(SliderMapping::linear(-90, 90));
+    sliders_["beta"]->setMapping(SliderMapping::linear(-180, 180));
+    sliders_["length"]->setMapping(SliderMapping::linear(0, 2));
+    sliders_["phi"]->setMapping(SliderMapping::linear(0, 360));
     SliderMapping samples = SliderMapping::linear(1, 66);
     samples.integer = true;
     sliders_["samples"]->setMapping(samples);
@@ -487,8 +548,21 @@ void MainWindow::syncWidgets(bool recentre) {
                                                    {"ry", v.ry}, {"rz", v.rz}, {"tx", v.tx}, {"ty", v.ty},
                                                    {"tz", v.tz}, {"width", double(v.width)},
                                                    {"height", double(v.height)},
-                                                   {"samples", double(state_.samples())}};
+                                                   {"samples", double(state_.samples())},
+                                                   {"alpha", v.projection.alpha}, {"beta", v.projection.beta},
+                                                   {"length", v.projection.length}, {"phi", v.projection.phi}};
   for (const auto& [name, value] : values) sliders_[name]->setValue(value);
+  {
+    QSignalBlocker a(projection_), b(face_);
+    projection_->setCurrentText(q(std::string(toString(v.projection.kind))));
+    face_->setCurrentText(q(std::string(toString(v.projection.face))));
+    const bool axo = v.projection.kind == Projection::Axonometric, oblique = v.projection.kind == Projection::Oblique;
+    sliders_["alpha"]->setEnabled(axo);
+    sliders_["beta"]->setEnabled(axo);
+    sliders_["length"]->setEnabled(oblique);
+    sliders_["phi"]->setEnabled(oblique);
+    face_->setEnabled(oblique);
+  }
   {
     QSignalBlocker a(colorMode_), b(depthFormat_);
     colorMode_->setCurrentText(q(std::string(toString(state_.colorMode()))));
@@ -519,6 +593,10 @@ void MainWindow::viewEdited(const QString& name, double value) {
       else if (name == "tx") v.tx = value;
       else if (name == "ty") v.ty = value;
       else if (name == "tz") v.tz = value;
+      else if (name == "alpha") v.projection.alpha = value;
+      else if (name == "beta") v.projection.beta = value;
+      else if (name == "length") v.projection.length = value;
+      else if (name == "phi") v.projection.phi = value;
       else if (name == "width") v.width = int(value);
       else if (name == "height") v.height = int(value);
       state_.setView(v);
@@ -540,6 +618,17 @@ void MainWindow::applyView(const ViewParams& view) {
     showError(q(e.what()));
   }
   syncWidgets(false);
+}
+
+void MainWindow::setProjection(const ProjectionParams& projection) {
+  try {
+    state_.setProjection(projection);
+    showError({});
+  } catch (const ViewError& e) {
+    showError(q(e.what()) + " - the view is as it was");
+  }
+  syncWidgets(false);
+  changed();
 }
 
 void MainWindow::setCompare(bool on) { compare_->setChecked(on); }

@@ -71,6 +71,8 @@ class MainWindow : public QMainWindow {
   // Makes the state the main view, as --d1 etc. on the command line would.
   void applyView(const ViewParams& view);
   void setCompare(bool on);
+  // Perspective or a parallel projection, as the projection controls set it.
+  void setProjection(const ProjectionParams& projection);
   // As a click on pixel (x, y) of the colour canvas (column, row from the top) does.
   void inspectPixel(int x, int y) { showPixel(x, y); }
 
@@ -122,6 +124,7 @@ class MainWindow : public QMainWindow {
 
   std::map<QString, SliderRow*> sliders_;
   QSpinBox *width_ = nullptr, *height_ = nullptr;
+  QComboBox *projection_ = nullptr, *projectionPreset_ = nullptr, *face_ = nullptr;
   QComboBox *sizePreset_ = nullptr, *colorMode_ = nullptr, *depthFormat_ = nullptr, *driver_ = nullptr;
   QCheckBox *autoRedraw_ = nullptr, *progressive_ = nullptr, *compare_ = nullptr;
   QLabel *error_ = nullptr, *time_ = nullptr, *counts_ = nullptr, *compareCounts_ = nullptr, *pixelInfo_ = nullptr,

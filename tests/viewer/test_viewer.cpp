@@ -10,6 +10,7 @@
 
 #include <QApplication>
 #include <QClipboard>
+#include <QComboBox>
 #include <QElapsedTimer>
 #include <QMimeData>
 #include <QMouseEvent>
@@ -152,6 +153,56 @@ class TestViewer : public QObject {
     const zbuf::Image depth = zbuf::readImage(exr.toStdString());
     QCOMPARE(depth.pixels.size(), w.frame()->result.depth.size());
     QVERIFY(depth.pixels == w.frame()->result.depth);
+  }
+
+  void theProjectionControlsDrawWhatZbufRenderDrawsForTheirCommandLine() {
+    MainWindow w(options());
+    w.show();
+    w.loadBoth(kScene, kCamera);
+    QVERIFY(waitIdle(w));
+    auto* projection = w.findChild<QComboBox*>("projection");
+    auto* preset = w.findChild<QComboBox*>("projectionPreset");
+    QTemporaryDir dir;
+    auto check = [&](const char* expect) {
+      QTest::mouseClick(w.findChild<QPushButton*>("redraw"), Qt::LeftButton);
+      QVERIFY(waitIdle(w));
+      const QString command = w.commandLine();
+      QVERIFY2(command.contains(expect), qPrintable(command));
+      const QString png = dir.filePath("p.png");
+      QCOMPARE(runShell(withExe(command) + " -o " + png), 0);
+      int pw = 0, ph = 0;
+      const std::vector<std::uint8_t> rgb = zbuf::readRgb8(png.toStdString(), pw, ph);
+      QString why;
+      QVERIFY2(sameImage(w.canvas("color")->image(), pw, ph, rgb, why), qPrintable(why));
+    };
+    projection->setFocus();
+    QTest::keyClick(projection, Qt::Key_Down);  // perspective -> orthographic
+    QVERIFY(w.state().view().projection.kind == zbuf::Projection::Orthographic);
+    check("--projection orthographic ");
+    emit preset->activated(preset->findText("isometric"));  // the user picks the preset
+    QVERIFY(w.state().view().projection.kind == zbuf::Projection::Axonometric);
+    QVERIFY(slider(w, "alpha")->isEnabled() && !slider(w, "phi")->isEnabled());
+    check("--projection axonometric --axonometric isometric ");
+    emit preset->activated(preset->findText("cabinet"));
+    auto* face = w.findChild<QComboBox*>("face");
+    face->setFocus();
+    QTest::keyClick(face, Qt::Key_Down);  // xy -> zy
+    slider(w, "phi")->slider()->setFocus();
+    QTest::keyClick(slider(w, "phi")->slider(), Qt::Key_PageUp);
+    check("--projection oblique --oblique 0.5,");
+    QVERIFY(w.commandLine().contains("--face zy"));
+    // A parallel volume may reach behind the observer; back in perspective that is refused.
+    QLineEdit* d2 = slider(w, "d2")->field();
+    d2->setFocus();
+    d2->selectAll();
+    QTest::keyClicks(d2, QString::number(3 * w.state().view().d1));
+    QTest::keyClick(d2, Qt::Key_Return);
+    QVERIFY2(w.errorText().isEmpty(), qPrintable(w.errorText()));
+    projection->setFocus();
+    QTest::keyClick(projection, Qt::Key_Home);  // perspective
+    QVERIFY2(w.errorText().contains("d2 must be less than 2*d1"), qPrintable(w.errorText()));
+    QVERIFY(w.state().view().projection.kind == zbuf::Projection::Oblique);
+    QCOMPARE(projection->currentText(), QString("oblique"));
   }
 
   void loadingACameraResetsTheSlidersToItsValues() {
