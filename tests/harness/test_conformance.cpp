@@ -49,6 +49,9 @@ TEST_CASE("scale cases have no real error against softpipe", "[conformance][scal
 TEST_CASE("supersampled cases agree with llvmpipe in every pass and in the average", "[conformance][supersampling][llvmpipe]") { runFamily("supersampling", ReferenceDriver::Llvmpipe); }
 TEST_CASE("supersampled cases have no real error against softpipe in any pass", "[conformance][supersampling][softpipe]") { runFamily("supersampling", ReferenceDriver::Softpipe); }
 
+TEST_CASE("parallel projections agree with llvmpipe exactly", "[conformance][projection][llvmpipe]") { runFamily("projection", ReferenceDriver::Llvmpipe); }
+TEST_CASE("parallel projections have no real error against softpipe", "[conformance][projection][softpipe]") { runFamily("projection", ReferenceDriver::Softpipe); }
+
 TEST_CASE("a filter and shards select disjoint slices that cover the cases", "[conformance]") {
   const auto all = selectCases("*", 1, 1);
   std::size_t total = 0;
