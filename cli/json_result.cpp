@@ -33,6 +33,8 @@ nlohmann::json countsJson(const Counts& c) {
           {"backfacing", c.backfacing},
           {"degenerate_2d", c.degenerate2d},
           {"rasterized", c.rasterized},
+          {"clipped", c.clipped},
+          {"pieces", c.pieces},
           {"fragments_tested", c.fragmentsTested},
           {"fragments_written", c.fragmentsWritten}};
 }
@@ -53,7 +55,7 @@ nlohmann::json renderJson(const RenderRequest& p, const std::string& sceneName,
                     {"top", f.top}, {"near", f.zNear}, {"far", f.zFar}};
   doc["colors"] = std::string(toString(p.colorMode));
   doc["depth_format"] = std::string(toString(p.job.depthFormat));
-  doc["frustum_mode"] = "discard";
+  doc["frustum_mode"] = std::string(toString(p.frustumMode));
   const ProjectionParams& q = v.projection;
   doc["projection"] = {{"kind", std::string(toString(q.kind))}};
   if (q.kind == Projection::Axonometric) doc["projection"].update({{"alpha", q.alpha}, {"beta", q.beta}});

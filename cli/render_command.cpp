@@ -75,6 +75,9 @@ int run(const RenderOptions& o) {
   if (!o.quiet) {
     if (p.samples > 1) std::printf("counts summed over %d sample passes:\n", p.samples);
     printCounts(counts);
+    if (p.frustumMode == FrustumMode::Clip)
+      std::printf("clipping: %llu triangles clipped into %llu pieces\n", (unsigned long long)counts.clipped,
+                  (unsigned long long)counts.pieces);
     if (p.soup().degeneratePolygons)
       std::printf("polygons with fewer than 3 vertices: %llu\n",
                   (unsigned long long)p.soup().degeneratePolygons);

@@ -63,6 +63,10 @@ void ViewOptions::addTo(CLI::App& app, bool sceneRequired) {
       ->capture_default_str();
   app.add_option("--face", face, "With --projection oblique: the face parallel to the picture plane, xy, zy or xz")
       ->capture_default_str();
+  app.add_option("--frustum", frustum,
+                 "discard: drop a triangle with a vertex on or outside the frustum (the handout's rule); "
+                 "clip: clip it as OpenGL does (contract 4.3)")
+      ->capture_default_str();
   app.add_option("--sphere-res", sphereRes, "Sphere tessellation SLICESxSTACKS")->capture_default_str();
   app.add_option("--binary-layout", binaryLayout,
                  "Byte order and long size of binary Composer files older than 2.1 (be32, le32, be64, le64)")
@@ -82,6 +86,8 @@ ViewingState makeViewingState(const ViewOptions& o) {
   if (o.samples < 1 || o.samples > kMaxSamples)
     throw UsageError("--samples: expected 1 to " + std::to_string(kMaxSamples) + ", found " + std::to_string(o.samples));
 
+  const auto frustumMode = parseFrustumMode(o.frustum);
+  if (!frustumMode) throw UsageError("--frustum: expected discard or clip, found '" + o.frustum + "'");
   ProjectionParams projection;
   const auto kind = parseProjection(o.projection);
   if (!kind)
@@ -107,6 +113,7 @@ ViewingState makeViewingState(const ViewOptions& o) {
   state.setDepthFormat(*format);
   state.setSamples(o.samples);
   state.setProjection(projection);
+  state.setFrustumMode(*frustumMode);
   std::shared_ptr<const LoadedScene> scene = loadSceneSource(o.scene, settings);
   if (!o.camFile.empty()) state.setCameraFile(o.camFile, loadCameraFile(o.camFile, settings));
   state.setScene(std::move(scene));

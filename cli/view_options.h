@@ -27,6 +27,7 @@ struct ViewOptions {
   std::string axonometric = "isometric";
   std::string oblique = "cavalier";
   std::string face = "xy";
+  std::string frustum = "discard";
 
   // sceneRequired: false for the viewer, which opens the bundled example without one.
   void addTo(CLI::App& app, bool sceneRequired = true);

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "renderer/pipeline/clip_triangle.h"
 #include "renderer/pipeline/frustum_rule.h"
 #include "renderer/pipeline/vertex_transform.h"
 #include "renderer/pipeline/viewport.h"
@@ -14,9 +15,12 @@
 namespace zbuf {
 namespace {
 
+// A triangle as the window sees it: its three vertices, or in mode clip the convex polygon
+// left after clipping (contract 4.3), whose outline is where its coverage can differ.
 struct TriangleGeometry {
-  bool drawable = false;  // passed the frustum rule; the rest is meaningful only then
-  glm::dvec3 p[3];        // raster space: x right, y down, z window depth
+  bool drawable = false;  // passed the frustum rule (or clipping left something)
+  int n = 3;
+  glm::dvec3 p[kMaxClippedVertices];  // raster space: x right, y down, z window depth
 };
 
 class GeometryIndex {
@@ -25,7 +29,12 @@ class GeometryIndex {
     const glm::mat4 clipFromWorld = clipFromWorldFloat(g.job.clipFromEye, g.job.eyeFromWorld);
     const RasterFromNdc viewport = RasterFromNdc::forCanvas(g.job.width, g.job.height);
     tris_.resize(g.soup->size());
+    const bool clip = g.job.frustumMode == FrustumMode::Clip;
     for (std::size_t t = 0; t < g.soup->size(); ++t) {
+      if (clip) {
+        clipGeometry(clipFromWorld, viewport, t, tris_[t]);
+        continue;
+      }
       std::uint8_t code = 0;
       for (int v = 0; v < 3; ++v) {
         const glm::vec4 c = transformToClip(clipFromWorld, g.soup->positions[3 * t + v]);
@@ -34,6 +43,34 @@ class GeometryIndex {
       }
       tris_[t].drawable = code == 0;
     }
+  }
+
+  // Mode clip: the polygon Mesa's clipper leaves, from the contract's own arithmetic.
+  void clipGeometry(const glm::mat4& clipFromWorld, const RasterFromNdc& viewport, std::size_t t,
+                    TriangleGeometry& out) const {
+    glm::vec4 c[3];
+    glm::vec3 r[3];
+    std::uint8_t masks[3];
+    for (int v = 0; v < 3; ++v) {
+      c[v] = transformToClip(clipFromWorld, g_.soup->positions[3 * t + v]);
+      masks[v] = clipMask(c[v]);
+      r[v] = rasterFromClip(viewport, c[v]);
+    }
+    ClippedPolygon poly;
+    switch (clipTriangle(c, r, masks, viewport, poly)) {
+      case ClipOutcome::Outside: out.drawable = false; return;
+      case ClipOutcome::Inside:
+        out.n = 3;
+        for (int v = 0; v < 3; ++v) out.p[v] = glm::dvec3(r[v]);
+        break;
+      case ClipOutcome::Clipped:
+        out.n = std::min(poly.count, kMaxClippedVertices);
+        for (int v = 0; v < out.n; ++v) out.p[v] = glm::dvec3(poly.pRaster[v]);
+        break;
+    }
+    out.drawable = out.n >= 3;
+    for (int v = 0; v < out.n; ++v)
+      out.drawable = out.drawable && std::isfinite(out.p[v].x) && std::isfinite(out.p[v].y) && std::isfinite(out.p[v].z);
   }
 
   // The geometry of the triangle a colour names, or null for the background or a colour
@@ -63,19 +100,27 @@ double segmentDistance(glm::dvec2 q, glm::dvec2 a, glm::dvec2 b) {
 // Pixels from the centre to the triangle's nearest edge.
 double edgeDistance(const TriangleGeometry& t, glm::dvec2 q) {
   double d = std::numeric_limits<double>::infinity();
-  for (int i = 0; i < 3; ++i)
-    d = std::min(d, segmentDistance(q, glm::dvec2(t.p[i]), glm::dvec2(t.p[(i + 1) % 3])));
+  for (int i = 0; i < t.n; ++i)
+    d = std::min(d, segmentDistance(q, glm::dvec2(t.p[i]), glm::dvec2(t.p[(i + 1) % t.n])));
   return d;
 }
 
 double cross(glm::dvec2 o, glm::dvec2 a, glm::dvec2 b) { return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x); }
 
+// Inside the convex outline, whichever way it winds.
 bool covers(const TriangleGeometry& t, glm::dvec2 q) {
-  const double e0 = cross(t.p[0], t.p[1], q), e1 = cross(t.p[1], t.p[2], q), e2 = cross(t.p[2], t.p[0], q);
-  return (e0 >= 0 && e1 >= 0 && e2 >= 0) || (e0 <= 0 && e1 <= 0 && e2 <= 0);
+  bool allPos = true, allNeg = true;
+  for (int i = 0; i < t.n; ++i) {
+    const double e = cross(t.p[i], t.p[(i + 1) % t.n], q);
+    allPos = allPos && e >= 0;
+    allNeg = allNeg && e <= 0;
+  }
+  return allPos || allNeg;
 }
 
 // Window depth of the triangle's plane at q (barycentric, in double).
+// (A clipped polygon lies in its triangle's plane, and window z is affine in window x and y
+// over a plane, so any three of its vertices give that plane.)
 double depthAt(const TriangleGeometry& t, glm::dvec2 q) {
   const double area = cross(t.p[0], t.p[1], t.p[2]);
   if (area == 0) return t.p[0].z;

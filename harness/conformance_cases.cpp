@@ -407,6 +407,149 @@ struct Entry {
   std::function<ConformanceCase(const CaseContext&)> make;
 };
 
+// Mode clip (contract 4.3): the case's job and passes clip as OpenGL does.
+ConformanceCase clipped(ConformanceCase c) {
+  c.job.frustumMode = FrustumMode::Clip;
+  for (RenderJob& p : c.passes) p.frustumMode = FrustumMode::Clip;
+  return c;
+}
+
+// Triangles built in eye space around a perspective frustum (d1 = 6, d2 = 6, fov 50) and
+// taken back to world space. `make(rng, frustum, add)` adds them with eye-space vertices.
+template <typename Make>
+ConformanceCase eyeSpaceCase(int w, int h, unsigned seed, Make&& make) {
+  ViewParams v;
+  v.width = w, v.height = h, v.d1 = 6, v.d2 = 6, v.fov = 50;
+  const ViewMatrices m = makeViewMatrices(v, std::nullopt);
+  const glm::dmat4 worldFromEye = glm::inverse(m.eyeFromWorld);
+  TriangleSoup soup;
+  auto add = [&](glm::dvec3 a, glm::dvec3 b, glm::dvec3 c) {
+    auto world = [&](glm::dvec3 e) { return glm::vec3(worldFromEye * glm::dvec4(e, 1)); };
+    // Both windings, so that whichever way a piece faces, one of the two is drawn.
+    soup.add(world(a), world(b), world(c), 0);
+    soup.add(world(a), world(c), world(b), 0);
+  };
+  std::mt19937 rng(seed);
+  make(rng, m.frustum, add);
+  return clipped(fromView(std::move(soup), v));
+}
+
+// A point at depth fraction u (0 near, 1 far) and NDC position (nx, ny) of the frustum.
+glm::dvec3 inFrustum(const Frustum& f, double nx, double ny, double u) {
+  const double z = f.zNear + (f.zFar - f.zNear) * u;
+  return {nx * f.right * z / f.zNear, ny * f.top * z / f.zNear, -z};
+}
+
+ConformanceCase clipSinglePlanes() {
+  // Per plane, triangles with one or two vertices beyond it (by up to half the frustum) and
+  // the rest well inside: each crosses that plane alone.
+  return eyeSpaceCase(400, 300, 71, [](std::mt19937& rng, const Frustum& f, auto& add) {
+    std::uniform_real_distribution<double> u(0, 1);
+    for (int plane = 0; plane < 6; ++plane)
+      for (int k = 0; k < 12; ++k) {
+        const double in = 0.6 * (u(rng) - 0.5);
+        auto inside = [&] { return inFrustum(f, in + 0.3 * (u(rng) - 0.5), 0.6 * (u(rng) - 0.5), 0.3 + 0.4 * u(rng)); };
+        const double out = 1 + 0.5 * u(rng);
+        glm::dvec3 beyond;
+        switch (plane) {
+          case 0: beyond = inFrustum(f, -out, 0.5 * (u(rng) - 0.5), 0.5); break;
+          case 1: beyond = inFrustum(f, out, 0.5 * (u(rng) - 0.5), 0.5); break;
+          case 2: beyond = inFrustum(f, 0.5 * (u(rng) - 0.5), -out, 0.5); break;
+          case 3: beyond = inFrustum(f, 0.5 * (u(rng) - 0.5), out, 0.5); break;
+          case 4: beyond = inFrustum(f, 0.4 * (u(rng) - 0.5), 0.4 * (u(rng) - 0.5), -0.5 * u(rng) - 0.01); break;
+          default: beyond = inFrustum(f, 0.4 * (u(rng) - 0.5), 0.4 * (u(rng) - 0.5), 1.01 + 0.5 * u(rng)); break;
+        }
+        if (k % 2) add(beyond, inside(), inside());
+        else add(beyond, beyond + glm::dvec3(0.3 * (u(rng) - 0.5), 0.3, 0), inside());
+      }
+  });
+}
+
+ConformanceCase clipPlanePairs() {
+  // Triangles over the frustum's corners and edges: beyond two or three planes at once.
+  return eyeSpaceCase(400, 300, 72, [](std::mt19937& rng, const Frustum& f, auto& add) {
+    std::uniform_real_distribution<double> u(0, 1);
+    for (int k = 0; k < 80; ++k) {
+      const double sx = k % 2 ? 1 : -1, sy = (k / 2) % 2 ? 1 : -1;
+      const double depth = (k / 4) % 3 == 0 ? -0.3 * u(rng) : (k / 4) % 3 == 1 ? 1.2 + 0.3 * u(rng) : 0.5;
+      const glm::dvec3 corner = inFrustum(f, sx * (1.1 + 0.4 * u(rng)), sy * (1.1 + 0.4 * u(rng)), depth);
+      add(corner, inFrustum(f, 0.8 * sx * u(rng), -0.3 * sy, 0.2 + 0.6 * u(rng)),
+          inFrustum(f, -0.3 * sx, 0.8 * sy * u(rng), 0.2 + 0.6 * u(rng)));
+    }
+  });
+}
+
+ConformanceCase clipThroughTheEye() {
+  // Vertices behind the observer (w < 0), at its depth (w = 0), and triangles that span it:
+  // only the near plane's cut makes them right.
+  return eyeSpaceCase(320, 240, 73, [](std::mt19937& rng, const Frustum& f, auto& add) {
+    std::uniform_real_distribution<double> u(-1, 1);
+    for (int k = 0; k < 60; ++k) {
+      const glm::dvec3 behind(3 * u(rng), 3 * u(rng), k % 3 == 0 ? 0.0 : 4 * std::abs(u(rng)) + 0.1);
+      add(behind, inFrustum(f, 0.7 * u(rng), 0.7 * u(rng), 0.3 + 0.2 * u(rng)),
+          inFrustum(f, 0.7 * u(rng), 0.7 * u(rng), 0.5 + 0.2 * u(rng)));
+    }
+    // Spanning the observer: from far behind to far in front, wide.
+    add({-20, -1, 30}, {20, -1, 30}, {0, 1, -11});
+    add({-1, -20, 20}, {-1, 20, 20}, {1, 0, -10});
+  });
+}
+
+ConformanceCase clipHugeTriangles() {
+  // Triangles thousands of times larger than the frustum, crossing every side plane.
+  return eyeSpaceCase(400, 300, 74, [](std::mt19937& rng, const Frustum& f, auto& add) {
+    std::uniform_real_distribution<double> u(-1, 1);
+    for (int k = 0; k < 30; ++k) {
+      const double size = k < 10 ? 1e2 : k < 20 ? 1e4 : 1e6;
+      const double z = -(f.zNear + (f.zFar - f.zNear) * (0.2 + 0.6 * (k % 10) / 10.0));
+      add({size * u(rng), size * u(rng), z + u(rng)}, {size * u(rng), size * u(rng), z + u(rng)},
+          {size * u(rng), size * u(rng), z + u(rng)});
+    }
+  });
+}
+
+ConformanceCase clipNearSlivers() {
+  // Thin triangles lying along the near plane, just in front of and behind it.
+  return eyeSpaceCase(400, 300, 75, [](std::mt19937& rng, const Frustum& f, auto& add) {
+    std::uniform_real_distribution<double> u(-1, 1);
+    for (int k = 0; k < 60; ++k) {
+      const double d = 1e-3 * u(rng);
+      const glm::dvec3 a = inFrustum(f, 0.9 * u(rng), 0.9 * u(rng), d), b = inFrustum(f, 0.9 * u(rng), 0.9 * u(rng), -d);
+      add(a, b, inFrustum(f, 0.9 * u(rng), 0.9 * u(rng), 0.02 * std::abs(u(rng))));
+    }
+  });
+}
+
+// A random soup with the observer inside it: d1 smaller than the soup's radius.
+ConformanceCase clipInside(const std::string& spec, int w, int h, double d1, double d2, double fov, int samples = 1,
+                           Projection projection = Projection::Perspective) {
+  ViewParams v;
+  v.width = w, v.height = h, v.d1 = d1, v.d2 = d2, v.fov = fov, v.ry = 20, v.rx = -10;
+  v.projection.kind = projection;
+  ConformanceCase c = fromView(triangulate(generateScene(spec)), v);
+  if (samples > 1) {
+    c.samples = samples;
+    c.passes = samplePasses(v, std::nullopt, samples, DepthFormat::Z24);
+  }
+  return clipped(std::move(c));
+}
+
+std::vector<Entry> clipEntries() {
+  return {
+      {{"clip/single-planes", "clip", "per frustum plane, triangles crossing it alone (one or two vertices beyond), both windings, 400x300"}, [](auto&) { return clipSinglePlanes(); }},
+      {{"clip/plane-pairs", "clip", "triangles over the frustum's corners and edges, beyond two or three planes, 400x300"}, [](auto&) { return clipPlanePairs(); }},
+      {{"clip/through-the-eye", "clip", "vertices behind the observer and at its depth (w <= 0), triangles spanning it, 320x240"}, [](auto&) { return clipThroughTheEye(); }},
+      {{"clip/huge-triangles", "clip", "triangles 1e2 to 1e6 times the frustum's size, crossing every side plane, 400x300"}, [](auto&) { return clipHugeTriangles(); }},
+      {{"clip/near-slivers", "clip", "thin triangles along the near plane, within 1e-3 of it, 400x300"}, [](auto&) { return clipNearSlivers(); }},
+      {{"clip/observer-inside-random", "clip", "W1's scene (random:10000:size=0.1) with the observer inside it: d1 0.6, d2 1.1, fov 90, 300x300"}, [](auto&) { return clipInside("random:10000:seed=1:size=0.1", 300, 300, 0.6, 1.1, 90); }},
+      {{"clip/observer-inside-large", "clip", "random:3000:size=0.5 around the observer, d1 1.2, d2 2, fov 70, 640x480"}, [](auto&) { return clipInside("random:3000:seed=7:size=0.5", 640, 480, 1.2, 2, 70); }},
+      {{"clip/observer-inside-4-samples", "clip", "the same at 320x240 with 4 samples: every pass clips with its own projection"}, [](auto&) { return clipInside("random:3000:seed=7:size=0.5", 320, 240, 1.2, 2, 70, 4); }},
+      {{"clip/random-10000", "clip", "scale/random-10000 in mode clip (nothing crosses: the same as discard)"}, [](auto&) { return clipped(randomSoup("random:10000:seed=1", 300, 300, 0, 0)); }},
+      {{"clip/orthographic-crossing", "clip", "random:3000:size=0.5, orthographic, a thin slab (d1 0.2, d2 0.6) that cuts most triangles, 400x300"}, [](auto&) { return clipInside("random:3000:seed=8:size=0.5", 400, 300, 0.2, 0.6, 60, 1, Projection::Orthographic); }},
+      {{"clip/oblique-crossing-4-samples", "clip", "the same in cavalier oblique with 4 samples, 320x240"}, [](auto&) { return clipInside("random:3000:seed=8:size=0.5", 320, 240, 0.2, 0.6, 60, 4, Projection::Oblique); }},
+  };
+}
+
 std::vector<Entry> projectionEntries() {
   using P = Projection;
   return {
@@ -475,6 +618,7 @@ const std::vector<Entry>& registry() {
     };
     for (Entry& e : supersamplingEntries()) all.push_back(std::move(e));
     for (Entry& e : projectionEntries()) all.push_back(std::move(e));
+    for (Entry& e : clipEntries()) all.push_back(std::move(e));
     return all;
   }();
   return entries;

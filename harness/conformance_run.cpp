@@ -311,7 +311,9 @@ ConformResult runConformance(const ConformOptions& options) {
         out.matrixDifference = matrixDifference;
         // Counts the reference can see must agree too; with llvmpipe in z24 every depth-test
         // pass happens in both, so the occlusion query counts the same fragments.
-        if (refCounts.outside != out.countsOurs.outside || refCounts.input != out.countsOurs.input) {
+        // In mode clip OpenGL decides what is outside on its own and reports nothing of it.
+        const bool cpuRule = entry.c.job.frustumMode == FrustumMode::Discard;
+        if ((cpuRule && refCounts.outside != out.countsOurs.outside) || refCounts.input != out.countsOurs.input) {
           out.comparison.passed = false;
           out.comparison.verdict = "counts differ: outside " + std::to_string(out.countsOurs.outside) + " vs " +
                                    std::to_string(refCounts.outside);

@@ -13,6 +13,8 @@ struct Counts {
   std::uint64_t backfacing = 0;        // clockwise in GL window coordinates
   std::uint64_t degenerate2d = 0;      // zero area after snapping (seen edge-on)
   std::uint64_t rasterized = 0;
+  std::uint64_t clipped = 0;           // mode clip: triangles that were cut (each counted above too)
+  std::uint64_t pieces = 0;            // mode clip: the triangles their fans emitted
   std::uint64_t fragmentsTested = 0;   // covered pixels that reached the depth test
   std::uint64_t fragmentsWritten = 0;  // of those, the ones that passed
 
@@ -23,6 +25,8 @@ struct Counts {
     backfacing += o.backfacing;
     degenerate2d += o.degenerate2d;
     rasterized += o.rasterized;
+    clipped += o.clipped;
+    pieces += o.pieces;
     fragmentsTested += o.fragmentsTested;
     fragmentsWritten += o.fragmentsWritten;
     return *this;

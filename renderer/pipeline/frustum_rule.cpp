@@ -8,6 +8,7 @@ namespace zbuf {
 std::vector<std::uint8_t> outsideInAnyPass(const TriangleSoup& soup, std::span<const RenderJob> passes) {
   std::vector<std::uint8_t> outside(soup.size(), 0);
   for (const RenderJob& job : passes) {
+    if (job.frustumMode == FrustumMode::Clip) continue;  // each pass clips on its own
     const glm::mat4 clipFromWorld = clipFromWorldFloat(job.clipFromEye, job.eyeFromWorld);
     for (std::size_t t = 0; t < soup.size(); ++t) {
       if (outside[t]) continue;

@@ -1,8 +1,11 @@
 // Stage: render. The pass kernel's body, compiled once per CPU level into the namespace
 // ZBUF_KERNEL_NAMESPACE (see pass_kernel.h and renderer/CMakeLists.txt).
 #include <algorithm>
+#include <cmath>
+#include <optional>
 
 #include "renderer/framebuffer/framebuffer.h"
+#include "renderer/pipeline/clip_triangle.h"
 #include "renderer/pipeline/frustum_rule.h"
 #include "renderer/pipeline/triangle_setup.h"
 #include "renderer/pipeline/vertex_transform.h"
@@ -22,13 +25,82 @@ void forEach(WorkerPool* pool, std::size_t n, const std::function<void(std::size
   }
 }
 
-// Steps 3 to 6 for triangles [first, last): frustum rule, divide and viewport, snap, cull.
-// Each triangle is counted under its outcome; `draw(setup, t)` gets the ones to rasterize.
+// Steps 4 to 6 for one triangle (or clipped piece): snap, cull, box; counted under its outcome.
+template <typename Draw>
+SetupOutcome setupAndDraw(const glm::vec3 pRaster[3], const RenderJob& job, std::size_t t, TriangleSetup& setup,
+                          Draw& draw) {
+  const SetupOutcome outcome = setupTriangle(pRaster, job.width, job.height, setup);
+  if (outcome == SetupOutcome::Rasterize) draw(setup, t);
+  return outcome;
+}
+
+void count(SetupOutcome outcome, Counts& counts) {
+  switch (outcome) {
+    case SetupOutcome::Degenerate2d: ++counts.degenerate2d; break;
+    case SetupOutcome::Backfacing: ++counts.backfacing; break;
+    case SetupOutcome::Empty:
+    case SetupOutcome::Rasterize: ++counts.rasterized; break;
+  }
+}
+
+bool finite(const glm::vec3& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z); }
+
+// Mode clip (contract 4.3): Mesa's clipper, then every piece of the fan through steps 4.5
+// to 4.9. The triangle is counted once: outside if nothing is left, rasterized if any piece
+// is, else as its first piece.
+template <typename Draw>
+void clipAndDraw(const glm::vec4* c, const RasterFromNdc& rasterFromNdc, const RenderJob& job, std::size_t t,
+                 Counts& counts, TriangleSetup& setup, Draw& draw) {
+  const std::uint8_t masks[3] = {clipMask(c[0]), clipMask(c[1]), clipMask(c[2])};
+  const bool needsClip = (masks[0] | masks[1] | masks[2]) != 0;
+  glm::vec3 pRaster[3] = {};
+  for (int v = 0; v < 3; ++v)
+    if (!masks[v]) pRaster[v] = rasterFromClip(rasterFromNdc, c[v]);  // the vertex stage's arithmetic
+  ClippedPolygon poly;
+  switch (needsClip ? clipTriangle(c, pRaster, masks, rasterFromNdc, poly) : ClipOutcome::Inside) {
+    case ClipOutcome::Outside: ++counts.outside; return;
+    case ClipOutcome::Inside:
+      // Only the eye point itself (w = 0, on every plane) divides to a non-finite position.
+      if (!finite(pRaster[0]) || !finite(pRaster[1]) || !finite(pRaster[2])) {
+        ++counts.outside;
+        return;
+      }
+      count(setupAndDraw(pRaster, job, t, setup, draw), counts);
+      return;
+    case ClipOutcome::Clipped: break;
+  }
+  ++counts.clipped;
+  if (poly.count < 3) {
+    ++counts.outside;
+    return;
+  }
+  std::optional<SetupOutcome> first;
+  bool drawn = false;
+  for (int i = 2; i < poly.count; ++i) {
+    const glm::vec3 piece[3] = {poly.pRaster[i - 1], poly.pRaster[i], poly.pRaster[0]};
+    ++counts.pieces;
+    if (!finite(piece[0]) || !finite(piece[1]) || !finite(piece[2])) continue;
+    const SetupOutcome o = setupAndDraw(piece, job, t, setup, draw);
+    if (!first) first = o;
+    drawn = drawn || o == SetupOutcome::Rasterize || o == SetupOutcome::Empty;
+  }
+  if (drawn) ++counts.rasterized;
+  else if (first) count(*first, counts);
+  else ++counts.outside;
+}
+
+// Steps 3 to 6 for triangles [first, last): frustum rule (or clipping), divide and
+// viewport, snap, cull. Each triangle is counted under its outcome; `draw(setup, t)` gets
+// the ones to rasterize (several pieces of one triangle in mode clip).
 template <typename Draw>
 void setupTriangles(const RenderJob& job, const std::vector<std::uint8_t>* discard, const std::vector<glm::vec4>& pClip,
                     std::size_t first, std::size_t last, Counts& counts, Draw&& draw) {
   const RasterFromNdc rasterFromNdc = RasterFromNdc::forCanvas(job.width, job.height);
   TriangleSetup setup;
+  if (job.frustumMode == FrustumMode::Clip) {
+    for (std::size_t t = first; t < last; ++t) clipAndDraw(&pClip[3 * t], rasterFromNdc, job, t, counts, setup, draw);
+    return;
+  }
   for (std::size_t t = first; t < last; ++t) {
     const glm::vec4* c = &pClip[3 * t];
     if ((discard && (*discard)[t]) || (outcode(c[0]) | outcode(c[1]) | outcode(c[2])) != 0) {
@@ -37,15 +109,7 @@ void setupTriangles(const RenderJob& job, const std::vector<std::uint8_t>* disca
     }
     const glm::vec3 pRaster[3] = {rasterFromClip(rasterFromNdc, c[0]), rasterFromClip(rasterFromNdc, c[1]),
                                   rasterFromClip(rasterFromNdc, c[2])};
-    switch (setupTriangle(pRaster, job.width, job.height, setup)) {
-      case SetupOutcome::Degenerate2d: ++counts.degenerate2d; break;
-      case SetupOutcome::Backfacing: ++counts.backfacing; break;
-      case SetupOutcome::Empty: ++counts.rasterized; break;
-      case SetupOutcome::Rasterize:
-        ++counts.rasterized;
-        draw(setup, t);
-        break;
-    }
+    count(setupAndDraw(pRaster, job, t, setup, draw), counts);
   }
 }
 

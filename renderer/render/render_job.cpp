@@ -5,12 +5,20 @@
 
 namespace zbuf {
 
+std::optional<FrustumMode> parseFrustumMode(std::string_view name) {
+  if (name == "discard") return FrustumMode::Discard;
+  if (name == "clip") return FrustumMode::Clip;
+  return std::nullopt;
+}
+
+std::string_view toString(FrustumMode mode) { return mode == FrustumMode::Clip ? "clip" : "discard"; }
+
 std::vector<RenderJob> samplePasses(const ViewParams& view, const std::optional<Camera>& camera, int samples,
-                                    DepthFormat depthFormat) {
+                                    DepthFormat depthFormat, FrustumMode frustumMode) {
   std::vector<RenderJob> passes;
   for (const glm::dvec2& offset : sampleOffsets(samples)) {
     const ViewMatrices m = makeViewMatrices(view, camera, offset);
-    passes.push_back({view.width, view.height, m.eyeFromWorld, m.clipFromEye, depthFormat});
+    passes.push_back({view.width, view.height, m.eyeFromWorld, m.clipFromEye, depthFormat, frustumMode});
   }
   return passes;
 }

@@ -7,6 +7,7 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <glm/mat4x4.hpp>
@@ -17,17 +18,25 @@
 
 namespace zbuf {
 
+// Contract 4.3: discard a triangle with any vertex on or outside the frustum (the
+// handout's rule, the default), or clip it as OpenGL does (Mesa's draw module).
+enum class FrustumMode { Discard, Clip };
+
+std::optional<FrustumMode> parseFrustumMode(std::string_view name);  // discard, clip
+std::string_view toString(FrustumMode mode);
+
 struct RenderJob {
   int width = 0, height = 0;
   glm::dmat4 eyeFromWorld{1.0};  // V, the modelview
   glm::dmat4 clipFromEye{1.0};   // P, the projection of this pass
   DepthFormat depthFormat = DepthFormat::Z24;
+  FrustumMode frustumMode = FrustumMode::Discard;
 };
 
 // One job per sample pass (contract section 6): pass k renders under the projection shifted
 // by the k-th sample offset (view/sample_offsets.h); one pass is an ordinary render.
 std::vector<RenderJob> samplePasses(const ViewParams& view, const std::optional<Camera>& camera, int samples,
-                                    DepthFormat depthFormat);
+                                    DepthFormat depthFormat, FrustumMode frustumMode = FrustumMode::Discard);
 
 struct RenderResult;
 

@@ -114,12 +114,14 @@ RenderRequest ViewingState::request() {
   r.colorTable = colors_;
   r.colorMode = colorMode_;
   r.depthFormat = depthFormat_;
+  r.frustumMode = frustumMode_;
   r.view = view_;
   r.camera = camera_;
   r.matrices = makeViewMatrices(view_, camera_);  // validates
-  r.job = RenderJob{view_.width, view_.height, r.matrices.eyeFromWorld, r.matrices.clipFromEye, depthFormat_};
+  r.job = RenderJob{view_.width, view_.height, r.matrices.eyeFromWorld, r.matrices.clipFromEye, depthFormat_,
+                    frustumMode_};
   r.samples = samples_;
-  r.passes = samplePasses(view_, camera_, samples_, depthFormat_);
+  r.passes = samplePasses(view_, camera_, samples_, depthFormat_, frustumMode_);
   r.serial = ++serial_;
   return r;
 }
@@ -147,6 +149,7 @@ std::vector<std::string> ViewingState::renderArguments() const {
   a.insert(a.end(), {"--colors", std::string(toString(colorMode_))});
   a.insert(a.end(), {"--depth-format", std::string(toString(depthFormat_))});
   a.insert(a.end(), {"--samples", std::to_string(samples_)});
+  if (frustumMode_ == FrustumMode::Clip) a.insert(a.end(), {"--frustum", "clip"});
   const SceneLoadSettings& s = scene_->settings;
   const SceneLoadSettings defaults;
   if (s.sphereSlices != defaults.sphereSlices || s.sphereStacks != defaults.sphereStacks)

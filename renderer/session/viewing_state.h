@@ -65,6 +65,7 @@ struct RenderRequest {
   std::shared_ptr<const std::vector<std::uint32_t>> colorTable;  // one 0xRRGGBB per soup triangle
   ColorMode colorMode = ColorMode::Random;
   DepthFormat depthFormat = DepthFormat::Z24;
+  FrustumMode frustumMode = FrustumMode::Discard;
   ViewParams view;
   std::optional<Camera> camera;
   ViewMatrices matrices;           // the unshifted view
@@ -99,6 +100,7 @@ class ViewingState {
   void setSamples(int samples);  // throws ViewError unless 1 <= samples <= kMaxSamples
   void setColorMode(ColorMode mode);
   void setDepthFormat(DepthFormat format) { depthFormat_ = format; }
+  void setFrustumMode(FrustumMode mode) { frustumMode_ = mode; }
 
   const std::shared_ptr<const LoadedScene>& scene() const { return scene_; }
   const ViewParams& view() const { return view_; }
@@ -107,6 +109,7 @@ class ViewingState {
   int samples() const { return samples_; }
   ColorMode colorMode() const { return colorMode_; }
   DepthFormat depthFormat() const { return depthFormat_; }
+  FrustumMode frustumMode() const { return frustumMode_; }
 
   // Everything a render needs; throws ViewError if the view is impossible.
   RenderRequest request();
@@ -128,6 +131,7 @@ class ViewingState {
   int samples_ = 1;
   ColorMode colorMode_ = ColorMode::Random;
   DepthFormat depthFormat_ = DepthFormat::Z24;
+  FrustumMode frustumMode_ = FrustumMode::Discard;
   std::shared_ptr<const std::vector<std::uint32_t>> colors_;
   ColorMode colorsMode_ = ColorMode::Random;
   std::uint64_t serial_ = 0;
