@@ -35,6 +35,7 @@ struct Workload {
   const char* scene;
   int width, height, samples;
   const char* about;
+  bool clip = false;  // W6: mode clip, the observer inside the scene (d1 1, d2 1.9, fov 60)
 };
 
 // docs/performance.md describes these; change them there too.
@@ -44,6 +45,9 @@ const Workload kWorkloads[] = {
     {"W3", "random:100000:seed=3:size=0.03", 1920, 1080, 1, "100,000 random triangles (size 0.03) at 1920x1080"},
     {"W4", "random:1000000:seed=4:size=0.01", 1920, 1080, 1, "1,000,000 random triangles (size 0.01) at 1920x1080"},
     {"W5", "random:10000:seed=1", 300, 300, 8, "W1 with 8 samples"},
+    {"W6", "random:10000:seed=1", 300, 300, 1,
+     "W1's scene in mode clip with the observer inside it: a third of the triangles that reach the frustum are clipped",
+     true},
 };
 
 struct BenchOptions {
@@ -78,7 +82,7 @@ int bench(const BenchOptions& o) {
   for (const Workload& w : kWorkloads)
     if (o.workloads.empty() || std::find(o.workloads.begin(), o.workloads.end(), w.name) != o.workloads.end())
       selected.push_back(&w);
-  if (selected.empty()) throw UsageError("--workload: expected W1 .. W5");
+  if (selected.empty()) throw UsageError("--workload: expected W1 .. W6");
 #ifndef ZBUF_HAVE_REFERENCE
   if (o.reference) throw UsageError("--reference: this zbuf was built without OSMesa");
 #endif
@@ -97,6 +101,12 @@ int bench(const BenchOptions& o) {
     state.setScene(loadSceneSource(w->scene, {}));
     state.setCanvasSize(w->width, w->height);
     state.setSamples(w->samples);
+    if (w->clip) {
+      ViewParams v = state.view();
+      v.d1 = 1, v.d2 = 1.9, v.fov = 60;
+      state.setView(v);
+      state.setFrustumMode(FrustumMode::Clip);
+    }
     const RenderRequest request = state.request();
     const TriangleSoup& soup = request.soup();
     const std::vector<std::uint32_t>& colors = request.colors();
@@ -167,9 +177,9 @@ int bench(const BenchOptions& o) {
 
 void addBenchCommand(CLI::App& app, int& exitCode) {
   auto o = std::make_shared<BenchOptions>();
-  CLI::App* cmd = app.add_subcommand("bench", "Time redraws of the workloads W1-W5 (docs/performance.md), "
+  CLI::App* cmd = app.add_subcommand("bench", "Time redraws of the workloads W1-W6 (docs/performance.md), "
                                               "optionally beside OSMesa llvmpipe");
-  cmd->add_option("--workload", o->workloads, "W1 .. W5 (repeat the option; default all)");
+  cmd->add_option("--workload", o->workloads, "W1 .. W6 (repeat the option; default all)");
   cmd->add_option("--frames", o->frames, "Timed redraws per workload, after the warm-up")->capture_default_str();
   cmd->add_option("--warmup", o->warmup, "Untimed redraws first")->capture_default_str();
   cmd->add_option("--threads", o->threads, "Renderer threads (0: one per core; more than one takes the tiled path)")->capture_default_str();

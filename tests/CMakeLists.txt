@@ -25,6 +25,7 @@ zbuf_add_suite(test_pipeline
   pipeline/test_zbuffer.cpp
   pipeline/test_rejection.cpp
   pipeline/test_kernels.cpp
+  pipeline/test_clipping.cpp
   LIBS zbuf::renderer)
 zbuf_add_suite(test_assimp_models scene/test_assimp_models.cpp LIBS zbuf::assimp)
 

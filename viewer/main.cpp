@@ -90,6 +90,8 @@ int main(int argc, char** argv) {
   state.setSamples(initial.samples());
   state.setColorMode(initial.colorMode());
   state.setDepthFormat(initial.depthFormat());
+  state.setFrustumMode(initial.frustumMode());
+  state.setProjection(initial.view().projection);
   window.setCompare(a.compare);
 
   // The sliders given on the command line apply once, after the first load.

@@ -334,6 +334,15 @@ void MainWindow::buildUi() {
   depthFormat_->setObjectName("depthFormat");
   depthFormat_->addItems({"z24", "f32"});
   form->addRow("Depth format", depthFormat_);
+  clip_ = new QCheckBox("clip as OpenGL does (else discard)", switches);
+  clip_->setObjectName("clip");
+  clip_->setToolTip("Contract 4.3: --frustum clip cuts triangles at the frustum's planes; discard (the handout's "
+                    "rule) drops any triangle with a vertex on or outside it");
+  form->addRow("Frustum", clip_);
+  connect(clip_, &QCheckBox::toggled, this, [this](bool on) {
+    state_.setFrustumMode(on ? FrustumMode::Clip : FrustumMode::Discard);
+    changed();
+  });
   compare_ = new QCheckBox("Compare with OpenGL", switches);
   compare_->setObjectName("compare");
   compare_->setEnabled(RenderWorker::referenceAvailable());
@@ -564,6 +573,10 @@ void MainWindow::syncWidgets(bool recentre) {
     face_->setEnabled(oblique);
   }
   {
+    QSignalBlocker block(clip_);
+    clip_->setChecked(state_.frustumMode() == FrustumMode::Clip);
+  }
+  {
     QSignalBlocker a(colorMode_), b(depthFormat_);
     colorMode_->setCurrentText(q(std::string(toString(state_.colorMode()))));
     depthFormat_->setCurrentText(q(std::string(toString(state_.depthFormat()))));
@@ -728,7 +741,7 @@ void MainWindow::onFrame(std::shared_ptr<const Frame> frame) {
                      .arg(displayMs, 0, 'f', 2));
   const Counts& c = frame->result.counts;
   counts_->setText(QString("Triangles%1: %2 input, %3 degenerate, %4 outside, %5 back-facing, %6 edge-on, "
-                           "%7 rasterized. Fragments: %8 tested, %9 written.")
+                           "%7 rasterized%10. Fragments: %8 tested, %9 written.")
                        .arg(frame->request.samples > 1 ? QString(" (summed over %1 passes)").arg(frame->request.samples) : QString())
                        .arg(c.input)
                        .arg(c.degenerate3d)
@@ -737,7 +750,10 @@ void MainWindow::onFrame(std::shared_ptr<const Frame> frame) {
                        .arg(c.degenerate2d)
                        .arg(c.rasterized)
                        .arg(c.fragmentsTested)
-                       .arg(c.fragmentsWritten));
+                       .arg(c.fragmentsWritten)
+                       .arg(frame->request.frustumMode == FrustumMode::Clip
+                                ? QString(" (%1 clipped into %2 pieces)").arg(c.clipped).arg(c.pieces)
+                                : QString()));
   if (frame->comparison) {
     const ComparisonFrame& cf = *frame->comparison;
     compareCounts_->setText(QString("OpenGL: %1\n%2 of %3 pixels match; %4 edge, %5 tie, %6 real (missing %7, "

@@ -52,6 +52,9 @@ TEST_CASE("supersampled cases have no real error against softpipe in any pass", 
 TEST_CASE("parallel projections agree with llvmpipe exactly", "[conformance][projection][llvmpipe]") { runFamily("projection", ReferenceDriver::Llvmpipe); }
 TEST_CASE("parallel projections have no real error against softpipe", "[conformance][projection][softpipe]") { runFamily("projection", ReferenceDriver::Softpipe); }
 
+TEST_CASE("clipped cases agree with llvmpipe exactly", "[conformance][clip][llvmpipe]") { runFamily("clip", ReferenceDriver::Llvmpipe); }
+TEST_CASE("clipped cases have no real error against softpipe", "[conformance][clip][softpipe]") { runFamily("clip", ReferenceDriver::Softpipe); }
+
 TEST_CASE("a filter and shards select disjoint slices that cover the cases", "[conformance]") {
   const auto all = selectCases("*", 1, 1);
   std::size_t total = 0;

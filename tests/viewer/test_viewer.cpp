@@ -205,6 +205,31 @@ class TestViewer : public QObject {
     QCOMPARE(projection->currentText(), QString("oblique"));
   }
 
+  void theClipSwitchClipsAsZbufRenderClips() {
+    MainWindow w(options());
+    w.show();
+    w.loadScene("random:3000:seed=7:size=0.5");
+    QVERIFY(waitIdle(w));
+    zbuf::ViewParams v = w.state().view();
+    v.d1 = 1.2, v.d2 = 2, v.fov = 70;  // the observer inside the scene
+    w.applyView(v);
+    QTest::mouseClick(w.findChild<QCheckBox*>("clip"), Qt::LeftButton);
+    QVERIFY(w.state().frustumMode() == zbuf::FrustumMode::Clip);
+    QTest::mouseClick(w.findChild<QPushButton*>("redraw"), Qt::LeftButton);
+    QVERIFY(waitIdle(w));
+    const zbuf::Counts& c = w.frame()->result.counts;
+    QVERIFY(c.clipped > 100);
+    QVERIFY(w.findChild<QLabel*>("counts")->text().contains(QString("%1 clipped into %2 pieces").arg(c.clipped).arg(c.pieces)));
+    const QString command = w.commandLine();
+    QVERIFY(command.contains("--frustum clip"));
+    QTemporaryDir dir;
+    QCOMPARE(runShell(withExe(command) + " -o " + dir.filePath("c.png")), 0);
+    int pw = 0, ph = 0;
+    const std::vector<std::uint8_t> rgb = zbuf::readRgb8(dir.filePath("c.png").toStdString(), pw, ph);
+    QString why;
+    QVERIFY2(sameImage(w.canvas("color")->image(), pw, ph, rgb, why), qPrintable(why));
+  }
+
   void loadingACameraResetsTheSlidersToItsValues() {
     MainWindow w(options());
     w.show();
