@@ -496,14 +496,20 @@ ConformanceCase clipThroughTheEye() {
 }
 
 ConformanceCase clipHugeTriangles() {
-  // Triangles thousands of times larger than the frustum, crossing every side plane.
+  // Triangles 1e2 to 1e6 times the frustum's size, each in a tilted plane through a point
+  // inside the frustum (so they cut each other in view), reaching past every side plane and
+  // behind the observer.
   return eyeSpaceCase(400, 300, 74, [](std::mt19937& rng, const Frustum& f, auto& add) {
     std::uniform_real_distribution<double> u(-1, 1);
     for (int k = 0; k < 30; ++k) {
       const double size = k < 10 ? 1e2 : k < 20 ? 1e4 : 1e6;
-      const double z = -(f.zNear + (f.zFar - f.zNear) * (0.2 + 0.6 * (k % 10) / 10.0));
-      add({size * u(rng), size * u(rng), z + u(rng)}, {size * u(rng), size * u(rng), z + u(rng)},
-          {size * u(rng), size * u(rng), z + u(rng)});
+      const glm::dvec3 centre = inFrustum(f, 0.6 * u(rng), 0.6 * u(rng), 0.5 + 0.3 * u(rng));
+      const glm::dvec3 normal = glm::normalize(glm::dvec3(u(rng), u(rng), 1.5 + 0.5 * u(rng)));
+      const glm::dvec3 t1 = glm::normalize(glm::cross(normal, glm::dvec3(0, 1, 0)));
+      const glm::dvec3 t2 = glm::cross(normal, t1);
+      const double a = 3.14159 * u(rng);
+      auto corner = [&](double theta) { return centre + size * (std::cos(theta) * t1 + std::sin(theta) * t2); };
+      add(corner(a), corner(a + 2.1), corner(a + 4.2));
     }
   });
 }
