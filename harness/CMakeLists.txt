@@ -15,9 +15,9 @@ zbuf_set_target_options(zbuf_compare)
 
 # zbuf::harness: the conformance run, the software renderer against the reference.
 if(ZBUF_HAVE_REFERENCE)
-  add_library(zbuf_harness STATIC conformance_run.cpp conformance_report.cpp)
+  add_library(zbuf_harness STATIC conformance_run.cpp conformance_report.cpp neighbourhood.cpp)
   add_library(zbuf::harness ALIAS zbuf_harness)
   target_link_libraries(zbuf_harness PUBLIC zbuf::reference zbuf::compare zbuf::conformance
-                        PRIVATE zbuf::renderer zbuf::imageio nlohmann_json::nlohmann_json)
+                        PRIVATE zbuf::renderer zbuf::imageio nlohmann_json::nlohmann_json PkgConfig::OpenImageIO)
   zbuf_set_target_options(zbuf_harness)
 endif()

@@ -23,54 +23,59 @@ struct TriangleGeometry {
   glm::dvec3 p[kMaxClippedVertices];  // raster space: x right, y down, z window depth
 };
 
+// Mode clip: the polygon Mesa's clipper leaves, from the contract's own arithmetic.
+void clipGeometry(const TriangleSoup& soup, const glm::mat4& clipFromWorld, const RasterFromNdc& viewport,
+                  std::size_t t, TriangleGeometry& out) {
+  glm::vec4 c[3];
+  glm::vec3 r[3];
+  std::uint8_t masks[3];
+  for (int v = 0; v < 3; ++v) {
+    c[v] = transformToClip(clipFromWorld, soup.positions[3 * t + v]);
+    masks[v] = clipMask(c[v]);
+    r[v] = rasterFromClip(viewport, c[v]);
+  }
+  ClippedPolygon poly;
+  switch (clipTriangle(c, r, masks, viewport, poly)) {
+    case ClipOutcome::Outside: out.drawable = false; return;
+    case ClipOutcome::Inside:
+      out.n = 3;
+      for (int v = 0; v < 3; ++v) out.p[v] = glm::dvec3(r[v]);
+      break;
+    case ClipOutcome::Clipped:
+      out.n = std::min(poly.count, kMaxClippedVertices);
+      for (int v = 0; v < out.n; ++v) out.p[v] = glm::dvec3(poly.pRaster[v]);
+      break;
+  }
+  out.drawable = out.n >= 3;
+  for (int v = 0; v < out.n; ++v)
+    out.drawable = out.drawable && std::isfinite(out.p[v].x) && std::isfinite(out.p[v].y) && std::isfinite(out.p[v].z);
+}
+
+// Soup triangle t as the window sees it under the geometry's job.
+TriangleGeometry geometryOf(const CompareGeometry& g, const glm::mat4& clipFromWorld, const RasterFromNdc& viewport,
+                            std::size_t t) {
+  TriangleGeometry out;
+  if (g.job.frustumMode == FrustumMode::Clip) {
+    clipGeometry(*g.soup, clipFromWorld, viewport, t, out);
+    return out;
+  }
+  std::uint8_t code = 0;
+  for (int v = 0; v < 3; ++v) {
+    const glm::vec4 c = transformToClip(clipFromWorld, g.soup->positions[3 * t + v]);
+    code |= outcode(c);
+    out.p[v] = glm::dvec3(rasterFromClip(viewport, c));
+  }
+  out.drawable = code == 0;
+  return out;
+}
+
 class GeometryIndex {
  public:
   explicit GeometryIndex(const CompareGeometry& g) : g_(g) {
     const glm::mat4 clipFromWorld = clipFromWorldFloat(g.job.clipFromEye, g.job.eyeFromWorld);
     const RasterFromNdc viewport = RasterFromNdc::forCanvas(g.job.width, g.job.height);
     tris_.resize(g.soup->size());
-    const bool clip = g.job.frustumMode == FrustumMode::Clip;
-    for (std::size_t t = 0; t < g.soup->size(); ++t) {
-      if (clip) {
-        clipGeometry(clipFromWorld, viewport, t, tris_[t]);
-        continue;
-      }
-      std::uint8_t code = 0;
-      for (int v = 0; v < 3; ++v) {
-        const glm::vec4 c = transformToClip(clipFromWorld, g.soup->positions[3 * t + v]);
-        code |= outcode(c);
-        tris_[t].p[v] = glm::dvec3(rasterFromClip(viewport, c));
-      }
-      tris_[t].drawable = code == 0;
-    }
-  }
-
-  // Mode clip: the polygon Mesa's clipper leaves, from the contract's own arithmetic.
-  void clipGeometry(const glm::mat4& clipFromWorld, const RasterFromNdc& viewport, std::size_t t,
-                    TriangleGeometry& out) const {
-    glm::vec4 c[3];
-    glm::vec3 r[3];
-    std::uint8_t masks[3];
-    for (int v = 0; v < 3; ++v) {
-      c[v] = transformToClip(clipFromWorld, g_.soup->positions[3 * t + v]);
-      masks[v] = clipMask(c[v]);
-      r[v] = rasterFromClip(viewport, c[v]);
-    }
-    ClippedPolygon poly;
-    switch (clipTriangle(c, r, masks, viewport, poly)) {
-      case ClipOutcome::Outside: out.drawable = false; return;
-      case ClipOutcome::Inside:
-        out.n = 3;
-        for (int v = 0; v < 3; ++v) out.p[v] = glm::dvec3(r[v]);
-        break;
-      case ClipOutcome::Clipped:
-        out.n = std::min(poly.count, kMaxClippedVertices);
-        for (int v = 0; v < out.n; ++v) out.p[v] = glm::dvec3(poly.pRaster[v]);
-        break;
-    }
-    out.drawable = out.n >= 3;
-    for (int v = 0; v < out.n; ++v)
-      out.drawable = out.drawable && std::isfinite(out.p[v].x) && std::isfinite(out.p[v].y) && std::isfinite(out.p[v].z);
+    for (std::size_t t = 0; t < g.soup->size(); ++t) tris_[t] = geometryOf(g, clipFromWorld, viewport, t);
   }
 
   // The geometry of the triangle a colour names, or null for the background or a colour
@@ -172,6 +177,18 @@ std::uint32_t maskColor(PixelClass c, bool covered) {
     case PixelClass::Depth: return 0xFFFF00;
   }
   return 0;
+}
+
+std::vector<glm::dvec2> triangleOutline(const CompareGeometry& g, std::uint32_t sceneTriangle) {
+  const auto it = std::lower_bound(g.soup->index.begin(), g.soup->index.end(), sceneTriangle);
+  if (it == g.soup->index.end() || *it != sceneTriangle) return {};
+  const glm::mat4 clipFromWorld = clipFromWorldFloat(g.job.clipFromEye, g.job.eyeFromWorld);
+  const TriangleGeometry t = geometryOf(g, clipFromWorld, RasterFromNdc::forCanvas(g.job.width, g.job.height),
+                                        std::size_t(it - g.soup->index.begin()));
+  std::vector<glm::dvec2> out;
+  if (t.drawable)
+    for (int v = 0; v < t.n; ++v) out.push_back(glm::dvec2(t.p[v]));
+  return out;
 }
 
 Comparison compare(const RenderResult& a, const RenderResult& b, const Tolerances& tol, const CompareGeometry* geometry) {

@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include <glm/vec2.hpp>
+
 #include "renderer/render/render_job.h"
 #include "renderer/scene/triangle_colors.h"
 #include "renderer/scene/triangle_soup.h"
@@ -79,6 +81,11 @@ struct CompareGeometry {
   ColorMode colorMode = ColorMode::Random;
   RenderJob job;
 };
+
+// The outline of a scene triangle in raster space (x right, y down, pixels), as the geometry's
+// job draws it: its three vertices, or in mode clip its clipped polygon; empty when nothing
+// of it is drawn.
+std::vector<glm::dvec2> triangleOutline(const CompareGeometry& geometry, std::uint32_t sceneTriangle);
 
 Comparison compare(const RenderResult& a, const RenderResult& b, const Tolerances& tolerances,
                    const CompareGeometry* geometry = nullptr);

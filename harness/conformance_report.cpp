@@ -194,7 +194,7 @@ void writeHtmlReport(const ConformResult& r, const std::string& outDir) {
        "figure{display:inline-block;margin:4px;text-align:center;font-size:12px}"
        "img{image-rendering:pixelated;border:1px solid #999;max-width:320px}"
        ".legend span{display:inline-block;width:12px;height:12px;margin:0 4px 0 12px;vertical-align:middle}"
-       "section{border-top:2px solid #ddd;margin-top:1.5em}</style></head><body>\n";
+       ".closeups img{max-width:none}section{border-top:2px solid #ddd;margin-top:1.5em}</style></head><body>\n";
   h << "<h1>zbuf conformance</h1>\n<p><b>" << passed << " passed, " << (r.outcomes.size() - passed)
     << " failed</b>";
   if (!r.outcomes.empty()) h << " &mdash; reference: " << escape(r.outcomes.front().referenceRenderer);
@@ -257,6 +257,18 @@ void writeHtmlReport(const ConformResult& r, const std::string& outDir) {
             << triangleText(p.triangleB) << "</td><td>" << fmt(p.depthA, "%.8f") << "</td><td>" << fmt(p.depthB, "%.8f")
             << "</td><td>" << fmt(p.edgeDistance, "%.2f") << "</td></tr>\n";
         h << "</table>\n";
+        // The close-ups the run wrote (harness/neighbourhood.h), where it wrote them.
+        std::ostringstream ups;
+        for (std::size_t w = 0; w < std::min(c.worst.size(), kCloseUps); ++w) {
+          const std::string rel = o->folder + "/" + closeUpName(o->driver, o->depthFormat, w);
+          if (!fs::exists(fs::path(outDir) / rel)) continue;
+          ups << "<figure><img src=\"" << escape(rel) << "\" alt=\"close-up\"><figcaption>pixel (" << c.worst[w].x
+              << ", " << c.worst[w].y << "), " << toString(c.worst[w].kind) << "</figcaption></figure>\n";
+        }
+        if (!ups.str().empty())
+          h << "<p>Close-ups, 15 x 15 pixels enlarged 12 times: zbuf | " << o->driver
+            << " | mask; the pixel framed in yellow; outlines of zbuf's triangle in white, " << o->driver
+            << "'s in cyan.</p>\n<div class=\"closeups\">" << ups.str() << "</div>\n";
       }
     }
     h << "</section>\n";

@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "renderer/framebuffer/depth_visualization.h"
+#include "harness/neighbourhood.h"
 #include "renderer/io/image_io.h"
 #include "renderer/render/software_renderer.h"
 
@@ -155,6 +156,10 @@ Comparison aggregate(const std::vector<Comparison>& passes) {
 }
 
 }  // namespace
+
+std::string closeUpName(const std::string& driver, const std::string& depthFormat, std::size_t k) {
+  return "closeup-" + driver + "-" + depthFormat + "-" + std::to_string(k + 1) + ".png";
+}
 
 Bar barFor(ReferenceDriver driver, DepthFormat format) {
   Bar b;
@@ -330,6 +335,18 @@ ConformResult runConformance(const ConformOptions& options) {
         }
         writeRgb8((dir / ("mask-" + out.driver + "-" + out.depthFormat + ".png")).string(), ref.width, ref.height,
                   out.comparison.mask);
+        // Close-ups of the worst pixels (single-pass cases: the pictures compared are these).
+        if (entry.c.samples == 1) {
+          const std::size_t shown = std::min<std::size_t>(out.comparison.worst.size(), kCloseUps);
+          for (std::size_t w = 0; w < shown; ++w) {
+            const PixelReport& p = out.comparison.worst[w];
+            std::vector<Outline> outlines;
+            if (p.triangleA) outlines.push_back({triangleOutline(geometry, *p.triangleA), {1.0f, 1.0f, 1.0f}});
+            if (p.triangleB) outlines.push_back({triangleOutline(geometry, *p.triangleB), {0.0f, 1.0f, 1.0f}});
+            writeNeighbourhood((dir / closeUpName(out.driver, out.depthFormat, w)).string(), ref.width, ref.height,
+                               entry.byFormat[k].rgb, ref.rgb, out.comparison.mask, p.x, p.y, outlines);
+          }
+        }
         out.comparison.mask.clear();
         result.outcomes.push_back(std::move(out));
       }

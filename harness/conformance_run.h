@@ -52,4 +52,9 @@ std::vector<std::string> selectCases(const std::string& filter, int shardIndex, 
 
 ConformResult runConformance(const ConformOptions& options);
 
+// The close-ups of a comparison's worst pixels (harness/neighbourhood.h), in the case's
+// folder: at most kCloseUps per comparison.
+constexpr std::size_t kCloseUps = 6;
+std::string closeUpName(const std::string& driver, const std::string& depthFormat, std::size_t k);
+
 }  // namespace zbuf
