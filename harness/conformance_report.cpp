@@ -94,6 +94,7 @@ void writeResultsJson(const ConformResult& r, const std::string& outDir) {
                                {"psnr", std::isfinite(c.psnr) ? c.psnr : -1.0}, {"passed", c.passed},
                                {"verdict", c.verdict}, {"worst", worst},
                                {"fragments_written", o.countsOurs.fragmentsWritten},
+                               {"clipped", o.countsOurs.clipped}, {"pieces", o.countsOurs.pieces},
                                {"reference_fragments_written", o.countsReference.fragmentsWritten},
                                {"matrix_difference", o.matrixDifference}});
   }
@@ -125,6 +126,8 @@ ConformResult readResultsJson(const std::string& runDir, const std::string& outD
     c.passed = j["passed"], c.verdict = j["verdict"], c.classified = true;
     for (const auto& p : j["worst"]) c.worst.push_back(pixelFromJson(p));
     o.countsOurs.fragmentsWritten = j["fragments_written"];
+    o.countsOurs.clipped = j.value("clipped", std::uint64_t(0));
+    o.countsOurs.pieces = j.value("pieces", std::uint64_t(0));
     o.countsReference.fragmentsWritten = j["reference_fragments_written"];
     o.matrixDifference = j.value("matrix_difference", -1.0);
     r.outcomes.push_back(std::move(o));
@@ -245,7 +248,11 @@ void writeHtmlReport(const ConformResult& r, const std::string& outDir) {
         << c.tie << " tie, " << c.missing << " missing, " << c.extra << " extra, " << c.wrong << " wrong, " << c.depth
         << " depth; mean depth error " << fmt(c.meanDepthError) << "; fragments written: zbuf "
         << o->countsOurs.fragmentsWritten << ", " << o->driver << " (occlusion query) "
-        << o->countsReference.fragmentsWritten << "; V and P against OpenGL's matrix stacks: "
+        << o->countsReference.fragmentsWritten
+        << (o->countsOurs.clipped ? "; clipped: " + std::to_string(o->countsOurs.clipped) + " triangles into " +
+                                        std::to_string(o->countsOurs.pieces) + " pieces"
+                                  : std::string())
+        << "; V and P against OpenGL's matrix stacks: "
         << (o->matrixDifference < 0 ? std::string("identity matrices (window-space case)")
                                     : "largest relative difference " + fmt(o->matrixDifference)) << ".</p>\n";
       if (!c.worst.empty()) {
