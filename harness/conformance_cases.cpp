@@ -552,6 +552,14 @@ std::vector<Entry> clipEntries() {
       {{"clip/observer-inside-4-samples", "clip", "the same at 320x240 with 4 samples: every pass clips with its own projection"}, [](auto&) { return clipInside("random:3000:seed=7:size=0.5", 320, 240, 1.2, 2, 70, 4); }},
       {{"clip/random-10000", "clip", "scale/random-10000 in mode clip (nothing crosses: the same as discard)"}, [](auto&) { return clipped(randomSoup("random:10000:seed=1", 300, 300, 0, 0)); }},
       {{"clip/orthographic-crossing", "clip", "random:3000:size=0.5, orthographic, a thin slab (d1 0.2, d2 0.6) that cuts most triangles, 400x300"}, [](auto&) { return clipInside("random:3000:seed=8:size=0.5", 400, 300, 0.2, 0.6, 60, 1, Projection::Orthographic); }},
+      {{"clip/isometric-crossing", "clip", "random:3000:size=0.5, isometric, the same thin slab, 400x300"}, [](auto&) { return clipInside("random:3000:seed=8:size=0.5", 400, 300, 0.2, 0.6, 60, 1, Projection::Axonometric); }},
+      {{"clip/example-observer-inside", "clip", "examples/table.sc through its camera, moved 6 units forward so the observer is inside the cube (tz 6), fov 80, 640x480"},
+       [](const CaseContext& ctx) {
+         ConformanceCase e = example(ctx);
+         ViewParams v = *e.view;
+         v.tz = 6, v.fov = 80;
+         return clipped(fromView(std::move(e.soup), v, e.camera));
+       }},
       {{"clip/oblique-crossing-4-samples", "clip", "the same in cavalier oblique with 4 samples, 320x240"}, [](auto&) { return clipInside("random:3000:seed=8:size=0.5", 320, 240, 0.2, 0.6, 60, 4, Projection::Oblique); }},
   };
 }
