@@ -202,7 +202,7 @@ void MainWindow::buildUi() {
 
   auto* view = new QGroupBox("View (contract section 2)", panel);
   auto* viewColumn = new QVBoxLayout(view);
-  const std::vector<std::tuple<QString, QString, QString>> rows = {
+  addSliders(viewColumn, view, {
       {"d1", "d1", "Observer to the frustum centre (logarithmic track)"},
       {"d2", "d2", "Near plane to far plane, less than 2 d1 (logarithmic track)"},
       {"fov", "fov (deg)", "Full vertical field of view, degrees"},
@@ -211,29 +211,15 @@ void MainWindow::buildUi() {
       {"rz", "rotate z", "Rotation about z, degrees"},
       {"tx", "translate x", "Translation along x, after the rotations"},
       {"ty", "translate y", "Translation along y"},
-      {"tz", "translate z", "Translation along z"},
-  };
-  for (const auto& [name, label, tip] : rows) {
-    auto* row = new SliderRow(name, label, tip, view);
-    sliders_[name] = row;
-    viewColumn->addWidget(row);
-    connect(row, &SliderRow::edited, this, [this, n = name](double v) { viewEdited(n, v); });
-    connect(row, &SliderRow::invalid, this, [this, n = name](const QString& t) { showError(n + ": '" + t + "' is not a number"); });
-  }
+      {"tz", "translate z", "Translation along z"}});
   column->addWidget(view);
 
   auto* canvasBox = new QGroupBox("Canvas and samples", panel);
   auto* canvasColumn = new QVBoxLayout(canvasBox);
-  for (const auto& [name, label, tip] : std::vector<std::tuple<QString, QString, QString>>{
+  addSliders(canvasColumn, canvasBox, {
            {"width", "width", "Canvas width in pixels"},
            {"height", "height", "Canvas height in pixels"},
-           {"samples", "samples/pixel", "Samples per pixel: shifted passes, box-filtered (contract section 6)"}}) {
-    auto* row = new SliderRow(name, label, tip, canvasBox);
-    sliders_[name] = row;
-    canvasColumn->addWidget(row);
-    connect(row, &SliderRow::edited, this, [this, n = name](double v) { viewEdited(n, v); });
-    connect(row, &SliderRow::invalid, this, [this, n = name](const QString& t) { showError(n + ": '" + t + "' is not a number"); });
-  }
+           {"samples", "samples/pixel", "Samples per pixel: shifted passes, box-filtered (contract section 6)"}});
   sizePreset_ = new QComboBox(canvasBox);
   sizePreset_->setObjectName("sizePreset");
   sizePreset_->addItems({"size preset...", "100 x 100", "300 x 300", "512 x 512", "1024 x 1024", "fit the window"});
@@ -280,17 +266,11 @@ void MainWindow::buildUi() {
   projectionRow->addWidget(new QLabel("face", projectionBox));
   projectionRow->addWidget(face_);
   projectionColumn->addLayout(projectionRow);
-  for (const auto& [name, label, tip] : std::vector<std::tuple<QString, QString, QString>>{
+  addSliders(projectionColumn, projectionBox, {
            {"alpha", "axo. alpha", "Axonometric: Q = Rx(alpha) Ry(beta); the turn about x, degrees"},
            {"beta", "axo. beta", "Axonometric: the turn about y, degrees"},
            {"length", "oblique L", "Oblique: the foreshortening of receding lines (cavalier 1, cabinet 1/2)"},
-           {"phi", "oblique phi", "Oblique: the angle of receding lines, degrees"}}) {
-    auto* row = new SliderRow(name, label, tip, projectionBox);
-    sliders_[name] = row;
-    projectionColumn->addWidget(row);
-    connect(row, &SliderRow::edited, this, [this, n = name](double v) { viewEdited(n, v); });
-    connect(row, &SliderRow::invalid, this, [this, n = name](const QString& t) { showError(n + ": '" + t + "' is not a number"); });
-  }
+           {"phi", "oblique phi", "Oblique: the angle of receding lines, degrees"}});
   column->addWidget(projectionBox);
   connect(projection_, &QComboBox::currentTextChanged, this, [this](const QString& t) {
     ProjectionParams q = state_.view().projection;
@@ -441,6 +421,17 @@ void MainWindow::buildUi() {
   splitter->setStretchFactor(1, 1);
   panelArea->setMinimumWidth(420);
   resize(1500, 980);
+}
+
+void MainWindow::addSliders(QLayout* layout, QWidget* parent, const std::vector<SliderSpec>& rows) {
+  for (const auto& [name, label, tip] : rows) {
+    auto* row = new SliderRow(name, label, tip, parent);
+    sliders_[name] = row;
+    layout->addWidget(row);
+    connect(row, &SliderRow::edited, this, [this, n = name](double v) { viewEdited(n, v); });
+    connect(row, &SliderRow::invalid, this,
+            [this, n = name](const QString& t) { showError(n + ": '" + t + "' is not a number"); });
+  }
 }
 
 void MainWindow::buildMenus() {

@@ -95,6 +95,10 @@ class MainWindow : public QMainWindow {
   };
   void buildUi();
   void buildMenus();
+  struct SliderSpec {
+    QString name, label, tip;
+  };
+  void addSliders(QLayout* layout, QWidget* parent, const std::vector<SliderSpec>& rows);
   void startLoad(const QString& scenePath, const QString& cameraPath);
   void finishLoad();
   void syncWidgets(bool recentre);

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "reference/osmesa_reference.h"
+#include "tests/support/matrices.h"
 #include "renderer/render/software_renderer.h"
 #include "renderer/scene/generators.h"
 #include "renderer/scene/triangle_colors.h"
@@ -100,14 +101,8 @@ TEST_CASE("the matrix package agrees with OpenGL's own matrix stacks", "[referen
     const ViewMatrices ours = makeViewMatrices(k.view, k.camera, k.shift);
     const ViewMatrices theirs = gl.matrices(k.view, k.camera, k.shift);
     // Mesa keeps its matrices in float: compare with a relative tolerance (contract section 8).
-    for (int col = 0; col < 4; ++col)
-      for (int row = 0; row < 4; ++row) {
-        CAPTURE(col, row);
-        CHECK(std::abs(ours.eyeFromWorld[col][row] - theirs.eyeFromWorld[col][row]) <=
-              1e-6 * std::max(1.0, std::abs(ours.eyeFromWorld[col][row])));
-        CHECK(std::abs(ours.clipFromEye[col][row] - theirs.clipFromEye[col][row]) <=
-              1e-6 * std::max(1.0, std::abs(ours.clipFromEye[col][row])));
-      }
+    CHECK(test::nearlyEqual(ours.eyeFromWorld, theirs.eyeFromWorld, 1e-6));
+    CHECK(test::nearlyEqual(ours.clipFromEye, theirs.clipFromEye, 1e-6));
   }
 }
 
@@ -143,14 +138,8 @@ TEST_CASE("parallel projections agree with glOrtho and the orientation on OpenGL
     CAPTURE(toString(q.kind), toString(q.face), camera.has_value());
     const ViewMatrices ours = makeViewMatrices(v, camera, {0.25, -0.375});
     const ViewMatrices theirs = gl.matrices(v, camera, {0.25, -0.375});
-    for (int col = 0; col < 4; ++col)
-      for (int row = 0; row < 4; ++row) {
-        CAPTURE(col, row);
-        CHECK(std::abs(ours.eyeFromWorld[col][row] - theirs.eyeFromWorld[col][row]) <=
-              1e-6 * std::max(1.0, std::abs(ours.eyeFromWorld[col][row])));
-        CHECK(std::abs(ours.clipFromEye[col][row] - theirs.clipFromEye[col][row]) <=
-              1e-6 * std::max(1.0, std::abs(ours.clipFromEye[col][row])));
-      }
+    CHECK(test::nearlyEqual(ours.eyeFromWorld, theirs.eyeFromWorld, 1e-6));
+    CHECK(test::nearlyEqual(ours.clipFromEye, theirs.clipFromEye, 1e-6));
   }
 }
 
