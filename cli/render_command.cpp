@@ -2,6 +2,7 @@
 // and writes the colour, depth, depth visualization and JSON the options ask for.
 #include "cli/render_command.h"
 
+#include <cctype>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -35,8 +36,29 @@ void printCounts(const Counts& c) {
       (unsigned long long)c.fragmentsTested, (unsigned long long)c.fragmentsWritten);
 }
 
+// Outputs are checked before any work, so that a typo in a path does not cost a render.
+void checkOutputs(const RenderOptions& o) {
+  const std::pair<const char*, const std::string*> outputs[] = {
+      {"-o", &o.output}, {"--depth", &o.depthPath}, {"--depth-vis", &o.depthVisPath}, {"--json", &o.jsonPath}};
+  for (const auto& [option, path] : outputs) {
+    if (path->empty()) continue;
+    const std::filesystem::path parent = std::filesystem::path(*path).parent_path();
+    std::error_code ec;
+    if (!parent.empty() && !std::filesystem::is_directory(parent, ec))
+      throw UsageError(std::string(option) + ": " + *path + ": the folder " + parent.string() + " does not exist");
+  }
+  if (!o.depthPath.empty()) {
+    std::string ext = std::filesystem::path(o.depthPath).extension().string();
+    for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+    if (ext != ".exr" && ext != ".tif" && ext != ".tiff")
+      throw UsageError("--depth: " + o.depthPath + ": depth is float window z and needs .exr or .tif "
+                       "(for a picture of it, use --depth-vis)");
+  }
+}
+
 int run(const RenderOptions& o) {
   if (o.repeat < 1) throw UsageError("--repeat: expected a count of at least 1");
+  checkOutputs(o);
   RenderRequest p = prepare(o.view);
   SoftwareRenderer renderer(o.threads);
   std::vector<double> ms;

@@ -120,7 +120,9 @@ Scene generateScene(std::string_view spec) {
     scene.objects.push_back(makeObject("sphere", trianglesToPolySet(tris)));
   } else if (parts[0] == "grid") {
     if (parts.size() != 2) fail(spec, "expected grid:NxM");
-    const auto [nx, ny] = parseDims(spec, parts[1]);
+    // Plain ints, not structured bindings: C++20 lets a lambda capture those, clang 14 does not.
+    const std::pair<int, int> dims = parseDims(spec, parts[1]);
+    const int nx = dims.first, ny = dims.second;
     if (nx < 1 || ny < 1 || 2LL * nx * ny > kMaxTriangles)
       fail(spec, "expected at least 1x1 and fewer than 50 million triangles");
     for (int j = 0; j < ny; ++j)

@@ -99,6 +99,9 @@ TEST_CASE("bad options and values exit with status 2 and one line naming the pro
       {"render random:ten", "expected a triangle count"},
       {"render /no/such/scene.sc", "/no/such/scene.sc: no such file"},
       {"render random:10 --no-such-option", "--no-such-option"},
+      {"render random:10 --depth d.png", "--depth: d.png: depth is float window z and needs .exr or .tif"},
+      {"render random:10 -o /no/such/folder/c.png", "-o: /no/such/folder/c.png: the folder /no/such/folder does not exist"},
+      {"render random:10 --json /no/such/folder/r.json", "the folder /no/such/folder does not exist"},
       {"render", "SCENE"},
       {"frobnicate", "frobnicate"},
   };
