@@ -594,7 +594,8 @@ std::vector<Entry> projectionEntries() {
 std::vector<Entry> supersamplingEntries() {
   std::vector<Entry> out;
   for (const int n : {2, 4, 8, 15, 66})
-    for (const auto& [w, h] : {std::pair{160, 120}, std::pair{320, 240}}) {
+    for (const std::pair<int, int>& canvas : {std::pair{160, 120}, std::pair{320, 240}}) {
+      const int w = canvas.first, h = canvas.second;  // plain ints: clang 14 cannot capture bindings
       const std::string size = std::to_string(w) + "x" + std::to_string(h);
       out.push_back({{"supersampling/" + std::to_string(n) + "-samples-" + size, "supersampling",
                       std::to_string(n) + " jittered passes (Red Book table), random:1500:size=0.2, " + size},

@@ -105,10 +105,18 @@ Scene generateScene(std::string_view spec) {
     if (!(size > 0) || !std::isfinite(size)) fail(spec, "size must be positive");
     SplitMix64 rng{seed};
     tris.reserve(static_cast<std::size_t>(3 * n));
+    // One draw per statement: the order of a call's arguments is unspecified, and compilers
+    // differ (gcc takes them right to left, clang left to right), so each spec would give
+    // another scene per compiler. The order here is gcc's, which made every published result.
+    auto draw = [&] {
+      const float z = rng.symmetric();
+      const float y = rng.symmetric();
+      const float x = rng.symmetric();
+      return glm::vec3(x, y, z);
+    };
     for (long long t = 0; t < n; ++t) {
-      const glm::vec3 c(rng.symmetric(), rng.symmetric(), rng.symmetric());
-      for (int v = 0; v < 3; ++v)
-        tris.push_back(c + size * glm::vec3(rng.symmetric(), rng.symmetric(), rng.symmetric()));
+      const glm::vec3 c = draw();
+      for (int v = 0; v < 3; ++v) tris.push_back(c + size * draw());
     }
     scene.objects.push_back(makeObject("random", trianglesToPolySet(tris)));
   } else if (parts[0] == "sphere") {
