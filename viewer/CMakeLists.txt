@@ -11,11 +11,15 @@ add_library(zbuf_viewer STATIC
 )
 set_target_properties(zbuf_viewer PROPERTIES AUTOMOC ON)
 target_include_directories(zbuf_viewer PUBLIC "${PROJECT_SOURCE_DIR}")
-target_link_libraries(zbuf_viewer PUBLIC Qt6::Widgets Qt6::Concurrent zbuf::session zbuf::renderer zbuf::imageio)
+# The reference first: Qt's GUI links the GL dispatch libraries (libOpenGL, libGLX), which
+# export the same gl* entry points as libOSMesa. Whichever the link line names first wins
+# symbol lookup, and glvnd's entry points know nothing of OSMesa's context (glGetString
+# returns null). gcc's default --as-needed happened to drop them; clang keeps them.
 if(ZBUF_HAVE_REFERENCE)
-  target_link_libraries(zbuf_viewer PUBLIC zbuf::harness)
+  target_link_libraries(zbuf_viewer PUBLIC zbuf::harness zbuf::reference)
   target_compile_definitions(zbuf_viewer PUBLIC ZBUF_HAVE_REFERENCE)
 endif()
+target_link_libraries(zbuf_viewer PUBLIC Qt6::Widgets Qt6::Concurrent zbuf::session zbuf::renderer zbuf::imageio)
 zbuf_set_target_options(zbuf_viewer)
 
 add_executable(zbuf-view main.cpp)
