@@ -56,6 +56,23 @@ double lattice(std::mt19937& rng, double lo, double hi) {  // a multiple of 1/25
   return lo + double(std::uniform_int_distribution<int>(0, steps - 1)(rng)) / 256;
 }
 
+// Random draws go one per statement: the order of a call's arguments is unspecified (gcc
+// takes them right to left, clang left to right), so draws inside one call made different
+// scenes per compiler. The order below is gcc's, which made the golden images and every
+// number in docs/: the last coordinate first.
+glm::dvec2 latticePair(std::mt19937& rng, double xlo, double xhi, double ylo, double yhi) {
+  const double y = lattice(rng, ylo, yhi);
+  const double x = lattice(rng, xlo, xhi);
+  return {x, y};
+}
+
+glm::vec3 latticePoint(std::mt19937& rng, double xlo, double xhi, double ylo, double yhi, double zlo, double zhi) {
+  const double z = lattice(rng, zlo, zhi);
+  const double y = lattice(rng, ylo, yhi);
+  const double x = lattice(rng, xlo, xhi);
+  return {float(x), float(y), float(z)};
+}
+
 const glm::dvec2 kEight[8] = {{1, 0}, {1, 1}, {0, 1}, {-1, 1}, {-1, 0}, {-1, -1}, {0, -1}, {1, -1}};
 
 ConformanceCase tinyEdgePairs() {
@@ -67,7 +84,7 @@ ConformanceCase tinyEdgePairs() {
       const glm::dvec2 centre(i + 0.5, j + 0.5);
       // The eight compass directions, then arbitrary ones on the 1/256 lattice.
       glm::dvec2 d = k % 2 == 0 ? kEight[(k / 2) % 8] * 0.75
-                                : glm::dvec2(lattice(rng, -1, 1), lattice(rng, -1, 1));
+                                : latticePair(rng, -1, 1, -1, 1);
       if (d == glm::dvec2(0)) d = {0.5, 0};
       const glm::dvec2 left(-d.y, d.x);
       w.add(centre - d, centre + d, centre + 0.4 * left);
@@ -137,7 +154,7 @@ ConformanceCase slivers() {
   WindowCase w{400, 300, {}};
   std::mt19937 rng(14);
   for (int k = 0; k < 300; ++k) {
-    const glm::dvec2 a(lattice(rng, 2, 398), lattice(rng, 2, 298)), b(lattice(rng, 2, 398), lattice(rng, 2, 298));
+    const glm::dvec2 a = latticePair(rng, 2, 398, 2, 298), b = latticePair(rng, 2, 398, 2, 298);
     const glm::dvec2 dir = b - a;
     const double len = std::sqrt(dir.x * dir.x + dir.y * dir.y);
     if (len < 1) continue;
@@ -160,7 +177,7 @@ ConformanceCase zeroArea3d() {
   WindowCase w{128, 128, {}};
   std::mt19937 rng(21);
   for (int k = 0; k < 400; ++k) {
-    const glm::dvec2 a(lattice(rng, 2, 126), lattice(rng, 2, 126)), b(lattice(rng, 2, 126), lattice(rng, 2, 126));
+    const glm::dvec2 a = latticePair(rng, 2, 126, 2, 126), b = latticePair(rng, 2, 126, 2, 126);
     switch (k % 4) {
       case 0: w.add(a, a, a); break;                          // a point
       case 1: w.add(a, b, b); break;                          // a repeated vertex
@@ -178,8 +195,8 @@ ConformanceCase edgeOn() {
   std::mt19937 rng(22);
   const glm::vec3 eye(0, 0, 5);
   for (int k = 0; k < 300; ++k) {
-    const glm::vec3 a(float(lattice(rng, -1, 1)), float(lattice(rng, -1, 1)), float(lattice(rng, -1, 1)));
-    const glm::vec3 b(float(lattice(rng, -1, 1)), float(lattice(rng, -1, 1)), float(lattice(rng, -1, 1)));
+    const glm::vec3 a = latticePoint(rng, -1, 1, -1, 1, -1, 1);
+    const glm::vec3 b = latticePoint(rng, -1, 1, -1, 1, -1, 1);
     const float t = 0.25f + 0.5f * float(rng() % 100) / 100;
     glm::vec3 c = a + t * (eye - a);  // on the line from a to the eye: the plane holds the eye
     if (k % 3 == 0) c += glm::vec3(1e-3f, 0, 0);  // nearly edge-on
@@ -194,7 +211,7 @@ ConformanceCase subpixel() {
   WindowCase w{100, 100, {}};
   std::mt19937 rng(23);
   for (int k = 0; k < 600; ++k) {
-    const glm::dvec2 a(lattice(rng, 2, 98), lattice(rng, 2, 98));
+    const glm::dvec2 a = latticePair(rng, 2, 98, 2, 98);
     const double s = k % 2 ? 1.0 / 1024 : 0.3 + double(rng() % 60) / 100;  // below a sub-pixel, or under a pixel
     w.add(a, a + glm::dvec2(s, 0), a + glm::dvec2(0, s));
   }
@@ -266,8 +283,8 @@ ConformanceCase interpenetrating() {
   WindowCase w{300, 300, {}};
   std::mt19937 rng(31);
   for (int k = 0; k < 200; ++k) {
-    const glm::dvec2 c(lattice(rng, 30, 270), lattice(rng, 30, 270));
-    auto corner = [&] { return c + glm::dvec2(lattice(rng, -30, 30), lattice(rng, -30, 30)); };
+    const glm::dvec2 c = latticePair(rng, 30, 270, 30, 270);
+    auto corner = [&] { return c + latticePair(rng, -30, 30, -30, 30); };
     const double z0 = double(rng() % 1000) / 1000;
     w.add(corner(), corner(), corner(), z0, 1 - z0, 0.5);
   }
@@ -278,8 +295,8 @@ ConformanceCase coplanarTies() {
   WindowCase w{200, 200, {}};
   std::mt19937 rng(32);
   for (int k = 0; k < 60; ++k) {
-    const glm::dvec2 a(lattice(rng, 5, 195), lattice(rng, 5, 195));
-    const glm::dvec2 b = a + glm::dvec2(lattice(rng, 5, 40), lattice(rng, -5, 5)), c = a + glm::dvec2(lattice(rng, -5, 5), lattice(rng, 5, 40));
+    const glm::dvec2 a = latticePair(rng, 5, 195, 5, 195);
+    const glm::dvec2 b = a + latticePair(rng, 5, 40, -5, 5), c = a + latticePair(rng, -5, 5, 5, 40);
     const double z = double(rng() % 1000) / 1000;
     w.add(a, b, c, z, z + 0.01, z);
     w.add(a, b, c, z, z + 0.01, z);  // the same triangle again: the first drawn wins
@@ -292,7 +309,7 @@ ConformanceCase nearFar() {
   WindowCase w{320, 200, {}};
   std::mt19937 rng(33);
   for (int k = 0; k < 300; ++k) {
-    const glm::dvec2 a(lattice(rng, 2, 300), lattice(rng, 2, 180));
+    const glm::dvec2 a = latticePair(rng, 2, 300, 2, 180);
     const double s = lattice(rng, 4, 20);
     const double z = k % 2 ? 1e-6 * double(rng() % 100) + 1e-7 : 1 - 1e-6 * double(rng() % 100) - 1e-7;
     w.add(a, a + glm::dvec2(s, 0), a + glm::dvec2(0, s), z, z, z);
@@ -306,7 +323,7 @@ ConformanceCase tinyD2() {
   TriangleSoup soup;
   std::mt19937 rng(34);
   for (int k = 0; k < 500; ++k) {
-    const glm::vec3 c(float(lattice(rng, -1.2, 1.2)), float(lattice(rng, -0.9, 0.9)), float(lattice(rng, -0.004, 0.004)));
+    const glm::vec3 c = latticePoint(rng, -1.2, 1.2, -0.9, 0.9, -0.004, 0.004);
     soup.add(c, c + glm::vec3(0.2f, 0.02f, 0.001f), c + glm::vec3(0.05f, 0.2f, -0.001f), 0);
   }
   return fromView(std::move(soup), v);
@@ -448,7 +465,17 @@ ConformanceCase clipSinglePlanes() {
     for (int plane = 0; plane < 6; ++plane)
       for (int k = 0; k < 12; ++k) {
         const double in = 0.6 * (u(rng) - 0.5);
-        auto inside = [&] { return inFrustum(f, in + 0.3 * (u(rng) - 0.5), 0.6 * (u(rng) - 0.5), 0.3 + 0.4 * u(rng)); };
+        auto inside = [&] {
+          const double depth = 0.3 + 0.4 * u(rng);
+          const double ny = 0.6 * (u(rng) - 0.5);
+          const double nx = in + 0.3 * (u(rng) - 0.5);
+          return inFrustum(f, nx, ny, depth);
+        };
+        auto two = [&](double scale) {  // (second, first): the draws in gcc's order
+          const double second = scale * (u(rng) - 0.5);
+          const double first = scale * (u(rng) - 0.5);
+          return std::pair{first, second};
+        };
         const double out = 1 + 0.5 * u(rng);
         glm::dvec3 beyond;
         switch (plane) {
@@ -456,11 +483,22 @@ ConformanceCase clipSinglePlanes() {
           case 1: beyond = inFrustum(f, out, 0.5 * (u(rng) - 0.5), 0.5); break;
           case 2: beyond = inFrustum(f, 0.5 * (u(rng) - 0.5), -out, 0.5); break;
           case 3: beyond = inFrustum(f, 0.5 * (u(rng) - 0.5), out, 0.5); break;
-          case 4: beyond = inFrustum(f, 0.4 * (u(rng) - 0.5), 0.4 * (u(rng) - 0.5), -0.5 * u(rng) - 0.01); break;
-          default: beyond = inFrustum(f, 0.4 * (u(rng) - 0.5), 0.4 * (u(rng) - 0.5), 1.01 + 0.5 * u(rng)); break;
+          case 4: {
+            const double depth = -0.5 * u(rng) - 0.01;
+            const auto [nx, ny] = two(0.4);
+            beyond = inFrustum(f, nx, ny, depth);
+            break;
+          }
+          default: {
+            const double depth = 1.01 + 0.5 * u(rng);
+            const auto [nx, ny] = two(0.4);
+            beyond = inFrustum(f, nx, ny, depth);
+            break;
+          }
         }
-        if (k % 2) add(beyond, inside(), inside());
-        else add(beyond, beyond + glm::dvec3(0.3 * (u(rng) - 0.5), 0.3, 0), inside());
+        const glm::dvec3 third = inside();
+        const glm::dvec3 second = k % 2 ? inside() : beyond + glm::dvec3(0.3 * (u(rng) - 0.5), 0.3, 0);
+        add(beyond, second, third);
       }
   });
 }
@@ -472,9 +510,14 @@ ConformanceCase clipPlanePairs() {
     for (int k = 0; k < 80; ++k) {
       const double sx = k % 2 ? 1 : -1, sy = (k / 2) % 2 ? 1 : -1;
       const double depth = (k / 4) % 3 == 0 ? -0.3 * u(rng) : (k / 4) % 3 == 1 ? 1.2 + 0.3 * u(rng) : 0.5;
-      const glm::dvec3 corner = inFrustum(f, sx * (1.1 + 0.4 * u(rng)), sy * (1.1 + 0.4 * u(rng)), depth);
-      add(corner, inFrustum(f, 0.8 * sx * u(rng), -0.3 * sy, 0.2 + 0.6 * u(rng)),
-          inFrustum(f, -0.3 * sx, 0.8 * sy * u(rng), 0.2 + 0.6 * u(rng)));
+      const double cy = sy * (1.1 + 0.4 * u(rng));
+      const double cx = sx * (1.1 + 0.4 * u(rng));
+      const glm::dvec3 corner = inFrustum(f, cx, cy, depth);
+      const double z3 = 0.2 + 0.6 * u(rng);
+      const double y3 = 0.8 * sy * u(rng);
+      const double z2 = 0.2 + 0.6 * u(rng);
+      const double x2 = 0.8 * sx * u(rng);
+      add(corner, inFrustum(f, x2, -0.3 * sy, z2), inFrustum(f, -0.3 * sx, y3, z3));
     }
   });
 }
@@ -485,9 +528,19 @@ ConformanceCase clipThroughTheEye() {
   return eyeSpaceCase(320, 240, 73, [](std::mt19937& rng, const Frustum& f, auto& add) {
     std::uniform_real_distribution<double> u(-1, 1);
     for (int k = 0; k < 60; ++k) {
-      const glm::dvec3 behind(3 * u(rng), 3 * u(rng), k % 3 == 0 ? 0.0 : 4 * std::abs(u(rng)) + 0.1);
-      add(behind, inFrustum(f, 0.7 * u(rng), 0.7 * u(rng), 0.3 + 0.2 * u(rng)),
-          inFrustum(f, 0.7 * u(rng), 0.7 * u(rng), 0.5 + 0.2 * u(rng)));
+      const double bz = k % 3 == 0 ? 0.0 : 4 * std::abs(u(rng)) + 0.1;
+      const double by = 3 * u(rng);
+      const double bx = 3 * u(rng);
+      const glm::dvec3 behind(bx, by, bz);
+      auto point = [&](double depth, double spread) {  // depth, then y, then x, as gcc drew them
+        const double z = depth + spread * u(rng);
+        const double y = 0.7 * u(rng);
+        const double x = 0.7 * u(rng);
+        return inFrustum(f, x, y, z);
+      };
+      const glm::dvec3 third = point(0.5, 0.2);
+      const glm::dvec3 second = point(0.3, 0.2);
+      add(behind, second, third);
     }
     // Spanning the observer: from far behind to far in front, wide.
     add({-20, -1, 30}, {20, -1, 30}, {0, 1, -11});
@@ -503,8 +556,14 @@ ConformanceCase clipHugeTriangles() {
     std::uniform_real_distribution<double> u(-1, 1);
     for (int k = 0; k < 30; ++k) {
       const double size = k < 10 ? 1e2 : k < 20 ? 1e4 : 1e6;
-      const glm::dvec3 centre = inFrustum(f, 0.6 * u(rng), 0.6 * u(rng), 0.5 + 0.3 * u(rng));
-      const glm::dvec3 normal = glm::normalize(glm::dvec3(u(rng), u(rng), 1.5 + 0.5 * u(rng)));
+      const double cz = 0.5 + 0.3 * u(rng);
+      const double cy = 0.6 * u(rng);
+      const double cx = 0.6 * u(rng);
+      const glm::dvec3 centre = inFrustum(f, cx, cy, cz);
+      const double nz = 1.5 + 0.5 * u(rng);
+      const double ny = u(rng);
+      const double nx = u(rng);
+      const glm::dvec3 normal = glm::normalize(glm::dvec3(nx, ny, nz));
       const glm::dvec3 t1 = glm::normalize(glm::cross(normal, glm::dvec3(0, 1, 0)));
       const glm::dvec3 t2 = glm::cross(normal, t1);
       const double a = 3.14159 * u(rng);
@@ -520,8 +579,14 @@ ConformanceCase clipNearSlivers() {
     std::uniform_real_distribution<double> u(-1, 1);
     for (int k = 0; k < 60; ++k) {
       const double d = 1e-3 * u(rng);
-      const glm::dvec3 a = inFrustum(f, 0.9 * u(rng), 0.9 * u(rng), d), b = inFrustum(f, 0.9 * u(rng), 0.9 * u(rng), -d);
-      add(a, b, inFrustum(f, 0.9 * u(rng), 0.9 * u(rng), 0.02 * std::abs(u(rng))));
+      auto point = [&](double depth) {  // y, then x, as gcc drew them
+        const double y = 0.9 * u(rng);
+        const double x = 0.9 * u(rng);
+        return inFrustum(f, x, y, depth);
+      };
+      const glm::dvec3 a = point(d), b = point(-d);
+      const double depth = 0.02 * std::abs(u(rng));
+      add(a, b, point(depth));
     }
   });
 }
