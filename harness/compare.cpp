@@ -203,6 +203,7 @@ Comparison compare(const RenderResult& a, const RenderResult& b, const Tolerance
   const std::size_t n = std::size_t(a.width) * a.height;
   c.pixels = n;
   c.mask.assign(n * 3, 0);
+  c.classes.assign(n, PixelClass::Match);
   std::optional<GeometryIndex> index;
   if (geometry && geometry->soup) index.emplace(*geometry);
   c.classified = index.has_value();
@@ -268,6 +269,7 @@ Comparison compare(const RenderResult& a, const RenderResult& b, const Tolerance
       case PixelClass::Wrong: ++c.wrong; break;
       case PixelClass::Depth: ++c.depth; break;
     }
+    c.classes[i] = r.kind;
     const std::uint32_t m = maskColor(r.kind, covered);
     c.mask[3 * i] = std::uint8_t(m >> 16), c.mask[3 * i + 1] = std::uint8_t(m >> 8), c.mask[3 * i + 2] = std::uint8_t(m);
     if (r.kind != PixelClass::Match && reports.size() < 4096) reports.push_back(r);

@@ -64,6 +64,7 @@ struct Comparison {
   bool classified = false;           // geometry was given
   std::vector<PixelReport> worst;    // the real errors first, then the others, at most 20
   std::vector<std::uint8_t> mask;    // RGB8, raster order: a colour per class (see maskColor)
+  std::vector<PixelClass> classes;   // the class of every pixel, raster order
   bool passed = false;
   std::string verdict;               // one line: why it passed or failed
 

@@ -347,7 +347,8 @@ ConformResult runConformance(const ConformOptions& options) {
                                entry.byFormat[k].rgb, ref.rgb, out.comparison.mask, p.x, p.y, outlines);
           }
         }
-        out.comparison.mask.clear();
+        out.comparison.mask.clear();  // on disk now; a run keeps hundreds of comparisons
+        out.comparison.classes.clear();
         result.outcomes.push_back(std::move(out));
       }
       ++done;

@@ -33,10 +33,7 @@
 #include "renderer/io/image_io.h"
 #include "renderer/scene/composer.h"
 #include "renderer/view/sample_offsets.h"
-
-#ifdef ZBUF_HAVE_REFERENCE
 #include "harness/compare.h"
-#endif
 
 namespace zbuf::viewer {
 namespace {
@@ -54,9 +51,8 @@ struct LoadStatus {
   std::string stage;
 };
 
-const char* explainClass(std::uint8_t c) {
-#ifdef ZBUF_HAVE_REFERENCE
-  switch (PixelClass(c)) {
+const char* explainClass(PixelClass c) {
+  switch (c) {
     case PixelClass::Match: return "the same in both";
     case PixelClass::Edge: return "edge: the centre is within 2/256 pixel of an edge, so either answer is right";
     case PixelClass::Tie: return "depth tie: both triangles cover the centre at depths within the tolerance";
@@ -65,8 +61,6 @@ const char* explainClass(std::uint8_t c) {
     case PixelClass::Wrong: return "wrong: the two drew different triangles (a real error)";
     case PixelClass::Depth: return "depth: the same triangle at depths beyond the tolerance (a real error)";
   }
-#endif
-  (void)c;
   return "";
 }
 
@@ -706,8 +700,8 @@ void MainWindow::onFrame(std::shared_ptr<const Frame> frame) {
   glBox_->setVisible(frame->comparison.has_value());
   maskBox_->setVisible(frame->comparison.has_value());
   if (frame->comparison) {
-    canvas("gl")->setImage(toQImage(w, h, frame->comparison->rgb));
-    canvas("mask")->setImage(toQImage(w, h, frame->comparison->mask));
+    canvas("gl")->setImage(toQImage(w, h, frame->comparison->theirs.rgb));
+    canvas("mask")->setImage(toQImage(w, h, frame->comparison->comparison.mask));
   }
   for (const auto& [name, c] : canvases_)
     if (c->isVisible()) c->repaint();
@@ -746,19 +740,20 @@ void MainWindow::onFrame(std::shared_ptr<const Frame> frame) {
                                 ? QString(" (%1 clipped into %2 pieces)").arg(c.clipped).arg(c.pieces)
                                 : QString()));
   if (frame->comparison) {
-    const ComparisonFrame& cf = *frame->comparison;
+    const RenderResult& theirs = frame->comparison->theirs;
+    const Comparison& cf = frame->comparison->comparison;
     compareCounts_->setText(QString("OpenGL: %1\n%2 of %3 pixels match; %4 edge, %5 tie, %6 real (missing %7, "
                                     "extra %8, wrong %9, depth %10); %11: %12")
-                                .arg(q(cf.renderer))
+                                .arg(q(theirs.renderer))
                                 .arg(cf.matching)
                                 .arg(cf.pixels)
                                 .arg(cf.edge)
                                 .arg(cf.tie)
-                                .arg(cf.real)
+                                .arg(cf.realErrors())
                                 .arg(cf.missing)
                                 .arg(cf.extra)
                                 .arg(cf.wrong)
-                                .arg(cf.depthErrors)
+                                .arg(cf.depth)
                                 .arg(cf.passed ? "PASS" : "FAIL")
                                 .arg(q(cf.verdict)));
   } else {
@@ -802,16 +797,17 @@ void MainWindow::showPixel(int x, int y) {
            .arg(double(z), 0, 'g', 9)
            .arg(z >= 1 ? ", never written" : "");
   if (f.comparison) {
-    const ComparisonFrame& cf = *f.comparison;
-    const std::uint32_t glColour = rgbAt(cf.rgb);
+    const RenderResult& theirs = f.comparison->theirs;
+    const std::vector<PixelClass>& classes = f.comparison->comparison.classes;
+    const std::uint32_t glColour = rgbAt(theirs.rgb);
     s += QString("\nOpenGL: colour #%1").arg(glColour, 6, 16, QChar('0'));
     if (f.request.samples == 1 && f.request.colorMode != ColorMode::Material) {
       const auto t = triangleOfColor(f.request.colorMode, glColour);
       s += t ? QString(", triangle %1").arg(*t) : QString(", background");
     }
-    const float gz = cf.depth[k];
+    const float gz = theirs.depth[k];
     s += QString(", depth z24 %1, f32 %2.").arg(std::uint32_t(std::lround(double(gz) * kZ24Max))).arg(double(gz), 0, 'g', 9);
-    if (k < cf.classes.size()) s += "\nComparison: " + QString(explainClass(cf.classes[k])) + ".";
+    if (k < classes.size()) s += "\nComparison: " + QString(explainClass(classes[k])) + ".";
   }
   pixelInfo_->setText(s);
 }

@@ -10,6 +10,7 @@
 
 #ifdef ZBUF_HAVE_REFERENCE
 #include "harness/conformance_run.h"
+#include "reference/osmesa_reference.h"
 #endif
 
 namespace zbuf::viewer {
@@ -154,31 +155,11 @@ void RenderWorker::render(RenderTask task) {
       std::vector<RenderJob> passes = req.passes;
       for (RenderJob& p : passes) p.depthFormat = DepthFormat::Z24;  // OSMesa's depth buffer is 24-bit
       ReferenceBackend& gl = osmesaBackend(driver);
-      const RenderResult theirs = gl.render(req.soup(), req.colors(), passes);
-      const CompareGeometry geometry{&req.scene->soup, req.colorMode, req.job};
-      const Comparison c = compare(frame->result, theirs, barFor(driver, req.depthFormat).tolerances,
-                                   req.samples == 1 ? &geometry : nullptr);
       ComparisonFrame cf;
-      cf.renderer = theirs.renderer;
-      cf.rgb = theirs.rgb;
-      cf.depth = theirs.depth;
-      cf.mask = c.mask;
-      cf.edge = c.edge, cf.tie = c.tie, cf.real = c.realErrors();
-      cf.missing = c.missing, cf.extra = c.extra, cf.wrong = c.wrong, cf.depthErrors = c.depth;
-      cf.matching = c.matching, cf.pixels = c.pixels, cf.failingPixels = c.failingPixels;
-      cf.maxDepthError = c.maxDepthError;
-      cf.passed = c.passed;
-      cf.verdict = c.verdict;
-      cf.fragmentsWritten = theirs.counts.fragmentsWritten;
-      // Each pixel's class, read back from the mask's colours (one colour per class).
-      cf.classes.assign(std::size_t(c.width) * std::size_t(c.height), std::uint8_t(PixelClass::Match));
-      for (std::size_t k = 0; k < cf.classes.size() && 3 * k + 2 < c.mask.size(); ++k) {
-        const std::uint32_t m = std::uint32_t(c.mask[3 * k]) << 16 | std::uint32_t(c.mask[3 * k + 1]) << 8 |
-                                c.mask[3 * k + 2];
-        for (PixelClass pc : {PixelClass::Edge, PixelClass::Tie, PixelClass::Missing, PixelClass::Extra,
-                              PixelClass::Wrong, PixelClass::Depth})
-          if (m == maskColor(pc, true)) cf.classes[k] = std::uint8_t(pc);
-      }
+      cf.theirs = gl.render(req.soup(), req.colors(), passes);
+      const CompareGeometry geometry{&req.scene->soup, req.colorMode, req.job};
+      cf.comparison = compare(frame->result, cf.theirs, barFor(driver, req.depthFormat).tolerances,
+                              req.samples == 1 ? &geometry : nullptr);
       frame->comparison = std::move(cf);
 #else
       frame->error = "this zbuf-view was built without OSMesa: no OpenGL to compare with";

@@ -24,10 +24,7 @@
 #include "renderer/render/software_renderer.h"
 #include "renderer/session/viewing_state.h"
 
-#ifdef ZBUF_HAVE_REFERENCE
 #include "harness/compare.h"
-#include "reference/osmesa_reference.h"
-#endif
 
 namespace zbuf::viewer {
 
@@ -41,17 +38,8 @@ struct RenderTask {
 
 // What OpenGL drew and how it differs; present when the task asked for it and it ran.
 struct ComparisonFrame {
-  std::string renderer;                // GL renderer and version
-  std::vector<std::uint8_t> rgb;       // RGB8, top row first
-  std::vector<float> depth;            // window z, top row first
-  std::vector<std::uint8_t> mask;      // the classes as colours (harness/compare.h maskColor)
-  std::vector<std::uint8_t> classes;   // PixelClass per pixel, raster order
-  std::uint64_t edge = 0, tie = 0, real = 0, missing = 0, extra = 0, wrong = 0, depthErrors = 0;
-  std::uint64_t matching = 0, pixels = 0, failingPixels = 0;
-  double maxDepthError = 0;
-  bool passed = false;
-  std::string verdict;
-  std::uint64_t fragmentsWritten = 0;
+  RenderResult theirs;    // OpenGL's picture, depth and counts, and its renderer string
+  Comparison comparison;  // the harness's, under the conformance bar (mask and classes too)
 };
 
 struct Frame {

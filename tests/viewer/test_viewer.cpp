@@ -527,8 +527,8 @@ class TestViewer : public QObject {
     const zbuf::viewer::Frame& f = *w.frame();
     QVERIFY2(f.comparison, f.error.c_str());
     QVERIFY(w.canvas("gl")->isVisible() && w.canvas("mask")->isVisible());
-    const zbuf::viewer::ComparisonFrame& cf = *f.comparison;
-    QVERIFY(QString::fromStdString(cf.renderer).contains("llvmpipe"));
+    const zbuf::Comparison& cf = f.comparison->comparison;
+    QVERIFY(QString::fromStdString(f.comparison->theirs.renderer).contains("llvmpipe"));
 
     // The OpenGL canvas is what `zbuf reference` draws for the same command line.
     QTemporaryDir dir;
@@ -550,7 +550,7 @@ class TestViewer : public QObject {
                                              zbuf::barFor(zbuf::ReferenceDriver::Llvmpipe, r.depthFormat).tolerances, &geometry);
     QVERIFY2(sameImage(w.canvas("mask")->image(), c.width, c.height, c.mask, why), qPrintable(why));
     QCOMPARE(cf.edge, c.edge);
-    QCOMPARE(cf.real, c.realErrors());
+    QCOMPARE(cf.realErrors(), c.realErrors());
     QCOMPARE(cf.matching, c.matching);
     QVERIFY(w.findChild<QLabel*>("compareCounts")->text().contains(QString("%1 of %2 pixels match").arg(c.matching).arg(c.pixels)));
     QVERIFY(w.saveImage(ours));
