@@ -1,7 +1,6 @@
 // Stage: session. See viewing_state.h.
 #include "renderer/session/viewing_state.h"
 
-#include <charconv>
 #include <cmath>
 #include <numbers>
 
@@ -50,7 +49,6 @@ ViewingState::ViewingState() : scene_(std::make_shared<LoadedScene>()) {}
 
 void ViewingState::setScene(std::shared_ptr<const LoadedScene> scene) {
   scene_ = std::move(scene);
-  camera_ = fileCamera_ ? fileCamera_ : scene_->scene.camera;
   colors_.reset();
   resetView();
 }
@@ -58,14 +56,12 @@ void ViewingState::setScene(std::shared_ptr<const LoadedScene> scene) {
 void ViewingState::setCameraFile(const std::string& path, const Camera& camera) {
   fileCamera_ = camera;
   cameraFile_ = path;
-  camera_ = camera;
   resetView();
 }
 
 void ViewingState::clearCameraFile() {
   fileCamera_.reset();
   cameraFile_.clear();
-  camera_ = scene_->scene.camera;
   resetView();
 }
 
@@ -74,7 +70,8 @@ void ViewingState::resetView() {
   base.width = view_.width;
   base.height = view_.height;
   base.projection = view_.projection;
-  view_ = camera_ ? viewForCamera(*camera_, scene_->soup.bounds, base) : base;
+  const std::optional<Camera> cam = camera();
+  view_ = cam ? viewForCamera(*cam, scene_->soup.bounds, base) : base;
 }
 
 void ViewingState::setView(const ViewParams& view) {
@@ -116,20 +113,14 @@ RenderRequest ViewingState::request() {
   r.depthFormat = depthFormat_;
   r.frustumMode = frustumMode_;
   r.view = view_;
-  r.camera = camera_;
-  r.matrices = makeViewMatrices(view_, camera_);  // validates
+  r.camera = camera();
+  r.matrices = makeViewMatrices(view_, r.camera);  // validates
   r.job = RenderJob{view_.width, view_.height, r.matrices.eyeFromWorld, r.matrices.clipFromEye, depthFormat_,
                     frustumMode_};
   r.samples = samples_;
-  r.passes = samplePasses(view_, camera_, samples_, depthFormat_, frustumMode_);
+  r.passes = samplePasses(view_, r.camera, samples_, depthFormat_, frustumMode_);
   r.serial = ++serial_;
   return r;
-}
-
-std::string roundTripDecimal(double value) {
-  char buf[64];
-  const auto [end, ec] = std::to_chars(buf, buf + sizeof buf, value);
-  return ec == std::errc() ? std::string(buf, end) : std::string("nan");
 }
 
 std::vector<std::string> ViewingState::renderArguments() const {
@@ -159,7 +150,7 @@ std::vector<std::string> ViewingState::renderArguments() const {
 }
 
 Camera ViewingState::currentCamera() const {
-  const ViewMatrices m = makeViewMatrices(view_, camera_);
+  const ViewMatrices m = makeViewMatrices(view_, camera());
   // The eye frame in world space: V is rigid, so its inverse carries the eye's origin and
   // axes back into the world.
   const glm::dmat4 worldFromEye = glm::inverse(m.eyeFromWorld);

@@ -27,6 +27,7 @@
 #include "renderer/scene/triangle_origin.h"
 #include "renderer/scene/triangle_soup.h"
 #include "renderer/scene/triangulate.h"
+#include "renderer/math/decimal.h"
 #include "renderer/view/view.h"
 
 namespace zbuf {
@@ -104,7 +105,8 @@ class ViewingState {
 
   const std::shared_ptr<const LoadedScene>& scene() const { return scene_; }
   const ViewParams& view() const { return view_; }
-  const std::optional<Camera>& camera() const { return camera_; }  // the camera in force
+  // The camera in force: the camera file's, else the scene's own, else none.
+  std::optional<Camera> camera() const { return fileCamera_ ? fileCamera_ : scene_->scene.camera; }
   const std::string& cameraFile() const { return cameraFile_; }
   int samples() const { return samples_; }
   ColorMode colorMode() const { return colorMode_; }
@@ -126,7 +128,6 @@ class ViewingState {
   std::shared_ptr<const LoadedScene> scene_;
   std::optional<Camera> fileCamera_;
   std::string cameraFile_;
-  std::optional<Camera> camera_;
   ViewParams view_;
   int samples_ = 1;
   ColorMode colorMode_ = ColorMode::Random;
@@ -140,7 +141,5 @@ class ViewingState {
 // A command line as one string, each argument quoted for a POSIX shell where it needs it.
 std::string shellCommand(const std::vector<std::string>& arguments);
 
-// Shortest decimal that reads back as the same double.
-std::string roundTripDecimal(double value);
 
 }  // namespace zbuf

@@ -4,6 +4,7 @@
 #include <charconv>
 #include <cmath>
 
+#include "renderer/math/decimal.h"
 #include "renderer/math/transform.h"
 
 namespace zbuf {
@@ -18,12 +19,6 @@ bool parseNumber(std::string_view s, double& v) {
 bool parsePair(std::string_view s, double& a, double& b) {
   const auto comma = s.find(',');
   return comma != std::string_view::npos && parseNumber(s.substr(0, comma), a) && parseNumber(s.substr(comma + 1), b);
-}
-
-std::string decimal(double v) {
-  char buf[64];
-  const auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, end);
 }
 
 }  // namespace
@@ -88,13 +83,13 @@ std::string axonometricArgument(const ProjectionParams& p) {
   if (p.alpha == kIsometricAlpha && p.beta == kIsometricBeta) return "isometric";
   // Dimetric and trimetric differ only in name (two or three equal foreshortenings); the
   // angles are what count.
-  return "trimetric:" + decimal(p.alpha) + "," + decimal(p.beta);
+  return "trimetric:" + roundTripDecimal(p.alpha) + "," + roundTripDecimal(p.beta);
 }
 
 std::string obliqueArgument(const ProjectionParams& p) {
   if (p.phi == 45 && p.length == 1) return "cavalier";
   if (p.phi == 45 && p.length == 0.5) return "cabinet";
-  return decimal(p.length) + "," + decimal(p.phi);
+  return roundTripDecimal(p.length) + "," + roundTripDecimal(p.phi);
 }
 
 glm::dmat4 projectionOrientation(const ProjectionParams& p) {
