@@ -132,10 +132,14 @@ void RenderWorker::render(RenderTask task) {
     if (req.samples == 1 && req.colorMode != ColorMode::Material) {
       frame->triangleIds = idsFromColors(frame->result, req.colorMode);
     } else {
-      const std::vector<std::uint32_t> idColors = triangleColors(req.soup(), ColorMode::Id);
-      RenderJob idJob = req.job;
-      idJob.depthFormat = req.depthFormat;
-      frame->triangleIds = idsFromColors(renderSoftware(req.soup(), idColors, idJob), ColorMode::Id);
+      // The unshifted pass in id colours, with the same renderer (its result is copied
+      // out already); the id table is made once per scene.
+      if (idScene_ != req.scene) {
+        idColors_ = triangleColors(req.soup(), ColorMode::Id);
+        idScene_ = req.scene;
+      }
+      renderer->redraw(req.soup(), idColors_, req.job);
+      frame->triangleIds = idsFromColors(renderer->result(), ColorMode::Id);
     }
     if (superseded()) return;
 

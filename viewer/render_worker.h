@@ -85,6 +85,8 @@ class RenderWorker : public QObject {
   // Used on the render thread only; remade when the thread count changes.
   std::unique_ptr<SoftwareRenderer> renderer_;
   int rendererThreads_ = -1;
+  std::shared_ptr<const LoadedScene> idScene_;  // the scene idColors_ belongs to
+  std::vector<std::uint32_t> idColors_;
 };
 
 }  // namespace zbuf::viewer
