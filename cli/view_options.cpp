@@ -20,9 +20,17 @@ std::pair<int, int> parseDims(const std::string& s, const std::string& what) {
   return {w, h};
 }
 
+namespace {
+
+void checkBinaryLayout(const std::string& name) {
+  if (!BinaryLayout::parse(name))
+    throw UsageError("--binary-layout: expected be32, le32, be64 or le64, found '" + name + "'");
+}
+
+}  // namespace
+
 Scene loadAnyScene(const std::string& name, const std::string& legacyLayout) {
-  if (!BinaryLayout::parse(legacyLayout))
-    throw UsageError("--binary-layout: expected be32, le32, be64 or le64, found '" + legacyLayout + "'");
+  checkBinaryLayout(legacyLayout);
   SceneLoadSettings settings;
   settings.binaryLayout = legacyLayout;
   return loadScene(name, settings.loadOptions());
@@ -81,8 +89,7 @@ ViewingState makeViewingState(const ViewOptions& o) {
   const auto [w, h] = parseDims(o.size, "--size: expected WIDTHxHEIGHT such as 400x300");
   const auto [slices, stacks] = parseDims(o.sphereRes, "--sphere-res: expected SLICESxSTACKS such as 32x16");
   if (slices < 3 || stacks < 2) throw UsageError("--sphere-res: expected at least 3 slices and 2 stacks");
-  if (!BinaryLayout::parse(o.binaryLayout))
-    throw UsageError("--binary-layout: expected be32, le32, be64 or le64, found '" + o.binaryLayout + "'");
+  checkBinaryLayout(o.binaryLayout);
   if (o.samples < 1 || o.samples > kMaxSamples)
     throw UsageError("--samples: expected 1 to " + std::to_string(kMaxSamples) + ", found " + std::to_string(o.samples));
 

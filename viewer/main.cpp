@@ -75,10 +75,7 @@ int main(int argc, char** argv) {
   }
 
   zbuf::viewer::ViewerOptions options;
-  options.loadSettings.binaryLayout = a.view.binaryLayout;
-  const auto [slices, stacks] = zbuf::cli::parseDims(a.view.sphereRes, "--sphere-res");
-  options.loadSettings.sphereSlices = slices;
-  options.loadSettings.sphereStacks = stacks;
+  options.loadSettings = initial.scene()->settings;  // as the options were parsed and checked
   options.threads = a.threads;
   options.compare = a.compare;
   options.driver = a.driver;
