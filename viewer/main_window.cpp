@@ -518,8 +518,8 @@ void MainWindow::syncWidgets(bool recentre) {
   const ViewParams& v = state_.view();
   if (recentre) {
     const LoadedScene& scene = *state_.scene();
-    double reach = v.d1;
-    if (!scene.soup.bounds.empty()) reach = 2 * 0.5 * glm::length(scene.soup.bounds.hi - scene.soup.bounds.lo);
+    // Two radii of the bounding sphere: the box's diagonal.
+    double reach = scene.soup.bounds.empty() ? v.d1 : glm::length(scene.soup.bounds.hi - scene.soup.bounds.lo);
     if (!(reach > 0) || !std::isfinite(reach)) reach = v.d1;
     sliders_["d1"]->setMapping(SliderMapping::logarithmic(v.d1, 50));
     sliders_["d2"]->setMapping(SliderMapping::logarithmic(v.d2, 50));
