@@ -11,6 +11,7 @@
 #include "cli/render_command.h"
 #include "cli/scene_commands.h"
 #include "cli/view_options.h"
+#include "renderer/scene/printable.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"zbuf: a software Z-buffer renderer checked pixel by pixel against OpenGL"};
@@ -46,7 +47,8 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "zbuf: %s (see zbuf --help)\n", e.what());
     return 2;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "zbuf: %s\n", e.what());
+    // Messages quote file contents and names: printable() keeps control bytes off the terminal.
+    std::fprintf(stderr, "zbuf: %s\n", zbuf::printable(e.what()).c_str());
     return 2;
   }
   return exitCode;

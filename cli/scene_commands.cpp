@@ -9,6 +9,7 @@
 #include "cli/view_options.h"
 #include "renderer/scene/composer.h"
 #include "renderer/scene/load_scene.h"
+#include "renderer/scene/printable.h"
 #include "renderer/scene/triangulate.h"
 
 namespace zbuf::cli {
@@ -16,7 +17,27 @@ namespace {
 
 struct InfoOptions {
   std::string file, binaryLayout = "be32", sphereRes = "32x16";
+  LimitOptions limits;
 };
+
+std::string formatName(const LoadedSource& source) {
+  switch (source.kind) {
+    case SceneSourceKind::Generator: return "generated";
+    case SceneSourceKind::ForeignMesh: return "foreign mesh (Assimp)";
+    case SceneSourceKind::Composer: break;
+  }
+  const ComposerFile& f = source.file;
+  return "Composer " + std::to_string(f.versionMajor) + "." + std::to_string(f.versionMinor) +
+         (f.encoding == ComposerEncoding::Ascii ? " ascii" : " binary (" + f.layout.name() + ")");
+}
+
+TriangleSoup triangulateNamed(const Scene& scene, const TessellationOptions& tess, const std::string& name) {
+  try {
+    return triangulate(scene, tess);
+  } catch (const TriangleBudgetError& e) {
+    throw SceneError(name + ": " + e.what());
+  }
+}
 
 const char* polySetTypeName(PolySetType t) {
   switch (t) {
@@ -29,20 +50,12 @@ const char* polySetTypeName(PolySetType t) {
 
 int info(const InfoOptions& o) {
   const auto [slices, stacks] = parseDims(o.sphereRes, "--sphere-res: expected SLICESxSTACKS such as 32x16");
-  std::string format = "generated";
-  Scene scene;
-  if (std::filesystem::is_regular_file(o.file) && isComposerPath(o.file)) {
-    const ComposerFile f = readComposerFile(o.file, *BinaryLayout::parse(o.binaryLayout));
-    format = "Composer " + std::to_string(f.versionMajor) + "." + std::to_string(f.versionMinor) +
-             (f.encoding == ComposerEncoding::Ascii ? " ascii" : " binary (" + f.layout.name() + ")");
-    scene = f.scene;
-  } else {
-    if (std::filesystem::is_regular_file(o.file)) format = "foreign mesh (Assimp)";
-    scene = loadAnyScene(o.file, o.binaryLayout);
-  }
-  const TessellationOptions tess{slices, stacks};
-  const TriangleSoup soup = triangulate(scene, tess);
-  std::printf("%s: %s\n", o.file.c_str(), format.c_str());
+  if (slices < 3 || stacks < 2) throw UsageError("--sphere-res: expected at least 3 slices and 2 stacks");
+  const LoadedSource source = loadAnySource(o.file, o.binaryLayout, o.limits);
+  const Scene& scene = source.file.scene;
+  const TessellationOptions tess{slices, stacks, o.limits.maxTriangles};
+  const TriangleSoup soup = triangulateNamed(scene, tess, o.file);
+  std::printf("%s: %s\n", printable(o.file).c_str(), formatName(source).c_str());
   if (scene.camera) {
     const Camera& c = *scene.camera;
     std::printf("camera: position %g %g %g, viewDirection %g %g %g, focalDistance %g, orthoUp %g %g %g, verticalFOV %g rad\n",
@@ -60,7 +73,7 @@ int info(const InfoOptions& o) {
     Scene one;
     one.objects.push_back(obj);
     const TriangleSoup s = triangulate(one, tess);
-    const std::string name = obj.name ? "\"" + *obj.name + "\"" : "NULL";
+    const std::string name = obj.name ? "\"" + printable(*obj.name) + "\"" : "NULL";
     if (const Sphere* sp = std::get_if<Sphere>(&obj.shape)) {
       std::printf("  %zu: sphere %s, %zu material%s, radius %g, %llu triangles (%dx%d)\n", i, name.c_str(),
                   obj.materials.size(), obj.materials.size() == 1 ? "" : "s", sp->radius,
@@ -88,6 +101,7 @@ int info(const InfoOptions& o) {
 
 struct ConvertOptions {
   std::string in, out, to, layout = "le64", binaryLayout = "be32";
+  LimitOptions limits;
 };
 
 int convert(const ConvertOptions& o) {
@@ -96,15 +110,10 @@ int convert(const ConvertOptions& o) {
   if (!o.to.empty() && o.to != "ascii" && o.to != "binary")
     throw UsageError("--to: expected ascii or binary, found '" + o.to + "'");
   std::string to = o.to;
-  Scene scene;
-  if (std::filesystem::is_regular_file(o.in) && isComposerPath(o.in)) {
-    const ComposerFile f = readComposerFile(o.in, *BinaryLayout::parse(o.binaryLayout));
-    scene = f.scene;
-    if (to.empty()) to = f.encoding == ComposerEncoding::Ascii ? "binary" : "ascii";
-  } else {
-    scene = loadAnyScene(o.in, o.binaryLayout);
-    if (to.empty()) to = "ascii";
-  }
+  const LoadedSource source = loadAnySource(o.in, o.binaryLayout, o.limits);
+  const Scene& scene = source.file.scene;
+  if (to.empty())
+    to = source.kind == SceneSourceKind::Composer && source.file.encoding == ComposerEncoding::Ascii ? "binary" : "ascii";
   const std::string bytes = to == "ascii" ? writeComposerAscii(scene) : writeComposerBinary(scene, *layout);
   // Written beside the target and renamed over it, so a failure never leaves half a file
   // (nor destroys the input when OUT is IN).
@@ -138,6 +147,7 @@ void addInfoCommand(CLI::App& app, int& exitCode) {
   cmd->add_option("--binary-layout", o->binaryLayout, "Layout of binary Composer files older than 2.1")
       ->capture_default_str();
   cmd->add_option("--sphere-res", o->sphereRes, "Sphere tessellation SLICESxSTACKS")->capture_default_str();
+  o->limits.addTo(*cmd);
   cmd->callback([o, &exitCode] { exitCode = info(*o); });
 }
 
@@ -153,6 +163,7 @@ void addConvertCommand(CLI::App& app, int& exitCode) {
       ->capture_default_str();
   cmd->add_option("--binary-layout", o->binaryLayout, "Layout of binary input files older than 2.1")
       ->capture_default_str();
+  o->limits.addTo(*cmd);
   cmd->callback([o, &exitCode] { exitCode = convert(*o); });
 }
 

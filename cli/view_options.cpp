@@ -29,11 +29,27 @@ void checkBinaryLayout(const std::string& name) {
 
 }  // namespace
 
-Scene loadAnyScene(const std::string& name, const std::string& legacyLayout) {
+LoadedSource loadAnySource(const std::string& name, const std::string& legacyLayout, const LimitOptions& limits) {
   checkBinaryLayout(legacyLayout);
   SceneLoadSettings settings;
   settings.binaryLayout = legacyLayout;
-  return loadScene(name, settings.loadOptions());
+  limits.applyTo(settings);
+  return readSceneSource(name, settings.loadOptions());
+}
+
+void LimitOptions::addTo(CLI::App& app) {
+  app.add_option("--max-triangles", maxTriangles,
+                 "The most triangles a scene may become (generators, spheres, polygons), checked before they are made")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  app.add_option("--max-file-mb", maxFileMb, "The largest scene or camera file read, in MiB")
+      ->capture_default_str()
+      ->check(CLI::Range(std::uint64_t(1), std::uint64_t(1) << 24));
+}
+
+void LimitOptions::applyTo(SceneLoadSettings& settings) const {
+  settings.maxTriangles = maxTriangles;
+  settings.maxFileBytes = maxFileMb << 20;
 }
 
 void ViewOptions::addTo(CLI::App& app, bool sceneRequired) {
@@ -79,6 +95,7 @@ void ViewOptions::addTo(CLI::App& app, bool sceneRequired) {
   app.add_option("--binary-layout", binaryLayout,
                  "Byte order and long size of binary Composer files older than 2.1 (be32, le32, be64, le64)")
       ->capture_default_str();
+  limits.addTo(app);
 }
 
 ViewingState makeViewingState(const ViewOptions& o) {
@@ -114,6 +131,7 @@ ViewingState makeViewingState(const ViewOptions& o) {
   settings.binaryLayout = o.binaryLayout;
   settings.sphereSlices = slices;
   settings.sphereStacks = stacks;
+  o.limits.applyTo(settings);
   ViewingState state;
   state.setCanvasSize(w, h);
   state.setColorMode(*mode);

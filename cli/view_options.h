@@ -13,6 +13,15 @@
 
 namespace zbuf::cli {
 
+// --max-triangles and --max-file-mb: the budgets of scene/limits.h, for every command that
+// loads a scene.
+struct LimitOptions {
+  std::uint64_t maxTriangles = kDefaultMaxTriangles;
+  std::uint64_t maxFileMb = kDefaultMaxFileBytes >> 20;
+  void addTo(CLI::App& app);
+  void applyTo(SceneLoadSettings& settings) const;
+};
+
 struct ViewOptions {
   std::string scene;
   std::string camFile;
@@ -28,6 +37,7 @@ struct ViewOptions {
   std::string oblique = "cavalier";
   std::string face = "xy";
   std::string frustum = "discard";
+  LimitOptions limits;
 
   // sceneRequired: false for the viewer, which opens the bundled example without one.
   void addTo(CLI::App& app, bool sceneRequired = true);
@@ -36,8 +46,9 @@ struct ViewOptions {
 };
 
 // A scene or camera file (or generator) with the loaders the CLI has: Composer, Assimp for
-// foreign meshes; legacyLayout for binary files older than 2.1.
-Scene loadAnyScene(const std::string& name, const std::string& legacyLayout);
+// foreign meshes; legacyLayout for binary files older than 2.1 (checked: a UsageError names
+// --binary-layout).
+LoadedSource loadAnySource(const std::string& name, const std::string& legacyLayout, const LimitOptions& limits);
 
 // "AxB" as two positive whole numbers; `what` names the option in the message.
 std::pair<int, int> parseDims(const std::string& text, const std::string& what);

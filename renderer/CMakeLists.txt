@@ -14,6 +14,8 @@ add_library(zbuf_core STATIC
   scene/triangle_origin.cpp
   scene/generators.cpp
   scene/load_scene.cpp
+  scene/scene_file.cpp
+  scene/printable.cpp
   scene/composer.cpp
   scene/composer_ascii_reader.cpp
   scene/composer_binary_reader.cpp

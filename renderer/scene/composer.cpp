@@ -4,11 +4,12 @@
 
 #include <bit>
 #include <charconv>
-#include <fstream>
 #include <sstream>
 
 #include "renderer/scene/composer_detail.h"
 #include "renderer/scene/load_scene.h"
+#include "renderer/scene/printable.h"
+#include "renderer/scene/scene_file.h"
 
 namespace zbuf {
 
@@ -26,46 +27,52 @@ std::string BinaryLayout::name() const {
 
 bool isComposerData(std::string_view bytes) { return bytes.starts_with("Composer format"); }
 
-ComposerFile parseComposer(std::string_view bytes, const std::string& name, BinaryLayout legacyLayout) {
+ComposerHeader parseComposerHeader(std::string_view bytes, const std::string& name) {
   const std::size_t eol = bytes.find('\n');
   std::string_view header = bytes.substr(0, eol == std::string_view::npos ? bytes.size() : eol);
   if (header.ends_with('\r')) header.remove_suffix(1);
   const std::string expected = "expected the header 'Composer format 2.1 ascii' or 'Composer format 2.1 binary'";
-  if (!header.starts_with("Composer format "))
-    throw SceneError(name + ":1:1: " + expected + ", found '" + std::string(header.substr(0, 40)) + "'");
+  const std::string found = ", found '" + printable(header.substr(0, 40)) + "'";
+  if (!header.starts_with("Composer format ")) throw SceneError(name + ":1:1: " + expected + found);
   const std::string_view rest = header.substr(16);
   const std::size_t space = rest.find(' ');
   const std::string_view version = rest.substr(0, space), kind = space == std::string_view::npos ? "" : rest.substr(space + 1);
-  ComposerFile file;
+  ComposerHeader h;
   const std::size_t dot = version.find('.');
-  const auto [p1, e1] = std::from_chars(version.data(), version.data() + (dot == std::string_view::npos ? version.size() : dot), file.versionMajor);
+  const auto [p1, e1] = std::from_chars(version.data(), version.data() + (dot == std::string_view::npos ? version.size() : dot), h.versionMajor);
   const auto [p2, e2] = dot == std::string_view::npos
                             ? std::from_chars_result{version.data(), std::errc::invalid_argument}
-                            : std::from_chars(version.data() + dot + 1, version.data() + version.size(), file.versionMinor);
+                            : std::from_chars(version.data() + dot + 1, version.data() + version.size(), h.versionMinor);
   if (e1 != std::errc() || e2 != std::errc() || p2 != version.data() + version.size() || (kind != "ascii" && kind != "binary"))
-    throw SceneError(name + ":1:17: " + expected + ", found '" + std::string(header.substr(0, 40)) + "'");
-  if (file.versionMajor > 2 || (file.versionMajor == 2 && file.versionMinor > 1))
-    throw SceneError(name + ":1:17: version " + std::string(version) + " is newer than 2.1, the newest this reader knows");
-  const bool v21 = file.versionMajor == 2 && file.versionMinor == 1;
-  const std::size_t bodyStart = eol == std::string_view::npos ? bytes.size() : eol + 1;
-  const std::string_view body = bytes.substr(bodyStart);
-  if (kind == "ascii") {
-    file.encoding = ComposerEncoding::Ascii;
+    throw SceneError(name + ":1:17: " + expected + found);
+  if (h.versionMajor > 2 || (h.versionMajor == 2 && h.versionMinor > 1))
+    throw SceneError(name + ":1:17: version " + printable(version) + " is newer than 2.1, the newest this reader knows");
+  h.encoding = kind == "ascii" ? ComposerEncoding::Ascii : ComposerEncoding::Binary;
+  h.bodyStart = eol == std::string_view::npos ? bytes.size() : eol + 1;
+  return h;
+}
+
+ComposerFile parseComposer(std::string_view bytes, const std::string& name, BinaryLayout legacyLayout) {
+  const ComposerHeader h = parseComposerHeader(bytes, name);
+  ComposerFile file;
+  file.versionMajor = h.versionMajor;
+  file.versionMinor = h.versionMinor;
+  file.encoding = h.encoding;
+  const bool v21 = h.versionMajor == 2 && h.versionMinor == 1;
+  const std::string_view body = bytes.substr(h.bodyStart);
+  if (h.encoding == ComposerEncoding::Ascii) {
     file.scene = composer_detail::parseAscii(body, name, 2, v21);
   } else {
-    file.encoding = ComposerEncoding::Binary;
     file.layout = legacyLayout;
-    file.scene = composer_detail::parseBinary(body, name, bodyStart, v21, file.layout);
+    file.scene = composer_detail::parseBinary(body, name, h.bodyStart, v21, file.layout);
   }
   return file;
 }
 
-ComposerFile readComposerFile(const std::string& path, BinaryLayout legacyLayout) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw SceneError(path + ": cannot open");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return parseComposer(ss.str(), path, legacyLayout);
+ComposerFile readComposerFile(const std::string& path, BinaryLayout legacyLayout, std::uint64_t maxBytes) {
+  SceneFile file(path, maxBytes);
+  parseComposerHeader(file.head(), path);  // a file that is not Composer is refused before it is read
+  return parseComposer(file.readAll(), path, legacyLayout);
 }
 
 // ---- writers ----
@@ -80,7 +87,25 @@ std::string num(float v) {
 
 std::string vec(const glm::vec3& v) { return num(v.x) + " " + num(v.y) + " " + num(v.z); }
 
-std::string quoted(const std::string& s) { return "\"" + s + "\""; }
+// The reader's escapes (docs/composer-format.md), so that any name reads back byte for byte.
+std::string quoted(const std::string& s) {
+  static const char* hex = "0123456789abcdef";
+  std::string out = "\"";
+  for (const char ch : s) {
+    const unsigned char c = static_cast<unsigned char>(ch);
+    if (ch == '"' || ch == '\\') {
+      out += '\\';
+      out += ch;
+    } else if (c < 0x20 || c == 0x7f) {
+      out += "\\x";
+      out += hex[c >> 4];
+      out += hex[c & 15];
+    } else {
+      out += ch;
+    }
+  }
+  return out + "\"";
+}
 
 void writeMaterial(std::ostringstream& o, const Material& m) {
   o << "  material {\n"

@@ -5,10 +5,12 @@
 // before the bytes that the count promises are there. Format notes: docs/composer-format.md.
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <string_view>
 
+#include "renderer/scene/limits.h"
 #include "renderer/scene/scene.h"
 
 namespace zbuf {
@@ -36,13 +38,24 @@ struct ComposerFile {
   BinaryLayout layout;  // binary only: what was detected (or assumed)
 };
 
+// The header line: "Composer format MAJOR.MINOR ascii|binary". Throws SceneError
+// ("name:1:1: expected the header ...") for anything else or a version newer than 2.1.
+struct ComposerHeader {
+  int versionMajor = 2, versionMinor = 1;
+  ComposerEncoding encoding = ComposerEncoding::Ascii;
+  std::size_t bodyStart = 0;  // the offset of the line after the header
+};
+ComposerHeader parseComposerHeader(std::string_view bytes, const std::string& name);
+
 // True when the bytes start with "Composer format".
 bool isComposerData(std::string_view bytes);
 
 // `name` is used in messages. legacyLayout applies to binary files older than 2.1.
 ComposerFile parseComposer(std::string_view bytes, const std::string& name,
                            BinaryLayout legacyLayout = kLegacyLayout);
-ComposerFile readComposerFile(const std::string& path, BinaryLayout legacyLayout = kLegacyLayout);
+// Reads at most maxBytes (scene_file.h), checking the header before the rest is read.
+ComposerFile readComposerFile(const std::string& path, BinaryLayout legacyLayout = kLegacyLayout,
+                              std::uint64_t maxBytes = kDefaultMaxFileBytes);
 
 // Version 2.1. ASCII numbers are the shortest text that reads back as the same float.
 std::string writeComposerAscii(const Scene& scene);

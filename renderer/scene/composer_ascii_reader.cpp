@@ -7,6 +7,7 @@
 
 #include "renderer/scene/composer_detail.h"
 #include "renderer/scene/load_scene.h"
+#include "renderer/scene/printable.h"
 
 namespace zbuf::composer_detail {
 namespace {
@@ -20,13 +21,14 @@ class Tokenizer {
     std::string_view text;
     int line, col;
     bool quoted = false;
+    std::string value;  // a quoted string with its escapes undone
   };
 
   // The next token: a brace, a quoted string, or a run of other non-space characters.
   // At the end, a token with empty text.
   Token next() {
     skipSpace();
-    Token t{{}, line_, col_};
+    Token t{{}, line_, col_, false, {}};
     if (pos_ >= text_.size()) return t;
     const char c = text_[pos_];
     if (c == '{' || c == '}') {
@@ -35,9 +37,26 @@ class Tokenizer {
       return t;
     }
     if (c == '"') {
-      const std::size_t end = text_.find('"', pos_ + 1);
-      if (end == std::string_view::npos || text_.substr(pos_, end - pos_).find('\n') != std::string_view::npos)
-        fail(t, "unterminated string");
+      // Escapes (docs/composer-format.md): \" \\ \xHH; a backslash before anything else is
+      // itself, so that older files with backslashes in names ("C:\temp") read as before.
+      std::size_t end = pos_ + 1;
+      for (; end < text_.size() && text_[end] != '"' && text_[end] != '\n'; ++end) {
+        if (text_[end] != '\\' || end + 1 >= text_.size()) {
+          t.value.push_back(text_[end]);
+          continue;
+        }
+        const char e = text_[end + 1];
+        const int hi = end + 2 < text_.size() ? hexDigit(text_[end + 2]) : -1,
+                  lo = end + 3 < text_.size() ? hexDigit(text_[end + 3]) : -1;
+        if (e == '"' || e == '\\') {
+          t.value.push_back(e), end += 1;
+        } else if (e == 'x' && hi >= 0 && lo >= 0) {
+          t.value.push_back(static_cast<char>(hi * 16 + lo)), end += 3;
+        } else {
+          t.value.push_back('\\');
+        }
+      }
+      if (end >= text_.size() || text_[end] != '"') fail(t, "unterminated string");
       t.text = text_.substr(pos_ + 1, end - pos_ - 1);
       t.quoted = true;
       advance(end + 1 - pos_);
@@ -57,6 +76,12 @@ class Tokenizer {
   }
 
  private:
+  static int hexDigit(char c) {
+    if (c >= '0' && c <= '9') return c - '0';
+    if (c >= 'a' && c <= 'f') return c - 'a' + 10;
+    if (c >= 'A' && c <= 'F') return c - 'A' + 10;
+    return -1;
+  }
   static bool isSpace(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v'; }
   void skipSpace() {
     while (pos_ < text_.size() && isSpace(text_[pos_])) advance(1);
@@ -80,8 +105,10 @@ class Tokenizer {
 
 std::string shown(const Tokenizer::Token& t) {
   if (t.text.empty() && !t.quoted) return "the end of the file";
-  std::string s(t.text.substr(0, 40));
-  return "'" + s + (t.text.size() > 40 ? "...'" : "'");
+  std::string s = "'";  // appended, not one chain of +: gcc 12 warns falsely (-Wrestrict) on that
+  s += printable(t.text.substr(0, 40));
+  s += t.text.size() > 40 ? "...'" : "'";
+  return s;
 }
 
 class Parser {
@@ -147,7 +174,7 @@ class Parser {
     const Tokenizer::Token t = peek();
     const std::int64_t v = countValue(field);
     if (v > max)
-      tok_.fail(t, std::string(field) + " " + std::string(t.text) + " is more than the rest of the file can hold");
+      tok_.fail(t, std::string(field) + " " + printable(t.text) + " is more than the rest of the file can hold");
     return v;
   }
   template <typename Enum>
@@ -217,7 +244,7 @@ class Parser {
     expect("name");
     const Tokenizer::Token n = tok_.next();
     if (n.quoted) {
-      o.name = std::string(n.text);
+      o.name = n.value;
     } else if (n.text != "NULL") {
       tok_.fail(n, "expected a quoted name or NULL, found " + shown(n));
     }

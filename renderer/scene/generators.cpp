@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "renderer/scene/limits.h"
 #include "renderer/scene/triangulate.h"
 
 namespace zbuf {
@@ -75,7 +76,11 @@ Object makeObject(std::string name, PolySet ps) {
   return o;
 }
 
-constexpr long long kMaxTriangles = 50'000'000;
+// Before anything is allocated: the count a spec asks for against the budget.
+void checkBudget(std::string_view spec, std::uint64_t triangles, std::uint64_t maxTriangles) {
+  if (triangles > maxTriangles)
+    fail(spec, "makes " + std::to_string(triangles) + " triangles, more than " + triangleBudgetHint(maxTriangles));
+}
 
 }  // namespace
 
@@ -83,15 +88,15 @@ bool isGeneratorSpec(std::string_view spec) {
   return spec.starts_with("random:") || spec.starts_with("sphere:") || spec.starts_with("grid:");
 }
 
-Scene generateScene(std::string_view spec) {
+Scene generateScene(std::string_view spec, std::uint64_t maxTriangles) {
   const std::vector<std::string_view> parts = split(spec, ':');
   if (parts.size() < 2) fail(spec, "expected NAME:PARAMETERS");
   Scene scene;
   std::vector<glm::vec3> tris;
   if (parts[0] == "random") {
     const long long n = parseNumber<long long>(spec, parts[1], "a triangle count");
-    if (n < 0 || n > kMaxTriangles)
-      fail(spec, "the triangle count must be between 0 and " + std::to_string(kMaxTriangles));
+    if (n < 0) fail(spec, "the triangle count must not be negative");
+    checkBudget(spec, std::uint64_t(n), maxTriangles);
     std::uint64_t seed = 1;
     float size = 0.1f;
     for (std::size_t i = 2; i < parts.size(); ++i) {
@@ -122,8 +127,8 @@ Scene generateScene(std::string_view spec) {
   } else if (parts[0] == "sphere") {
     if (parts.size() != 2) fail(spec, "expected sphere:SLICESxSTACKS");
     const auto [slices, stacks] = parseDims(spec, parts[1]);
-    if (slices < 3 || stacks < 2 || 2LL * slices * stacks > kMaxTriangles)
-      fail(spec, "expected at least 3 slices and 2 stacks, and fewer than 50 million triangles");
+    if (slices < 3 || stacks < 2) fail(spec, "expected at least 3 slices and 2 stacks");
+    checkBudget(spec, sphereTriangleCount(slices, stacks), maxTriangles);
     tris = tessellateSphere(Sphere{}, slices, stacks);
     scene.objects.push_back(makeObject("sphere", trianglesToPolySet(tris)));
   } else if (parts[0] == "grid") {
@@ -131,8 +136,8 @@ Scene generateScene(std::string_view spec) {
     // Plain ints, not structured bindings: C++20 lets a lambda capture those, clang 14 does not.
     const std::pair<int, int> dims = parseDims(spec, parts[1]);
     const int nx = dims.first, ny = dims.second;
-    if (nx < 1 || ny < 1 || 2LL * nx * ny > kMaxTriangles)
-      fail(spec, "expected at least 1x1 and fewer than 50 million triangles");
+    if (nx < 1 || ny < 1) fail(spec, "expected at least 1x1");
+    checkBudget(spec, 2 * std::uint64_t(nx) * std::uint64_t(ny), maxTriangles);
     for (int j = 0; j < ny; ++j)
       for (int i = 0; i < nx; ++i) {
         auto p = [&](int a, int b) {

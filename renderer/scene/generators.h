@@ -9,11 +9,13 @@
 // The numbers come from SplitMix64, so every platform draws the same scene.
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <stdexcept>
 #include <string>
 #include <string_view>
 
+#include "renderer/scene/limits.h"
 #include "renderer/scene/scene.h"
 
 namespace zbuf {
@@ -25,7 +27,8 @@ struct GeneratorError : std::runtime_error {
 // True when `spec` names a generator (it starts with "random:", "sphere:" or "grid:").
 bool isGeneratorSpec(std::string_view spec);
 
-// Throws GeneratorError with a one-line message for a malformed spec.
-Scene generateScene(std::string_view spec);
+// Throws GeneratorError with a one-line message for a malformed spec or one that asks for
+// more than maxTriangles (checked before anything is allocated).
+Scene generateScene(std::string_view spec, std::uint64_t maxTriangles = kDefaultMaxTriangles);
 
 }  // namespace zbuf

@@ -3,41 +3,57 @@
 
 #include <cctype>
 #include <filesystem>
-#include <fstream>
 
 #include "renderer/scene/composer.h"
 #include "renderer/scene/generators.h"
+#include "renderer/scene/scene_file.h"
 
 namespace zbuf {
 
-bool isComposerPath(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  char head[16] = {};
-  in.read(head, sizeof head);
+bool isComposerName(const std::string& path, std::string_view head) {
   std::string ext = std::filesystem::path(path).extension().string();
   for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  // A .sc or .cam file is a Composer file even with a broken header, so that the header
-  // message, not a foreign-mesh loader's, is what the user sees.
-  return isComposerData(std::string_view(head, static_cast<std::size_t>(in.gcount()))) || ext == ".sc" ||
-         ext == ".cam";
+  return isComposerData(head) || ext == ".sc" || ext == ".cam";
 }
 
-Scene loadScene(const std::string& name, const LoadOptions& options) {
+LoadedSource readSceneSource(const std::string& name, const LoadOptions& options) {
+  LoadedSource out;
   if (isGeneratorSpec(name)) {
     try {
-      return generateScene(name);
+      out.file.scene = generateScene(name, options.maxTriangles);
     } catch (const GeneratorError& e) {
       throw SceneError(e.what());
     }
+    return out;
   }
   std::error_code ec;
   if (!std::filesystem::exists(name, ec))
     throw SceneError(name + ": no such file, and not a generator (random:N, sphere:SxT, grid:NxM)");
-  if (std::filesystem::is_directory(name, ec)) throw SceneError(name + ": is a directory");
-  if (isComposerPath(name)) return readComposerFile(name, options.legacyLayout).scene;
-  if (std::filesystem::file_size(name, ec) == 0 && !ec) throw SceneError(name + ": the file is empty");
-  if (options.foreignMeshes) return options.foreignMeshes(name);
-  throw SceneError(name + ":1:1: not a Composer file (it does not start with 'Composer format')");
+  // One open, one read of the head: a pipe cannot be read twice, and a header is checked
+  // before the rest of the file is read.
+  SceneFile file(name, options.maxFileBytes);
+  if (isComposerName(name, file.head())) {
+    parseComposerHeader(file.head(), name);
+    out.kind = SceneSourceKind::Composer;
+    out.file = parseComposer(file.readAll(), name, options.legacyLayout);
+    return out;
+  }
+  if (file.empty()) throw SceneError(name + ": the file is empty");
+  if (!file.regular())
+    throw SceneError(name + ":1:1: not a Composer file (it does not start with 'Composer format'), and other mesh "
+                            "formats are read from regular files only, not from a pipe or device");
+  if (!options.foreignMeshes)
+    throw SceneError(name + ":1:1: not a Composer file (it does not start with 'Composer format')");
+  if (file.size() > options.maxFileBytes)
+    throw SceneError(name + ": the file is " + std::to_string(file.size() >> 20) +
+                     " MiB, larger than a scene file may be: " + fileLimitHint(options.maxFileBytes));
+  out.kind = SceneSourceKind::ForeignMesh;
+  out.file.scene = options.foreignMeshes(name);
+  return out;
+}
+
+Scene loadScene(const std::string& name, const LoadOptions& options) {
+  return readSceneSource(name, options).file.scene;
 }
 
 }  // namespace zbuf

@@ -3,7 +3,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <string>
 #include <numbers>
+#include <queue>
 
 #include <glm/geometric.hpp>
 #include <glm/vec2.hpp>
@@ -46,36 +49,73 @@ bool insideTriangle(const glm::dvec2& q, const glm::dvec2& a, const glm::dvec2& 
   return cross2(a, b, q) >= 0 && cross2(b, c, q) >= 0 && cross2(c, a, q) >= 0;
 }
 
-// Ear clipping, deterministic: scan the remaining vertices from the first; the first
-// vertex whose corner (prev, i, next) turns left and holds no other remaining vertex is
-// cut off as the triangle (prev, i, next), and the scan starts again from the first. When
-// no ear exists (a self-intersecting or degenerate outline), the rest is emitted as a fan
-// from its first remaining vertex, so the count stays k-2.
+// Ear clipping, deterministic: the ear cut next is always the one with the lowest vertex
+// index among the remaining vertices, so the result is the same as scanning the remaining
+// vertices from the first after every cut (the rule docs/triangle-order.md states) but the
+// work is O(n^2) in the worst case, not O(n^3) (Eberly, "Triangulation by ear clipping"):
+//  - a corner (prev, i, next) is an ear when it turns left and no remaining vertex that does
+//    not turn left (a reflex or straight corner) lies in it or on its boundary; in a simple
+//    polygon a vertex that turns left never lies in an ear unless a reflex one does, so only
+//    reflex vertices need testing;
+//  - cutting an ear changes the corners of its two neighbours only, so only they are tested
+//    again; every other vertex keeps its status.
+// The ears wait in a min-heap of indices. When no ear is left (a self-intersecting or
+// degenerate outline), the rest is emitted as a fan from its lowest remaining vertex, so the
+// count stays k-2.
 std::vector<std::uint32_t> earClip(const std::vector<glm::dvec2>& p) {
-  std::vector<std::uint32_t> remaining(p.size()), out;
-  for (std::uint32_t i = 0; i < p.size(); ++i) remaining[i] = i;
-  while (remaining.size() > 3) {
-    const std::size_t m = remaining.size();
-    bool cut = false;
-    for (std::size_t i = 0; i < m && !cut; ++i) {
-      const std::uint32_t a = remaining[(i + m - 1) % m], b = remaining[i],
-                          c = remaining[(i + 1) % m];
-      if (cross2(p[a], p[b], p[c]) <= 0) continue;
-      bool empty = true;
-      for (std::uint32_t r : remaining)
-        if (r != a && r != b && r != c && insideTriangle(p[r], p[a], p[b], p[c])) {
-          empty = false;
-          break;
-        }
-      if (!empty) continue;
-      out.insert(out.end(), {a, b, c});
-      remaining.erase(remaining.begin() + static_cast<std::ptrdiff_t>(i));
-      cut = true;
+  const std::uint32_t n = static_cast<std::uint32_t>(p.size());
+  std::vector<std::uint32_t> prev(n), next(n), out, reflexes;
+  std::vector<char> isReflex(n), isEar(n), listed(n);
+  for (std::uint32_t i = 0; i < n; ++i) prev[i] = (i + n - 1) % n, next[i] = (i + 1) % n;
+  auto turnsLeft = [&](std::uint32_t i) { return cross2(p[prev[i]], p[i], p[next[i]]) > 0; };
+  auto classify = [&](std::uint32_t i) {
+    isReflex[i] = !turnsLeft(i);
+    if (isReflex[i] && !listed[i]) reflexes.push_back(i), listed[i] = 1;
+  };
+  auto earTest = [&](std::uint32_t b) {
+    if (isReflex[b]) return false;
+    const std::uint32_t a = prev[b], c = next[b];
+    for (const std::uint32_t r : reflexes)
+      if (isReflex[r] && r != a && r != b && r != c && insideTriangle(p[r], p[a], p[b], p[c])) return false;
+    return true;
+  };
+  for (std::uint32_t i = 0; i < n; ++i) classify(i);
+  std::priority_queue<std::uint32_t, std::vector<std::uint32_t>, std::greater<>> ears;
+  for (std::uint32_t i = 0; i < n; ++i)
+    if ((isEar[i] = earTest(i))) ears.push(i);
+  std::uint32_t left = n, first = 0;
+  while (left > 3 && !ears.empty()) {
+    const std::uint32_t b = ears.top();
+    ears.pop();
+    if (!isEar[b]) continue;  // a stale entry: b stopped being an ear after it was pushed
+    const std::uint32_t a = prev[b], c = next[b];
+    out.insert(out.end(), {a, b, c});
+    next[a] = c, prev[c] = a;
+    isEar[b] = 0, isReflex[b] = 0;  // removed: never tested again, never a blocker
+    if (b == first) first = c;
+    --left;
+    for (const std::uint32_t v : {a, c}) {
+      classify(v);
+      const bool ear = earTest(v);
+      if (ear && !isEar[v]) ears.push(v);
+      isEar[v] = ear;
     }
-    if (!cut) break;
+    // Removed and no-longer-reflex vertices are skipped by earTest; drop them now and then
+    // so that the list stays as short as the reflex vertices that remain.
+    if (reflexes.size() > 64 && reflexes.size() > 2 * left) {
+      std::erase_if(reflexes, [&](std::uint32_t r) {
+        if (isReflex[r]) return false;
+        listed[r] = 0;
+        return true;
+      });
+    }
   }
-  for (std::size_t j = 1; j + 1 < remaining.size(); ++j)
-    out.insert(out.end(), {remaining[0], remaining[j], remaining[j + 1]});
+  // The lowest remaining index, then on around the outline.
+  std::uint32_t start = first;
+  for (std::uint32_t v = next[first]; v != first; v = next[v]) start = std::min(start, v);
+  std::vector<std::uint32_t> rest{start};
+  for (std::uint32_t v = next[start]; v != start; v = next[v]) rest.push_back(v);
+  for (std::size_t j = 1; j + 1 < rest.size(); ++j) out.insert(out.end(), {rest[0], rest[j], rest[j + 1]});
   return out;
 }
 
@@ -134,7 +174,45 @@ std::vector<glm::vec3> tessellateSphere(const Sphere& s, int slices, int stacks)
   return out;
 }
 
+std::uint64_t sphereTriangleCount(int slices, int stacks) {
+  return 2 * std::uint64_t(std::max(slices, 3)) * std::uint64_t(std::max(stacks, 2) - 1);
+}
+
+std::uint64_t triangleCount(const Scene& scene, const TessellationOptions& options) {
+  std::uint64_t total = 0;
+  const std::uint64_t perSphere = sphereTriangleCount(options.sphereSlices, options.sphereStacks);
+  for (const Object& object : scene.objects) {
+    std::uint64_t add = 0;
+    if (std::holds_alternative<Sphere>(object.shape)) {
+      add = perSphere;
+    } else {
+      const PolySet& ps = std::get<PolySet>(object.shape);
+      for (std::size_t p = 0; p < ps.polygonCount(); ++p) {
+        const std::uint32_t k = ps.polygonStart[p + 1] - ps.polygonStart[p];
+        add += k >= 3 ? k - 2 : 0;
+      }
+    }
+    total = add > UINT64_MAX - total ? UINT64_MAX : total + add;
+  }
+  return total;
+}
+
 TriangleSoup triangulate(const Scene& scene, const TessellationOptions& options) {
+  const std::uint64_t count = triangleCount(scene, options);
+  if (count > options.maxTriangles) {
+    std::uint64_t spheres = 0;
+    for (const Object& object : scene.objects) spheres += std::holds_alternative<Sphere>(object.shape);
+    // Appended piece by piece: gcc 12 warns (-Wrestrict, a false positive) on one long chain of +.
+    std::string why = "the scene makes " + std::to_string(count);
+    why += " triangles, more than " + triangleBudgetHint(options.maxTriangles);
+    if (spheres > 0) {
+      why += "; its " + std::to_string(spheres) + (spheres == 1 ? " sphere makes " : " spheres make ");
+      why += std::to_string(spheres * sphereTriangleCount(options.sphereSlices, options.sphereStacks));
+      why += " at " + std::to_string(options.sphereSlices) + "x" + std::to_string(options.sphereStacks);
+      why += " (a smaller --sphere-res makes fewer)";
+    }
+    throw TriangleBudgetError(why);
+  }
   TriangleSoup soup;
   std::vector<glm::vec3> polygon;
   for (const Object& object : scene.objects) {

@@ -9,10 +9,12 @@
 #pragma once
 
 #include <cstdint>
+#include <stdexcept>
 #include <vector>
 
 #include <glm/vec3.hpp>
 
+#include "renderer/scene/limits.h"
 #include "renderer/scene/scene.h"
 #include "renderer/scene/triangle_soup.h"
 
@@ -21,9 +23,24 @@ namespace zbuf {
 struct TessellationOptions {
   int sphereSlices = 32;  // around the sphere's z axis
   int sphereStacks = 16;  // from the +z pole to the -z pole
+  std::uint64_t maxTriangles = kDefaultMaxTriangles;
 };
 
+// Thrown before any triangle is made when the scene would make more than maxTriangles.
+struct TriangleBudgetError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// The number of triangles triangulate() will make, counted without making them (overflow-safe:
+// saturates at UINT64_MAX).
+std::uint64_t triangleCount(const Scene& scene, const TessellationOptions& options = {});
+
+// Throws TriangleBudgetError ("the scene makes N triangles, more than the budget ...; its
+// spheres make M at SxT: a smaller --sphere-res ...") when triangleCount exceeds the budget.
 TriangleSoup triangulate(const Scene& scene, const TessellationOptions& options = {});
+
+// The triangles of one sphere at slices x stacks (at least 3 x 2): 2 slices (stacks - 1).
+std::uint64_t sphereTriangleCount(int slices, int stacks);
 
 // Triangles of one polygon as index triples into `polygon`, in the documented order:
 // the fan when the polygon is convex, ear clipping otherwise. Always k-2 triangles for

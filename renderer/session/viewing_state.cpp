@@ -19,6 +19,8 @@ LoadOptions SceneLoadSettings::loadOptions() const {
   LoadOptions options;
   options.legacyLayout = *layout;
   options.foreignMeshes = loadAssimpScene;
+  options.maxFileBytes = maxFileBytes;
+  options.maxTriangles = maxTriangles;
   return options;
 }
 
@@ -31,8 +33,13 @@ std::shared_ptr<const LoadedScene> loadSceneSource(const std::string& source, co
   loaded->settings = settings;
   if (progress) progress(0.0, "reading " + source);
   loaded->scene = loadScene(source, settings.loadOptions());
+  if (loaded->scene.camera) checkCamera(*loaded->scene.camera, source);
   if (progress) progress(0.5, "triangulating");
-  loaded->soup = triangulate(loaded->scene, settings.tessellation());
+  try {
+    loaded->soup = triangulate(loaded->scene, settings.tessellation());
+  } catch (const TriangleBudgetError& e) {
+    throw SceneError(source + ": " + e.what());
+  }
   if (progress) progress(0.9, "indexing triangles");
   loaded->origins = TriangleOrigins(loaded->scene, settings.tessellation());
   if (progress) progress(1.0, "loaded");
@@ -42,7 +49,22 @@ std::shared_ptr<const LoadedScene> loadSceneSource(const std::string& source, co
 Camera loadCameraFile(const std::string& path, const SceneLoadSettings& settings) {
   const Scene scene = loadScene(path, settings.loadOptions());
   if (!scene.camera) throw SceneError(path + ": holds no camera");
+  checkCamera(*scene.camera, path);
   return *scene.camera;
+}
+
+void checkCamera(const Camera& c, const std::string& file) {
+  auto fail = [&](const std::string& what) { throw SceneError(file + ": the camera's " + what); };
+  auto num = [](float v) { return roundTripDecimal(double(v)); };
+  if (!(c.focalDistance > 0))
+    fail("focalDistance is " + num(c.focalDistance) +
+         ": it must be positive (it is the distance from the eye to the centre of the view)");
+  if (!(c.verticalFov > 0 && double(c.verticalFov) < std::numbers::pi))
+    fail("verticalFOV is " + num(c.verticalFov) + " radians: it must be between 0 and pi, exclusive");
+  const glm::dvec3 dir(c.viewDirection), up(c.orthoUp);
+  if (!(glm::length(dir) > 0)) fail("viewDirection is zero: it must point where the camera looks");
+  if (!(glm::length(glm::cross(glm::normalize(dir), up)) > 1e-6 * glm::length(up)) || !(glm::length(up) > 0))
+    fail("orthoUp is zero or parallel to the viewDirection: it must say which way is up in the picture");
 }
 
 ViewingState::ViewingState() : scene_(std::make_shared<LoadedScene>()) {}

@@ -37,8 +37,10 @@ namespace zbuf {
 struct SceneLoadSettings {
   std::string binaryLayout = "be32";  // for binary Composer files older than 2.1
   int sphereSlices = 32, sphereStacks = 16;
+  std::uint64_t maxTriangles = kDefaultMaxTriangles;  // scene/limits.h
+  std::uint64_t maxFileBytes = kDefaultMaxFileBytes;
   LoadOptions loadOptions() const;    // throws SceneError for a bad layout name
-  TessellationOptions tessellation() const { return {sphereSlices, sphereStacks}; }
+  TessellationOptions tessellation() const { return {sphereSlices, sphereStacks, maxTriangles}; }
 };
 
 // A scene as loaded: immutable, shared by the state and every render in flight.
@@ -53,11 +55,18 @@ struct LoadedScene {
 // Reporting progress (0..1) while loading; a front end may show it. May be empty.
 using LoadProgress = std::function<void(double fraction, const std::string& stage)>;
 
-// Throws SceneError naming the file and place.
+// Throws SceneError naming the file and place, also for a budget the scene exceeds and for
+// a camera in the file that no view can use (see checkCamera).
 std::shared_ptr<const LoadedScene> loadSceneSource(const std::string& source, const SceneLoadSettings& settings,
                                                    const LoadProgress& progress = {});
-// The camera of a .cam (or any Composer) file; throws SceneError when it has none.
+// The camera of a .cam (or any Composer) file; throws SceneError when it has none or it
+// fails checkCamera.
 Camera loadCameraFile(const std::string& path, const SceneLoadSettings& settings);
+
+// Throws SceneError ("FILE: the camera's focalDistance is -2: ...") for a camera no view can
+// be made from: focalDistance not positive, verticalFOV not in (0, pi), a zero viewDirection,
+// or an orthoUp that is zero or parallel to the viewDirection.
+void checkCamera(const Camera& camera, const std::string& file);
 
 // One render's inputs, complete and independent of the state that made it.
 struct RenderRequest {

@@ -2,6 +2,7 @@
 // in the JSON, and check that bad input is one line on stderr and exit status 2.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -112,6 +113,52 @@ TEST_CASE("bad options and values exit with status 2 and one line naming the pro
     CHECK(r.err.find(c.message) != std::string::npos);
     CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
   }
+}
+
+TEST_CASE("hostile files and budgets exit with status 2 and one line that names the file", "[cli][errors][limits]") {
+  const fs::path dir = outDir();
+  const std::string examples = std::string(ZBUF_SOURCE_DIR) + "/examples/";
+  std::ifstream camIn(examples + "table.cam");
+  std::stringstream cam;
+  cam << camIn.rdbuf();
+  auto replaced = [&](const std::string& from, const std::string& to) {
+    std::string text = cam.str();
+    text.replace(text.find(from), from.size(), to);
+    return text;
+  };
+  std::ofstream(dir / "negative.cam") << replaced("focalDistance 9.6566", "focalDistance -2");
+  std::ofstream(dir / "zero-fov.cam") << replaced("verticalFOV 0.785398", "verticalFOV 0");
+  std::ofstream(dir / "control.sc") << "Composer format 2.1 ascii\ncamera \x1b]0;title\x07 {\n";
+  std::ofstream(dir / "spheres.sc") << "Composer format 2.1 ascii\nsphere { name NULL numMaterials 0 origin 0 0 0 "
+                                       "radius 1 xaxis 1 0 0 xlength 1 yaxis 0 1 0 ylength 1 zaxis 0 0 1 zlength 1 }\n";
+  const std::string d = std::string("'").append(dir.string()).append("/");
+  struct Case {
+    std::string args, message;
+  };
+  const Case cases[] = {
+      {"render " + examples + "table.sc --cam " + d + "negative.cam'", "negative.cam: the camera's focalDistance is -2"},
+      {"render " + examples + "table.sc --cam " + d + "zero-fov.cam'", "zero-fov.cam: the camera's verticalFOV is 0"},
+      {"info " + d + "control.sc'", "control.sc:2:8: expected '{', found '\\x1b]0;title\\x07'"},
+      {"info " + examples + "table.sc --binary-layout foo", "--binary-layout: expected be32"},
+      {"convert " + examples + "table.sc " + d + "t.bin' --binary-layout foo", "--binary-layout: expected be32"},
+      {"info random:20000000", "more than the budget of 10000000 triangles (--max-triangles raises it)"},
+      {"render " + d + "spheres.sc' --sphere-res 100000x100000", "spheres.sc: the scene makes 19999800000 triangles"},
+      {"info /dev/zero", "/dev/zero:1:1: not a Composer file"},
+      {"info " + d + "control.sc' --max-file-mb 0", "--max-file-mb"},
+  };
+  for (const Case& c : cases) {
+    CAPTURE(c.args);
+    const Run r = runZbuf(c.args);
+    CHECK(r.status == 2);
+    CHECK_THAT(r.err, Catch::Contains(c.message));
+    CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+    CHECK(std::none_of(r.err.begin(), r.err.end() - 1, [](char ch) { return (unsigned char)ch < 0x20; }));
+  }
+  // A scene through a pipe: the format probe must not eat the header.
+  CHECK(runZbuf("info /dev/stdin < " + examples + "table.sc").status == 0);
+  CHECK(runZbuf("render /dev/stdin -o " + d + "pipe.png' < " + examples + "table.sc").status == 0);
+  CHECK(runZbuf("info " + d + "spheres.sc' --max-triangles 100").err.find("makes 960 triangles") != std::string::npos);
+  CHECK(runZbuf("info " + d + "spheres.sc' --max-triangles 960").status == 0);
 }
 
 TEST_CASE("zbuf render draws the example scene through its camera file", "[cli][composer]") {

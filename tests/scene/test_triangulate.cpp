@@ -99,7 +99,7 @@ TEST_CASE("generators are deterministic and reject malformed names with one line
   CHECK(triangulate(generateScene("grid:4x3")).input == 24);
   CHECK(triangulate(generateScene("sphere:16x8")).input == 2 * 16 * 7);
   CHECK_THROWS_WITH(generateScene("random:abc"), Catch::Contains("expected a triangle count, found 'abc'"));
-  CHECK_THROWS_WITH(generateScene("random:-5"), Catch::Contains("between 0 and"));
+  CHECK_THROWS_WITH(generateScene("random:-5"), Catch::Contains("must not be negative"));
   CHECK_THROWS_WITH(generateScene("random:10:colour=3"), Catch::Contains("unknown parameter 'colour=3'"));
   CHECK_THROWS_WITH(generateScene("sphere:10"), Catch::Contains("expected AxB"));
   CHECK_THROWS_WITH(generateScene("sphere:2x2"), Catch::Contains("at least 3 slices"));

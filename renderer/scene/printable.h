@@ -1,0 +1,15 @@
+// Stage: scene (used by every stage that reports). Bytes from a file in, text that is safe
+// to print on a terminal out: a control character from a hostile file must not reach the
+// user's terminal as itself (an escape sequence can rewrite the screen or the title).
+#pragma once
+
+#include <string>
+#include <string_view>
+
+namespace zbuf {
+
+// Every byte below 0x20 and 0x7f as an escape (\t, \n, \r, or \xHH); everything else as is,
+// UTF-8 included.
+std::string printable(std::string_view bytes);
+
+}  // namespace zbuf
