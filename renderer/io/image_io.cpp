@@ -1,6 +1,8 @@
 // Stage: output. See image_io.h.
 #include "renderer/io/image_io.h"
 
+#include <cstdlib>
+#include <ctime>
 #include <memory>
 
 #include <OpenImageIO/imageio.h>
@@ -8,7 +10,24 @@
 namespace zbuf {
 namespace {
 
-void write(const std::string& path, const OIIO::ImageSpec& spec, const void* data) {
+// OpenImageIO's OpenEXR writer stamps the wall-clock time into DateTime when the spec has
+// none, so two renders of one scene would differ in bytes. Outputs carry no time unless
+// SOURCE_DATE_EPOCH (reproducible-builds.org) gives one.
+void stampTime(OIIO::ImageSpec& spec) {
+  const char* epoch = std::getenv("SOURCE_DATE_EPOCH");
+  char text[32] = "";
+  if (epoch && *epoch) {
+    char* end = nullptr;
+    const long long seconds = std::strtoll(epoch, &end, 10);
+    const std::time_t t = static_cast<std::time_t>(seconds);
+    std::tm utc{};
+    if (*end == '\0' && seconds >= 0 && ::gmtime_r(&t, &utc)) std::strftime(text, sizeof text, "%Y:%m:%d %H:%M:%S", &utc);
+  }
+  spec.attribute("DateTime", text);
+}
+
+void write(const std::string& path, OIIO::ImageSpec spec, const void* data) {
+  stampTime(spec);
   std::unique_ptr<OIIO::ImageOutput> out = OIIO::ImageOutput::create(path);
   if (!out) throw ImageError(path + ": cannot write this kind of image (" + OIIO::geterror() + ")");
   if (!out->open(path, spec)) throw ImageError(path + ": " + out->geterror());

@@ -161,6 +161,48 @@ TEST_CASE("hostile files and budgets exit with status 2 and one line that names 
   CHECK(runZbuf("info " + d + "spheres.sc' --max-triangles 960").status == 0);
 }
 
+TEST_CASE("every output file is the same bytes on every run and for every thread count", "[cli][determinism]") {
+  const fs::path dir = outDir() / "determinism";
+  fs::create_directories(dir);
+  auto slurp = [](const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+  };
+  const std::string example = std::string(ZBUF_SOURCE_DIR) + "/examples/table.sc";
+  const char* names[] = {"c.png", "d.exr", "d.tif", "v.png", "s.sc", "s.bin"};
+  std::vector<std::string> first;
+  for (const char* threads : {"1", "2", "0", "2"}) {
+    CAPTURE(threads);
+    const std::string o = dir.string() + "/";
+    REQUIRE(runZbuf("render random:3000:seed=9 --size 200x150 --samples 4 --threads " + std::string(threads) + " -o " +
+                    o + "c.png --depth " + o + "d.exr --depth-vis " + o + "v.png --json " + o + "r.json")
+                .status == 0);
+    REQUIRE(runZbuf("render random:3000:seed=9 --size 200x150 --samples 4 --threads " + std::string(threads) +
+                    " --depth " + o + "d.tif")
+                .status == 0);
+    REQUIRE(runZbuf("convert " + example + " " + o + "s.bin").status == 0);
+    REQUIRE(runZbuf("convert " + o + "s.bin " + o + "s.sc").status == 0);
+    std::vector<std::string> now;
+    for (const char* n : names) now.push_back(slurp(dir / n));
+    // The JSON result holds the measured redraw times by design; everything else in it is fixed.
+    nlohmann::json j = nlohmann::json::parse(slurp(dir / "r.json"));
+    j.erase("redraw_ms");
+    now.push_back(j.dump());
+    if (first.empty()) {
+      first = now;
+      for (const std::string& bytes : first) CHECK_FALSE(bytes.empty());
+      continue;
+    }
+    for (std::size_t i = 0; i < now.size(); ++i) {
+      CAPTURE(i < std::size(names) ? names[i] : "r.json");
+      CHECK(now[i] == first[i]);
+    }
+  }
+  CHECK(first[1].find("DateTime") == std::string::npos);  // no wall-clock time in the EXR header
+}
+
 TEST_CASE("zbuf render draws the example scene through its camera file", "[cli][composer]") {
   const fs::path dir = outDir();
   const std::string json = (dir / "table.json").string(), png = (dir / "table.png").string();
