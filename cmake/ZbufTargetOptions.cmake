@@ -5,6 +5,15 @@
 # transform, the viewport and the depth plane so that they round as llvmpipe rounds.
 # A compiler that fuses a*b+c on its own would change those bits; where llvmpipe fuses,
 # the code says so with std::fma.
+# ZBUF_SANITIZE (for example address,undefined; scripts/test --sanitize) builds zbuf's own
+# targets with those sanitizers; undefined behaviour stops the program instead of being
+# reported and passed over.
+set(ZBUF_SANITIZE "" CACHE STRING "Sanitizers for zbuf's own targets (address,undefined), empty for none")
+
+# ZBUF_BUILD_FUZZERS (clang; scripts/fuzz) instruments every zbuf target for libFuzzer's
+# coverage, so that the fuzzers see the readers' and the pipeline's branches, not only their own.
+option(ZBUF_BUILD_FUZZERS "Build the fuzz targets with libFuzzer (clang only; see tests/fuzz)" OFF)
+
 function(zbuf_set_target_options target)
   target_compile_features(${target} PUBLIC cxx_std_20)
   set_target_properties(${target} PROPERTIES CXX_EXTENSIONS OFF)
@@ -12,6 +21,14 @@ function(zbuf_set_target_options target)
     target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -ffp-contract=off)
     if(ZBUF_WARNINGS_AS_ERRORS)
       target_compile_options(${target} PRIVATE -Werror)
+    endif()
+    if(ZBUF_SANITIZE)
+      target_compile_options(${target} PRIVATE -fsanitize=${ZBUF_SANITIZE} -fno-sanitize-recover=all
+                                               -fno-omit-frame-pointer)
+      target_link_options(${target} PUBLIC -fsanitize=${ZBUF_SANITIZE})
+    endif()
+    if(ZBUF_BUILD_FUZZERS)
+      target_compile_options(${target} PRIVATE -fsanitize=fuzzer-no-link)
     endif()
   endif()
 endfunction()

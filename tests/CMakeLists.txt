@@ -57,6 +57,8 @@ else()
                        SKIP_REGULAR_EXPRESSION "skipped:")
 endif()
 
+add_subdirectory(fuzz)
+
 # The viewer, driven as a user drives it (QtTest, QT_QPA_PLATFORM=offscreen): one CTest test
 # per test function, read from the source so that a new function is never forgotten.
 if(ZBUF_HAVE_VIEWER)

@@ -7,6 +7,11 @@
 #include <cmath>
 #include <new>
 
+#include <cstdint>
+#include <cstdio>
+#include <filesystem>
+
+#include <poll.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -23,6 +28,50 @@ namespace zbuf {
 namespace {
 
 constexpr unsigned kImportSeconds = 300;
+
+// AddressSanitizer reserves terabytes of address space for its shadow memory, so an
+// address-space limit makes every import fail under it; there the parent watches the child's
+// resident memory instead (below), which works for any build.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kAddressSanitizer = true;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+constexpr bool kAddressSanitizer = true;
+#else
+constexpr bool kAddressSanitizer = false;
+#endif
+#else
+constexpr bool kAddressSanitizer = false;
+#endif
+
+// What the importer may use beyond what the process already has: 512 MiB plus 32 times the
+// file's size (Assimp's own structures for a real mesh take a few times its text; a file
+// whose counts lie fills memory instead, and a cap near the machine's size let a 150-byte
+// OFF file take 50 s and 7.5 GB), and never more than half the machine's memory.
+rlim_t importMemoryAllowance(const std::string& path) {
+  const long pages = ::sysconf(_SC_PHYS_PAGES), pageSize = ::sysconf(_SC_PAGESIZE);
+  const rlim_t half = pages > 0 && pageSize > 0 ? rlim_t(pages) * rlim_t(pageSize) / 2 : rlim_t(8) << 30;
+  std::error_code ec;
+  const std::uintmax_t size = std::filesystem::file_size(path, ec);
+  const rlim_t wanted = (rlim_t(512) << 20) + (ec ? 0 : rlim_t(std::min<std::uintmax_t>(size, std::uintmax_t(1) << 40)) * 32);
+  return std::min(half, wanted);
+}
+
+// A process's virtual and resident memory in bytes (zeros when it cannot be read).
+struct MemoryUse {
+  std::uint64_t virtualBytes = 0, residentBytes = 0;
+};
+MemoryUse memoryUse(pid_t pid) {
+  char path[64];
+  std::snprintf(path, sizeof path, "/proc/%d/statm", int(pid));
+  std::FILE* f = std::fopen(path, "r");
+  if (!f) return {};
+  unsigned long long size = 0, resident = 0;
+  const int n = std::fscanf(f, "%llu %llu", &size, &resident);
+  std::fclose(f);
+  const std::uint64_t page = std::uint64_t(::sysconf(_SC_PAGESIZE));
+  return n == 2 ? MemoryUse{size * page, resident * page} : MemoryUse{};
+}
 
 Scene importInProcess(const std::string& path) {
   Assimp::Importer importer;
@@ -83,6 +132,10 @@ void writeAll(int fd, std::string_view bytes) {
 Scene loadAssimpScene(const std::string& path) {
   int fds[2];
   if (::pipe(fds) != 0) return importInProcess(path);
+  // The child starts with the parent's mappings (libraries, thread stacks, the scene so far):
+  // the caps are what it has at the fork plus the allowance.
+  const rlim_t allowance = importMemoryAllowance(path);
+  const MemoryUse before = memoryUse(::getpid());
   const pid_t pid = ::fork();
   if (pid < 0) {
     ::close(fds[0]), ::close(fds[1]);
@@ -90,10 +143,11 @@ Scene loadAssimpScene(const std::string& path) {
   }
   if (pid == 0) {
     ::close(fds[0]);
-    const long pages = ::sysconf(_SC_PHYS_PAGES), pageSize = ::sysconf(_SC_PAGESIZE);
-    const rlim_t half = pages > 0 && pageSize > 0 ? rlim_t(pages) * rlim_t(pageSize) / 2 : rlim_t(8) << 30;
-    const rlimit limit{std::min<rlim_t>(half, rlim_t(16) << 30), std::min<rlim_t>(half, rlim_t(16) << 30)};
-    ::setrlimit(RLIMIT_AS, &limit);
+    if (!kAddressSanitizer) {
+      const rlim_t cap = rlim_t(before.virtualBytes) + allowance;
+      const rlimit limit{cap, cap};
+      ::setrlimit(RLIMIT_AS, &limit);
+    }
     ::alarm(kImportSeconds);
     std::string report;
     try {
@@ -110,7 +164,19 @@ Scene loadAssimpScene(const std::string& path) {
   ::close(fds[1]);
   std::string report;
   char buf[1 << 16];
+  bool overMemory = false;
   for (;;) {
+    pollfd p{fds[0], POLLIN, 0};
+    const int ready = ::poll(&p, 1, 100);
+    if (ready < 0 && errno == EINTR) continue;
+    if (ready == 0) {
+      if (memoryUse(pid).residentBytes > before.residentBytes + allowance) {
+        overMemory = true;
+        ::kill(pid, SIGKILL);
+        break;
+      }
+      continue;
+    }
     const ssize_t n = ::read(fds[0], buf, sizeof buf);
     if (n < 0 && errno == EINTR) continue;
     if (n <= 0) break;
@@ -120,6 +186,8 @@ Scene loadAssimpScene(const std::string& path) {
   int status = 0;
   while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
   }
+  if (overMemory)
+    throw SceneError(path + ": the file needs more memory than the importer may use (is it corrupt?)");
   if (WIFSIGNALED(status)) {
     if (WTERMSIG(status) == SIGALRM)
       throw SceneError(path + ": the importer took longer than " + std::to_string(kImportSeconds) + " s");

@@ -282,7 +282,7 @@ class Parser {
                               {"PER_VERTEX_MATERIAL", MaterialBinding::PerVertex}});
     if (v21_ || peekIs("hasTextureCoords"))
       ps.hasTextureCoords = keyword<bool>("hasTextureCoords", {{"TRUE", true}, {"FALSE", false}});
-    ps.rowSize = count("rowSize", std::int64_t(1) << 40);
+    ps.rowSize = count("rowSize", kMaxRowSize);
     // The shortest polygon, "poly{numVertices 0}", is 18 characters.
     const std::int64_t polys = count("numPolys", std::int64_t(tok_.remaining() / 18));
     const bool normals = ps.normType == NormalType::PerVertex;

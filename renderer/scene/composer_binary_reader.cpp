@@ -111,6 +111,8 @@ PolySet polySet(Reader& r, bool v21, std::size_t materialCount) {
   at = r.position();
   ps.rowSize = r.longValue("rowSize");
   if (ps.rowSize < 0) r.failAt(at, "rowSize is negative (" + std::to_string(ps.rowSize) + ")" + r.hint());
+  if (ps.rowSize > kMaxRowSize)
+    r.failAt(at, "rowSize " + std::to_string(ps.rowSize) + " is more than any mesh has (at most 2^40)" + r.hint());
   const std::size_t longSize = std::size_t(r.layout().longSize);
   const bool normals = ps.normType == NormalType::PerVertex;
   const bool perVertexMaterial = ps.materialBinding == MaterialBinding::PerVertex;

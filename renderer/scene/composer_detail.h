@@ -17,6 +17,9 @@ Scene parseBinary(std::string_view body, const std::string& name, std::size_t of
                   BinaryLayout& layout);
 
 constexpr std::int64_t kByteOrderMarker = 123456789;
+// The largest rowSize either reader takes, so that what one accepts the other reads back
+// (scene_io never used rowSize beyond quad meshes' row length).
+constexpr std::int64_t kMaxRowSize = std::int64_t(1) << 40;
 constexpr float kFloatMarker = 3.1415926f;
 
 }  // namespace zbuf::composer_detail

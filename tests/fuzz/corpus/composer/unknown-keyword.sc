@@ -1,0 +1,3 @@
+Composer format 2.1 ascii
+cone {
+}

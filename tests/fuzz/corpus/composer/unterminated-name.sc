@@ -1,0 +1,4 @@
+Composer format 2.1 ascii
+poly_set {
+  name "abc
+}
