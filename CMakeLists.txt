@@ -46,3 +46,30 @@ if(ZBUF_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+
+# Installed layout: PREFIX/bin/zbuf (and zbuf-view), PREFIX/share/zbuf/{examples,golden}
+# (where an installed zbuf finds them, cli/data_dir.h), PREFIX/share/doc/zbuf. `cpack -G DEB`
+# in the build folder (scripts/package) makes the Debian package.
+include(GNUInstallDirs)
+install(TARGETS zbuf RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+if(ZBUF_HAVE_VIEWER)
+  install(TARGETS zbuf-view RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()
+install(DIRECTORY examples golden DESTINATION ${CMAKE_INSTALL_DATADIR}/zbuf
+        PATTERN "*.unapproved.*" EXCLUDE)
+install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+
+set(CPACK_PACKAGE_NAME zbuf)
+set(CPACK_PACKAGE_VENDOR "zbuf")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "Software Z-buffer renderer checked pixel by pixel against OpenGL (OSMesa)")
+set(CPACK_PACKAGE_CONTACT "zbuf developers <zbuf@localhost>")
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SECTION graphics)
+# Dependencies from the binaries' shared libraries (dpkg-shlibdeps), so that apt installs
+# Mesa, OpenImageIO, Assimp and Qt with the package.
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+# The viewer's text needs a font; the conformance suite's scale family reads two Assimp test models.
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "fonts-dejavu-core, assimp-testmodels")
+set(CPACK_GENERATOR DEB)
+include(CPack)

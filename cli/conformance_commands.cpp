@@ -9,6 +9,7 @@
 
 #include <unistd.h>
 
+#include "cli/data_dir.h"
 #include "cli/json_result.h"
 #include "cli/view_options.h"
 #include "harness/compare.h"
@@ -109,7 +110,7 @@ int compareImages(const CompareOptions& o) {
 }
 
 struct GoldenOptions {
-  std::string dir = std::string(ZBUF_SOURCE_DIR) + "/golden", dataDir = ZBUF_SOURCE_DIR;
+  std::string dir, dataDir;  // empty: dataDirectory() and its golden/
   bool update = false, approve = false, reference = false;
 };
 
@@ -117,7 +118,9 @@ RenderResult renderOurs(const ConformanceCase& c) {
   return renderSoftware(c.soup, triangleColors(c.soup, c.colorMode), c.job);
 }
 
-int golden(const GoldenOptions& o) {
+int golden(GoldenOptions o) {
+  if (o.dataDir.empty()) o.dataDir = dataDirectory();
+  if (o.dir.empty()) o.dir = (fs::path(o.dataDir) / "golden").string();
   const CaseContext ctx{o.dataDir};
   if (o.approve) {
     const std::vector<std::string> names = approveGoldenCandidates(o.dir);
@@ -161,13 +164,14 @@ int golden(const GoldenOptions& o) {
 
 #ifdef ZBUF_HAVE_REFERENCE
 struct ConformOptionsCli {
-  std::string filter = "*", out = "out/conform", junit, shard = "1/1", dataDir = ZBUF_SOURCE_DIR;
+  std::string filter = "*", out = "out/conform", junit, shard = "1/1", dataDir;  // empty: dataDirectory()
   std::vector<std::string> drivers{"llvmpipe", "softpipe"};
   std::vector<std::string> merge;
   bool list = false;
 };
 
-int conform(const ConformOptionsCli& o) {
+int conform(ConformOptionsCli o) {
+  if (o.dataDir.empty()) o.dataDir = dataDirectory();
   if (o.list) {
     for (const CaseInfo& c : conformanceCases()) std::printf("%-32s %s\n", c.name.c_str(), c.description.c_str());
     return 0;
@@ -258,8 +262,9 @@ void addGoldenCommand(CLI::App& app, int& exitCode) {
   auto o = std::make_shared<GoldenOptions>();
   CLI::App* cmd = app.add_subcommand("golden", "Check the renderer (and --reference, llvmpipe) against the golden "
                                                "images, or write candidates (--update) and approve them (--approve)");
-  cmd->add_option("--dir", o->dir, "The golden folder with manifest.json")->capture_default_str();
-  cmd->add_option("--data-dir", o->dataDir, "Where examples/ is")->capture_default_str();
+  cmd->add_option("--dir", o->dir, "The golden folder with manifest.json (default: golden/ in the data folder)");
+  cmd->add_option("--data-dir", o->dataDir,
+                  "Where examples/ is (default: $ZBUF_DATA_DIR, PREFIX/share/zbuf when installed, else the source tree)");
   cmd->add_flag("--reference", o->reference, "Also check that llvmpipe still draws the goldens (a changed Mesa)");
   cmd->add_flag("--update", o->update, "Render candidates with llvmpipe; write NAME.unapproved.* where they differ");
   cmd->add_flag("--approve", o->approve, "Move the *.unapproved.* candidates in place");
@@ -276,7 +281,8 @@ void addConformCommand(CLI::App& app, int& exitCode) {
   cmd->add_option("--junit", o->junit, "JUnit XML file to write");
   cmd->add_option("--shard", o->shard, "Run the K-th of N slices of the cases, K/N")->capture_default_str();
   cmd->add_option("--merge", o->merge, "Join the results of earlier --out folders into one report instead of running");
-  cmd->add_option("--data-dir", o->dataDir, "Where examples/ is")->capture_default_str();
+  cmd->add_option("--data-dir", o->dataDir,
+                  "Where examples/ is (default: $ZBUF_DATA_DIR, PREFIX/share/zbuf when installed, else the source tree)");
   cmd->add_flag("--list", o->list, "List the cases and exit");
   cmd->callback([o, &exitCode] { exitCode = conform(*o); });
 }

@@ -8,6 +8,7 @@
 
 #include "cli/bench_command.h"
 #include "cli/conformance_commands.h"
+#include "cli/data_dir.h"
 #include "cli/render_command.h"
 #include "cli/scene_commands.h"
 #include "cli/view_options.h"
@@ -16,6 +17,15 @@
 int main(int argc, char** argv) {
   CLI::App app{"zbuf: a software Z-buffer renderer checked pixel by pixel against OpenGL"};
   app.require_subcommand(1);
+  app.set_version_flag("--version", [] {
+    std::string data;
+    try {
+      data = zbuf::cli::dataDirectory();
+    } catch (const std::exception& e) {
+      data = e.what();
+    }
+    return std::string("zbuf ") + ZBUF_VERSION + " (data: " + data + ")";
+  });
   int exitCode = 0;
   zbuf::cli::addRenderCommand(app, exitCode);
   zbuf::cli::addInfoCommand(app, exitCode);
@@ -42,6 +52,8 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
   } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     std::fprintf(stderr, "zbuf: %s (see zbuf --help)\n", e.what());

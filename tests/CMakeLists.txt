@@ -94,3 +94,8 @@ endif()
 
 zbuf_add_suite(test_session session/test_viewing_state.cpp LIBS zbuf::session zbuf::view_options)
 target_compile_definitions(test_session PRIVATE ZBUF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# Installed like a user installs it (cmake --install into a temporary prefix), run from there.
+add_test(NAME "install: an installed zbuf runs its conformance suite from its prefix"
+         COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/install/test_install.sh" "${PROJECT_BINARY_DIR}")
+set_tests_properties("install: an installed zbuf runs its conformance suite from its prefix" PROPERTIES LABELS install TIMEOUT 900)

@@ -25,5 +25,5 @@ zbuf_set_target_options(zbuf_viewer)
 
 add_executable(zbuf-view main.cpp)
 target_link_libraries(zbuf-view PRIVATE zbuf_viewer zbuf::view_options)
-target_compile_definitions(zbuf-view PRIVATE ZBUF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
 zbuf_set_target_options(zbuf-view)

@@ -11,6 +11,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "cli/data_dir.h"
 #include "cli/view_options.h"
 #include "viewer/main_window.h"
 
@@ -59,7 +60,7 @@ int main(int argc, char** argv) {
   // The options that do not need the scene are checked now, the rest once it is loaded.
   std::string scene = a.view.scene, camera = a.view.camFile;
   if (scene.empty()) {
-    const std::filesystem::path examples = std::filesystem::path(ZBUF_SOURCE_DIR) / "examples";
+    const std::filesystem::path examples = std::filesystem::path(zbuf::cli::dataDirectory()) / "examples";
     scene = (examples / "table.sc").string();
     if (camera.empty()) camera = (examples / "table.cam").string();
   }

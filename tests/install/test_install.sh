@@ -1,0 +1,26 @@
+#!/usr/bin/env bash
+# An installed zbuf runs its conformance suite and golden images from its prefix: install the
+# build into a temporary prefix, check that zbuf reports the installed data folder (not the
+# source tree), and run `zbuf conform --filter 'fill/*'` and `zbuf golden` from there.
+# Usage: test_install.sh BUILD_DIR
+set -euo pipefail
+build=$1
+prefix=$(mktemp -d "${TMPDIR:-/tmp}/zbuf-install.XXXXXX")
+trap 'rm -rf "$prefix"' EXIT
+cmake --install "$build" --prefix "$prefix" > "$prefix/install.log"
+zbuf="$prefix/bin/zbuf"
+test -x "$zbuf"
+test -f "$prefix/share/zbuf/examples/table.sc"
+test -f "$prefix/share/zbuf/golden/manifest.json"
+test -f "$prefix/share/doc/zbuf/README.md"
+version=$("$zbuf" --version)
+echo "$version"
+[[ $version == *"data: $prefix/share/zbuf"* ]] || { echo "installed zbuf does not use its prefix's data" >&2; exit 1; }
+cd "$prefix"
+"$zbuf" golden
+if "$zbuf" conform --help > /dev/null 2>&1; then
+  "$zbuf" conform --filter 'fill/*' --out "$prefix/conform"
+  test -f "$prefix/conform/results.json"
+else
+  echo "zbuf was built without OSMesa: conform skipped"
+fi
