@@ -114,7 +114,12 @@ int convert(const ConvertOptions& o) {
   const Scene& scene = source.file.scene;
   if (to.empty())
     to = source.kind == SceneSourceKind::Composer && source.file.encoding == ComposerEncoding::Ascii ? "binary" : "ascii";
-  const std::string bytes = to == "ascii" ? writeComposerAscii(scene) : writeComposerBinary(scene, *layout);
+  std::string bytes;
+  try {
+    bytes = to == "ascii" ? writeComposerAscii(scene) : writeComposerBinary(scene, *layout);
+  } catch (const SceneError& e) {
+    throw SceneError(o.out + ": " + e.what());
+  }
   // Written beside the target and renamed over it, so a failure never leaves half a file
   // (nor destroys the input when OUT is IN).
   const std::string tmp = o.out + ".zbuf-tmp";

@@ -4,6 +4,7 @@
 
 #include <bit>
 #include <charconv>
+#include <cstdint>
 #include <sstream>
 
 #include "renderer/scene/composer_detail.h"
@@ -127,7 +128,14 @@ class BinaryWriter {
       out_.push_back(static_cast<char>((v >> shift) & 0xFF));
     }
   }
-  void longValue(std::int64_t v) { raw(static_cast<std::uint64_t>(v), layout_.longSize); }
+  // A 32-bit layout cannot hold every value the scene model can: refuse rather than write a
+  // truncated long that reads back as something else (found by fuzz_composer).
+  void longValue(std::int64_t v, const char* what = "a count") {
+    if (layout_.longSize == 4 && (v < INT32_MIN || v > INT32_MAX))
+      throw SceneError(std::string(what) + " " + std::to_string(v) + " does not fit in the 32-bit longs of " +
+                       layout_.name() + ": write le64 or be64 instead (--layout)");
+    raw(static_cast<std::uint64_t>(v), layout_.longSize);
+  }
   void intValue(std::int32_t v) { raw(static_cast<std::uint32_t>(v), 4); }
   void floatValue(float f) { raw(std::bit_cast<std::uint32_t>(f), 4); }
   void vec3(const glm::vec3& v) {
@@ -241,7 +249,7 @@ std::string writeComposerBinary(const Scene& scene, BinaryLayout layout) {
     }
     const PolySet& ps = std::get<PolySet>(obj.shape);
     w.intValue(int(ps.type)), w.longValue(int(ps.normType)), w.intValue(int(ps.materialBinding));
-    w.intValue(ps.hasTextureCoords ? 1 : 0), w.longValue(ps.rowSize);
+    w.intValue(ps.hasTextureCoords ? 1 : 0), w.longValue(ps.rowSize, "rowSize");
     w.longValue(static_cast<std::int64_t>(ps.polygonCount()));
     for (std::size_t p = 0; p < ps.polygonCount(); ++p) {
       const std::uint32_t first = ps.polygonStart[p], last = ps.polygonStart[p + 1];
@@ -249,7 +257,7 @@ std::string writeComposerBinary(const Scene& scene, BinaryLayout layout) {
       for (std::uint32_t v = first; v < last; ++v) {
         w.vec3(ps.positions[v]);
         if (ps.normType == NormalType::PerVertex) w.vec3(ps.normals[v]);
-        if (ps.materialBinding == MaterialBinding::PerVertex) w.longValue(ps.materialIndices[v]);
+        if (ps.materialBinding == MaterialBinding::PerVertex) w.longValue(ps.materialIndices[v], "materialIndex");
         if (ps.hasTextureCoords) w.floatValue(ps.texCoords[v].x), w.floatValue(ps.texCoords[v].y);
       }
     }

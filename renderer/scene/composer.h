@@ -59,6 +59,7 @@ ComposerFile readComposerFile(const std::string& path, BinaryLayout legacyLayout
 
 // Version 2.1. ASCII numbers are the shortest text that reads back as the same float.
 std::string writeComposerAscii(const Scene& scene);
+// Throws SceneError when a value does not fit the layout's longs (a 32-bit layout).
 std::string writeComposerBinary(const Scene& scene, BinaryLayout layout = {false, 8});
 
 }  // namespace zbuf

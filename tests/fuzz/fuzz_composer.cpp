@@ -40,7 +40,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     require(triangleCount(file.scene, tess) > tess.maxTriangles);
   }
   const ComposerFile ascii = parseComposer(writeComposerAscii(file.scene), "round-trip.sc");
-  const ComposerFile binary = parseComposer(writeComposerBinary(file.scene, {true, 4}), "round-trip.sc");
+  const ComposerFile binary = parseComposer(writeComposerBinary(file.scene), "round-trip.sc");
+  // A 32-bit layout either holds every value or says which one it cannot hold.
+  try {
+    const ComposerFile narrow = parseComposer(writeComposerBinary(file.scene, {true, 4}), "round-trip.sc");
+    require(writeComposerBinary(narrow.scene) == writeComposerBinary(file.scene));
+  } catch (const SceneError& e) {
+    require(std::string_view(e.what()).find("does not fit in the 32-bit longs of be32") != std::string_view::npos);
+  }
   require(ascii.scene.objects.size() == file.scene.objects.size());
   require(binary.scene.objects.size() == file.scene.objects.size());
   for (std::size_t i = 0; i < file.scene.objects.size(); ++i) {

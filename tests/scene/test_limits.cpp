@@ -283,3 +283,12 @@ TEST_CASE("control bytes from a file are escaped in messages", "[scene][limits][
   }
   CHECK_THROWS_WITH(parseComposer("Composer format \x1b[2J\n", "h.sc"), Catch::Contains("found 'Composer format \\x1b[2J'"));
 }
+
+TEST_CASE("a value too large for 32-bit longs is refused by the writer, not truncated", "[scene][composer][writer]") {
+  Scene scene = generateScene("grid:1x1");
+  std::get<PolySet>(scene.objects[0].shape).rowSize = 3'000'000'000;
+  CHECK_THROWS_WITH(writeComposerBinary(scene, {true, 4}),
+                    Catch::Contains("rowSize 3000000000 does not fit in the 32-bit longs of be32"));
+  const Scene back = parseComposer(writeComposerBinary(scene, {false, 8}), "wide.sc").scene;
+  CHECK(std::get<PolySet>(back.objects[0].shape).rowSize == 3'000'000'000);
+}
