@@ -8,6 +8,8 @@
 #include <filesystem>
 #include <memory>
 
+#include <unistd.h>
+
 #include "cli/json_result.h"
 #include "cli/view_options.h"
 #include "renderer/framebuffer/depth_visualization.h"
@@ -61,10 +63,32 @@ int run(const RenderOptions& o) {
   checkOutputs(o);
   RenderRequest p = prepare(o.view);
   SoftwareRenderer renderer(o.threads);
+  // On a terminal, a redraw that runs past a second shows its passes and the time left; the
+  // line is cleared when the redraw ends. Never in a pipe or a file.
+  std::chrono::steady_clock::time_point redrawStart;
+  bool progressShown = false;
+  double lastShown = 0;
+  if (!o.quiet && ::isatty(STDERR_FILENO)) {
+    renderer.setProgress([&](int done, int total) {
+      const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - redrawStart).count();
+      if (done < total && (s < 1.0 || s - lastShown < 0.1)) return;  // past a second, ten lines a second
+      if (done == total && !progressShown) return;
+      progressShown = true;
+      lastShown = s;
+      if (done == total) {
+        std::fprintf(stderr, "\r\033[K");
+      } else {
+        std::fprintf(stderr, "\rrender: pass %d/%d, %.1f s, about %.1f s left\033[K", done, total, s,
+                     s / done * (total - done));
+      }
+      std::fflush(stderr);
+    });
+  }
   std::vector<double> ms;
   ms.reserve(o.repeat);
   for (int i = 0; i < o.repeat; ++i) {
     const auto t0 = std::chrono::steady_clock::now();
+    redrawStart = t0;
     renderer.redraw(p.soup(), p.colors(), p.passes);
     const auto t1 = std::chrono::steady_clock::now();
     ms.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());

@@ -93,6 +93,7 @@ else()
 endif()
 
 zbuf_add_suite(test_session session/test_viewing_state.cpp LIBS zbuf::session zbuf::view_options)
+zbuf_add_suite(test_extreme_views render/test_extreme_views.cpp LIBS zbuf::session zbuf::renderer)
 target_compile_definitions(test_session PRIVATE ZBUF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # Installed like a user installs it (cmake --install into a temporary prefix), run from there.

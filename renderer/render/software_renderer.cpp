@@ -37,6 +37,7 @@ const Counts& SoftwareRenderer::redraw(const TriangleSoup& soup, std::span<const
     passCounts_.push_back(counts_);
     passKernel().toRgb8(fb_, rgb_);
     if (observer) observer(1, passResult(counts_));
+    if (progress_) progress_(1, 1);
     return counts_;
   }
   const std::vector<std::uint8_t> discard = outsideInAnyPass(soup, passes);
@@ -48,6 +49,7 @@ const Counts& SoftwareRenderer::redraw(const TriangleSoup& soup, std::span<const
     passKernel().toRgb8(fb_, passRgb_);
     accumulator_.add(passRgb_, fb_.depthAsFloat());
     if (observer) observer(int(k + 1), passResult(c));
+    if (progress_) progress_(int(k + 1), int(passes.size()));
   }
   accumulator_.resolve(rgb_, meanDepth_);
   return counts_;

@@ -36,6 +36,10 @@ class SoftwareRenderer {
   const Counts& redraw(const TriangleSoup& soup, std::span<const std::uint32_t> colors,
                        std::span<const RenderJob> passes, const PassObserver& observer = {});
 
+  // Called after every pass of a redraw with (passes done, passes in all); cheap, unlike a
+  // PassObserver, which gets each pass's planes. For a front end's progress display.
+  void setProgress(std::function<void(int done, int total)> progress) { progress_ = std::move(progress); }
+
   const Framebuffer& framebuffer() const { return fb_; }  // the last pass's
   const std::vector<std::uint8_t>& rgb() const { return rgb_; }
   std::vector<float> depth() const;  // window z: the last pass's, or the mean over the passes
@@ -60,6 +64,7 @@ class SoftwareRenderer {
   std::vector<std::uint8_t> passRgb_;
   Counts counts_;
   std::vector<Counts> passCounts_;
+  std::function<void(int, int)> progress_;
 };
 
 // One render, for callers that draw once (one thread: no pool to start).

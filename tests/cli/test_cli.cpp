@@ -203,6 +203,23 @@ TEST_CASE("every output file is the same bytes on every run and for every thread
   CHECK(first[1].find("DateTime") == std::string::npos);  // no wall-clock time in the EXR header
 }
 
+TEST_CASE("a render over a second shows its passes on a terminal and nothing in a pipe", "[cli][progress]") {
+  // script(1) gives zbuf a terminal; a plain run gives it a file.
+  const fs::path dir = outDir();
+  const std::string log = (dir / "progress.txt").string();
+  const std::string render = std::string("'") + ZBUF_EXE + "' render random:2000 --size 1920x1080 --samples 256 -o '" +
+                             (dir / "p.png").string() + "'";
+  const std::string cmd = "script -qfec \"" + render + "\" /dev/null > '" + log + "' 2>&1";
+  REQUIRE(std::system(cmd.c_str()) == 0);
+  std::ifstream in(log);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  CHECK_THAT(ss.str(), Catch::Contains("/256, ") && Catch::Contains("s left"));
+  const Run plain = runZbuf("render random:2000 --size 1920x1080 --samples 256");
+  CHECK(plain.status == 0);
+  CHECK(plain.err.find("s left") == std::string::npos);
+}
+
 TEST_CASE("zbuf render draws the example scene through its camera file", "[cli][composer]") {
   const fs::path dir = outDir();
   const std::string json = (dir / "table.json").string(), png = (dir / "table.png").string();
