@@ -47,6 +47,17 @@ inline std::int32_t snapToSubpixel(float raster) {
   return static_cast<std::int32_t>(std::nearbyint((raster - 0.5f) * float(kSubpixelOne)));
 }
 
+// The largest |raster coordinate| the snap takes: 2^22 pixels times 256 fits int32 with room,
+// and the edge functions' products fit int64. A vertex inside the frustum lies within the
+// canvas; only float32 rounding while clipping coordinates near 1e30 strays beyond, and a
+// piece with such a vertex (or a non-finite one) is dropped before the snap (found by
+// fuzz_render: the cast to int32 was undefined behaviour).
+constexpr float kMaxSnappableRaster = 4194304.0f;
+
+inline bool snappable(const glm::vec3& p) {
+  return std::abs(p.x) <= kMaxSnappableRaster && std::abs(p.y) <= kMaxSnappableRaster && std::isfinite(p.z);
+}
+
 }  // inline namespace ZBUF_KERNEL_ABI
 
 }  // namespace zbuf

@@ -43,8 +43,6 @@ void count(SetupOutcome outcome, Counts& counts) {
   }
 }
 
-bool finite(const glm::vec3& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z); }
-
 // Mode clip (contract 4.3): Mesa's clipper, then every piece of the fan through steps 4.5
 // to 4.9. The triangle is counted once: outside if nothing is left, rasterized if any piece
 // is, else as its first piece.
@@ -61,7 +59,7 @@ void clipAndDraw(const glm::vec4* c, const RasterFromNdc& rasterFromNdc, const R
     case ClipOutcome::Outside: ++counts.outside; return;
     case ClipOutcome::Inside:
       // Only the eye point itself (w = 0, on every plane) divides to a non-finite position.
-      if (!finite(pRaster[0]) || !finite(pRaster[1]) || !finite(pRaster[2])) {
+      if (!snappable(pRaster[0]) || !snappable(pRaster[1]) || !snappable(pRaster[2])) {
         ++counts.outside;
         return;
       }
@@ -79,7 +77,7 @@ void clipAndDraw(const glm::vec4* c, const RasterFromNdc& rasterFromNdc, const R
   for (int i = 2; i < poly.count; ++i) {
     const glm::vec3 piece[3] = {poly.pRaster[i - 1], poly.pRaster[i], poly.pRaster[0]};
     ++counts.pieces;
-    if (!finite(piece[0]) || !finite(piece[1]) || !finite(piece[2])) continue;
+    if (!snappable(piece[0]) || !snappable(piece[1]) || !snappable(piece[2])) continue;
     const SetupOutcome o = setupAndDraw(piece, job, t, setup, draw);
     if (!first) first = o;
     drawn = drawn || o == SetupOutcome::Rasterize || o == SetupOutcome::Empty;
