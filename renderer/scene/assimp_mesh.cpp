@@ -27,7 +27,15 @@
 namespace zbuf {
 namespace {
 
-constexpr unsigned kImportSeconds = 300;
+// How long the importer may take: 10 s plus 2 s per MiB, at most 300 s. Every file of
+// assimp-testmodels imports in well under 10 s; a 382-byte PLY found by fuzz_assimp loops
+// inside Assimp until it is stopped, and a flat 300 s made zbuf look hung for five minutes.
+unsigned importSeconds(const std::string& path) {
+  std::error_code ec;
+  const std::uintmax_t size = std::filesystem::file_size(path, ec);
+  const std::uintmax_t mib = ec ? 0 : (size + (1u << 20) - 1) >> 20;
+  return unsigned(std::min<std::uintmax_t>(300, 10 + 2 * mib));
+}
 
 // AddressSanitizer reserves terabytes of address space for its shadow memory, so an
 // address-space limit makes every import fail under it; there the parent watches the child's
@@ -135,6 +143,7 @@ Scene loadAssimpScene(const std::string& path) {
   // The child starts with the parent's mappings (libraries, thread stacks, the scene so far):
   // the caps are what it has at the fork plus the allowance.
   const rlim_t allowance = importMemoryAllowance(path);
+  const unsigned seconds = importSeconds(path);
   const MemoryUse before = memoryUse(::getpid());
   const pid_t pid = ::fork();
   if (pid < 0) {
@@ -148,7 +157,10 @@ Scene loadAssimpScene(const std::string& path) {
       const rlimit limit{cap, cap};
       ::setrlimit(RLIMIT_AS, &limit);
     }
-    ::alarm(kImportSeconds);
+    // A crash in the importer ends the child by its signal, which the parent reports; no
+    // handler inherited from the parent (a sanitizer's, a fuzzer's) runs in its place.
+    for (const int sig : {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT}) std::signal(sig, SIG_DFL);
+    ::alarm(seconds);
     std::string report;
     try {
       report = "S" + writeComposerBinary(importInProcess(path));
@@ -190,7 +202,7 @@ Scene loadAssimpScene(const std::string& path) {
     throw SceneError(path + ": the file needs more memory than the importer may use (is it corrupt?)");
   if (WIFSIGNALED(status)) {
     if (WTERMSIG(status) == SIGALRM)
-      throw SceneError(path + ": the importer took longer than " + std::to_string(kImportSeconds) + " s");
+      throw SceneError(path + ": the importer took longer than " + std::to_string(seconds) + " s");
     throw SceneError(path + ": the importer crashed on this file (signal " + std::to_string(WTERMSIG(status)) + ")");
   }
   if (report.empty()) throw SceneError(path + ": the importer ended without a result");
