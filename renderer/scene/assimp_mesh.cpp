@@ -157,9 +157,10 @@ Scene loadAssimpScene(const std::string& path) {
       const rlimit limit{cap, cap};
       ::setrlimit(RLIMIT_AS, &limit);
     }
-    // A crash in the importer ends the child by its signal, which the parent reports; no
-    // handler inherited from the parent (a sanitizer's, a fuzzer's) runs in its place.
-    for (const int sig : {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT}) std::signal(sig, SIG_DFL);
+    // A crash in the importer, or the alarm, ends the child by its signal, which the parent
+    // reports; no handler inherited from the parent (a sanitizer's, a fuzzer's, an embedding
+    // program's SIGALRM) runs in its place.
+    for (const int sig : {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT, SIGALRM}) std::signal(sig, SIG_DFL);
     ::alarm(seconds);
     std::string report;
     try {
