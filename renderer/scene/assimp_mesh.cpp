@@ -30,10 +30,8 @@ namespace {
 // How long the importer may take: 10 s plus 2 s per MiB, at most 300 s. Every file of
 // assimp-testmodels imports in well under 10 s; a 382-byte PLY found by fuzz_assimp loops
 // inside Assimp until it is stopped, and a flat 300 s made zbuf look hung for five minutes.
-unsigned importSeconds(const std::string& path) {
-  std::error_code ec;
-  const std::uintmax_t size = std::filesystem::file_size(path, ec);
-  const std::uintmax_t mib = ec ? 0 : (size + (1u << 20) - 1) >> 20;
+unsigned importSeconds(std::uintmax_t fileBytes) {
+  const std::uintmax_t mib = (fileBytes + (1u << 20) - 1) >> 20;
   return unsigned(std::min<std::uintmax_t>(300, 10 + 2 * mib));
 }
 
@@ -56,12 +54,10 @@ constexpr bool kAddressSanitizer = false;
 // file's size (Assimp's own structures for a real mesh take a few times its text; a file
 // whose counts lie fills memory instead, and a cap near the machine's size let a 150-byte
 // OFF file take 50 s and 7.5 GB), and never more than half the machine's memory.
-rlim_t importMemoryAllowance(const std::string& path) {
+rlim_t importMemoryAllowance(std::uintmax_t fileBytes) {
   const long pages = ::sysconf(_SC_PHYS_PAGES), pageSize = ::sysconf(_SC_PAGESIZE);
   const rlim_t half = pages > 0 && pageSize > 0 ? rlim_t(pages) * rlim_t(pageSize) / 2 : rlim_t(8) << 30;
-  std::error_code ec;
-  const std::uintmax_t size = std::filesystem::file_size(path, ec);
-  const rlim_t wanted = (rlim_t(512) << 20) + (ec ? 0 : rlim_t(std::min<std::uintmax_t>(size, std::uintmax_t(1) << 40)) * 32);
+  const rlim_t wanted = (rlim_t(512) << 20) + rlim_t(std::min<std::uintmax_t>(fileBytes, std::uintmax_t(1) << 40)) * 32;
   return std::min(half, wanted);
 }
 
@@ -142,8 +138,11 @@ Scene loadAssimpScene(const std::string& path) {
   if (::pipe(fds) != 0) return importInProcess(path);
   // The child starts with the parent's mappings (libraries, thread stacks, the scene so far):
   // the caps are what it has at the fork plus the allowance.
-  const rlim_t allowance = importMemoryAllowance(path);
-  const unsigned seconds = importSeconds(path);
+  std::error_code ec;
+  const std::uintmax_t size = std::filesystem::file_size(path, ec);
+  const std::uintmax_t fileBytes = ec ? 0 : size;
+  const rlim_t allowance = importMemoryAllowance(fileBytes);
+  const unsigned seconds = importSeconds(fileBytes);
   const MemoryUse before = memoryUse(::getpid());
   const pid_t pid = ::fork();
   if (pid < 0) {
