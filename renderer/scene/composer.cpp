@@ -70,10 +70,14 @@ ComposerFile parseComposer(std::string_view bytes, const std::string& name, Bina
   return file;
 }
 
+ComposerFile readComposerFile(SceneFile& file, BinaryLayout legacyLayout) {
+  parseComposerHeader(file.head(), file.path());  // a file that is not Composer is refused before it is read
+  return parseComposer(file.readAll(), file.path(), legacyLayout);
+}
+
 ComposerFile readComposerFile(const std::string& path, BinaryLayout legacyLayout, std::uint64_t maxBytes) {
   SceneFile file(path, maxBytes);
-  parseComposerHeader(file.head(), path);  // a file that is not Composer is refused before it is read
-  return parseComposer(file.readAll(), path, legacyLayout);
+  return readComposerFile(file, legacyLayout);
 }
 
 // ---- writers ----

@@ -11,6 +11,7 @@
 #include <string_view>
 
 #include "renderer/scene/limits.h"
+#include "renderer/scene/scene_file.h"
 #include "renderer/scene/scene.h"
 
 namespace zbuf {
@@ -53,7 +54,9 @@ bool isComposerData(std::string_view bytes);
 // `name` is used in messages. legacyLayout applies to binary files older than 2.1.
 ComposerFile parseComposer(std::string_view bytes, const std::string& name,
                            BinaryLayout legacyLayout = kLegacyLayout);
-// Reads at most maxBytes (scene_file.h), checking the header before the rest is read.
+// An opened file (scene_file.h): the header checked from its head before the rest is read.
+ComposerFile readComposerFile(SceneFile& file, BinaryLayout legacyLayout = kLegacyLayout);
+// Opens `path` and reads at most maxBytes of it, as above.
 ComposerFile readComposerFile(const std::string& path, BinaryLayout legacyLayout = kLegacyLayout,
                               std::uint64_t maxBytes = kDefaultMaxFileBytes);
 

@@ -33,9 +33,8 @@ LoadedSource readSceneSource(const std::string& name, const LoadOptions& options
   // before the rest of the file is read.
   SceneFile file(name, options.maxFileBytes);
   if (isComposerName(name, file.head())) {
-    parseComposerHeader(file.head(), name);
     out.kind = SceneSourceKind::Composer;
-    out.file = parseComposer(file.readAll(), name, options.legacyLayout);
+    out.file = readComposerFile(file, options.legacyLayout);
     return out;
   }
   if (file.empty()) throw SceneError(name + ": the file is empty");
@@ -44,9 +43,7 @@ LoadedSource readSceneSource(const std::string& name, const LoadOptions& options
                             "formats are read from regular files only, not from a pipe or device");
   if (!options.foreignMeshes)
     throw SceneError(name + ":1:1: not a Composer file (it does not start with 'Composer format')");
-  if (file.size() > options.maxFileBytes)
-    throw SceneError(name + ": the file is " + std::to_string(file.size() >> 20) +
-                     " MiB, larger than a scene file may be: " + fileLimitHint(options.maxFileBytes));
+  file.checkSize();
   out.kind = SceneSourceKind::ForeignMesh;
   out.file.scene = options.foreignMeshes(name);
   return out;

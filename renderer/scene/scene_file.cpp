@@ -54,9 +54,13 @@ void SceneFile::readMore(std::size_t upTo) {
   }
 }
 
-std::string SceneFile::readAll() {
+void SceneFile::checkSize() const {
   // A regular file says its size: refuse before reading (sparse files cost nothing to make).
   if (regular_ && statSize_ > maxBytes_) tooLarge(std::to_string(statSize_ >> 20) + " MiB");
+}
+
+std::string SceneFile::readAll() {
+  checkSize();
   if (regular_) bytes_.reserve(std::size_t(statSize_));
   // One byte past the limit tells "exactly at the limit" from "larger".
   readMore(std::size_t(std::min<std::uint64_t>(maxBytes_ + 1, SIZE_MAX)));

@@ -29,7 +29,10 @@ class SceneFile {
   std::string_view head() const { return bytes_; }
   bool regular() const { return regular_; }  // a regular file (not a pipe, FIFO or device)
   bool empty() const { return bytes_.empty() && atEnd_; }
-  std::uint64_t size() const { return statSize_; }  // a regular file's size, else 0
+
+  // Throws SceneError naming the file and the limit when a regular file is larger than
+  // maxBytes (for a reader that opens the file itself, such as Assimp).
+  void checkSize() const;
 
   // The whole file, head included. Throws SceneError naming the file and the limit when it
   // is (or turns out to be) larger than maxBytes.
