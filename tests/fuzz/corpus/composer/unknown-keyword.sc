@@ -1,3 +1,0 @@
-Composer format 2.1 ascii
-cone {
-}
