@@ -94,7 +94,6 @@ std::string vec(const glm::vec3& v) { return num(v.x) + " " + num(v.y) + " " + n
 
 // The reader's escapes (docs/composer-format.md), so that any name reads back byte for byte.
 std::string quoted(const std::string& s) {
-  static const char* hex = "0123456789abcdef";
   std::string out = "\"";
   for (const char ch : s) {
     const unsigned char c = static_cast<unsigned char>(ch);
@@ -102,9 +101,7 @@ std::string quoted(const std::string& s) {
       out += '\\';
       out += ch;
     } else if (c < 0x20 || c == 0x7f) {
-      out += "\\x";
-      out += hex[c >> 4];
-      out += hex[c & 15];
+      appendHexEscape(out, c);
     } else {
       out += ch;
     }

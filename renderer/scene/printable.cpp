@@ -3,8 +3,14 @@
 
 namespace zbuf {
 
-std::string printable(std::string_view bytes) {
+void appendHexEscape(std::string& out, unsigned char byte) {
   static const char* hex = "0123456789abcdef";
+  out += "\\x";
+  out.push_back(hex[byte >> 4]);
+  out.push_back(hex[byte & 15]);
+}
+
+std::string printable(std::string_view bytes) {
   std::string out;
   out.reserve(bytes.size());
   for (const char ch : bytes) {
@@ -18,9 +24,7 @@ std::string printable(std::string_view bytes) {
     } else if (c == '\r') {
       out += "\\r";
     } else {
-      out += "\\x";
-      out.push_back(hex[c >> 4]);
-      out.push_back(hex[c & 15]);
+      appendHexEscape(out, c);
     }
   }
   return out;

@@ -12,4 +12,8 @@ namespace zbuf {
 // UTF-8 included.
 std::string printable(std::string_view bytes);
 
+// Appends `\xHH` (two lower-case hex digits) for the byte: the one escape of printable() and
+// of the ASCII Composer writer's names.
+void appendHexEscape(std::string& out, unsigned char byte);
+
 }  // namespace zbuf
