@@ -56,6 +56,14 @@ class OsmesaBackend final : public ReferenceBackend {
     glMatrixMode(GL_PROJECTION);
     glLoadIdentity();
     const ProjectionParams& q = p.projection;
+    if (q.kind == Projection::ClipSpace) {
+      glTranslated(2 * shift.x / p.width, 2 * shift.y / p.height, 0);
+      glMatrixMode(GL_MODELVIEW);
+      glLoadIdentity();
+      glGetDoublev(GL_PROJECTION_MATRIX, glm::value_ptr(m.clipFromEye));
+      glGetDoublev(GL_MODELVIEW_MATRIX, glm::value_ptr(m.eyeFromWorld));
+      return m;
+    }
     if (!q.parallel()) {
       glFrustum(f.left + dx, f.right + dx, f.bottom + dy, f.top + dy, f.zNear, f.zFar);
     } else {

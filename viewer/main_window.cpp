@@ -245,7 +245,7 @@ void MainWindow::buildUi() {
   auto* projectionRow = new QHBoxLayout;
   projection_ = new QComboBox(projectionBox);
   projection_->setObjectName("projection");
-  projection_->addItems({"perspective", "orthographic", "axonometric", "oblique"});
+  projection_->addItems({"perspective", "orthographic", "axonometric", "oblique", "clip-space"});
   projectionPreset_ = new QComboBox(projectionBox);
   projectionPreset_->setObjectName("projectionPreset");
   projectionPreset_->addItems({"preset...", "front", "side", "top", "isometric", "cavalier", "cabinet"});

@@ -4,6 +4,8 @@
 #include <charconv>
 #include <cmath>
 #include <cstdint>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "renderer/scene/limits.h"
@@ -84,11 +86,37 @@ void checkBudget(std::string_view spec, std::uint64_t triangles, std::uint64_t m
 
 }  // namespace
 
+namespace {
+
+std::vector<std::pair<std::string, SceneGenerator>>& registeredGenerators() {
+  static std::vector<std::pair<std::string, SceneGenerator>> generators;
+  return generators;
+}
+
+const SceneGenerator* registeredGenerator(std::string_view spec) {
+  for (const auto& [prefix, generator] : registeredGenerators())
+    if (spec.starts_with(prefix)) return &generator;
+  return nullptr;
+}
+
+}  // namespace
+
+void registerSceneGenerator(const std::string& prefix, SceneGenerator generator) {
+  for (auto& entry : registeredGenerators())
+    if (entry.first == prefix) {
+      entry.second = std::move(generator);
+      return;
+    }
+  registeredGenerators().emplace_back(prefix, std::move(generator));
+}
+
 bool isGeneratorSpec(std::string_view spec) {
-  return spec.starts_with("random:") || spec.starts_with("sphere:") || spec.starts_with("grid:");
+  return spec.starts_with("random:") || spec.starts_with("sphere:") || spec.starts_with("grid:") ||
+         registeredGenerator(spec);
 }
 
 Scene generateScene(std::string_view spec, std::uint64_t maxTriangles) {
+  if (const SceneGenerator* registered = registeredGenerator(spec)) return (*registered)(spec, maxTriangles);
   const std::vector<std::string_view> parts = split(spec, ':');
   if (parts.size() < 2) fail(spec, "expected NAME:PARAMETERS");
   Scene scene;

@@ -28,6 +28,7 @@ std::optional<Projection> parseProjection(std::string_view n) {
   if (n == "orthographic") return Projection::Orthographic;
   if (n == "axonometric") return Projection::Axonometric;
   if (n == "oblique") return Projection::Oblique;
+  if (n == "clip-space") return Projection::ClipSpace;
   return std::nullopt;
 }
 
@@ -37,6 +38,7 @@ std::string_view toString(Projection p) {
     case Projection::Orthographic: return "orthographic";
     case Projection::Axonometric: return "axonometric";
     case Projection::Oblique: return "oblique";
+    case Projection::ClipSpace: return "clip-space";
   }
   return "perspective";
 }

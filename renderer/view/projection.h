@@ -12,7 +12,11 @@
 
 namespace zbuf {
 
-enum class Projection { Perspective, Orthographic, Axonometric, Oblique };
+// ClipSpace: V = P = identity, so the scene's coordinates are clip coordinates (w = 1) and a
+// vertex (x, y, z) lands at window ((x + 1) W / 2, (y + 1) H / 2, (z + 1) / 2) whatever the
+// sliders say: how the conformance suite places triangles exactly on pixel centres, on the
+// 1/256 lattice or on the frustum planes. A sample pass's shift is a translation in NDC.
+enum class Projection { Perspective, Orthographic, Axonometric, Oblique, ClipSpace };
 // The model's face parallel to the picture plane in an oblique view.
 enum class ObliqueFace { XY, ZY, XZ };
 

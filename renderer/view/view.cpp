@@ -65,6 +65,12 @@ ViewMatrices makeViewMatrices(const ViewParams& p, const std::optional<Camera>& 
              glm::lookAtRH(eye, centre, glm::dvec3(camera->orthoUp));
   }
   ViewMatrices m;
+  if (p.projection.kind == Projection::ClipSpace) {
+    m.eyeFromWorld = glm::dmat4(1.0);
+    m.clipFromEye = translation({2 * pixelShift.x / p.width, 2 * pixelShift.y / p.height, 0});
+    m.frustum = Frustum{-1, 1, -1, 1, 1, 3};  // unused: nothing but the clip-space planes applies
+    return m;
+  }
   m.eyeFromWorld = translation({p.tx, p.ty, p.tz}) * translation({0, 0, -p.d1}) *
                    rotationZ(p.rz) * rotationY(p.ry) * rotationX(p.rx) *
                    projectionOrientation(p.projection) * anchor;
@@ -83,6 +89,7 @@ ViewMatrices makeViewMatrices(const ViewParams& p, const std::optional<Camera>& 
                                     p.width, p.height) *
                       obliqueShear(p.projection.length, p.projection.phi, p.d1);
       break;
+    case Projection::ClipSpace: break;  // returned above
   }
   m.frustum = fr;
   return m;
