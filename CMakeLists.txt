@@ -47,7 +47,7 @@ if(ZBUF_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 
-# Installed layout: PREFIX/bin/zbuf (and zbuf-view), PREFIX/share/zbuf/{examples,golden}
+# Installed layout: PREFIX/bin/zbuf (and zbuf-view), PREFIX/share/zbuf/{examples,golden,suites}
 # (where an installed zbuf finds them, cli/data_dir.h), PREFIX/share/doc/zbuf. `cpack -G DEB`
 # in the build folder (scripts/package) makes the Debian package.
 include(GNUInstallDirs)
@@ -55,7 +55,7 @@ install(TARGETS zbuf RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 if(ZBUF_HAVE_VIEWER)
   install(TARGETS zbuf-view RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()
-install(DIRECTORY examples golden DESTINATION ${CMAKE_INSTALL_DATADIR}/zbuf
+install(DIRECTORY examples golden suites DESTINATION ${CMAKE_INSTALL_DATADIR}/zbuf
         PATTERN "*.unapproved.*" EXCLUDE)
 install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR})
 install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})

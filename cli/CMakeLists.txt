@@ -13,6 +13,7 @@ add_executable(zbuf
   render_command.cpp
   scene_commands.cpp
   conformance_commands.cpp
+  suite_commands.cpp
   bench_command.cpp
 )
 target_include_directories(zbuf PRIVATE "${PROJECT_SOURCE_DIR}")

@@ -165,15 +165,45 @@ int golden(GoldenOptions o) {
 #ifdef ZBUF_HAVE_REFERENCE
 struct ConformOptionsCli {
   std::string filter = "*", out = "out/conform", junit, shard = "1/1", dataDir;  // empty: dataDirectory()
-  std::vector<std::string> drivers{"llvmpipe", "softpipe"};
-  std::vector<std::string> merge;
+  std::vector<std::string> drivers;  // empty: llvmpipe and softpipe, or llvmpipe for candidates
+  std::vector<std::string> merge, suites, candidates, labels;
+  double timeout = 300;
   bool list = false;
 };
+
+// --candidate CMD with --label NAME in the same order; a label defaults to the command's
+// first word, numbered when two are alike.
+std::vector<Candidate> candidatesOf(const ConformOptionsCli& o) {
+  if (o.labels.size() > o.candidates.size())
+    throw UsageError("--label: " + std::to_string(o.labels.size()) + " labels for " +
+                     std::to_string(o.candidates.size()) + " candidates");
+  std::vector<Candidate> out;
+  for (std::size_t i = 0; i < o.candidates.size(); ++i) {
+    const std::string& cmd = o.candidates[i];
+    if (cmd.find_first_not_of(" \t") == std::string::npos) throw UsageError("--candidate: expected a command, found ''");
+    std::string label = i < o.labels.size() ? o.labels[i] : "";
+    if (label.empty()) {
+      std::string first = cmd.substr(cmd.find_first_not_of(" \t"));
+      first = first.substr(0, first.find_first_of(" \t"));
+      label = fs::path(first).filename().string();
+      if (cmd.find(" render") != std::string::npos && label == "zbuf") label = "zbuf-render";
+    }
+    std::string unique = label;
+    for (int k = 2; std::any_of(out.begin(), out.end(), [&](const Candidate& c) { return c.label == unique; }); ++k)
+      unique = label + "#" + std::to_string(k);
+    out.push_back({unique, cmd});
+  }
+  return out;
+}
 
 int conform(ConformOptionsCli o) {
   if (o.dataDir.empty()) o.dataDir = dataDirectory();
   if (o.list) {
-    for (const CaseInfo& c : conformanceCases()) std::printf("%-32s %s\n", c.name.c_str(), c.description.c_str());
+    ConformOptions lo;
+    lo.suites = o.suites;
+    lo.context.sourceDir = o.dataDir;
+    for (const SuiteCase& c : selectCases(loadSuites(lo), o.filter, 1, 1))
+      std::printf("%-40s %s\n", c.name.c_str(), c.note.c_str());
     return 0;
   }
   ConformResult result;
@@ -189,7 +219,13 @@ int conform(ConformOptionsCli o) {
     opts.filter = o.filter;
     opts.outDir = o.out;
     opts.context.sourceDir = o.dataDir;
+    opts.suites = o.suites;
+    opts.candidates = candidatesOf(o);
+    if (!(o.timeout > 0)) throw UsageError("--timeout: expected a positive number of seconds");
+    opts.candidateTimeout = o.timeout;
     opts.drivers.clear();
+    if (o.drivers.empty()) opts.drivers.push_back(ReferenceDriver::Llvmpipe);
+    if (o.drivers.empty() && opts.candidates.empty()) opts.drivers.push_back(ReferenceDriver::Softpipe);
     for (const std::string& d : o.drivers) opts.drivers.push_back(parseDriver(d));
     const auto slash = o.shard.find('/');
     try {
@@ -275,15 +311,24 @@ void addGoldenCommand(CLI::App& app, int& exitCode) {
 void addConformCommand(CLI::App& app, int& exitCode) {
   auto o = std::make_shared<ConformOptionsCli>();
   CLI::App* cmd = app.add_subcommand("conform", "Run the conformance cases against OpenGL; write a report");
+  cmd->add_option("--suite", o->suites, "A suite: a folder of case files or a suite.json (repeat the option; default: "
+                                         "the bundled suite, suites/bundled in the data folder)");
   cmd->add_option("--filter", o->filter, "Glob over case names, e.g. 'fill/*'")->capture_default_str();
-  cmd->add_option("--driver", o->drivers, "llvmpipe and/or softpipe (repeat the option)")->capture_default_str();
+  cmd->add_option("--driver", o->drivers, "llvmpipe and/or softpipe (repeat the option; default both, or llvmpipe "
+                                          "alone with --candidate)");
+  cmd->add_option("--candidate", o->candidates,
+                  "Judge this command instead of zbuf: it is run (by /bin/sh) with each case's zbuf render arguments, "
+                  "--colors id, -o OUT.png and --depth OUT.exr appended (repeat for several)");
+  cmd->add_option("--label", o->labels, "A name for each --candidate, in the same order");
+  cmd->add_option("--timeout", o->timeout, "Seconds a candidate may take for one case before it is stopped")
+      ->capture_default_str();
   cmd->add_option("--out", o->out, "Folder for the pictures, results.json and index.html")->capture_default_str();
   cmd->add_option("--junit", o->junit, "JUnit XML file to write");
   cmd->add_option("--shard", o->shard, "Run the K-th of N slices of the cases, K/N")->capture_default_str();
   cmd->add_option("--merge", o->merge, "Join the results of earlier --out folders into one report instead of running");
   cmd->add_option("--data-dir", o->dataDir,
                   "Where examples/ is (default: $ZBUF_DATA_DIR, PREFIX/share/zbuf when installed, else the source tree)");
-  cmd->add_flag("--list", o->list, "List the cases and exit");
+  cmd->add_flag("--list", o->list, "List the cases (of --suite, matching --filter) and exit");
   cmd->callback([o, &exitCode] { exitCode = conform(*o); });
 }
 

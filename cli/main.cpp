@@ -11,10 +11,13 @@
 #include "cli/data_dir.h"
 #include "cli/render_command.h"
 #include "cli/scene_commands.h"
+#include "cli/suite_commands.h"
 #include "cli/view_options.h"
+#include "harness/conformance_patterns.h"
 #include "renderer/scene/printable.h"
 
 int main(int argc, char** argv) {
+  zbuf::registerConformancePatterns();  // "pattern:NAME" scenes, for render, info and the suites
   CLI::App app{"zbuf: a software Z-buffer renderer checked pixel by pixel against OpenGL"};
   app.require_subcommand(1);
   app.set_version_flag("--version", [] {
@@ -36,6 +39,7 @@ int main(int argc, char** argv) {
 #endif
   zbuf::cli::addCompareCommand(app, exitCode);
   zbuf::cli::addGoldenCommand(app, exitCode);
+  zbuf::cli::addSuiteCommand(app, exitCode);
   zbuf::cli::addBenchCommand(app, exitCode);
   std::string names;
   bool known = false;

@@ -1,10 +1,12 @@
 # The harness: the one place that drives both renderers. The cases and the comparison need
 # no OpenGL; the run (zbuf::harness) needs the reference.
 
-# zbuf::conformance: the generated conformance cases.
-add_library(zbuf_conformance STATIC conformance_cases.cpp)
+# zbuf::conformance: suites of cases as data (suite.cpp), read through the options
+# `zbuf render` takes, and the hand-built scenes they name ("pattern:NAME").
+add_library(zbuf_conformance STATIC conformance_cases.cpp conformance_patterns.cpp suite.cpp)
 add_library(zbuf::conformance ALIAS zbuf_conformance)
-target_link_libraries(zbuf_conformance PUBLIC zbuf::core PRIVATE zbuf::assimp)
+target_link_libraries(zbuf_conformance PUBLIC zbuf::core zbuf::view_options
+                      PRIVATE zbuf::assimp nlohmann_json::nlohmann_json CLI11::CLI11)
 zbuf_set_target_options(zbuf_conformance)
 
 # zbuf::compare: the per-pixel, triangle-aware comparison and the golden images.
@@ -18,6 +20,7 @@ if(ZBUF_HAVE_REFERENCE)
   add_library(zbuf_harness STATIC conformance_run.cpp conformance_report.cpp neighbourhood.cpp)
   add_library(zbuf::harness ALIAS zbuf_harness)
   target_link_libraries(zbuf_harness PUBLIC zbuf::reference zbuf::compare zbuf::conformance
-                        PRIVATE zbuf::renderer zbuf::imageio nlohmann_json::nlohmann_json PkgConfig::OpenImageIO)
+                        PRIVATE zbuf::renderer zbuf::imageio zbuf::view_options nlohmann_json::nlohmann_json
+                                PkgConfig::OpenImageIO CLI11::CLI11)
   zbuf_set_target_options(zbuf_harness)
 endif()

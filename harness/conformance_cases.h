@@ -1,10 +1,9 @@
-// The conformance cases: generated, seeded scenes with their view, in five families
-// (fill, degenerate, frustum, depth, scale), each rendered by the software renderer and by
-// the OpenGL reference and compared. Names are "family/case"; `zbuf conform --filter`
-// takes a glob over them. What each case holds: docs/conformance.md.
+// A conformance case as the run draws it: the triangles, their colours and the job (with its
+// sample passes), made from a case file of a suite (harness/suite.h) through the options
+// `zbuf render` takes. Names are "family/case"; `zbuf conform --filter` takes a glob over
+// them. What the bundled cases hold: docs/conformance.md.
 #pragma once
 
-#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -32,18 +31,8 @@ struct ConformanceCase {
 };
 
 struct CaseContext {
-  std::string sourceDir;  // where examples/ lives
+  std::string sourceDir;  // the data folder: where examples/ and suites/ live
 };
-
-struct CaseInfo {
-  std::string name, family, description;
-};
-
-// Every case, cheap to list: the scenes are built by makeCase.
-const std::vector<CaseInfo>& conformanceCases();
-
-// Throws std::runtime_error for an unknown name or a scene file that is missing.
-ConformanceCase makeCase(const std::string& name, const CaseContext& context);
 
 // fnmatch-style: '*' any run, '?' one character.
 bool globMatch(const std::string& pattern, const std::string& text);

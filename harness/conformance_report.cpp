@@ -85,6 +85,8 @@ void writeResultsJson(const ConformResult& r, const std::string& outDir) {
     nlohmann::json worst = nlohmann::json::array();
     for (const PixelReport& p : c.worst) worst.push_back(pixelJson(p));
     doc["outcomes"].push_back({{"case", o.caseName}, {"family", o.family}, {"driver", o.driver},
+                               {"renderer", o.renderer}, {"picture", o.picture}, {"variant", o.variant},
+                               {"exit_status", o.exitStatus}, {"seconds", o.seconds}, {"command", o.command},
                                {"depth_format", o.depthFormat}, {"reference_renderer", o.referenceRenderer},
                                {"folder", o.folder}, {"width", c.width}, {"height", c.height},
                                {"pixels", c.pixels}, {"covered", c.covered}, {"matching", c.matching},
@@ -116,6 +118,12 @@ ConformResult readResultsJson(const std::string& runDir, const std::string& outD
     CaseOutcome o;
     o.caseName = j["case"], o.family = j["family"], o.driver = j["driver"], o.depthFormat = j["depth_format"];
     o.referenceRenderer = j["reference_renderer"];
+    o.renderer = j.value("renderer", std::string("zbuf"));
+    o.variant = j.value("variant", o.depthFormat);
+    o.picture = j.value("picture", "zbuf-" + o.depthFormat + ".png");
+    o.exitStatus = j.value("exit_status", 0);
+    o.seconds = j.value("seconds", -1.0);
+    o.command = j.value("command", std::string());
     o.folder = fs::relative(fs::absolute(fs::path(runDir) / j["folder"].get<std::string>()), fs::absolute(outDir)).string();
     Comparison& c = o.comparison;
     c.width = j["width"], c.height = j["height"], c.pixels = j["pixels"], c.covered = j["covered"];
@@ -135,21 +143,46 @@ ConformResult readResultsJson(const std::string& runDir, const std::string& outD
   return r;
 }
 
+std::vector<CandidateSummary> candidateSummaries(const ConformResult& r) {
+  std::vector<CandidateSummary> out;
+  for (const CaseOutcome& o : r.outcomes) {
+    if (o.renderer == "zbuf" && o.seconds < 0) continue;
+    auto it = std::find_if(out.begin(), out.end(), [&](const CandidateSummary& c) { return c.label == o.renderer; });
+    if (it == out.end()) it = out.insert(out.end(), CandidateSummary{o.renderer, 0, 0, 0, 0, {}});
+    ++it->comparisons;
+    it->passed += o.comparison.passed;
+    if (o.seconds >= 0) it->times.push_back(o.seconds);
+  }
+  for (CandidateSummary& c : out) {
+    for (double t : c.times) c.totalSeconds += t;
+    std::vector<double> t = c.times;
+    std::sort(t.begin(), t.end());
+    c.medianSeconds = t.empty() ? 0 : t.size() % 2 ? t[t.size() / 2] : (t[t.size() / 2 - 1] + t[t.size() / 2]) / 2;
+  }
+  return out;
+}
+
 std::string summaryTable(const ConformResult& r) {
   std::ostringstream s;
-  char line[256];
-  std::snprintf(line, sizeof line, "%-32s %-9s %-4s %8s %6s %6s %6s %10s  %s\n", "case", "driver", "z", "pixels", "edge",
-                "tie", "real", "max dz", "verdict");
+  char line[512];
+  std::snprintf(line, sizeof line, "%-40s %-12s %-9s %-4s %8s %6s %6s %6s %10s  %s\n", "case", "renderer", "driver", "z",
+                "pixels", "edge", "tie", "real", "max dz", "verdict");
   s << line;
   for (const CaseOutcome& o : r.outcomes) {
     const Comparison& c = o.comparison;
-    std::snprintf(line, sizeof line, "%-32s %-9s %-4s %8llu %6llu %6llu %6llu %10.3g  %s\n", o.caseName.c_str(),
-                  o.driver.c_str(), o.depthFormat.c_str(), (unsigned long long)c.pixels, (unsigned long long)c.edge,
-                  (unsigned long long)c.tie, (unsigned long long)c.realErrors(), c.maxDepthError,
-                  c.passed ? "PASS" : ("FAIL: " + c.verdict).c_str());
+    std::snprintf(line, sizeof line, "%-40s %-12s %-9s %-4s %8llu %6llu %6llu %6llu %10.3g  %s\n", o.caseName.c_str(),
+                  o.renderer.c_str(), o.driver.c_str(), o.depthFormat.c_str(), (unsigned long long)c.pixels,
+                  (unsigned long long)c.edge, (unsigned long long)c.tie, (unsigned long long)c.realErrors(),
+                  c.maxDepthError, c.passed ? "PASS" : ("FAIL: " + c.verdict).c_str());
     s << line;
   }
   for (const std::string& e : r.errors) s << "ERROR: " << e << "\n";
+  for (const CandidateSummary& c : candidateSummaries(r)) {
+    std::snprintf(line, sizeof line, "candidate %s: %zu of %zu passed (%.0f%%); %.2f s in all, %.3f s median per case\n",
+                  c.label.c_str(), c.passed, c.comparisons, c.comparisons ? 100.0 * double(c.passed) / double(c.comparisons) : 0.0,
+                  c.totalSeconds, c.medianSeconds);
+    s << line;
+  }
   std::size_t passed = 0;
   for (const CaseOutcome& o : r.outcomes) passed += o.comparison.passed;
   s << passed << " passed, " << (r.outcomes.size() - passed) << " failed\n";
@@ -171,7 +204,8 @@ void writeJunit(const ConformResult& r, const std::string& path) {
     for (const CaseOutcome* o : outcomes) {
       const Comparison& c = o->comparison;
       x << "    <testcase classname=\"conform." << escape(family) << "\" name=\"" << escape(o->caseName) << " ["
-        << o->driver << ", " << o->depthFormat << "]\">\n";
+        << escape(o->renderer == "zbuf" ? o->driver + ", " + o->depthFormat : o->renderer + " vs " + o->driver)
+        << "]\">\n";
       x << "      <system-out>" << c.pixels << " pixels, " << c.edge << " edge, " << c.tie << " tie, " << c.realErrors()
         << " real, max depth error " << c.maxDepthError << "</system-out>\n";
       if (!c.passed) x << "      <failure message=\"" << escape(c.verdict) << "\"/>\n";
@@ -207,13 +241,41 @@ void writeHtmlReport(const ConformResult& r, const std::string& outDir) {
        "<span style=\"background:#3070FF\"></span>edge (ambiguous)<span style=\"background:#20C040\"></span>depth tie"
        "<span style=\"background:#FF2020\"></span>missing<span style=\"background:#FF20FF\"></span>extra"
        "<span style=\"background:#FF9000\"></span>wrong triangle<span style=\"background:#FFFF00\"></span>depth error</p>\n";
-  h << "<table><tr><th>case</th><th>driver</th><th>z</th><th>pixels</th><th>edge</th><th>tie</th><th>real</th>"
+  const std::vector<CandidateSummary> candidates = candidateSummaries(r);
+  if (!candidates.empty()) {
+    // Cases by candidate, then each candidate's pass rate and times.
+    h << "<h2>Candidates</h2>\n<table><tr><th>case</th>";
+    for (const CandidateSummary& c : candidates) h << "<th>" << escape(c.label) << "</th>";
+    h << "</tr>\n";
+    std::vector<std::string> caseOrder;
+    for (const CaseOutcome& o : r.outcomes)
+      if (std::find(caseOrder.begin(), caseOrder.end(), o.caseName) == caseOrder.end()) caseOrder.push_back(o.caseName);
+    for (const std::string& name : caseOrder) {
+      h << "<tr><td class=\"l\"><a href=\"#case-" << escape(name) << "\">" << escape(name) << "</a></td>";
+      for (const CandidateSummary& c : candidates) {
+        const auto it = std::find_if(r.outcomes.begin(), r.outcomes.end(),
+                                     [&](const CaseOutcome& o) { return o.caseName == name && o.renderer == c.label; });
+        if (it == r.outcomes.end()) h << "<td>-</td>";
+        else h << "<td class=\"l " << (it->comparison.passed ? "pass\">PASS" : "fail\">FAIL") << " ("
+               << fmt(it->seconds, "%.2f") << " s)</td>";
+      }
+      h << "</tr>\n";
+    }
+    h << "<tr><th>passed</th>";
+    for (const CandidateSummary& c : candidates) h << "<td>" << c.passed << " / " << c.comparisons << "</td>";
+    h << "</tr><tr><th>time in all</th>";
+    for (const CandidateSummary& c : candidates) h << "<td>" << fmt(c.totalSeconds, "%.2f") << " s</td>";
+    h << "</tr><tr><th>median per case</th>";
+    for (const CandidateSummary& c : candidates) h << "<td>" << fmt(c.medianSeconds, "%.3f") << " s</td>";
+    h << "</tr></table>\n<h2>Comparisons</h2>\n";
+  }
+  h << "<table><tr><th>case</th><th>renderer</th><th>driver</th><th>z</th><th>pixels</th><th>edge</th><th>tie</th><th>real</th>"
        "<th>max depth error</th><th>PSNR</th><th>verdict</th></tr>\n";
   for (std::size_t i = 0; i < r.outcomes.size(); ++i) {
     const CaseOutcome& o = r.outcomes[i];
     const Comparison& c = o.comparison;
     h << "<tr><td class=\"l\"><a href=\"#case-" << escape(o.caseName) << "\">" << escape(o.caseName) << "</a></td><td>"
-      << o.driver << "</td><td>" << o.depthFormat << "</td><td>" << c.pixels << "</td><td>" << c.edge << "</td><td>"
+      << escape(o.renderer) << "</td><td>" << o.driver << "</td><td>" << o.depthFormat << "</td><td>" << c.pixels << "</td><td>" << c.edge << "</td><td>"
       << c.tie << "</td><td>" << c.realErrors() << "</td><td>" << fmt(c.maxDepthError) << "</td><td>" << fmt(c.psnr, "%.1f")
       << "</td><td class=\"l " << (c.passed ? "pass\">PASS" : "fail\">FAIL: " + escape(c.verdict)) << "</td></tr>\n";
   }
@@ -232,19 +294,35 @@ void writeHtmlReport(const ConformResult& r, const std::string& outDir) {
       h << "<figure><a href=\"" << escape(folder + "/" + file) << "\"><img src=\"" << escape(folder + "/" + file)
         << "\"></a><figcaption>" << escape(caption) << "</figcaption></figure>";
     };
-    fig("zbuf-z24.png", "zbuf");
+    std::vector<std::string> pictures;
+    for (const CaseOutcome* o : outs)
+      if (!o->picture.empty() && std::find(pictures.begin(), pictures.end(), o->picture) == pictures.end()) {
+        pictures.push_back(o->picture);
+        fig(o->picture, o->renderer == "zbuf" ? "zbuf, " + o->depthFormat : o->renderer);
+      }
     std::vector<std::string> drivers;
     for (const CaseOutcome* o : outs)
       if (std::find(drivers.begin(), drivers.end(), o->driver) == drivers.end()) drivers.push_back(o->driver);
     for (const std::string& d : drivers) fig(d + ".png", d);
-    for (const CaseOutcome* o : outs) fig("mask-" + o->driver + "-" + o->depthFormat + ".png", "mask vs " + o->driver + ", " + o->depthFormat);
-    fig("zbuf-z24-depth.png", "zbuf depth");
+    for (const CaseOutcome* o : outs)
+      if (!o->picture.empty() && o->comparison.width)
+        fig("mask-" + o->driver + "-" + o->variant + ".png", "mask: " + o->renderer + " vs " + o->driver);
+    if (fs::exists(fs::path(outDir) / folder / "zbuf-z24-depth.png")) fig("zbuf-z24-depth.png", "zbuf depth");
     for (const std::string& d : drivers) fig(d + "-depth.png", d + " depth");
     h << "</div>\n";
     for (const CaseOutcome* o : outs) {
       const Comparison& c = o->comparison;
-      h << "<h3>vs " << o->driver << ", zbuf in " << o->depthFormat << ": <span class=\"" << (c.passed ? "pass" : "fail")
-        << "\">" << escape(c.verdict) << "</span></h3>\n<p>" << c.covered << " covered pixels; " << c.edge << " edge, "
+      const std::string who = o->renderer == "zbuf" ? "zbuf in " + o->depthFormat : o->renderer;
+      h << "<h3>" << escape(who) << " vs " << o->driver << ": <span class=\"" << (c.passed ? "pass" : "fail")
+        << "\">" << escape(c.verdict) << "</span></h3>\n";
+      if (!o->command.empty())
+        h << "<p>Ran <code>" << escape(o->command) << "</code>: exit status " << o->exitStatus << " in "
+          << fmt(o->seconds, "%.3f") << " s (its output: " << escape(o->folder + "/" + o->variant + ".log") << ").</p>\n";
+      if (o->renderer != "zbuf") {
+        h << "<p>" << c.covered << " covered pixels; " << c.edge << " edge, " << c.tie << " tie, " << c.missing
+          << " missing, " << c.extra << " extra, " << c.wrong << " wrong, " << c.depth << " depth.</p>\n";
+      } else {
+      h << "<p>" << c.covered << " covered pixels; " << c.edge << " edge, "
         << c.tie << " tie, " << c.missing << " missing, " << c.extra << " extra, " << c.wrong << " wrong, " << c.depth
         << " depth; mean depth error " << fmt(c.meanDepthError) << "; fragments written: zbuf "
         << o->countsOurs.fragmentsWritten << ", " << o->driver << " (occlusion query) "
@@ -255,8 +333,9 @@ void writeHtmlReport(const ConformResult& r, const std::string& outDir) {
         << "; V and P against OpenGL's matrix stacks: "
         << (o->matrixDifference < 0 ? std::string("identity matrices (window-space case)")
                                     : "largest relative difference " + fmt(o->matrixDifference)) << ".</p>\n";
+      }
       if (!c.worst.empty()) {
-        h << "<table><tr><th>pixel (x, row from top)</th><th>class</th><th>zbuf colour</th><th>triangle</th><th>"
+        h << "<table><tr><th>pixel (x, row from top)</th><th>class</th><th>" << escape(o->renderer) << " colour</th><th>triangle</th><th>"
           << o->driver << " colour</th><th>triangle</th><th>zbuf z</th><th>ref z</th><th>edge distance (1/256 px)</th></tr>\n";
         for (const PixelReport& p : c.worst)
           h << "<tr><td>" << p.x << ", " << p.y << "</td><td class=\"l\">" << toString(p.kind) << "</td><td>#" << hex(p.colorA)
@@ -267,13 +346,13 @@ void writeHtmlReport(const ConformResult& r, const std::string& outDir) {
         // The close-ups the run wrote (harness/neighbourhood.h), where it wrote them.
         std::ostringstream ups;
         for (std::size_t w = 0; w < std::min(c.worst.size(), kCloseUps); ++w) {
-          const std::string rel = o->folder + "/" + closeUpName(o->driver, o->depthFormat, w);
+          const std::string rel = o->folder + "/" + closeUpName(o->driver, o->variant, w);
           if (!fs::exists(fs::path(outDir) / rel)) continue;
           ups << "<figure><img src=\"" << escape(rel) << "\" alt=\"close-up\"><figcaption>pixel (" << c.worst[w].x
               << ", " << c.worst[w].y << "), " << toString(c.worst[w].kind) << "</figcaption></figure>\n";
         }
         if (!ups.str().empty())
-          h << "<p>Close-ups, 15 x 15 pixels enlarged 12 times: zbuf | " << o->driver
+          h << "<p>Close-ups, 15 x 15 pixels enlarged 12 times: " << escape(o->renderer) << " | " << o->driver
             << " | mask; the pixel framed in yellow; outlines of zbuf's triangle in white, " << o->driver
             << "'s in cyan.</p>\n<div class=\"closeups\">" << ups.str() << "</div>\n";
       }

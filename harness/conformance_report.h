@@ -9,6 +9,15 @@
 
 namespace zbuf {
 
+// Per renderer judged by commands (candidates): comparisons passed and the times per case.
+struct CandidateSummary {
+  std::string label;
+  std::size_t comparisons, passed;
+  double totalSeconds, medianSeconds;
+  std::vector<double> times;
+};
+std::vector<CandidateSummary> candidateSummaries(const ConformResult& result);
+
 void writeResultsJson(const ConformResult& result, const std::string& outDir);
 // Reads a run's results.json; the outcomes' folders become relative to `outDir`.
 ConformResult readResultsJson(const std::string& runDir, const std::string& outDir);

@@ -2,16 +2,27 @@
 #include "harness/conformance_run.h"
 
 #include <algorithm>
+#include <cctype>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <stdexcept>
 
+#include <fcntl.h>
+#include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
+
+#include "cli/view_options.h"
+#include "renderer/scene/composer.h"
+#include "renderer/scene/generators.h"
+#include "renderer/scene/load_scene.h"
 
 #include "renderer/framebuffer/depth_visualization.h"
 #include "harness/neighbourhood.h"
@@ -42,12 +53,26 @@ nlohmann::json countsToJson(const Counts& c) {
           {"fragments_written", c.fragmentsWritten}};
 }
 
-// Runs in the child: every selected case through one driver, pictures into outDir.
-int renderReferenceCases(ReferenceDriver driver, const std::vector<std::string>& names, const ConformOptions& o) {
-  for (const std::string& name : names) {
+bool caseUses(const SuiteCase& c, const std::string& driver) {
+  return std::find(c.drivers.begin(), c.drivers.end(), driver) != c.drivers.end();
+}
+
+// A case as this run draws it: candidates are asked for triangle-id colours (--colors id),
+// so the reference draws those too.
+ConformanceCase caseForRun(const SuiteCase& sc, const ConformOptions& o) {
+  ConformanceCase c = makeCase(sc);
+  if (!o.candidates.empty()) c.colorMode = ColorMode::Id;
+  return c;
+}
+
+// Runs in the child: every selected case that names this driver, pictures into outDir.
+int renderReferenceCases(ReferenceDriver driver, const std::vector<SuiteCase>& cases, const ConformOptions& o) {
+  for (const SuiteCase& sc : cases) {
+    if (!caseUses(sc, driverName(driver))) continue;
+    const std::string& name = sc.name;
     const fs::path dir = fs::path(o.outDir) / "cases" / name;
     try {
-      const ConformanceCase c = makeCase(name, o.context);
+      const ConformanceCase c = caseForRun(sc, o);
       const std::vector<std::uint32_t> colors = triangleColors(c.soup, c.colorMode);
       ReferenceBackend& gl = osmesaBackend(driver);
       fs::create_directories(dir);
@@ -76,8 +101,8 @@ int renderReferenceCases(ReferenceDriver driver, const std::vector<std::string>&
       std::ofstream(base + ".json") << nlohmann::json{{"renderer", r.renderer}, {"counts", countsToJson(r.counts)},
                                                       {"matrix_difference", matrixDifference}}.dump(2);
     } catch (const std::exception& e) {
+      // The parent finds no pictures for this case and reports it; the other cases go on.
       std::fprintf(stderr, "zbuf conform: %s with %s: %s\n", name.c_str(), driverName(driver), e.what());
-      return 1;
     }
   }
   return 0;
@@ -157,30 +182,12 @@ Comparison aggregate(const std::vector<Comparison>& passes) {
 
 }  // namespace
 
-std::string closeUpName(const std::string& driver, const std::string& depthFormat, std::size_t k) {
-  return "closeup-" + driver + "-" + depthFormat + "-" + std::to_string(k + 1) + ".png";
+std::string closeUpName(const std::string& driver, const std::string& variant, std::size_t k) {
+  return "closeup-" + driver + "-" + variant + "-" + std::to_string(k + 1) + ".png";
 }
 
-Bar barFor(ReferenceDriver driver, DepthFormat format) {
-  Bar b;
-  Tolerances& t = b.tolerances;
-  if (driver == ReferenceDriver::Llvmpipe && format == DepthFormat::Z24) {
-    t.maxEdge = 0, t.maxTie = 0, t.depthTolerance = 0;
-    b.rationale = "llvmpipe, z24: the same snapping, fill rule, depth plane and z24 rounding, so every pixel is equal";
-  } else if (driver == ReferenceDriver::Llvmpipe) {
-    t.maxEdge = 0, t.depthTolerance = 1.0 / kZ24Max;
-    b.rationale = "llvmpipe, ours in f32: coverage equal; depth within one z24 step; only triangles whose "
-                  "depths round to the same z24 may swap (ties)";
-  } else {
-    // softpipe builds its depth plane its own way: on slivers and nearly edge-on triangles
-    // its depths differ from llvmpipe's by up to 1.5e-4 (measured, degenerate/edge-on).
-    t.depthTolerance = 2.5e-4;
-    t.edgeSubpixels = 2;
-    b.rationale = "softpipe: float scan conversion owning right and top edges, its own depth plane and truncated "
-                  "z24, so edge and tie pixels differ and are counted; depth within 2.5e-4; no missing, extra or "
-                  "wrong triangle allowed";
-  }
-  return b;
+BarSpec barFor(ReferenceDriver driver, DepthFormat format) {
+  return defaultBars().at(std::string(driverName(driver)) + "/" + std::string(toString(format)));
 }
 
 bool ConformResult::passed() const {
@@ -190,15 +197,209 @@ bool ConformResult::passed() const {
   return true;
 }
 
-std::vector<std::string> selectCases(const std::string& filter, int shardIndex, int shardCount) {
-  std::vector<std::string> names;
-  std::size_t k = 0;
-  for (const CaseInfo& info : conformanceCases()) {
-    if (!globMatch(filter, info.name)) continue;
-    if (int(k++ % std::size_t(shardCount)) == shardIndex - 1) names.push_back(info.name);
-  }
-  return names;
+std::vector<Suite> loadSuites(const ConformOptions& o) {
+  std::vector<Suite> suites;
+  if (o.suites.empty()) suites.push_back(loadSuite(bundledSuitePath(o.context.sourceDir)));
+  for (const std::string& path : o.suites) suites.push_back(loadSuite(path));
+  return suites;
 }
+
+std::vector<SuiteCase> selectCases(const std::vector<Suite>& suites, const std::string& filter, int shardIndex,
+                                   int shardCount) {
+  std::vector<SuiteCase> out;
+  std::map<std::string, std::string> seen;  // case name -> its file
+  std::size_t k = 0;
+  for (const Suite& suite : suites)
+    for (const SuiteCase& c : suite.cases) {
+      if (!globMatch(filter, c.name)) continue;
+      if (const auto [it, fresh] = seen.emplace(c.name, c.file); !fresh)
+        throw SuiteError(c.file + ": a case named '" + c.name + "' is in " + it->second + " too");
+      if (int(k++ % std::size_t(shardCount)) == shardIndex - 1) out.push_back(c);
+    }
+  return out;
+}
+
+namespace {
+
+// What was judged for one case: zbuf's picture in one depth format, or a candidate's.
+struct Judged {
+  std::string renderer = "zbuf", variant, picture;
+  DepthFormat format = DepthFormat::Z24;
+  RenderResult final;
+  std::vector<RenderResult> passes;  // zbuf's sample passes, when several
+  int exitStatus = 0;
+  double seconds = -1;
+  std::string command, failure;      // failure: why a candidate gave nothing to compare
+};
+
+struct Entry {
+  SuiteCase sc;
+  ConformanceCase c;
+  std::vector<Judged> judged;
+};
+
+std::string safeLabel(const std::string& label) {
+  std::string out;
+  for (char ch : label) out += std::isalnum(static_cast<unsigned char>(ch)) || ch == '-' || ch == '.' || ch == '_' ? ch : '_';
+  return out.empty() ? "candidate" : out;
+}
+
+// The bar a candidate is held to: the case's "candidate" bar, else its bar for the driver
+// and its first depth format.
+const BarSpec& candidateBar(const SuiteCase& sc, const std::string& driver) {
+  const auto it = sc.bars.find("candidate");
+  return it != sc.bars.end() ? it->second : sc.bar(driver, sc.depthFormats.front());
+}
+
+struct CommandRun {
+  int exitStatus = 0;  // -1: killed at the time limit; 128 + N: killed by signal N
+  double seconds = 0;
+};
+
+// `command` run by /bin/sh with `args` appended as "$@" (so that no argument is re-split),
+// in a process group of its own so that a time-out stops everything it started; stdout and
+// stderr into `log`.
+CommandRun runCommand(const std::string& command, const std::vector<std::string>& args, double timeout,
+                      const std::string& log) {
+  std::fflush(nullptr);
+  const auto t0 = std::chrono::steady_clock::now();
+  const pid_t pid = ::fork();
+  if (pid < 0) throw std::runtime_error("could not start a process for the candidate");
+  if (pid == 0) {
+    ::setpgid(0, 0);
+    const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    if (fd >= 0) ::dup2(fd, 1), ::dup2(fd, 2);
+    const int devnull = ::open("/dev/null", O_RDONLY);
+    if (devnull >= 0) ::dup2(devnull, 0);
+    const std::string script = command + " \"$@\"";
+    std::vector<char*> argv{const_cast<char*>("sh"), const_cast<char*>("-c"), const_cast<char*>(script.c_str()),
+                            const_cast<char*>("sh")};
+    for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    ::execv("/bin/sh", argv.data());
+    ::_exit(127);
+  }
+  ::setpgid(pid, pid);  // also here: whichever runs first
+  CommandRun run;
+  int status = 0;
+  for (;;) {
+    const pid_t r = ::waitpid(pid, &status, WNOHANG);
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (r == pid) {
+      run.seconds = elapsed;
+      run.exitStatus = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+      ::kill(-pid, SIGKILL);  // what it left running in its group
+      return run;
+    }
+    if (elapsed > timeout) {
+      ::kill(-pid, SIGKILL);
+      ::waitpid(pid, &status, 0);
+      run.seconds = elapsed;
+      run.exitStatus = -1;
+      return run;
+    }
+    ::usleep(elapsed < 1 ? 2000 : 20000);
+  }
+}
+
+// The scene a candidate reads: a Composer file as it is; a generator, pattern or foreign
+// mesh written as Composer ASCII (which keeps every float) into the case's folder.
+std::string candidateScene(const SuiteCase& sc, const fs::path& dir) {
+  if (!isGeneratorSpec(sc.scene)) {
+    std::ifstream in(sc.scene, std::ios::binary);
+    char head[16] = {};
+    in.read(head, sizeof head);
+    if (isComposerName(sc.scene, std::string_view(head, std::size_t(in.gcount())))) return fs::absolute(sc.scene).string();
+  }
+  const fs::path out = dir / "scene.sc";
+  if (!fs::exists(out)) {
+    cli::ViewOptions options;  // the sphere resolution and the other load settings of the case's view
+    CLI::App app;
+    options.addTo(app);
+    std::vector<std::string> args = sc.renderArguments();
+    std::reverse(args.begin(), args.end());
+    app.parse(args);
+    SceneLoadSettings settings;
+    const auto [slices, stacks] = cli::parseDims(options.sphereRes, "--sphere-res");
+    settings.sphereSlices = slices, settings.sphereStacks = stacks;
+    settings.binaryLayout = options.binaryLayout;
+    options.limits.applyTo(settings);
+    Scene scene = loadScene(sc.scene, settings.loadOptions());
+    std::ofstream(out) << writeComposerAscii(scene);
+  }
+  return fs::absolute(out).string();
+}
+
+Judged runCandidate(const Candidate& cand, const SuiteCase& sc, const ConformanceCase& c, const fs::path& dir,
+                    const ConformOptions& o, bool checkDepth) {
+  Judged j;
+  j.renderer = cand.label;
+  j.variant = "cand-" + safeLabel(cand.label);
+  j.picture = j.variant + ".png";
+  const std::string png = fs::absolute(dir / j.picture).string(), exr = fs::absolute(dir / (j.variant + "-depth.exr")).string();
+  fs::remove(png), fs::remove(exr);
+  std::vector<std::string> args{candidateScene(sc, dir)};
+  if (!sc.camera.empty()) args.insert(args.end(), {"--cam", fs::absolute(sc.camera).string()});
+  for (std::size_t i = 0; i < sc.view.size(); ++i) {
+    if (sc.view[i] == "--colors") {  // the candidate draws triangle ids, whatever the case shows
+      ++i;
+      continue;
+    }
+    if (sc.view[i].starts_with("--colors=")) continue;
+    args.push_back(sc.view[i]);
+  }
+  args.insert(args.end(), {"--colors", "id", "-o", png});
+  if (checkDepth) args.insert(args.end(), {"--depth", exr});
+  j.command = cand.command + " " + shellCommand(args);
+  const CommandRun run = runCommand(cand.command, args, o.candidateTimeout, (dir / (j.variant + ".log")).string());
+  j.exitStatus = run.exitStatus, j.seconds = run.seconds;
+  auto logTail = [&] {
+    std::ifstream in(dir / (j.variant + ".log"));
+    std::string line, last;
+    while (std::getline(in, line))
+      if (!line.empty()) last = line;
+    return last.empty() ? std::string() : ": " + last.substr(0, 200);
+  };
+  if (run.exitStatus == -1) {
+    j.failure = "stopped after the time limit of " + std::to_string(int(o.candidateTimeout)) + " s";
+    return j;
+  }
+  if (run.exitStatus != 0) {
+    j.failure = "exited with status " + std::to_string(run.exitStatus) + logTail();
+    return j;
+  }
+  if (!fs::exists(png)) {
+    j.failure = "wrote no image (-o " + png + ")";
+    return j;
+  }
+  try {
+    j.final.rgb = readRgb8(png, j.final.width, j.final.height);
+    if (j.final.width != c.job.width || j.final.height != c.job.height) {
+      j.failure = "wrote a " + std::to_string(j.final.width) + "x" + std::to_string(j.final.height) + " image, expected " +
+                  std::to_string(c.job.width) + "x" + std::to_string(c.job.height);
+      return j;
+    }
+    if (checkDepth) {
+      if (!fs::exists(exr)) {
+        j.failure = "wrote no depth image (--depth " + exr + ")";
+        return j;
+      }
+      const Image d = readImage(exr);
+      if (d.width != c.job.width || d.height != c.job.height) {
+        j.failure = "wrote a " + std::to_string(d.width) + "x" + std::to_string(d.height) + " depth image, expected " +
+                    std::to_string(c.job.width) + "x" + std::to_string(c.job.height);
+        return j;
+      }
+      j.final.depth.resize(std::size_t(d.width) * d.height);
+      for (std::size_t i = 0; i < j.final.depth.size(); ++i) j.final.depth[i] = d.pixels[i * d.channels];
+    }
+  } catch (const std::exception& e) {
+    j.failure = std::string("wrote an image that cannot be read: ") + e.what();
+  }
+  return j;
+}
+
+}  // namespace
 
 ConformResult runConformance(const ConformOptions& options) {
   ConformOptions o = options;
@@ -206,58 +407,94 @@ ConformResult runConformance(const ConformOptions& options) {
     o.outDir = (fs::temp_directory_path() / ("zbuf-conform-" + std::to_string(::getpid()))).string();
   }
   fs::create_directories(o.outDir);
-  const std::vector<std::string> names = selectCases(o.filter, o.shardIndex, o.shardCount);
   ConformResult result;
-  if (names.empty()) {
+  std::vector<SuiteCase> cases;
+  try {
+    cases = selectCases(loadSuites(o), o.filter, o.shardIndex, o.shardCount);
+  } catch (const SuiteError& e) {
+    result.errors.push_back(e.what());
+    return result;
+  }
+  if (cases.empty()) {
     result.errors.push_back("no case matches '" + o.filter + "'");
     return result;
   }
+  // A case names its drivers and formats; the options may only narrow them.
+  for (SuiteCase& c : cases) {
+    std::vector<std::string> drivers, formats;
+    for (ReferenceDriver d : o.drivers)
+      if (caseUses(c, driverName(d))) drivers.push_back(driverName(d));
+    for (DepthFormat f : o.formats)
+      if (std::find(c.depthFormats.begin(), c.depthFormats.end(), toString(f)) != c.depthFormats.end())
+        formats.emplace_back(toString(f));
+    c.drivers = drivers;
+    if (!formats.empty()) c.depthFormats = formats;
+    else if (o.candidates.empty()) c.depthFormats.clear();
+  }
   // One child per driver, both at once (the machine's two cores); this process renders
-  // the software side meanwhile.
+  // the software side (or runs the candidates) meanwhile.
   std::vector<std::pair<ReferenceDriver, pid_t>> children;
   std::fflush(nullptr);
   for (ReferenceDriver d : o.drivers) {
+    if (std::none_of(cases.begin(), cases.end(), [&](const SuiteCase& c) { return caseUses(c, driverName(d)); }))
+      continue;
     const pid_t pid = ::fork();
-    if (pid == 0) ::_exit(renderReferenceCases(d, names, o));
+    if (pid == 0) ::_exit(renderReferenceCases(d, cases, o));
     if (pid < 0) result.errors.push_back(std::string("could not start the ") + driverName(d) + " process");
     else children.emplace_back(d, pid);
   }
-  struct Ours {
-    ConformanceCase c;
-    std::vector<RenderResult> byFormat;                  // the final picture per depth format
-    std::vector<std::vector<RenderResult>> passesByFormat;  // each sample pass, when several
-  };
-  std::vector<Ours> ours;
+  std::vector<Entry> entries;
   std::size_t done = 0;
-  const std::size_t total = names.size() * (1 + o.drivers.size());
-  for (const std::string& name : names) {
-    if (o.progress) o.progress(done, total, "zbuf " + name);
-    Ours entry{makeCase(name, o.context), {}, {}};
+  const std::size_t total = cases.size() * (1 + children.size());
+  for (const SuiteCase& sc : cases) {
+    if (o.progress) o.progress(done++, total, (o.candidates.empty() ? "zbuf " : "candidates ") + sc.name);
+    Entry entry{sc, {}, {}};
+    try {
+      entry.c = caseForRun(sc, o);
+    } catch (const std::exception& e) {
+      result.errors.push_back(sc.name + ": " + e.what());
+      continue;
+    }
     const std::vector<std::uint32_t> colors = triangleColors(entry.c.soup, entry.c.colorMode);
-    const fs::path dir = fs::path(o.outDir) / "cases" / name;
+    const fs::path dir = fs::path(o.outDir) / "cases" / sc.name;
     fs::create_directories(dir);
-    for (DepthFormat f : o.formats) {
+    if (!o.candidates.empty()) {
+      const bool checkDepth = std::any_of(sc.drivers.begin(), sc.drivers.end(), [&](const std::string& d) {
+        return std::isfinite(candidateBar(sc, d).tolerances.depthTolerance);
+      });
+      for (const Candidate& cand : o.candidates) {
+        try {
+          entry.judged.push_back(runCandidate(cand, sc, entry.c, dir, o, checkDepth));
+        } catch (const std::exception& e) {
+          Judged j;
+          j.renderer = cand.label, j.variant = "cand-" + safeLabel(cand.label), j.failure = e.what();
+          entry.judged.push_back(std::move(j));
+        }
+      }
+      entries.push_back(std::move(entry));
+      continue;
+    }
+    for (const std::string& formatName : sc.depthFormats) {
+      const DepthFormat f = *parseDepthFormat(formatName);
+      Judged j;
+      j.variant = formatName, j.format = f, j.picture = "zbuf-" + formatName + ".png";
       RenderJob job = entry.c.job;
       job.depthFormat = f;
-      RenderResult r;
       if (entry.c.samples > 1) {
         std::vector<RenderJob> passes = entry.c.passes;
         for (RenderJob& p : passes) p.depthFormat = f;
-        std::vector<RenderResult> perPass;
         SoftwareRenderer renderer;
-        renderer.redraw(entry.c.soup, colors, passes, [&](int, const RenderResult& pass) { perPass.push_back(pass); });
-        r = renderer.result();
-        entry.passesByFormat.push_back(std::move(perPass));
+        renderer.redraw(entry.c.soup, colors, passes, [&](int, const RenderResult& pass) { j.passes.push_back(pass); });
+        j.final = renderer.result();
       } else {
-        r = renderSoftware(entry.c.soup, colors, job);
+        j.final = renderSoftware(entry.c.soup, colors, job);
       }
-      const std::string base = (dir / ("zbuf-" + std::string(toString(f)))).string();
-      writeRgb8(base + ".png", r.width, r.height, r.rgb);
-      writeRgb8(base + "-depth.png", r.width, r.height, visualizeDepth(r.depth));
-      entry.byFormat.push_back(std::move(r));
+      const std::string base = (dir / ("zbuf-" + formatName)).string();
+      writeRgb8(base + ".png", j.final.width, j.final.height, j.final.rgb);
+      writeRgb8(base + "-depth.png", j.final.width, j.final.height, visualizeDepth(j.final.depth));
+      entry.judged.push_back(std::move(j));
     }
-    ours.push_back(std::move(entry));
-    ++done;
+    entries.push_back(std::move(entry));
   }
   for (const auto& [driver, pid] : children) {
     if (o.progress) o.progress(done, total, std::string("waiting for ") + driverName(driver));
@@ -268,57 +505,85 @@ ConformResult runConformance(const ConformOptions& options) {
                               (WIFSIGNALED(status) ? " (signal " + std::to_string(WTERMSIG(status)) + ")" : ""));
       continue;
     }
-    for (const Ours& entry : ours) {
-      if (o.progress) o.progress(done, total, std::string("compare ") + entry.c.name + " with " + driverName(driver));
+    for (const Entry& entry : entries) {
+      if (!caseUses(entry.sc, driverName(driver))) continue;
+      if (o.progress) o.progress(done++, total, std::string("compare ") + entry.c.name + " with " + driverName(driver));
       const fs::path dir = fs::path(o.outDir) / "cases" / entry.c.name;
       std::string renderer;
       Counts refCounts;
       double matrixDifference = -1;
-      const RenderResult ref = loadReference(dir, driver, entry.c.samples, renderer, refCounts, matrixDifference);
+      RenderResult ref;
       std::vector<RenderResult> refPasses;
-      for (int k = 1; k <= entry.c.samples && entry.c.samples > 1; ++k)
-        refPasses.push_back(loadPictures((dir / driverName(driver)).string() + "-pass-" + std::to_string(k)));
+      try {
+        ref = loadReference(dir, driver, entry.c.samples, renderer, refCounts, matrixDifference);
+        for (int k = 1; k <= entry.c.samples && entry.c.samples > 1 && o.candidates.empty(); ++k)
+          refPasses.push_back(loadPictures((dir / driverName(driver)).string() + "-pass-" + std::to_string(k)));
+      } catch (const std::exception& e) {
+        result.errors.push_back(entry.c.name + ": no " + driverName(driver) + " pictures (" + e.what() + ")");
+        continue;
+      }
       const CompareGeometry geometry{&entry.c.soup, entry.c.colorMode, entry.c.job};
-      for (std::size_t k = 0; k < o.formats.size(); ++k) {
+      for (const Judged& j : entry.judged) {
         CaseOutcome out;
         out.caseName = entry.c.name;
         out.family = entry.c.family;
         out.driver = driverName(driver);
-        out.depthFormat = toString(o.formats[k]);
         out.referenceRenderer = renderer;
-        const Tolerances& bar = barFor(driver, o.formats[k]).tolerances;
-        if (entry.c.samples > 1) {
+        out.renderer = j.renderer, out.variant = j.variant, out.picture = j.picture;
+        out.exitStatus = j.exitStatus, out.seconds = j.seconds, out.command = j.command;
+        out.folder = "cases/" + entry.c.name;
+        const bool isCandidate = !o.candidates.empty();
+        out.depthFormat = isCandidate ? std::string("-") : std::string(toString(j.format));
+        const Tolerances& bar = isCandidate ? candidateBar(entry.sc, out.driver).tolerances
+                                            : entry.sc.bar(out.driver, out.depthFormat).tolerances;
+        if (!j.failure.empty()) {
+          out.comparison.width = entry.c.job.width, out.comparison.height = entry.c.job.height;
+          out.comparison.passed = false;
+          out.comparison.verdict = j.failure;
+          result.outcomes.push_back(std::move(out));
+          continue;
+        }
+        if (entry.c.samples > 1 && !isCandidate) {
           // Each pass against the same pass, classified under its own shifted projection;
           // then the averages, which against llvmpipe in z24 must be equal to the bit.
           std::vector<Comparison> perPass;
           for (int p = 0; p < entry.c.samples; ++p) {
             const CompareGeometry g{&entry.c.soup, entry.c.colorMode, entry.c.passes[p]};
-            perPass.push_back(compare(entry.passesByFormat[k][p], refPasses[p], bar, &g));
+            perPass.push_back(compare(j.passes[p], refPasses[p], bar, &g));
           }
           out.comparison = aggregate(perPass);
           Tolerances exact;
           exact.depthTolerance = bar.depthTolerance;
-          const Comparison averages = compare(entry.byFormat[k], ref, exact);
+          const Comparison averages = compare(j.final, ref, exact);
           out.comparison.mask = averages.mask;
-          if (out.comparison.passed && driver == ReferenceDriver::Llvmpipe && o.formats[k] == DepthFormat::Z24 &&
-              averages.matching != averages.pixels) {
+          if (out.comparison.passed && bar.maxEdge == 0 && bar.depthTolerance == 0 && averages.matching != averages.pixels) {
             out.comparison.passed = false;
             out.comparison.verdict = "the averaged pictures differ in " + std::to_string(averages.pixels - averages.matching) + " pixels";
           } else if (out.comparison.passed) {
             out.comparison.verdict += "; averages differ in " + std::to_string(averages.pixels - averages.matching) + " pixels";
           }
+        } else if (entry.c.samples > 1) {
+          // A candidate gives only the average, whose blended colours name no triangle: the
+          // pixels that differ are bounded by the bar's edge and tie allowances together.
+          Tolerances averaged;
+          averaged.depthTolerance = bar.depthTolerance;
+          const std::uint64_t pixels = std::uint64_t(ref.width) * std::uint64_t(ref.height);
+          averaged.allowedFailures = std::min(pixels, bar.allowedFailures + std::min(bar.maxEdge, pixels) +
+                                                          std::min(bar.maxTie, pixels));
+          out.comparison = compare(j.final, ref, averaged);
         } else {
-          out.comparison = compare(entry.byFormat[k], ref, bar, &geometry);
+          out.comparison = compare(j.final, ref, bar, &geometry);
         }
-        out.countsOurs = entry.byFormat[k].counts;
+        out.countsOurs = j.final.counts;
         out.countsReference = refCounts;
-        out.folder = "cases/" + entry.c.name;
-        out.matrixDifference = matrixDifference;
+        out.matrixDifference = isCandidate ? -2 : matrixDifference;
         // Counts the reference can see must agree too; with llvmpipe in z24 every depth-test
         // pass happens in both, so the occlusion query counts the same fragments.
         // In mode clip OpenGL decides what is outside on its own and reports nothing of it.
+        // A candidate reports no counts and no matrices: only its pictures are judged.
         const bool cpuRule = entry.c.job.frustumMode == FrustumMode::Discard;
-        if ((cpuRule && refCounts.outside != out.countsOurs.outside) || refCounts.input != out.countsOurs.input) {
+        if (isCandidate) {
+        } else if ((cpuRule && refCounts.outside != out.countsOurs.outside) || refCounts.input != out.countsOurs.input) {
           out.comparison.passed = false;
           out.comparison.verdict = "counts differ: outside " + std::to_string(out.countsOurs.outside) + " vs " +
                                    std::to_string(refCounts.outside);
@@ -327,13 +592,13 @@ ConformResult runConformance(const ConformOptions& options) {
           out.comparison.verdict = "the matrix package differs from OpenGL's matrix stacks by " +
                                    std::to_string(matrixDifference) + " (relative; allowed " +
                                    std::to_string(matrixTolerance(entry.c)) + ")";
-        } else if (driver == ReferenceDriver::Llvmpipe && o.formats[k] == DepthFormat::Z24 &&
+        } else if (driver == ReferenceDriver::Llvmpipe && j.format == DepthFormat::Z24 &&
                    refCounts.fragmentsWritten != out.countsOurs.fragmentsWritten) {
           out.comparison.passed = false;
           out.comparison.verdict = "fragments written differ: " + std::to_string(out.countsOurs.fragmentsWritten) +
                                    " vs the occlusion query's " + std::to_string(refCounts.fragmentsWritten);
         }
-        writeRgb8((dir / ("mask-" + out.driver + "-" + out.depthFormat + ".png")).string(), ref.width, ref.height,
+        writeRgb8((dir / ("mask-" + out.driver + "-" + out.variant + ".png")).string(), ref.width, ref.height,
                   out.comparison.mask);
         // Close-ups of the worst pixels (single-pass cases: the pictures compared are these).
         if (entry.c.samples == 1) {
@@ -343,15 +608,14 @@ ConformResult runConformance(const ConformOptions& options) {
             std::vector<Outline> outlines;
             if (p.triangleA) outlines.push_back({triangleOutline(geometry, *p.triangleA), {1.0f, 1.0f, 1.0f}});
             if (p.triangleB) outlines.push_back({triangleOutline(geometry, *p.triangleB), {0.0f, 1.0f, 1.0f}});
-            writeNeighbourhood((dir / closeUpName(out.driver, out.depthFormat, w)).string(), ref.width, ref.height,
-                               entry.byFormat[k].rgb, ref.rgb, out.comparison.mask, p.x, p.y, outlines);
+            writeNeighbourhood((dir / closeUpName(out.driver, out.variant, w)).string(), ref.width, ref.height,
+                               j.final.rgb, ref.rgb, out.comparison.mask, p.x, p.y, outlines);
           }
         }
         out.comparison.mask.clear();  // on disk now; a run keeps hundreds of comparisons
         out.comparison.classes.clear();
         result.outcomes.push_back(std::move(out));
       }
-      ++done;
     }
   }
   if (o.progress) o.progress(total, total, "done");

@@ -1,7 +1,10 @@
-// The conformance run: selected cases rendered by the software renderer (z24 and f32) and
-// by each OpenGL driver (each in a process of its own, since OSMesa picks its driver once
-// per process), compared under each pair's bar, with every picture written to an output
-// folder for the report. Used by `zbuf conform` and by the conformance suites.
+// The conformance run: the selected cases of one or more suites (harness/suite.h) rendered by
+// each OpenGL driver (each in a process of its own, since OSMesa picks its driver once per
+// process) and by the renderer under test, compared under each case's bars, with every
+// picture written to an output folder for the report. The renderer under test is zbuf's
+// software renderer (in each depth format a case names), or candidates: external commands
+// run with the `zbuf render` arguments of each case, judged against llvmpipe by the same
+// triangle-aware classes. Used by `zbuf conform` and by the conformance tests.
 #pragma once
 
 #include <functional>
@@ -10,19 +13,31 @@
 
 #include "harness/compare.h"
 #include "harness/conformance_cases.h"
+#include "harness/suite.h"
 #include "reference/osmesa_reference.h"
 
 namespace zbuf {
 
-// The bar a (driver, software depth format) pair is held to, and why (docs/conformance.md).
-struct Bar {
-  Tolerances tolerances;
-  std::string rationale;
+// The default bar a (driver, software depth format) pair is held to (suite.h's defaultBars,
+// which the bundled suite's suite.json repeats as data), for comparisons outside a suite
+// (the viewer's live comparison).
+BarSpec barFor(ReferenceDriver driver, DepthFormat softwareFormat);
+
+// An external renderer: `command` is run by /bin/sh with a case's `zbuf render` arguments
+// appended (quoted), plus --colors id, -o PNG and, when the case checks depth, --depth EXR.
+struct Candidate {
+  std::string label, command;
 };
-Bar barFor(ReferenceDriver driver, DepthFormat softwareFormat);
 
 struct CaseOutcome {
   std::string caseName, family, driver, depthFormat, referenceRenderer;
+  // Who was judged: "zbuf", or a candidate's label; the picture judged (in `folder`), and the
+  // name that tells this outcome's mask and close-ups apart ("z24", "f32" or "cand-LABEL").
+  std::string renderer = "zbuf", picture, variant;
+  // A candidate's run: its exit status (-1: killed at the time limit), wall time, command line.
+  int exitStatus = 0;
+  double seconds = -1;
+  std::string command;
   Comparison comparison;
   Counts countsOurs, countsReference;
   std::string folder;  // relative to the run's output folder: the case's pictures
@@ -32,12 +47,15 @@ struct CaseOutcome {
 };
 
 struct ConformOptions {
+  std::vector<std::string> suites;  // suite folders or manifests; empty: the bundled suite
   std::string filter = "*";
   std::vector<ReferenceDriver> drivers{ReferenceDriver::Llvmpipe, ReferenceDriver::Softpipe};
   std::vector<DepthFormat> formats{DepthFormat::Z24, DepthFormat::F32};
   std::string outDir;        // empty: keep nothing on disk but a temporary folder
   int shardIndex = 1, shardCount = 1;
-  CaseContext context;
+  CaseContext context;               // the data folder (the bundled suite, examples/)
+  std::vector<Candidate> candidates;  // judge these instead of zbuf
+  double candidateTimeout = 300;      // seconds a candidate may take for one case
   std::function<void(std::size_t done, std::size_t total, const std::string& what)> progress;
 };
 
@@ -47,14 +65,18 @@ struct ConformResult {
   bool passed() const;
 };
 
-// The cases a filter and shard select, in registry order.
-std::vector<std::string> selectCases(const std::string& filter, int shardIndex, int shardCount);
+// The suites the options name (the bundled one when none), loaded; throws SuiteError.
+std::vector<Suite> loadSuites(const ConformOptions& options);
+// The cases a filter and shard select, in suite order; throws SuiteError when two suites
+// hold cases of the same name.
+std::vector<SuiteCase> selectCases(const std::vector<Suite>& suites, const std::string& filter, int shardIndex,
+                                   int shardCount);
 
 ConformResult runConformance(const ConformOptions& options);
 
 // The close-ups of a comparison's worst pixels (harness/neighbourhood.h), in the case's
 // folder: at most kCloseUps per comparison.
 constexpr std::size_t kCloseUps = 6;
-std::string closeUpName(const std::string& driver, const std::string& depthFormat, std::size_t k);
+std::string closeUpName(const std::string& driver, const std::string& variant, std::size_t k);
 
 }  // namespace zbuf

@@ -1,5 +1,6 @@
 // Golden images. See golden.h.
 #include "harness/golden.h"
+#include "harness/suite.h"
 
 #include <cmath>
 #include <filesystem>
@@ -104,7 +105,7 @@ RenderResult readGolden(const std::string& dir, const GoldenEntry& e) {
 std::vector<GoldenCheck> checkGoldens(const std::string& dir, const CaseContext& context, const CaseRenderer& render) {
   std::vector<GoldenCheck> out;
   for (const GoldenEntry& e : readGoldenManifest(dir).entries) {
-    const ConformanceCase c = makeCase(e.name, context);
+    const ConformanceCase c = makeBundledCase(e.name, context);
     const RenderResult ours = render(c);
     const RenderResult golden = readGolden(dir, e);
     const CompareGeometry geometry{&c.soup, c.colorMode, c.job};
@@ -118,7 +119,7 @@ std::vector<std::string> writeGoldenCandidates(const std::string& dir, const Cas
                                                const std::string& driver) {
   std::vector<std::string> written;
   for (const GoldenEntry& e : readGoldenManifest(dir).entries) {
-    const ConformanceCase c = makeCase(e.name, context);
+    const ConformanceCase c = makeBundledCase(e.name, context);
     const RenderResult candidate = render(c);
     const fs::path base = fs::path(dir) / e.name;
     const std::string colour = base.string() + ".png", depth = base.string() + ".exr";

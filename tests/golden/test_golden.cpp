@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include "harness/golden.h"
+#include "harness/suite.h"
 #include "renderer/io/image_io.h"
 #include "renderer/render/software_renderer.h"
 #ifdef ZBUF_HAVE_REFERENCE
@@ -41,7 +42,7 @@ TEST_CASE("the renderer draws every golden image within its tolerances", "[golde
 TEST_CASE("every golden entry names a known case and its images are where the manifest says", "[golden]") {
   for (const GoldenEntry& e : readGoldenManifest(kGolden).entries) {
     CAPTURE(e.name);
-    CHECK_NOTHROW(makeCase(e.name, kContext));
+    CHECK_NOTHROW(makeBundledCase(e.name, kContext));
     CHECK(fs::exists(fs::path(kGolden) / e.colorFile()));
     CHECK(fs::exists(fs::path(kGolden) / e.depthFile()));
     CHECK(e.madeByRenderer.find("Mesa") != std::string::npos);
@@ -72,7 +73,7 @@ TEST_CASE("a changed golden gets a candidate and a mask, and approval restores i
   writeRgb8(png, w, h, rgb);
   CHECK_FALSE(checkGoldens(copy.string(), kContext, ours).front().comparison.passed);
 
-  const std::string renderer = llvmpipe(makeCase(entry.name, kContext)).renderer;
+  const std::string renderer = llvmpipe(makeBundledCase(entry.name, kContext)).renderer;
   const std::vector<std::string> written = writeGoldenCandidates(copy.string(), kContext, llvmpipe, renderer, "llvmpipe");
   REQUIRE(written.size() == 1);
   CHECK(fs::exists(copy / (entry.name + ".unapproved.png")));

@@ -1,6 +1,6 @@
-// The conformance suites: every generated case (reference/conformance_cases.h), rendered by
-// zbuf in z24 and f32 and by OSMesa, compared under the bar of each (driver, format) pair
-// (reference/conformance_run.cpp, barFor). Against llvmpipe the bar is exact agreement in z24;
+// The conformance suites: every case of the bundled suite (suites/bundled, harness/suite.h),
+// rendered by zbuf in z24 and f32 and by OSMesa, compared under the bar of each (driver,
+// format) pair (suites/bundled/suite.json). Against llvmpipe the bar is exact agreement in z24;
 // against softpipe, no missing, extra or wrong triangle. Supersampled cases are held to it in
 // every pass, and against llvmpipe their averages must be equal too. Each test prints its counts.
 #include <catch2/catch.hpp>
@@ -56,12 +56,15 @@ TEST_CASE("clipped cases agree with llvmpipe exactly", "[conformance][clip][llvm
 TEST_CASE("clipped cases have no real error against softpipe", "[conformance][clip][softpipe]") { runFamily("clip", ReferenceDriver::Softpipe); }
 
 TEST_CASE("a filter and shards select disjoint slices that cover the cases", "[conformance]") {
-  const auto all = selectCases("*", 1, 1);
+  ConformOptions o;
+  o.context.sourceDir = ZBUF_SOURCE_DIR;
+  const std::vector<Suite> suites = loadSuites(o);
+  const auto all = selectCases(suites, "*", 1, 1);
   std::size_t total = 0;
-  for (int k = 1; k <= 3; ++k) total += selectCases("*", k, 3).size();
+  for (int k = 1; k <= 3; ++k) total += selectCases(suites, "*", k, 3).size();
   CHECK(total == all.size());
-  CHECK(selectCases("fill/*", 1, 1).size() >= 5);
-  CHECK(selectCases("nothing*", 1, 1).empty());
+  CHECK(selectCases(suites, "fill/*", 1, 1).size() >= 5);
+  CHECK(selectCases(suites, "nothing*", 1, 1).empty());
   CHECK(globMatch("de*/e?ge-on", "degenerate/edge-on"));
   CHECK_FALSE(globMatch("fill/*", "depth/near-far"));
 }

@@ -12,6 +12,7 @@ zbuf="$prefix/bin/zbuf"
 test -x "$zbuf"
 test -f "$prefix/share/zbuf/examples/table.sc"
 test -f "$prefix/share/zbuf/golden/manifest.json"
+test -f "$prefix/share/zbuf/suites/bundled/suite.json"
 test -f "$prefix/share/doc/zbuf/README.md"
 version=$("$zbuf" --version)
 echo "$version"

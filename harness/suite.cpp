@@ -1,0 +1,425 @@
+// Conformance suites as data. See suite.h; the format is docs/suites.md.
+#include "harness/suite.h"
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <set>
+#include <sstream>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include "cli/view_options.h"
+#include "harness/conformance_patterns.h"
+#include "renderer/scene/generators.h"
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace zbuf {
+namespace {
+
+constexpr auto kUnbounded = std::numeric_limits<std::uint64_t>::max();
+
+// A JSON file's text, for placing messages: the line and column of a key (the first
+// occurrence of "key": after the previous key of the path), found in the text because the
+// parser keeps no positions.
+struct SourceText {
+  std::string file, text;
+
+  std::string at(std::size_t offset) const {
+    std::size_t line = 1, col = 1;
+    for (std::size_t i = 0; i < std::min(offset, text.size()); ++i) {
+      if (text[i] == '\n') ++line, col = 1;
+      else ++col;
+    }
+    return file + ":" + std::to_string(line) + ":" + std::to_string(col);
+  }
+  // The place of the last key of `path` (each key searched after the one before it), or of
+  // a string value `value` after it when given.
+  std::string place(const std::vector<std::string>& path, const std::string& value = "") const {
+    std::size_t from = 0, found = std::string::npos;
+    for (const std::string& key : path) {
+      const std::size_t k = text.find(json(key).dump(), from);
+      if (k == std::string::npos) break;
+      found = k, from = k + 1;
+    }
+    if (!value.empty() && found != std::string::npos) {
+      const std::size_t v = text.find(json(value).dump(), from);
+      if (v != std::string::npos) found = v;
+    }
+    return found == std::string::npos ? file : at(found);
+  }
+  [[noreturn]] void fail(const std::vector<std::string>& path, const std::string& message,
+                         const std::string& value = "") const {
+    throw SuiteError(place(path, value) + ": " + message);
+  }
+};
+
+SourceText readText(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw SuiteError(path + ": cannot be read");
+  std::ostringstream s;
+  s << in.rdbuf();
+  if (s.str().size() > (std::size_t(16) << 20)) throw SuiteError(path + ": larger than 16 MiB: not a suite file");
+  return {path, s.str()};
+}
+
+json parseJson(const SourceText& src) {
+  try {
+    return json::parse(src.text);
+  } catch (const json::parse_error& e) {
+    std::string what = e.what();
+    // "[json.exception.parse_error.101] parse error at line 3, column 5: ..." -> the part after ": "
+    const std::size_t colon = what.find(": ");
+    if (colon != std::string::npos) what = what.substr(colon + 2);
+    throw SuiteError(src.at(e.byte > 0 ? e.byte - 1 : 0) + ": not valid JSON: " + what);
+  }
+}
+
+void knownFields(const SourceText& src, const json& doc, const std::set<std::string>& known,
+                 std::vector<std::string> parent = {}) {
+  for (const auto& item : doc.items()) {
+    if (known.count(item.key())) continue;
+    std::string list;
+    for (const std::string& k : known) list += (list.empty() ? "" : ", ") + k;
+    parent.push_back(item.key());
+    src.fail(parent, "unknown field '" + item.key() + "' (known: " + list + ")");
+  }
+}
+
+std::string getString(const SourceText& src, const json& doc, const std::string& key) {
+  const json& v = doc.at(key);
+  if (!v.is_string()) src.fail({key}, key + ": expected a string, found " + v.dump());
+  return v.get<std::string>();
+}
+
+std::vector<std::string> getStrings(const SourceText& src, const json& doc, const std::string& key) {
+  const json& v = doc.at(key);
+  if (!v.is_array()) src.fail({key}, key + ": expected a list of strings, found " + v.dump());
+  std::vector<std::string> out;
+  for (const json& e : v) {
+    if (!e.is_string()) src.fail({key}, key + ": expected a list of strings, found " + e.dump() + " in it");
+    out.push_back(e.get<std::string>());
+  }
+  return out;
+}
+
+std::vector<std::string> checkedList(const SourceText& src, const json& doc, const std::string& key,
+                                     const std::set<std::string>& allowed) {
+  std::vector<std::string> out = getStrings(src, doc, key);
+  if (out.empty()) src.fail({key}, key + ": expected at least one");
+  for (const std::string& s : out)
+    if (!allowed.count(s)) {
+      std::string list;
+      for (const std::string& a : allowed) list += (list.empty() ? "" : " or ") + a;
+      src.fail({key}, key + ": expected " + list + ", found '" + s + "'", s);
+    }
+  return out;
+}
+
+const std::set<std::string> kDrivers{"llvmpipe", "softpipe"};
+const std::set<std::string> kFormats{"z24", "f32"};
+
+// One bar: {"edge": N|"any", "tie": N|"any", "real": N, "depth": Z, "edge_subpixels": S, "why": TEXT};
+// fields left out keep `base`'s values.
+BarSpec readBar(const SourceText& src, const json& j, const std::string& key, BarSpec base) {
+  if (!j.is_object()) src.fail({"bars", key}, "bars: " + key + ": expected an object, found " + j.dump());
+  knownFields(src, j, {"edge", "tie", "real", "depth", "edge_subpixels", "why"}, {"bars", key});
+  auto count = [&](const char* field, std::uint64_t& out) {
+    if (!j.contains(field)) return;
+    const json& v = j.at(field);
+    if (v == "any") out = kUnbounded;
+    else if (v.is_number_unsigned()) out = v.get<std::uint64_t>();
+    else src.fail({"bars", key, field}, std::string("bars: ") + key + ": " + field +
+                  ": expected a pixel count of 0 or more, or \"any\", found " + v.dump());
+  };
+  auto number = [&](const char* field, double& out) {
+    if (!j.contains(field)) return;
+    const json& v = j.at(field);
+    if (!v.is_number() || !(v.get<double>() >= 0))
+      src.fail({"bars", key, field}, std::string("bars: ") + key + ": " + field +
+               ": expected a number of 0 or more, found " + v.dump());
+    out = v.get<double>();
+  };
+  Tolerances& t = base.tolerances;
+  count("edge", t.maxEdge);
+  count("tie", t.maxTie);
+  count("real", t.allowedFailures);
+  number("depth", t.depthTolerance);
+  number("edge_subpixels", t.edgeSubpixels);
+  if (j.contains("why")) base.rationale = getString(src, j, "why");
+  return base;
+}
+
+std::map<std::string, BarSpec> readBars(const SourceText& src, const json& doc, std::map<std::string, BarSpec> base) {
+  const json& bars = doc.at("bars");
+  if (!bars.is_object()) src.fail({"bars"}, "bars: expected an object of \"driver/format\": bar");
+  for (const auto& [key, value] : bars.items()) {
+    const std::size_t slash = key.find('/');
+    if (slash == std::string::npos || !kDrivers.count(key.substr(0, slash)) || !kFormats.count(key.substr(slash + 1)))
+      src.fail({"bars", key}, "bars: expected a key driver/format such as llvmpipe/z24, found '" + key + "'");
+    base[key] = readBar(src, value, key, base.count(key) ? base[key] : BarSpec{});
+  }
+  return base;
+}
+
+struct Defaults {
+  std::vector<std::string> drivers{"llvmpipe", "softpipe"}, depthFormats{"z24", "f32"};
+  std::map<std::string, BarSpec> bars = defaultBars();
+};
+
+// A scene or camera named in a case: generator specs as written, files from the case's folder.
+std::string resolve(const std::string& name, const fs::path& folder) {
+  if (name.empty() || isGeneratorSpec(name) || fs::path(name).is_absolute()) return name;
+  return (folder / name).lexically_normal().string();
+}
+
+SuiteCase readCase(const std::string& file, const std::string& defaultName, const Defaults& d) {
+  const SourceText src = readText(file);
+  const json doc = parseJson(src);
+  if (!doc.is_object()) throw SuiteError(src.at(0) + ": expected a case: an object with \"zbuf-case\": 1");
+  knownFields(src, doc, {"zbuf-case", "name", "note", "tags", "scene", "camera", "view", "drivers", "depth_formats", "bars"});
+  if (!doc.contains("zbuf-case")) throw SuiteError(src.at(0) + ": not a zbuf case: \"zbuf-case\": 1 is missing");
+  if (doc["zbuf-case"] != kCaseFormatVersion)
+    src.fail({"zbuf-case"}, "zbuf-case: this zbuf reads version " + std::to_string(kCaseFormatVersion) + ", found " +
+             doc["zbuf-case"].dump());
+  if (!doc.contains("scene")) throw SuiteError(src.at(0) + ": the case names no \"scene\"");
+  SuiteCase c;
+  c.file = file;
+  c.name = doc.contains("name") ? getString(src, doc, "name") : defaultName;
+  if (c.name.empty()) src.fail({"name"}, "name: expected a name such as family/case");
+  if (doc.contains("note")) c.note = getString(src, doc, "note");
+  if (doc.contains("tags")) c.tags = getStrings(src, doc, "tags");
+  const fs::path folder = fs::path(file).parent_path();
+  c.scene = resolve(getString(src, doc, "scene"), folder);
+  if (c.scene.empty()) src.fail({"scene"}, "scene: expected a file or a generator spec");
+  if (doc.contains("camera")) c.camera = resolve(getString(src, doc, "camera"), folder);
+  if (doc.contains("view")) c.view = getStrings(src, doc, "view");
+  for (const std::string& a : c.view) {
+    if (a == "--depth-format" || a.starts_with("--depth-format="))
+      src.fail({"view"}, "view: --depth-format is not a view option here: depth_formats says which formats are compared",
+               a);
+    if (a == "--cam" || a.starts_with("--cam=")) src.fail({"view"}, "view: the camera goes in \"camera\", not --cam", a);
+  }
+  c.drivers = doc.contains("drivers") ? checkedList(src, doc, "drivers", kDrivers) : d.drivers;
+  c.depthFormats = doc.contains("depth_formats") ? checkedList(src, doc, "depth_formats", kFormats) : d.depthFormats;
+  c.bars = doc.contains("bars") ? readBars(src, doc, d.bars) : d.bars;
+  for (const std::string& drv : c.drivers)
+    for (const std::string& f : c.depthFormats)
+      if (!c.bars.count(drv + "/" + f))
+        throw SuiteError(src.at(0) + ": no bar for " + drv + "/" + f + " (give it in \"bars\" here or in suite.json)");
+  return c;
+}
+
+std::string caseNameOf(const fs::path& file, const fs::path& root) {
+  std::string name = file.lexically_relative(root).replace_extension().generic_string();
+  return name;
+}
+
+}  // namespace
+
+std::map<std::string, BarSpec> defaultBars() {
+  std::map<std::string, BarSpec> bars;
+  BarSpec& exact = bars["llvmpipe/z24"];
+  exact.tolerances.maxEdge = 0, exact.tolerances.maxTie = 0, exact.tolerances.depthTolerance = 0;
+  exact.rationale = "llvmpipe, z24: the same snapping, fill rule, depth plane and z24 rounding, so every pixel is equal";
+  BarSpec& f32 = bars["llvmpipe/f32"];
+  f32.tolerances.maxEdge = 0, f32.tolerances.depthTolerance = 1.0 / kZ24Max;
+  f32.rationale = "llvmpipe, ours in f32: coverage equal; depth within one z24 step; only triangles whose depths "
+                  "round to the same z24 may swap (ties)";
+  // softpipe builds its depth plane its own way: on slivers and nearly edge-on triangles
+  // its depths differ from llvmpipe's by up to 1.5e-4 (measured, degenerate/edge-on).
+  BarSpec soft;
+  soft.tolerances.depthTolerance = 2.5e-4;
+  soft.tolerances.edgeSubpixels = 2;
+  soft.rationale = "softpipe: float scan conversion owning right and top edges, its own depth plane and truncated z24, "
+                   "so edge and tie pixels differ and are counted; depth within 2.5e-4; no missing, extra or wrong "
+                   "triangle allowed";
+  bars["softpipe/z24"] = soft;
+  bars["softpipe/f32"] = soft;
+  return bars;
+}
+
+std::vector<std::string> SuiteCase::renderArguments() const {
+  std::vector<std::string> a{scene};
+  if (!camera.empty()) a.insert(a.end(), {"--cam", camera});
+  a.insert(a.end(), view.begin(), view.end());
+  return a;
+}
+
+const BarSpec& SuiteCase::bar(const std::string& driver, const std::string& depthFormat) const {
+  const auto it = bars.find(driver + "/" + depthFormat);
+  if (it == bars.end()) throw SuiteError(file + ": no bar for " + driver + "/" + depthFormat);
+  return it->second;
+}
+
+std::string bundledSuitePath(const std::string& dataDir) { return (fs::path(dataDir) / "suites" / "bundled").string(); }
+
+Suite loadSuite(const std::string& path) {
+  registerConformancePatterns();  // "pattern:" names a generator, not a file
+  Suite suite;
+  suite.path = path;
+  std::error_code ec;
+  const bool isDir = fs::is_directory(path, ec);
+  if (!isDir && !fs::is_regular_file(path, ec)) throw SuiteError(path + ": no such suite (a folder of cases or a suite.json)");
+  const fs::path manifestFile = isDir ? fs::path(path) / "suite.json" : fs::path(path);
+  const fs::path root = isDir ? fs::path(path) : fs::path(path).parent_path();
+  suite.name = fs::path(path).lexically_normal().filename().string();
+  if (suite.name.empty() || suite.name == ".") suite.name = fs::absolute(path).lexically_normal().parent_path().filename().string();
+  Defaults defaults;
+  std::vector<std::pair<fs::path, std::string>> files;  // case file, its default name
+  if (fs::is_regular_file(manifestFile, ec)) {
+    const SourceText src = readText(manifestFile.string());
+    const json doc = parseJson(src);
+    if (!doc.is_object() || !doc.contains("zbuf-suite"))
+      throw SuiteError(src.at(0) + ": not a zbuf suite: \"zbuf-suite\": 1 is missing");
+    knownFields(src, doc, {"zbuf-suite", "name", "note", "defaults", "cases"});
+    if (doc["zbuf-suite"] != kSuiteFormatVersion)
+      src.fail({"zbuf-suite"}, "zbuf-suite: this zbuf reads version " + std::to_string(kSuiteFormatVersion) +
+               ", found " + doc["zbuf-suite"].dump());
+    if (doc.contains("name")) suite.name = getString(src, doc, "name");
+    if (doc.contains("defaults")) {
+      const json& d = doc["defaults"];
+      if (!d.is_object()) src.fail({"defaults"}, "defaults: expected an object");
+      knownFields(src, d, {"drivers", "depth_formats", "bars"}, {"defaults"});
+      if (d.contains("drivers")) defaults.drivers = checkedList(src, d, "drivers", kDrivers);
+      if (d.contains("depth_formats")) defaults.depthFormats = checkedList(src, d, "depth_formats", kFormats);
+      if (d.contains("bars")) defaults.bars = readBars(src, d, defaults.bars);
+    }
+    if (doc.contains("cases")) {
+      for (const std::string& f : getStrings(src, doc, "cases")) {
+        const fs::path p = (root / f).lexically_normal();
+        if (!fs::is_regular_file(p, ec)) src.fail({"cases"}, "cases: " + f + ": no such case file", f);
+        files.emplace_back(p, caseNameOf(p, root));
+      }
+    }
+  } else if (!isDir) {
+    throw SuiteError(path + ": no such suite");
+  }
+  if (files.empty() && isDir) {
+    for (auto it = fs::recursive_directory_iterator(root, fs::directory_options::skip_permission_denied, ec);
+         it != fs::recursive_directory_iterator(); it.increment(ec)) {
+      if (ec) break;
+      const fs::path p = it->path();
+      if (it->is_regular_file(ec) && p.extension() == ".json" && p.filename() != "suite.json") files.emplace_back(p, caseNameOf(p, root));
+    }
+    std::sort(files.begin(), files.end(), [](const auto& a, const auto& b) { return a.second < b.second; });
+  }
+  if (files.empty()) throw SuiteError(path + ": holds no case (*.json files, or \"cases\" in suite.json)");
+  std::set<std::string> names;
+  for (const auto& [file, name] : files) {
+    SuiteCase c = readCase(file.string(), name, defaults);
+    if (!names.insert(c.name).second) throw SuiteError(file.string() + ": a second case named '" + c.name + "'");
+    suite.cases.push_back(std::move(c));
+  }
+  return suite;
+}
+
+ConformanceCase makeCase(const SuiteCase& sc) {
+  registerConformancePatterns();
+  cli::ViewOptions options;
+  CLI::App app;
+  options.addTo(app);
+  std::vector<std::string> args = sc.renderArguments();
+  std::reverse(args.begin(), args.end());  // CLI11 takes a vector last argument first
+  SourceText src;
+  try {
+    src = readText(sc.file);
+  } catch (const SuiteError&) {
+    src.file = sc.file;  // a case made in memory: messages name the file only
+  }
+  try {
+    app.parse(args);
+  } catch (const CLI::ParseError& e) {
+    src.fail({"view"}, std::string("view: ") + e.what());
+  }
+  ViewingState state;
+  try {
+    state = cli::makeViewingState(options);
+  } catch (const cli::UsageError& e) {
+    src.fail({"view"}, std::string("view: ") + e.what());
+  } catch (const ViewError& e) {
+    src.fail({"view"}, std::string("view: ") + e.what());
+  } catch (const SceneError& e) {
+    const bool camera = !sc.camera.empty() && std::string(e.what()).starts_with(sc.camera);
+    src.fail({camera ? "camera" : "scene"}, e.what());
+  } catch (const GeneratorError& e) {
+    src.fail({"scene"}, e.what());
+  }
+  const RenderRequest r = state.request();
+  ConformanceCase c;
+  c.name = sc.name;
+  c.family = sc.name.find('/') != std::string::npos ? sc.name.substr(0, sc.name.find('/')) : "suite";
+  c.description = sc.note;
+  c.soup = r.soup();
+  c.colorMode = r.colorMode;
+  c.job = r.job;
+  c.job.depthFormat = DepthFormat::Z24;
+  c.view = r.view;
+  c.camera = r.camera;
+  c.samples = r.samples;
+  if (r.samples > 1) {
+    c.passes = r.passes;
+    for (RenderJob& p : c.passes) p.depthFormat = DepthFormat::Z24;
+  }
+  return c;
+}
+
+ConformanceCase makeBundledCase(const std::string& name, const CaseContext& context) {
+  const std::string path = bundledSuitePath(context.sourceDir);
+  for (const SuiteCase& c : loadSuite(path).cases)
+    if (c.name == name) return makeCase(c);
+  throw SuiteError(path + ": no case named '" + name + "'");
+}
+
+std::vector<std::string> checkSuite(const std::string& path) {
+  std::vector<std::string> errors;
+  Suite suite;
+  try {
+    suite = loadSuite(path);
+  } catch (const std::exception& e) {
+    errors.push_back(e.what());
+    return errors;
+  }
+  for (const SuiteCase& c : suite.cases) {
+    try {
+      (void)makeCase(c);
+    } catch (const std::exception& e) {
+      errors.push_back(e.what());
+    }
+  }
+  return errors;
+}
+
+void writeCaseFile(const std::string& path, const NewCase& c, bool overwrite) {
+  fs::path file(path);
+  if (file.extension() != ".json") file += ".json";
+  std::error_code ec;
+  if (fs::exists(file, ec) && !overwrite)
+    throw SuiteError(file.string() + ": exists already (--force replaces it)");
+  fs::create_directories(file.parent_path().empty() ? fs::path(".") : file.parent_path());
+  const fs::path folder = fs::absolute(file).parent_path();
+  auto relative = [&](const std::string& name) {
+    if (name.empty() || isGeneratorSpec(name)) return name;
+    return fs::absolute(name).lexically_normal().lexically_relative(folder).generic_string();
+  };
+  json doc{{"zbuf-case", kCaseFormatVersion}};
+  if (!c.note.empty()) doc["note"] = c.note;
+  if (!c.tags.empty()) doc["tags"] = c.tags;
+  doc["scene"] = relative(c.scene);
+  if (!c.camera.empty()) doc["camera"] = relative(c.camera);
+  doc["view"] = c.view;
+  if (!c.drivers.empty()) doc["drivers"] = c.drivers;
+  const std::string tmp = file.string() + ".tmp";
+  {
+    std::ofstream out(tmp);
+    out << doc.dump(2) << "\n";
+    if (!out) throw SuiteError(tmp + ": cannot be written");
+  }
+  fs::rename(tmp, file);
+}
+
+}  // namespace zbuf
