@@ -23,11 +23,11 @@ struct AddOptions {
 
 // The view options given on the command line, in the order CLI11 keeps them, as arguments.
 std::vector<std::string> givenViewArguments(const CLI::App& cmd) {
-  static const std::set<std::string> notView{"SCENE", "--cam", "--note", "--tag", "--driver", "--force", "--help"};
+  static const std::set<std::string> notView{"--cam", "--note", "--tag", "--driver", "--force", "--help"};
   std::vector<std::string> out;
   for (const CLI::Option* opt : cmd.get_options()) {
     const std::string name = opt->get_name();
-    if (notView.count(name) || opt->count() == 0) continue;
+    if (!opt->nonpositional() || notView.count(name) || opt->count() == 0) continue;
     if (name == "--depth-format")
       throw UsageError("--depth-format: a case compares every format its suite names (\"depth_formats\"), so it "
                        "takes none");

@@ -2,6 +2,7 @@
 #include "harness/suite.h"
 
 #include <algorithm>
+#include <cctype>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -72,10 +73,22 @@ json parseJson(const SourceText& src) {
     return json::parse(src.text);
   } catch (const json::parse_error& e) {
     std::string what = e.what();
-    // "[json.exception.parse_error.101] parse error at line 3, column 5: ..." -> the part after ": "
+    // "[json.exception.parse_error.101] parse error at line 3, column 5: syntax error while
+    // parsing object - unexpected string literal; expected '}'": the parser stops at the end
+    // of the token it could not take, so the place is that token's start.
+    std::size_t start = std::min<std::size_t>(e.byte > 0 ? e.byte - 1 : 0, src.text.size());
+    if (start < src.text.size() && src.text[start] == '"' && start > 0) {
+      std::size_t q = start - 1;
+      while (q > 0 && !(src.text[q] == '"' && src.text[q - 1] != '\\')) --q;
+      start = q;
+    } else {
+      while (start > 0 && !std::isspace(static_cast<unsigned char>(src.text[start - 1])) &&
+             std::string_view("{}[],:\"").find(src.text[start - 1]) == std::string_view::npos)
+        --start;
+    }
     const std::size_t colon = what.find(": ");
     if (colon != std::string::npos) what = what.substr(colon + 2);
-    throw SuiteError(src.at(e.byte > 0 ? e.byte - 1 : 0) + ": not valid JSON: " + what);
+    throw SuiteError(src.at(start) + ": not valid JSON: " + what);
   }
 }
 
@@ -402,8 +415,10 @@ void writeCaseFile(const std::string& path, const NewCase& c, bool overwrite) {
     throw SuiteError(file.string() + ": exists already (--force replaces it)");
   fs::create_directories(file.parent_path().empty() ? fs::path(".") : file.parent_path());
   const fs::path folder = fs::absolute(file).parent_path();
+  // A name given relative (to the working folder) is written relative to the case, so that a
+  // suite folder with its scenes inside moves as a whole; an absolute one stays absolute.
   auto relative = [&](const std::string& name) {
-    if (name.empty() || isGeneratorSpec(name)) return name;
+    if (name.empty() || isGeneratorSpec(name) || fs::path(name).is_absolute()) return name;
     return fs::absolute(name).lexically_normal().lexically_relative(folder).generic_string();
   };
   json doc{{"zbuf-case", kCaseFormatVersion}};

@@ -74,8 +74,9 @@ ConformanceCase makeCase(const SuiteCase& c);
 // theirs so); throws SuiteError when there is none.
 ConformanceCase makeBundledCase(const std::string& name, const CaseContext& context);
 
-// A new case file at `path` (NAME.json; folders made as needed). Scene and camera files are
-// written relative to the case's folder, so that a suite folder can move as a whole. Throws
+// A new case file at `path` (NAME.json; folders made as needed). Scene and camera files given
+// relative to the working folder are written relative to the case's folder, so that a suite
+// folder can move as a whole; absolute ones stay absolute. Throws
 // SuiteError when the file exists and `overwrite` is false.
 struct NewCase {
   std::string scene, camera, note;

@@ -36,8 +36,18 @@ if(ZBUF_HAVE_REFERENCE)
   target_compile_definitions(test_cli PRIVATE ZBUF_HAVE_REFERENCE)
 endif()
 
+zbuf_add_suite(test_suites cli/test_suites.cpp LIBS nlohmann_json::nlohmann_json)
+target_compile_definitions(test_suites PRIVATE ZBUF_EXE="$<TARGET_FILE:zbuf>" ZBUF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(test_suites zbuf)
+if(ZBUF_HAVE_REFERENCE)
+  target_compile_definitions(test_suites PRIVATE ZBUF_HAVE_REFERENCE)
+endif()
+
 # Suites against the OpenGL reference: reported skipped, never passed, where OSMesa is absent.
 zbuf_add_suite(test_compare harness/test_compare.cpp LIBS zbuf::compare zbuf::renderer)
+
+zbuf_add_suite(test_suite harness/test_suite.cpp LIBS zbuf::conformance CLI11::CLI11)
+target_compile_definitions(test_suite PRIVATE ZBUF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 zbuf_add_suite(test_golden golden/test_golden.cpp LIBS zbuf::compare zbuf::renderer zbuf::imageio)
 target_compile_definitions(test_golden PRIVATE ZBUF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -15,40 +15,13 @@
 #include <nlohmann/json.hpp>
 
 #include "renderer/io/image_io.h"
+#include "tests/support/run_zbuf.h"
 
 namespace fs = std::filesystem;
 
-namespace {
-
-struct Run {
-  int status;
-  std::string err;
-};
-
-// Runs zbuf with `args` (a shell word list), capturing stderr.
-Run runZbuf(const std::string& args) {
-  const fs::path dir = fs::temp_directory_path() / "zbuf-cli-test";
-  fs::create_directories(dir);
-  // One file per call and process: CTest runs the test cases of this suite in parallel.
-  static int calls = 0;
-  const fs::path errFile = dir / ("stderr-" + std::to_string(::getpid()) + "-" + std::to_string(calls++) + ".txt");
-  const std::string cmd = std::string("'") + ZBUF_EXE + "' " + args + " 2> '" + errFile.string() + "' > /dev/null";
-  const int raw = std::system(cmd.c_str());
-  std::ifstream in(errFile);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  in.close();
-  fs::remove(errFile);
-  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, ss.str()};
-}
-
-fs::path outDir() {
-  const fs::path dir = fs::temp_directory_path() / "zbuf-cli-test";
-  fs::create_directories(dir);
-  return dir;
-}
-
-}  // namespace
+using zbuf::test::outDir;
+using zbuf::test::Run;
+using zbuf::test::runZbuf;
 
 TEST_CASE("zbuf render writes the picture, the depth and a JSON result whose counts add up", "[cli]") {
   const fs::path dir = outDir();

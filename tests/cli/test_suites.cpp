@@ -1,0 +1,249 @@
+// Suites on disk and candidates, as a grader drives them: `zbuf suite add` writes cases,
+// `zbuf suite check` names every mistake, and `zbuf conform --suite ... --candidate CMD`
+// judges renderers that are wrong on purpose (wrappers around `zbuf render`), each failing
+// the cases it should with the class or reason it should.
+#include <catch2/catch.hpp>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "tests/support/run_zbuf.h"
+
+namespace fs = std::filesystem;
+using zbuf::test::outDir;
+using zbuf::test::runZbuf;
+
+namespace {
+
+std::string readText(const fs::path& file) {
+  std::ifstream in(file);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::string quoted(const fs::path& p) {
+  std::string s(1, '\'');  // built in steps: gcc 12's -Wrestrict misreads "'" + s + "'"
+  s += p.string();
+  s += '\'';
+  return s;
+}
+
+#ifdef ZBUF_HAVE_REFERENCE
+// A small suite made with `zbuf suite add`: a perspective view that the sliders turn, and a
+// window-space case that they do not.
+fs::path graderSuite() {
+  static const fs::path suite = [] {
+    const fs::path dir = outDir() / ("grader-" + std::to_string(::getpid()));
+    fs::remove_all(dir);
+    REQUIRE(runZbuf("suite add " + quoted(dir / "view" / "turnable") +
+                    " random:2000:seed=4:size=0.15 --size 160x120 --rx 5 --note 'a view the sliders turn'")
+                .status == 0);
+    REQUIRE(runZbuf("suite add " + quoted(dir / "window" / "strips") +
+                    " pattern:strips --projection clip-space --size 256x192 --note 'window space'")
+                .status == 0);
+    return dir;
+  }();
+  return suite;
+}
+
+// A wrapper around `zbuf render` that does `body` to the arguments first (bash, "$@").
+fs::path wrapper(const std::string& name, const std::string& body) {
+  const fs::path file = outDir() / ("candidate-" + name + "-" + std::to_string(::getpid()) + ".sh");
+  std::ofstream(file) << "#!/bin/bash\nset -e\nZBUF='" << ZBUF_EXE << "'\n" << body << "\n";
+  fs::permissions(file, fs::perms::owner_all);
+  return file;
+}
+
+// Changes the value after OPTION with an awk expression of v, or appends OPTION DEFAULT.
+std::string editOption(const std::string& option, const std::string& expression, const std::string& fallback) {
+  return "args=(); seen=0\nwhile [ $# -gt 0 ]; do\n  if [ \"$1\" = " + option +
+         " ]; then args+=(" + option + " \"$(awk -v v=\"$2\" 'BEGIN{print " + expression +
+         "}')\"); seen=1; shift 2; continue; fi\n  args+=(\"$1\"); shift\ndone\n[ $seen = 1 ] || args+=(" + option + " " +
+         fallback + ")\nexec \"$ZBUF\" render \"${args[@]}\"";
+}
+
+struct Verdicts {
+  int status;
+  std::map<std::string, nlohmann::json> byCase;  // "case|renderer" -> outcome (the last, for zbuf's formats)
+  std::vector<nlohmann::json> all;
+  std::string summary;
+};
+
+Verdicts conform(const std::string& args, const std::string& name) {
+  const fs::path out = outDir() / ("conform-" + name + "-" + std::to_string(::getpid()));
+  fs::remove_all(out);
+  const fs::path stdoutFile = out.string() + ".txt";
+  Verdicts v;
+  v.status = runZbuf("conform --suite " + quoted(graderSuite()) + " --out " + quoted(out) + " " + args,
+                     stdoutFile.string()).status;
+  v.summary = readText(stdoutFile);
+  std::ifstream in(out / "results.json");
+  const nlohmann::json doc = nlohmann::json::parse(in);
+  for (const auto& o : doc["outcomes"]) v.all.push_back(o);
+  for (const auto& o : doc["outcomes"]) v.byCase[o["case"].get<std::string>() + "|" + o["renderer"].get<std::string>()] = o;
+  return v;
+}
+#endif
+
+}  // namespace
+
+TEST_CASE("zbuf suite check names the file and place of every mistake and exits 2", "[cli][suite][errors]") {
+  const fs::path dir = outDir() / ("bad-suite-" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir / "fam");
+  std::ofstream(dir / "fam" / "a.json") << "{\"zbuf-case\": 1,\n \"scene\": \"random:10\",\n \"view\": [\"--fovv\", \"3\"]}\n";
+  std::ofstream(dir / "fam" / "b.json") << "{\"zbuf-case\": 1,\n \"scene\": \"missing.sc\"}\n";
+  std::ofstream(dir / "fam" / "c.json") << "{\"zbuf-case\": 1, \"scene\": \"random:10\", \"view\": [\"--size\", \"20x20\"]}\n";
+  const zbuf::test::Run r = runZbuf("suite check " + quoted(dir));
+  CHECK(r.status == 2);
+  CAPTURE(r.err);
+  CHECK(r.err.find((dir / "fam" / "a.json").string() + ":3:2: view: ") != std::string::npos);
+  CHECK(r.err.find("--fovv") != std::string::npos);
+  CHECK(r.err.find((dir / "fam" / "b.json").string() + ":2:2: ") != std::string::npos);
+  CHECK(r.err.find("2 mistakes") != std::string::npos);
+  fs::remove(dir / "fam" / "a.json"), fs::remove(dir / "fam" / "b.json");
+  CHECK(runZbuf("suite check " + quoted(dir)).status == 0);
+  // The bundled suite is good.
+  CHECK(runZbuf("suite check '" + std::string(ZBUF_SOURCE_DIR) + "/suites/bundled'").status == 0);
+}
+
+TEST_CASE("zbuf suite add refuses a bad view, an existing case and a depth format, each in one line", "[cli][suite][errors]") {
+  const fs::path dir = outDir() / ("add-errors-" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  const zbuf::test::Run bad = runZbuf("suite add " + quoted(dir / "x") + " random:10 --d1 1 --d2 5");
+  CHECK(bad.status == 2);
+  CHECK(bad.err.find("d2 must be less than 2*d1") != std::string::npos);
+  CHECK_FALSE(fs::exists(dir / "x.json"));
+  CHECK(runZbuf("suite add " + quoted(dir / "x") + " random:10 --depth-format f32").status == 2);
+  REQUIRE(runZbuf("suite add " + quoted(dir / "x") + " random:10").status == 0);
+  const zbuf::test::Run again = runZbuf("suite add " + quoted(dir / "x") + " random:10");
+  CHECK(again.status == 2);
+  CHECK(again.err.find("exists already") != std::string::npos);
+  CHECK(runZbuf("suite add " + quoted(dir / "x") + " random:10 --size 20x20 --force").status == 0);
+  CHECK(readText(dir / "x.json").find("20x20") != std::string::npos);
+}
+
+#ifdef ZBUF_HAVE_REFERENCE
+TEST_CASE("a case written by suite add gets the verdict zbuf compare gives the same view", "[cli][suite][conformance]") {
+  const Verdicts v = conform("--driver llvmpipe --filter view/turnable", "roundtrip");
+  CHECK(v.status == 0);
+  REQUIRE(v.all.size() == 2);  // z24 and f32 are both judged
+  // The same view, rendered by hand and compared without the suite.
+  const fs::path dir = outDir() / ("roundtrip-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const std::string view = "random:2000:seed=4:size=0.15 --size 160x120 --rx 5";
+  REQUIRE(runZbuf("render " + view + " -o " + quoted(dir / "zbuf.png")).status == 0);
+  REQUIRE(runZbuf("reference " + view + " -o " + quoted(dir / "gl.png")).status == 0);
+  const int compared = runZbuf("compare " + quoted(dir / "zbuf.png") + " " + quoted(dir / "gl.png")).status;
+  CHECK(compared == 0);
+  for (const nlohmann::json& o : v.all) {
+    CAPTURE(o["depth_format"], o["verdict"]);
+    CHECK(o["passed"] == (compared == 0));
+    if (o["depth_format"] == "z24") CHECK(o["matching"] == o["pixels"]);
+  }
+}
+
+TEST_CASE("candidates that are wrong on purpose fail the cases they should, with the reason they should",
+          "[cli][suite][candidate]") {
+  SECTION("passing the arguments through passes everything") {
+    const Verdicts v = conform("--candidate " + quoted(wrapper("pass", "exec \"$ZBUF\" render \"$@\"")), "pass");
+    CHECK(v.status == 0);
+    REQUIRE(v.byCase.size() == 2);
+    for (const auto& [key, o] : v.byCase) CHECK(o["passed"] == true);
+    CHECK(v.summary.find("2 of 2 passed (100%)") != std::string::npos);
+  }
+  SECTION("a view turned by a quarter of a degree fails the view, not the window-space case") {
+    const Verdicts v = conform("--candidate " + quoted(wrapper("turned", editOption("--ry", "v + 0.25", "0.25"))), "turned");
+    CHECK(v.status == 1);
+    const nlohmann::json& turned = v.byCase.at("view/turnable|candidate-turned-" + std::to_string(::getpid()) + ".sh");
+    CHECK(turned["passed"] == false);
+    CHECK(turned["missing"].get<int>() + turned["extra"].get<int>() + turned["wrong"].get<int>() > 0);
+    CHECK(v.byCase.at("window/strips|candidate-turned-" + std::to_string(::getpid()) + ".sh")["passed"] == true);
+  }
+  SECTION("a near plane moved into the scene misses triangles") {
+    const Verdicts v = conform("--label near --candidate " + quoted(wrapper("near", editOption("--d2", "v / 3", "1.2"))),
+                               "near");
+    CHECK(v.status == 1);
+    const nlohmann::json& near = v.byCase.at("view/turnable|near");
+    CHECK(near["passed"] == false);
+    CHECK(near["missing"].get<int>() > 0);
+    CHECK(v.byCase.at("window/strips|near")["passed"] == true);
+  }
+  SECTION("an image of the wrong size fails every case, saying so") {
+    const std::string grow =
+        "args=()\nwhile [ $# -gt 0 ]; do\n  if [ \"$1\" = --size ]; then w=${2%x*}; h=${2#*x}; args+=(--size "
+        "\"$((w + 1))x$h\"); shift 2; continue; fi\n  args+=(\"$1\"); shift\ndone\nexec \"$ZBUF\" render \"${args[@]}\"";
+    const Verdicts v = conform("--label wide --candidate " + quoted(wrapper("wide", grow)), "wide");
+    CHECK(v.status == 1);
+    CHECK(v.byCase.at("view/turnable|wide")["verdict"] == "wrote a 161x120 image, expected 160x120");
+    CHECK(v.byCase.at("window/strips|wide")["verdict"] == "wrote a 257x192 image, expected 256x192");
+  }
+  SECTION("a non-zero exit fails with its status and its last line") {
+    const Verdicts v = conform("--label broken --candidate " +
+                                   quoted(wrapper("broken", "echo 'broken: cannot read the scene' >&2\nexit 3")),
+                               "broken");
+    CHECK(v.status == 1);
+    for (const auto& [key, o] : v.byCase) {
+      CHECK(o["verdict"] == "exited with status 3: broken: cannot read the scene");
+      CHECK(o["exit_status"] == 3);
+    }
+  }
+  SECTION("a candidate that never finishes is stopped at the time limit and the run goes on") {
+    const auto t0 = std::chrono::steady_clock::now();
+    const Verdicts v = conform("--timeout 1 --label stuck --candidate " + quoted(wrapper("stuck", "sleep 60 &\nsleep 60")),
+                               "stuck");
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    CHECK(v.status == 1);
+    for (const auto& [key, o] : v.byCase) {
+      CHECK(o["verdict"] == "stopped after the time limit of 1 s");
+      CHECK(o["exit_status"] == -1);
+    }
+    CHECK(seconds < 30);
+  }
+}
+
+TEST_CASE("several candidates share one report: cases by candidate, pass rates and times", "[cli][suite][candidate]") {
+  const std::string args = "--candidate " + quoted(wrapper("good", "exec \"$ZBUF\" render \"$@\"")) + " --label good" +
+                           " --candidate " + quoted(wrapper("off", editOption("--ry", "v + 0.25", "0.25"))) +
+                           " --label off --candidate '" + std::string(ZBUF_EXE) + " render'";
+  const Verdicts v = conform(args, "several");
+  CHECK(v.status == 1);
+  CHECK(v.byCase.size() == 6);
+  CHECK(v.summary.find("candidate good: 2 of 2 passed (100%)") != std::string::npos);
+  CHECK(v.summary.find("candidate off: 1 of 2 passed (50%)") != std::string::npos);
+  CHECK(v.summary.find("candidate zbuf-render: 2 of 2 passed (100%)") != std::string::npos);
+  CHECK(v.summary.find("median per case") != std::string::npos);
+  const std::string html = readText(outDir() / ("conform-several-" + std::to_string(::getpid())) / "index.html");
+  CHECK(html.find("<h2>Candidates</h2>") != std::string::npos);
+  CHECK(html.find("<th>off</th>") != std::string::npos);
+  CHECK(html.find("median per case") != std::string::npos);
+}
+
+TEST_CASE("zbuf render as a candidate gets the verdicts of the default run on the bundled suite",
+          "[cli][suite][candidate]") {
+  // One case of each kind of scene: a pattern in clip space, a generator, a Composer file with
+  // its camera, a foreign mesh, and supersampling in mode clip.
+  const std::string filters[] = {"frustum/clip-space-planes", "scale/random-10000", "scale/example",
+                                 "scale/assimp-spider", "clip/observer-inside-4-samples"};
+  for (const std::string& f : filters) {
+    CAPTURE(f);
+    const fs::path a = outDir() / ("default-" + std::to_string(::getpid())), b = outDir() / ("cand-" + std::to_string(::getpid()));
+    fs::remove_all(a), fs::remove_all(b);
+    const int plain = runZbuf("conform --driver llvmpipe --filter '" + f + "' --out " + quoted(a)).status;
+    const int judged = runZbuf("conform --filter '" + f + "' --out " + quoted(b) + " --candidate '" + ZBUF_EXE + " render'").status;
+    CHECK(plain == 0);
+    CHECK(judged == plain);
+    std::ifstream in(b / "results.json");
+    const nlohmann::json doc = nlohmann::json::parse(in);
+    REQUIRE(doc["outcomes"].size() == 1);
+    CHECK(doc["outcomes"][0]["passed"] == true);
+    CHECK(doc["outcomes"][0]["matching"] == doc["outcomes"][0]["pixels"]);
+  }
+}
+#endif
