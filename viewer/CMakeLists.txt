@@ -19,7 +19,7 @@ if(ZBUF_HAVE_REFERENCE)
   target_link_libraries(zbuf_viewer PUBLIC zbuf::harness zbuf::reference)
   target_compile_definitions(zbuf_viewer PUBLIC ZBUF_HAVE_REFERENCE)
 endif()
-target_link_libraries(zbuf_viewer PUBLIC Qt6::Widgets Qt6::Concurrent zbuf::session zbuf::renderer zbuf::compare
+target_link_libraries(zbuf_viewer PUBLIC Qt6::Widgets Qt6::Concurrent zbuf::session zbuf::renderer zbuf::compare zbuf::conformance
                       zbuf::imageio)
 zbuf_set_target_options(zbuf_viewer)
 

@@ -13,6 +13,7 @@
 
 #include "cli/data_dir.h"
 #include "cli/view_options.h"
+#include "harness/conformance_patterns.h"
 #include "viewer/main_window.h"
 
 namespace {
@@ -31,6 +32,7 @@ struct ViewerArgs {
 }  // namespace
 
 int main(int argc, char** argv) {
+  zbuf::registerConformancePatterns();  // "pattern:NAME" scenes, as zbuf render draws them
   CLI::App app{"zbuf-view: the interactive Z-buffer renderer, with OpenGL beside it"};
   ViewerArgs a;
   a.view.addTo(app, false);

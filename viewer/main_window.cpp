@@ -14,6 +14,7 @@
 #include <QDropEvent>
 #include <QElapsedTimer>
 #include <QFileDialog>
+#include <QDir>
 #include <QFileInfo>
 #include <QFormLayout>
 #include <QGridLayout>
@@ -34,6 +35,7 @@
 #include "renderer/scene/composer.h"
 #include "renderer/view/sample_offsets.h"
 #include "harness/compare.h"
+#include "harness/suite.h"
 
 namespace zbuf::viewer {
 namespace {
@@ -163,6 +165,10 @@ void MainWindow::buildUi() {
     const QString p = pickFile("Save camera", "Cameras (*.cam)", true);
     if (!p.isEmpty()) saveCamera(p);
   };
+  auto addToSuiteAs = [this] {
+    const QString p = pickFile("Add to suite: the case file (SUITE/FAMILY/NAME.json)", "Conformance cases (*.json)", true);
+    if (!p.isEmpty()) addToSuite(p);
+  };
   const std::vector<std::tuple<QString, QString, QKeySequence, std::function<void()>>> buttons = {
       {"loadScene", "Load scene", QKeySequence("Ctrl+O"), pickScene},
       {"loadCamera", "Load camera", QKeySequence("Ctrl+Shift+O"), pickCamera},
@@ -172,6 +178,7 @@ void MainWindow::buildUi() {
       {"saveDepth", "Save depth", QKeySequence("Ctrl+D"), saveDepthAs},
       {"saveCamera", "Save camera", QKeySequence("Ctrl+Shift+S"), saveCameraAs},
       {"copyCommand", "Copy command line", QKeySequence("Ctrl+Shift+C"), [this] { copyCommandLine(); }},
+      {"addToSuite", "Add to suite", QKeySequence("Ctrl+Shift+A"), addToSuiteAs},
   };
   int k = 0;
   for (const auto& [name, text, key, fn] : buttons) {
@@ -433,7 +440,7 @@ void MainWindow::buildMenus() {
   QMenu* view = menuBar()->addMenu("&View");
   for (QAction* a : actions()) {
     const QString n = a->objectName();
-    (n.startsWith("action-load") || n.startsWith("action-save") || n == "action-copyCommand" ? file : view)->addAction(a);
+    (n.startsWith("action-load") || n.startsWith("action-save") || n == "action-copyCommand" || n == "action-addToSuite" ? file : view)->addAction(a);
   }
   recentMenu_ = file->addMenu("Recent files");
   file->addSeparator();
@@ -656,6 +663,37 @@ void MainWindow::copyCommandLine() {
   QApplication::clipboard()->setText(commandLine());
   command_->setText(commandLine());
   time_->setText("Copied: " + commandLine());
+}
+
+bool MainWindow::addToSuite(const QString& path, const QString& note) {
+  // The command line "Copy command line" gives, as a case: the scene and camera, and every
+  // view option but the depth format, which the suite's depth_formats choose.
+  const std::vector<std::string> args = state_.renderArguments();
+  if (!state_.scene() || state_.scene()->source.empty()) {
+    showError("Add to suite: load a scene first");
+    return false;
+  }
+  NewCase c;
+  c.scene = args[0];
+  c.camera = state_.cameraFile();
+  c.note = note.isEmpty() ? "added in zbuf-view: " + commandLine().toStdString() : note.toStdString();
+  for (std::size_t i = 1; i < args.size(); ++i) {
+    if (args[i] == "--cam" || args[i] == "--depth-format") {
+      ++i;
+      continue;
+    }
+    c.view.push_back(args[i]);
+  }
+  const QFileInfo file(path);
+  c.tags.push_back(file.absoluteDir().dirName().toStdString());
+  try {
+    writeCaseFile(path.toStdString(), c, true);  // the dialog has asked before replacing
+  } catch (const std::exception& e) {
+    showError("Add to suite: " + q(e.what()));
+    return false;
+  }
+  time_->setText("Added " + path + ": run it with zbuf conform --suite " + file.absolutePath());
+  return true;
 }
 
 void MainWindow::redraw() {

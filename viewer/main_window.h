@@ -68,6 +68,9 @@ class MainWindow : public QMainWindow {
   bool saveImage(const QString& path);
   bool saveDepth(const QString& path);
   bool saveCamera(const QString& path);
+  // Writes the current view as a conformance case (harness/suite.h): the arguments of "Copy
+  // command line" without the depth format; `note` empty: the command line.
+  bool addToSuite(const QString& path, const QString& note = {});
   // Makes the state the main view, as --d1 etc. on the command line would.
   void applyView(const ViewParams& view);
   void setCompare(bool on);

@@ -28,6 +28,7 @@
 #include "renderer/io/image_io.h"
 #include "renderer/render/software_renderer.h"
 #include "renderer/scene/triangle_colors.h"
+#include "harness/suite.h"
 #include "viewer/main_window.h"
 
 #ifdef ZBUF_HAVE_REFERENCE
@@ -153,6 +154,46 @@ class TestViewer : public QObject {
     const zbuf::Image depth = zbuf::readImage(exr.toStdString());
     QCOMPARE(depth.pixels.size(), w.frame()->result.depth.size());
     QVERIFY(depth.pixels == w.frame()->result.depth);
+  }
+
+  void addToSuiteWritesTheViewAsACaseThatDrawsTheCanvasPicture() {
+    MainWindow w(options());
+    w.show();
+    w.loadBoth(kScene, kCamera);
+    QVERIFY(waitIdle(w));
+    for (const char* name : {"ry", "samples"}) {
+      slider(w, name)->slider()->setFocus();
+      QTest::keyClick(slider(w, name)->slider(), Qt::Key_PageUp);
+    }
+    QTest::mouseClick(w.findChild<QPushButton*>("redraw"), Qt::LeftButton);
+    QVERIFY(waitIdle(w));
+    QVERIFY(w.findChild<QPushButton*>("addToSuite"));  // beside "Copy command line", Ctrl+Shift+A
+    QTemporaryDir dir;
+    QVERIFY(w.addToSuite(dir.filePath("mine/turned.json")));
+    QVERIFY2(w.errorText().isEmpty(), qPrintable(w.errorText()));
+    QVERIFY(w.findChild<QLabel*>("time")->text().contains("zbuf conform --suite"));
+    // The suite checks, and its case is the canvas's view: the same matrices and passes.
+    QCOMPARE(runShell(QString("'%1' suite check '%2'").arg(ZBUF_EXE, dir.path())), 0);
+    const zbuf::Suite suite = zbuf::loadSuite(dir.path().toStdString());
+    QCOMPARE(suite.cases.size(), std::size_t(1));
+    QCOMPARE(suite.cases[0].name, std::string("mine/turned"));
+    const zbuf::ConformanceCase c = zbuf::makeCase(suite.cases[0]);
+    const zbuf::RenderRequest& shown = w.frame()->request;
+    QVERIFY(c.job.eyeFromWorld == shown.job.eyeFromWorld);
+    QVERIFY(c.job.clipFromEye == shown.job.clipFromEye);
+    QCOMPARE(c.samples, shown.samples);
+    QVERIFY(c.samples > 1);
+    QCOMPARE(c.soup.size(), shown.soup().size());
+#ifdef ZBUF_HAVE_REFERENCE
+    // And it passes against llvmpipe, as the view does.
+    QCOMPARE(runShell(QString("'%1' conform --driver llvmpipe --suite '%2' --out '%3'")
+                          .arg(ZBUF_EXE, dir.path(), dir.filePath("out"))), 0);
+#endif
+    // Without a scene there is nothing to add, and the window says so.
+    MainWindow empty(options());
+    QVERIFY(!empty.addToSuite(dir.filePath("none.json")));
+    QVERIFY(empty.errorText().contains("load a scene first"));
+    QVERIFY(!QFileInfo::exists(dir.filePath("none.json")));
   }
 
   void theProjectionControlsDrawWhatZbufRenderDrawsForTheirCommandLine() {
