@@ -336,7 +336,7 @@ void writeHtmlReport(const ConformResult& r, const std::string& outDir) {
       }
       if (!c.worst.empty()) {
         h << "<table><tr><th>pixel (x, row from top)</th><th>class</th><th>" << escape(o->renderer) << " colour</th><th>triangle</th><th>"
-          << o->driver << " colour</th><th>triangle</th><th>zbuf z</th><th>ref z</th><th>edge distance (1/256 px)</th></tr>\n";
+          << o->driver << " colour</th><th>triangle</th><th>" << escape(o->renderer) << " z</th><th>ref z</th><th>edge distance (1/256 px)</th></tr>\n";
         for (const PixelReport& p : c.worst)
           h << "<tr><td>" << p.x << ", " << p.y << "</td><td class=\"l\">" << toString(p.kind) << "</td><td>#" << hex(p.colorA)
             << "</td><td>" << triangleText(p.triangleA) << "</td><td>#" << hex(p.colorB) << "</td><td>"

@@ -152,9 +152,14 @@ BarSpec readBar(const SourceText& src, const json& j, const std::string& key, Ba
   auto number = [&](const char* field, double& out) {
     if (!j.contains(field)) return;
     const json& v = j.at(field);
+    if (std::string(field) == "depth" && v == "none") {  // depth is not compared (a candidate is not asked for it)
+      out = std::numeric_limits<double>::infinity();
+      return;
+    }
     if (!v.is_number() || !(v.get<double>() >= 0))
       src.fail({"bars", key, field}, std::string("bars: ") + key + ": " + field +
-               ": expected a number of 0 or more, found " + v.dump());
+               ": expected a number of 0 or more" + (std::string(field) == "depth" ? ", or \"none\"" : "") +
+               ", found " + v.dump());
     out = v.get<double>();
   };
   Tolerances& t = base.tolerances;
@@ -172,9 +177,13 @@ std::map<std::string, BarSpec> readBars(const SourceText& src, const json& doc, 
   if (!bars.is_object()) src.fail({"bars"}, "bars: expected an object of \"driver/format\": bar");
   for (const auto& [key, value] : bars.items()) {
     const std::size_t slash = key.find('/');
-    if (slash == std::string::npos || !kDrivers.count(key.substr(0, slash)) || !kFormats.count(key.substr(slash + 1)))
-      src.fail({"bars", key}, "bars: expected a key driver/format such as llvmpipe/z24, found '" + key + "'");
-    base[key] = readBar(src, value, key, base.count(key) ? base[key] : BarSpec{});
+    const bool pair = slash != std::string::npos && kDrivers.count(key.substr(0, slash)) &&
+                      kFormats.count(key.substr(slash + 1));
+    if (!pair && key != "candidate")
+      src.fail({"bars", key}, "bars: expected a key driver/format such as llvmpipe/z24, or candidate, found '" + key + "'");
+    // A candidate's bar starts from llvmpipe/z24's, the bar zbuf itself meets.
+    const std::string from = base.count(key) ? key : key == "candidate" ? "llvmpipe/z24" : key;
+    base[key] = readBar(src, value, key, base.count(from) ? base[from] : BarSpec{});
   }
   return base;
 }
@@ -421,7 +430,7 @@ void writeCaseFile(const std::string& path, const NewCase& c, bool overwrite) {
     if (name.empty() || isGeneratorSpec(name) || fs::path(name).is_absolute()) return name;
     return fs::absolute(name).lexically_normal().lexically_relative(folder).generic_string();
   };
-  json doc{{"zbuf-case", kCaseFormatVersion}};
+  nlohmann::ordered_json doc{{"zbuf-case", kCaseFormatVersion}};  // in the order docs/suites.md gives
   if (!c.note.empty()) doc["note"] = c.note;
   if (!c.tags.empty()) doc["tags"] = c.tags;
   doc["scene"] = relative(c.scene);

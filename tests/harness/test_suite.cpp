@@ -6,7 +6,7 @@
 
 #include <filesystem>
 #include <fstream>
-#include <regex>
+#include <cmath>
 
 #include <CLI/CLI.hpp>
 
@@ -131,7 +131,7 @@ TEST_CASE("suite.json's defaults apply, a case overrides them, and a manifest ke
     "cases": ["b.json", "sub/a.json"]})");
   write(dir / "b.json", R"({"zbuf-case": 1, "scene": "random:20", "view": ["--size", "40x30"]})");
   write(dir / "sub/a.json", R"({"zbuf-case": 1, "name": "first/a", "scene": "random:20",
-    "drivers": ["softpipe"], "bars": {"softpipe/z24": {"tie": 0}}})");
+    "drivers": ["softpipe"], "bars": {"softpipe/z24": {"tie": 0}, "candidate": {"edge": "any", "depth": "none"}}})");
   write(dir / "ignored.json", "not even JSON");  // not listed: a manifest's list is the suite
   const Suite s = loadSuite(dir.string());
   CHECK(s.name == "mine");
@@ -145,6 +145,10 @@ TEST_CASE("suite.json's defaults apply, a case overrides them, and a manifest ke
   CHECK(s.cases[1].drivers == std::vector<std::string>{"softpipe"});
   CHECK(s.cases[1].bar("softpipe", "z24").tolerances.maxTie == 0);
   CHECK(s.cases[1].bar("softpipe", "z24").tolerances.depthTolerance == 2.5e-4);
+  // A candidate's own bar: any edge pixel, and no depth asked for.
+  REQUIRE(s.cases[1].bars.count("candidate"));
+  CHECK(std::isinf(s.cases[1].bars.at("candidate").tolerances.depthTolerance));
+  CHECK(s.cases[1].bars.at("candidate").tolerances.maxTie == 0);  // the fields not given: a default bar's
   // Without the list, the folder's cases (in name order), and the broken file is named.
   write(dir / "suite.json", R"({"zbuf-suite": 1})");
   CHECK(loadError(dir).starts_with((dir / "ignored.json").string() + ":1:"));
