@@ -104,9 +104,7 @@ ViewingState makeViewingState(const ViewOptions& o) {
   const auto format = parseDepthFormat(o.depthFormat);
   if (!format) throw UsageError("--depth-format: expected z24 or f32, found '" + o.depthFormat + "'");
   const auto [w, h] = parseDims(o.size, "--size: expected WIDTHxHEIGHT such as 400x300");
-  const auto [slices, stacks] = parseDims(o.sphereRes, "--sphere-res: expected SLICESxSTACKS such as 32x16");
-  if (slices < 3 || stacks < 2) throw UsageError("--sphere-res: expected at least 3 slices and 2 stacks");
-  checkBinaryLayout(o.binaryLayout);
+
   if (o.samples < 1 || o.samples > kMaxSamples)
     throw UsageError("--samples: expected 1 to " + std::to_string(kMaxSamples) + ", found " + std::to_string(o.samples));
 
@@ -127,11 +125,7 @@ ViewingState makeViewingState(const ViewOptions& o) {
   if (!face) throw UsageError("--face: expected xy, zy or xz, found '" + o.face + "'");
   projection.face = *face;
 
-  SceneLoadSettings settings;
-  settings.binaryLayout = o.binaryLayout;
-  settings.sphereSlices = slices;
-  settings.sphereStacks = stacks;
-  o.limits.applyTo(settings);
+  const SceneLoadSettings settings = o.loadSettings();
   ViewingState state;
   state.setCanvasSize(w, h);
   state.setColorMode(*mode);
@@ -147,6 +141,18 @@ ViewingState makeViewingState(const ViewOptions& o) {
   o.applySliders(v);
   state.setView(v);  // validates
   return state;
+}
+
+SceneLoadSettings ViewOptions::loadSettings() const {
+  const auto [slices, stacks] = parseDims(sphereRes, "--sphere-res: expected SLICESxSTACKS such as 32x16");
+  if (slices < 3 || stacks < 2) throw UsageError("--sphere-res: expected at least 3 slices and 2 stacks");
+  checkBinaryLayout(binaryLayout);
+  SceneLoadSettings settings;
+  settings.binaryLayout = binaryLayout;
+  settings.sphereSlices = slices;
+  settings.sphereStacks = stacks;
+  limits.applyTo(settings);
+  return settings;
 }
 
 void ViewOptions::applySliders(ViewParams& v) const {

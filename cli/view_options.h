@@ -43,6 +43,9 @@ struct ViewOptions {
   void addTo(CLI::App& app, bool sceneRequired = true);
   // The sliders given (--d1 ... --tz) written over v; the others left as they are.
   void applySliders(ViewParams& v) const;
+  // How the scene and camera are read: --sphere-res, --binary-layout and the budgets
+  // (checked: throws UsageError).
+  SceneLoadSettings loadSettings() const;
 };
 
 // A scene or camera file (or generator) with the loaders the CLI has: Composer, Assimp for

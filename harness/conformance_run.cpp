@@ -16,7 +16,6 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
 #include "cli/view_options.h"
@@ -313,17 +312,8 @@ std::string candidateScene(const SuiteCase& sc, const fs::path& dir) {
   }
   const fs::path out = dir / "scene.sc";
   if (!fs::exists(out)) {
-    cli::ViewOptions options;  // the sphere resolution and the other load settings of the case's view
-    CLI::App app;
-    options.addTo(app);
-    std::vector<std::string> args = sc.renderArguments();
-    std::reverse(args.begin(), args.end());
-    app.parse(args);
-    SceneLoadSettings settings;
-    const auto [slices, stacks] = cli::parseDims(options.sphereRes, "--sphere-res");
-    settings.sphereSlices = slices, settings.sphereStacks = stacks;
-    settings.binaryLayout = options.binaryLayout;
-    options.limits.applyTo(settings);
+    // The sphere resolution and the other load settings of the case's view.
+    const SceneLoadSettings settings = viewOptions(sc).loadSettings();
     Scene scene = loadScene(sc.scene, settings.loadOptions());
     std::ofstream(out) << writeComposerAscii(scene);
   }

@@ -340,24 +340,36 @@ Suite loadSuite(const std::string& path) {
   return suite;
 }
 
-ConformanceCase makeCase(const SuiteCase& sc) {
-  registerConformancePatterns();
+namespace {
+
+SourceText caseText(const SuiteCase& sc) {
+  try {
+    return readText(sc.file);
+  } catch (const SuiteError&) {
+    return {sc.file, ""};  // a case made in memory: messages name the file only
+  }
+}
+
+}  // namespace
+
+cli::ViewOptions viewOptions(const SuiteCase& sc) {
   cli::ViewOptions options;
   CLI::App app;
   options.addTo(app);
   std::vector<std::string> args = sc.renderArguments();
   std::reverse(args.begin(), args.end());  // CLI11 takes a vector last argument first
-  SourceText src;
-  try {
-    src = readText(sc.file);
-  } catch (const SuiteError&) {
-    src.file = sc.file;  // a case made in memory: messages name the file only
-  }
   try {
     app.parse(args);
   } catch (const CLI::ParseError& e) {
-    src.fail({"view"}, std::string("view: ") + e.what());
+    caseText(sc).fail({"view"}, std::string("view: ") + e.what());
   }
+  return options;
+}
+
+ConformanceCase makeCase(const SuiteCase& sc) {
+  registerConformancePatterns();
+  const cli::ViewOptions options = viewOptions(sc);
+  const SourceText src = caseText(sc);
   ViewingState state;
   try {
     state = cli::makeViewingState(options);

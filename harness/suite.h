@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "cli/view_options.h"
 #include "harness/compare.h"
 #include "harness/conformance_cases.h"
 
@@ -65,6 +66,10 @@ std::vector<std::string> checkSuite(const std::string& path);
 
 // The bundled suite: suites/bundled in the data folder (cli/data_dir.h).
 std::string bundledSuitePath(const std::string& dataDir);
+
+// The case's command line (renderArguments) parsed as `zbuf render` parses it; throws
+// SuiteError at the case file's "view" for an unknown option.
+cli::ViewOptions viewOptions(const SuiteCase& c);
 
 // Loads the case's scene and camera and applies its view (throws SceneError, ViewError or
 // SuiteError naming the case file for what cannot be drawn).

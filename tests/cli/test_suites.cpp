@@ -107,6 +107,15 @@ TEST_CASE("zbuf suite check names the file and place of every mistake and exits 
   CHECK(r.err.find("--fovv") != std::string::npos);
   CHECK(r.err.find((dir / "fam" / "b.json").string() + ":2:2: ") != std::string::npos);
   CHECK(r.err.find("2 mistakes") != std::string::npos);
+#ifdef ZBUF_HAVE_REFERENCE
+  // zbuf conform refuses a suite whose files do not read, before it runs anything.
+  std::ofstream(dir / "fam" / "d.json") << "{\"zbuf-case\": 1,\n \"scene\": \"random:10\",\n \"veiw\": []}\n";
+  const zbuf::test::Run refused = runZbuf("conform --suite " + quoted(dir) + " --out " + quoted(dir / "out"));
+  CHECK(refused.status == 2);
+  CHECK(refused.err == "zbuf: " + (dir / "fam" / "d.json").string() + ":3:2: unknown field 'veiw' (known: bars, camera, "
+                                   "depth_formats, drivers, name, note, scene, tags, view, zbuf-case)\n");
+  fs::remove(dir / "fam" / "d.json");
+#endif
   fs::remove(dir / "fam" / "a.json"), fs::remove(dir / "fam" / "b.json");
   CHECK(runZbuf("suite check " + quoted(dir)).status == 0);
   // The bundled suite is good.
