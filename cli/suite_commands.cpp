@@ -58,14 +58,13 @@ int add(const AddOptions& o, const CLI::App& cmd) {
 }
 
 int check(const std::vector<std::string>& paths) {
-  std::size_t mistakes = 0, cases = 0;
+  std::size_t mistakes = 0;
   for (const std::string& path : paths) {
     const std::vector<std::string> errors = checkSuite(path);
     for (const std::string& e : errors) std::fprintf(stderr, "%s\n", e.c_str());
     mistakes += errors.size();
     if (errors.empty()) {
       const Suite s = loadSuite(path);
-      cases += s.cases.size();
       std::printf("%s: %zu case%s, all good\n", path.c_str(), s.cases.size(), s.cases.size() == 1 ? "" : "s");
     }
   }
