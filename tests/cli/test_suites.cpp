@@ -221,7 +221,8 @@ TEST_CASE("several candidates share one report: cases by candidate, pass rates a
   const std::string args = "--candidate " + quoted(wrapper("good", "exec \"$ZBUF\" render \"$@\"")) + " --label good" +
                            " --candidate " + quoted(wrapper("off", editOption("--ry", "v + 0.25", "0.25"))) +
                            " --label off --candidate '" + std::string(ZBUF_EXE) + " render'";
-  const Verdicts v = conform(args, "several");
+  const fs::path junit = outDir() / ("several-" + std::to_string(::getpid()) + ".xml");
+  const Verdicts v = conform(args + " --junit " + quoted(junit), "several");
   CHECK(v.status == 1);
   CHECK(v.byCase.size() == 6);
   CHECK(v.summary.find("candidate good: 2 of 2 passed (100%)") != std::string::npos);
@@ -232,6 +233,15 @@ TEST_CASE("several candidates share one report: cases by candidate, pass rates a
   CHECK(html.find("<h2>Candidates</h2>") != std::string::npos);
   CHECK(html.find("<th>off</th>") != std::string::npos);
   CHECK(html.find("median per case") != std::string::npos);
+  // JUnit names each candidate; a merge of the run keeps the candidates' verdicts and times.
+  const std::string xml = readText(junit);
+  CHECK(xml.find("name=\"view/turnable [off vs llvmpipe]\"") != std::string::npos);
+  CHECK(xml.find("failures=\"1\"") != std::string::npos);
+  const fs::path merged = outDir() / ("several-merged-" + std::to_string(::getpid()));
+  const fs::path mergedOut = merged.string() + ".txt";
+  CHECK(runZbuf("conform --merge " + quoted(outDir() / ("conform-several-" + std::to_string(::getpid()))) + " --out " +
+                    quoted(merged), mergedOut.string()).status == 1);
+  CHECK(readText(mergedOut).find("candidate off: 1 of 2 passed (50%)") != std::string::npos);
 }
 
 TEST_CASE("zbuf render as a candidate gets the verdicts of the default run on the bundled suite",
