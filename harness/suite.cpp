@@ -360,6 +360,12 @@ cli::ViewOptions viewOptions(const SuiteCase& sc) {
   std::reverse(args.begin(), args.end());  // CLI11 takes a vector last argument first
   try {
     app.parse(args);
+  } catch (const CLI::ExtrasError&) {
+    // CLI11 names the extras last first (it took them reversed); say them in the file's order.
+    std::string extras;
+    for (const std::string& a : app.remaining()) extras += (extras.empty() ? "" : " ") + a;
+    const std::vector<std::string> left = app.remaining();
+    caseText(sc).fail({"view"}, "view: not options of zbuf render: " + extras, left.empty() ? "" : left.front());
   } catch (const CLI::ParseError& e) {
     caseText(sc).fail({"view"}, std::string("view: ") + e.what());
   }

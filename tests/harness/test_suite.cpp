@@ -86,7 +86,7 @@ TEST_CASE("a case file that is wrong gets one message naming the file, line and 
       {"a view that is not a list", "{\"zbuf-case\": 1,\n \"scene\": \"random:10\",\n \"view\": \"--size 10x10\"}\n", "3:2",
        "expected a list of strings"},
       {"an unknown view option", "{\"zbuf-case\": 1,\n \"scene\": \"random:10\",\n \"view\": [\"--sizee\", \"10x10\"]}\n",
-       "3:2", "--sizee"},
+       "3:11", "view: not options of zbuf render: --sizee 10x10"},
       {"a bad view value", "{\"zbuf-case\": 1,\n \"scene\": \"random:10\",\n \"view\": [\"--size\", \"ten\"]}\n", "3:2",
        "--size: expected WIDTHxHEIGHT"},
       {"an impossible view", "{\"zbuf-case\": 1,\n \"scene\": \"random:10\",\n \"view\": [\"--d1\", \"1\", \"--d2\", \"3\"]}\n",
