@@ -104,8 +104,9 @@ RenderResult readGolden(const std::string& dir, const GoldenEntry& e) {
 
 std::vector<GoldenCheck> checkGoldens(const std::string& dir, const CaseContext& context, const CaseRenderer& render) {
   std::vector<GoldenCheck> out;
+  const Suite bundled = loadSuite(bundledSuitePath(context.sourceDir));  // once, not per entry
   for (const GoldenEntry& e : readGoldenManifest(dir).entries) {
-    const ConformanceCase c = makeBundledCase(e.name, context);
+    const ConformanceCase c = makeCase(findCase(bundled, e.name));
     const RenderResult ours = render(c);
     const RenderResult golden = readGolden(dir, e);
     const CompareGeometry geometry{&c.soup, c.colorMode, c.job};
@@ -118,8 +119,9 @@ std::vector<std::string> writeGoldenCandidates(const std::string& dir, const Cas
                                                const CaseRenderer& render, const std::string& renderer,
                                                const std::string& driver) {
   std::vector<std::string> written;
+  const Suite bundled = loadSuite(bundledSuitePath(context.sourceDir));
   for (const GoldenEntry& e : readGoldenManifest(dir).entries) {
-    const ConformanceCase c = makeBundledCase(e.name, context);
+    const ConformanceCase c = makeCase(findCase(bundled, e.name));
     const RenderResult candidate = render(c);
     const fs::path base = fs::path(dir) / e.name;
     const std::string colour = base.string() + ".png", depth = base.string() + ".exr";

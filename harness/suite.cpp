@@ -237,8 +237,7 @@ SuiteCase readCase(const std::string& file, const std::string& defaultName, cons
 }
 
 std::string caseNameOf(const fs::path& file, const fs::path& root) {
-  std::string name = file.lexically_relative(root).replace_extension().generic_string();
-  return name;
+  return file.lexically_relative(root).replace_extension().generic_string();
 }
 
 }  // namespace
@@ -342,12 +341,15 @@ Suite loadSuite(const std::string& path) {
 
 namespace {
 
-SourceText caseText(const SuiteCase& sc) {
+// Places a message in the case file, read again only now that there is one to place.
+[[noreturn]] void failInCase(const SuiteCase& sc, const std::vector<std::string>& path, const std::string& message,
+                             const std::string& value = "") {
+  SourceText src{sc.file, ""};  // a case made in memory: messages name the file only
   try {
-    return readText(sc.file);
+    src = readText(sc.file);
   } catch (const SuiteError&) {
-    return {sc.file, ""};  // a case made in memory: messages name the file only
   }
+  src.fail(path, message, value);
 }
 
 }  // namespace
@@ -362,12 +364,12 @@ cli::ViewOptions viewOptions(const SuiteCase& sc) {
     app.parse(args);
   } catch (const CLI::ExtrasError&) {
     // CLI11 names the extras last first (it took them reversed); say them in the file's order.
-    std::string extras;
-    for (const std::string& a : app.remaining()) extras += (extras.empty() ? "" : " ") + a;
     const std::vector<std::string> left = app.remaining();
-    caseText(sc).fail({"view"}, "view: not options of zbuf render: " + extras, left.empty() ? "" : left.front());
+    std::string extras;
+    for (const std::string& a : left) extras += (extras.empty() ? "" : " ") + a;
+    failInCase(sc, {"view"}, "view: not options of zbuf render: " + extras, left.empty() ? "" : left.front());
   } catch (const CLI::ParseError& e) {
-    caseText(sc).fail({"view"}, std::string("view: ") + e.what());
+    failInCase(sc, {"view"}, std::string("view: ") + e.what());
   }
   return options;
 }
@@ -375,19 +377,18 @@ cli::ViewOptions viewOptions(const SuiteCase& sc) {
 ConformanceCase makeCase(const SuiteCase& sc) {
   registerConformancePatterns();
   const cli::ViewOptions options = viewOptions(sc);
-  const SourceText src = caseText(sc);
   ViewingState state;
   try {
     state = cli::makeViewingState(options);
   } catch (const cli::UsageError& e) {
-    src.fail({"view"}, std::string("view: ") + e.what());
+    failInCase(sc, {"view"}, std::string("view: ") + e.what());
   } catch (const ViewError& e) {
-    src.fail({"view"}, std::string("view: ") + e.what());
+    failInCase(sc, {"view"}, std::string("view: ") + e.what());
   } catch (const SceneError& e) {
     const bool camera = !sc.camera.empty() && std::string(e.what()).starts_with(sc.camera);
-    src.fail({camera ? "camera" : "scene"}, e.what());
+    failInCase(sc, {camera ? "camera" : "scene"}, e.what());
   } catch (const GeneratorError& e) {
-    src.fail({"scene"}, e.what());
+    failInCase(sc, {"scene"}, e.what());
   }
   const RenderRequest r = state.request();
   ConformanceCase c;
@@ -408,11 +409,14 @@ ConformanceCase makeCase(const SuiteCase& sc) {
   return c;
 }
 
+const SuiteCase& findCase(const Suite& suite, const std::string& name) {
+  for (const SuiteCase& c : suite.cases)
+    if (c.name == name) return c;
+  throw SuiteError(suite.path + ": no case named '" + name + "'");
+}
+
 ConformanceCase makeBundledCase(const std::string& name, const CaseContext& context) {
-  const std::string path = bundledSuitePath(context.sourceDir);
-  for (const SuiteCase& c : loadSuite(path).cases)
-    if (c.name == name) return makeCase(c);
-  throw SuiteError(path + ": no case named '" + name + "'");
+  return makeCase(findCase(loadSuite(bundledSuitePath(context.sourceDir)), name));
 }
 
 std::vector<std::string> checkSuite(const std::string& path) {

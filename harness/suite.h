@@ -75,8 +75,11 @@ cli::ViewOptions viewOptions(const SuiteCase& c);
 // SuiteError naming the case file for what cannot be drawn).
 ConformanceCase makeCase(const SuiteCase& c);
 
+// The case of that name; throws SuiteError when there is none.
+const SuiteCase& findCase(const Suite& suite, const std::string& name);
+
 // The case of that name in the bundled suite of the data folder (the golden images name
-// theirs so); throws SuiteError when there is none.
+// theirs so), made; throws SuiteError when there is none.
 ConformanceCase makeBundledCase(const std::string& name, const CaseContext& context);
 
 // A new case file at `path` (NAME.json; folders made as needed). Scene and camera files given
