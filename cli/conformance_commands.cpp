@@ -237,8 +237,6 @@ int conform(ConformOptionsCli o) {
     }
     if (opts.shardCount < 1 || opts.shardIndex < 1 || opts.shardIndex > opts.shardCount)
       throw UsageError("--shard: expected 1 <= K <= N, found '" + o.shard + "'");
-    // A suite or case file that does not read is a user error (exit 2), found before anything runs.
-    (void)selectCases(loadSuites(opts), opts.filter, opts.shardIndex, opts.shardCount);
     const bool tty = ::isatty(STDERR_FILENO);
     opts.progress = [tty](std::size_t done, std::size_t total, const std::string& what) {
       if (tty) {

@@ -104,7 +104,6 @@ ViewingState makeViewingState(const ViewOptions& o) {
   const auto format = parseDepthFormat(o.depthFormat);
   if (!format) throw UsageError("--depth-format: expected z24 or f32, found '" + o.depthFormat + "'");
   const auto [w, h] = parseDims(o.size, "--size: expected WIDTHxHEIGHT such as 400x300");
-
   if (o.samples < 1 || o.samples > kMaxSamples)
     throw UsageError("--samples: expected 1 to " + std::to_string(kMaxSamples) + ", found " + std::to_string(o.samples));
 

@@ -398,13 +398,7 @@ ConformResult runConformance(const ConformOptions& options) {
   }
   fs::create_directories(o.outDir);
   ConformResult result;
-  std::vector<SuiteCase> cases;
-  try {
-    cases = selectCases(loadSuites(o), o.filter, o.shardIndex, o.shardCount);
-  } catch (const SuiteError& e) {
-    result.errors.push_back(e.what());
-    return result;
-  }
+  std::vector<SuiteCase> cases = selectCases(loadSuites(o), o.filter, o.shardIndex, o.shardCount);
   if (cases.empty()) {
     result.errors.push_back("no case matches '" + o.filter + "'");
     return result;

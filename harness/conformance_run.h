@@ -72,6 +72,8 @@ std::vector<Suite> loadSuites(const ConformOptions& options);
 std::vector<SuiteCase> selectCases(const std::vector<Suite>& suites, const std::string& filter, int shardIndex,
                                    int shardCount);
 
+// Throws SuiteError, before anything runs, for a suite or case file that does not read; a
+// case that reads but cannot be drawn is one of the result's errors.
 ConformResult runConformance(const ConformOptions& options);
 
 // The close-ups of a comparison's worst pixels (harness/neighbourhood.h), in the case's
