@@ -86,12 +86,11 @@ RenderResult loadRender(const std::string& colour, const std::string& depth) {
   RenderResult r;
   r.rgb = readRgb8(colour, r.width, r.height);
   if (!depth.empty()) {
-    const Image d = readImage(depth);
-    if (d.width != r.width || d.height != r.height)
-      throw std::runtime_error(depth + ": " + std::to_string(d.width) + "x" + std::to_string(d.height) +
-                               ", but " + colour + " is " + std::to_string(r.width) + "x" + std::to_string(r.height));
-    r.depth.resize(std::size_t(d.width) * d.height);
-    for (std::size_t i = 0; i < r.depth.size(); ++i) r.depth[i] = d.pixels[i * d.channels];
+    int w = 0, h = 0;
+    r.depth = readDepth(depth, w, h);
+    if (w != r.width || h != r.height)
+      throw std::runtime_error(depth + ": " + std::to_string(w) + "x" + std::to_string(h) + ", but " + colour +
+                               " is " + std::to_string(r.width) + "x" + std::to_string(r.height));
   }
   return r;
 }

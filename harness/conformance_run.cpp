@@ -41,9 +41,10 @@ void writeZ24(const std::string& path, int w, int h, const std::vector<std::uint
 }
 
 std::vector<std::uint32_t> readZ24(const std::string& path) {
-  const Image img = readImage(path);
-  std::vector<std::uint32_t> z(img.pixels.size());
-  for (std::size_t i = 0; i < z.size(); ++i) z[i] = std::uint32_t(img.pixels[i]);
+  int w = 0, h = 0;
+  const std::vector<float> asFloat = readDepth(path, w, h);
+  std::vector<std::uint32_t> z(asFloat.size());
+  for (std::size_t i = 0; i < z.size(); ++i) z[i] = std::uint32_t(asFloat[i]);
   return z;
 }
 
@@ -123,8 +124,8 @@ RenderResult loadReference(const fs::path& dir, ReferenceDriver driver, int samp
   RenderResult r;
   if (samples > 1) {
     r.rgb = readRgb8(base + ".png", r.width, r.height);
-    const Image d = readImage(base + "-depth.exr");
-    r.depth.assign(d.pixels.begin(), d.pixels.end());
+    int w = 0, h = 0;
+    r.depth = readDepth(base + "-depth.exr", w, h);
   } else {
     r = loadPictures(base);
   }
@@ -374,14 +375,13 @@ Judged runCandidate(const Candidate& cand, const SuiteCase& sc, const Conformanc
         j.failure = "wrote no depth image (--depth " + exr + ")";
         return j;
       }
-      const Image d = readImage(exr);
-      if (d.width != c.job.width || d.height != c.job.height) {
-        j.failure = "wrote a " + std::to_string(d.width) + "x" + std::to_string(d.height) + " depth image, expected " +
+      int w = 0, h = 0;
+      j.final.depth = readDepth(exr, w, h);
+      if (w != c.job.width || h != c.job.height) {
+        j.failure = "wrote a " + std::to_string(w) + "x" + std::to_string(h) + " depth image, expected " +
                     std::to_string(c.job.width) + "x" + std::to_string(c.job.height);
         return j;
       }
-      j.final.depth.resize(std::size_t(d.width) * d.height);
-      for (std::size_t i = 0; i < j.final.depth.size(); ++i) j.final.depth[i] = d.pixels[i * d.channels];
     }
   } catch (const std::exception& e) {
     j.failure = std::string("wrote an image that cannot be read: ") + e.what();

@@ -49,8 +49,8 @@ void writeResult(const std::string& colour, const std::string& depth, const Rend
 RenderResult readPair(const std::string& colour, const std::string& depth) {
   RenderResult r;
   r.rgb = readRgb8(colour, r.width, r.height);
-  const Image d = readImage(depth);
-  r.depth.assign(d.pixels.begin(), d.pixels.end());
+  int w = 0, h = 0;
+  r.depth = readDepth(depth, w, h);
   return r;
 }
 

@@ -62,6 +62,16 @@ Image readImage(const std::string& path) {
   return img;
 }
 
+std::vector<float> readDepth(const std::string& path, int& width, int& height) {
+  std::unique_ptr<OIIO::ImageInput> in = OIIO::ImageInput::open(path);
+  if (!in) throw ImageError(path + ": cannot read (" + OIIO::geterror() + ")");
+  width = in->spec().width;
+  height = in->spec().height;
+  std::vector<float> depth(std::size_t(width) * height);
+  if (!in->read_image(0, 0, 0, 1, OIIO::TypeDesc::FLOAT, depth.data())) throw ImageError(path + ": " + in->geterror());
+  return depth;
+}
+
 std::vector<std::uint8_t> readRgb8(const std::string& path, int& width, int& height) {
   std::unique_ptr<OIIO::ImageInput> in = OIIO::ImageInput::open(path);
   if (!in) throw ImageError(path + ": cannot read (" + OIIO::geterror() + ")");

@@ -26,5 +26,7 @@ void writeDepth(const std::string& path, int width, int height, const std::vecto
 Image readImage(const std::string& path);
 // RGB8 of an 8-bit image file (the first three channels; grey is repeated).
 std::vector<std::uint8_t> readRgb8(const std::string& path, int& width, int& height);
+// The first channel as float, for a depth file (window z as writeDepth stores it).
+std::vector<float> readDepth(const std::string& path, int& width, int& height);
 
 }  // namespace zbuf
