@@ -20,8 +20,8 @@ struct ConformanceCase {
   TriangleSoup soup;
   ColorMode colorMode = ColorMode::Random;
   RenderJob job;  // depth format z24; the runner also renders the software side in f32
-  // The sliders the job's matrices came from, for cases built from a view (the others
-  // place triangles in window coordinates with identity matrices).
+  // The sliders the job's matrices came from (window-space cases: --projection clip-space,
+  // identity matrices); empty for a case built by hand in code.
   std::optional<ViewParams> view;
   std::optional<Camera> camera;
   // Supersampling (contract section 6): the sample passes, each job under its shifted

@@ -318,22 +318,19 @@ void writeHtmlReport(const ConformResult& r, const std::string& outDir) {
       if (!o->command.empty())
         h << "<p>Ran <code>" << escape(o->command) << "</code>: exit status " << o->exitStatus << " in "
           << fmt(o->seconds, "%.3f") << " s (its output: " << escape(o->folder + "/" + o->variant + ".log") << ").</p>\n";
-      if (o->renderer != "zbuf") {
-        h << "<p>" << c.covered << " covered pixels; " << c.edge << " edge, " << c.tie << " tie, " << c.missing
-          << " missing, " << c.extra << " extra, " << c.wrong << " wrong, " << c.depth << " depth.</p>\n";
-      } else {
-      h << "<p>" << c.covered << " covered pixels; " << c.edge << " edge, "
-        << c.tie << " tie, " << c.missing << " missing, " << c.extra << " extra, " << c.wrong << " wrong, " << c.depth
-        << " depth; mean depth error " << fmt(c.meanDepthError) << "; fragments written: zbuf "
-        << o->countsOurs.fragmentsWritten << ", " << o->driver << " (occlusion query) "
-        << o->countsReference.fragmentsWritten
-        << (o->countsOurs.clipped ? "; clipped: " + std::to_string(o->countsOurs.clipped) + " triangles into " +
-                                        std::to_string(o->countsOurs.pieces) + " pieces"
-                                  : std::string())
-        << "; V and P against OpenGL's matrix stacks: "
-        << (o->matrixDifference < 0 ? std::string("identity matrices (window-space case)")
-                                    : "largest relative difference " + fmt(o->matrixDifference)) << ".</p>\n";
-      }
+      h << "<p>" << c.covered << " covered pixels; " << c.edge << " edge, " << c.tie << " tie, " << c.missing
+        << " missing, " << c.extra << " extra, " << c.wrong << " wrong, " << c.depth << " depth";
+      if (o->renderer == "zbuf")  // what only zbuf reports: counts and matrices
+        h << "; mean depth error " << fmt(c.meanDepthError) << "; fragments written: zbuf "
+          << o->countsOurs.fragmentsWritten << ", " << o->driver << " (occlusion query) "
+          << o->countsReference.fragmentsWritten
+          << (o->countsOurs.clipped ? "; clipped: " + std::to_string(o->countsOurs.clipped) + " triangles into " +
+                                          std::to_string(o->countsOurs.pieces) + " pieces"
+                                    : std::string())
+          << "; V and P against OpenGL's matrix stacks: "
+          << (o->matrixDifference < 0 ? std::string("not compared")
+                                      : "largest relative difference " + fmt(o->matrixDifference));
+      h << ".</p>\n";
       if (!c.worst.empty()) {
         h << "<table><tr><th>pixel (x, row from top)</th><th>class</th><th>" << escape(o->renderer) << " colour</th><th>triangle</th><th>"
           << o->driver << " colour</th><th>triangle</th><th>" << escape(o->renderer) << " z</th><th>ref z</th><th>edge distance (1/256 px)</th></tr>\n";

@@ -261,6 +261,13 @@ struct CommandRun {
 // stderr into `log`.
 CommandRun runCommand(const std::string& command, const std::vector<std::string>& args, double timeout,
                       const std::string& log) {
+  // Everything the child needs is built before the fork: between fork and exec a child of a
+  // threaded process may only make async-signal-safe calls (no allocation).
+  const std::string script = command + " \"$@\"";
+  std::vector<char*> argv{const_cast<char*>("sh"), const_cast<char*>("-c"), const_cast<char*>(script.c_str()),
+                          const_cast<char*>("sh")};
+  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
   std::fflush(nullptr);
   const auto t0 = std::chrono::steady_clock::now();
   const pid_t pid = ::fork();
@@ -271,11 +278,6 @@ CommandRun runCommand(const std::string& command, const std::vector<std::string>
     if (fd >= 0) ::dup2(fd, 1), ::dup2(fd, 2);
     const int devnull = ::open("/dev/null", O_RDONLY);
     if (devnull >= 0) ::dup2(devnull, 0);
-    const std::string script = command + " \"$@\"";
-    std::vector<char*> argv{const_cast<char*>("sh"), const_cast<char*>("-c"), const_cast<char*>(script.c_str()),
-                            const_cast<char*>("sh")};
-    for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-    argv.push_back(nullptr);
     ::execv("/bin/sh", argv.data());
     ::_exit(127);
   }
@@ -331,14 +333,9 @@ Judged runCandidate(const Candidate& cand, const SuiteCase& sc, const Conformanc
   fs::remove(png), fs::remove(exr);
   std::vector<std::string> args{candidateScene(sc, dir)};
   if (!sc.camera.empty()) args.insert(args.end(), {"--cam", fs::absolute(sc.camera).string()});
-  for (std::size_t i = 0; i < sc.view.size(); ++i) {
-    if (sc.view[i] == "--colors") {  // the candidate draws triangle ids, whatever the case shows
-      ++i;
-      continue;
-    }
-    if (sc.view[i].starts_with("--colors=")) continue;
-    args.push_back(sc.view[i]);
-  }
+  // The candidate draws triangle ids, whatever colours the case shows.
+  const std::vector<std::string> view = withoutOptions(sc.view, {"--colors"});
+  args.insert(args.end(), view.begin(), view.end());
   args.insert(args.end(), {"--colors", "id", "-o", png});
   if (checkDepth) args.insert(args.end(), {"--depth", exr});
   j.command = cand.command + " " + shellCommand(args);
@@ -560,13 +557,14 @@ ConformResult runConformance(const ConformOptions& options) {
         }
         out.countsOurs = j.final.counts;
         out.countsReference = refCounts;
-        out.matrixDifference = isCandidate ? -2 : matrixDifference;
+        out.matrixDifference = isCandidate ? -1 : matrixDifference;
         // Counts the reference can see must agree too; with llvmpipe in z24 every depth-test
         // pass happens in both, so the occlusion query counts the same fragments.
         // In mode clip OpenGL decides what is outside on its own and reports nothing of it.
         // A candidate reports no counts and no matrices: only its pictures are judged.
         const bool cpuRule = entry.c.job.frustumMode == FrustumMode::Discard;
         if (isCandidate) {
+          // pictures only (above)
         } else if ((cpuRule && refCounts.outside != out.countsOurs.outside) || refCounts.input != out.countsOurs.input) {
           out.comparison.passed = false;
           out.comparison.verdict = "counts differ: outside " + std::to_string(out.countsOurs.outside) + " vs " +

@@ -42,7 +42,7 @@ struct CaseOutcome {
   Counts countsOurs, countsReference;
   std::string folder;  // relative to the run's output folder: the case's pictures
   // Largest relative difference between the matrix package's V and P and OpenGL's own
-  // (glFrustum, glTranslated, glRotated, gluLookAt read back); -1 for window-space cases.
+  // (glFrustum, glTranslated, glRotated, gluLookAt read back); -1 when not compared (a candidate).
   double matrixDifference = -1;
 };
 

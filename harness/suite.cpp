@@ -354,6 +354,21 @@ namespace {
 
 }  // namespace
 
+std::vector<std::string> withoutOptions(const std::vector<std::string>& args,
+                                        std::initializer_list<std::string_view> options) {
+  std::vector<std::string> out;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string_view a = args[i];
+    const bool named = std::any_of(options.begin(), options.end(), [&](std::string_view o) { return a == o; });
+    const bool joined = std::any_of(options.begin(), options.end(), [&](std::string_view o) {
+      return a.size() > o.size() && a.starts_with(o) && a[o.size()] == '=';
+    });
+    if (named) ++i;  // and its value
+    else if (!joined) out.push_back(args[i]);
+  }
+  return out;
+}
+
 cli::ViewOptions viewOptions(const SuiteCase& sc) {
   cli::ViewOptions options;
   CLI::App app;

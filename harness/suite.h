@@ -6,10 +6,12 @@
 // parses, so a case means exactly what its command line means.
 #pragma once
 
+#include <initializer_list>
 #include <map>
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "cli/view_options.h"
@@ -66,6 +68,11 @@ std::vector<std::string> checkSuite(const std::string& path);
 
 // The bundled suite: suites/bundled in the data folder (cli/data_dir.h).
 std::string bundledSuitePath(const std::string& dataDir);
+
+// `args` without the named options and their values (both "--x V" and "--x=V"), e.g. a
+// command line's --colors for a candidate, or --cam and --depth-format for a case's view.
+std::vector<std::string> withoutOptions(const std::vector<std::string>& args,
+                                        std::initializer_list<std::string_view> options);
 
 // The case's command line (renderArguments) parsed as `zbuf render` parses it; throws
 // SuiteError at the case file's "view" for an unknown option.

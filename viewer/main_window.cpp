@@ -677,13 +677,7 @@ bool MainWindow::addToSuite(const QString& path, const QString& note) {
   c.scene = args[0];
   c.camera = state_.cameraFile();
   c.note = note.isEmpty() ? "added in zbuf-view: " + commandLine().toStdString() : note.toStdString();
-  for (std::size_t i = 1; i < args.size(); ++i) {
-    if (args[i] == "--cam" || args[i] == "--depth-format") {
-      ++i;
-      continue;
-    }
-    c.view.push_back(args[i]);
-  }
+  c.view = withoutOptions({args.begin() + 1, args.end()}, {"--cam", "--depth-format"});
   const QFileInfo file(path);
   c.tags.push_back(file.absoluteDir().dirName().toStdString());
   try {
