@@ -91,6 +91,17 @@ void ViewOptions::addTo(CLI::App& app, bool sceneRequired) {
                  "discard: drop a triangle with a vertex on or outside the frustum (the handout's rule); "
                  "clip: clip it as OpenGL does (contract 4.3)")
       ->capture_default_str();
+  app.add_option("--dof", dof,
+                 "Depth of field APERTURE,FOCUS: the eye moves across a lens of radius APERTURE (world units), "
+                 "the plane at distance FOCUS stays sharp; one lens point per --samples pass (docs/blur.md)");
+  app.add_option("--motion", motion,
+                 "Motion blur: TARGET[:move=X,Y,Z][:spin=DEG[,AX,AY,AZ]][:about=X,Y,Z], TARGET an object's name, "
+                 "#N or *; over the shutter the object moves and turns; one time per --samples pass (repeatable)")
+      ->allow_extra_args(false);
+  app.add_option("--keys", keys, "A keyframe file (docs/animation.md): objects, triangles, vertices and sliders over time");
+  app.add_option("--frame", frame, "With --keys: the frame drawn (default 0)");
+  app.add_option("--shutter", shutter,
+                 "How long the shutter stays open, in frames from --frame (default 1 with --motion, else 0: no blur)");
   app.add_option("--sphere-res", sphereRes, "Sphere tessellation SLICESxSTACKS")->capture_default_str();
   app.add_option("--binary-layout", binaryLayout,
                  "Byte order and long size of binary Composer files older than 2.1 (be32, le32, be64, le64)")
@@ -136,9 +147,36 @@ ViewingState makeViewingState(const ViewOptions& o) {
   if (!o.camFile.empty()) state.setCameraFile(o.camFile, loadCameraFile(o.camFile, settings));
   state.setScene(std::move(scene));
 
+  if (!o.dof.empty()) {
+    const std::size_t comma = o.dof.find(',');
+    DepthOfField dof;
+    char* end = nullptr;
+    const std::string a = o.dof.substr(0, comma), f = comma == std::string::npos ? "" : o.dof.substr(comma + 1);
+    dof.aperture = std::strtod(a.c_str(), &end);
+    const bool aOk = !a.empty() && *end == '\0';
+    dof.focus = std::strtod(f.c_str(), &end);
+    if (!aOk || f.empty() || *end != '\0')
+      throw UsageError("--dof: expected APERTURE,FOCUS such as 0.1,5, found '" + o.dof + "'");
+    state.setDepthOfField(dof);  // validates
+  }
+  if (!o.motion.empty() && !o.keys.empty()) throw UsageError("--motion and --keys: give one or the other");
+  if (!o.motion.empty()) {
+    std::vector<std::string> arguments;
+    for (const std::string& m : o.motion) arguments.insert(arguments.end(), {"--motion", m});
+    state.setAnimation(std::make_shared<const Animation>(parseMotionOptions(o.motion)), arguments);
+  } else if (!o.keys.empty()) {
+    state.setAnimation(std::make_shared<const Animation>(readKeyframeFile(o.keys)), {"--keys", o.keys});
+  } else if (o.shutter || o.frame != 0) {
+    throw UsageError(std::string(o.shutter ? "--shutter" : "--frame") + ": needs something that moves (--motion or --keys)");
+  }
+
   ViewParams v = state.view();
   o.applySliders(v);
   state.setView(v);  // validates
+  if (state.animation()) {
+    state.setFrame(o.frame);  // the keyed sliders win over the given ones
+    state.setShutter(o.shutter.value_or(o.motion.empty() ? 0.0 : 1.0));
+  }
   return state;
 }
 

@@ -37,6 +37,11 @@ struct ViewOptions {
   std::string oblique = "cavalier";
   std::string face = "xy";
   std::string frustum = "discard";
+  std::string dof;                  // APERTURE,FOCUS
+  std::vector<std::string> motion;  // --motion specs (animation/keyframes.h)
+  std::string keys;                 // a keyframe file
+  double frame = 0;
+  std::optional<double> shutter;    // default: 1 with --motion (its whole interval), else 0
   LimitOptions limits;
 
   // sceneRequired: false for the viewer, which opens the bundled example without one.

@@ -132,6 +132,7 @@ class OsmesaBackend final : public ReferenceBackend {
  private:
   RenderResult renderPass(const TriangleSoup& soup, std::span<const std::uint32_t> colors, const RenderJob& job,
                           const std::vector<std::uint8_t>* discard) {
+    const TriangleSoup& drawn = passSoup(job, soup);
     makeCurrent(job.width, job.height);
     RenderResult r;
     r.width = job.width;
@@ -145,7 +146,7 @@ class OsmesaBackend final : public ReferenceBackend {
     // Mode discard, on the CPU: OpenGL would clip instead.
     const std::vector<std::uint8_t> ownRule = discard ? std::vector<std::uint8_t>{}
                                                       : outsideInAnyPass(soup, std::span<const RenderJob>(&job, 1));
-    r.counts.outside = loadArrays(soup, colors, discard ? *discard : ownRule);
+    r.counts.outside = loadArrays(drawn, colors, discard ? *discard : ownRule);
 
     glViewport(0, 0, job.width, job.height);
     glMatrixMode(GL_PROJECTION);
@@ -208,7 +209,16 @@ class OsmesaBackend final : public ReferenceBackend {
   void prepare(const TriangleSoup& soup, std::span<const std::uint32_t> colors,
                std::span<const RenderJob> passes) override {
     prepared_.assign(passes.begin(), passes.end());
-    loadArrays(soup, colors, outsideInAnyPass(soup, passes));
+    const std::vector<std::uint8_t> outside = outsideInAnyPass(soup, passes);
+    // Passes whose triangles move get arrays of their own, made here so that the timed
+    // redraw only points OpenGL at them.
+    movingArrays_.clear();
+    for (const RenderJob& job : passes)
+      if (job.soup) {
+        loadArrays(*job.soup, colors, outside);
+        movingArrays_.push_back(positions_);
+      }
+    loadArrays(soup, colors, outside);
     makeCurrent(passes[0].width, passes[0].height);
     applyContractState();
     glEnableClientState(GL_VERTEX_ARRAY);
@@ -222,12 +232,14 @@ class OsmesaBackend final : public ReferenceBackend {
     const std::size_t n = std::size_t(first.width) * first.height;
     readBack_.resize(4 * n);
     if (prepared_.size() > 1) accumulator_.reset(first.width, first.height);
+    std::size_t moving = 0;
     for (const RenderJob& job : prepared_) {
       glViewport(0, 0, job.width, job.height);
       glMatrixMode(GL_PROJECTION);
       glLoadMatrixd(glm::value_ptr(job.clipFromEye));
       glMatrixMode(GL_MODELVIEW);
       glLoadMatrixd(glm::value_ptr(job.eyeFromWorld));
+      glVertexPointer(3, GL_FLOAT, 0, job.soup ? movingArrays_[moving++].data() : positions_.data());
       glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
       if (!positions_.empty()) glDrawArrays(GL_TRIANGLES, 0, GLsizei(positions_.size() / 3));
       glFinish();
@@ -294,6 +306,7 @@ class OsmesaBackend final : public ReferenceBackend {
   std::vector<float> positions_;
   std::vector<std::uint8_t> vertexColors_;
   std::vector<RenderJob> prepared_;
+  std::vector<std::vector<float>> movingArrays_;  // positions of each pass with a soup of its own
   std::vector<std::uint8_t> readBack_;
   std::vector<float> passDepth_;
   SampleAccumulator accumulator_;

@@ -79,5 +79,12 @@ zbuf_set_target_options(zbuf_assimp)
 # loaded scene and camera, the sliders, the modes, render requests and the command line.
 add_library(zbuf_session STATIC session/viewing_state.cpp)
 add_library(zbuf::session ALIAS zbuf_session)
-target_link_libraries(zbuf_session PUBLIC zbuf::core PRIVATE zbuf::assimp)
+target_link_libraries(zbuf_session PUBLIC zbuf::core zbuf::animation PRIVATE zbuf::assimp)
 zbuf_set_target_options(zbuf_session)
+
+# zbuf::animation: keyframed motion (animation/keyframes.h) and where a scene's triangles are
+# at a time (animation/scene_animation.h), for motion blur and `zbuf animate`.
+add_library(zbuf_animation STATIC animation/keyframes.cpp animation/scene_animation.cpp io/json_places.cpp)
+add_library(zbuf::animation ALIAS zbuf_animation)
+target_link_libraries(zbuf_animation PUBLIC zbuf::core PRIVATE nlohmann_json::nlohmann_json)
+zbuf_set_target_options(zbuf_animation)

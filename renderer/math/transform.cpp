@@ -57,6 +57,24 @@ glm::dmat4 rotationZ(double degrees) {
                   0, 0, 0, 1);
 }
 
+glm::dmat4 rotation(const glm::dvec3& axis, double degrees) {
+  const double length = std::sqrt(axis.x * axis.x + axis.y * axis.y + axis.z * axis.z);
+  if (length == 0 || degrees == 0) return glm::dmat4(1.0);
+  const double x = axis.x / length, y = axis.y / length, z = axis.z / length;
+  const double c = std::cos(radians(degrees)), s = std::sin(radians(degrees)), k = 1 - c;
+  return fromRows(x * x * k + c, x * y * k - z * s, x * z * k + y * s, 0,  //
+                  y * x * k + z * s, y * y * k + c, y * z * k - x * s, 0,  //
+                  z * x * k - y * s, z * y * k + x * s, z * z * k + c, 0,  //
+                  0, 0, 0, 1);
+}
+
+glm::dmat4 scaling(const glm::dvec3& v) {
+  return fromRows(v.x, 0, 0, 0,  //
+                  0, v.y, 0, 0,  //
+                  0, 0, v.z, 0,  //
+                  0, 0, 0, 1);
+}
+
 glm::dmat4 frustum(double l, double r, double b, double t, double n, double f) {
   return fromRows(2 * n / (r - l), 0, (r + l) / (r - l), 0,  //
                   0, 2 * n / (t - b), (t + b) / (t - b), 0,  //

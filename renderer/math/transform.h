@@ -15,6 +15,11 @@ glm::dmat4 translation(const glm::dvec3& t);
 glm::dmat4 rotationX(double degrees);
 glm::dmat4 rotationY(double degrees);
 glm::dmat4 rotationZ(double degrees);
+// Rotation by `degrees` about `axis` through the origin, counter-clockwise looking down the
+// axis toward the origin: glRotated's matrix. The axis is normalized; a zero axis, or zero
+// degrees, gives the identity exactly.
+glm::dmat4 rotation(const glm::dvec3& axis, double degrees);
+glm::dmat4 scaling(const glm::dvec3& s);
 
 // The perspective frustum with the near-plane window [left, right] x [bottom, top] at
 // distance zNear, far plane at zFar (both positive): glFrustum's matrix, Haeberli-Akeley's

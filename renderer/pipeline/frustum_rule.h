@@ -43,8 +43,9 @@ inline std::uint8_t outcode(const glm::vec4& c) {
 }  // inline namespace ZBUF_KERNEL_ABI
 
 // With several sample passes a triangle is kept only if it is inside under the projection
-// of every pass (contract 4.3): one flag per soup triangle, 1 = discard. Passes in mode clip
-// discard nothing here.
+// of every pass (contract 4.3), where that pass draws it (passSoup: a moving triangle is
+// judged at every time of the shutter): one flag per soup triangle, 1 = discard. Passes in
+// mode clip discard nothing here.
 std::vector<std::uint8_t> outsideInAnyPass(const TriangleSoup& soup, std::span<const RenderJob> passes);
 
 }  // namespace zbuf

@@ -14,11 +14,16 @@ std::optional<FrustumMode> parseFrustumMode(std::string_view name) {
 std::string_view toString(FrustumMode mode) { return mode == FrustumMode::Clip ? "clip" : "discard"; }
 
 std::vector<RenderJob> samplePasses(const ViewParams& view, const std::optional<Camera>& camera, int samples,
-                                    DepthFormat depthFormat, FrustumMode frustumMode) {
+                                    DepthFormat depthFormat, FrustumMode frustumMode, const DepthOfField& dof) {
+  validate(dof);
+  const std::vector<glm::dvec2> offsets = sampleOffsets(samples);
+  const std::vector<glm::dvec2> lens = lensOffsets(samples);
   std::vector<RenderJob> passes;
-  for (const glm::dvec2& offset : sampleOffsets(samples)) {
-    const ViewMatrices m = makeViewMatrices(view, camera, offset);
-    passes.push_back({view.width, view.height, m.eyeFromWorld, m.clipFromEye, depthFormat, frustumMode});
+  for (std::size_t k = 0; k < offsets.size(); ++k) {
+    const ViewMatrices m =
+        dof.enabled() ? makeViewMatrices(view, camera, offsets[k], LensShift{dof.aperture * lens[k], dof.focus})
+                      : makeViewMatrices(view, camera, offsets[k]);
+    passes.push_back({view.width, view.height, m.eyeFromWorld, m.clipFromEye, depthFormat, frustumMode, nullptr, 0});
   }
   return passes;
 }

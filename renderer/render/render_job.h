@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -14,6 +15,7 @@
 
 #include "renderer/framebuffer/framebuffer.h"
 #include "renderer/pipeline/counts.h"
+#include "renderer/scene/triangle_soup.h"
 #include "renderer/view/view.h"
 
 namespace zbuf {
@@ -31,12 +33,24 @@ struct RenderJob {
   glm::dmat4 clipFromEye{1.0};   // P, the projection of this pass
   DepthFormat depthFormat = DepthFormat::Z24;
   FrustumMode frustumMode = FrustumMode::Discard;
+  // The triangles of this pass when they move while the shutter is open (motion blur, an
+  // animation): the redraw's triangles, index for index and colour for colour, at this
+  // pass's time. Null: the redraw's own triangles.
+  std::shared_ptr<const TriangleSoup> soup = nullptr;
+  double time = 0;  // the pass's time, in frames (0 unless something moves)
 };
 
+// The triangles a pass draws: its own when it has them, else the redraw's.
+inline const TriangleSoup& passSoup(const RenderJob& job, const TriangleSoup& redrawSoup) {
+  return job.soup ? *job.soup : redrawSoup;
+}
+
 // One job per sample pass (contract section 6): pass k renders under the projection shifted
-// by the k-th sample offset (view/sample_offsets.h); one pass is an ordinary render.
+// by the k-th sample offset (view/sample_offsets.h); one pass is an ordinary render. With a
+// lens (depth of field), pass k's eye also moves to the k-th lens point times the aperture.
 std::vector<RenderJob> samplePasses(const ViewParams& view, const std::optional<Camera>& camera, int samples,
-                                    DepthFormat depthFormat, FrustumMode frustumMode = FrustumMode::Discard);
+                                    DepthFormat depthFormat, FrustumMode frustumMode = FrustumMode::Discard,
+                                    const DepthOfField& dof = {});
 
 struct RenderResult;
 

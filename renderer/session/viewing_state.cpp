@@ -70,9 +70,46 @@ void checkCamera(const Camera& c, const std::string& file) {
 ViewingState::ViewingState() : scene_(std::make_shared<LoadedScene>()) {}
 
 void ViewingState::setScene(std::shared_ptr<const LoadedScene> scene) {
+  std::shared_ptr<const SceneAnimation> bound;
+  if (animation_) bound = std::make_shared<const SceneAnimation>(animation_, scene->scene, scene->soup, scene->origins);
   scene_ = std::move(scene);
+  bound_ = std::move(bound);
   colors_.reset();
   resetView();
+}
+
+void ViewingState::setDepthOfField(const DepthOfField& dof) {
+  validate(dof);
+  dof_ = dof;
+}
+
+void ViewingState::setAnimation(std::shared_ptr<const Animation> animation, std::vector<std::string> arguments) {
+  if (!animation) {
+    animation_.reset();
+    bound_.reset();
+    animationArguments_.clear();
+    return;
+  }
+  bound_ = std::make_shared<const SceneAnimation>(animation, scene_->scene, scene_->soup, scene_->origins);
+  animation_ = std::move(animation);
+  animationArguments_ = std::move(arguments);
+  view_ = animation_->viewAt(view_, frame_);
+}
+
+void ViewingState::setFrame(double frame) {
+  if (!std::isfinite(frame)) throw ViewError("the frame must be a finite number");
+  if (animation_) {
+    const ViewParams v = animation_->viewAt(view_, frame);
+    validate(v);
+    view_ = v;
+  }
+  frame_ = frame;
+}
+
+void ViewingState::setShutter(double shutter) {
+  if (!std::isfinite(shutter) || shutter < 0)
+    throw ViewError("--shutter: the shutter must be open 0 frames or more (it is " + roundTripDecimal(shutter) + ")");
+  shutter_ = shutter;
 }
 
 void ViewingState::setCameraFile(const std::string& path, const Camera& camera) {
@@ -94,6 +131,7 @@ void ViewingState::resetView() {
   base.projection = view_.projection;
   const std::optional<Camera> cam = camera();
   view_ = cam ? viewForCamera(*cam, scene_->soup.bounds, base) : base;
+  if (animation_) view_ = animation_->viewAt(view_, frame_);
 }
 
 void ViewingState::setView(const ViewParams& view) {
@@ -137,10 +175,32 @@ RenderRequest ViewingState::request() {
   r.view = view_;
   r.camera = camera();
   r.matrices = makeViewMatrices(view_, r.camera);  // validates
-  r.job = RenderJob{view_.width, view_.height, r.matrices.eyeFromWorld, r.matrices.clipFromEye, depthFormat_,
-                    frustumMode_};
   r.samples = samples_;
-  r.passes = samplePasses(view_, r.camera, samples_, depthFormat_, frustumMode_);
+  r.dof = dof_;
+  r.frame = frame_;
+  r.shutter = animation_ ? shutter_ : 0;
+  const bool movesGeometry = bound_ && bound_->movesGeometry();
+  r.job = RenderJob{view_.width, view_.height, r.matrices.eyeFromWorld, r.matrices.clipFromEye, depthFormat_,
+                    frustumMode_,   movesGeometry ? bound_->soupAt(frame_) : nullptr, frame_};
+  if (!animation_ || r.shutter == 0) {
+    r.passes = samplePasses(view_, r.camera, samples_, depthFormat_, frustumMode_, dof_);
+    for (RenderJob& pass : r.passes) pass.soup = r.job.soup, pass.time = frame_;
+  } else {
+    // Motion blur: every pass at its own time, the sliders and the triangles as they are then.
+    validate(dof_);
+    const std::vector<glm::dvec2> offsets = sampleOffsets(samples_);
+    const std::vector<glm::dvec2> lens = lensOffsets(samples_);
+    const std::vector<double> times = shutterTimes(samples_);
+    for (std::size_t k = 0; k < offsets.size(); ++k) {
+      const double t = frame_ + r.shutter * times[k];
+      const ViewParams v = animation_->viewAt(view_, t);
+      const ViewMatrices m = dof_.enabled()
+                                 ? makeViewMatrices(v, r.camera, offsets[k], LensShift{dof_.aperture * lens[k], dof_.focus})
+                                 : makeViewMatrices(v, r.camera, offsets[k]);
+      r.passes.push_back({v.width, v.height, m.eyeFromWorld, m.clipFromEye, depthFormat_, frustumMode_,
+                          movesGeometry ? bound_->soupAt(t) : nullptr, t});
+    }
+  }
   r.serial = ++serial_;
   return r;
 }
@@ -163,6 +223,11 @@ std::vector<std::string> ViewingState::renderArguments() const {
   a.insert(a.end(), {"--depth-format", std::string(toString(depthFormat_))});
   a.insert(a.end(), {"--samples", std::to_string(samples_)});
   if (frustumMode_ == FrustumMode::Clip) a.insert(a.end(), {"--frustum", "clip"});
+  if (dof_.enabled()) a.insert(a.end(), {"--dof", roundTripDecimal(dof_.aperture) + "," + roundTripDecimal(dof_.focus)});
+  if (animation_) {
+    a.insert(a.end(), animationArguments_.begin(), animationArguments_.end());
+    a.insert(a.end(), {"--frame", roundTripDecimal(frame_), "--shutter", roundTripDecimal(shutter_)});
+  }
   const SceneLoadSettings& s = scene_->settings;
   const SceneLoadSettings defaults;
   if (s.sphereSlices != defaults.sphereSlices || s.sphereStacks != defaults.sphereStacks)

@@ -19,6 +19,8 @@
 #include <string>
 #include <vector>
 
+#include "renderer/animation/keyframes.h"
+#include "renderer/animation/scene_animation.h"
 #include "renderer/framebuffer/framebuffer.h"
 #include "renderer/render/render_job.h"
 #include "renderer/scene/load_scene.h"
@@ -81,6 +83,8 @@ struct RenderRequest {
   ViewMatrices matrices;           // the unshifted view
   RenderJob job;                   // the unshifted job
   int samples = 1;
+  DepthOfField dof;
+  double frame = 0, shutter = 0;   // the time drawn, and how long the shutter is open (frames)
   std::vector<RenderJob> passes;   // one per sample pass (just `job` for one sample)
 
   const TriangleSoup& soup() const { return scene->soup; }
@@ -111,6 +115,21 @@ class ViewingState {
   void setColorMode(ColorMode mode);
   void setDepthFormat(DepthFormat format) { depthFormat_ = format; }
   void setFrustumMode(FrustumMode mode) { frustumMode_ = mode; }
+  // Depth of field (view.h); throws ViewError for a bad aperture or focus, or a lens on a
+  // parallel projection (then at request()).
+  void setDepthOfField(const DepthOfField& dof);
+
+  // An animation (animation/keyframes.h), bound to the scene now and to every scene set
+  // later; `arguments` are the options that give it on the command line ({"--keys", FILE}
+  // or {"--motion", SPEC, ...}). Throws AnimationError, leaving the state as it was, for a
+  // target the scene does not have; setScene throws the same for a scene that lacks one.
+  // Null clears it.
+  void setAnimation(std::shared_ptr<const Animation> animation, std::vector<std::string> arguments);
+  // The time drawn, in frames: the keyed sliders move to their values then.
+  void setFrame(double frame);
+  // How long the shutter stays open from the frame's time, in frames (0: no motion blur);
+  // throws ViewError unless finite and 0 or more.
+  void setShutter(double shutter);
 
   const std::shared_ptr<const LoadedScene>& scene() const { return scene_; }
   const ViewParams& view() const { return view_; }
@@ -121,8 +140,13 @@ class ViewingState {
   ColorMode colorMode() const { return colorMode_; }
   DepthFormat depthFormat() const { return depthFormat_; }
   FrustumMode frustumMode() const { return frustumMode_; }
+  const DepthOfField& depthOfField() const { return dof_; }
+  const std::shared_ptr<const Animation>& animation() const { return animation_; }
+  double frame() const { return frame_; }
+  double shutter() const { return shutter_; }
 
-  // Everything a render needs; throws ViewError if the view is impossible.
+  // Everything a render needs. Pass k draws at time frame + shutter * shutterTimes(N)[k]
+  // (view/sample_offsets.h): the keyed sliders and the moving triangles as they are then.; throws ViewError if the view is impossible.
   RenderRequest request();
 
   // The `zbuf render` arguments (without "zbuf render") that reproduce request()'s picture
@@ -142,6 +166,11 @@ class ViewingState {
   ColorMode colorMode_ = ColorMode::Random;
   DepthFormat depthFormat_ = DepthFormat::Z24;
   FrustumMode frustumMode_ = FrustumMode::Discard;
+  DepthOfField dof_;
+  std::shared_ptr<const Animation> animation_;
+  std::vector<std::string> animationArguments_;
+  std::shared_ptr<const SceneAnimation> bound_;  // animation_ on scene_
+  double frame_ = 0, shutter_ = 0;
   std::shared_ptr<const std::vector<std::uint32_t>> colors_;
   ColorMode colorsMode_ = ColorMode::Random;
   std::uint64_t serial_ = 0;

@@ -1,6 +1,9 @@
 // Stage: view. See sample_offsets.h.
 #include "renderer/view/sample_offsets.h"
 
+#include <algorithm>
+#include <cmath>
+#include <numbers>
 #include <string>
 
 namespace zbuf {
@@ -52,11 +55,17 @@ std::vector<glm::dvec2> table(const double (&t)[N][2]) {
   return out;
 }
 
-double vanDerCorput(unsigned k) {
-  double x = 0, f = 0.5;
-  for (; k; k >>= 1, f *= 0.5)
-    if (k & 1) x += f;
+// phi_b(k): k's base-b digits mirrored about the point (base 2: van der Corput's sequence).
+// Every step is exact in binary for base 2, so the offsets are the same bits as ever.
+double radicalInverse(unsigned k, unsigned base) {
+  double x = 0, f = 1.0 / base;
+  for (; k; k /= base, f /= base) x += f * (k % base);
   return x;
+}
+
+void checkCount(int n) {
+  if (n < 1 || n > kMaxSamples)
+    throw ViewError("samples must be between 1 and " + std::to_string(kMaxSamples) + " (it is " + std::to_string(n) + ")");
 }
 
 }  // namespace
@@ -64,8 +73,7 @@ double vanDerCorput(unsigned k) {
 bool isJitterTableSize(int n) { return n == 2 || n == 3 || n == 4 || n == 8 || n == 15 || n == 24 || n == 66; }
 
 std::vector<glm::dvec2> sampleOffsets(int n) {
-  if (n < 1 || n > kMaxSamples)
-    throw ViewError("samples must be between 1 and " + std::to_string(kMaxSamples) + " (it is " + std::to_string(n) + ")");
+  checkCount(n);
   switch (n) {
     case 1: return {{0, 0}};
     case 2: return table(kJ2);
@@ -81,8 +89,40 @@ std::vector<glm::dvec2> sampleOffsets(int n) {
   while ((1 << m) < n) ++m;
   std::vector<glm::dvec2> out;
   for (int k = 0; k < n; ++k)
-    out.push_back({(k + 0.5) / n - 0.5, vanDerCorput(unsigned(k)) + 1.0 / (2 << m) - 0.5});
+    out.push_back({(k + 0.5) / n - 0.5, radicalInverse(unsigned(k), 2) + 1.0 / (2 << m) - 0.5});
   return out;
+}
+
+std::vector<glm::dvec2> lensOffsets(int n) {
+  checkCount(n);
+  if (n == 1) return {{0, 0}};
+  std::vector<glm::dvec2> out;
+  for (int k = 0; k < n; ++k) {
+    // Concentric map of the square [-1, 1]^2 onto the disc: the larger coordinate is the radius.
+    const double a = 2 * radicalInverse(unsigned(k + 1), 3) - 1, b = 2 * radicalInverse(unsigned(k + 1), 5) - 1;
+    if (a == 0 && b == 0) {
+      out.push_back({0, 0});
+      continue;
+    }
+    const double quarter = std::numbers::pi / 4;
+    const double r = std::abs(a) > std::abs(b) ? a : b;
+    const double theta = std::abs(a) > std::abs(b) ? quarter * (b / a) : 2 * quarter - quarter * (a / b);
+    out.push_back({r * std::cos(theta), r * std::sin(theta)});
+  }
+  return out;
+}
+
+std::vector<double> shutterTimes(int n) {
+  checkCount(n);
+  std::vector<int> order(static_cast<std::size_t>(n));
+  for (int k = 0; k < n; ++k) order[std::size_t(k)] = k;
+  // Pass k takes the stratum whose rank is phi_3(k + 1)'s rank among the N values.
+  std::stable_sort(order.begin(), order.end(), [](int a, int b) {
+    return radicalInverse(unsigned(a + 1), 3) < radicalInverse(unsigned(b + 1), 3);
+  });
+  std::vector<double> times(static_cast<std::size_t>(n));
+  for (int rank = 0; rank < n; ++rank) times[std::size_t(order[std::size_t(rank)])] = (rank + 0.5) / n;
+  return times;
 }
 
 }  // namespace zbuf

@@ -1,5 +1,8 @@
-// Stage: view. The sub-pixel offsets of supersampling (contract section 6): N in, the N
-// (pixdx, pixdy) by which pass k shifts the image, in pixels, each in (-0.5, 0.5).
+// Stage: view. What each of N accumulation passes varies, N in: the sub-pixel offsets of
+// supersampling (contract section 6), the lens points of depth of field and the shutter
+// times of motion blur (Haeberli and Akeley 1990, appendix B; docs/blur.md).
+// Sub-pixel offsets: the N (pixdx, pixdy) by which pass k shifts the image, in pixels, each
+// in (-0.5, 0.5).
 //  - N = 1: (0, 0).
 //  - N = 2, 3, 4, 8, 15, 24, 66: the jitter tables of the OpenGL Programming Guide (the Red
 //    Book's jitter.h, Silicon Graphics 1993), the decimal numbers as printed there.
@@ -25,5 +28,18 @@ std::vector<glm::dvec2> sampleOffsets(int n);
 
 // True when N's offsets come from the Red Book's tables.
 bool isJitterTableSize(int n);
+
+// Depth of field: pass k's point on the unit disc, by which the eye moves (times the
+// aperture radius). The Halton point (phi_3(k + 1), phi_5(k + 1)), phi_b the base-b radical
+// inverse, mapped to the disc by Shirley and Chiu's concentric map (equal areas stay equal):
+// low-discrepancy over the lens and independent of the sub-pixel offsets, whose generator
+// is base 2. N = 1 gives the centre (0, 0): one pass is the pinhole picture.
+std::vector<glm::dvec2> lensOffsets(int n);
+
+// Motion blur: pass k's time in [0, 1) as a fraction of the shutter interval. The N strata
+// midpoints (i + 0.5) / N, each used once (stratified), handed to the passes in the order of
+// phi_3(k + 1) so that time does not run in step with the sub-pixel offsets of the same
+// pass (the Hammersley offsets grow with k). N = 1 gives 0.5, the middle of the interval.
+std::vector<double> shutterTimes(int n);
 
 }  // namespace zbuf

@@ -9,6 +9,7 @@
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "renderer/math/decimal.h"
 #include "renderer/math/transform.h"
 
 namespace zbuf {
@@ -46,9 +47,19 @@ void validate(const ViewParams& p) {
                     std::to_string(p.width) + "x" + std::to_string(p.height) + ")");
 }
 
+void validate(const DepthOfField& dof) {
+  if (!std::isfinite(dof.aperture) || dof.aperture < 0)
+    throw ViewError("--dof: the aperture must be zero or more (it is " + roundTripDecimal(dof.aperture) + ")");
+  if (!std::isfinite(dof.focus) || dof.focus <= 0)
+    throw ViewError("--dof: the focus distance must be positive (it is " + roundTripDecimal(dof.focus) + ")");
+}
+
 ViewMatrices makeViewMatrices(const ViewParams& p, const std::optional<Camera>& camera,
-                              glm::dvec2 pixelShift) {
+                              glm::dvec2 pixelShift, const std::optional<LensShift>& lens) {
   validate(p);
+  if (lens && p.projection.kind != Projection::Perspective)
+    throw ViewError("depth of field needs the perspective projection (the view is " +
+                    std::string(toString(p.projection.kind)) + ")");
   const double n = p.d1 - p.d2 / 2, f = p.d1 + p.d2 / 2;
   const double tanHalf = std::tan(p.fov * (std::numbers::pi / 180.0) / 2);
   // Perspective: the window on the near plane. Parallel: the frustum's cross-section at the
@@ -76,8 +87,17 @@ ViewMatrices makeViewMatrices(const ViewParams& p, const std::optional<Camera>& 
                    projectionOrientation(p.projection) * anchor;
   switch (p.projection.kind) {
     case Projection::Perspective:
-      m.clipFromEye = subpixelFrustum(fr.left, fr.right, fr.bottom, fr.top, n, f, pixelShift.x, pixelShift.y,
-                                      p.width, p.height);
+      if (lens) {
+        // accPerspective: the window slides so that the focal plane's picture stays put
+        // while the eye moves by (eyedx, eyedy).
+        const double dx = -(pixelShift.x * (fr.right - fr.left) / p.width + lens->eye.x * n / lens->focus);
+        const double dy = -(pixelShift.y * (fr.top - fr.bottom) / p.height + lens->eye.y * n / lens->focus);
+        m.clipFromEye = frustum(fr.left + dx, fr.right + dx, fr.bottom + dy, fr.top + dy, n, f);
+        m.eyeFromWorld = translation({-lens->eye.x, -lens->eye.y, 0}) * m.eyeFromWorld;
+      } else {
+        m.clipFromEye = subpixelFrustum(fr.left, fr.right, fr.bottom, fr.top, n, f, pixelShift.x, pixelShift.y,
+                                        p.width, p.height);
+      }
       break;
     case Projection::Orthographic:
     case Projection::Axonometric:

@@ -42,14 +42,37 @@ struct ViewMatrices {
   Frustum frustum;          // the unshifted frustum
 };
 
+// Depth of field (docs/blur.md): a lens of radius `aperture` (world units) across which the
+// eye moves from pass to pass, focused on the plane at distance `focus` in front of it.
+// aperture 0 is the pinhole camera.
+struct DepthOfField {
+  double aperture = 0;
+  double focus = 1;
+  bool enabled() const { return aperture > 0; }
+};
+
+// One pass's place on the lens: the eye moved by `eye` (eye-space x and y, world units) in
+// the plane perpendicular to the central ray, toward a plane at distance `focus` that stays
+// where it was (the Red Book's accPerspective).
+struct LensShift {
+  glm::dvec2 eye{0, 0};
+  double focus = 1;
+};
+
+// Throws ViewError unless the aperture is finite and not negative and the focus finite and
+// positive ("--dof: the focus distance must be positive (it is 0)").
+void validate(const DepthOfField& dof);
+
 // Throws ViewError naming the parameter, e.g. "d2 must be less than 2*d1 (d1 = 1, d2 = 3)".
 void validate(const ViewParams& params);
 
 // V and P for the parameters, anchored at the camera when one is loaded (contract
 // section 2), with the projection shifted by pixelShift (in pixels) for a sample pass.
 // V = T(t) T(0,0,-d1) Rz Ry Rx Q A; P = frustum, or ortho (times the oblique shear).
+// With a lens shift (perspective only; ViewError otherwise): P's window moves by
+// -(pixdx (r-l)/W + eyedx n/focus) in x (and likewise in y) and V becomes T(-eyedx, -eyedy, 0) V.
 ViewMatrices makeViewMatrices(const ViewParams& params, const std::optional<Camera>& camera,
-                              glm::dvec2 pixelShift = {0, 0});
+                              glm::dvec2 pixelShift = {0, 0}, const std::optional<LensShift>& lens = std::nullopt);
 
 // The view a freshly loaded camera gives: d1 = focalDistance, fov = verticalFOV, no rotation
 // or translation, d2 fitted to the scene's bounds (contract section 2). Keeps the canvas size.

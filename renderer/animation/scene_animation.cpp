@@ -1,0 +1,130 @@
+// Stage: animation. See scene_animation.h.
+#include "renderer/animation/scene_animation.h"
+
+#include <algorithm>
+
+#include "renderer/scene/triangulate.h"
+
+namespace zbuf {
+namespace {
+
+std::vector<std::size_t> objectsOf(const ObjectRef& ref, const Scene& scene, const std::string& place) {
+  std::vector<std::size_t> out;
+  if (ref.all) {
+    for (std::size_t o = 0; o < scene.objects.size(); ++o) out.push_back(o);
+    return out;
+  }
+  if (ref.index) {
+    if (*ref.index >= scene.objects.size())
+      throw AnimationError(place + ": " + ref.describe() + " is not in the scene (it has " +
+                           std::to_string(scene.objects.size()) + " objects" +
+                           (scene.objects.empty() ? std::string() : ", #0 to #" + std::to_string(scene.objects.size() - 1)) +
+                           ")");
+    return {*ref.index};
+  }
+  std::string names;
+  for (std::size_t o = 0; o < scene.objects.size(); ++o) {
+    const auto& name = scene.objects[o].name;
+    if (name && *name == *ref.name) out.push_back(o);
+    if (name && names.size() < 200) names += (names.empty() ? "" : ", ") + *name;
+  }
+  if (out.empty())
+    throw AnimationError(place + ": " + ref.describe() + " is not in the scene (" +
+                         (names.empty() ? std::string("its objects have no names: use #N") : "its objects: " + names) +
+                         ")");
+  if (out.size() > 1)
+    throw AnimationError(place + ": " + std::to_string(out.size()) + " objects are called '" + *ref.name +
+                         "': name one by its index, #" + std::to_string(out.front()));
+  return out;
+}
+
+glm::dvec3 centreOf(const TriangleSoup& soup, const std::vector<std::size_t>& rows) {
+  Bounds3 b;
+  for (std::size_t row : rows)
+    for (int c = 0; c < 3; ++c) b.add(glm::dvec3(soup.positions[3 * row + std::size_t(c)]));
+  return b.empty() ? glm::dvec3(0) : (b.lo + b.hi) * 0.5;
+}
+
+}  // namespace
+
+SceneAnimation::SceneAnimation(std::shared_ptr<const Animation> animation, const Scene& scene,
+                               const TriangleSoup& soup, const TriangleOrigins& origins)
+    : animation_(std::move(animation)), rest_(std::make_shared<const TriangleSoup>(soup)) {
+  const Animation& a = *animation_;
+  // Each soup row's object and polygon, looked up once.
+  std::vector<TriangleOrigin> rowOrigin(soup.size());
+  for (std::size_t row = 0; row < soup.size(); ++row) rowOrigin[row] = origins.find(soup.index[row]).value();
+
+  for (const VertexTrack& t : a.vertices) {
+    const std::size_t o = objectsOf(t.object, scene, t.place).front();
+    const auto* polys = std::get_if<PolySet>(&scene.objects[o].shape);
+    if (!polys)
+      throw AnimationError(t.place + ": " + t.object.describe() + " is a sphere: only a polygon set's vertices can be keyed");
+    if (t.polygon >= polys->polygonCount())
+      throw AnimationError(t.place + ": " + t.object.describe() + " has " + std::to_string(polys->polygonCount()) +
+                           " polygons, no polygon " + std::to_string(t.polygon));
+    const std::size_t first = polys->polygonStart[t.polygon], last = polys->polygonStart[t.polygon + 1];
+    if (t.vertex >= last - first)
+      throw AnimationError(t.place + ": polygon " + std::to_string(t.polygon) + " of " + t.object.describe() + " has " +
+                           std::to_string(last - first) + " vertices, no vertex " + std::to_string(t.vertex));
+    // The polygon's triangles as triangulate() made them, to find the corners that are this vertex.
+    const std::vector<glm::vec3> polygon(polys->positions.begin() + std::ptrdiff_t(first),
+                                         polys->positions.begin() + std::ptrdiff_t(last));
+    const std::vector<std::uint32_t> tris = polygon.size() >= 3 ? triangulatePolygon(polygon) : std::vector<std::uint32_t>{};
+    Corners corners{&t, {}};
+    for (std::size_t row = 0; row < soup.size(); ++row) {
+      const TriangleOrigin& origin = rowOrigin[row];
+      if (origin.object != o || origin.sphere || origin.polygon != t.polygon) continue;
+      for (std::size_t c = 0; c < 3; ++c)
+        if (tris[3 * origin.triangleInPolygon + c] == t.vertex) corners.corners.push_back(3 * row + c);
+    }
+    vertices_.push_back(std::move(corners));
+  }
+  for (const TriangleTrack& t : a.triangles) {
+    const auto it = std::lower_bound(soup.index.begin(), soup.index.end(), t.triangle);
+    if (it == soup.index.end() || *it != t.triangle)
+      throw AnimationError(t.place + ": triangle " + std::to_string(t.triangle) +
+                           (t.triangle < soup.input ? " was dropped when the scene loaded (zero area or not finite)"
+                                                    : " is not in the scene (it has " + std::to_string(soup.input) +
+                                                          " triangles)"));
+    const std::vector<std::size_t> rows{std::size_t(it - soup.index.begin())};
+    triangles_.push_back({&t.motion, t.motion.pivot.value_or(centreOf(soup, rows)), rows});
+  }
+  for (const ObjectTrack& t : a.objects) {
+    const std::vector<std::size_t> objects = objectsOf(t.object, scene, t.place);
+    std::vector<bool> moving(scene.objects.size(), false);
+    for (std::size_t o : objects) moving[o] = true;
+    Group g{&t.motion, {}, {}};
+    for (std::size_t row = 0; row < soup.size(); ++row)
+      if (moving[rowOrigin[row].object]) g.rows.push_back(row);
+    g.pivot = t.motion.pivot.value_or(centreOf(soup, g.rows));
+    objects_.push_back(std::move(g));
+  }
+}
+
+std::shared_ptr<const TriangleSoup> SceneAnimation::soupAt(double frame) const {
+  if (!movesGeometry()) return rest_;
+  auto soup = std::make_shared<TriangleSoup>(*rest_);
+  // Moved in double; each corner rounded to float32 once, after all its motions.
+  std::vector<glm::dvec3> moved(rest_->positions.begin(), rest_->positions.end());
+  std::vector<std::uint8_t> touched(moved.size(), 0);
+  for (const Corners& v : vertices_) {
+    const glm::dvec3 offset = v.track->offset.at(frame, {0, 0, 0});
+    for (std::size_t corner : v.corners) moved[corner] += offset, touched[corner] = 1;
+  }
+  auto apply = [&](const Group& g) {
+    const glm::dmat4 m = g.motion->at(frame, g.pivot);
+    for (std::size_t row : g.rows)
+      for (std::size_t c = 3 * row; c < 3 * row + 3; ++c) {
+        moved[c] = glm::dvec3(m * glm::dvec4(moved[c], 1.0));
+        touched[c] = 1;
+      }
+  };
+  for (const Group& g : triangles_) apply(g);
+  for (const Group& g : objects_) apply(g);
+  for (std::size_t c = 0; c < moved.size(); ++c)
+    if (touched[c]) soup->positions[c] = glm::vec3(moved[c]);
+  return soup;
+}
+
+}  // namespace zbuf

@@ -1,0 +1,55 @@
+// Stage: animation. An animation (keyframes.h) bound to one loaded scene: its tracks'
+// targets found (objects by name or index, triangles by index, vertices by object, polygon
+// and place in the polygon), then, for any time, the scene's triangles where they are then.
+// In: the animation, the scene, its soup and triangle origins; out: a soup per time, index for
+// index and colour for colour the scene's own, so that every pass of a motion-blurred redraw
+// draws the same triangles in the same order (render_job.h's RenderJob::soup).
+//
+// Order of the motions, each in double and rounded to float32 once at the end: a vertex's
+// offset first, then its triangle's transform, then its object's (a vertex moves with its
+// triangle, and a triangle with its object). The load-time rule of contract 4.1 is applied
+// once, at rest: a triangle that a motion makes degenerate is still drawn, and the
+// pipeline drops it as degenerate_2d.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "renderer/animation/keyframes.h"
+#include "renderer/scene/scene.h"
+#include "renderer/scene/triangle_origin.h"
+#include "renderer/scene/triangle_soup.h"
+
+namespace zbuf {
+
+class SceneAnimation {
+ public:
+  // Throws AnimationError at the track's place for a target the scene does not have
+  // ("keys.json:7:17: object 'bal' is not in the scene (its objects: ball, floor)").
+  SceneAnimation(std::shared_ptr<const Animation> animation, const Scene& scene, const TriangleSoup& soup,
+                 const TriangleOrigins& origins);
+
+  const Animation& animation() const { return *animation_; }
+  bool movesGeometry() const { return animation_->movesGeometry(); }
+
+  // The soup with every moving triangle where it is at `frame`.
+  std::shared_ptr<const TriangleSoup> soupAt(double frame) const;
+  ViewParams viewAt(const ViewParams& base, double frame) const { return animation_->viewAt(base, frame); }
+
+ private:
+  struct Group {  // the soup rows a transform track moves, and its pivot
+    const TransformTrack* motion;
+    glm::dvec3 pivot;
+    std::vector<std::size_t> rows;
+  };
+  struct Corners {  // the soup corners (3 * row + corner) a vertex track moves
+    const VertexTrack* track;
+    std::vector<std::size_t> corners;
+  };
+  std::shared_ptr<const Animation> animation_;
+  std::shared_ptr<const TriangleSoup> rest_;
+  std::vector<Corners> vertices_;
+  std::vector<Group> triangles_, objects_;
+};
+
+}  // namespace zbuf

@@ -1,0 +1,35 @@
+// Stage: io. A JSON document's text in; the line and column where each of its values starts
+// out, addressed by JSON pointer ("/objects/2/translate/0/frame"), so that a reader can say
+// "keys.json:14:21: frame must be a number" for the value it rejects. nlohmann's parser
+// keeps no positions; this scans text the parser has already accepted.
+#pragma once
+
+#include <cstddef>
+#include <map>
+#include <string>
+
+namespace zbuf {
+
+class JsonPlaces {
+ public:
+  // `text` must be valid JSON (parse it first); the file name prefixes every place.
+  JsonPlaces(std::string file, std::string text);
+
+  // "FILE:LINE:COL" of the value at `pointer`, or of its nearest enclosing value that was
+  // found; "FILE" alone when none was.
+  std::string at(const std::string& pointer) const;
+  const std::string& file() const { return file_; }
+
+ private:
+  std::size_t scanValue(std::size_t i, const std::string& pointer);
+  std::size_t skipSpace(std::size_t i) const;
+  std::size_t skipString(std::size_t i) const;  // i at the opening quote; returns past the closing one
+
+  std::string file_, text_;
+  std::map<std::string, std::size_t> offsets_;
+};
+
+// A JSON pointer's reference token: "~" as "~0", "/" as "~1".
+std::string jsonPointerToken(const std::string& key);
+
+}  // namespace zbuf
