@@ -11,6 +11,7 @@ add_executable(zbuf
   main.cpp
   json_result.cpp
   render_command.cpp
+  animate_command.cpp
   scene_commands.cpp
   conformance_commands.cpp
   suite_commands.cpp

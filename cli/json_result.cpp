@@ -67,6 +67,20 @@ nlohmann::json renderJson(const RenderRequest& p, const std::string& sceneName,
   doc["samples"] = p.samples;
   doc["sample_offsets"] = nlohmann::json::array();
   for (const glm::dvec2& o : sampleOffsets(p.samples)) doc["sample_offsets"].push_back({o.x, o.y});
+  if (p.dof.enabled()) doc["dof"] = {{"aperture", p.dof.aperture}, {"focus", p.dof.focus}};
+  if (p.shutter > 0 || p.frame != 0) doc["time"] = {{"frame", p.frame}, {"shutter", p.shutter}};
+  // Every pass as drawn: its sub-pixel offset, its eye on the lens (world units), its time
+  // and its matrices, so that another renderer can draw exactly these passes.
+  doc["passes"] = nlohmann::json::array();
+  const std::vector<glm::dvec2> offsets = sampleOffsets(p.samples), lens = lensOffsets(p.samples);
+  for (std::size_t k = 0; k < p.passes.size(); ++k) {
+    const glm::dvec2 eye = p.dof.enabled() ? p.dof.aperture * lens[k] : glm::dvec2(0);
+    doc["passes"].push_back({{"sample_offset", {offsets[k].x, offsets[k].y}},
+                             {"lens_offset", {eye.x, eye.y}},
+                             {"time", p.passes[k].time},
+                             {"modelview", columnMajor(p.passes[k].eyeFromWorld)},
+                             {"projection", columnMajor(p.passes[k].clipFromEye)}});
+  }
   doc["degenerate_polygons"] = p.soup().degeneratePolygons;
   if (passCounts.size() > 1) {
     doc["pass_counts"] = nlohmann::json::array();

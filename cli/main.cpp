@@ -6,6 +6,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "cli/animate_command.h"
 #include "cli/bench_command.h"
 #include "cli/conformance_commands.h"
 #include "cli/data_dir.h"
@@ -31,6 +32,7 @@ int main(int argc, char** argv) {
   });
   int exitCode = 0;
   zbuf::cli::addRenderCommand(app, exitCode);
+  zbuf::cli::addAnimateCommand(app, exitCode);
   zbuf::cli::addInfoCommand(app, exitCode);
   zbuf::cli::addConvertCommand(app, exitCode);
 #ifdef ZBUF_HAVE_REFERENCE

@@ -55,13 +55,14 @@ void clipGeometry(const TriangleSoup& soup, const glm::mat4& clipFromWorld, cons
 TriangleGeometry geometryOf(const CompareGeometry& g, const glm::mat4& clipFromWorld, const RasterFromNdc& viewport,
                             std::size_t t) {
   TriangleGeometry out;
+  const TriangleSoup& drawn = passSoup(g.job, *g.soup);  // where a moving triangle is in this pass
   if (g.job.frustumMode == FrustumMode::Clip) {
-    clipGeometry(*g.soup, clipFromWorld, viewport, t, out);
+    clipGeometry(drawn, clipFromWorld, viewport, t, out);
     return out;
   }
   std::uint8_t code = 0;
   for (int v = 0; v < 3; ++v) {
-    const glm::vec4 c = transformToClip(clipFromWorld, g.soup->positions[3 * t + v]);
+    const glm::vec4 c = transformToClip(clipFromWorld, drawn.positions[3 * t + v]);
     code |= outcode(c);
     out.p[v] = glm::dvec3(rasterFromClip(viewport, c));
   }

@@ -220,6 +220,11 @@ SuiteCase readCase(const std::string& file, const std::string& defaultName, cons
   if (c.scene.empty()) src.fail({"scene"}, "scene: expected a file or a generator spec");
   if (doc.contains("camera")) c.camera = resolve(getString(src, doc, "camera"), folder);
   if (doc.contains("view")) c.view = getStrings(src, doc, "view");
+  // A keyframe file is named like the scene: from the case's folder.
+  for (std::size_t i = 0; i < c.view.size(); ++i) {
+    if (c.view[i] == "--keys" && i + 1 < c.view.size()) c.view[i + 1] = resolve(c.view[i + 1], folder);
+    else if (c.view[i].starts_with("--keys=")) c.view[i] = "--keys=" + resolve(c.view[i].substr(7), folder);
+  }
   for (const std::string& a : c.view) {
     if (a == "--depth-format" || a.starts_with("--depth-format="))
       src.fail({"view"}, "view: --depth-format is not a view option here: depth_formats says which formats are compared",
@@ -399,6 +404,8 @@ ConformanceCase makeCase(const SuiteCase& sc) {
     failInCase(sc, {"view"}, std::string("view: ") + e.what());
   } catch (const ViewError& e) {
     failInCase(sc, {"view"}, std::string("view: ") + e.what());
+  } catch (const AnimationError& e) {
+    failInCase(sc, {"view"}, std::string("view: ") + e.what());
   } catch (const SceneError& e) {
     const bool camera = !sc.camera.empty() && std::string(e.what()).starts_with(sc.camera);
     failInCase(sc, {camera ? "camera" : "scene"}, e.what());
@@ -472,7 +479,12 @@ void writeCaseFile(const std::string& path, const NewCase& c, bool overwrite) {
   if (!c.tags.empty()) doc["tags"] = c.tags;
   doc["scene"] = relative(c.scene);
   if (!c.camera.empty()) doc["camera"] = relative(c.camera);
-  doc["view"] = c.view;
+  std::vector<std::string> view = c.view;
+  for (std::size_t i = 0; i < view.size(); ++i) {
+    if (view[i] == "--keys" && i + 1 < view.size()) view[i + 1] = relative(view[i + 1]);
+    else if (view[i].starts_with("--keys=")) view[i] = "--keys=" + relative(view[i].substr(7));
+  }
+  doc["view"] = view;
   if (!c.drivers.empty()) doc["drivers"] = c.drivers;
   const std::string tmp = file.string() + ".tmp";
   {

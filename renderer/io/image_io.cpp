@@ -1,6 +1,7 @@
 // Stage: output. See image_io.h.
 #include "renderer/io/image_io.h"
 
+#include <cmath>
 #include <cstdlib>
 #include <ctime>
 #include <memory>
@@ -46,6 +47,28 @@ void writeDepth(const std::string& path, int width, int height, const std::vecto
   spec.channelnames = {"Z"};
   spec.z_channel = 0;
   write(path, spec, depth.data());
+}
+
+void writeAnimation(const std::string& path, int width, int height,
+                    const std::vector<std::vector<std::uint8_t>>& frames, double fps) {
+  if (frames.empty()) throw ImageError(path + ": no frames to write");
+  std::unique_ptr<OIIO::ImageOutput> out = OIIO::ImageOutput::create(path);
+  if (!out) throw ImageError(path + ": cannot write this kind of image (" + OIIO::geterror() + ")");
+  if (!out->supports("multiimage")) throw ImageError(path + ": this format holds one picture, not an animation (use .gif)");
+  OIIO::ImageSpec spec(width, height, 3, OIIO::TypeDesc::UINT8);
+  stampTime(spec);
+  // GIF keeps frame delays in hundredths of a second: the rate as a fraction over 100.
+  const int rate[2] = {int(std::lround(fps * 100)), 100};
+  spec.attribute("FramesPerSecond", OIIO::TypeRational, rate);
+  spec.attribute("oiio:Movie", 1);
+  spec.attribute("gif:LoopCount", 0);
+  const std::vector<OIIO::ImageSpec> specs(frames.size(), spec);
+  if (!out->open(path, int(specs.size()), specs.data())) throw ImageError(path + ": " + out->geterror());
+  for (std::size_t i = 0; i < frames.size(); ++i) {
+    if (i > 0 && !out->open(path, spec, OIIO::ImageOutput::AppendSubimage)) throw ImageError(path + ": " + out->geterror());
+    if (!out->write_image(OIIO::TypeDesc::UINT8, frames[i].data())) throw ImageError(path + ": " + out->geterror());
+  }
+  if (!out->close()) throw ImageError(path + ": " + out->geterror());
 }
 
 Image readImage(const std::string& path) {

@@ -22,6 +22,11 @@ struct Image {
 void writeRgb8(const std::string& path, int width, int height, const std::vector<std::uint8_t>& rgb);
 void writeDepth(const std::string& path, int width, int height, const std::vector<float>& depth);
 
+// An animated image (GIF: any extension OpenImageIO writes as a movie): frames of RGB8 of
+// one size, shown `fps` frames a second, looping for ever. Throws ImageError naming the file.
+void writeAnimation(const std::string& path, int width, int height, const std::vector<std::vector<std::uint8_t>>& frames,
+                    double fps);
+
 // Throws ImageError naming the file.
 Image readImage(const std::string& path);
 // RGB8 of an 8-bit image file (the first three channels; grey is repeated).

@@ -201,6 +201,13 @@ RenderRequest ViewingState::request() {
                           movesGeometry ? bound_->soupAt(t) : nullptr, t});
     }
   }
+  if (samples_ == 1) {
+    // One pass is the picture: the job, the sliders and the matrices are that pass's (with a
+    // shutter open, its time is the middle of the shutter, not the frame).
+    r.job = r.passes.front();
+    if (animation_) r.view = animation_->viewAt(view_, r.job.time);
+    r.matrices = makeViewMatrices(r.view, r.camera);
+  }
   r.serial = ++serial_;
   return r;
 }
