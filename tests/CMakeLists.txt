@@ -103,6 +103,9 @@ else()
 endif()
 
 zbuf_add_suite(test_session session/test_viewing_state.cpp LIBS zbuf::session zbuf::view_options)
+zbuf_add_suite(test_animation animation/test_keyframes.cpp animation/test_blur.cpp
+               LIBS zbuf::session zbuf::view_options zbuf::renderer)
+target_compile_definitions(test_animation PRIVATE ZBUF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 zbuf_add_suite(test_extreme_views render/test_extreme_views.cpp LIBS zbuf::session zbuf::renderer)
 target_compile_definitions(test_session PRIVATE ZBUF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 

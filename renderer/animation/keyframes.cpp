@@ -29,8 +29,10 @@ double Channel::at(double frame) const {
   if (frame == k0.frame) return k0.value;
   double s = (frame - k0.frame) / (k1.frame - k0.frame);
   if (k0.interpolation == Interpolation::Ease) s = s * s * (3 - 2 * s);
-  // (1 - s) v0 + s v1 rather than v0 + s (v1 - v0): it cannot leave [v0, v1] by rounding.
-  return (1 - s) * k0.value + s * k1.value;
+  // v0 + s (v1 - v0): exact at s = 0 and on a flat segment, monotone in s under rounding
+  // (each step is), and clamped so that rounding cannot step past v1.
+  const double v = k0.value + s * (k1.value - k0.value);
+  return std::clamp(v, std::min(k0.value, k1.value), std::max(k0.value, k1.value));
 }
 
 glm::dvec3 Vec3Channel::at(double frame, const glm::dvec3& rest) const {
