@@ -36,6 +36,10 @@ if(ZBUF_HAVE_REFERENCE)
   target_compile_definitions(test_cli PRIVATE ZBUF_HAVE_REFERENCE)
 endif()
 
+zbuf_add_suite(test_animate cli/test_animate.cpp LIBS zbuf::imageio)
+target_compile_definitions(test_animate PRIVATE ZBUF_EXE="$<TARGET_FILE:zbuf>" ZBUF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(test_animate zbuf)
+
 zbuf_add_suite(test_suites cli/test_suites.cpp LIBS nlohmann_json::nlohmann_json)
 target_compile_definitions(test_suites PRIVATE ZBUF_EXE="$<TARGET_FILE:zbuf>" ZBUF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(test_suites zbuf)
