@@ -69,9 +69,25 @@ int main(int argc, char** argv) {
   zbuf::cli::ViewOptions check = a.view;
   check.scene = "grid:1x1";  // validates every option but the files, without loading them
   check.camFile.clear();
+  // What moves names the scene's objects: read now, bound to the scene once it is loaded.
+  check.motion.clear(), check.keys.clear(), check.frame = 0, check.shutter.reset();
   zbuf::ViewingState initial;
+  std::shared_ptr<const zbuf::Animation> animation;
+  std::vector<std::string> animationArguments;
   try {
     initial = zbuf::cli::makeViewingState(check);
+    if (!a.view.motion.empty() && !a.view.keys.empty())
+      throw zbuf::cli::UsageError("--motion and --keys: give one or the other");
+    if (!a.view.motion.empty()) {
+      animation = std::make_shared<const zbuf::Animation>(zbuf::parseMotionOptions(a.view.motion));
+      for (const std::string& m : a.view.motion) animationArguments.insert(animationArguments.end(), {"--motion", m});
+    } else if (!a.view.keys.empty()) {
+      animation = std::make_shared<const zbuf::Animation>(zbuf::readKeyframeFile(a.view.keys));
+      animationArguments = {"--keys", a.view.keys};
+    } else if (a.view.shutter || a.view.frame != 0) {
+      throw zbuf::cli::UsageError(std::string(a.view.shutter ? "--shutter" : "--frame") +
+                                  ": needs something that moves (--motion or --keys)");
+    }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "zbuf-view: %s\n", e.what());
     return 2;
@@ -111,6 +127,20 @@ int main(int argc, char** argv) {
     zbuf::ViewParams v = state.view();
     a.view.applySliders(v);
     window.applyView(v);
+    if (initial.depthOfField().enabled()) state.setDepthOfField(initial.depthOfField());
+    if (animation) {
+      if (!window.setAnimation(animation, animationArguments)) {
+        std::fprintf(stderr, "zbuf-view: %s\n", window.errorText().toStdString().c_str());
+        if (!a.screenshot.empty()) {
+          exitCode = 2;
+          qapp.quit();
+          return;
+        }
+      } else {
+        state.setShutter(a.view.shutter.value_or(a.view.motion.empty() ? 0.0 : 1.0));
+        window.setFrame(a.view.frame);
+      }
+    }
     window.redraw();
   });
   if (!a.screenshot.empty()) {

@@ -31,6 +31,7 @@
 
 #include <glm/geometric.hpp>
 
+#include "renderer/animation/keyframes.h"
 #include "renderer/io/image_io.h"
 #include "renderer/scene/composer.h"
 #include "renderer/view/sample_offsets.h"
@@ -165,6 +166,10 @@ void MainWindow::buildUi() {
     const QString p = pickFile("Save camera", "Cameras (*.cam)", true);
     if (!p.isEmpty()) saveCamera(p);
   };
+  auto pickKeys = [this] {
+    const QString p = pickFile("Load keyframes", "Keyframe files (*.json);;All files (*)", false);
+    if (!p.isEmpty()) loadKeys(p);
+  };
   auto addToSuiteAs = [this] {
     const QString p = pickFile("Add to suite: the case file (SUITE/FAMILY/NAME.json)", "Conformance cases (*.json)", true);
     if (!p.isEmpty()) addToSuite(p);
@@ -173,6 +178,7 @@ void MainWindow::buildUi() {
       {"loadScene", "Load scene", QKeySequence("Ctrl+O"), pickScene},
       {"loadCamera", "Load camera", QKeySequence("Ctrl+Shift+O"), pickCamera},
       {"loadBoth", "Load both", QKeySequence("Ctrl+B"), pickBoth},
+      {"loadKeys", "Load keyframes", QKeySequence("Ctrl+K"), pickKeys},
       {"resetView", "Reset view", QKeySequence("Ctrl+0"), [this] { resetView(); }},
       {"saveImage", "Save image", QKeySequence("Ctrl+S"), saveImageAs},
       {"saveDepth", "Save depth", QKeySequence("Ctrl+D"), saveDepthAs},
@@ -245,6 +251,60 @@ void MainWindow::buildUi() {
   });
   canvasColumn->addWidget(sizePreset_);
   column->addWidget(canvasBox);
+
+  // Depth of field, motion blur and the timeline (docs/blur.md, docs/animation.md).
+  auto* blurBox = new QGroupBox("Depth of field, motion blur, animation", panel);
+  auto* blurColumn = new QVBoxLayout(blurBox);
+  addSliders(blurColumn, blurBox, {
+           {"aperture", "aperture", "Depth of field: the lens radius in world units (0: a pinhole, everything sharp); "
+                                    "one lens point per sample pass"},
+           {"focus", "focus", "Depth of field: the distance from the eye of the plane that stays sharp"},
+           {"shutter", "shutter", "Motion blur: how long the shutter stays open from the frame's time, in frames; "
+                                  "one time per sample pass (needs keyframes or --motion)"}});
+  auto* timelineRow = new QHBoxLayout;
+  prevFrame_ = new QPushButton("<", blurBox);
+  prevFrame_->setObjectName("prevFrame");
+  prevFrame_->setToolTip("The frame before (Ctrl+Left)");
+  play_ = new QPushButton("Play", blurBox);
+  play_->setObjectName("play");
+  play_->setCheckable(true);
+  play_->setToolTip("Play the keyframed animation, each frame drawn before the next (Ctrl+P)");
+  nextFrame_ = new QPushButton(">", blurBox);
+  nextFrame_->setObjectName("nextFrame");
+  nextFrame_->setToolTip("The frame after (Ctrl+Right)");
+  timeline_ = new QSlider(Qt::Horizontal, blurBox);
+  timeline_->setObjectName("timeline");
+  timeline_->setToolTip("The frame drawn");
+  clearKeys_ = new QPushButton("Clear keys", blurBox);
+  clearKeys_->setObjectName("clearKeys");
+  clearKeys_->setToolTip("Forget the keyframes: nothing moves");
+  timelineRow->addWidget(prevFrame_);
+  timelineRow->addWidget(play_);
+  timelineRow->addWidget(nextFrame_);
+  timelineRow->addWidget(clearKeys_);
+  blurColumn->addWidget(timeline_);
+  blurColumn->addLayout(timelineRow);
+  frameLabel_ = new QLabel(blurBox);
+  frameLabel_->setObjectName("frame");
+  frameLabel_->setWordWrap(true);
+  blurColumn->addWidget(frameLabel_);
+  column->addWidget(blurBox);
+  connect(prevFrame_, &QPushButton::clicked, this, [this] { stepFrame(-1); });
+  connect(nextFrame_, &QPushButton::clicked, this, [this] { stepFrame(1); });
+  connect(play_, &QPushButton::toggled, this, &MainWindow::setPlaying);
+  connect(clearKeys_, &QPushButton::clicked, this, &MainWindow::clearKeys);
+  connect(timeline_, &QSlider::valueChanged, this, [this](int f) { setFrame(f); });
+  connect(&playTimer_, &QTimer::timeout, this, &MainWindow::playTick);
+  for (const auto& [name, key, fn] : std::vector<std::tuple<QString, QKeySequence, std::function<void()>>>{
+           {"prevFrame", QKeySequence("Ctrl+Left"), [this] { stepFrame(-1); }},
+           {"nextFrame", QKeySequence("Ctrl+Right"), [this] { stepFrame(1); }},
+           {"play", QKeySequence("Ctrl+P"), [this] { play_->toggle(); }}}) {
+    auto* action = new QAction(name, this);
+    action->setObjectName("action-" + name);
+    action->setShortcut(key);
+    connect(action, &QAction::triggered, this, fn);
+    addAction(action);
+  }
 
   // The projection (contract 2b): the kind, its parameters, and presets.
   auto* projectionBox = new QGroupBox("Projection (contract section 2b)", panel);
@@ -512,10 +572,22 @@ void MainWindow::finishLoad() {
     return;
   }
   if (r.camera) state_.setCameraFile(r.cameraPath.toStdString(), *r.camera);
-  if (r.scene) state_.setScene(r.scene);
+  QString keysDropped;
+  if (r.scene) {
+    try {
+      state_.setScene(r.scene);
+    } catch (const AnimationError& e) {
+      // The keyframes name what this scene does not have: the scene wins, the keys go.
+      keysDropped = "The keyframes do not fit this scene and were put aside: " + q(e.what());
+      setPlaying(false);
+      state_.setAnimation(nullptr, {});
+      keysFile_.clear();
+      state_.setScene(r.scene);
+    }
+  }
   if (!r.scenePath.isEmpty()) addRecent(r.scenePath);
   if (!r.cameraPath.isEmpty()) addRecent(r.cameraPath);
-  showError({});
+  showError(keysDropped);
   syncWidgets(true);
   redraw();
   emit loadFinished(true);
@@ -544,6 +616,12 @@ void MainWindow::syncWidgets(bool recentre) {
     SliderMapping samples = SliderMapping::linear(1, 66);
     samples.integer = true;
     sliders_["samples"]->setMapping(samples);
+    // The lens up to a quarter of the scene's size; the focus about the frustum centre,
+    // where it starts (a lens of radius 0 until the aperture moves).
+    sliders_["aperture"]->setMapping(SliderMapping::linear(0, reach / 4));
+    sliders_["focus"]->setMapping(SliderMapping::logarithmic(v.d1, 10));
+    sliders_["shutter"]->setMapping(SliderMapping::linear(0, 1));
+    if (!state_.depthOfField().enabled()) state_.setDepthOfField({0, v.d1});
   }
   const std::pair<const char*, double> values[] = {{"d1", v.d1}, {"d2", v.d2}, {"fov", v.fov}, {"rx", v.rx},
                                                    {"ry", v.ry}, {"rz", v.rz}, {"tx", v.tx}, {"ty", v.ty},
@@ -551,8 +629,23 @@ void MainWindow::syncWidgets(bool recentre) {
                                                    {"height", double(v.height)},
                                                    {"samples", double(state_.samples())},
                                                    {"alpha", v.projection.alpha}, {"beta", v.projection.beta},
-                                                   {"length", v.projection.length}, {"phi", v.projection.phi}};
+                                                   {"length", v.projection.length}, {"phi", v.projection.phi},
+                                                   {"aperture", state_.depthOfField().aperture},
+                                                   {"focus", state_.depthOfField().focus},
+                                                   {"shutter", state_.shutter()}};
   for (const auto& [name, value] : values) sliders_[name]->setValue(value);
+  {
+    const bool animated = bool(state_.animation());
+    const auto [first, last] = timelineRange();
+    QSignalBlocker block(timeline_);
+    timeline_->setRange(first, last);
+    timeline_->setValue(int(std::lround(state_.frame())));
+    for (QWidget* w : std::initializer_list<QWidget*>{timeline_, play_, prevFrame_, nextFrame_, clearKeys_})
+      w->setEnabled(animated);
+    sliders_["shutter"]->setEnabled(animated);
+    sliders_["focus"]->setEnabled(state_.depthOfField().enabled());
+    updateFrameLabel();
+  }
   {
     QSignalBlocker a(projection_), b(face_);
     projection_->setCurrentText(q(std::string(toString(v.projection.kind))));
@@ -587,6 +680,12 @@ void MainWindow::viewEdited(const QString& name, double value) {
   try {
     if (name == "samples") {
       state_.setSamples(int(value));
+    } else if (name == "aperture" || name == "focus") {
+      DepthOfField dof = state_.depthOfField();
+      (name == "aperture" ? dof.aperture : dof.focus) = value;
+      state_.setDepthOfField(dof);
+    } else if (name == "shutter") {
+      state_.setShutter(value);
     } else {
       ViewParams v = state_.view();
       if (name == "d1") v.d1 = value;
@@ -614,6 +713,114 @@ void MainWindow::viewEdited(const QString& name, double value) {
   }
   syncWidgets(false);
   changed();
+}
+
+bool MainWindow::loadKeys(const QString& path) {
+  try {
+    auto animation = std::make_shared<const Animation>(readKeyframeFile(path.toStdString()));
+    if (!setAnimation(animation, {"--keys", path.toStdString()})) return false;
+    keysFile_ = path;
+    addRecent(path);
+    const auto [first, last] = timelineRange();
+    setFrame(first);
+    return true;
+  } catch (const AnimationError& e) {
+    showError("Keyframes not loaded: " + q(e.what()) + " (the animation is as it was)");
+    return false;
+  }
+}
+
+bool MainWindow::setAnimation(std::shared_ptr<const Animation> animation, std::vector<std::string> arguments) {
+  try {
+    state_.setAnimation(std::move(animation), std::move(arguments));
+  } catch (const AnimationError& e) {
+    showError("Keyframes not loaded: " + q(e.what()) + " (the animation is as it was)");
+    return false;
+  } catch (const ViewError& e) {
+    showError("Keyframes not loaded: " + q(e.what()) + " (the animation is as it was)");
+    return false;
+  }
+  keysFile_.clear();
+  showError({});
+  syncWidgets(false);
+  changed();
+  return true;
+}
+
+void MainWindow::clearKeys() {
+  setPlaying(false);
+  state_.setAnimation(nullptr, {});
+  keysFile_.clear();
+  syncWidgets(false);
+  changed();
+}
+
+std::pair<int, int> MainWindow::timelineRange() const {
+  const auto& a = state_.animation();
+  if (!a) return {0, 0};
+  if (a->frames) return *a->frames;
+  const auto [lo, hi] = a->keyedRange();
+  return {int(std::floor(lo)), std::max(int(std::floor(lo)) + 1, int(std::ceil(hi)))};
+}
+
+void MainWindow::updateFrameLabel() {
+  if (!state_.animation()) {
+    frameLabel_->setText("Nothing moves: load keyframes (Ctrl+K), or start with --motion");
+    return;
+  }
+  const auto [first, last] = timelineRange();
+  QString text = QString("frame %1 of %2..%3").arg(state_.frame()).arg(first).arg(last);
+  if (!keysFile_.isEmpty()) text += " - " + QFileInfo(keysFile_).fileName();
+  if (shown_ && shown_->final && shown_->request.frame == state_.frame())
+    text += QString(" - %1 ms to draw").arg(shown_->redrawMs, 0, 'f', 1);
+  if (playing()) text += QString(" - playing at up to %1 frames/s").arg(state_.animation()->fps);
+  frameLabel_->setText(text);
+}
+
+void MainWindow::setFrame(double frame) {
+  if (!state_.animation()) return;
+  try {
+    state_.setFrame(frame);
+    showError({});
+  } catch (const ViewError& e) {
+    // A keyed slider that reaches an impossible view (d2 past 2 d1, say) at this frame.
+    showError("frame " + QString::number(frame) + ": " + q(e.what()) + " - the frame is as it was");
+  }
+  syncWidgets(false);
+  if (playing()) return;  // the player redraws when the last frame is shown
+  redraw();
+}
+
+void MainWindow::stepFrame(int delta) {
+  if (!state_.animation()) return;
+  const auto [first, last] = timelineRange();
+  int next = int(std::lround(state_.frame())) + delta;
+  if (next > last) next = first;  // around, as a player loops
+  if (next < first) next = last;
+  setFrame(next);
+}
+
+void MainWindow::setPlaying(bool on) {
+  if (on && !state_.animation()) on = false;
+  {
+    QSignalBlocker block(play_);
+    play_->setChecked(on);
+    play_->setText(on ? "Pause" : "Play");
+  }
+  if (on) {
+    playTimer_.start(int(std::lround(1000.0 / state_.animation()->fps)));
+  } else {
+    playTimer_.stop();
+  }
+  syncWidgets(false);
+}
+
+void MainWindow::playTick() {
+  // A frame is drawn whole before the next is asked for: slow frames slow the player down
+  // rather than piling up requests.
+  if (!idle()) return;
+  stepFrame(1);
+  redraw();
 }
 
 void MainWindow::applyView(const ViewParams& view) {
@@ -739,6 +946,7 @@ void MainWindow::onFrame(std::shared_ptr<const Frame> frame) {
     if (c->isVisible()) c->repaint();
   const double displayMs = double(display.nsecsElapsed()) / 1e6;
   shown_ = frame;
+  updateFrameLabel();
 
   recentMs_.push_back(frame->redrawMs);
   while (recentMs_.size() > kMedianOf) recentMs_.pop_front();

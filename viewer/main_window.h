@@ -22,7 +22,9 @@
 #include <QProgressBar>
 #include <QPushButton>
 #include <QScrollArea>
+#include <QSlider>
 #include <QSpinBox>
+#include <QTimer>
 
 #include "renderer/session/viewing_state.h"
 #include "viewer/canvas.h"
@@ -78,6 +80,18 @@ class MainWindow : public QMainWindow {
   void setProjection(const ProjectionParams& projection);
   // As a click on pixel (x, y) of the colour canvas (column, row from the top) does.
   void inspectPixel(int x, int y) { showPixel(x, y); }
+  // A keyframe file (docs/animation.md) for the loaded scene: the timeline goes to its first
+  // frame. On an error the window says so (file, line, column) and keeps what it had.
+  bool loadKeys(const QString& path);
+  void clearKeys();
+  // What moves, as --motion or --keys gave it on the command line.
+  bool setAnimation(std::shared_ptr<const Animation> animation, std::vector<std::string> arguments);
+  // The timeline: go to a frame, step by whole frames, play (one frame after another at the
+  // file's frames per second, each drawn off the GUI thread before the next), pause.
+  void setFrame(double frame);
+  void stepFrame(int delta);
+  void setPlaying(bool on);
+  bool playing() const { return playTimer_.isActive(); }
 
  signals:
   // A whole frame is on the canvases (final: all passes; and the comparison when asked).
@@ -111,6 +125,9 @@ class MainWindow : public QMainWindow {
   void onFrame(std::shared_ptr<const Frame> frame);
   void showPixel(int x, int y);
   void addRecent(const QString& path);
+  std::pair<int, int> timelineRange() const;  // the animation's frames, first and last
+  void playTick();
+  void updateFrameLabel();
   void rebuildRecentMenu();
   QString pickFile(const QString& title, const QString& filter, bool save);
   // Writes the frame on the canvases with `write`, or says in the window why not.
@@ -143,6 +160,11 @@ class MainWindow : public QMainWindow {
   std::map<QString, Canvas*> canvases_;
   QWidget *glBox_ = nullptr, *maskBox_ = nullptr;
   QMenu* recentMenu_ = nullptr;
+  QString keysFile_;
+  QSlider* timeline_ = nullptr;
+  QPushButton *play_ = nullptr, *prevFrame_ = nullptr, *nextFrame_ = nullptr, *clearKeys_ = nullptr;
+  QLabel* frameLabel_ = nullptr;
+  QTimer playTimer_;
 };
 
 }  // namespace zbuf::viewer
