@@ -95,6 +95,28 @@ bool sameImage(const QImage& image, int w, int h, const std::vector<std::uint8_t
   return true;
 }
 
+// Types `text` into a slider's number field and presses Return, as a user does.
+void typeInto(MainWindow& w, const char* name, const QString& text) {
+  QLineEdit* field = slider(w, name)->field();
+  field->setFocus();
+  field->selectAll();
+  QTest::keyClicks(field, text);
+  QTest::keyClick(field, Qt::Key_Return);
+}
+
+// The canvas against what the window's copied command line draws in zbuf render.
+bool canvasMatchesItsCommandLine(MainWindow& w, QString& why) {
+  QTemporaryDir dir;
+  const QString png = dir.filePath("render.png");
+  if (runShell(withExe(w.commandLine()) + " -o " + png) != 0) {
+    why = "zbuf render failed: " + w.commandLine();
+    return false;
+  }
+  int pw = 0, ph = 0;
+  const std::vector<std::uint8_t> rgb = zbuf::readRgb8(png.toStdString(), pw, ph);
+  return sameImage(w.canvas("color")->image(), pw, ph, rgb, why);
+}
+
 zbuf::viewer::ViewerOptions options() {
   zbuf::viewer::ViewerOptions o;
   return o;
@@ -349,6 +371,100 @@ class TestViewer : public QObject {
     QCOMPARE(w.state().view().d2, 2.5);
     QVERIFY(w.errorText().isEmpty());
     QVERIFY(w.commandLine().contains("--d2 2.5 "));
+  }
+
+  void theBlurControlsAndTheTimelineDrawWhatZbufRenderDrawsForTheirCommandLine() {
+    MainWindow w(options());
+    w.show();
+    w.loadBoth(kScene, kCamera);
+    QVERIFY(waitIdle(w));
+    typeInto(w, "samples", "8");
+    typeInto(w, "aperture", "0.3");
+    typeInto(w, "focus", "8.5");
+    QCOMPARE(w.state().depthOfField().aperture, 0.3);
+    QCOMPARE(w.state().depthOfField().focus, 8.5);
+    QVERIFY(!slider(w, "shutter")->isEnabled());  // nothing moves yet
+    QVERIFY(w.loadKeys(kExamples + "/table-animation.json"));
+    QVERIFY(slider(w, "shutter")->isEnabled());
+    QCOMPARE(w.state().frame(), 0.0);
+    auto* timeline = w.findChild<QSlider*>("timeline");
+    QCOMPARE(timeline->minimum(), 0);
+    QCOMPARE(timeline->maximum(), 47);
+    // Two steps forward and one back with the buttons, then a drag of the timeline.
+    QTest::mouseClick(w.findChild<QPushButton*>("nextFrame"), Qt::LeftButton);
+    QTest::mouseClick(w.findChild<QPushButton*>("nextFrame"), Qt::LeftButton);
+    QTest::mouseClick(w.findChild<QPushButton*>("prevFrame"), Qt::LeftButton);
+    QCOMPARE(w.state().frame(), 1.0);
+    timeline->setFocus();
+    for (int i = 0; i < 19; ++i) QTest::keyClick(timeline, Qt::Key_Right);
+    QCOMPARE(w.state().frame(), 20.0);
+    QCOMPARE(w.state().view().ry, zbuf::readKeyframeFile((kExamples + "/table-animation.json").toStdString())
+                                      .viewAt(w.state().view(), 20)
+                                      .ry);  // the keyed slider moved with the frame
+    typeInto(w, "shutter", "0.5");
+    QTest::mouseClick(w.findChild<QPushButton*>("redraw"), Qt::LeftButton);
+    QVERIFY(waitIdle(w));
+    QCOMPARE(w.frame()->request.frame, 20.0);
+    QCOMPARE(int(w.frame()->request.passes.size()), 8);
+    QVERIFY(w.findChild<QLabel*>("frame")->text().contains("frame 20 of 0..47"));
+    QVERIFY(w.findChild<QLabel*>("frame")->text().contains(" ms to draw"));
+    const QString command = w.commandLine();
+    QVERIFY2(command.contains("--dof 0.3,8.5") && command.contains("--frame 20 --shutter 0.5"), qPrintable(command));
+    QString why;
+    QVERIFY2(canvasMatchesItsCommandLine(w, why), qPrintable(why));
+    // Clearing the keys stops everything moving.
+    QTest::mouseClick(w.findChild<QPushButton*>("clearKeys"), Qt::LeftButton);
+    QVERIFY(!w.state().animation());
+    QVERIFY(!w.commandLine().contains("--keys"));
+  }
+
+  void playingTheTimelineDrawsFrameAfterFrameAndPauseStopsIt() {
+    MainWindow w(options());
+    w.show();
+    w.loadBoth(kScene, kCamera);
+    QVERIFY(waitIdle(w));
+    QVERIFY(w.loadKeys(kExamples + "/table-animation.json"));
+    QVERIFY(waitIdle(w));
+    std::vector<double> framesShown;
+    connect(&w, &MainWindow::frameShown, this, [&](bool final) {
+      if (final) framesShown.push_back(w.frame()->request.frame);
+    });
+    auto* play = w.findChild<QPushButton*>("play");
+    QTest::mouseClick(play, Qt::LeftButton);
+    QVERIFY(w.playing());
+    QElapsedTimer t;
+    t.start();
+    while (framesShown.size() < 5 && t.elapsed() < 30000) QTest::qWait(10);
+    QVERIFY2(framesShown.size() >= 5, "the player did not advance");
+    for (std::size_t i = 1; i < framesShown.size(); ++i) QCOMPARE(framesShown[i], framesShown[i - 1] + 1);
+    QVERIFY(w.findChild<QLabel*>("frame")->text().contains("playing"));
+    QTest::mouseClick(play, Qt::LeftButton);  // pause
+    QVERIFY(!w.playing());
+    QVERIFY(waitIdle(w));
+    const double stopped = w.state().frame();
+    QTest::qWait(300);
+    QCOMPARE(w.state().frame(), stopped);
+    QCOMPARE(w.frame()->request.frame, stopped);
+  }
+
+  void badKeyframesAreReportedWithTheirPlaceAndTheAnimationStays() {
+    MainWindow w(options());
+    w.show();
+    w.loadBoth(kScene, kCamera);
+    QVERIFY(waitIdle(w));
+    QVERIFY(w.loadKeys(kExamples + "/table-animation.json"));
+    QTemporaryDir dir;
+    const QString bad = dir.filePath("bad.json");
+    std::ofstream(bad.toStdString()) << "{\"zbuf-keys\": 1,\n \"objects\": [{\"object\": \"teapot\", \"spin\": [{\"frame\": 0, \"value\": 1}]}]}";
+    QVERIFY(!w.loadKeys(bad));
+    QVERIFY2(w.errorText().contains(bad + ":2:25: object 'teapot' is not in the scene"), qPrintable(w.errorText()));
+    QVERIFY(w.state().animation());  // the good keys are still there
+    QVERIFY(w.commandLine().contains("table-animation.json"));
+    // A scene without the keyed objects puts the keys aside, and says so.
+    w.loadScene("random:100:seed=2");
+    QVERIFY(waitIdle(w));
+    QVERIFY(!w.state().animation());
+    QVERIFY2(w.errorText().contains("do not fit this scene"), qPrintable(w.errorText()));
   }
 
   void clickingAPixelNamesItsTriangleObjectPolygonAndDepth() {
