@@ -194,7 +194,7 @@ TEST_CASE("a keyframe file that cannot be read names itself", "[animation][keyfr
   }
 }
 
-TEST_CASE("--motion moves an object over the shutter interval, from time 0 to 1", "[animation][motion]") {
+TEST_CASE("the --motion option moves an object over the shutter interval, from time 0 to 1", "[animation][motion]") {
   const Animation a = parseMotionOptions({"ball:move=1,2,3:spin=90,1,0,0:about=0,1,0", "#3:spin=-45", "*:move=0,0,1"});
   REQUIRE(a.objects.size() == 3);
   const ObjectTrack& ball = a.objects[0];

@@ -141,7 +141,7 @@ TEST_CASE("zbuf render --json lists every pass's lens point, time and matrices",
   CHECK(passes == 4);
 }
 
-TEST_CASE("--shutter and --frame need something that moves; --motion and --keys exclude each other", "[cli][blur][errors]") {
+TEST_CASE("zbuf render refuses --shutter and --frame with nothing that moves, and --motion with --keys", "[cli][blur][errors]") {
   auto err = [&](const std::string& extra) {
     const auto r = runZbuf("render '" + kTable + "' " + extra);
     CHECK(r.status == 2);
