@@ -199,6 +199,18 @@ std::string resolve(const std::string& name, const fs::path& folder) {
   return (folder / name).lexically_normal().string();
 }
 
+// A keyframe file (docs/animation.md) kept beside the cases that use it is not a case.
+bool isKeyframeFile(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::string text(std::size_t(1) << 12, '\0');
+  in.read(text.data(), std::streamsize(text.size()));
+  text.resize(std::size_t(in.gcount()));
+  const std::size_t open = text.find('{');
+  if (open == std::string::npos) return false;
+  const std::size_t key = text.find_first_not_of(" \t\r\n", open + 1);
+  return key != std::string::npos && text.compare(key, 11, "\"zbuf-keys\"") == 0;
+}
+
 SuiteCase readCase(const std::string& file, const std::string& defaultName, const Defaults& d) {
   const SourceText src = readText(file);
   const json doc = parseJson(src);
@@ -330,7 +342,8 @@ Suite loadSuite(const std::string& path) {
          it != fs::recursive_directory_iterator(); it.increment(ec)) {
       if (ec) break;
       const fs::path p = it->path();
-      if (it->is_regular_file(ec) && p.extension() == ".json" && p.filename() != "suite.json") files.emplace_back(p, caseNameOf(p, root));
+      if (it->is_regular_file(ec) && p.extension() == ".json" && p.filename() != "suite.json" && !isKeyframeFile(p))
+        files.emplace_back(p, caseNameOf(p, root));
     }
     std::sort(files.begin(), files.end(), [](const auto& a, const auto& b) { return a.second < b.second; });
   }

@@ -220,3 +220,40 @@ TEST_CASE("patterns are scenes like any generator, and --projection clip-space p
   CHECK(shifted.clipFromEye[3][0] == 2 * 0.5 / 256);
   CHECK(shifted.clipFromEye[3][1] == -2 * 0.25 / 192);
 }
+
+TEST_CASE("a case's keyframe file is written relative to the case and read from the case's folder",
+          "[suite][animation]") {
+  const fs::path dir = freshDir("keyed");
+  write(dir / "scenes" / "keys.json",
+        R"({"zbuf-keys": 1, "objects": [{"object": "*", "spin": [{"frame": 0, "value": 0}, {"frame": 4, "value": 40}]}]})");
+  const fs::path cwd = fs::current_path();
+  fs::current_path(dir);
+  NewCase nc;
+  nc.scene = "random:200:seed=3";
+  nc.view = {"--size", "64x48", "--samples", "4", "--keys", "scenes/keys.json", "--frame", "2", "--shutter", "1"};
+  writeCaseFile("family/spun", nc);
+  fs::current_path(cwd);
+  std::ifstream in(dir / "family" / "spun.json");
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  CHECK(text.find("\"../scenes/keys.json\"") != std::string::npos);
+  // Loaded from elsewhere, the case still finds its keys, and its passes move.
+  const Suite s = loadSuite(dir.string());
+  REQUIRE(s.cases.size() == 1);
+  const ConformanceCase c = makeCase(s.cases[0]);
+  REQUIRE(c.passes.size() == 4);
+  for (const RenderJob& pass : c.passes) {
+    CHECK(pass.time >= 2);
+    CHECK(pass.time < 3);
+    REQUIRE(pass.soup);
+    CHECK(pass.soup->positions != c.soup.positions);
+  }
+  // A keyframe file that names what the scene lacks is the case's mistake, placed at its view.
+  write(dir / "scenes" / "keys.json",
+        R"({"zbuf-keys": 1, "objects": [{"object": "ball", "spin": [{"frame": 0, "value": 0}]}]})");
+  try {
+    makeCase(loadSuite(dir.string()).cases[0]);
+    FAIL("no error");
+  } catch (const SuiteError& e) {
+    CHECK_THAT(e.what(), Catch::Contains("view: ") && Catch::Contains("keys.json:1:41: object 'ball' is not in the scene"));
+  }
+}
