@@ -52,10 +52,10 @@ void clipGeometry(const TriangleSoup& soup, const glm::mat4& clipFromWorld, cons
 }
 
 // Soup triangle t as the window sees it under the geometry's job.
-TriangleGeometry geometryOf(const CompareGeometry& g, const glm::mat4& clipFromWorld, const RasterFromNdc& viewport,
-                            std::size_t t) {
+// `drawn`: the triangles where the geometry's pass draws them (passSoup).
+TriangleGeometry geometryOf(const CompareGeometry& g, const TriangleSoup& drawn, const glm::mat4& clipFromWorld,
+                            const RasterFromNdc& viewport, std::size_t t) {
   TriangleGeometry out;
-  const TriangleSoup& drawn = passSoup(g.job, *g.soup);  // where a moving triangle is in this pass
   if (g.job.frustumMode == FrustumMode::Clip) {
     clipGeometry(drawn, clipFromWorld, viewport, t, out);
     return out;
@@ -75,8 +75,9 @@ class GeometryIndex {
   explicit GeometryIndex(const CompareGeometry& g) : g_(g) {
     const glm::mat4 clipFromWorld = clipFromWorldFloat(g.job.clipFromEye, g.job.eyeFromWorld);
     const RasterFromNdc viewport = RasterFromNdc::forCanvas(g.job.width, g.job.height);
+    const std::shared_ptr<const TriangleSoup> drawn = passSoup(g.job, *g.soup);
     tris_.resize(g.soup->size());
-    for (std::size_t t = 0; t < g.soup->size(); ++t) tris_[t] = geometryOf(g, clipFromWorld, viewport, t);
+    for (std::size_t t = 0; t < g.soup->size(); ++t) tris_[t] = geometryOf(g, *drawn, clipFromWorld, viewport, t);
   }
 
   // The geometry of the triangle a colour names, or null for the background or a colour
@@ -184,7 +185,8 @@ std::vector<glm::dvec2> triangleOutline(const CompareGeometry& g, std::uint32_t 
   const auto it = std::lower_bound(g.soup->index.begin(), g.soup->index.end(), sceneTriangle);
   if (it == g.soup->index.end() || *it != sceneTriangle) return {};
   const glm::mat4 clipFromWorld = clipFromWorldFloat(g.job.clipFromEye, g.job.eyeFromWorld);
-  const TriangleGeometry t = geometryOf(g, clipFromWorld, RasterFromNdc::forCanvas(g.job.width, g.job.height),
+  const TriangleGeometry t = geometryOf(g, *passSoup(g.job, *g.soup), clipFromWorld,
+                                        RasterFromNdc::forCanvas(g.job.width, g.job.height),
                                         std::size_t(it - g.soup->index.begin()));
   std::vector<glm::dvec2> out;
   if (t.drawable)

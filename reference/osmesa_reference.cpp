@@ -132,7 +132,7 @@ class OsmesaBackend final : public ReferenceBackend {
  private:
   RenderResult renderPass(const TriangleSoup& soup, std::span<const std::uint32_t> colors, const RenderJob& job,
                           const std::vector<std::uint8_t>* discard) {
-    const TriangleSoup& drawn = passSoup(job, soup);
+    const std::shared_ptr<const TriangleSoup> drawn = passSoup(job, soup);
     makeCurrent(job.width, job.height);
     RenderResult r;
     r.width = job.width;
@@ -146,7 +146,7 @@ class OsmesaBackend final : public ReferenceBackend {
     // Mode discard, on the CPU: OpenGL would clip instead.
     const std::vector<std::uint8_t> ownRule = discard ? std::vector<std::uint8_t>{}
                                                       : outsideInAnyPass(soup, std::span<const RenderJob>(&job, 1));
-    r.counts.outside = loadArrays(drawn, colors, discard ? *discard : ownRule);
+    r.counts.outside = loadArrays(*drawn, colors, discard ? *discard : ownRule);
 
     glViewport(0, 0, job.width, job.height);
     glMatrixMode(GL_PROJECTION);
@@ -214,8 +214,8 @@ class OsmesaBackend final : public ReferenceBackend {
     // redraw only points OpenGL at them.
     movingArrays_.clear();
     for (const RenderJob& job : passes)
-      if (job.soup) {
-        loadArrays(*job.soup, colors, outside);
+      if (job.motion) {
+        loadArrays(*passSoup(job, soup), colors, outside);
         movingArrays_.push_back(positions_);
       }
     loadArrays(soup, colors, outside);
@@ -239,7 +239,7 @@ class OsmesaBackend final : public ReferenceBackend {
       glLoadMatrixd(glm::value_ptr(job.clipFromEye));
       glMatrixMode(GL_MODELVIEW);
       glLoadMatrixd(glm::value_ptr(job.eyeFromWorld));
-      glVertexPointer(3, GL_FLOAT, 0, job.soup ? movingArrays_[moving++].data() : positions_.data());
+      glVertexPointer(3, GL_FLOAT, 0, job.motion ? movingArrays_[moving++].data() : positions_.data());
       glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
       if (!positions_.empty()) glDrawArrays(GL_TRIANGLES, 0, GLsizei(positions_.size() / 3));
       glFinish();

@@ -48,12 +48,17 @@ glm::dvec3 centreOf(const TriangleSoup& soup, const std::vector<std::size_t>& ro
 }  // namespace
 
 SceneAnimation::SceneAnimation(std::shared_ptr<const Animation> animation, const Scene& scene,
-                               const TriangleSoup& soup, const TriangleOrigins& origins)
-    : animation_(std::move(animation)), rest_(std::make_shared<const TriangleSoup>(soup)) {
+                               std::shared_ptr<const TriangleSoup> restSoup, const TriangleOrigins& origins)
+    : animation_(std::move(animation)), rest_(std::move(restSoup)) {
   const Animation& a = *animation_;
-  // Each soup row's object and polygon, looked up once.
-  std::vector<TriangleOrigin> rowOrigin(soup.size());
-  for (std::size_t row = 0; row < soup.size(); ++row) rowOrigin[row] = origins.find(soup.index[row]).value();
+  const TriangleSoup& soup = *rest_;
+  // Each soup row's object, looked up once (4 bytes a row), when a track needs it.
+  std::vector<std::uint32_t> rowObject;
+  if (!a.objects.empty() || !a.vertices.empty()) {
+    rowObject.resize(soup.size());
+    for (std::size_t row = 0; row < soup.size(); ++row)
+      rowObject[row] = std::uint32_t(origins.find(soup.index[row]).value().object);
+  }
 
   for (const VertexTrack& t : a.vertices) {
     const std::size_t o = objectsOf(t.object, scene, t.place).front();
@@ -73,8 +78,9 @@ SceneAnimation::SceneAnimation(std::shared_ptr<const Animation> animation, const
     const std::vector<std::uint32_t> tris = polygon.size() >= 3 ? triangulatePolygon(polygon) : std::vector<std::uint32_t>{};
     Corners corners{&t, {}};
     for (std::size_t row = 0; row < soup.size(); ++row) {
-      const TriangleOrigin& origin = rowOrigin[row];
-      if (origin.object != o || origin.sphere || origin.polygon != t.polygon) continue;
+      if (rowObject[row] != o) continue;
+      const TriangleOrigin origin = origins.find(soup.index[row]).value();
+      if (origin.polygon != t.polygon) continue;
       for (std::size_t c = 0; c < 3; ++c)
         if (tris[3 * origin.triangleInPolygon + c] == t.vertex) corners.corners.push_back(3 * row + c);
     }
@@ -96,7 +102,7 @@ SceneAnimation::SceneAnimation(std::shared_ptr<const Animation> animation, const
     for (std::size_t o : objects) moving[o] = true;
     Group g{&t.motion, {}, {}};
     for (std::size_t row = 0; row < soup.size(); ++row)
-      if (moving[rowOrigin[row].object]) g.rows.push_back(row);
+      if (moving[rowObject[row]]) g.rows.push_back(row);
     g.pivot = t.motion.pivot.value_or(centreOf(soup, g.rows));
     objects_.push_back(std::move(g));
   }

@@ -3,7 +3,8 @@
 // and place in the polygon), then, for any time, the scene's triangles where they are then.
 // In: the animation, the scene, its soup and triangle origins; out: a soup per time, index for
 // index and colour for colour the scene's own, so that every pass of a motion-blurred redraw
-// draws the same triangles in the same order (render_job.h's RenderJob::soup).
+// draws the same triangles in the same order (render_job.h's MovingSoup, asked for each
+// pass's triangles as the pass is drawn).
 //
 // Order of the motions, each in double and rounded to float32 once at the end: a vertex's
 // offset first, then its triangle's transform, then its object's (a vertex moves with its
@@ -16,24 +17,27 @@
 #include <vector>
 
 #include "renderer/animation/keyframes.h"
+#include "renderer/render/render_job.h"
 #include "renderer/scene/scene.h"
 #include "renderer/scene/triangle_origin.h"
 #include "renderer/scene/triangle_soup.h"
 
 namespace zbuf {
 
-class SceneAnimation {
+class SceneAnimation : public MovingSoup {
  public:
   // Throws AnimationError at the track's place for a target the scene does not have
   // ("keys.json:7:17: object 'bal' is not in the scene (its objects: ball, floor)").
-  SceneAnimation(std::shared_ptr<const Animation> animation, const Scene& scene, const TriangleSoup& soup,
-                 const TriangleOrigins& origins);
+  // `soup` is the scene's, shared (not copied): each time's soup is made from it.
+  SceneAnimation(std::shared_ptr<const Animation> animation, const Scene& scene,
+                 std::shared_ptr<const TriangleSoup> soup, const TriangleOrigins& origins);
 
   const Animation& animation() const { return *animation_; }
   bool movesGeometry() const { return animation_->movesGeometry(); }
 
   // The soup with every moving triangle where it is at `frame`.
   std::shared_ptr<const TriangleSoup> soupAt(double frame) const;
+  std::shared_ptr<const TriangleSoup> at(double time) const override { return soupAt(time); }
   ViewParams viewAt(const ViewParams& base, double frame) const { return animation_->viewAt(base, frame); }
 
  private:

@@ -10,11 +10,11 @@ std::vector<std::uint8_t> outsideInAnyPass(const TriangleSoup& soup, std::span<c
   for (const RenderJob& job : passes) {
     if (job.frustumMode == FrustumMode::Clip) continue;  // each pass clips on its own
     const glm::mat4 clipFromWorld = clipFromWorldFloat(job.clipFromEye, job.eyeFromWorld);
-    const TriangleSoup& drawn = passSoup(job, soup);  // where the triangles are in this pass
+    const std::shared_ptr<const TriangleSoup> drawn = passSoup(job, soup);  // where the triangles are in this pass
     for (std::size_t t = 0; t < soup.size(); ++t) {
       if (outside[t]) continue;
       std::uint8_t code = 0;
-      for (int v = 0; v < 3; ++v) code |= outcode(transformToClip(clipFromWorld, drawn.positions[3 * t + v]));
+      for (int v = 0; v < 3; ++v) code |= outcode(transformToClip(clipFromWorld, drawn->positions[3 * t + v]));
       outside[t] = code != 0;
     }
   }

@@ -13,6 +13,11 @@ std::optional<FrustumMode> parseFrustumMode(std::string_view name) {
 
 std::string_view toString(FrustumMode mode) { return mode == FrustumMode::Clip ? "clip" : "discard"; }
 
+std::shared_ptr<const TriangleSoup> passSoup(const RenderJob& job, const TriangleSoup& redrawSoup) {
+  if (job.motion) return job.motion->at(job.time);
+  return std::shared_ptr<const TriangleSoup>(std::shared_ptr<const TriangleSoup>(), &redrawSoup);  // not owned
+}
+
 std::vector<RenderJob> samplePasses(const ViewParams& view, const std::optional<Camera>& camera, int samples,
                                     DepthFormat depthFormat, FrustumMode frustumMode, const DepthOfField& dof) {
   validate(dof);

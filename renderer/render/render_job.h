@@ -27,23 +27,31 @@ enum class FrustumMode { Discard, Clip };
 std::optional<FrustumMode> parseFrustumMode(std::string_view name);  // discard, clip
 std::string_view toString(FrustumMode mode);
 
+// The triangles of a redraw where they are at a time, for the passes of a redraw during which
+// they move (motion blur, an animation: animation/scene_animation.h implements it): index for
+// index and colour for colour the redraw's own triangles. A pass asks for its triangles when it
+// is drawn, so a redraw of N passes holds one moved copy at a time, not N.
+class MovingSoup {
+ public:
+  virtual ~MovingSoup() = default;
+  virtual std::shared_ptr<const TriangleSoup> at(double time) const = 0;
+};
+
 struct RenderJob {
   int width = 0, height = 0;
   glm::dmat4 eyeFromWorld{1.0};  // V, the modelview
   glm::dmat4 clipFromEye{1.0};   // P, the projection of this pass
   DepthFormat depthFormat = DepthFormat::Z24;
   FrustumMode frustumMode = FrustumMode::Discard;
-  // The triangles of this pass when they move while the shutter is open (motion blur, an
-  // animation): the redraw's triangles, index for index and colour for colour, at this
-  // pass's time. Null: the redraw's own triangles.
-  std::shared_ptr<const TriangleSoup> soup = nullptr;
+  // Set when the triangles move while the shutter is open: the pass draws motion->at(time).
+  // Null: the redraw's own triangles, where they are.
+  std::shared_ptr<const MovingSoup> motion = nullptr;
   double time = 0;  // the pass's time, in frames (0 unless something moves)
 };
 
-// The triangles a pass draws: its own when it has them, else the redraw's.
-inline const TriangleSoup& passSoup(const RenderJob& job, const TriangleSoup& redrawSoup) {
-  return job.soup ? *job.soup : redrawSoup;
-}
+// The triangles a pass draws: where they are at its time when they move (made now, on the
+// caller's thread), else the redraw's own (not copied).
+std::shared_ptr<const TriangleSoup> passSoup(const RenderJob& job, const TriangleSoup& redrawSoup);
 
 // One job per sample pass (contract section 6): pass k renders under the projection shifted
 // by the k-th sample offset (view/sample_offsets.h); one pass is an ordinary render. With a

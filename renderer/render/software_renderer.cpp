@@ -19,7 +19,7 @@ SoftwareRenderer::SoftwareRenderer(int threads) {
 
 Counts SoftwareRenderer::renderPass(const TriangleSoup& soup, std::span<const std::uint32_t> colors,
                                     const RenderJob& job, const std::vector<std::uint8_t>* discard) {
-  return passKernel().run(passSoup(job, soup), colors, job, discard, fb_, scratch_);
+  return passKernel().run(*passSoup(job, soup), colors, job, discard, fb_, scratch_);
 }
 
 const Counts& SoftwareRenderer::redraw(const TriangleSoup& soup, std::span<const std::uint32_t> colors,

@@ -69,9 +69,20 @@ void checkCamera(const Camera& c, const std::string& file) {
 
 ViewingState::ViewingState() : scene_(std::make_shared<LoadedScene>()) {}
 
+namespace {
+
+std::shared_ptr<const SceneAnimation> bindAnimation(const std::shared_ptr<const Animation>& animation,
+                                           const std::shared_ptr<const LoadedScene>& scene) {
+  // The animation shares the loaded scene's soup (an aliasing pointer keeps the scene alive).
+  return std::make_shared<const SceneAnimation>(animation, scene->scene,
+                                                std::shared_ptr<const TriangleSoup>(scene, &scene->soup), scene->origins);
+}
+
+}  // namespace
+
 void ViewingState::setScene(std::shared_ptr<const LoadedScene> scene) {
   std::shared_ptr<const SceneAnimation> bound;
-  if (animation_) bound = std::make_shared<const SceneAnimation>(animation_, scene->scene, scene->soup, scene->origins);
+  if (animation_) bound = bindAnimation(animation_, scene);
   scene_ = std::move(scene);
   bound_ = std::move(bound);
   colors_.reset();
@@ -90,7 +101,7 @@ void ViewingState::setAnimation(std::shared_ptr<const Animation> animation, std:
     animationArguments_.clear();
     return;
   }
-  bound_ = std::make_shared<const SceneAnimation>(animation, scene_->scene, scene_->soup, scene_->origins);
+  bound_ = bindAnimation(animation, scene_);
   animation_ = std::move(animation);
   animationArguments_ = std::move(arguments);
   view_ = animation_->viewAt(view_, frame_);
@@ -181,10 +192,10 @@ RenderRequest ViewingState::request() {
   r.shutter = animation_ ? shutter_ : 0;
   const bool movesGeometry = bound_ && bound_->movesGeometry();
   r.job = RenderJob{view_.width, view_.height, r.matrices.eyeFromWorld, r.matrices.clipFromEye, depthFormat_,
-                    frustumMode_,   movesGeometry ? bound_->soupAt(frame_) : nullptr, frame_};
+                    frustumMode_,   movesGeometry ? bound_ : nullptr, frame_};
   if (!animation_ || r.shutter == 0) {
     r.passes = samplePasses(view_, r.camera, samples_, depthFormat_, frustumMode_, dof_);
-    for (RenderJob& pass : r.passes) pass.soup = r.job.soup, pass.time = frame_;
+    for (RenderJob& pass : r.passes) pass.motion = r.job.motion, pass.time = frame_;
   } else {
     // Motion blur: every pass at its own time, the sliders and the triangles as they are then.
     validate(dof_);
@@ -198,7 +209,7 @@ RenderRequest ViewingState::request() {
                                  ? makeViewMatrices(v, r.camera, offsets[k], LensShift{dof_.aperture * lens[k], dof_.focus})
                                  : makeViewMatrices(v, r.camera, offsets[k]);
       r.passes.push_back({v.width, v.height, m.eyeFromWorld, m.clipFromEye, depthFormat_, frustumMode_,
-                          movesGeometry ? bound_->soupAt(t) : nullptr, t});
+                          movesGeometry ? bound_ : nullptr, t});
     }
   }
   if (samples_ == 1) {

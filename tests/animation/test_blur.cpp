@@ -120,7 +120,7 @@ TEST_CASE("depth of field is refused for a parallel projection and for a bad ape
 TEST_CASE("a moving object's triangles move, index for index, and the others stay bit for bit", "[blur][motion][scene]") {
   const auto scene = loadSceneSource(kExamples + "table.sc", {});
   auto animation = std::make_shared<const Animation>(parseMotionOptions({"egg:move=1,0,0:spin=90,0,1,0"}));
-  const SceneAnimation bound(animation, scene->scene, scene->soup, scene->origins);
+  const SceneAnimation bound(animation, scene->scene, std::shared_ptr<const TriangleSoup>(scene, &scene->soup), scene->origins);
   const auto rest = bound.soupAt(0), moved = bound.soupAt(1), half = bound.soupAt(0.5);
   REQUIRE(moved->size() == scene->soup.size());
   CHECK(moved->index == scene->soup.index);
@@ -153,7 +153,7 @@ TEST_CASE("keyed triangles and vertices move alone; a vertex moves in every tria
     "vertices": [{"object": "floor", "polygon": 3, "vertex": 2, "translate": [{"frame": 0, "value": [0, 0, 0]}, {"frame": 10, "value": [0, 1, 0]}]}],
     "triangles": [{"triangle": 20, "translate": [{"frame": 0, "value": [0, 0, 0]}, {"frame": 10, "value": [0, 0, 2]}]}]})",
                                                                       "k.json"));
-  const SceneAnimation bound(animation, scene->scene, scene->soup, scene->origins);
+  const SceneAnimation bound(animation, scene->scene, std::shared_ptr<const TriangleSoup>(scene, &scene->soup), scene->origins);
   const auto moved = bound.soupAt(10);
   std::size_t changed = 0;
   for (std::size_t c = 0; c < moved->positions.size(); ++c) {
@@ -171,8 +171,8 @@ TEST_CASE("a track whose target is not in the scene is named at its place", "[bl
   const auto scene = loadSceneSource(kExamples + "table.sc", {});
   auto fails = [&](const std::string& text) {
     try {
-      SceneAnimation(std::make_shared<const Animation>(parseKeyframes(text, "k.json")), scene->scene, scene->soup,
-                     scene->origins);
+      SceneAnimation(std::make_shared<const Animation>(parseKeyframes(text, "k.json")), scene->scene,
+                     std::shared_ptr<const TriangleSoup>(scene, &scene->soup), scene->origins);
     } catch (const AnimationError& e) {
       return std::string(e.what());
     }
@@ -201,15 +201,15 @@ TEST_CASE("each pass of a motion-blurred redraw draws at its own time within the
   for (std::size_t k = 0; k < 8; ++k) {
     CAPTURE(k);
     CHECK(r.passes[k].time == Approx(0.5 * times[k]));
-    REQUIRE(r.passes[k].soup);
-    CHECK(r.passes[k].soup->size() == r.soup().size());
+    REQUIRE(r.passes[k].motion);
+    CHECK(passSoup(r.passes[k], r.soup())->size() == r.soup().size());
   }
   // The command line gives the same request back.
   std::vector<std::string> args = state.renderArguments();
   const RenderRequest again = stateFor(args).request();
   for (std::size_t k = 0; k < 8; ++k) {
     CHECK(again.passes[k].time == r.passes[k].time);
-    CHECK(again.passes[k].soup->positions == r.passes[k].soup->positions);
+    CHECK(passSoup(again.passes[k], again.soup())->positions == passSoup(r.passes[k], r.soup())->positions);
     CHECK(again.passes[k].clipFromEye == r.passes[k].clipFromEye);
   }
   CHECK(std::find(args.begin(), args.end(), "egg:move=0,1,0") != args.end());
@@ -243,9 +243,9 @@ TEST_CASE("depth of field with a closed lens is plain supersampling, bit for bit
 
 TEST_CASE("keyed sliders follow the frame and win over the sliders given", "[blur][animation][session]") {
   ViewingState state = stateFor({kExamples + "table.sc", "--keys", kExamples + "table-animation.json", "--frame", "47",
-                                 "--ry", "5", "--rx", "3"});
+                                 "--ry", "5", "--rz", "3"});
   CHECK(state.view().ry == -35);  // keyed
-  CHECK(state.view().rx == 3);    // not keyed: as given
+  CHECK(state.view().rz == 3);    // not keyed: as given
   state.setFrame(0);
   CHECK(state.view().ry == 0);
   CHECK(state.view().d1 == 10);

@@ -244,8 +244,8 @@ TEST_CASE("a case's keyframe file is written relative to the case and read from 
   for (const RenderJob& pass : c.passes) {
     CHECK(pass.time >= 2);
     CHECK(pass.time < 3);
-    REQUIRE(pass.soup);
-    CHECK(pass.soup->positions != c.soup.positions);
+    REQUIRE(pass.motion);
+    CHECK(passSoup(pass, c.soup)->positions != c.soup.positions);
   }
   // A keyframe file that names what the scene lacks is the case's mistake, placed at its view.
   write(dir / "scenes" / "keys.json",
