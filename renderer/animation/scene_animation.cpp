@@ -2,6 +2,7 @@
 #include "renderer/animation/scene_animation.h"
 
 #include <algorithm>
+#include <map>
 
 #include "renderer/scene/triangulate.h"
 
@@ -86,6 +87,21 @@ SceneAnimation::SceneAnimation(std::shared_ptr<const Animation> animation, const
     }
     vertices_.push_back(std::move(corners));
   }
+  // Each row's chain: the transform tracks that move it, in the order they apply (its
+  // triangle's first, then its objects' in file order). Rows moved alike share a chain, so a
+  // time's matrices are multiplied once per chain, not once per corner.
+  rowChain_.assign(movesByTransform() ? soup.size() : 0, 0);
+  chains_.assign(1, {});
+  std::map<std::pair<std::uint32_t, std::uint32_t>, std::uint32_t> extended;
+  auto addToChain = [&](std::size_t row, std::uint32_t group) {
+    const auto [it, fresh] = extended.try_emplace({rowChain_[row], group}, std::uint32_t(chains_.size()));
+    if (fresh) {
+      std::vector<std::uint32_t> chain = chains_[rowChain_[row]];
+      chain.push_back(group);
+      chains_.push_back(std::move(chain));
+    }
+    rowChain_[row] = it->second;
+  };
   for (const TriangleTrack& t : a.triangles) {
     const auto it = std::lower_bound(soup.index.begin(), soup.index.end(), t.triangle);
     if (it == soup.index.end() || *it != t.triangle)
@@ -93,43 +109,50 @@ SceneAnimation::SceneAnimation(std::shared_ptr<const Animation> animation, const
                            (t.triangle < soup.input ? " was dropped when the scene loaded (zero area or not finite)"
                                                     : " is not in the scene (it has " + std::to_string(soup.input) +
                                                           " triangles)"));
-    const std::vector<std::size_t> rows{std::size_t(it - soup.index.begin())};
-    triangles_.push_back({&t.motion, t.motion.pivot.value_or(centreOf(soup, rows)), rows});
+    const std::size_t row = std::size_t(it - soup.index.begin());
+    groups_.push_back({&t.motion, t.motion.pivot.value_or(centreOf(soup, {row}))});
+    addToChain(row, std::uint32_t(groups_.size() - 1));
   }
   for (const ObjectTrack& t : a.objects) {
     const std::vector<std::size_t> objects = objectsOf(t.object, scene, t.place);
     std::vector<bool> moving(scene.objects.size(), false);
     for (std::size_t o : objects) moving[o] = true;
-    Group g{&t.motion, {}, {}};
+    std::vector<std::size_t> rows;
     for (std::size_t row = 0; row < soup.size(); ++row)
-      if (moving[rowObject[row]]) g.rows.push_back(row);
-    g.pivot = t.motion.pivot.value_or(centreOf(soup, g.rows));
-    objects_.push_back(std::move(g));
+      if (moving[rowObject[row]]) rows.push_back(row);
+    groups_.push_back({&t.motion, t.motion.pivot.value_or(centreOf(soup, rows))});
+    for (std::size_t row : rows) addToChain(row, std::uint32_t(groups_.size() - 1));
   }
 }
 
 std::shared_ptr<const TriangleSoup> SceneAnimation::soupAt(double frame) const {
   if (!movesGeometry()) return rest_;
   auto soup = std::make_shared<TriangleSoup>(*rest_);
-  // Moved in double; each corner rounded to float32 once, after all its motions.
-  std::vector<glm::dvec3> moved(rest_->positions.begin(), rest_->positions.end());
-  std::vector<std::uint8_t> touched(moved.size(), 0);
+  // In double: each track's matrix, then each chain's product; each corner transformed once
+  // by its chain's matrix and rounded to float32 once.
+  std::vector<glm::dmat4> groupMatrix(groups_.size());
+  for (std::size_t g = 0; g < groups_.size(); ++g) groupMatrix[g] = groups_[g].motion->at(frame, groups_[g].pivot);
+  std::vector<glm::dmat4> chainMatrix(chains_.size(), glm::dmat4(1.0));
+  for (std::size_t c = 1; c < chains_.size(); ++c)
+    for (std::uint32_t g : chains_[c]) chainMatrix[c] = groupMatrix[g] * chainMatrix[c];
+  const std::vector<glm::vec3>& rest = rest_->positions;
+  for (std::size_t row = 0; row < rowChain_.size(); ++row) {
+    const std::uint32_t c = rowChain_[row];
+    if (c == 0) continue;
+    for (std::size_t k = 3 * row; k < 3 * row + 3; ++k)
+      soup->positions[k] = glm::vec3(chainMatrix[c] * glm::dvec4(glm::dvec3(rest[k]), 1.0));
+  }
+  // A keyed vertex: its offsets (summed, if several tracks key it) before its chain.
+  std::map<std::size_t, glm::dvec3> offsets;
   for (const Corners& v : vertices_) {
     const glm::dvec3 offset = v.track->offset.at(frame, {0, 0, 0});
-    for (std::size_t corner : v.corners) moved[corner] += offset, touched[corner] = 1;
+    for (std::size_t corner : v.corners) offsets.try_emplace(corner, 0.0).first->second += offset;
   }
-  auto apply = [&](const Group& g) {
-    const glm::dmat4 m = g.motion->at(frame, g.pivot);
-    for (std::size_t row : g.rows)
-      for (std::size_t c = 3 * row; c < 3 * row + 3; ++c) {
-        moved[c] = glm::dvec3(m * glm::dvec4(moved[c], 1.0));
-        touched[c] = 1;
-      }
-  };
-  for (const Group& g : triangles_) apply(g);
-  for (const Group& g : objects_) apply(g);
-  for (std::size_t c = 0; c < moved.size(); ++c)
-    if (touched[c]) soup->positions[c] = glm::vec3(moved[c]);
+  for (const auto& [corner, offset] : offsets) {
+    const glm::dvec3 p = glm::dvec3(rest[corner]) + offset;
+    const std::uint32_t c = rowChain_.empty() ? 0 : rowChain_[corner / 3];
+    soup->positions[corner] = glm::vec3(chainMatrix[c] * glm::dvec4(p, 1.0));
+  }
   return soup;
 }
 

@@ -6,9 +6,10 @@
 // draws the same triangles in the same order (render_job.h's MovingSoup, asked for each
 // pass's triangles as the pass is drawn).
 //
-// Order of the motions, each in double and rounded to float32 once at the end: a vertex's
-// offset first, then its triangle's transform, then its object's (a vertex moves with its
-// triangle, and a triangle with its object). The load-time rule of contract 4.1 is applied
+// Order of the motions: a vertex's offset first, then its triangle's transform, then its
+// objects' in file order (a vertex moves with its triangle, and a triangle with its object).
+// In double: the tracks' matrices are multiplied into one per distinct chain of tracks, each
+// corner is transformed by its chain's matrix once and rounded to float32 once. The load-time rule of contract 4.1 is applied
 // once, at rest: a triangle that a motion makes degenerate is still drawn, and the
 // pipeline drops it as degenerate_2d.
 #pragma once
@@ -41,10 +42,10 @@ class SceneAnimation : public MovingSoup {
   ViewParams viewAt(const ViewParams& base, double frame) const { return animation_->viewAt(base, frame); }
 
  private:
-  struct Group {  // the soup rows a transform track moves, and its pivot
+  bool movesByTransform() const { return !animation_->objects.empty() || !animation_->triangles.empty(); }
+  struct Group {  // a transform track and its pivot
     const TransformTrack* motion;
     glm::dvec3 pivot;
-    std::vector<std::size_t> rows;
   };
   struct Corners {  // the soup corners (3 * row + corner) a vertex track moves
     const VertexTrack* track;
@@ -53,7 +54,9 @@ class SceneAnimation : public MovingSoup {
   std::shared_ptr<const Animation> animation_;
   std::shared_ptr<const TriangleSoup> rest_;
   std::vector<Corners> vertices_;
-  std::vector<Group> triangles_, objects_;
+  std::vector<Group> groups_;                      // the triangles' tracks, then the objects'
+  std::vector<std::vector<std::uint32_t>> chains_;  // groups applied in order; chain 0 moves nothing
+  std::vector<std::uint32_t> rowChain_;             // per soup row (empty when only vertices move)
 };
 
 }  // namespace zbuf
