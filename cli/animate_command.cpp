@@ -60,16 +60,7 @@ int run(AnimateOptions o) {
   if (o.view.frame != 0) throw UsageError("--frame: zbuf animate renders --frames A..B");
   o.view.keys = o.keysFile;
   checkPattern(o.output);
-  const auto slash = o.shard.find('/');
-  int shardK = 0, shardN = 0;
-  try {
-    if (slash == std::string::npos) throw std::invalid_argument("");
-    shardK = std::stoi(o.shard.substr(0, slash));
-    shardN = std::stoi(o.shard.substr(slash + 1));
-  } catch (const std::exception&) {
-    throw UsageError("--shard: expected K/N such as 2/4, found '" + o.shard + "'");
-  }
-  if (shardN < 1 || shardK < 1 || shardK > shardN) throw UsageError("--shard: expected 1 <= K <= N, found '" + o.shard + "'");
+  const auto [shardK, shardN] = parseShard(o.shard);
   if (!o.gif.empty() && shardN > 1)
     throw UsageError("--gif: a GIF needs every frame; make it from one unsharded run (or from the frames afterwards)");
   if (o.fps < 0 || !std::isfinite(o.fps)) throw UsageError("--fps: expected a positive number");

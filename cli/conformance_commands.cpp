@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <tuple>
 
 #include <unistd.h>
 
@@ -226,16 +227,7 @@ int conform(ConformOptionsCli o) {
     if (o.drivers.empty()) opts.drivers.push_back(ReferenceDriver::Llvmpipe);
     if (o.drivers.empty() && opts.candidates.empty()) opts.drivers.push_back(ReferenceDriver::Softpipe);
     for (const std::string& d : o.drivers) opts.drivers.push_back(parseDriver(d));
-    const auto slash = o.shard.find('/');
-    try {
-      if (slash == std::string::npos) throw std::invalid_argument("");
-      opts.shardIndex = std::stoi(o.shard.substr(0, slash));
-      opts.shardCount = std::stoi(o.shard.substr(slash + 1));
-    } catch (const std::exception&) {
-      throw UsageError("--shard: expected K/N such as 2/4, found '" + o.shard + "'");
-    }
-    if (opts.shardCount < 1 || opts.shardIndex < 1 || opts.shardIndex > opts.shardCount)
-      throw UsageError("--shard: expected 1 <= K <= N, found '" + o.shard + "'");
+    std::tie(opts.shardIndex, opts.shardCount) = parseShard(o.shard);
     const bool tty = ::isatty(STDERR_FILENO);
     opts.progress = [tty](std::size_t done, std::size_t total, const std::string& what) {
       if (tty) {

@@ -201,6 +201,22 @@ void ViewOptions::applySliders(ViewParams& v) const {
   apply(v.tx, tx), apply(v.ty, ty), apply(v.tz, tz);
 }
 
+std::pair<int, int> parseShard(const std::string& text) {
+  const auto slash = text.find('/');
+  int k = 0, n = 0;
+  try {
+    if (slash == std::string::npos) throw std::invalid_argument("");
+    std::size_t endK = 0, endN = 0;
+    k = std::stoi(text.substr(0, slash), &endK);
+    n = std::stoi(text.substr(slash + 1), &endN);
+    if (endK != slash || endN != text.size() - slash - 1) throw std::invalid_argument("");
+  } catch (const std::exception&) {
+    throw UsageError("--shard: expected K/N such as 2/4, found '" + text + "'");
+  }
+  if (n < 1 || k < 1 || k > n) throw UsageError("--shard: expected 1 <= K <= N, found '" + text + "'");
+  return {k, n};
+}
+
 RenderRequest prepare(const ViewOptions& o) { return makeViewingState(o).request(); }
 
 }  // namespace zbuf::cli

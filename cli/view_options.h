@@ -58,6 +58,9 @@ struct ViewOptions {
 // --binary-layout).
 LoadedSource loadAnySource(const std::string& name, const std::string& legacyLayout, const LimitOptions& limits);
 
+// --shard K/N: 1 <= K <= N; throws UsageError naming --shard.
+std::pair<int, int> parseShard(const std::string& text);
+
 // "AxB" as two positive whole numbers; `what` names the option in the message.
 std::pair<int, int> parseDims(const std::string& text, const std::string& what);
 
