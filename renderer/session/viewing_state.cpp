@@ -101,10 +101,13 @@ void ViewingState::setAnimation(std::shared_ptr<const Animation> animation, std:
     animationArguments_.clear();
     return;
   }
-  bound_ = bindAnimation(animation, scene_);
+  std::shared_ptr<const SceneAnimation> bound = bindAnimation(animation, scene_);
+  const ViewParams v = animation->viewAt(view_, frame_);
+  validate(v);  // keyed sliders that make an impossible view at this frame
+  bound_ = std::move(bound);
   animation_ = std::move(animation);
   animationArguments_ = std::move(arguments);
-  view_ = animation_->viewAt(view_, frame_);
+  view_ = v;
 }
 
 void ViewingState::setFrame(double frame) {

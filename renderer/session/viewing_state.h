@@ -122,7 +122,8 @@ class ViewingState {
   // An animation (animation/keyframes.h), bound to the scene now and to every scene set
   // later; `arguments` are the options that give it on the command line ({"--keys", FILE}
   // or {"--motion", SPEC, ...}). Throws AnimationError, leaving the state as it was, for a
-  // target the scene does not have; setScene throws the same for a scene that lacks one.
+  // target the scene does not have (setScene throws the same for a scene that lacks one), and
+  // ViewError for keyed sliders that make an impossible view at the current frame.
   // Null clears it.
   void setAnimation(std::shared_ptr<const Animation> animation, std::vector<std::string> arguments);
   // The time drawn, in frames: the keyed sliders move to their values then.
