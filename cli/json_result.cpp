@@ -57,10 +57,12 @@ nlohmann::json renderJson(const RenderRequest& p, const std::string& sceneName,
   doc["depth_format"] = std::string(toString(p.job.depthFormat));
   doc["frustum_mode"] = std::string(toString(p.frustumMode));
   const ProjectionParams& q = v.projection;
-  doc["projection"] = {{"kind", std::string(toString(q.kind))}};
-  if (q.kind == Projection::Axonometric) doc["projection"].update({{"alpha", q.alpha}, {"beta", q.beta}});
+  // The projection's kind and parameters belong to the view; "projection" is P's matrix.
+  nlohmann::json& kind = doc["view"]["projection"];
+  kind = {{"kind", std::string(toString(q.kind))}};
+  if (q.kind == Projection::Axonometric) kind.update({{"alpha", q.alpha}, {"beta", q.beta}});
   if (q.kind == Projection::Oblique)
-    doc["projection"].update({{"length", q.length}, {"phi", q.phi}, {"face", std::string(toString(q.face))}});
+    kind.update({{"length", q.length}, {"phi", q.phi}, {"face", std::string(toString(q.face))}});
   doc["modelview"] = columnMajor(p.job.eyeFromWorld);
   doc["projection"] = columnMajor(p.job.clipFromEye);
   doc["counts"] = countsJson(counts);

@@ -43,6 +43,7 @@ TEST_CASE("zbuf render writes the picture, the depth and a JSON result whose cou
             c["degenerate_2d"].get<int>() + c["rasterized"].get<int>() == 2000);
   CHECK(doc["modelview"].size() == 16);
   CHECK(doc["projection"].size() == 16);
+  CHECK(doc["view"]["projection"]["kind"] == "perspective");
   CHECK(doc["redraw_ms"]["all"].size() == 3);
   // Every written fragment of the last pixel to be written is on screen: count the
   // coloured pixels and compare with what the depth image says was covered.
@@ -54,6 +55,21 @@ TEST_CASE("zbuf render writes the picture, the depth and a JSON result whose cou
   CHECK(coloured == covered);
   CHECK(coloured > 1000);
   CHECK(coloured <= c["fragments_written"].get<std::size_t>());
+}
+
+TEST_CASE("zbuf render --json names the projection and its parameters beside P's matrix", "[cli][projection]") {
+  const std::string json = (outDir() / "oblique.json").string();
+  REQUIRE(runZbuf("render random:200:seed=3 --size 64x48 --projection oblique --oblique 0.7,30 --face zy -q --json '" +
+                  json + "'")
+              .status == 0);
+  std::ifstream in(json);
+  const nlohmann::json doc = nlohmann::json::parse(in);
+  CHECK(doc["projection"].size() == 16);
+  const auto& q = doc["view"]["projection"];
+  CHECK(q["kind"] == "oblique");
+  CHECK(q["length"] == 0.7);
+  CHECK(q["phi"] == 30.0);
+  CHECK(q["face"] == "zy");
 }
 
 TEST_CASE("bad options and values exit with status 2 and one line naming the problem", "[cli][errors]") {
