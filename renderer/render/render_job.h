@@ -53,6 +53,11 @@ struct RenderJob {
 // caller's thread), else the redraw's own (not copied).
 std::shared_ptr<const TriangleSoup> passSoup(const RenderJob& job, const TriangleSoup& redrawSoup);
 
+// One sample pass: the view under the sub-pixel offset `pixelShift` and, when the lens is
+// open, with the eye at dof.aperture * lensPoint (lensPoint on the unit disc).
+RenderJob samplePass(const ViewParams& view, const std::optional<Camera>& camera, glm::dvec2 pixelShift,
+                     glm::dvec2 lensPoint, const DepthOfField& dof, DepthFormat depthFormat, FrustumMode frustumMode);
+
 // One job per sample pass (contract section 6): pass k renders under the projection shifted
 // by the k-th sample offset (view/sample_offsets.h); one pass is an ordinary render. With a
 // lens (depth of field), pass k's eye also moves to the k-th lens point times the aperture.

@@ -207,12 +207,10 @@ RenderRequest ViewingState::request() {
     const std::vector<double> times = shutterTimes(samples_);
     for (std::size_t k = 0; k < offsets.size(); ++k) {
       const double t = frame_ + r.shutter * times[k];
-      const ViewParams v = animation_->viewAt(view_, t);
-      const ViewMatrices m = dof_.enabled()
-                                 ? makeViewMatrices(v, r.camera, offsets[k], LensShift{dof_.aperture * lens[k], dof_.focus})
-                                 : makeViewMatrices(v, r.camera, offsets[k]);
-      r.passes.push_back({v.width, v.height, m.eyeFromWorld, m.clipFromEye, depthFormat_, frustumMode_,
-                          movesGeometry ? bound_ : nullptr, t});
+      RenderJob pass = samplePass(animation_->viewAt(view_, t), r.camera, offsets[k], lens[k], dof_, depthFormat_,
+                                  frustumMode_);
+      pass.motion = r.job.motion, pass.time = t;
+      r.passes.push_back(std::move(pass));
     }
   }
   if (samples_ == 1) {
