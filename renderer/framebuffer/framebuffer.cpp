@@ -39,7 +39,7 @@ std::vector<float> Framebuffer::depthAsFloat() const {
   if (depthFormat == DepthFormat::F32) return depthF32;
   std::vector<float> out(depthZ24.size());
   for (std::size_t i = 0; i < out.size(); ++i)
-    out[i] = static_cast<float>(double(depthZ24[i]) / double(kZ24Max));
+    out[i] = z24ToFloat(depthZ24[i]);
   return out;
 }
 

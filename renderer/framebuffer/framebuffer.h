@@ -26,6 +26,14 @@ inline std::uint32_t toZ24(float z) {
   return static_cast<std::uint32_t>(std::nearbyint(z * float(kZ24Max)));
 }
 
+// A z24 value as window z: float(z / (2^24 - 1)), the division done in double. Multiplying
+// by the double reciprocal gives the same float for every one of the 2^24 values (checked
+// exhaustively by tests/framebuffer), and costs a quarter of the division.
+inline float z24ToFloat(std::uint32_t z) {
+  constexpr double kInverse = 1.0 / double(kZ24Max);
+  return static_cast<float>(double(z) * kInverse);
+}
+
 }  // inline namespace ZBUF_KERNEL_ABI
 
 struct Framebuffer {

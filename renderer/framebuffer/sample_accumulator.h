@@ -8,6 +8,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "renderer/framebuffer/framebuffer.h"
+
 namespace zbuf {
 
 class SampleAccumulator {
@@ -15,6 +17,9 @@ class SampleAccumulator {
   void reset(int width, int height);
   // rgb: 3 bytes per pixel; depth: window z per pixel; both in the same pixel order.
   void add(const std::vector<std::uint8_t>& rgb, const std::vector<float>& depth);
+  // The same straight from a framebuffer's planes (packed colour, f32 or z24 depth), with
+  // the depth as Framebuffer::depthAsFloat gives it: no RGB8 or float copy per pass.
+  void add(const Framebuffer& fb);
   int passes() const { return passes_; }
   // The average of the passes added so far.
   void resolve(std::vector<std::uint8_t>& rgb, std::vector<float>& depth) const;

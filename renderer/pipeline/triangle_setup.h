@@ -42,9 +42,6 @@ inline namespace ZBUF_KERNEL_ABI {
 
 namespace setup_detail {
 
-inline std::int64_t floorDiv(std::int64_t a, std::int64_t b) { return a >= 0 ? a / b : -((-a + b - 1) / b); }
-inline std::int64_t ceilDiv(std::int64_t a, std::int64_t b) { return -floorDiv(-a, b); }
-
 // llvmpipe's plane (lp_state_setup.c), in its order of float32 operations, anchored at the
 // centre of raster pixel (0, 0) and built from the unsnapped positions.
 inline DepthPlane depthPlane(const glm::vec3& v0, const glm::vec3& v1, const glm::vec3& v2) {
@@ -62,17 +59,27 @@ inline DepthPlane depthPlane(const glm::vec3& v0, const glm::vec3& v1, const glm
 
 }  // namespace setup_detail
 
-inline SetupOutcome setupTriangle(const glm::vec3 p[3], int width, int height, TriangleSetup& out) {
-  std::int64_t X[3], Y[3];
-  for (int i = 0; i < 3; ++i) {
-    X[i] = snapToSubpixel(p[i].x);
-    Y[i] = snapToSubpixel(p[i].y);
-  }
+// From snapped sub-pixel positions X, Y (snapToSubpixel) and the unsnapped raster positions
+// p, which the depth plane is built from.
+inline SetupOutcome setupSnapped(const std::int32_t X32[3], const std::int32_t Y32[3], const glm::vec3 p[3], int width,
+                                 int height, TriangleSetup& out) {
+  const std::int64_t X[3] = {X32[0], X32[1], X32[2]}, Y[3] = {Y32[0], Y32[1], Y32[2]};
   // Twice the signed area in raster space (y down): negative for a triangle that is
   // counter-clockwise in GL window coordinates (y up), that is, for a front face.
   const std::int64_t area = (X[1] - X[0]) * (Y[2] - Y[0]) - (Y[1] - Y[0]) * (X[2] - X[0]);
   if (area == 0) return SetupOutcome::Degenerate2d;
   if (area > 0) return SetupOutcome::Backfacing;
+
+  // Pixel centres sit at multiples of 256 in sub-pixel coordinates; an arithmetic shift
+  // floors.
+  static_assert(kSubpixelOne == 256);
+  const std::int64_t lo_x = std::min({X[0], X[1], X[2]}), hi_x = std::max({X[0], X[1], X[2]});
+  const std::int64_t lo_y = std::min({Y[0], Y[1], Y[2]}), hi_y = std::max({Y[0], Y[1], Y[2]});
+  out.minX = static_cast<int>(std::max<std::int64_t>(0, (lo_x + kSubpixelOne - 1) >> kSubpixelBits));
+  out.minY = static_cast<int>(std::max<std::int64_t>(0, (lo_y + kSubpixelOne - 1) >> kSubpixelBits));
+  out.maxX = static_cast<int>(std::min<std::int64_t>(width - 1, hi_x >> kSubpixelBits));
+  out.maxY = static_cast<int>(std::min<std::int64_t>(height - 1, hi_y >> kSubpixelBits));
+  if (out.minX > out.maxX || out.minY > out.maxY) return SetupOutcome::Empty;
 
   for (int i = 0; i < 3; ++i) {
     const int j = (i + 1) % 3;
@@ -83,17 +90,17 @@ inline SetupOutcome setupTriangle(const glm::vec3 p[3], int width, int height, T
     const bool owned = a > 0 || (a == 0 && b < 0);
     out.edge[i] = {a, b, -a * X[i] - b * Y[i] - (owned ? 0 : 1)};
   }
-
-  // Pixel centres sit at multiples of 256 in sub-pixel coordinates.
-  const std::int64_t lo_x = std::min({X[0], X[1], X[2]}), hi_x = std::max({X[0], X[1], X[2]});
-  const std::int64_t lo_y = std::min({Y[0], Y[1], Y[2]}), hi_y = std::max({Y[0], Y[1], Y[2]});
-  out.minX = static_cast<int>(std::max<std::int64_t>(0, setup_detail::ceilDiv(lo_x, kSubpixelOne)));
-  out.minY = static_cast<int>(std::max<std::int64_t>(0, setup_detail::ceilDiv(lo_y, kSubpixelOne)));
-  out.maxX = static_cast<int>(std::min<std::int64_t>(width - 1, setup_detail::floorDiv(hi_x, kSubpixelOne)));
-  out.maxY = static_cast<int>(std::min<std::int64_t>(height - 1, setup_detail::floorDiv(hi_y, kSubpixelOne)));
   out.depth = setup_detail::depthPlane(p[0], p[1], p[2]);
-  if (out.minX > out.maxX || out.minY > out.maxY) return SetupOutcome::Empty;
   return SetupOutcome::Rasterize;
+}
+
+inline SetupOutcome setupTriangle(const glm::vec3 p[3], int width, int height, TriangleSetup& out) {
+  std::int32_t X[3], Y[3];
+  for (int i = 0; i < 3; ++i) {
+    X[i] = snapToSubpixel(p[i].x);
+    Y[i] = snapToSubpixel(p[i].y);
+  }
+  return setupSnapped(X, Y, p, width, height, out);
 }
 
 }  // inline namespace ZBUF_KERNEL_ABI

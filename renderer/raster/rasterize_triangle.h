@@ -82,75 +82,127 @@ void rasterizeSmall(const TriangleSetup& t, std::uint32_t color, int width, std:
 }
 
 #ifdef __AVX2__
+inline std::uint64_t sumLanes(__m256i v) {
+  alignas(32) std::uint32_t lanes[8];
+  _mm256_store_si256(reinterpret_cast<__m256i*>(lanes), v);
+  std::uint64_t sum = 0;
+  for (std::uint32_t n : lanes) sum += n;
+  return sum;
+}
+
 // The same loop eight pixels at a time, for the x86-64-v3 kernel: coverage as a lane mask,
-// then the depth plane, the z24 conversion and the GL_LESS test on the covered lanes only,
-// and masked stores, so that nothing outside the triangle's box is touched. Every lane does
-// exactly the scalar loop's arithmetic (fma, clamp, round to nearest even), so the bits
-// are the same.
+// then the depth plane, the z24 conversion and the GL_LESS test, and the writes on the lanes
+// that pass. Every lane does exactly the scalar loop's arithmetic (fma, clamp, round to
+// nearest even), so the bits are the same. The edge functions start at the box's corner and
+// step by whole pixels in int32 (a box under 64 pixels keeps them far inside its range).
+//
+// Measured on W1 (docs/performance.md): a span of eight pixels is shaded whether or not it
+// covers any (skipping empty spans cost a branch that mispredicts; 0.44 to 0.31 ms), the
+// counts are summed per lane, and eight pixels that lie left of `limitX` (the canvas's or
+// the tile's right edge) are read and written whole, the lanes off the triangle keeping
+// their values; nearer that edge masked moves touch nothing beyond it, so that no thread
+// writes another's tile.
 template <typename Depth>
-void rasterizeSmallAvx2(const TriangleSetup& t, std::uint32_t color, int width, std::uint32_t* colors, Depth depth,
-                        Counts& counts) {
+void rasterizeSmallAvx2(const TriangleSetup& t, std::uint32_t color, int width, int limitX, std::uint32_t* colors,
+                        Depth depth, Counts& counts) {
   constexpr bool z24 = std::is_same_v<Depth, Z24Depth>;
-  const std::int64_t x0 = std::int64_t(t.minX) * kSubpixelOne;
+  const std::int64_t x0 = std::int64_t(t.minX) * kSubpixelOne, y0 = std::int64_t(t.minY) * kSubpixelOne;
   const int w = t.maxX - t.minX + 1;
   const __m256i iota = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
-  const __m256i s0 = _mm256_set1_epi32(std::int32_t(t.edge[0].a * kSubpixelOne));
-  const __m256i s1 = _mm256_set1_epi32(std::int32_t(t.edge[1].a * kSubpixelOne));
-  const __m256i s2 = _mm256_set1_epi32(std::int32_t(t.edge[2].a * kSubpixelOne));
-  const __m256i s0x8 = _mm256_slli_epi32(s0, 3), s1x8 = _mm256_slli_epi32(s1, 3), s2x8 = _mm256_slli_epi32(s2, 3);
+  __m256i rowStart[3], stepX8[3], stepY[3];
+  for (int k = 0; k < 3; ++k) {
+    const EdgeFunction& e = t.edge[k];
+    const __m256i sx = _mm256_set1_epi32(std::int32_t(e.a * kSubpixelOne));
+    rowStart[k] = _mm256_add_epi32(_mm256_set1_epi32(std::int32_t(e.a * x0 + e.b * y0 + e.c)), _mm256_mullo_epi32(iota, sx));
+    stepX8[k] = _mm256_slli_epi32(sx, 3);
+    stepY[k] = _mm256_set1_epi32(std::int32_t(e.b * kSubpixelOne));
+  }
   const __m256 dzdx = _mm256_set1_ps(t.depth.dzdx), dzdy = _mm256_set1_ps(t.depth.dzdy), a0 = _mm256_set1_ps(t.depth.a0);
   const __m256 zero = _mm256_setzero_ps(), one = _mm256_set1_ps(1.0f), zmax = _mm256_set1_ps(float(kZ24Max));
   const __m256i colorv = _mm256_set1_epi32(std::int32_t(color));
-  std::uint64_t tested = 0, written = 0;
-  for (int py = t.minY; py <= t.maxY; ++py) {
-    const std::int64_t y = std::int64_t(py) * kSubpixelOne;
-    __m256i g0 = _mm256_add_epi32(_mm256_set1_epi32(std::int32_t(t.edge[0].a * x0 + t.edge[0].b * y + t.edge[0].c)),
-                                  _mm256_mullo_epi32(iota, s0));
-    __m256i g1 = _mm256_add_epi32(_mm256_set1_epi32(std::int32_t(t.edge[1].a * x0 + t.edge[1].b * y + t.edge[1].c)),
-                                  _mm256_mullo_epi32(iota, s1));
-    __m256i g2 = _mm256_add_epi32(_mm256_set1_epi32(std::int32_t(t.edge[2].a * x0 + t.edge[2].b * y + t.edge[2].c)),
-                                  _mm256_mullo_epi32(iota, s2));
-    const std::size_t row = std::size_t(py) * std::size_t(width) + std::size_t(t.minX);
-    const __m256 fy = _mm256_set1_ps(float(py));
-    for (int i = 0; i < w; i += 8) {
-      const __m256i inside = _mm256_cmpgt_epi32(_mm256_set1_epi32(w - i), iota);
-      // The sign bit of g0 | g1 | g2 is set where some edge function is negative.
-      const __m256i outside = _mm256_srai_epi32(_mm256_or_si256(_mm256_or_si256(g0, g1), g2), 31);
-      const __m256i hit = _mm256_andnot_si256(outside, inside);
-      const int hitBits = _mm256_movemask_ps(_mm256_castsi256_ps(hit));
-      g0 = _mm256_add_epi32(g0, s0x8), g1 = _mm256_add_epi32(g1, s1x8), g2 = _mm256_add_epi32(g2, s2x8);
-      if (hitBits == 0) continue;
-      tested += unsigned(__builtin_popcount(unsigned(hitBits)));
-      const __m256 fx = _mm256_cvtepi32_ps(_mm256_add_epi32(_mm256_set1_epi32(t.minX + i), iota));
-      __m256 z = _mm256_fmadd_ps(dzdy, fy, _mm256_fmadd_ps(dzdx, fx, a0));
-      z = _mm256_min_ps(_mm256_max_ps(z, zero), one);
-      auto* stored = depth.plane + row + std::size_t(i);
-      __m256i pass;
-      if constexpr (z24) {
-        const __m256i value = _mm256_cvttps_epi32(_mm256_round_ps(_mm256_mul_ps(z, zmax), _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC));
+  const __m256 fx0 = _mm256_cvtepi32_ps(_mm256_add_epi32(_mm256_set1_epi32(t.minX), iota));
+  const int wholeSpans = std::max(0, limitX - t.minX) / 8;  // spans [minX + 8i, +8) left of limitX
+  // Counted per lane (a covered lane's mask is -1) and summed once at the end.
+  __m256i testedLanes = _mm256_setzero_si256(), writtenLanes = _mm256_setzero_si256();
+
+  // Pixels minX + 8 span + (0 .. 7) of the row starting at `row`, edge functions g0, g1, g2.
+  auto shadeSpan = [&](__m256i g0, __m256i g1, __m256i g2, std::size_t row, int span, __m256 fx, __m256 fy) {
+    const int i = 8 * span;
+    const __m256i inside = _mm256_cmpgt_epi32(_mm256_set1_epi32(w - i), iota);
+    // The sign bit of g0 | g1 | g2 is set where some edge function is negative.
+    const __m256i outside = _mm256_srai_epi32(_mm256_or_si256(_mm256_or_si256(g0, g1), g2), 31);
+    const __m256i hit = _mm256_andnot_si256(outside, inside);
+    testedLanes = _mm256_sub_epi32(testedLanes, hit);
+    __m256 z = _mm256_fmadd_ps(dzdy, fy, _mm256_fmadd_ps(dzdx, fx, a0));
+    z = _mm256_min_ps(_mm256_max_ps(z, zero), one);
+    auto* stored = depth.plane + row + std::size_t(i);
+    std::uint32_t* pixel = colors + row + std::size_t(i);
+    const bool whole = span < wholeSpans;
+    __m256i pass;
+    if constexpr (z24) {
+      const __m256i value =
+          _mm256_cvttps_epi32(_mm256_round_ps(_mm256_mul_ps(z, zmax), _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC));
+      if (whole) {
+        const __m256i old = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(stored));
+        pass = _mm256_and_si256(hit, _mm256_cmpgt_epi32(old, value));
+        _mm256_storeu_si256(reinterpret_cast<__m256i*>(stored), _mm256_blendv_epi8(old, value, pass));
+      } else {
         const __m256i old = _mm256_maskload_epi32(reinterpret_cast<const int*>(stored), hit);
         pass = _mm256_and_si256(hit, _mm256_cmpgt_epi32(old, value));
         _mm256_maskstore_epi32(reinterpret_cast<int*>(stored), pass, value);
+      }
+    } else {
+      if (whole) {
+        const __m256 old = _mm256_loadu_ps(stored);
+        pass = _mm256_and_si256(hit, _mm256_castps_si256(_mm256_cmp_ps(z, old, _CMP_LT_OQ)));
+        _mm256_storeu_ps(stored, _mm256_blendv_ps(old, z, _mm256_castsi256_ps(pass)));
       } else {
         const __m256 old = _mm256_maskload_ps(stored, hit);
         pass = _mm256_and_si256(hit, _mm256_castps_si256(_mm256_cmp_ps(z, old, _CMP_LT_OQ)));
         _mm256_maskstore_ps(stored, pass, z);
       }
-      _mm256_maskstore_epi32(reinterpret_cast<int*>(colors + row + std::size_t(i)), pass, colorv);
-      written += unsigned(__builtin_popcount(unsigned(_mm256_movemask_ps(_mm256_castsi256_ps(pass)))));
     }
+    if (whole) {
+      const __m256i old = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(pixel));
+      _mm256_storeu_si256(reinterpret_cast<__m256i*>(pixel), _mm256_blendv_epi8(old, colorv, pass));
+    } else {
+      _mm256_maskstore_epi32(reinterpret_cast<int*>(pixel), pass, colorv);
+    }
+    writtenLanes = _mm256_sub_epi32(writtenLanes, pass);
+  };
+
+  const int spans = (w + 7) / 8;
+  std::size_t row = std::size_t(t.minY) * std::size_t(width) + std::size_t(t.minX);
+  for (int py = t.minY; py <= t.maxY; ++py, row += std::size_t(width)) {
+    const __m256 fy = _mm256_set1_ps(float(py));
+    if (spans == 1) {  // most small triangles: no loop across the row
+      shadeSpan(rowStart[0], rowStart[1], rowStart[2], row, 0, fx0, fy);
+    } else {
+      __m256i g0 = rowStart[0], g1 = rowStart[1], g2 = rowStart[2];
+      __m256 fx = fx0;
+      for (int span = 0; span < spans; ++span) {
+        shadeSpan(g0, g1, g2, row, span, fx, fy);
+        g0 = _mm256_add_epi32(g0, stepX8[0]), g1 = _mm256_add_epi32(g1, stepX8[1]), g2 = _mm256_add_epi32(g2, stepX8[2]);
+        fx = _mm256_add_ps(fx, _mm256_set1_ps(8.0f));
+      }
+    }
+    rowStart[0] = _mm256_add_epi32(rowStart[0], stepY[0]);
+    rowStart[1] = _mm256_add_epi32(rowStart[1], stepY[1]);
+    rowStart[2] = _mm256_add_epi32(rowStart[2], stepY[2]);
   }
-  counts.fragmentsTested += tested;
-  counts.fragmentsWritten += written;
+  counts.fragmentsTested += sumLanes(testedLanes);
+  counts.fragmentsWritten += sumLanes(writtenLanes);
 }
 #endif
 
 template <typename Depth>
-void rasterize(const TriangleSetup& t, std::uint32_t color, int width, std::uint32_t* colors, Depth depth,
+void rasterize(const TriangleSetup& t, std::uint32_t color, int width, int limitX, std::uint32_t* colors, Depth depth,
                Counts& counts) {
 #ifdef __AVX2__
-  if (t.maxX - t.minX < 64 && t.maxY - t.minY < 64) return rasterizeSmallAvx2(t, color, width, colors, depth, counts);
+  if (t.maxX - t.minX < 64 && t.maxY - t.minY < 64)
+    return rasterizeSmallAvx2(t, color, width, limitX, colors, depth, counts);
 #else
+  (void)limitX;
   if (t.maxX - t.minX < 64 && t.maxY - t.minY < 64) return rasterizeSmall(t, color, width, colors, depth, counts);
 #endif
   const EdgeFunction& e0 = t.edge[0];
@@ -186,12 +238,16 @@ void rasterize(const TriangleSetup& t, std::uint32_t color, int width, std::uint
 
 }  // namespace raster_detail
 
-inline void rasterizeTriangle(const TriangleSetup& setup, std::uint32_t color, Framebuffer& fb,
-                       Counts& counts) {
+// limitX: pixels at and right of it belong to someone else (another thread's tile); the
+// canvas width when one thread draws it all.
+inline void rasterizeTriangle(const TriangleSetup& setup, std::uint32_t color, Framebuffer& fb, int limitX,
+                              Counts& counts) {
   if (fb.depthFormat == DepthFormat::F32)
-    raster_detail::rasterize(setup, color, fb.width, fb.color.data(), raster_detail::F32Depth{fb.depthF32.data()}, counts);
+    raster_detail::rasterize(setup, color, fb.width, limitX, fb.color.data(),
+                             raster_detail::F32Depth{fb.depthF32.data()}, counts);
   else
-    raster_detail::rasterize(setup, color, fb.width, fb.color.data(), raster_detail::Z24Depth{fb.depthZ24.data()}, counts);
+    raster_detail::rasterize(setup, color, fb.width, limitX, fb.color.data(),
+                             raster_detail::Z24Depth{fb.depthZ24.data()}, counts);
 }
 
 }  // inline namespace ZBUF_KERNEL_ABI

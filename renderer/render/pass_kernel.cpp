@@ -8,6 +8,7 @@
 #include "renderer/pipeline/clip_triangle.h"
 #include "renderer/pipeline/frustum_rule.h"
 #include "renderer/pipeline/triangle_setup.h"
+#include "renderer/pipeline/vertex_raster.h"
 #include "renderer/pipeline/vertex_transform.h"
 #include "renderer/pipeline/viewport.h"
 #include "renderer/raster/rasterize_triangle.h"
@@ -89,36 +90,42 @@ void clipAndDraw(const glm::vec4* c, const RasterFromNdc& rasterFromNdc, const R
 
 // Steps 3 to 6 for triangles [first, last): frustum rule (or clipping), divide and
 // viewport, snap, cull. Each triangle is counted under its outcome; `draw(setup, t)` gets
-// the ones to rasterize (several pieces of one triangle in mode clip).
+// the ones to rasterize (several pieces of one triangle in mode clip). In mode discard the
+// vertex stage (vertex_raster.h) has done the per-vertex part already; vertex 3 t + k is
+// scratch.vertices[3 t + k - vertexBase].
 template <typename Draw>
-void setupTriangles(const RenderJob& job, const std::vector<std::uint8_t>* discard, const std::vector<glm::vec4>& pClip,
-                    std::size_t first, std::size_t last, Counts& counts, Draw&& draw) {
-  const RasterFromNdc rasterFromNdc = RasterFromNdc::forCanvas(job.width, job.height);
+void setupTriangles(const RenderJob& job, const std::vector<std::uint8_t>* discard, const PassScratch& scratch,
+                    std::size_t first, std::size_t last, Counts& counts, Draw&& draw, std::size_t vertexBase = 0) {
   TriangleSetup setup;
   if (job.frustumMode == FrustumMode::Clip) {
-    for (std::size_t t = first; t < last; ++t) clipAndDraw(&pClip[3 * t], rasterFromNdc, job, t, counts, setup, draw);
+    const RasterFromNdc rasterFromNdc = RasterFromNdc::forCanvas(job.width, job.height);
+    for (std::size_t t = first; t < last; ++t)
+      clipAndDraw(&scratch.pClip[3 * t], rasterFromNdc, job, t, counts, setup, draw);
     return;
   }
+  const VertexRasterArrays& v = scratch.vertices;
   for (std::size_t t = first; t < last; ++t) {
-    const glm::vec4* c = &pClip[3 * t];
-    if ((discard && (*discard)[t]) || (outcode(c[0]) | outcode(c[1]) | outcode(c[2])) != 0) {
+    const std::size_t i = 3 * t - vertexBase;
+    if ((discard && (*discard)[t]) || (v.outcode[i] | v.outcode[i + 1] | v.outcode[i + 2]) != 0) {
       ++counts.outside;
       continue;
     }
-    const glm::vec3 pRaster[3] = {rasterFromClip(rasterFromNdc, c[0]), rasterFromClip(rasterFromNdc, c[1]),
-                                  rasterFromClip(rasterFromNdc, c[2])};
-    count(setupAndDraw(pRaster, job, t, setup, draw), counts);
+    const glm::vec3 pRaster[3] = {{v.x[i], v.y[i], v.z[i]}, {v.x[i + 1], v.y[i + 1], v.z[i + 1]},
+                                  {v.x[i + 2], v.y[i + 2], v.z[i + 2]}};
+    const SetupOutcome outcome = setupSnapped(&v.X[i], &v.Y[i], pRaster, job.width, job.height, setup);
+    if (outcome == SetupOutcome::Rasterize) draw(setup, t);
+    count(outcome, counts);
   }
 }
 
 // Sets up triangles [first, last) and bins them into the tiles their boxes touch.
 void setupChunk(std::span<const std::uint32_t> colors, const RenderJob& job,
-                const std::vector<std::uint8_t>* discard, const std::vector<glm::vec4>& pClip, std::size_t first,
+                const std::vector<std::uint8_t>* discard, const PassScratch& scratch, std::size_t first,
                 std::size_t last, int tilesX, int tiles, TriangleChunk& chunk) {
   chunk.setups.clear();
   chunk.colors.clear();
   chunk.counts = Counts{};
-  setupTriangles(job, discard, pClip, first, last, chunk.counts, [&](const TriangleSetup& setup, std::size_t t) {
+  setupTriangles(job, discard, scratch, first, last, chunk.counts, [&](const TriangleSetup& setup, std::size_t t) {
     chunk.setups.push_back(setup);
     chunk.colors.push_back(colors[t]);
   });
@@ -146,27 +153,64 @@ void setupChunk(std::span<const std::uint32_t> colors, const RenderJob& job,
 
 Counts renderPass(const TriangleSoup& soup, std::span<const std::uint32_t> colors, const RenderJob& job,
                   const std::vector<std::uint8_t>* discard, Framebuffer& fb, PassScratch& scratch) {
+  StageClock clock(scratch.times);
   fb.reset(job.width, job.height, job.depthFormat);
+  clock.lap(&StageTimes::clear);
   WorkerPool* pool = scratch.pool && scratch.pool->threads() > 1 ? scratch.pool : nullptr;
 
-  // Phase 1: every vertex to clip space.
+  // Phase 1: every vertex to clip space; in mode discard on to raster space and snapped
+  // (one thread in mode discard: batch by batch below, fused with the setup).
   const glm::mat4 clipFromWorld = clipFromWorldFloat(job.clipFromEye, job.eyeFromWorld);
   const std::size_t vertices = soup.positions.size();
-  scratch.pClip.resize(vertices);
   constexpr std::size_t kVertexBlock = 16384;
-  forEach(pool, (vertices + kVertexBlock - 1) / kVertexBlock, [&](std::size_t b) {
-    const std::size_t end = std::min(vertices, (b + 1) * kVertexBlock);
-    for (std::size_t v = b * kVertexBlock; v < end; ++v)
-      scratch.pClip[v] = transformToClip(clipFromWorld, soup.positions[v]);
-  });
+  const std::size_t vertexBlocks = (vertices + kVertexBlock - 1) / kVertexBlock;
+  const RasterFromNdc rasterFromNdc = RasterFromNdc::forCanvas(job.width, job.height);
+  const bool clip = job.frustumMode == FrustumMode::Clip;
+  if (clip) {
+    scratch.pClip.resize(vertices);
+    forEach(pool, vertexBlocks, [&](std::size_t b) {
+      const std::size_t end = std::min(vertices, (b + 1) * kVertexBlock);
+      for (std::size_t v = b * kVertexBlock; v < end; ++v)
+        scratch.pClip[v] = transformToClip(clipFromWorld, soup.positions[v]);
+    });
+  } else if (pool) {
+    scratch.vertices.resize(vertices);
+    forEach(pool, vertexBlocks, [&](std::size_t b) {
+      rasterizeVertices(clipFromWorld, rasterFromNdc, soup.positions.data(), b * kVertexBlock,
+                        std::min(vertices, (b + 1) * kVertexBlock), scratch.vertices);
+    });
+  }
+  clock.lap(&StageTimes::vertex);
 
   if (!pool) {
-    // One thread: set up and rasterize each triangle at once, in order; no binning.
+    // One thread: set up a batch of triangles, in order, into a list; then rasterize it;
+    // no binning. A batch's setups stay in cache (the whole of W4's took 100 MB).
     Counts counts;
     counts.input = soup.input;
     counts.degenerate3d = soup.degenerate3d;
-    setupTriangles(job, discard, scratch.pClip, 0, soup.size(), counts,
-                   [&](const TriangleSetup& setup, std::size_t t) { rasterizeTriangle(setup, colors[t], fb, counts); });
+    for (std::size_t first = 0; first < soup.size(); first += kChunkTriangles) {
+      const std::size_t last = std::min(soup.size(), first + kChunkTriangles);
+      if (!clip) {
+        // The batch's vertices, into arrays that stay in the first-level cache.
+        scratch.vertices.resize(3 * kChunkTriangles);
+        rasterizeVertices(clipFromWorld, rasterFromNdc, soup.positions.data() + 3 * first, 0, 3 * (last - first),
+                          scratch.vertices);
+        clock.lap(&StageTimes::vertex);
+      }
+      scratch.setups.clear();
+      scratch.setupColors.clear();
+      setupTriangles(
+          job, discard, scratch, first, last, counts,
+          [&](const TriangleSetup& setup, std::size_t t) {
+            scratch.setups.push_back(setup);
+            scratch.setupColors.push_back(colors[t]);
+          },
+          clip ? 0 : 3 * first);
+      clock.lap(&StageTimes::setup);
+      for (std::size_t k = 0; k < scratch.setups.size(); ++k)
+        rasterizeTriangle(scratch.setups[k], scratch.setupColors[k], fb, job.width, counts);
+      clock.lap(&StageTimes::raster);
+    }
     return counts;
   }
 
@@ -176,9 +220,11 @@ Counts renderPass(const TriangleSoup& soup, std::span<const std::uint32_t> color
   const std::size_t chunks = std::max<std::size_t>(1, (soup.size() + kChunkTriangles - 1) / kChunkTriangles);
   if (scratch.chunks.size() < chunks) scratch.chunks.resize(chunks);
   forEach(pool, chunks, [&](std::size_t c) {
-    setupChunk(colors, job, discard, scratch.pClip, c * kChunkTriangles,
+    setupChunk(colors, job, discard, scratch, c * kChunkTriangles,
                std::min(soup.size(), (c + 1) * kChunkTriangles), tilesX, tiles, scratch.chunks[c]);
   });
+
+  clock.lap(&StageTimes::setup);
 
   // Phase 3: tile by tile, each tile's triangles in submission order, clipped to the tile.
   scratch.tileCounts.assign(std::size_t(tiles), Counts{});
@@ -193,10 +239,12 @@ Counts renderPass(const TriangleSoup& soup, std::span<const std::uint32_t> color
         TriangleSetup s = chunk.binned[e];
         s.minX = std::max(s.minX, x0), s.maxX = std::min(s.maxX, x1);
         s.minY = std::max(s.minY, y0), s.maxY = std::min(s.maxY, y1);
-        rasterizeTriangle(s, chunk.binnedColors[e], fb, counts);
+        rasterizeTriangle(s, chunk.binnedColors[e], fb, x1 + 1, counts);
       }
     }
   });
+
+  clock.lap(&StageTimes::raster);
 
   Counts total;
   total.input = soup.input;
@@ -204,6 +252,21 @@ Counts renderPass(const TriangleSoup& soup, std::span<const std::uint32_t> color
   for (std::size_t c = 0; c < chunks; ++c) total += scratch.chunks[c].counts;
   for (const Counts& t : scratch.tileCounts) total += t;
   return total;
+}
+
+void outsideInAnyPass(const TriangleSoup& soup, std::span<const RenderJob> passes, std::vector<std::uint8_t>& outside,
+                      PassScratch& scratch) {
+  outside.assign(soup.size(), 0);
+  for (const RenderJob& job : passes) {
+    if (job.frustumMode == FrustumMode::Clip) continue;  // each pass clips on its own
+    const glm::mat4 clipFromWorld = clipFromWorldFloat(job.clipFromEye, job.eyeFromWorld);
+    const std::shared_ptr<const TriangleSoup> drawn = passSoup(job, soup);  // where the triangles are in this pass
+    std::vector<std::uint8_t>& codes = scratch.vertices.outcode;
+    codes.resize(drawn->positions.size());
+    outcodeVertices(clipFromWorld, drawn->positions.data(), 0, drawn->positions.size(), codes.data());
+    for (std::size_t t = 0; t < soup.size(); ++t)
+      outside[t] |= std::uint8_t((codes[3 * t] | codes[3 * t + 1] | codes[3 * t + 2]) != 0);
+  }
 }
 
 void toRgb8(const Framebuffer& fb, std::vector<std::uint8_t>& rgb) {

@@ -12,6 +12,7 @@
 // number of threads.
 #pragma once
 
+#include <chrono>
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -20,6 +21,7 @@
 
 #include "renderer/framebuffer/framebuffer.h"
 #include "renderer/pipeline/counts.h"
+#include "renderer/pipeline/vertex_raster.h"
 #include "renderer/pipeline/triangle_setup.h"
 #include "renderer/render/render_job.h"
 #include "renderer/scene/triangle_soup.h"
@@ -39,9 +41,53 @@ struct TriangleChunk {
   Counts counts;
 };
 
+// Where a redraw's time went, in milliseconds, summed over its passes (docs/performance.md).
+// With several threads each phase is timed from the calling thread, start to finish.
+struct StageTimes {
+  double clear = 0;    // the framebuffer's planes
+  double frustum = 0;  // several passes: the frustum rule judged in every pass (frustum_rule.h)
+  double vertex = 0;   // transform; in mode discard also outcode, divide, viewport, snap
+  double setup = 0;    // frustum rule, cull, box, edges, depth plane (and the clipper; binning)
+  double raster = 0;   // coverage, depth test and writes
+  double resolve = 0;  // to RGB8, and with several passes the accumulation and average
+
+  double total() const { return clear + frustum + vertex + setup + raster + resolve; }
+  StageTimes& operator+=(const StageTimes& o) {
+    clear += o.clear, frustum += o.frustum, vertex += o.vertex;
+    setup += o.setup, raster += o.raster, resolve += o.resolve;
+    return *this;
+  }
+};
+
+// Adds the time since the last lap to a field of `times`; does nothing without `times`.
+class StageClock {
+ public:
+  explicit StageClock(StageTimes* times) : times_(times) {
+    if (times_) last_ = std::chrono::steady_clock::now();
+  }
+  void lap(double StageTimes::*field) {
+    if (!times_) return;
+    const auto now = std::chrono::steady_clock::now();
+    times_->*field += std::chrono::duration<double, std::milli>(now - last_).count();
+    last_ = now;
+  }
+  // Starts the next lap now, counting the time since the last one nowhere.
+  void restart() {
+    if (times_) last_ = std::chrono::steady_clock::now();
+  }
+
+ private:
+  StageTimes* times_;
+  std::chrono::steady_clock::time_point last_{};
+};
+
 // What a pass reuses from the last one, and the threads it may use.
 struct PassScratch {
-  std::vector<glm::vec4> pClip;
+  std::vector<glm::vec4> pClip;  // mode clip
+  VertexRasterArrays vertices;   // mode discard
+  std::vector<TriangleSetup> setups;  // one thread: a batch of triangles to rasterize, in order
+  std::vector<std::uint32_t> setupColors;
+  StageTimes* times = nullptr;   // null: not timed
   std::vector<TriangleChunk> chunks;
   std::vector<Counts> tileCounts;
   WorkerPool* pool = nullptr;  // null: this thread alone
@@ -56,10 +102,15 @@ using PassKernelFn = Counts (*)(const TriangleSoup& soup, std::span<const std::u
 // The framebuffer's packed colour to RGB8, top row first: the last step of a redraw.
 using ResolveFn = void (*)(const Framebuffer& fb, std::vector<std::uint8_t>& rgb);
 
+// outsideInAnyPass of frustum_rule.h, the same flags, with this kernel's vertex stage.
+using FrustumFn = void (*)(const TriangleSoup& soup, std::span<const RenderJob> passes,
+                           std::vector<std::uint8_t>& outside, PassScratch& scratch);
+
 struct PassKernel {
   const char* name;  // "x86-64-v3" or "portable"
   PassKernelFn run;
   ResolveFn toRgb8;
+  FrustumFn outsideInAnyPass;
 };
 
 // The fastest kernel this CPU runs; ZBUF_KERNEL=portable in the environment forces the

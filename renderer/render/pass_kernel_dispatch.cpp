@@ -10,23 +10,27 @@ namespace kernel_portable {
 Counts renderPass(const TriangleSoup&, std::span<const std::uint32_t>, const RenderJob&, const std::vector<std::uint8_t>*,
                   Framebuffer&, PassScratch&);
 void toRgb8(const Framebuffer&, std::vector<std::uint8_t>&);
+void outsideInAnyPass(const TriangleSoup&, std::span<const RenderJob>, std::vector<std::uint8_t>&, PassScratch&);
 }
 #ifdef ZBUF_HAVE_X86_64_V3
 namespace kernel_x86_64_v3 {
 Counts renderPass(const TriangleSoup&, std::span<const std::uint32_t>, const RenderJob&, const std::vector<std::uint8_t>*,
                   Framebuffer&, PassScratch&);
 void toRgb8(const Framebuffer&, std::vector<std::uint8_t>&);
+void outsideInAnyPass(const TriangleSoup&, std::span<const RenderJob>, std::vector<std::uint8_t>&, PassScratch&);
 }
 #endif
 
 const PassKernel& portablePassKernel() {
-  static const PassKernel k{"portable", &kernel_portable::renderPass, &kernel_portable::toRgb8};
+  static const PassKernel k{"portable", &kernel_portable::renderPass, &kernel_portable::toRgb8,
+                               &kernel_portable::outsideInAnyPass};
   return k;
 }
 
 const PassKernel* x86_64_v3PassKernel() {
 #ifdef ZBUF_HAVE_X86_64_V3
-  static const PassKernel k{"x86-64-v3", &kernel_x86_64_v3::renderPass, &kernel_x86_64_v3::toRgb8};
+  static const PassKernel k{"x86-64-v3", &kernel_x86_64_v3::renderPass, &kernel_x86_64_v3::toRgb8,
+                               &kernel_x86_64_v3::outsideInAnyPass};
   __builtin_cpu_init();
   if (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma") && __builtin_cpu_supports("bmi2")) return &k;
 #endif

@@ -10,7 +10,8 @@
 namespace zbuf {
 
 SoftwareRenderer::SoftwareRenderer(int threads) {
-  const int n = threads > 0 ? threads : int(std::max(1u, std::thread::hardware_concurrency()));
+  const int cores = int(std::max(1u, std::thread::hardware_concurrency()));
+  const int n = threads > 0 ? threads : cores > 2 ? cores : 1;
   if (n > 1) {
     pool_ = std::make_unique<WorkerPool>(n);
     scratch_.pool = pool_.get();
@@ -20,6 +21,27 @@ SoftwareRenderer::SoftwareRenderer(int threads) {
 Counts SoftwareRenderer::renderPass(const TriangleSoup& soup, std::span<const std::uint32_t> colors,
                                     const RenderJob& job, const std::vector<std::uint8_t>* discard) {
   return passKernel().run(*passSoup(job, soup), colors, job, discard, fb_, scratch_);
+}
+
+void SoftwareRenderer::prepare(const TriangleSoup& soup, std::span<const std::uint32_t> colors,
+                               std::span<const RenderJob> passes) {
+  if (passes.empty()) return;
+  const bool moving = std::any_of(passes.begin(), passes.end(), [](const RenderJob& j) { return j.motion != nullptr; });
+  discard_.assign(soup.size(), 0);
+  scratch_.setups.reserve(kChunkTriangles);
+  scratch_.setupColors.reserve(kChunkTriangles);
+  if (std::any_of(passes.begin(), passes.end(), [](const RenderJob& j) { return j.frustumMode == FrustumMode::Clip; }))
+    scratch_.pClip.resize(soup.positions.size());
+  if (pool_ || moving || soup.size() <= kChunkTriangles) {
+    redraw(soup, colors, passes);
+    return;
+  }
+  TriangleSoup head;
+  head.positions.assign(soup.positions.begin(), soup.positions.begin() + 3 * kChunkTriangles);
+  head.index.assign(soup.index.begin(), soup.index.begin() + kChunkTriangles);
+  head.materialRgb.assign(soup.materialRgb.begin(), soup.materialRgb.begin() + kChunkTriangles);
+  head.input = kChunkTriangles;
+  redraw(head, colors.first(kChunkTriangles), passes);
 }
 
 const Counts& SoftwareRenderer::redraw(const TriangleSoup& soup, std::span<const std::uint32_t> colors,
@@ -32,26 +54,36 @@ const Counts& SoftwareRenderer::redraw(const TriangleSoup& soup, std::span<const
   counts_ = Counts{};
   passCounts_.clear();
   meanDepth_.clear();
+  times_ = StageTimes{};
+  scratch_.times = &times_;
   if (passes.size() == 1) {
     counts_ = renderPass(soup, colors, passes[0], nullptr);
     passCounts_.push_back(counts_);
+    StageClock clock(&times_);
     passKernel().toRgb8(fb_, rgb_);
+    clock.lap(&StageTimes::resolve);
     if (observer) observer(1, passResult(counts_));
     if (progress_) progress_(1, 1);
     return counts_;
   }
-  const std::vector<std::uint8_t> discard = outsideInAnyPass(soup, passes);
+  StageClock clock(&times_);
+  passKernel().outsideInAnyPass(soup, passes, discard_, scratch_);
+  const std::vector<std::uint8_t>& discard = discard_;
+  clock.lap(&StageTimes::frustum);
   accumulator_.reset(passes[0].width, passes[0].height);
+  clock.lap(&StageTimes::clear);
   for (std::size_t k = 0; k < passes.size(); ++k) {
     const Counts c = renderPass(soup, colors, passes[k], &discard);
     passCounts_.push_back(c);
     counts_ += c;
-    passKernel().toRgb8(fb_, passRgb_);
-    accumulator_.add(passRgb_, fb_.depthAsFloat());
+    clock.restart();  // renderPass timed its own stages
+    accumulator_.add(fb_);
+    clock.lap(&StageTimes::resolve);
     if (observer) observer(int(k + 1), passResult(c));
     if (progress_) progress_(int(k + 1), int(passes.size()));
   }
   accumulator_.resolve(rgb_, meanDepth_);
+  clock.lap(&StageTimes::resolve);
   return counts_;
 }
 

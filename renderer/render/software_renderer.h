@@ -24,9 +24,11 @@ namespace zbuf {
 
 class SoftwareRenderer {
  public:
-  // threads: how many may render a pass, this one included; 0 means one per hardware
-  // thread. The picture does not depend on it. One is the default: on the 2-core machine
-  // the tiled path's binning costs more than the second core gives back (docs/performance.md).
+  // threads: how many may render a pass, this one included; the picture does not depend on
+  // it. 0 chooses: one per hardware thread on a machine with more than two, else one, since
+  // on 2 cores the tiled path's binning costs more than the second core gives back on every
+  // workload measured (W1-W6 1.2-1.5x slower, docs/performance.md), and `--threads 0` must
+  // never be slower than one thread. One is the default.
   explicit SoftwareRenderer(int threads = 1);
   int threads() const { return pool_ ? pool_->threads() : 1; }
 
@@ -35,6 +37,13 @@ class SoftwareRenderer {
   const Counts& redraw(const TriangleSoup& soup, std::span<const std::uint32_t> colors, const RenderJob& job);
   const Counts& redraw(const TriangleSoup& soup, std::span<const std::uint32_t> colors,
                        std::span<const RenderJob> passes, const PassObserver& observer = {});
+
+  // What the first redraw of a scene at a size would pay for besides its work, done now, at
+  // load or resize time: the first touch of the planes and the scratch (page faults, 14 ms
+  // of a cold 14.5 ms W1 redraw on the 2-core VM) and the kernel's code paged in, by a
+  // redraw of the scene's first triangles (all of them with several threads or a moving
+  // scene). Leaves that redraw's result behind; the next redraw replaces it.
+  void prepare(const TriangleSoup& soup, std::span<const std::uint32_t> colors, std::span<const RenderJob> passes);
 
   // Called after every pass of a redraw with (passes done, passes in all); cheap, unlike a
   // PassObserver, which gets each pass's planes. For a front end's progress display.
@@ -45,6 +54,8 @@ class SoftwareRenderer {
   std::vector<float> depth() const;  // window z: the last pass's, or the mean over the passes
   const Counts& counts() const { return counts_; }
   const std::vector<Counts>& passCounts() const { return passCounts_; }
+  // Where the last redraw's time went (pass_kernel.h).
+  const StageTimes& stageTimes() const { return times_; }
 
   // The last redraw as a RenderResult (copies the planes).
   RenderResult result() const;
@@ -61,8 +72,9 @@ class SoftwareRenderer {
   std::vector<std::uint8_t> rgb_;
   SampleAccumulator accumulator_;
   std::vector<float> meanDepth_;  // when there were several passes
-  std::vector<std::uint8_t> passRgb_;
   Counts counts_;
+  StageTimes times_;
+  std::vector<std::uint8_t> discard_;  // several passes: outside in some pass
   std::vector<Counts> passCounts_;
   std::function<void(int, int)> progress_;
 };

@@ -2,11 +2,16 @@
 // eight pixels at a time) must give the portable build's bits exactly, in every depth format.
 #include <catch2/catch.hpp>
 
+#include <chrono>
+#include <limits>
+
+#include "renderer/pipeline/frustum_rule.h"
 #include "renderer/render/pass_kernel.h"
 #include "renderer/render/software_renderer.h"
 #include "renderer/scene/generators.h"
 #include "renderer/scene/triangle_colors.h"
 #include "renderer/scene/triangulate.h"
+#include "renderer/view/sample_offsets.h"
 #include "renderer/view/view.h"
 
 using namespace zbuf;
@@ -65,4 +70,70 @@ TEST_CASE("the picture and the counts are identical for 1, 2, 4 and 8 threads, a
       }
     }
   }
+}
+
+TEST_CASE("each kernel's frustum rule across passes flags exactly the triangles the core's flags", "[pipeline][frustum][kernels]") {
+  // Triangles straddling the frustum, behind the eye, and with NaN and infinite vertices; a
+  // count that is not a multiple of eight, so the kernels' scalar tails run too.
+  TriangleSoup soup = triangulate(generateScene("random:3001:seed=9:size=0.8"));
+  const float nan = std::numeric_limits<float>::quiet_NaN(), inf = std::numeric_limits<float>::infinity();
+  soup.positions[4].y = nan;
+  soup.positions[17].z = inf;
+  soup.positions[30] = {0, 0, 4.99f};  // about the eye point of the default view
+  ViewParams view;
+  view.width = 120, view.height = 90, view.fov = 30;
+  const std::vector<RenderJob> passes = samplePasses(view, std::nullopt, 8, DepthFormat::Z24);
+  const std::vector<std::uint8_t> expected = outsideInAnyPass(soup, passes);
+  std::size_t flagged = 0;
+  for (std::uint8_t f : expected) flagged += f;
+  CHECK(flagged > 100);
+  CHECK(flagged < soup.size() - 100);
+  std::vector<const PassKernel*> kernels = {&portablePassKernel()};
+  if (const PassKernel* fast = x86_64_v3PassKernel()) kernels.push_back(fast);
+  for (const PassKernel* k : kernels) {
+    CAPTURE(k->name);
+    PassScratch scratch;
+    std::vector<std::uint8_t> outside;
+    k->outsideInAnyPass(soup, passes, outside, scratch);
+    CHECK(outside == expected);
+  }
+}
+
+TEST_CASE("preparing at load changes no picture, count or depth of the redraws after it", "[render][prepare]") {
+  const TriangleSoup soup = triangulate(generateScene("random:5000:seed=2"));
+  const std::vector<std::uint32_t> colors = triangleColors(soup, ColorMode::Random);
+  ViewParams view;
+  view.width = 150, view.height = 110;
+  for (int samples : {1, 4}) {
+    for (FrustumMode mode : {FrustumMode::Discard, FrustumMode::Clip}) {
+      CAPTURE(samples, int(mode));
+      std::vector<RenderJob> passes = samplePasses(view, std::nullopt, samples, DepthFormat::Z24);
+      for (RenderJob& p : passes) p.frustumMode = mode;
+      SoftwareRenderer cold, prepared;
+      cold.redraw(soup, colors, passes);
+      prepared.prepare(soup, colors, passes);
+      prepared.redraw(soup, colors, passes);
+      CHECK(prepared.counts() == cold.counts());
+      CHECK(prepared.rgb() == cold.rgb());
+      CHECK(prepared.depth() == cold.depth());
+      CHECK(prepared.counts().rasterized > 1000);
+    }
+  }
+}
+
+TEST_CASE("a redraw's stage times are each non-negative and together within its wall time", "[render][stages]") {
+  const TriangleSoup soup = triangulate(generateScene("random:20000:seed=1"));
+  const std::vector<std::uint32_t> colors = triangleColors(soup, ColorMode::Random);
+  ViewParams view;
+  view.width = 300, view.height = 300;
+  const std::vector<RenderJob> passes = samplePasses(view, std::nullopt, 3, DepthFormat::Z24);
+  SoftwareRenderer r;
+  const auto t0 = std::chrono::steady_clock::now();
+  r.redraw(soup, colors, passes);
+  const double wallMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  const StageTimes& s = r.stageTimes();
+  for (double v : {s.clear, s.frustum, s.vertex, s.setup, s.raster, s.resolve}) CHECK(v >= 0);
+  CHECK(s.raster > 0);
+  CHECK(s.setup > 0);
+  CHECK(s.total() <= wallMs);
 }

@@ -94,3 +94,35 @@ TEST_CASE("supersampling antialiases an edge: a pixel it cuts gets a mixed colou
   CHECK(partialOne == 0);
   CHECK(partialMany > 40);
 }
+
+TEST_CASE("a z24 value becomes the same float by the reciprocal as by the division, for all 2^24 values", "[framebuffer][depth]") {
+  std::uint32_t differ = 0;
+  for (std::uint32_t z = 0; z <= kZ24Max; ++z)
+    differ += z24ToFloat(z) != static_cast<float>(double(z) / double(kZ24Max));
+  CHECK(differ == 0);
+}
+
+TEST_CASE("the box filter reads a framebuffer's planes as it reads their RGB8 and float copies", "[framebuffer][samples]") {
+  const TriangleSoup soup = triangulate(generateScene("random:2000:seed=3"));
+  const std::vector<std::uint32_t> colors = triangleColors(soup, ColorMode::Random);
+  for (DepthFormat format : {DepthFormat::Z24, DepthFormat::F32}) {
+    CAPTURE(toString(format));
+    ViewParams view;
+    view.width = 97, view.height = 61;
+    SampleAccumulator fromPlanes, fromCopies;
+    fromPlanes.reset(view.width, view.height);
+    fromCopies.reset(view.width, view.height);
+    SoftwareRenderer r;
+    for (const RenderJob& job : samplePasses(view, std::nullopt, 5, format)) {
+      r.redraw(soup, colors, job);
+      fromPlanes.add(r.framebuffer());
+      fromCopies.add(r.rgb(), r.framebuffer().depthAsFloat());
+    }
+    std::vector<std::uint8_t> rgbA, rgbB;
+    std::vector<float> depthA, depthB;
+    fromPlanes.resolve(rgbA, depthA);
+    fromCopies.resolve(rgbB, depthB);
+    CHECK(rgbA == rgbB);
+    CHECK(depthA == depthB);
+  }
+}

@@ -1,0 +1,168 @@
+// Stage: pipeline, steps 2 to 5 of contract section 4 done once per vertex, for mode discard.
+// World-space float32 vertices in; out, per vertex, its outcode, its raster position (the
+// divide and the viewport) and its snapped sub-pixel position, in structure-of-arrays form.
+//
+// Why a stage of its own: a soup vertex belongs to one triangle, but the per-triangle loop
+// that did this work paid three divides and six roundings per triangle one at a time; here
+// the x86-64-v3 kernel does eight vertices per instruction. Every lane does exactly the
+// scalar operations of vertex_transform.h, frustum_rule.h and viewport.h (the same order, the
+// same fused multiply-adds, round to nearest even), so the bits are the same; a test compares
+// the two kernels vertex for vertex.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
+
+#ifdef __AVX2__
+#include <immintrin.h>
+#endif
+
+#include "renderer/pipeline/frustum_rule.h"
+#include "renderer/pipeline/kernel_abi.h"
+#include "renderer/pipeline/vertex_transform.h"
+#include "renderer/pipeline/viewport.h"
+
+namespace zbuf {
+
+// What the triangle loop reads of vertex v: x[v], y[v], z[v] (raster), X[v], Y[v] (snapped;
+// 0 where the outcode is not 0, since only a vertex inside the frustum is snapped).
+struct VertexRasterArrays {
+  std::vector<float> x, y, z;
+  std::vector<std::int32_t> X, Y;
+  std::vector<std::uint8_t> outcode;
+
+  void resize(std::size_t n) {
+    x.resize(n), y.resize(n), z.resize(n);
+    X.resize(n), Y.resize(n);
+    outcode.resize(n);
+  }
+};
+
+inline namespace ZBUF_KERNEL_ABI {
+
+namespace vertex_detail {
+
+inline void one(const glm::mat4& clipFromWorld, const RasterFromNdc& rasterFromNdc, const glm::vec3& pWorld,
+                std::size_t v, VertexRasterArrays& out) {
+  const glm::vec4 pClip = transformToClip(clipFromWorld, pWorld);
+  const std::uint8_t code = outcode(pClip);
+  out.outcode[v] = code;
+  const glm::vec3 pRaster = rasterFromClip(rasterFromNdc, pClip);
+  out.x[v] = pRaster.x, out.y[v] = pRaster.y, out.z[v] = pRaster.z;
+  out.X[v] = code ? 0 : snapToSubpixel(pRaster.x);
+  out.Y[v] = code ? 0 : snapToSubpixel(pRaster.y);
+}
+
+#ifdef __AVX2__
+// Eight vertices from 24 consecutive floats (x0 y0 z0 x1 ...): each coordinate is picked from
+// the three loads by a blend and put in order by one permute.
+inline void loadXyz(const float* p, __m256& x, __m256& y, __m256& z) {
+  const __m256 a = _mm256_loadu_ps(p), b = _mm256_loadu_ps(p + 8), c = _mm256_loadu_ps(p + 16);
+  x = _mm256_permutevar8x32_ps(_mm256_blend_ps(_mm256_blend_ps(a, b, 0b10010010), c, 0b00100100),
+                               _mm256_setr_epi32(0, 3, 6, 1, 4, 7, 2, 5));
+  y = _mm256_permutevar8x32_ps(_mm256_blend_ps(_mm256_blend_ps(a, b, 0b00100100), c, 0b01001001),
+                               _mm256_setr_epi32(1, 4, 7, 2, 5, 0, 3, 6));
+  z = _mm256_permutevar8x32_ps(_mm256_blend_ps(_mm256_blend_ps(a, b, 0b01001001), c, 0b10010010),
+                               _mm256_setr_epi32(2, 5, 0, 3, 6, 1, 4, 7));
+}
+
+// transformToClip's order: c = col0 x, c = col1 y + c, c = col2 z + c, c = col3 + c.
+inline __m256 row(const glm::mat4& m, int r, __m256 x, __m256 y, __m256 z) {
+  __m256 c = _mm256_mul_ps(_mm256_set1_ps(m[0][r]), x);
+  c = _mm256_add_ps(_mm256_mul_ps(_mm256_set1_ps(m[1][r]), y), c);
+  c = _mm256_add_ps(_mm256_mul_ps(_mm256_set1_ps(m[2][r]), z), c);
+  return _mm256_add_ps(_mm256_set1_ps(m[3][r]), c);
+}
+
+inline __m256i bit(__m256 mask, int value) {
+  return _mm256_and_si256(_mm256_castps_si256(mask), _mm256_set1_epi32(value));
+}
+
+// outcode() for eight clip-space vertices, one 32-bit code per lane.
+inline __m256i outcodes(__m256 cx, __m256 cy, __m256 cz, __m256 cw) {
+  // NaN fails every ordered comparison, so "not inside" is the negated test.
+  const __m256 negW = _mm256_xor_ps(cw, _mm256_set1_ps(-0.0f));
+  const __m256 behind = _mm256_cmp_ps(cw, _mm256_setzero_ps(), _CMP_NGT_UQ);
+  __m256i code = _mm256_or_si256(bit(_mm256_cmp_ps(cx, negW, _CMP_NGT_UQ), kOutLeft),
+                                 bit(_mm256_cmp_ps(cx, cw, _CMP_NLT_UQ), kOutRight));
+  code = _mm256_or_si256(code, bit(_mm256_cmp_ps(cy, negW, _CMP_NGT_UQ), kOutBottom));
+  code = _mm256_or_si256(code, bit(_mm256_cmp_ps(cy, cw, _CMP_NLT_UQ), kOutTop));
+  code = _mm256_or_si256(code, bit(_mm256_cmp_ps(cz, negW, _CMP_NGT_UQ), kOutNear));
+  code = _mm256_or_si256(code, bit(_mm256_cmp_ps(cz, cw, _CMP_NLT_UQ), kOutFar));
+  return _mm256_blendv_epi8(code, _mm256_set1_epi32(kOutBehind), _mm256_castps_si256(behind));
+}
+
+// Eight 32-bit codes to eight bytes at `out`.
+inline void storeCodes(__m256i code, std::uint8_t* out) {
+  const __m128i packed16 = _mm_packus_epi32(_mm256_castsi256_si128(code), _mm256_extracti128_si256(code, 1));
+  _mm_storel_epi64(reinterpret_cast<__m128i*>(out), _mm_packus_epi16(packed16, packed16));
+}
+
+inline void eight(const glm::mat4& clipFromWorld, const RasterFromNdc& v, const float* pWorld, std::size_t first,
+                  VertexRasterArrays& out) {
+  __m256 px, py, pz;
+  loadXyz(pWorld, px, py, pz);
+  const __m256 cx = row(clipFromWorld, 0, px, py, pz), cy = row(clipFromWorld, 1, px, py, pz);
+  const __m256 cz = row(clipFromWorld, 2, px, py, pz), cw = row(clipFromWorld, 3, px, py, pz);
+  const __m256i code = outcodes(cx, cy, cz, cw);
+  // rasterFromClip(): 1/w, then x/w scaled and offset with one fused multiply-add.
+  const __m256 invW = _mm256_div_ps(_mm256_set1_ps(1.0f), cw);
+  const __m256 rx = _mm256_fmadd_ps(_mm256_mul_ps(cx, invW), _mm256_set1_ps(v.scaleX), _mm256_set1_ps(v.offsetX));
+  const __m256 ry = _mm256_fmadd_ps(_mm256_mul_ps(cy, invW), _mm256_set1_ps(v.scaleY), _mm256_set1_ps(v.offsetY));
+  const __m256 rz = _mm256_fmadd_ps(_mm256_mul_ps(cz, invW), _mm256_set1_ps(v.scaleZ), _mm256_set1_ps(v.offsetZ));
+  _mm256_storeu_ps(&out.x[first], rx);
+  _mm256_storeu_ps(&out.y[first], ry);
+  _mm256_storeu_ps(&out.z[first], rz);
+  // snapToSubpixel(): (x - 0.5) * 256, rounded to nearest even; 0 off the frustum.
+  const __m256i inside = _mm256_cmpeq_epi32(code, _mm256_setzero_si256());
+  const __m256 half = _mm256_set1_ps(0.5f), one = _mm256_set1_ps(float(kSubpixelOne));
+  constexpr int kNearest = _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC;
+  const __m256i sx = _mm256_cvtps_epi32(_mm256_round_ps(_mm256_mul_ps(_mm256_sub_ps(rx, half), one), kNearest));
+  const __m256i sy = _mm256_cvtps_epi32(_mm256_round_ps(_mm256_mul_ps(_mm256_sub_ps(ry, half), one), kNearest));
+  _mm256_storeu_si256(reinterpret_cast<__m256i*>(&out.X[first]), _mm256_and_si256(sx, inside));
+  _mm256_storeu_si256(reinterpret_cast<__m256i*>(&out.Y[first]), _mm256_and_si256(sy, inside));
+  storeCodes(code, &out.outcode[first]);
+}
+#endif
+
+}  // namespace vertex_detail
+
+// Vertices [first, last) of `positions`; `out` holds at least `last` of each.
+inline void rasterizeVertices(const glm::mat4& clipFromWorld, const RasterFromNdc& rasterFromNdc,
+                              const glm::vec3* positions, std::size_t first, std::size_t last,
+                              VertexRasterArrays& out) {
+  std::size_t v = first;
+#ifdef __AVX2__
+  static_assert(sizeof(glm::vec3) == 3 * sizeof(float));
+  for (; v + 8 <= last; v += 8)
+    vertex_detail::eight(clipFromWorld, rasterFromNdc, reinterpret_cast<const float*>(positions + v), v, out);
+#endif
+  for (; v < last; ++v) vertex_detail::one(clipFromWorld, rasterFromNdc, positions[v], v, out);
+}
+
+// The outcodes alone, of vertices [first, last), into codes[first ..]: for the frustum rule
+// across sample passes (frustum_rule.h).
+inline void outcodeVertices(const glm::mat4& clipFromWorld, const glm::vec3* positions, std::size_t first,
+                            std::size_t last, std::uint8_t* codes) {
+  std::size_t v = first;
+#ifdef __AVX2__
+  for (; v + 8 <= last; v += 8) {
+    __m256 px, py, pz;
+    vertex_detail::loadXyz(reinterpret_cast<const float*>(positions + v), px, py, pz);
+    vertex_detail::storeCodes(vertex_detail::outcodes(vertex_detail::row(clipFromWorld, 0, px, py, pz),
+                                                      vertex_detail::row(clipFromWorld, 1, px, py, pz),
+                                                      vertex_detail::row(clipFromWorld, 2, px, py, pz),
+                                                      vertex_detail::row(clipFromWorld, 3, px, py, pz)),
+                              codes + v);
+  }
+#endif
+  for (; v < last; ++v) codes[v] = outcode(transformToClip(clipFromWorld, positions[v]));
+}
+
+}  // inline namespace ZBUF_KERNEL_ABI
+
+}  // namespace zbuf
