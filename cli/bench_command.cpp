@@ -57,6 +57,10 @@ struct BenchOptions {
   std::string jsonPath;
 };
 
+constexpr double StageTimes::*kStageFields[] = {&StageTimes::clear,  &StageTimes::frustum, &StageTimes::vertex,
+                                                &StageTimes::setup,  &StageTimes::raster,  &StageTimes::resolve};
+constexpr const char* kStageNames[] = {"clear", "frustum", "vertex", "setup", "raster", "resolve"};
+
 double ms(std::chrono::steady_clock::duration d) { return std::chrono::duration<double, std::milli>(d).count(); }
 
 // Peak resident memory since the last reset, in MiB (Linux: VmHWM, reset by clear_refs 5).
@@ -73,7 +77,9 @@ struct Row {
   const Workload* w;
   std::uint64_t triangles = 0, fragments = 0;
   double oursMedian = 0, oursMin = 0, peakMiB = 0, refMedian = 0, refMin = 0;
+  double prepareMs = 0, firstMs = 0;  // SoftwareRenderer::prepare at load, then the first redraw
   std::string refRenderer = {};
+  StageTimes stages = {};  // mean per timed redraw
 };
 
 int bench(const BenchOptions& o) {
@@ -114,13 +120,22 @@ int bench(const BenchOptions& o) {
     SoftwareRenderer renderer(o.threads);
     threadsUsed = renderer.threads();
     std::vector<double> ours, ref;
+    StageTimes stages;
     auto timeOurs = [&] {
       const auto t0 = std::chrono::steady_clock::now();
       renderer.redraw(soup, colors, passes);
       ours.push_back(ms(std::chrono::steady_clock::now() - t0));
+      stages += renderer.stageTimes();
     };
+    // As a front end does it: prepare at load, then the first redraw, the one a user times.
+    const auto prepareStart = std::chrono::steady_clock::now();
+    renderer.prepare(soup, colors, passes);
+    row.prepareMs = ms(std::chrono::steady_clock::now() - prepareStart);
+    timeOurs();
+    row.firstMs = ours.front();
     for (int i = 0; i < o.warmup; ++i) timeOurs();
     ours.clear();
+    stages = StageTimes{};
     for (int i = 0; i < o.frames; ++i) timeOurs();
     row.peakMiB = statusMiB("VmHWM:") - baseMiB;
     row.triangles = soup.input * passes.size();
@@ -133,6 +148,7 @@ int bench(const BenchOptions& o) {
       std::vector<std::uint8_t> rgb;
       for (int i = 0; i < o.warmup; ++i) gl.redrawPrepared(rgb);
       ours.clear();
+      stages = StageTimes{};
       for (int i = 0; i < o.frames; ++i) {
         timeOurs();
         const auto t0 = std::chrono::steady_clock::now();
@@ -143,29 +159,42 @@ int bench(const BenchOptions& o) {
       row.refMin = *std::min_element(ref.begin(), ref.end());
     }
 #endif
+    row.stages = stages;
+    for (double StageTimes::*f : kStageFields) row.stages.*f /= double(ours.size());
     row.oursMedian = median(ours);
     row.oursMin = *std::min_element(ours.begin(), ours.end());
     rows.push_back(row);
     std::fprintf(stderr, "%s done\n", w->name);
   }
-  std::printf("%-3s %9s %10s %3s %10s %10s %9s %9s %9s", "", "triangles", "canvas", "spp", "median ms", "min ms",
-              "Mtri/s", "Mfrag/s", "+peak MiB");
+  std::printf("%-3s %9s %10s %3s %10s %10s %9s %9s %9s %9s", "", "triangles", "canvas", "spp", "median ms", "min ms",
+              "first ms", "Mtri/s", "Mfrag/s", "+peak MiB");
   if (o.reference) std::printf(" %12s %10s %8s", "llvmpipe ms", "min ms", "ratio");
   std::printf("\n");
   nlohmann::json doc = {{"frames", o.frames}, {"warmup", o.warmup}, {"workloads", nlohmann::json::array()}};
   for (const Row& r : rows) {
     const std::string canvas = std::to_string(r.w->width) + "x" + std::to_string(r.w->height);
-    std::printf("%-3s %9llu %10s %3d %10.3f %10.3f %9.1f %9.1f %9.1f", r.w->name,
+    std::printf("%-3s %9llu %10s %3d %10.3f %10.3f %9.3f %9.1f %9.1f %9.1f", r.w->name,
                 (unsigned long long)(r.triangles / std::uint64_t(r.w->samples)), canvas.c_str(), r.w->samples,
-                r.oursMedian, r.oursMin, double(r.triangles) / r.oursMedian / 1e3,
+                r.oursMedian, r.oursMin, r.firstMs, double(r.triangles) / r.oursMedian / 1e3,
                 double(r.fragments) / r.oursMedian / 1e3, r.peakMiB);
     if (o.reference) std::printf(" %12.3f %10.3f %7.1fx", r.refMedian, r.refMin, r.refMedian / r.oursMedian);
     std::printf("\n");
     doc["workloads"].push_back({{"name", r.w->name}, {"scene", r.w->scene}, {"about", r.w->about},
                                 {"width", r.w->width}, {"height", r.w->height}, {"samples", r.w->samples},
-                                {"median_ms", r.oursMedian}, {"min_ms", r.oursMin}, {"peak_mib", r.peakMiB},
+                                {"median_ms", r.oursMedian}, {"min_ms", r.oursMin}, {"first_ms", r.firstMs},
+                                {"prepare_ms", r.prepareMs}, {"peak_mib", r.peakMiB},
                                 {"fragments_tested", r.fragments}, {"reference_median_ms", r.refMedian},
                                 {"reference_min_ms", r.refMin}, {"reference", r.refRenderer}});
+    nlohmann::json& stagesJson = doc["workloads"].back()["stages_ms"];
+    for (std::size_t k = 0; k < std::size(kStageNames); ++k) stagesJson[kStageNames[k]] = r.stages.*kStageFields[k];
+  }
+  std::printf("\nzbuf's stages, mean ms per redraw (pass_kernel.h: StageTimes):\n%-3s", "");
+  for (const char* name : kStageNames) std::printf(" %9s", name);
+  std::printf(" %9s\n", "sum");
+  for (const Row& r : rows) {
+    std::printf("%-3s", r.w->name);
+    for (double StageTimes::*f : kStageFields) std::printf(" %9.3f", r.stages.*f);
+    std::printf(" %9.3f\n", r.stages.total());
   }
   std::printf("zbuf: %d thread%s\n", threadsUsed, threadsUsed == 1 ? "" : "s");
   if (o.reference && !rows.empty()) std::printf("reference: %s, its default threads; glFinish and read-back included\n", rows.front().refRenderer.c_str());
@@ -182,7 +211,7 @@ void addBenchCommand(CLI::App& app, int& exitCode) {
   cmd->add_option("--workload", o->workloads, "W1 .. W6 (repeat the option; default all)");
   cmd->add_option("--frames", o->frames, "Timed redraws per workload, after the warm-up")->capture_default_str();
   cmd->add_option("--warmup", o->warmup, "Untimed redraws first")->capture_default_str();
-  cmd->add_option("--threads", o->threads, "Renderer threads (0: one per core; more than one takes the tiled path)")->capture_default_str();
+  cmd->add_option("--threads", o->threads, "Renderer threads (0: one per core, but one on a 2-core machine; more than one takes the tiled path)")->capture_default_str();
   cmd->add_flag("--reference", o->reference, "Also time OSMesa llvmpipe, interleaved, and print the ratio");
   cmd->add_option("--json", o->jsonPath, "Write the table as JSON");
   cmd->callback([o, &exitCode] { exitCode = bench(*o); });

@@ -90,6 +90,7 @@ nlohmann::json renderJson(const RenderRequest& p, const std::string& sceneName,
   }
   if (!redrawMs.empty()) {
     doc["redraw_ms"] = {{"median", median(redrawMs)},
+                        {"first", redrawMs.front()},
                         {"min", *std::min_element(redrawMs.begin(), redrawMs.end())},
                         {"all", redrawMs}};
   }

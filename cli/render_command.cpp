@@ -84,6 +84,12 @@ int run(const RenderOptions& o) {
       std::fflush(stderr);
     });
   }
+  // The renderer's part of loading (SoftwareRenderer::prepare), timed on its own, so that
+  // the first redraw is what a Redraw button costs.
+  const auto prepareStart = std::chrono::steady_clock::now();
+  renderer.prepare(p.soup(), p.colors(), p.passes);
+  const double prepareMs =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - prepareStart).count();
   std::vector<double> ms;
   ms.reserve(o.repeat);
   for (int i = 0; i < o.repeat; ++i) {
@@ -116,8 +122,11 @@ int run(const RenderOptions& o) {
     if (!o.depthPath.empty()) writeDepth(o.depthPath, w, h, depth);
     if (!o.depthVisPath.empty()) writeRgb8(o.depthVisPath, w, h, visualizeDepth(depth));
   }
-  if (!o.jsonPath.empty())
-    writeJson(o.jsonPath, renderJson(p, o.view.scene, counts, "zbuf", ms, renderer.passCounts()));
+  if (!o.jsonPath.empty()) {
+    nlohmann::json doc = renderJson(p, o.view.scene, counts, "zbuf", ms, renderer.passCounts());
+    doc["prepare_ms"] = prepareMs;
+    writeJson(o.jsonPath, doc);
+  }
   if (!o.quiet) {
     if (p.samples > 1) std::printf("counts summed over %d sample passes:\n", p.samples);
     printCounts(counts);
@@ -127,9 +136,10 @@ int run(const RenderOptions& o) {
     if (p.soup().degeneratePolygons)
       std::printf("polygons with fewer than 3 vertices: %llu\n",
                   (unsigned long long)p.soup().degeneratePolygons);
-    std::printf("redraw: %.3f ms median, %.3f ms min over %d redraw%s (%dx%d, %d sample%s)\n", median(ms),
-                *std::min_element(ms.begin(), ms.end()), o.repeat, o.repeat == 1 ? "" : "s", w, h, p.samples,
-                p.samples == 1 ? "" : "s");
+    std::printf("redraw: %.3f ms median, %.3f ms min over %d redraw%s (%dx%d, %d sample%s); first %.3f ms, "
+                "after %.3f ms of preparing at load\n",
+                median(ms), *std::min_element(ms.begin(), ms.end()), o.repeat, o.repeat == 1 ? "" : "s", w, h,
+                p.samples, p.samples == 1 ? "" : "s", ms.front(), prepareMs);
   }
   return 0;
 }
@@ -146,7 +156,7 @@ void addRenderCommand(CLI::App& app, int& exitCode) {
   cmd->add_option("--json", options->jsonPath, "Render result to write as JSON");
   cmd->add_option("--repeat", options->repeat, "Redraw N times and report the median and minimum time")
       ->capture_default_str();
-  cmd->add_option("--threads", options->threads, "Render threads (0: one per core); the picture is the same for any")
+  cmd->add_option("--threads", options->threads, "Render threads (0: one per core, but one on a 2-core machine); the picture is the same for any")
       ->capture_default_str();
   cmd->add_option("--progressive", options->progressiveDir,
                   "Also write the image after each sample pass, DIR/pass-001.png ... (the average so far)");

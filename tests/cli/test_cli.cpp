@@ -45,6 +45,8 @@ TEST_CASE("zbuf render writes the picture, the depth and a JSON result whose cou
   CHECK(doc["projection"].size() == 16);
   CHECK(doc["view"]["projection"]["kind"] == "perspective");
   CHECK(doc["redraw_ms"]["all"].size() == 3);
+  CHECK(doc["redraw_ms"]["first"] == doc["redraw_ms"]["all"][0]);
+  CHECK(doc["prepare_ms"].get<double>() >= 0);
   // Every written fragment of the last pixel to be written is on screen: count the
   // coloured pixels and compare with what the depth image says was covered.
   std::size_t coloured = 0;
@@ -175,9 +177,11 @@ TEST_CASE("every output file is the same bytes on every run and for every thread
     REQUIRE(runZbuf("convert " + o + "s.bin " + o + "s.sc").status == 0);
     std::vector<std::string> now;
     for (const char* n : names) now.push_back(slurp(dir / n));
-    // The JSON result holds the measured redraw times by design; everything else in it is fixed.
+    // The JSON result holds the measured redraw and preparing times by design; everything else
+    // in it is fixed.
     nlohmann::json j = nlohmann::json::parse(slurp(dir / "r.json"));
     j.erase("redraw_ms");
+    j.erase("prepare_ms");
     now.push_back(j.dump());
     if (first.empty()) {
       first = now;
@@ -306,4 +310,31 @@ TEST_CASE("zbuf conform runs a filtered shard, writes the report and JUnit, and 
 TEST_CASE("zbuf --help and zbuf render --help explain the options and exit 0", "[cli]") {
   CHECK(runZbuf("--help").status == 0);
   CHECK(runZbuf("render --help").status == 0);
+}
+
+TEST_CASE("zbuf bench prints and writes each workload's first redraw and where its time went", "[cli][bench]") {
+  const std::string json = (outDir() / "bench.json").string(), table = (outDir() / "bench.txt").string();
+  const Run r = runZbuf("bench --workload W1 --workload W5 --frames 2 --warmup 0 --json '" + json + "'", table);
+  REQUIRE(r.status == 0);
+  std::ifstream tableIn(table);
+  std::stringstream printed;
+  printed << tableIn.rdbuf();
+  CHECK(printed.str().find("first ms") != std::string::npos);
+  CHECK(printed.str().find("frustum    vertex     setup    raster   resolve") != std::string::npos);
+  std::ifstream in(json);
+  const nlohmann::json doc = nlohmann::json::parse(in);
+  REQUIRE(doc["workloads"].size() == 2);
+  for (const auto& w : doc["workloads"]) {
+    CAPTURE(w["name"]);
+    CHECK(w["first_ms"].get<double>() > 0);
+    CHECK(w["prepare_ms"].get<double>() > 0);
+    double sum = 0;
+    for (const char* stage : {"clear", "frustum", "vertex", "setup", "raster", "resolve"}) {
+      CHECK(w["stages_ms"][stage].get<double>() >= 0);
+      sum += w["stages_ms"][stage].get<double>();
+    }
+    CHECK(w["stages_ms"]["raster"].get<double>() > 0);
+    CHECK(sum <= w["median_ms"].get<double>() * 2);  // a mean beside a median, of the same redraws
+  }
+  CHECK(doc["workloads"][1]["stages_ms"]["frustum"].get<double>() > 0);  // W5 has 8 passes
 }
