@@ -43,7 +43,7 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_flag("--auto-redraw", a.autoRedraw, "Redraw on every slider move");
   app.add_flag("--progressive", a.progressive, "Show each supersampling pass");
-  app.add_option("--threads", a.threads, "Render threads (0: one per core)")->capture_default_str();
+  app.add_option("--threads", a.threads, "Render threads (0: one per core, but one on a 2-core machine)")->capture_default_str();
   app.add_option("--pixel", a.pixel, "X,Y: show pixel (X, Y) of the colour canvas (column, row from the top) as if clicked");
   app.add_option("--redraws", a.redraws, "With --screenshot: press Redraw N times first (the median shows)")
       ->check(CLI::Range(1, 1000))

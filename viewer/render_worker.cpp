@@ -95,6 +95,7 @@ void RenderWorker::render(RenderTask task) {
     if (!renderer_ || rendererThreads_ != task.threads) {
       renderer_ = std::make_unique<SoftwareRenderer>(task.threads);
       rendererThreads_ = task.threads;
+      preparedScene_.reset();
     }
     SoftwareRenderer* renderer = renderer_.get();
 
@@ -118,6 +119,15 @@ void RenderWorker::render(RenderTask task) {
         partial->depthVis = visualizeDepth(partial->result.depth);
         emit frameReady(partial);
       };
+    }
+    // A new scene, size or pass count: the renderer's part of loading first, untimed, as
+    // `zbuf render` does it, so that the time shown is what the Redraw costs.
+    if (preparedScene_ != req.scene || preparedWidth_ != req.job.width || preparedHeight_ != req.job.height ||
+        preparedPasses_ != req.passes.size()) {
+      renderer->prepare(req.soup(), req.colors(), req.passes);
+      preparedScene_ = req.scene;
+      preparedWidth_ = req.job.width, preparedHeight_ = req.job.height;
+      preparedPasses_ = req.passes.size();
     }
     // Timed as `zbuf render --repeat` times it: the whole job, transform included. The
     // progressive observer's averaging runs inside it, so with progressive on the time

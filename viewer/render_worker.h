@@ -86,6 +86,10 @@ class RenderWorker : public QObject {
   std::unique_ptr<SoftwareRenderer> renderer_;
   int rendererThreads_ = -1;
   std::shared_ptr<const LoadedScene> idScene_;  // the scene idColors_ belongs to
+  // What renderer_ was last prepared for (SoftwareRenderer::prepare): scene, canvas, passes.
+  std::shared_ptr<const LoadedScene> preparedScene_;
+  int preparedWidth_ = 0, preparedHeight_ = 0;
+  std::size_t preparedPasses_ = 0;
   std::vector<std::uint32_t> idColors_;
 };
 
