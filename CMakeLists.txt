@@ -13,6 +13,11 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+include(GNUInstallDirs)
+# zbuf's dlopened modules (renderer/io/module_loader.h): where the build puts them and where
+# an installed program finds them, relative to PREFIX.
+set(ZBUF_MODULE_BUILD_DIR "${CMAKE_BINARY_DIR}/modules")
+set(ZBUF_MODULE_INSTALL_SUBDIR "${CMAKE_INSTALL_LIBDIR}/zbuf")
 include(ZbufTargetOptions)
 
 find_package(glm REQUIRED)
@@ -47,7 +52,7 @@ if(ZBUF_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 
-# Installed layout: PREFIX/bin/zbuf (and zbuf-view), PREFIX/share/zbuf/{examples,golden,suites}
+# Installed layout: PREFIX/bin/zbuf (and zbuf-view), PREFIX/lib/<arch>/zbuf/*.so, PREFIX/share/zbuf/{examples,golden,suites}
 # (where an installed zbuf finds them, cli/data_dir.h), PREFIX/share/doc/zbuf. `cpack -G DEB`
 # in the build folder (scripts/package) makes the Debian package.
 include(GNUInstallDirs)

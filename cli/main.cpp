@@ -15,6 +15,7 @@
 #include "cli/suite_commands.h"
 #include "cli/view_options.h"
 #include "harness/conformance_patterns.h"
+#include "renderer/io/module_loader.h"
 #include "renderer/scene/printable.h"
 
 int main(int argc, char** argv) {
@@ -28,7 +29,9 @@ int main(int argc, char** argv) {
     } catch (const std::exception& e) {
       data = e.what();
     }
-    return std::string("zbuf ") + ZBUF_VERSION + " (data: " + data + ")";
+    const std::string modules = zbuf::moduleDirectory("libzbuf-imageio.so");
+    return std::string("zbuf ") + ZBUF_VERSION + " (data: " + data + "; modules: " +
+           (modules.empty() ? std::string("not found") : modules) + ")";
   });
   int exitCode = 0;
   zbuf::cli::addRenderCommand(app, exitCode);

@@ -32,3 +32,17 @@ function(zbuf_set_target_options target)
     endif()
   endif()
 endfunction()
+
+# zbuf_add_module(target file-name sources...): a module of zbuf's that the programs open
+# with dlopen when first needed (renderer/io/module_loader.h), built as lib<file-name>.so
+# into ZBUF_MODULE_BUILD_DIR and installed into ZBUF_MODULE_INSTALL_SUBDIR, where the loader
+# looks. The static libraries linked into it keep their symbols to themselves.
+function(zbuf_add_module target file_name)
+  add_library(${target} MODULE ${ARGN})
+  set_target_properties(${target} PROPERTIES OUTPUT_NAME ${file_name}
+                        LIBRARY_OUTPUT_DIRECTORY "${ZBUF_MODULE_BUILD_DIR}")
+  target_include_directories(${target} PRIVATE "${PROJECT_SOURCE_DIR}")
+  target_link_options(${target} PRIVATE -Wl,--exclude-libs,ALL)
+  zbuf_set_target_options(${target})
+  install(TARGETS ${target} LIBRARY DESTINATION "${ZBUF_MODULE_INSTALL_SUBDIR}")
+endfunction()

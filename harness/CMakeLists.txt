@@ -19,8 +19,10 @@ zbuf_set_target_options(zbuf_compare)
 if(ZBUF_HAVE_REFERENCE)
   add_library(zbuf_harness STATIC conformance_run.cpp conformance_report.cpp neighbourhood.cpp)
   add_library(zbuf::harness ALIAS zbuf_harness)
-  target_link_libraries(zbuf_harness PUBLIC zbuf::reference zbuf::compare zbuf::conformance
+  # The reference's functions come from the program's choice of zbuf::reference or
+  # zbuf::reference_osmesa (reference/osmesa_reference.h), linked after the harness.
+  target_link_libraries(zbuf_harness PUBLIC zbuf::compare zbuf::conformance
                         PRIVATE zbuf::renderer zbuf::imageio zbuf::view_options nlohmann_json::nlohmann_json
-                                PkgConfig::OpenImageIO CLI11::CLI11)
+                                CLI11::CLI11)
   zbuf_set_target_options(zbuf_harness)
 endif()

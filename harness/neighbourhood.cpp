@@ -1,13 +1,11 @@
 // The close-up of a mismatched pixel. See neighbourhood.h. Lines are drawn with OpenImageIO's
-// render_line after clipping each segment to the panel, since an outline may reach far past
-// the canvas (a clipped huge triangle's does not, a discarded one's is never asked for).
+// render_line (image_io.h: writeDrawn) after clipping each segment to the panel, since an
+// outline may reach far past the canvas (a clipped huge triangle's does not, a discarded
+// one's is never asked for).
 #include "harness/neighbourhood.h"
 
 #include <algorithm>
 #include <cmath>
-
-#include <OpenImageIO/imagebuf.h>
-#include <OpenImageIO/imagebufalgo.h>
 
 #include "renderer/io/image_io.h"
 
@@ -43,8 +41,9 @@ bool clipSegment(glm::dvec2& a, glm::dvec2& b, double lo, double hi) {
 void writeNeighbourhood(const std::string& path, int width, int height, const std::vector<std::uint8_t>& ours,
                         const std::vector<std::uint8_t>& theirs, const std::vector<std::uint8_t>& mask, int x, int y,
                         const std::vector<Outline>& outlines) {
-  OIIO::ImageBuf out(OIIO::ImageSpec(3 * kSide + 2 * kGap, kSide, 3, OIIO::TypeDesc::UINT8));
-  OIIO::ImageBufAlgo::fill(out, {0.35f, 0.35f, 0.35f});
+  const int outWidth = 3 * kSide + 2 * kGap;
+  std::vector<float> out(std::size_t(outWidth) * kSide * 3, 0.35f);
+  std::vector<Stroke> strokes;
   const std::vector<std::uint8_t>* panels[3] = {&ours, &theirs, &mask};
   const int x0 = x - kNeighbourhoodRadius, y0 = y - kNeighbourhoodRadius;
   for (int k = 0; k < 3; ++k) {
@@ -56,24 +55,23 @@ void writeNeighbourhood(const std::string& path, int width, int height, const st
         float c[3] = {0.1f, 0.1f, 0.1f};  // beyond the canvas
         if (sx >= 0 && sy >= 0 && sx < width && sy < height && rgb.size() >= std::size_t(width) * height * 3)
           for (int ch = 0; ch < 3; ++ch) c[ch] = rgb[3 * (std::size_t(sy) * width + sx) + ch] / 255.0f;
-        out.setpixel(left + px, py, c);
+        for (int ch = 0; ch < 3; ++ch) out[3 * (std::size_t(py) * outWidth + std::size_t(left + px)) + ch] = c[ch];
       }
     // The pixel in question, framed.
     const int fx = left + kNeighbourhoodRadius * kNeighbourhoodZoom, fy = kNeighbourhoodRadius * kNeighbourhoodZoom;
-    OIIO::ImageBufAlgo::render_box(out, fx, fy, fx + kNeighbourhoodZoom - 1, fy + kNeighbourhoodZoom - 1,
-                                   {1.0f, 1.0f, 0.0f});
+    strokes.push_back({Stroke::Kind::Box, fx, fy, fx + kNeighbourhoodZoom - 1, fy + kNeighbourhoodZoom - 1, {1, 1, 0}});
     for (const Outline& o : outlines) {
       for (std::size_t i = 0; i < o.points.size(); ++i) {
         // Raster position to panel pixels: pixel (x0, y0)'s corner is the panel's origin.
         auto toPanel = [&](glm::dvec2 p) { return (p - glm::dvec2(x0, y0)) * double(kNeighbourhoodZoom); };
         glm::dvec2 a = toPanel(o.points[i]), b = toPanel(o.points[(i + 1) % o.points.size()]);
         if (!clipSegment(a, b, 0, kSide - 1)) continue;
-        OIIO::ImageBufAlgo::render_line(out, left + int(std::lround(a.x)), int(std::lround(a.y)),
-                                        left + int(std::lround(b.x)), int(std::lround(b.y)), o.rgb);
+        strokes.push_back({Stroke::Kind::Line, left + int(std::lround(a.x)), int(std::lround(a.y)),
+                           left + int(std::lround(b.x)), int(std::lround(b.y)), {o.rgb[0], o.rgb[1], o.rgb[2]}});
       }
     }
   }
-  if (!out.write(path)) throw ImageError(path + ": cannot write (" + out.geterror() + ")");
+  writeDrawn(path, outWidth, kSide, out, strokes);
 }
 
 }  // namespace zbuf

@@ -1,6 +1,10 @@
-# zbuf::reference: the OSMesa oracle, alone. It renders from the render-job types of
-# zbuf::core and never reaches the software renderer. Optional: without libosmesa6-dev it is
-# not built and its tests report themselves skipped.
+# The OSMesa oracle, alone. It renders from the render-job types of zbuf::core and never
+# reaches the software renderer. Optional: without libosmesa6-dev it is not built and its
+# tests report themselves skipped.
+#   zbuf::reference_osmesa  the backend, linked against OSMesa (the viewer links this one)
+#   libzbuf-reference.so    the same as a module, opened at the first reference call
+#   zbuf::reference         the functions of osmesa_reference.h that open that module
+# A program links zbuf::reference or zbuf::reference_osmesa, never both (osmesa_reference.h).
 if(ZBUF_BUILD_REFERENCE)
   pkg_check_modules(OSMesa IMPORTED_TARGET osmesa glu)
 endif()
@@ -9,8 +13,18 @@ if(NOT OSMesa_FOUND)
   set(ZBUF_HAVE_REFERENCE OFF PARENT_SCOPE)
   return()
 endif()
-add_library(zbuf_reference STATIC osmesa_reference.cpp)
+add_library(zbuf_reference_osmesa STATIC osmesa_reference.cpp)
+add_library(zbuf::reference_osmesa ALIAS zbuf_reference_osmesa)
+set_target_properties(zbuf_reference_osmesa PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_link_libraries(zbuf_reference_osmesa PUBLIC zbuf::core PRIVATE PkgConfig::OSMesa)
+zbuf_set_target_options(zbuf_reference_osmesa)
+
+zbuf_add_module(zbuf_reference_module zbuf-reference reference_module.cpp)
+target_link_libraries(zbuf_reference_module PRIVATE zbuf_reference_osmesa)
+
+add_library(zbuf_reference STATIC reference_loader.cpp)
 add_library(zbuf::reference ALIAS zbuf_reference)
-target_link_libraries(zbuf_reference PUBLIC zbuf::core PRIVATE PkgConfig::OSMesa)
+target_link_libraries(zbuf_reference PUBLIC zbuf::core)
+add_dependencies(zbuf_reference zbuf_reference_module)
 zbuf_set_target_options(zbuf_reference)
 set(ZBUF_HAVE_REFERENCE ON PARENT_SCOPE)

@@ -17,7 +17,6 @@
 #include "renderer/pipeline/frustum_rule.h"
 
 namespace zbuf {
-const char* driverName(ReferenceDriver d) { return d == ReferenceDriver::Llvmpipe ? "llvmpipe" : "softpipe"; }
 
 namespace {
 

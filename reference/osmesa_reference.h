@@ -7,6 +7,13 @@
 // OSMesa is deprecated upstream (removed in Mesa 25.1), so everything goes through the
 // small ReferenceBackend interface: an EGL surfaceless (pbuffer) backend can take its place
 // without touching a caller.
+//
+// Two libraries give these functions; a program links one. zbuf::reference (what zbuf and
+// the tests link) opens libzbuf-reference.so at the first call (renderer/io/module_loader.h),
+// so that a program that never asks pays nothing for Mesa and its LLVM at start-up, and a
+// missing OSMesa is a ReferenceError only there. zbuf::reference_osmesa links OSMesa itself:
+// the viewer's, whose Qt brings glvnd's libOpenGL, whose gl* entry points a dlopened
+// module's calls would bind to before OSMesa's (see viewer/CMakeLists.txt).
 #pragma once
 
 #include <memory>
@@ -29,7 +36,7 @@ struct ReferenceError : std::runtime_error {
 
 enum class ReferenceDriver { Llvmpipe, Softpipe };
 
-const char* driverName(ReferenceDriver driver);  // "llvmpipe", "softpipe"
+inline const char* driverName(ReferenceDriver d) { return d == ReferenceDriver::Llvmpipe ? "llvmpipe" : "softpipe"; }
 
 class ReferenceBackend {
  public:

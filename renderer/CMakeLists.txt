@@ -2,7 +2,7 @@
 #              float32 vertex transform and frustum rule: what the software renderer and
 #              the OpenGL reference share. Needs GLM only.
 # zbuf::renderer  the software pipeline (pipeline/, raster/, render/) on top of core.
-# zbuf::imageio   image files through OpenImageIO.
+# zbuf::imageio   image files through OpenImageIO (loaded as a module when first used).
 add_library(zbuf_core STATIC
   math/transform.cpp
   view/view.cpp
@@ -25,10 +25,15 @@ add_library(zbuf_core STATIC
   pipeline/frustum_rule.cpp
   framebuffer/sample_accumulator.cpp
   render/render_job.cpp
+  io/module_loader.cpp
 )
 add_library(zbuf::core ALIAS zbuf_core)
 target_include_directories(zbuf_core PUBLIC "${PROJECT_SOURCE_DIR}")
-target_link_libraries(zbuf_core PUBLIC glm::glm)
+target_link_libraries(zbuf_core PUBLIC glm::glm ${CMAKE_DL_LIBS})
+# Position-independent: the reference module links it.
+set_target_properties(zbuf_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_compile_definitions(zbuf_core PRIVATE ZBUF_MODULE_BUILD_DIR="${ZBUF_MODULE_BUILD_DIR}"
+                                             ZBUF_MODULE_INSTALL_SUBDIR="${ZBUF_MODULE_INSTALL_SUBDIR}")
 zbuf_set_target_options(zbuf_core)
 
 # The pass kernel is compiled once per CPU level (render/pass_kernel.h): a portable build,
@@ -62,10 +67,15 @@ if(zbuf_have_v3)
 endif()
 zbuf_set_target_options(zbuf_renderer)
 
+# OpenImageIO in a module (libzbuf-imageio.so) that zbuf::imageio opens at the first image
+# read or write: its 261 shared objects cost 0.4 s of start-up (docs/performance.md).
+zbuf_add_module(zbuf_imageio_module zbuf-imageio io/image_io_oiio.cpp)
+target_link_libraries(zbuf_imageio_module PRIVATE PkgConfig::OpenImageIO)
 add_library(zbuf_imageio STATIC io/image_io.cpp)
 add_library(zbuf::imageio ALIAS zbuf_imageio)
 target_include_directories(zbuf_imageio PUBLIC "${PROJECT_SOURCE_DIR}")
-target_link_libraries(zbuf_imageio PRIVATE PkgConfig::OpenImageIO)
+target_link_libraries(zbuf_imageio PUBLIC zbuf::core)
+add_dependencies(zbuf_imageio zbuf_imageio_module)
 zbuf_set_target_options(zbuf_imageio)
 
 # zbuf::assimp: foreign meshes through Assimp, plugged into loadScene by the front ends.

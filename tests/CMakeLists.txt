@@ -62,7 +62,7 @@ endif()
 
 if(ZBUF_HAVE_REFERENCE)
   zbuf_add_suite(test_reference reference/test_llvmpipe_agreement.cpp LIBS zbuf::renderer zbuf::reference)
-  zbuf_add_suite(test_conformance harness/test_conformance.cpp LIBS zbuf::harness)
+  zbuf_add_suite(test_conformance harness/test_conformance.cpp LIBS zbuf::harness zbuf::reference)
   target_compile_definitions(test_conformance PRIVATE ZBUF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 else()
   add_test(NAME "test_reference: skipped (OSMesa not found)"

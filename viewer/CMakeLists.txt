@@ -15,8 +15,10 @@ target_include_directories(zbuf_viewer PUBLIC "${PROJECT_SOURCE_DIR}")
 # export the same gl* entry points as libOSMesa. Whichever the link line names first wins
 # symbol lookup, and glvnd's entry points know nothing of OSMesa's context (glGetString
 # returns null). gcc's default --as-needed happened to drop them; clang keeps them.
+# So the viewer links OSMesa itself (zbuf::reference_osmesa), not the module that zbuf opens
+# with dlopen: a module's gl* calls would bind to libOpenGL, already loaded by Qt.
 if(ZBUF_HAVE_REFERENCE)
-  target_link_libraries(zbuf_viewer PUBLIC zbuf::harness zbuf::reference)
+  target_link_libraries(zbuf_viewer PUBLIC zbuf::harness zbuf::reference_osmesa)
   target_compile_definitions(zbuf_viewer PUBLIC ZBUF_HAVE_REFERENCE)
 endif()
 target_link_libraries(zbuf_viewer PUBLIC Qt6::Widgets Qt6::Concurrent zbuf::session zbuf::renderer zbuf::compare zbuf::conformance

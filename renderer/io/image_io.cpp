@@ -1,114 +1,72 @@
-// Stage: output. See image_io.h.
+// Stage: output. See image_io.h: the forwarders the programs link, which open the OpenImageIO
+// module (image_io_module.h) at the first call and turn its messages back into ImageErrors.
 #include "renderer/io/image_io.h"
 
-#include <cmath>
-#include <cstdlib>
-#include <ctime>
-#include <memory>
+#include <mutex>
 
-#include <OpenImageIO/imageio.h>
+#include "renderer/io/image_io_module.h"
+#include "renderer/io/module_loader.h"
 
 namespace zbuf {
 namespace {
 
-// OpenImageIO's OpenEXR writer stamps the wall-clock time into DateTime when the spec has
-// none, so two renders of one scene would differ in bytes. Outputs carry no time unless
-// SOURCE_DATE_EPOCH (reproducible-builds.org) gives one.
-void stampTime(OIIO::ImageSpec& spec) {
-  const char* epoch = std::getenv("SOURCE_DATE_EPOCH");
-  char text[32] = "";
-  if (epoch && *epoch) {
-    char* end = nullptr;
-    const long long seconds = std::strtoll(epoch, &end, 10);
-    const std::time_t t = static_cast<std::time_t>(seconds);
-    std::tm utc{};
-    if (*end == '\0' && seconds >= 0 && ::gmtime_r(&t, &utc)) std::strftime(text, sizeof text, "%Y:%m:%d %H:%M:%S", &utc);
-  }
-  spec.attribute("DateTime", text);
+// The module's table, opened at the first call; `path` names the file in the error.
+const ImageIoModule& module(const std::string& path) {
+  static const ImageIoModule* table = nullptr;
+  static std::string error;
+  static std::once_flag once;
+  std::call_once(once, [] {
+    try {
+      using Entry = const ImageIoModule* (*)();
+      table = reinterpret_cast<Entry>(moduleEntry(kImageIoModuleFile, kImageIoModuleEntry))();
+    } catch (const ModuleError& e) {
+      error = e.what();
+    }
+  });
+  if (!table) throw ImageError(path + ": cannot read or write images: " + error);
+  return *table;
 }
 
-void write(const std::string& path, OIIO::ImageSpec spec, const void* data) {
-  stampTime(spec);
-  std::unique_ptr<OIIO::ImageOutput> out = OIIO::ImageOutput::create(path);
-  if (!out) throw ImageError(path + ": cannot write this kind of image (" + OIIO::geterror() + ")");
-  if (!out->open(path, spec)) throw ImageError(path + ": " + out->geterror());
-  if (!out->write_image(spec.format, data)) throw ImageError(path + ": " + out->geterror());
-  if (!out->close()) throw ImageError(path + ": " + out->geterror());
+void check(const std::string& error) {
+  if (!error.empty()) throw ImageError(error);
 }
 
 }  // namespace
 
 void writeRgb8(const std::string& path, int width, int height, const std::vector<std::uint8_t>& rgb) {
-  write(path, OIIO::ImageSpec(width, height, 3, OIIO::TypeDesc::UINT8), rgb.data());
+  check(module(path).writeRgb8(path, width, height, rgb));
 }
 
 void writeDepth(const std::string& path, int width, int height, const std::vector<float>& depth) {
-  OIIO::ImageSpec spec(width, height, 1, OIIO::TypeDesc::FLOAT);
-  spec.channelnames = {"Z"};
-  spec.z_channel = 0;
-  write(path, spec, depth.data());
+  check(module(path).writeDepth(path, width, height, depth));
 }
 
 void writeAnimation(const std::string& path, int width, int height,
                     const std::vector<std::vector<std::uint8_t>>& frames, double fps) {
-  if (frames.empty()) throw ImageError(path + ": no frames to write");
-  std::unique_ptr<OIIO::ImageOutput> out = OIIO::ImageOutput::create(path);
-  if (!out) throw ImageError(path + ": cannot write this kind of image (" + OIIO::geterror() + ")");
-  if (!out->supports("multiimage")) throw ImageError(path + ": this format holds one picture, not an animation (use .gif)");
-  OIIO::ImageSpec spec(width, height, 3, OIIO::TypeDesc::UINT8);
-  stampTime(spec);
-  // GIF keeps frame delays in hundredths of a second: the rate as a fraction over 100.
-  const int rate[2] = {int(std::lround(fps * 100)), 100};
-  spec.attribute("FramesPerSecond", OIIO::TypeRational, rate);
-  spec.attribute("oiio:Movie", 1);
-  spec.attribute("gif:LoopCount", 0);
-  const std::vector<OIIO::ImageSpec> specs(frames.size(), spec);
-  if (!out->open(path, int(specs.size()), specs.data())) throw ImageError(path + ": " + out->geterror());
-  for (std::size_t i = 0; i < frames.size(); ++i) {
-    if (i > 0 && !out->open(path, spec, OIIO::ImageOutput::AppendSubimage)) throw ImageError(path + ": " + out->geterror());
-    if (!out->write_image(OIIO::TypeDesc::UINT8, frames[i].data())) throw ImageError(path + ": " + out->geterror());
-  }
-  if (!out->close()) throw ImageError(path + ": " + out->geterror());
+  check(module(path).writeAnimation(path, width, height, frames, fps));
+}
+
+void writeDrawn(const std::string& path, int width, int height, const std::vector<float>& rgb,
+                const std::vector<Stroke>& strokes) {
+  check(module(path).writeDrawn(path, width, height, rgb, strokes));
 }
 
 Image readImage(const std::string& path) {
-  std::unique_ptr<OIIO::ImageInput> in = OIIO::ImageInput::open(path);
-  if (!in) throw ImageError(path + ": cannot read (" + OIIO::geterror() + ")");
-  const OIIO::ImageSpec& spec = in->spec();
-  Image img;
-  img.width = spec.width;
-  img.height = spec.height;
-  img.channels = spec.nchannels;
-  img.pixels.resize(std::size_t(img.width) * img.height * img.channels);
-  if (!in->read_image(0, 0, 0, img.channels, OIIO::TypeDesc::FLOAT, img.pixels.data()))
-    throw ImageError(path + ": " + in->geterror());
-  return img;
-}
-
-std::vector<float> readDepth(const std::string& path, int& width, int& height) {
-  std::unique_ptr<OIIO::ImageInput> in = OIIO::ImageInput::open(path);
-  if (!in) throw ImageError(path + ": cannot read (" + OIIO::geterror() + ")");
-  width = in->spec().width;
-  height = in->spec().height;
-  std::vector<float> depth(std::size_t(width) * height);
-  if (!in->read_image(0, 0, 0, 1, OIIO::TypeDesc::FLOAT, depth.data())) throw ImageError(path + ": " + in->geterror());
-  return depth;
+  Image image;
+  check(module(path).readImage(path, image));
+  return image;
 }
 
 std::vector<std::uint8_t> readRgb8(const std::string& path, int& width, int& height) {
-  std::unique_ptr<OIIO::ImageInput> in = OIIO::ImageInput::open(path);
-  if (!in) throw ImageError(path + ": cannot read (" + OIIO::geterror() + ")");
-  const OIIO::ImageSpec& spec = in->spec();
-  width = spec.width;
-  height = spec.height;
-  const int nc = spec.nchannels;
-  std::vector<std::uint8_t> all(std::size_t(width) * height * nc);
-  if (!in->read_image(0, 0, 0, nc, OIIO::TypeDesc::UINT8, all.data()))
-    throw ImageError(path + ": " + in->geterror());
-  std::vector<std::uint8_t> rgb(std::size_t(width) * height * 3);
-  for (std::size_t i = 0; i < std::size_t(width) * height; ++i)
-    for (int c = 0; c < 3; ++c) rgb[3 * i + c] = all[i * nc + std::min(c, nc - 1)];
+  std::vector<std::uint8_t> rgb;
+  check(module(path).readRgb8(path, width, height, rgb));
   return rgb;
+}
+
+std::vector<float> readDepth(const std::string& path, int& width, int& height) {
+  std::vector<float> depth;
+  check(module(path).readDepth(path, width, height, depth));
+  return depth;
 }
 
 }  // namespace zbuf

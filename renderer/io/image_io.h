@@ -1,6 +1,7 @@
 // Stage: output. Images to and from files through OpenImageIO, any format it knows, chosen
 // by the file's extension. Colour is RGB8, depth a single float channel "Z"; both top row
-// first, as files store them.
+// first, as files store them. OpenImageIO lives in a module of its own (image_io_module.h),
+// loaded at the first call here; a module that cannot be loaded is an ImageError too.
 #pragma once
 
 #include <cstdint>
@@ -26,6 +27,18 @@ void writeDepth(const std::string& path, int width, int height, const std::vecto
 // one size, shown `fps` frames a second, looping for ever. Throws ImageError naming the file.
 void writeAnimation(const std::string& path, int width, int height, const std::vector<std::vector<std::uint8_t>>& frames,
                     double fps);
+
+// A line or a box outline (corners inclusive), in pixels, to draw over a picture.
+struct Stroke {
+  enum class Kind { Line, Box } kind = Kind::Line;
+  int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+  float rgb[3] = {1, 1, 1};
+};
+
+// A float RGB picture (0..1, top row first) with the strokes drawn over it in order
+// (OpenImageIO's render_line and render_box), written as 8-bit RGB.
+void writeDrawn(const std::string& path, int width, int height, const std::vector<float>& rgb,
+                const std::vector<Stroke>& strokes);
 
 // Throws ImageError naming the file.
 Image readImage(const std::string& path);

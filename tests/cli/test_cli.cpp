@@ -338,3 +338,43 @@ TEST_CASE("zbuf bench prints and writes each workload's first redraw and where i
   }
   CHECK(doc["workloads"][1]["stages_ms"]["frustum"].get<double>() > 0);  // W5 has 8 passes
 }
+
+TEST_CASE("zbuf starts without OpenImageIO, Mesa or LLVM and loads them only for images and the reference", "[cli][startup]") {
+  // The dynamic loader's list of what the program needs at start (ldd's way).
+  const std::string listed = (outDir() / "needed.txt").string();
+  REQUIRE(std::system(("LD_TRACE_LOADED_OBJECTS=1 '" + std::string(ZBUF_EXE) + "' > '" + listed + "'").c_str()) == 0);
+  std::ifstream in(listed);
+  std::stringstream needed;
+  needed << in.rdbuf();
+  CHECK(needed.str().find("libc.so") != std::string::npos);
+  for (const char* heavy : {"OpenImageIO", "OSMesa", "LLVM", "GLU"}) {
+    CAPTURE(heavy);
+    CHECK(needed.str().find(heavy) == std::string::npos);
+  }
+  // With the modules out of reach, what needs neither still works...
+  const std::string noModules = "ZBUF_MODULE_DIR=/nonexistent ";
+  const std::string example = std::string(ZBUF_SOURCE_DIR) + "/examples/table.sc";
+  const std::string exe = std::string("'") + ZBUF_EXE + "' ";
+  CHECK(std::system((noModules + exe + "--help > /dev/null").c_str()) == 0);
+  CHECK(std::system((noModules + exe + "info '" + example + "' > /dev/null").c_str()) == 0);
+  CHECK(std::system((noModules + exe + "render '" + example + "' --repeat 2 > /dev/null").c_str()) == 0);
+  // ...and what needs one says which file could not be written and why, with exit status 2.
+  const std::string err = (outDir() / "no-module.txt").string();
+  const std::string png = (outDir() / "no-module.png").string();
+  auto slurp = [](const std::string& path) {
+    std::ifstream f(path);
+    std::stringstream ss;
+    ss << f.rdbuf();
+    return ss.str();
+  };
+  int raw = std::system((noModules + exe + "render '" + example + "' -o '" + png + "' 2> '" + err + "'").c_str());
+  CHECK(WEXITSTATUS(raw) == 2);
+  CHECK(slurp(err) == "zbuf: " + png + ": cannot read or write images: libzbuf-imageio.so was not found: looked for "
+                          "/nonexistent/libzbuf-imageio.so (absent); set ZBUF_MODULE_DIR or reinstall zbuf\n");
+#ifdef ZBUF_HAVE_REFERENCE
+  raw = std::system((noModules + exe + "reference '" + example + "' 2> '" + err + "'").c_str());
+  CHECK(WEXITSTATUS(raw) == 2);
+  CHECK(slurp(err).find("the OpenGL reference (OSMesa) cannot be loaded: libzbuf-reference.so was not found") !=
+        std::string::npos);
+#endif
+}

@@ -1,0 +1,34 @@
+// zbuf::reference: osmesa_reference.h's functions for programs that load the OpenGL
+// reference when they first need it (libzbuf-reference.so, reference_module.cpp).
+#include <string>
+
+#include "reference/osmesa_reference.h"
+#include "renderer/io/module_loader.h"
+
+namespace zbuf {
+
+ReferenceBackend& osmesaBackend(ReferenceDriver driver) {
+  using Entry = ReferenceBackend* (*)(ReferenceDriver, std::string*);
+  Entry entry = nullptr;
+  try {
+    entry = reinterpret_cast<Entry>(moduleEntry("libzbuf-reference.so", "zbuf_reference_backend_v1"));
+  } catch (const ModuleError& e) {
+    throw ReferenceError(std::string("the OpenGL reference (OSMesa) cannot be loaded: ") + e.what());
+  }
+  std::string error;
+  ReferenceBackend* backend = entry(driver, &error);
+  if (!backend) throw ReferenceError(error);
+  return *backend;
+}
+
+RenderResult renderReference(const TriangleSoup& soup, std::span<const std::uint32_t> colors, const RenderJob& job,
+                             ReferenceDriver driver) {
+  return osmesaBackend(driver).render(soup, colors, job);
+}
+
+RenderResult renderReference(const TriangleSoup& soup, std::span<const std::uint32_t> colors,
+                             std::span<const RenderJob> passes, ReferenceDriver driver) {
+  return osmesaBackend(driver).render(soup, colors, passes);
+}
+
+}  // namespace zbuf
