@@ -8,8 +8,11 @@
 #include <algorithm>
 #include <chrono>
 #include <cstring>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
+#include <sstream>
 
 #include <malloc.h>
 #include <memory>
@@ -55,6 +58,12 @@ struct BenchOptions {
   int frames = 30, warmup = 3, threads = 1;
   bool reference = false;
   std::string jsonPath;
+  // --sweep
+  bool sweep = false;
+  std::string sweepTriangles = "1000,10000,100000,1000000,10000000", sweepCanvas = "100,300,1024,2048,4096";
+  int sweepFixedCanvas = 512;
+  long long sweepFixedTriangles = 10000;
+  std::string csvPath;
 };
 
 constexpr double StageTimes::*kStageFields[] = {&StageTimes::clear,  &StageTimes::frustum, &StageTimes::vertex,
@@ -73,14 +82,93 @@ double statusMiB(const char* field) {
   return 0;
 }
 
-struct Row {
-  const Workload* w;
-  std::uint64_t triangles = 0, fragments = 0;
+// One workload's figures, zbuf's and (with --reference) llvmpipe's, from the same run.
+struct Timing {
+  std::uint64_t triangles = 0, fragments = 0;  // triangles summed over the passes
   double oursMedian = 0, oursMin = 0, peakMiB = 0, refMedian = 0, refMin = 0;
   double prepareMs = 0, firstMs = 0;  // SoftwareRenderer::prepare at load, then the first redraw
   std::string refRenderer = {};
   StageTimes stages = {};  // mean per timed redraw
+  int threads = 1;
 };
+
+Timing measure(const std::string& scene, int width, int height, int samples, bool clip, const BenchOptions& o) {
+  malloc_trim(0);  // give the last workload's memory back, so this one's peak is its own
+  resetPeakMemory();
+  // The process holds its libraries before any workload: the workload's peak is what it
+  // adds to that.
+  const double baseMiB = statusMiB("VmRSS:");
+  Timing row;
+  // The workload as a front end sets it up: the viewing state's defaults, the size and the
+  // samples (session/viewing_state.h).
+  ViewingState state;
+  state.setScene(loadSceneSource(scene, {}));
+  state.setCanvasSize(width, height);
+  state.setSamples(samples);
+  if (clip) {
+    ViewParams v = state.view();
+    v.d1 = 1, v.d2 = 1.9, v.fov = 60;
+    state.setView(v);
+    state.setFrustumMode(FrustumMode::Clip);
+  }
+  const RenderRequest request = state.request();
+  const TriangleSoup& soup = request.soup();
+  const std::vector<std::uint32_t>& colors = request.colors();
+  const std::vector<RenderJob>& passes = request.passes;
+  SoftwareRenderer renderer(o.threads);
+  row.threads = renderer.threads();
+  std::vector<double> ours, ref;
+  StageTimes stages;
+  auto timeOurs = [&] {
+    const auto t0 = std::chrono::steady_clock::now();
+    renderer.redraw(soup, colors, passes);
+    ours.push_back(ms(std::chrono::steady_clock::now() - t0));
+    stages += renderer.stageTimes();
+  };
+  // As a front end does it: prepare at load, then the first redraw, the one a user times.
+  const auto prepareStart = std::chrono::steady_clock::now();
+  renderer.prepare(soup, colors, passes);
+  row.prepareMs = ms(std::chrono::steady_clock::now() - prepareStart);
+  timeOurs();
+  row.firstMs = ours.front();
+  for (int i = 0; i < o.warmup; ++i) timeOurs();
+  ours.clear();
+  stages = StageTimes{};
+  for (int i = 0; i < o.frames; ++i) timeOurs();
+  row.peakMiB = statusMiB("VmHWM:") - baseMiB;
+  row.triangles = soup.input * passes.size();
+  row.fragments = renderer.counts().fragmentsTested;
+#ifdef ZBUF_HAVE_REFERENCE
+  if (o.reference) {
+    ReferenceBackend& gl = osmesaBackend(ReferenceDriver::Llvmpipe);
+    row.refRenderer = gl.description();
+    gl.prepare(soup, colors, passes);
+    std::vector<std::uint8_t> rgb;
+    for (int i = 0; i < o.warmup; ++i) gl.redrawPrepared(rgb);
+    ours.clear();
+    stages = StageTimes{};
+    for (int i = 0; i < o.frames; ++i) {
+      timeOurs();
+      const auto t0 = std::chrono::steady_clock::now();
+      gl.redrawPrepared(rgb);
+      ref.push_back(ms(std::chrono::steady_clock::now() - t0));
+    }
+    row.refMedian = median(ref);
+    row.refMin = *std::min_element(ref.begin(), ref.end());
+  }
+#endif
+  row.stages = stages;
+  for (double StageTimes::*f : kStageFields) row.stages.*f /= double(ours.size());
+  row.oursMedian = median(ours);
+  row.oursMin = *std::min_element(ours.begin(), ours.end());
+  return row;
+}
+
+void printReferenceLine(const BenchOptions& o, const std::string& renderer, int threads) {
+  std::printf("zbuf: %d thread%s\n", threads, threads == 1 ? "" : "s");
+  if (o.reference && !renderer.empty())
+    std::printf("reference: %s, its default threads; glFinish and read-back included\n", renderer.c_str());
+}
 
 int bench(const BenchOptions& o) {
   if (o.frames < 1) throw UsageError("--frames: expected at least 1");
@@ -92,78 +180,9 @@ int bench(const BenchOptions& o) {
 #ifndef ZBUF_HAVE_REFERENCE
   if (o.reference) throw UsageError("--reference: this zbuf was built without OSMesa");
 #endif
-  std::vector<Row> rows;
-  int threadsUsed = 1;
+  std::vector<std::pair<const Workload*, Timing>> rows;
   for (const Workload* w : selected) {
-    malloc_trim(0);  // give the last workload's memory back, so this one's peak is its own
-    resetPeakMemory();
-    // The process holds its libraries (Mesa's LLVM among them) before any workload: the
-    // workload's peak is what it adds to that.
-    const double baseMiB = statusMiB("VmRSS:");
-    Row row{w};
-    // The workload as a front end sets it up: the viewing state's defaults, the size and
-    // the samples (session/viewing_state.h).
-    ViewingState state;
-    state.setScene(loadSceneSource(w->scene, {}));
-    state.setCanvasSize(w->width, w->height);
-    state.setSamples(w->samples);
-    if (w->clip) {
-      ViewParams v = state.view();
-      v.d1 = 1, v.d2 = 1.9, v.fov = 60;
-      state.setView(v);
-      state.setFrustumMode(FrustumMode::Clip);
-    }
-    const RenderRequest request = state.request();
-    const TriangleSoup& soup = request.soup();
-    const std::vector<std::uint32_t>& colors = request.colors();
-    const std::vector<RenderJob>& passes = request.passes;
-    SoftwareRenderer renderer(o.threads);
-    threadsUsed = renderer.threads();
-    std::vector<double> ours, ref;
-    StageTimes stages;
-    auto timeOurs = [&] {
-      const auto t0 = std::chrono::steady_clock::now();
-      renderer.redraw(soup, colors, passes);
-      ours.push_back(ms(std::chrono::steady_clock::now() - t0));
-      stages += renderer.stageTimes();
-    };
-    // As a front end does it: prepare at load, then the first redraw, the one a user times.
-    const auto prepareStart = std::chrono::steady_clock::now();
-    renderer.prepare(soup, colors, passes);
-    row.prepareMs = ms(std::chrono::steady_clock::now() - prepareStart);
-    timeOurs();
-    row.firstMs = ours.front();
-    for (int i = 0; i < o.warmup; ++i) timeOurs();
-    ours.clear();
-    stages = StageTimes{};
-    for (int i = 0; i < o.frames; ++i) timeOurs();
-    row.peakMiB = statusMiB("VmHWM:") - baseMiB;
-    row.triangles = soup.input * passes.size();
-    row.fragments = renderer.counts().fragmentsTested;
-#ifdef ZBUF_HAVE_REFERENCE
-    if (o.reference) {
-      ReferenceBackend& gl = osmesaBackend(ReferenceDriver::Llvmpipe);
-      row.refRenderer = gl.description();
-      gl.prepare(soup, colors, passes);
-      std::vector<std::uint8_t> rgb;
-      for (int i = 0; i < o.warmup; ++i) gl.redrawPrepared(rgb);
-      ours.clear();
-      stages = StageTimes{};
-      for (int i = 0; i < o.frames; ++i) {
-        timeOurs();
-        const auto t0 = std::chrono::steady_clock::now();
-        gl.redrawPrepared(rgb);
-        ref.push_back(ms(std::chrono::steady_clock::now() - t0));
-      }
-      row.refMedian = median(ref);
-      row.refMin = *std::min_element(ref.begin(), ref.end());
-    }
-#endif
-    row.stages = stages;
-    for (double StageTimes::*f : kStageFields) row.stages.*f /= double(ours.size());
-    row.oursMedian = median(ours);
-    row.oursMin = *std::min_element(ours.begin(), ours.end());
-    rows.push_back(row);
+    rows.emplace_back(w, measure(w->scene, w->width, w->height, w->samples, w->clip, o));
     std::fprintf(stderr, "%s done\n", w->name);
   }
   std::printf("%-3s %9s %10s %3s %10s %10s %9s %9s %9s %9s", "", "triangles", "canvas", "spp", "median ms", "min ms",
@@ -171,16 +190,16 @@ int bench(const BenchOptions& o) {
   if (o.reference) std::printf(" %12s %10s %8s", "llvmpipe ms", "min ms", "ratio");
   std::printf("\n");
   nlohmann::json doc = {{"frames", o.frames}, {"warmup", o.warmup}, {"workloads", nlohmann::json::array()}};
-  for (const Row& r : rows) {
-    const std::string canvas = std::to_string(r.w->width) + "x" + std::to_string(r.w->height);
-    std::printf("%-3s %9llu %10s %3d %10.3f %10.3f %9.3f %9.1f %9.1f %9.1f", r.w->name,
-                (unsigned long long)(r.triangles / std::uint64_t(r.w->samples)), canvas.c_str(), r.w->samples,
+  for (const auto& [w, r] : rows) {
+    const std::string canvas = std::to_string(w->width) + "x" + std::to_string(w->height);
+    std::printf("%-3s %9llu %10s %3d %10.3f %10.3f %9.3f %9.1f %9.1f %9.1f", w->name,
+                (unsigned long long)(r.triangles / std::uint64_t(w->samples)), canvas.c_str(), w->samples,
                 r.oursMedian, r.oursMin, r.firstMs, double(r.triangles) / r.oursMedian / 1e3,
                 double(r.fragments) / r.oursMedian / 1e3, r.peakMiB);
     if (o.reference) std::printf(" %12.3f %10.3f %7.1fx", r.refMedian, r.refMin, r.refMedian / r.oursMedian);
     std::printf("\n");
-    doc["workloads"].push_back({{"name", r.w->name}, {"scene", r.w->scene}, {"about", r.w->about},
-                                {"width", r.w->width}, {"height", r.w->height}, {"samples", r.w->samples},
+    doc["workloads"].push_back({{"name", w->name}, {"scene", w->scene}, {"about", w->about},
+                                {"width", w->width}, {"height", w->height}, {"samples", w->samples},
                                 {"median_ms", r.oursMedian}, {"min_ms", r.oursMin}, {"first_ms", r.firstMs},
                                 {"prepare_ms", r.prepareMs}, {"peak_mib", r.peakMiB},
                                 {"fragments_tested", r.fragments}, {"reference_median_ms", r.refMedian},
@@ -191,13 +210,84 @@ int bench(const BenchOptions& o) {
   std::printf("\nzbuf's stages, mean ms per redraw (pass_kernel.h: StageTimes):\n%-3s", "");
   for (const char* name : kStageNames) std::printf(" %9s", name);
   std::printf(" %9s\n", "sum");
-  for (const Row& r : rows) {
-    std::printf("%-3s", r.w->name);
+  for (const auto& [w, r] : rows) {
+    std::printf("%-3s", w->name);
     for (double StageTimes::*f : kStageFields) std::printf(" %9.3f", r.stages.*f);
     std::printf(" %9.3f\n", r.stages.total());
   }
-  std::printf("zbuf: %d thread%s\n", threadsUsed, threadsUsed == 1 ? "" : "s");
-  if (o.reference && !rows.empty()) std::printf("reference: %s, its default threads; glFinish and read-back included\n", rows.front().refRenderer.c_str());
+  printReferenceLine(o, rows.front().second.refRenderer, rows.front().second.threads);
+  if (!o.jsonPath.empty()) writeJson(o.jsonPath, doc);
+  return 0;
+}
+
+// --sweep: how cost grows. Two one-dimensional sweeps through W1 (random:10000:seed=1 at
+// 300x300): the triangle count at a fixed canvas, and the canvas at a fixed count. The
+// triangles shrink as the count grows (size 10 / sqrt(N), as W1, W3 and W4 do), so that the
+// covered area, and the depth complexity, stay about the same and only the count changes.
+std::vector<long long> parseCounts(const std::string& text, const char* option) {
+  std::vector<long long> out;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    char* end = nullptr;
+    const long long v = std::strtoll(item.c_str(), &end, 10);
+    if (item.empty() || *end != '\0' || v < 1)
+      throw UsageError(std::string(option) + ": expected positive whole numbers separated by commas, found '" + item + "'");
+    out.push_back(v);
+  }
+  if (out.empty()) throw UsageError(std::string(option) + ": expected at least one number");
+  return out;
+}
+
+int sweep(const BenchOptions& o) {
+  if (o.frames < 1) throw UsageError("--frames: expected at least 1");
+#ifndef ZBUF_HAVE_REFERENCE
+  if (o.reference) throw UsageError("--reference: this zbuf was built without OSMesa");
+#endif
+  const std::vector<long long> counts = parseCounts(o.sweepTriangles, "--sweep-triangles");
+  const std::vector<long long> sides = parseCounts(o.sweepCanvas, "--sweep-canvas");
+  for (long long side : sides)
+    if (side > 16384) throw UsageError("--sweep-canvas: at most 16384 pixels a side, found " + std::to_string(side));
+  struct Point {
+    std::string axis;
+    long long triangles;
+    int side;
+  };
+  std::vector<Point> points;
+  for (long long n : counts) points.push_back({"triangles", n, o.sweepFixedCanvas});
+  for (long long side : sides) points.push_back({"canvas", o.sweepFixedTriangles, int(side)});
+  std::ofstream csv;
+  if (!o.csvPath.empty()) {
+    csv.open(o.csvPath);
+    if (!csv) throw std::runtime_error(o.csvPath + ": cannot write");
+    csv << "axis,triangles,width,height,fragments_tested,zbuf_median_ms,zbuf_min_ms,llvmpipe_median_ms,llvmpipe_min_ms\n";
+  }
+  std::printf("%-9s %10s %11s %11s %10s %10s %12s %8s\n", "axis", "triangles", "canvas", "fragments", "median ms",
+              "min ms", "llvmpipe ms", "ratio");
+  nlohmann::json doc = {{"frames", o.frames}, {"warmup", o.warmup}, {"points", nlohmann::json::array()}};
+  std::string refRenderer;
+  int threads = 1;
+  for (const Point& p : points) {
+    char scene[96];
+    std::snprintf(scene, sizeof scene, "random:%lld:seed=1:size=%.6g", p.triangles, 10.0 / std::sqrt(double(p.triangles)));
+    const Timing r = measure(scene, p.side, p.side, 1, false, o);
+    refRenderer = r.refRenderer, threads = r.threads;
+    const std::string canvas = std::to_string(p.side) + "x" + std::to_string(p.side);
+    std::printf("%-9s %10lld %11s %11llu %10.3f %10.3f", p.axis.c_str(), p.triangles, canvas.c_str(),
+                (unsigned long long)r.fragments, r.oursMedian, r.oursMin);
+    if (o.reference) std::printf(" %12.3f %7.1fx", r.refMedian, r.refMedian / r.oursMedian);
+    std::printf("\n");
+    std::fflush(stdout);
+    if (csv.is_open())
+      csv << p.axis << ',' << p.triangles << ',' << p.side << ',' << p.side << ',' << r.fragments << ',' << r.oursMedian
+          << ',' << r.oursMin << ',' << (o.reference ? std::to_string(r.refMedian) : "") << ','
+          << (o.reference ? std::to_string(r.refMin) : "") << '\n';
+    doc["points"].push_back({{"axis", p.axis}, {"scene", scene}, {"triangles", p.triangles}, {"width", p.side},
+                             {"height", p.side}, {"fragments_tested", r.fragments}, {"median_ms", r.oursMedian},
+                             {"min_ms", r.oursMin}, {"first_ms", r.firstMs}, {"peak_mib", r.peakMiB},
+                             {"reference_median_ms", r.refMedian}, {"reference_min_ms", r.refMin}});
+  }
+  printReferenceLine(o, refRenderer, threads);
   if (!o.jsonPath.empty()) writeJson(o.jsonPath, doc);
   return 0;
 }
@@ -214,7 +304,16 @@ void addBenchCommand(CLI::App& app, int& exitCode) {
   cmd->add_option("--threads", o->threads, "Renderer threads (0: one per core, but one on a 2-core machine; more than one takes the tiled path)")->capture_default_str();
   cmd->add_flag("--reference", o->reference, "Also time OSMesa llvmpipe, interleaved, and print the ratio");
   cmd->add_option("--json", o->jsonPath, "Write the table as JSON");
-  cmd->callback([o, &exitCode] { exitCode = bench(*o); });
+  cmd->add_flag("--sweep", o->sweep,
+                "Instead of W1-W6: time random scenes over triangle counts (at a 512x512 canvas) and canvas sizes "
+                "(at 10,000 triangles), for scripts/plot-sweep");
+  cmd->add_option("--sweep-triangles", o->sweepTriangles, "--sweep: the triangle counts")->capture_default_str();
+  cmd->add_option("--sweep-canvas", o->sweepCanvas, "--sweep: the canvas sides, in pixels")->capture_default_str();
+  cmd->add_option("--csv", o->csvPath, "--sweep: also write the table as CSV");
+  cmd->callback([o, &exitCode] {
+    if (!o->sweep && !o->csvPath.empty()) throw UsageError("--csv: only with --sweep");
+    exitCode = o->sweep ? sweep(*o) : bench(*o);
+  });
 }
 
 }  // namespace zbuf::cli

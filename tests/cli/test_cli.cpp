@@ -378,3 +378,27 @@ TEST_CASE("zbuf starts without OpenImageIO, Mesa or LLVM and loads them only for
         std::string::npos);
 #endif
 }
+
+TEST_CASE("zbuf bench --sweep writes one CSV and JSON row per triangle count and canvas size", "[cli][bench]") {
+  const std::string csv = (outDir() / "sweep.csv").string(), json = (outDir() / "sweep.json").string();
+  REQUIRE(runZbuf("bench --sweep --sweep-triangles 100,2000 --sweep-canvas 64 --frames 1 --warmup 0 --csv '" + csv +
+                  "' --json '" + json + "'")
+              .status == 0);
+  std::ifstream in(csv);
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  REQUIRE(lines.size() == 4);
+  CHECK(lines[0] ==
+        "axis,triangles,width,height,fragments_tested,zbuf_median_ms,zbuf_min_ms,llvmpipe_median_ms,llvmpipe_min_ms");
+  CHECK(lines[1].rfind("triangles,100,512,512,", 0) == 0);
+  CHECK(lines[2].rfind("triangles,2000,512,512,", 0) == 0);
+  CHECK(lines[3].rfind("canvas,10000,64,64,", 0) == 0);
+  std::ifstream jin(json);
+  const nlohmann::json doc = nlohmann::json::parse(jin);
+  REQUIRE(doc["points"].size() == 3);
+  CHECK(doc["points"][1]["scene"] == "random:2000:seed=1:size=0.223607");  // size 10 / sqrt(N)
+  CHECK(doc["points"][2]["fragments_tested"].get<long long>() > 0);
+  const Run bad = runZbuf("bench --sweep --sweep-canvas 64,0");
+  CHECK(bad.status == 2);
+  CHECK(bad.err == "zbuf: --sweep-canvas: expected positive whole numbers separated by commas, found '0'\n");
+}
