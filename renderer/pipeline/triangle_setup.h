@@ -59,6 +59,19 @@ inline DepthPlane depthPlane(const glm::vec3& v0, const glm::vec3& v1, const glm
 
 }  // namespace setup_detail
 
+// A front face's three edge functions from its snapped vertices.
+inline void edgeFunctions(const std::int64_t X[3], const std::int64_t Y[3], EdgeFunction edge[3]) {
+  for (int i = 0; i < 3; ++i) {
+    const int j = (i + 1) % 3;
+    // Inward-facing: F > 0 inside a front face.
+    const std::int64_t a = Y[j] - Y[i], b = X[i] - X[j];
+    // The fill rule (contract 4.7): a triangle owns its left edges (interior towards +x)
+    // and its horizontal bottom edges in GL terms (interior towards -y in raster space).
+    const bool owned = a > 0 || (a == 0 && b < 0);
+    edge[i] = {a, b, -a * X[i] - b * Y[i] - (owned ? 0 : 1)};
+  }
+}
+
 // From snapped sub-pixel positions X, Y (snapToSubpixel) and the unsnapped raster positions
 // p, which the depth plane is built from.
 inline SetupOutcome setupSnapped(const std::int32_t X32[3], const std::int32_t Y32[3], const glm::vec3 p[3], int width,
@@ -81,15 +94,7 @@ inline SetupOutcome setupSnapped(const std::int32_t X32[3], const std::int32_t Y
   out.maxY = static_cast<int>(std::min<std::int64_t>(height - 1, hi_y >> kSubpixelBits));
   if (out.minX > out.maxX || out.minY > out.maxY) return SetupOutcome::Empty;
 
-  for (int i = 0; i < 3; ++i) {
-    const int j = (i + 1) % 3;
-    // Inward-facing: F > 0 inside a front face.
-    const std::int64_t a = Y[j] - Y[i], b = X[i] - X[j];
-    // The fill rule (contract 4.7): a triangle owns its left edges (interior towards +x)
-    // and its horizontal bottom edges in GL terms (interior towards -y in raster space).
-    const bool owned = a > 0 || (a == 0 && b < 0);
-    out.edge[i] = {a, b, -a * X[i] - b * Y[i] - (owned ? 0 : 1)};
-  }
+  edgeFunctions(X, Y, out.edge);
   out.depth = setup_detail::depthPlane(p[0], p[1], p[2]);
   return SetupOutcome::Rasterize;
 }

@@ -58,16 +58,27 @@ inline void one(const glm::mat4& clipFromWorld, const RasterFromNdc& rasterFromN
 }
 
 #ifdef __AVX2__
-// Eight vertices from 24 consecutive floats (x0 y0 z0 x1 ...): each coordinate is picked from
-// the three loads by a blend and put in order by one permute.
-inline void loadXyz(const float* p, __m256& x, __m256& y, __m256& z) {
-  const __m256 a = _mm256_loadu_ps(p), b = _mm256_loadu_ps(p + 8), c = _mm256_loadu_ps(p + 16);
+// 24 consecutive values a0 .. a7 b0 .. b7 c0 .. c7 read as eight triples (x0 y0 z0 x1 ...):
+// the eight firsts, seconds and thirds, each picked from the three vectors by a blend and put
+// in order by one permute. Bits are moved, never computed, so it serves ints as well.
+inline void deinterleave3(__m256 a, __m256 b, __m256 c, __m256& x, __m256& y, __m256& z) {
   x = _mm256_permutevar8x32_ps(_mm256_blend_ps(_mm256_blend_ps(a, b, 0b10010010), c, 0b00100100),
                                _mm256_setr_epi32(0, 3, 6, 1, 4, 7, 2, 5));
   y = _mm256_permutevar8x32_ps(_mm256_blend_ps(_mm256_blend_ps(a, b, 0b00100100), c, 0b01001001),
                                _mm256_setr_epi32(1, 4, 7, 2, 5, 0, 3, 6));
   z = _mm256_permutevar8x32_ps(_mm256_blend_ps(_mm256_blend_ps(a, b, 0b01001001), c, 0b10010010),
                                _mm256_setr_epi32(2, 5, 0, 3, 6, 1, 4, 7));
+}
+
+inline void deinterleave3(__m256i a, __m256i b, __m256i c, __m256i& x, __m256i& y, __m256i& z) {
+  __m256 fx, fy, fz;
+  deinterleave3(_mm256_castsi256_ps(a), _mm256_castsi256_ps(b), _mm256_castsi256_ps(c), fx, fy, fz);
+  x = _mm256_castps_si256(fx), y = _mm256_castps_si256(fy), z = _mm256_castps_si256(fz);
+}
+
+// Eight vertices from 24 consecutive floats (x0 y0 z0 x1 ...).
+inline void loadXyz(const float* p, __m256& x, __m256& y, __m256& z) {
+  deinterleave3(_mm256_loadu_ps(p), _mm256_loadu_ps(p + 8), _mm256_loadu_ps(p + 16), x, y, z);
 }
 
 // transformToClip's order: c = col0 x, c = col1 y + c, c = col2 z + c, c = col3 + c.

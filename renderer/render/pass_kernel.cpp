@@ -8,6 +8,7 @@
 #include "renderer/pipeline/clip_triangle.h"
 #include "renderer/pipeline/frustum_rule.h"
 #include "renderer/pipeline/triangle_setup.h"
+#include "renderer/pipeline/triangle_setup_x8.h"
 #include "renderer/pipeline/vertex_raster.h"
 #include "renderer/pipeline/vertex_transform.h"
 #include "renderer/pipeline/viewport.h"
@@ -104,6 +105,10 @@ void setupTriangles(const RenderJob& job, const std::vector<std::uint8_t>* disca
     return;
   }
   const VertexRasterArrays& v = scratch.vertices;
+#ifdef __AVX2__
+  first = setupEightAtATime(v, vertexBase, discard ? discard->data() : nullptr, first, last, job.width, job.height,
+                            counts, draw);
+#endif
   for (std::size_t t = first; t < last; ++t) {
     const std::size_t i = 3 * t - vertexBase;
     if ((discard && (*discard)[t]) || (v.outcode[i] | v.outcode[i + 1] | v.outcode[i + 2]) != 0) {

@@ -45,6 +45,37 @@ TEST_CASE("the x86-64-v3 kernel and the portable kernel give identical framebuff
   }
 }
 
+TEST_CASE("the kernels agree where many triangles straddle the frustum, with sample passes' discard flags", "[raster][kernels][frustum]") {
+  const PassKernel* fast = x86_64_v3PassKernel();
+  if (!fast) {
+    WARN("this CPU has no x86-64-v3 (AVX2, FMA): only the portable kernel exists here");
+    return;
+  }
+  // 10,007 triangles: the eight-at-a-time setup and its scalar tail both run, in batches.
+  const TriangleSoup soup = triangulate(generateScene("random:10007:seed=12:size=0.4"));
+  const std::vector<std::uint32_t> colors = triangleColors(soup, ColorMode::Random);
+  ViewParams view;
+  view.width = 203, view.height = 151, view.fov = 18, view.rz = 30;
+  const std::vector<RenderJob> passes = samplePasses(view, std::nullopt, 4, DepthFormat::Z24);
+  std::vector<std::uint8_t> discard;
+  PassScratch flags;
+  portablePassKernel().outsideInAnyPass(soup, passes, discard, flags);
+  const std::vector<std::uint8_t>* none = nullptr;
+  for (const std::vector<std::uint8_t>* d : {none, static_cast<const std::vector<std::uint8_t>*>(&discard)}) {
+    CAPTURE(d != nullptr);
+    Framebuffer a, b;
+    PassScratch sa, sb;
+    const Counts ca = portablePassKernel().run(soup, colors, passes[1], d, a, sa);
+    const Counts cb = fast->run(soup, colors, passes[1], d, b, sb);
+    CHECK(ca == cb);
+    CHECK(a.color == b.color);
+    CHECK(a.depthZ24 == b.depthZ24);
+    CHECK(cb.outside > 1000);
+    CHECK(cb.rasterized > 1000);
+    CHECK(cb.backfacing > 1000);
+  }
+}
+
 TEST_CASE("the picture and the counts are identical for 1, 2, 4 and 8 threads, and across runs", "[raster][threads]") {
   for (const char* spec : {"random:30000:seed=8", "sphere:120x60", "random:2000:seed=9:size=0.8"}) {
     CAPTURE(spec);

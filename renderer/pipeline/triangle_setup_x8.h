@@ -1,0 +1,158 @@
+// Stage: pipeline, steps 3 and 5 to 8 of contract section 4 for eight triangles at a time
+// (mode discard, the x86-64-v3 kernel). In: the vertex stage's arrays (vertex_raster.h) for a
+// run of triangles; out, as triangle_setup.h's scalar setupSnapped gives them, each
+// triangle counted under its outcome (outside, edge-on, back-facing, rasterized) and the
+// ones to draw handed on in order.
+//
+// Why: the scalar loop's branches on outside / back-facing / empty follow the scene's
+// random order and mispredict; here the eight outcomes are lane masks, and only the
+// triangles to draw leave the vector registers. Every lane does the scalar arithmetic: the
+// area exactly (int32 differences, products in double, exact below 2^53), the box by the
+// same shifts, the depth plane in llvmpipe's float32 order (depthPlane, triangle_setup.h),
+// so the setups are the same bits (tests/pipeline/test_kernels.cpp compares the kernels).
+#pragma once
+
+#ifdef __AVX2__
+
+#include <cstddef>
+#include <cstdint>
+
+#include <immintrin.h>
+
+#include "renderer/pipeline/counts.h"
+#include "renderer/pipeline/kernel_abi.h"
+#include "renderer/pipeline/triangle_setup.h"
+#include "renderer/pipeline/vertex_raster.h"
+
+namespace zbuf {
+
+inline namespace ZBUF_KERNEL_ABI {
+
+namespace setup_x8_detail {
+
+inline __m256i loadInts(const std::int32_t* p) { return _mm256_loadu_si256(reinterpret_cast<const __m256i*>(p)); }
+
+// The k-th vertex's value of each of eight triangles whose vertices are 3 t .. 3 t + 23.
+inline void corners(const std::int32_t* p, __m256i c[3]) {
+  vertex_detail::deinterleave3(loadInts(p), loadInts(p + 8), loadInts(p + 16), c[0], c[1], c[2]);
+}
+inline void corners(const float* p, __m256 c[3]) {
+  vertex_detail::deinterleave3(_mm256_loadu_ps(p), _mm256_loadu_ps(p + 8), _mm256_loadu_ps(p + 16), c[0], c[1], c[2]);
+}
+
+// Sign of twice the signed area, exactly: two 4-lane halves in double.
+inline void areaSigns(__m256i dx1, __m256i dy2, __m256i dy1, __m256i dx2, int& negative, int& zero) {
+  negative = 0, zero = 0;
+  for (int half = 0; half < 2; ++half) {
+    auto part = [&](__m256i v) {
+      return _mm256_cvtepi32_pd(half ? _mm256_extracti128_si256(v, 1) : _mm256_castsi256_si128(v));
+    };
+    const __m256d area = _mm256_sub_pd(_mm256_mul_pd(part(dx1), part(dy2)), _mm256_mul_pd(part(dy1), part(dx2)));
+    negative |= _mm256_movemask_pd(_mm256_cmp_pd(area, _mm256_setzero_pd(), _CMP_LT_OQ)) << (4 * half);
+    zero |= _mm256_movemask_pd(_mm256_cmp_pd(area, _mm256_setzero_pd(), _CMP_EQ_OQ)) << (4 * half);
+  }
+}
+
+inline int laneBits(__m256i mask) { return _mm256_movemask_ps(_mm256_castsi256_ps(mask)); }
+inline int count(int bits) { return __builtin_popcount(unsigned(bits)); }
+
+}  // namespace setup_x8_detail
+
+// Triangles first, first + 8, ... while eight remain before `last`; vertex 3 t + k is
+// v[3 t + k - vertexBase]; discard (one byte per scene triangle, 1 = outside in some pass)
+// may be null. Calls draw(setup, t) in triangle order. Returns the first triangle not done.
+template <typename Draw>
+std::size_t setupEightAtATime(const VertexRasterArrays& v, std::size_t vertexBase, const std::uint8_t* discard,
+                              std::size_t first, std::size_t last, int width, int height, Counts& counts, Draw&& draw) {
+  using namespace setup_x8_detail;
+  const __m256i zero = _mm256_setzero_si256();
+  const __m256i maxX = _mm256_set1_epi32(width - 1), maxY = _mm256_set1_epi32(height - 1);
+  const __m256i roundUp = _mm256_set1_epi32(kSubpixelOne - 1);
+  std::size_t t = first;
+  for (; t + 8 <= last; t += 8) {
+    const std::size_t i = 3 * t - vertexBase;
+    // Frustum rule: the three outcodes of each triangle, from 24 bytes.
+    const __m128i codes16 = _mm_loadu_si128(reinterpret_cast<const __m128i*>(&v.outcode[i]));
+    const __m128i codes8 = _mm_loadl_epi64(reinterpret_cast<const __m128i*>(&v.outcode[i + 16]));
+    __m256i code[3];
+    vertex_detail::deinterleave3(_mm256_cvtepu8_epi32(codes16), _mm256_cvtepu8_epi32(_mm_srli_si128(codes16, 8)),
+                                 _mm256_cvtepu8_epi32(codes8), code[0], code[1], code[2]);
+    __m256i outside = _mm256_or_si256(_mm256_or_si256(code[0], code[1]), code[2]);
+    if (discard)
+      outside = _mm256_or_si256(outside, _mm256_cvtepu8_epi32(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(discard + t))));
+    const int outBits = 0xff & ~laneBits(_mm256_cmpeq_epi32(outside, zero));
+    // Cull: twice the signed area from the snapped positions (negative: a front face).
+    __m256i X[3], Y[3];
+    corners(&v.X[i], X);
+    corners(&v.Y[i], Y);
+    int negative = 0, flat = 0;
+    areaSigns(_mm256_sub_epi32(X[1], X[0]), _mm256_sub_epi32(Y[2], Y[0]), _mm256_sub_epi32(Y[1], Y[0]),
+              _mm256_sub_epi32(X[2], X[0]), negative, flat);
+    const int inBits = 0xff & ~outBits;
+    const int frontBits = inBits & negative;
+    counts.outside += unsigned(count(outBits));
+    counts.degenerate2d += unsigned(count(inBits & flat));
+    counts.backfacing += unsigned(count(inBits & ~negative & ~flat));
+    counts.rasterized += unsigned(count(frontBits));  // an empty box counts as rasterized, as in count()
+    if (frontBits == 0) continue;
+    // The pixel box, clamped to the canvas; an empty one draws nothing.
+    const __m256i loX = _mm256_min_epi32(_mm256_min_epi32(X[0], X[1]), X[2]);
+    const __m256i hiX = _mm256_max_epi32(_mm256_max_epi32(X[0], X[1]), X[2]);
+    const __m256i loY = _mm256_min_epi32(_mm256_min_epi32(Y[0], Y[1]), Y[2]);
+    const __m256i hiY = _mm256_max_epi32(_mm256_max_epi32(Y[0], Y[1]), Y[2]);
+    const __m256i bx0 = _mm256_max_epi32(zero, _mm256_srai_epi32(_mm256_add_epi32(loX, roundUp), kSubpixelBits));
+    const __m256i by0 = _mm256_max_epi32(zero, _mm256_srai_epi32(_mm256_add_epi32(loY, roundUp), kSubpixelBits));
+    const __m256i bx1 = _mm256_min_epi32(maxX, _mm256_srai_epi32(hiX, kSubpixelBits));
+    const __m256i by1 = _mm256_min_epi32(maxY, _mm256_srai_epi32(hiY, kSubpixelBits));
+    const int emptyBits = laneBits(_mm256_or_si256(_mm256_cmpgt_epi32(bx0, bx1), _mm256_cmpgt_epi32(by0, by1)));
+    const int drawBits = frontBits & ~emptyBits;
+    if (drawBits == 0) continue;
+    // The depth plane, in depthPlane's order of float32 operations.
+    __m256 x[3], y[3], z[3];
+    corners(&v.x[i], x);
+    corners(&v.y[i], y);
+    corners(&v.z[i], z);
+    const __m256 half = _mm256_set1_ps(0.5f);
+    const __m256 x0c = _mm256_sub_ps(x[0], half), y0c = _mm256_sub_ps(y[0], half);
+    const __m256 dx01 = _mm256_sub_ps(x[0], x[1]), dy01 = _mm256_sub_ps(y[0], y[1]);
+    const __m256 dx20 = _mm256_sub_ps(x[2], x[0]), dy20 = _mm256_sub_ps(y[2], y[0]);
+    const __m256 ooa =
+        _mm256_div_ps(_mm256_set1_ps(1.0f), _mm256_sub_ps(_mm256_mul_ps(dx01, dy20), _mm256_mul_ps(dx20, dy01)));
+    const __m256 dx01o = _mm256_mul_ps(dx01, ooa), dy01o = _mm256_mul_ps(dy01, ooa);
+    const __m256 dx20o = _mm256_mul_ps(dx20, ooa), dy20o = _mm256_mul_ps(dy20, ooa);
+    const __m256 dz01 = _mm256_sub_ps(z[0], z[1]), dz20 = _mm256_sub_ps(z[2], z[0]);
+    const __m256 dzdx = _mm256_sub_ps(_mm256_mul_ps(dz01, dy20o), _mm256_mul_ps(dz20, dy01o));
+    const __m256 dzdy = _mm256_sub_ps(_mm256_mul_ps(dz20, dx01o), _mm256_mul_ps(dz01, dx20o));
+    const __m256 a0 = _mm256_sub_ps(z[0], _mm256_add_ps(_mm256_mul_ps(dzdx, x0c), _mm256_mul_ps(dzdy, y0c)));
+    alignas(32) std::int32_t lanesX[3][8], lanesY[3][8], box[4][8];
+    alignas(32) float plane[3][8];
+    for (int k = 0; k < 3; ++k) {
+      _mm256_store_si256(reinterpret_cast<__m256i*>(lanesX[k]), X[k]);
+      _mm256_store_si256(reinterpret_cast<__m256i*>(lanesY[k]), Y[k]);
+    }
+    _mm256_store_si256(reinterpret_cast<__m256i*>(box[0]), bx0);
+    _mm256_store_si256(reinterpret_cast<__m256i*>(box[1]), by0);
+    _mm256_store_si256(reinterpret_cast<__m256i*>(box[2]), bx1);
+    _mm256_store_si256(reinterpret_cast<__m256i*>(box[3]), by1);
+    _mm256_store_ps(plane[0], a0);
+    _mm256_store_ps(plane[1], dzdx);
+    _mm256_store_ps(plane[2], dzdy);
+    TriangleSetup setup;
+    for (int bits = drawBits; bits != 0; bits &= bits - 1) {
+      const int lane = __builtin_ctz(unsigned(bits));
+      const std::int64_t Xs[3] = {lanesX[0][lane], lanesX[1][lane], lanesX[2][lane]};
+      const std::int64_t Ys[3] = {lanesY[0][lane], lanesY[1][lane], lanesY[2][lane]};
+      edgeFunctions(Xs, Ys, setup.edge);
+      setup.minX = box[0][lane], setup.minY = box[1][lane], setup.maxX = box[2][lane], setup.maxY = box[3][lane];
+      setup.depth = {plane[0][lane], plane[1][lane], plane[2][lane]};
+      draw(setup, t + std::size_t(lane));
+    }
+  }
+  return t;
+}
+
+}  // inline namespace ZBUF_KERNEL_ABI
+
+}  // namespace zbuf
+
+#endif
