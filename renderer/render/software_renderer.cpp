@@ -72,6 +72,39 @@ const Counts& SoftwareRenderer::redraw(const TriangleSoup& soup, std::span<const
   clock.lap(&StageTimes::frustum);
   accumulator_.reset(passes[0].width, passes[0].height);
   clock.lap(&StageTimes::clear);
+  if (pool_ && !observer) {
+    // Several threads: whole passes side by side, each thread drawing one alone (no tiles)
+    // into a framebuffer of its own, added to the average in pass order, so the sums and the
+    // picture are those of one thread. The stage times are then summed over the threads.
+    const std::size_t lanes = std::size_t(pool_->threads());
+    if (lanes_.size() < lanes) lanes_.resize(lanes);
+    for (std::size_t k0 = 0; k0 < passes.size(); k0 += lanes) {
+      const std::size_t n = std::min(lanes, passes.size() - k0);
+      pool_->parallelFor(n, [&](std::size_t j) {
+        PassLane& lane = lanes_[j];
+        lane.scratch.pool = nullptr;
+        lane.scratch.times = &lane.times;
+        lane.counts = passKernel().run(*passSoup(passes[k0 + j], soup), colors, passes[k0 + j], &discard, lane.fb,
+                                       lane.scratch);
+      });
+      clock.restart();
+      for (std::size_t j = 0; j < n; ++j) {
+        passCounts_.push_back(lanes_[j].counts);
+        counts_ += lanes_[j].counts;
+        accumulator_.add(lanes_[j].fb);
+        if (progress_) progress_(int(k0 + j + 1), int(passes.size()));
+      }
+      clock.lap(&StageTimes::resolve);
+      if (k0 + n == passes.size()) std::swap(fb_, lanes_[n - 1].fb);  // framebuffer(): the last pass's
+    }
+    for (PassLane& lane : lanes_) {
+      times_ += lane.times;
+      lane.times = StageTimes{};
+    }
+    accumulator_.resolve(rgb_, meanDepth_);
+    clock.lap(&StageTimes::resolve);
+    return counts_;
+  }
   for (std::size_t k = 0; k < passes.size(); ++k) {
     const Counts c = renderPass(soup, colors, passes[k], &discard);
     passCounts_.push_back(c);

@@ -24,8 +24,9 @@ namespace zbuf {
 
 class SoftwareRenderer {
  public:
-  // threads: how many may render a pass, this one included; the picture does not depend on
-  // it. 0 chooses: one per hardware thread on a machine with more than two, else one, since
+  // threads: how many may render, this one included; the picture does not depend on it.
+  // With several passes (and no PassObserver) the threads draw whole passes side by side;
+  // with one, they share it in tiles (pass_kernel.h). 0 chooses: one per hardware thread on a machine with more than two, else one, since
   // on 2 cores the tiled path's binning costs more than the second core gives back on every
   // workload measured (W1-W6 1.2-1.5x slower, docs/performance.md), and `--threads 0` must
   // never be slower than one thread. One is the default.
@@ -75,6 +76,14 @@ class SoftwareRenderer {
   Counts counts_;
   StageTimes times_;
   std::vector<std::uint8_t> discard_;  // several passes: outside in some pass
+  // Several threads and passes: what each thread draws its passes with.
+  struct PassLane {
+    Framebuffer fb;
+    PassScratch scratch;
+    StageTimes times;
+    Counts counts;
+  };
+  std::vector<PassLane> lanes_;
   std::vector<Counts> passCounts_;
   std::function<void(int, int)> progress_;
 };

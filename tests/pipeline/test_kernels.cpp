@@ -77,13 +77,15 @@ TEST_CASE("the kernels agree where many triangles straddle the frustum, with sam
 }
 
 TEST_CASE("the picture and the counts are identical for 1, 2, 4 and 8 threads, and across runs", "[raster][threads]") {
-  for (const char* spec : {"random:30000:seed=8", "sphere:120x60", "random:2000:seed=9:size=0.8"}) {
-    CAPTURE(spec);
+  // One pass: the threads share it in tiles; three: they draw whole passes side by side.
+  for (const char* spec : {"random:30000:seed=8", "sphere:120x60", "random:2000:seed=9:size=0.8"})
+  for (int samples : {1, 3}) {
+    CAPTURE(spec, samples);
     const TriangleSoup soup = triangulate(generateScene(spec));
     const std::vector<std::uint32_t> colors = triangleColors(soup, ColorMode::Random);
     ViewParams view;
     view.width = 517, view.height = 301, view.ry = 33;
-    const std::vector<RenderJob> passes = samplePasses(view, std::nullopt, 2, DepthFormat::Z24);
+    const std::vector<RenderJob> passes = samplePasses(view, std::nullopt, samples, DepthFormat::Z24);
     SoftwareRenderer one(1);
     one.redraw(soup, colors, passes);
     const RenderResult reference = one.result();
@@ -98,6 +100,7 @@ TEST_CASE("the picture and the counts are identical for 1, 2, 4 and 8 threads, a
         CHECK(r.depth == reference.depth);
         CHECK(r.counts == reference.counts);
         CHECK(r.passCounts == reference.passCounts);
+        CHECK(many.framebuffer().depthZ24 == one.framebuffer().depthZ24);  // the last pass's
       }
     }
   }
