@@ -322,14 +322,4 @@ ReferenceBackend& osmesaBackend(ReferenceDriver driver) {
   return *backend;
 }
 
-RenderResult renderReference(const TriangleSoup& soup, std::span<const std::uint32_t> colors, const RenderJob& job,
-                             ReferenceDriver driver) {
-  return osmesaBackend(driver).render(soup, colors, job);
-}
-
-RenderResult renderReference(const TriangleSoup& soup, std::span<const std::uint32_t> colors,
-                             std::span<const RenderJob> passes, ReferenceDriver driver) {
-  return osmesaBackend(driver).render(soup, colors, passes);
-}
-
 }  // namespace zbuf

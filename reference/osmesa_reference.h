@@ -70,9 +70,13 @@ class ReferenceBackend {
 ReferenceBackend& osmesaBackend(ReferenceDriver driver);
 
 // osmesaBackend(driver).render(...), for callers that need nothing else.
-RenderResult renderReference(const TriangleSoup& soup, std::span<const std::uint32_t> colors,
-                             const RenderJob& job, ReferenceDriver driver);
-RenderResult renderReference(const TriangleSoup& soup, std::span<const std::uint32_t> colors,
-                             std::span<const RenderJob> passes, ReferenceDriver driver);
+inline RenderResult renderReference(const TriangleSoup& soup, std::span<const std::uint32_t> colors,
+                                    const RenderJob& job, ReferenceDriver driver) {
+  return osmesaBackend(driver).render(soup, colors, job);
+}
+inline RenderResult renderReference(const TriangleSoup& soup, std::span<const std::uint32_t> colors,
+                                    std::span<const RenderJob> passes, ReferenceDriver driver) {
+  return osmesaBackend(driver).render(soup, colors, passes);
+}
 
 }  // namespace zbuf
