@@ -90,6 +90,45 @@ inline std::uint64_t sumLanes(__m256i v) {
   return sum;
 }
 
+// Eight pixels (depth at `stored`, colour at `pixel`) whose covered lanes are `hit`, at window
+// depths z: the GL_LESS test and the writes; the lanes that passed come back. `whole`: the
+// eight may be read and written whole (lanes off the triangle keep their values); else
+// masked moves touch only the covered lanes.
+template <bool z24, typename Stored>
+inline __m256i testAndWrite(__m256i hit, __m256 z, Stored* stored, std::uint32_t* pixel, bool whole, __m256i colorv) {
+  __m256i pass;
+  if constexpr (z24) {
+    const __m256i value = _mm256_cvttps_epi32(
+        _mm256_round_ps(_mm256_mul_ps(z, _mm256_set1_ps(float(kZ24Max))), _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC));
+    if (whole) {
+      const __m256i old = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(stored));
+      pass = _mm256_and_si256(hit, _mm256_cmpgt_epi32(old, value));
+      _mm256_storeu_si256(reinterpret_cast<__m256i*>(stored), _mm256_blendv_epi8(old, value, pass));
+    } else {
+      const __m256i old = _mm256_maskload_epi32(reinterpret_cast<const int*>(stored), hit);
+      pass = _mm256_and_si256(hit, _mm256_cmpgt_epi32(old, value));
+      _mm256_maskstore_epi32(reinterpret_cast<int*>(stored), pass, value);
+    }
+  } else {
+    if (whole) {
+      const __m256 old = _mm256_loadu_ps(stored);
+      pass = _mm256_and_si256(hit, _mm256_castps_si256(_mm256_cmp_ps(z, old, _CMP_LT_OQ)));
+      _mm256_storeu_ps(stored, _mm256_blendv_ps(old, z, _mm256_castsi256_ps(pass)));
+    } else {
+      const __m256 old = _mm256_maskload_ps(stored, hit);
+      pass = _mm256_and_si256(hit, _mm256_castps_si256(_mm256_cmp_ps(z, old, _CMP_LT_OQ)));
+      _mm256_maskstore_ps(stored, pass, z);
+    }
+  }
+  if (whole) {
+    const __m256i old = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(pixel));
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(pixel), _mm256_blendv_epi8(old, colorv, pass));
+  } else {
+    _mm256_maskstore_epi32(reinterpret_cast<int*>(pixel), pass, colorv);
+  }
+  return pass;
+}
+
 // The same loop eight pixels at a time, for the x86-64-v3 kernel: coverage as a lane mask,
 // then the depth plane, the z24 conversion and the GL_LESS test, and the writes on the lanes
 // that pass. Every lane does exactly the scalar loop's arithmetic (fma, clamp, round to
@@ -118,7 +157,7 @@ void rasterizeSmallAvx2(const TriangleSetup& t, std::uint32_t color, int width, 
     stepY[k] = _mm256_set1_epi32(std::int32_t(e.b * kSubpixelOne));
   }
   const __m256 dzdx = _mm256_set1_ps(t.depth.dzdx), dzdy = _mm256_set1_ps(t.depth.dzdy), a0 = _mm256_set1_ps(t.depth.a0);
-  const __m256 zero = _mm256_setzero_ps(), one = _mm256_set1_ps(1.0f), zmax = _mm256_set1_ps(float(kZ24Max));
+  const __m256 zero = _mm256_setzero_ps(), one = _mm256_set1_ps(1.0f);
   const __m256i colorv = _mm256_set1_epi32(std::int32_t(color));
   const __m256 fx0 = _mm256_cvtepi32_ps(_mm256_add_epi32(_mm256_set1_epi32(t.minX), iota));
   const int wholeSpans = std::max(0, limitX - t.minX) / 8;  // spans [minX + 8i, +8) left of limitX
@@ -135,39 +174,8 @@ void rasterizeSmallAvx2(const TriangleSetup& t, std::uint32_t color, int width, 
     testedLanes = _mm256_sub_epi32(testedLanes, hit);
     __m256 z = _mm256_fmadd_ps(dzdy, fy, _mm256_fmadd_ps(dzdx, fx, a0));
     z = _mm256_min_ps(_mm256_max_ps(z, zero), one);
-    auto* stored = depth.plane + row + std::size_t(i);
-    std::uint32_t* pixel = colors + row + std::size_t(i);
-    const bool whole = span < wholeSpans;
-    __m256i pass;
-    if constexpr (z24) {
-      const __m256i value =
-          _mm256_cvttps_epi32(_mm256_round_ps(_mm256_mul_ps(z, zmax), _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC));
-      if (whole) {
-        const __m256i old = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(stored));
-        pass = _mm256_and_si256(hit, _mm256_cmpgt_epi32(old, value));
-        _mm256_storeu_si256(reinterpret_cast<__m256i*>(stored), _mm256_blendv_epi8(old, value, pass));
-      } else {
-        const __m256i old = _mm256_maskload_epi32(reinterpret_cast<const int*>(stored), hit);
-        pass = _mm256_and_si256(hit, _mm256_cmpgt_epi32(old, value));
-        _mm256_maskstore_epi32(reinterpret_cast<int*>(stored), pass, value);
-      }
-    } else {
-      if (whole) {
-        const __m256 old = _mm256_loadu_ps(stored);
-        pass = _mm256_and_si256(hit, _mm256_castps_si256(_mm256_cmp_ps(z, old, _CMP_LT_OQ)));
-        _mm256_storeu_ps(stored, _mm256_blendv_ps(old, z, _mm256_castsi256_ps(pass)));
-      } else {
-        const __m256 old = _mm256_maskload_ps(stored, hit);
-        pass = _mm256_and_si256(hit, _mm256_castps_si256(_mm256_cmp_ps(z, old, _CMP_LT_OQ)));
-        _mm256_maskstore_ps(stored, pass, z);
-      }
-    }
-    if (whole) {
-      const __m256i old = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(pixel));
-      _mm256_storeu_si256(reinterpret_cast<__m256i*>(pixel), _mm256_blendv_epi8(old, colorv, pass));
-    } else {
-      _mm256_maskstore_epi32(reinterpret_cast<int*>(pixel), pass, colorv);
-    }
+    const __m256i pass = testAndWrite<z24>(hit, z, depth.plane + row + std::size_t(i), colors + row + std::size_t(i),
+                                           span < wholeSpans, colorv);
     writtenLanes = _mm256_sub_epi32(writtenLanes, pass);
   };
 
@@ -193,6 +201,57 @@ void rasterizeSmallAvx2(const TriangleSetup& t, std::uint32_t color, int width, 
   counts.fragmentsTested += sumLanes(testedLanes);
   counts.fragmentsWritten += sumLanes(writtenLanes);
 }
+
+// Triangles whose box is 64 pixels or more on a side: each row's covered run found exactly
+// from the three edge functions (F(x) = F0 + A x >= 0 holds from ceil(-F0 / A) on when A > 0,
+// up to floor(F0 / -A) when A < 0, everywhere or nowhere when A = 0: integer arithmetic, so
+// the same pixels as the per-pixel test), then shaded eight at a time. A huge triangle's row
+// costs three divisions and its covered pixels, not its whole box.
+inline std::int64_t floorDiv(std::int64_t a, std::int64_t b) { return a >= 0 ? a / b : -((-a + b - 1) / b); }
+
+template <typename Depth>
+void rasterizeLargeAvx2(const TriangleSetup& t, std::uint32_t color, int width, int limitX, std::uint32_t* colors,
+                        Depth depth, Counts& counts) {
+  constexpr bool z24 = std::is_same_v<Depth, Z24Depth>;
+  const std::int64_t x0 = std::int64_t(t.minX) * kSubpixelOne;
+  const __m256i iota = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
+  const __m256 dzdx = _mm256_set1_ps(t.depth.dzdx), dzdy = _mm256_set1_ps(t.depth.dzdy), a0 = _mm256_set1_ps(t.depth.a0);
+  const __m256 zero = _mm256_setzero_ps(), one = _mm256_set1_ps(1.0f);
+  const __m256i colorv = _mm256_set1_epi32(std::int32_t(color));
+  const std::int64_t boxWidth = t.maxX - t.minX;
+  std::uint64_t tested = 0;
+  __m256i writtenLanes = _mm256_setzero_si256();
+  for (int py = t.minY; py <= t.maxY; ++py) {
+    const std::int64_t y = std::int64_t(py) * kSubpixelOne;
+    std::int64_t lo = 0, hi = boxWidth;  // pixel offsets from minX
+    for (const EdgeFunction& e : t.edge) {
+      const std::int64_t f0 = e.a * x0 + e.b * y + e.c, step = e.a * kSubpixelOne;
+      if (step == 0) {
+        if (f0 < 0) hi = -1;
+      } else if (step > 0) {
+        lo = std::max(lo, -floorDiv(f0, step));  // ceil(-f0 / step)
+      } else {
+        hi = std::min(hi, floorDiv(f0, -step));
+      }
+    }
+    if (lo > hi) continue;
+    tested += std::uint64_t(hi - lo + 1);
+    const int first = t.minX + int(lo), last = t.minX + int(hi);
+    const std::size_t row = std::size_t(py) * std::size_t(width);
+    const __m256 fy = _mm256_set1_ps(float(py));
+    for (int x = first; x <= last; x += 8) {
+      const __m256i hit = _mm256_cmpgt_epi32(_mm256_set1_epi32(last - x + 1), iota);
+      const __m256 fx = _mm256_cvtepi32_ps(_mm256_add_epi32(_mm256_set1_epi32(x), iota));
+      __m256 z = _mm256_fmadd_ps(dzdy, fy, _mm256_fmadd_ps(dzdx, fx, a0));
+      z = _mm256_min_ps(_mm256_max_ps(z, zero), one);
+      const __m256i pass =
+          testAndWrite<z24>(hit, z, depth.plane + row + std::size_t(x), colors + row + std::size_t(x), x + 8 <= limitX, colorv);
+      writtenLanes = _mm256_sub_epi32(writtenLanes, pass);
+    }
+  }
+  counts.fragmentsTested += tested;
+  counts.fragmentsWritten += sumLanes(writtenLanes);
+}
 #endif
 
 template <typename Depth>
@@ -201,6 +260,7 @@ void rasterize(const TriangleSetup& t, std::uint32_t color, int width, int limit
 #ifdef __AVX2__
   if (t.maxX - t.minX < 64 && t.maxY - t.minY < 64)
     return rasterizeSmallAvx2(t, color, width, limitX, colors, depth, counts);
+  return rasterizeLargeAvx2(t, color, width, limitX, colors, depth, counts);
 #else
   (void)limitX;
   if (t.maxX - t.minX < 64 && t.maxY - t.minY < 64) return rasterizeSmall(t, color, width, colors, depth, counts);
