@@ -18,6 +18,14 @@ include(GNUInstallDirs)
 # an installed program finds them, relative to PREFIX.
 set(ZBUF_MODULE_BUILD_DIR "${CMAKE_BINARY_DIR}/modules")
 set(ZBUF_MODULE_INSTALL_SUBDIR "${CMAKE_INSTALL_LIBDIR}/zbuf")
+# A sanitizer build links the modules' code into the programs instead: GCC 12's leak checker
+# crashes at exit scanning the dynamic thread-local storage of dlopened libraries (the
+# threads of OpenImageIO and Mesa; "Tracer caught signal 11" with glibc 2.36).
+if(ZBUF_SANITIZE)
+  set(ZBUF_LINK_MODULES ON)
+else()
+  set(ZBUF_LINK_MODULES OFF)
+endif()
 include(ZbufTargetOptions)
 
 find_package(glm REQUIRED)

@@ -29,7 +29,11 @@ int main(int argc, char** argv) {
     } catch (const std::exception& e) {
       data = e.what();
     }
+#ifdef ZBUF_LINK_MODULES
+    const std::string modules = "linked in";
+#else
     const std::string modules = zbuf::moduleDirectory("libzbuf-imageio.so");
+#endif
     return std::string("zbuf ") + ZBUF_VERSION + " (data: " + data + "; modules: " +
            (modules.empty() ? std::string("not found") : modules) + ")";
   });

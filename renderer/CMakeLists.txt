@@ -69,13 +69,19 @@ zbuf_set_target_options(zbuf_renderer)
 
 # OpenImageIO in a module (libzbuf-imageio.so) that zbuf::imageio opens at the first image
 # read or write: its 261 shared objects cost 0.4 s of start-up (docs/performance.md).
-zbuf_add_module(zbuf_imageio_module zbuf-imageio io/image_io_oiio.cpp)
-target_link_libraries(zbuf_imageio_module PRIVATE PkgConfig::OpenImageIO)
-add_library(zbuf_imageio STATIC io/image_io.cpp)
+if(ZBUF_LINK_MODULES)
+  add_library(zbuf_imageio STATIC io/image_io.cpp io/image_io_oiio.cpp)
+  target_link_libraries(zbuf_imageio PUBLIC zbuf::core PRIVATE PkgConfig::OpenImageIO)
+  target_compile_definitions(zbuf_imageio PRIVATE ZBUF_LINK_MODULES)
+else()
+  zbuf_add_module(zbuf_imageio_module zbuf-imageio io/image_io_oiio.cpp)
+  target_link_libraries(zbuf_imageio_module PRIVATE PkgConfig::OpenImageIO)
+  add_library(zbuf_imageio STATIC io/image_io.cpp)
+  target_link_libraries(zbuf_imageio PUBLIC zbuf::core)
+  add_dependencies(zbuf_imageio zbuf_imageio_module)
+endif()
 add_library(zbuf::imageio ALIAS zbuf_imageio)
 target_include_directories(zbuf_imageio PUBLIC "${PROJECT_SOURCE_DIR}")
-target_link_libraries(zbuf_imageio PUBLIC zbuf::core)
-add_dependencies(zbuf_imageio zbuf_imageio_module)
 zbuf_set_target_options(zbuf_imageio)
 
 # zbuf::assimp: foreign meshes through Assimp, plugged into loadScene by the front ends.

@@ -32,6 +32,13 @@ zbuf_add_suite(test_assimp_models scene/test_assimp_models.cpp LIBS zbuf::assimp
 zbuf_add_suite(test_cli cli/test_cli.cpp LIBS zbuf::imageio nlohmann_json::nlohmann_json)
 target_compile_definitions(test_cli PRIVATE ZBUF_EXE="$<TARGET_FILE:zbuf>" ZBUF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(test_cli zbuf)
+if(ZBUF_LINK_MODULES)
+  target_compile_definitions(test_cli PRIVATE ZBUF_LINK_MODULES)
+  add_test(NAME "test_cli: zbuf starts without its modules: skipped (this build links them in)"
+           COMMAND ${CMAKE_COMMAND} -E echo "skipped: a sanitizer build links the modules in")
+  set_tests_properties("test_cli: zbuf starts without its modules: skipped (this build links them in)" PROPERTIES
+                       SKIP_REGULAR_EXPRESSION "skipped:")
+endif()
 if(ZBUF_HAVE_REFERENCE)
   target_compile_definitions(test_cli PRIVATE ZBUF_HAVE_REFERENCE)
 endif()

@@ -16,12 +16,16 @@ const ImageIoModule& module(const std::string& path) {
   static std::string error;
   static std::once_flag once;
   std::call_once(once, [] {
+#ifdef ZBUF_LINK_MODULES
+    table = zbuf_imageio_module_v1();  // linked in (a sanitizer build)
+#else
     try {
       using Entry = const ImageIoModule* (*)();
       table = reinterpret_cast<Entry>(moduleEntry(kImageIoModuleFile, kImageIoModuleEntry))();
     } catch (const ModuleError& e) {
       error = e.what();
     }
+#endif
   });
   if (!table) throw ImageError(path + ": cannot read or write images: " + error);
   return *table;

@@ -28,3 +28,5 @@ inline constexpr const char* kImageIoModuleFile = "libzbuf-imageio.so";
 inline constexpr const char* kImageIoModuleEntry = "zbuf_imageio_module_v1";  // const ImageIoModule* ()
 
 }  // namespace zbuf
+
+extern "C" const zbuf::ImageIoModule* zbuf_imageio_module_v1();

@@ -339,6 +339,7 @@ TEST_CASE("zbuf bench prints and writes each workload's first redraw and where i
   CHECK(doc["workloads"][1]["stages_ms"]["frustum"].get<double>() > 0);  // W5 has 8 passes
 }
 
+#ifndef ZBUF_LINK_MODULES  // a sanitizer build links the modules in; CTest reports this test skipped there
 TEST_CASE("zbuf starts without OpenImageIO, Mesa or LLVM and loads them only for images and the reference", "[cli][startup]") {
   // The dynamic loader's list of what the program needs at start (ldd's way).
   const std::string listed = (outDir() / "needed.txt").string();
@@ -378,6 +379,7 @@ TEST_CASE("zbuf starts without OpenImageIO, Mesa or LLVM and loads them only for
         std::string::npos);
 #endif
 }
+#endif
 
 TEST_CASE("zbuf bench --sweep writes one CSV and JSON row per triangle count and canvas size", "[cli][bench]") {
   const std::string csv = (outDir() / "sweep.csv").string(), json = (outDir() / "sweep.json").string();

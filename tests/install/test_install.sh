@@ -18,7 +18,9 @@ version=$("$zbuf" --version)
 echo "$version"
 [[ $version == *"data: $prefix/share/zbuf"* ]] || { echo "installed zbuf does not use its prefix's data" >&2; exit 1; }
 # The modules (OpenImageIO, the reference) from the prefix, not from the build tree.
-[[ $version == *"modules: $prefix/"*"/zbuf)"* ]] || { echo "installed zbuf does not use its prefix's modules" >&2; exit 1; }
+# (A sanitizer build links them in: "modules: linked in".)
+[[ $version == *"modules: $prefix/"*"/zbuf)"* || $version == *"modules: linked in)"* ]] ||
+  { echo "installed zbuf does not use its prefix's modules" >&2; exit 1; }
 cd "$prefix"
 "$zbuf" golden
 if "$zbuf" conform --help > /dev/null 2>&1; then
