@@ -19,8 +19,9 @@ SoftwareRenderer::SoftwareRenderer(int threads) {
 }
 
 Counts SoftwareRenderer::renderPass(const TriangleSoup& soup, std::span<const std::uint32_t> colors,
-                                    const RenderJob& job, const std::vector<std::uint8_t>* discard) {
-  return passKernel().run(*passSoup(job, soup), colors, job, discard, fb_, scratch_);
+                                    const RenderJob& job, const std::vector<std::uint8_t>* discard, Framebuffer& fb,
+                                    PassScratch& scratch) {
+  return passKernel().run(*passSoup(job, soup), colors, job, discard, fb, scratch);
 }
 
 void SoftwareRenderer::prepare(const TriangleSoup& soup, std::span<const std::uint32_t> colors,
@@ -57,7 +58,7 @@ const Counts& SoftwareRenderer::redraw(const TriangleSoup& soup, std::span<const
   times_ = StageTimes{};
   scratch_.times = &times_;
   if (passes.size() == 1) {
-    counts_ = renderPass(soup, colors, passes[0], nullptr);
+    counts_ = renderPass(soup, colors, passes[0], nullptr, fb_, scratch_);
     passCounts_.push_back(counts_);
     StageClock clock(&times_);
     passKernel().toRgb8(fb_, rgb_);
@@ -84,8 +85,7 @@ const Counts& SoftwareRenderer::redraw(const TriangleSoup& soup, std::span<const
         PassLane& lane = lanes_[j];
         lane.scratch.pool = nullptr;
         lane.scratch.times = &lane.times;
-        lane.counts = passKernel().run(*passSoup(passes[k0 + j], soup), colors, passes[k0 + j], &discard, lane.fb,
-                                       lane.scratch);
+        lane.counts = renderPass(soup, colors, passes[k0 + j], &discard, lane.fb, lane.scratch);
       });
       clock.restart();
       for (std::size_t j = 0; j < n; ++j) {
@@ -106,7 +106,7 @@ const Counts& SoftwareRenderer::redraw(const TriangleSoup& soup, std::span<const
     return counts_;
   }
   for (std::size_t k = 0; k < passes.size(); ++k) {
-    const Counts c = renderPass(soup, colors, passes[k], &discard);
+    const Counts c = renderPass(soup, colors, passes[k], &discard, fb_, scratch_);
     passCounts_.push_back(c);
     counts_ += c;
     clock.restart();  // renderPass timed its own stages

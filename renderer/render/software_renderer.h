@@ -64,8 +64,9 @@ class SoftwareRenderer {
   RenderResult passResult(const Counts& counts) const;
 
  private:
-  Counts renderPass(const TriangleSoup& soup, std::span<const std::uint32_t> colors, const RenderJob& job,
-                    const std::vector<std::uint8_t>* discard);
+  // One pass where it is drawn (passSoup: a moving scene's triangles at the pass's time).
+  static Counts renderPass(const TriangleSoup& soup, std::span<const std::uint32_t> colors, const RenderJob& job,
+                           const std::vector<std::uint8_t>* discard, Framebuffer& fb, PassScratch& scratch);
 
   std::unique_ptr<WorkerPool> pool_;
   Framebuffer fb_;
