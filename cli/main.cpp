@@ -15,6 +15,7 @@
 #include "cli/suite_commands.h"
 #include "cli/view_options.h"
 #include "harness/conformance_patterns.h"
+#include "renderer/io/image_io_module.h"
 #include "renderer/io/module_loader.h"
 #include "renderer/scene/printable.h"
 
@@ -32,7 +33,7 @@ int main(int argc, char** argv) {
 #ifdef ZBUF_LINK_MODULES
     const std::string modules = "linked in";
 #else
-    const std::string modules = zbuf::moduleDirectory("libzbuf-imageio.so");
+    const std::string modules = zbuf::moduleDirectory(zbuf::kImageIoModuleFile);
 #endif
     return std::string("zbuf ") + ZBUF_VERSION + " (data: " + data + "; modules: " +
            (modules.empty() ? std::string("not found") : modules) + ")";
