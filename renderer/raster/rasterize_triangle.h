@@ -141,9 +141,20 @@ inline __m256i testAndWrite(__m256i hit, __m256 z, Stored* stored, std::uint32_t
 // the tile's right edge) are read and written whole, the lanes off the triangle keeping
 // their values; nearer that edge masked moves touch nothing beyond it, so that no thread
 // writes another's tile.
+// Fragment counts kept per lane across a batch of triangles and summed once at its end
+// (summing them per triangle cost a sixth of W1's raster time). A lane counts at most one
+// fragment per pixel of a box under 64x64, so 1,024 triangles stay far inside int32.
+struct LaneCounts {
+  __m256i tested = _mm256_setzero_si256(), written = _mm256_setzero_si256();
+  void addTo(Counts& counts) const {
+    counts.fragmentsTested += sumLanes(tested);
+    counts.fragmentsWritten += sumLanes(written);
+  }
+};
+
 template <typename Depth>
 void rasterizeSmallAvx2(const TriangleSetup& t, std::uint32_t color, int width, int limitX, std::uint32_t* colors,
-                        Depth depth, Counts& counts) {
+                        Depth depth, LaneCounts& lanes) {
   constexpr bool z24 = std::is_same_v<Depth, Z24Depth>;
   const std::int64_t x0 = std::int64_t(t.minX) * kSubpixelOne, y0 = std::int64_t(t.minY) * kSubpixelOne;
   const int w = t.maxX - t.minX + 1;
@@ -161,8 +172,8 @@ void rasterizeSmallAvx2(const TriangleSetup& t, std::uint32_t color, int width, 
   const __m256i colorv = _mm256_set1_epi32(std::int32_t(color));
   const __m256 fx0 = _mm256_cvtepi32_ps(_mm256_add_epi32(_mm256_set1_epi32(t.minX), iota));
   const int wholeSpans = std::max(0, limitX - t.minX) / 8;  // spans [minX + 8i, +8) left of limitX
-  // Counted per lane (a covered lane's mask is -1) and summed once at the end.
-  __m256i testedLanes = _mm256_setzero_si256(), writtenLanes = _mm256_setzero_si256();
+  // Counted per lane (a covered lane's mask is -1).
+  __m256i testedLanes = lanes.tested, writtenLanes = lanes.written;
 
   // Pixels minX + 8 span + (0 .. 7) of the row starting at `row`, edge functions g0, g1, g2.
   auto shadeSpan = [&](__m256i g0, __m256i g1, __m256i g2, std::size_t row, int span, __m256 fx, __m256 fy) {
@@ -198,8 +209,8 @@ void rasterizeSmallAvx2(const TriangleSetup& t, std::uint32_t color, int width, 
     rowStart[1] = _mm256_add_epi32(rowStart[1], stepY[1]);
     rowStart[2] = _mm256_add_epi32(rowStart[2], stepY[2]);
   }
-  counts.fragmentsTested += sumLanes(testedLanes);
-  counts.fragmentsWritten += sumLanes(writtenLanes);
+  lanes.tested = testedLanes;
+  lanes.written = writtenLanes;
 }
 
 // Triangles whose box is 64 pixels or more on a side: each row's covered run found exactly
@@ -257,14 +268,8 @@ void rasterizeLargeAvx2(const TriangleSetup& t, std::uint32_t color, int width, 
 template <typename Depth>
 void rasterize(const TriangleSetup& t, std::uint32_t color, int width, int limitX, std::uint32_t* colors, Depth depth,
                Counts& counts) {
-#ifdef __AVX2__
-  if (t.maxX - t.minX < 64 && t.maxY - t.minY < 64)
-    return rasterizeSmallAvx2(t, color, width, limitX, colors, depth, counts);
-  return rasterizeLargeAvx2(t, color, width, limitX, colors, depth, counts);
-#else
   (void)limitX;
   if (t.maxX - t.minX < 64 && t.maxY - t.minY < 64) return rasterizeSmall(t, color, width, colors, depth, counts);
-#endif
   const EdgeFunction& e0 = t.edge[0];
   const EdgeFunction& e1 = t.edge[1];
   const EdgeFunction& e2 = t.edge[2];
@@ -296,18 +301,42 @@ void rasterize(const TriangleSetup& t, std::uint32_t color, int width, int limit
   counts.fragmentsWritten += written;
 }
 
+// Triangles setups[0 .. n) in order with their colours. limitX: pixels at and right of it
+// belong to someone else (another thread's tile); the canvas width when one thread draws
+// it all.
+template <typename Depth>
+void rasterizeBatch(const TriangleSetup* setups, const std::uint32_t* colors, std::size_t n, int width, int limitX,
+                    std::uint32_t* colorPlane, Depth depth, Counts& counts) {
+#ifdef __AVX2__
+  LaneCounts lanes;
+  for (std::size_t k = 0; k < n; ++k) {
+    const TriangleSetup& t = setups[k];
+    if (t.maxX - t.minX < 64 && t.maxY - t.minY < 64)
+      rasterizeSmallAvx2(t, colors[k], width, limitX, colorPlane, depth, lanes);
+    else
+      rasterizeLargeAvx2(t, colors[k], width, limitX, colorPlane, depth, counts);
+  }
+  lanes.addTo(counts);
+#else
+  for (std::size_t k = 0; k < n; ++k) rasterize(setups[k], colors[k], width, limitX, colorPlane, depth, counts);
+#endif
+}
+
 }  // namespace raster_detail
 
-// limitX: pixels at and right of it belong to someone else (another thread's tile); the
-// canvas width when one thread draws it all.
+inline void rasterizeTriangles(const TriangleSetup* setups, const std::uint32_t* colors, std::size_t n,
+                               Framebuffer& fb, int limitX, Counts& counts) {
+  if (fb.depthFormat == DepthFormat::F32)
+    raster_detail::rasterizeBatch(setups, colors, n, fb.width, limitX, fb.color.data(),
+                                  raster_detail::F32Depth{fb.depthF32.data()}, counts);
+  else
+    raster_detail::rasterizeBatch(setups, colors, n, fb.width, limitX, fb.color.data(),
+                                  raster_detail::Z24Depth{fb.depthZ24.data()}, counts);
+}
+
 inline void rasterizeTriangle(const TriangleSetup& setup, std::uint32_t color, Framebuffer& fb, int limitX,
                               Counts& counts) {
-  if (fb.depthFormat == DepthFormat::F32)
-    raster_detail::rasterize(setup, color, fb.width, limitX, fb.color.data(),
-                             raster_detail::F32Depth{fb.depthF32.data()}, counts);
-  else
-    raster_detail::rasterize(setup, color, fb.width, limitX, fb.color.data(),
-                             raster_detail::Z24Depth{fb.depthZ24.data()}, counts);
+  rasterizeTriangles(&setup, &color, 1, fb, limitX, counts);
 }
 
 }  // inline namespace ZBUF_KERNEL_ABI

@@ -212,8 +212,8 @@ Counts renderPass(const TriangleSoup& soup, std::span<const std::uint32_t> color
           },
           clip ? 0 : 3 * first);
       clock.lap(&StageTimes::setup);
-      for (std::size_t k = 0; k < scratch.setups.size(); ++k)
-        rasterizeTriangle(scratch.setups[k], scratch.setupColors[k], fb, job.width, counts);
+      rasterizeTriangles(scratch.setups.data(), scratch.setupColors.data(), scratch.setups.size(), fb, job.width,
+                         counts);
       clock.lap(&StageTimes::raster);
     }
     return counts;
