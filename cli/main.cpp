@@ -43,6 +43,7 @@ int main(int argc, char** argv) {
   zbuf::cli::addAnimateCommand(app, exitCode);
   zbuf::cli::addInfoCommand(app, exitCode);
   zbuf::cli::addConvertCommand(app, exitCode);
+  zbuf::cli::addGenerateCommand(app, exitCode);
 #ifdef ZBUF_HAVE_REFERENCE
   zbuf::cli::addReferenceCommand(app, exitCode);
   zbuf::cli::addConformCommand(app, exitCode);

@@ -8,6 +8,7 @@
 
 #include "cli/view_options.h"
 #include "renderer/scene/composer.h"
+#include "renderer/scene/generators.h"
 #include "renderer/scene/load_scene.h"
 #include "renderer/scene/printable.h"
 #include "renderer/scene/triangulate.h"
@@ -154,6 +155,25 @@ void addInfoCommand(CLI::App& app, int& exitCode) {
   cmd->add_option("--sphere-res", o->sphereRes, "Sphere tessellation SLICESxSTACKS")->capture_default_str();
   o->limits.addTo(*cmd);
   cmd->callback([o, &exitCode] { exitCode = info(*o); });
+}
+
+void addGenerateCommand(CLI::App& app, int& exitCode) {
+  auto o = std::make_shared<ConvertOptions>();
+  CLI::App* cmd = app.add_subcommand("generate", "Write a generated scene (a procedural primitive, random:, sphere:, "
+                                                 "grid:) as a Composer file, its light included");
+  cmd->add_option("SPEC", o->in, "Generator, e.g. torus:1,0.3,64x32, teapot:8, terrain:seed=3,depth=9,roughness=0.6 "
+                                 "(docs/primitives.md)")
+      ->required();
+  cmd->add_option("-o,--output", o->out, "Output Composer file (.sc)")->required();
+  cmd->add_option("--to", o->to, "ascii or binary")->default_str("ascii");
+  cmd->add_option("--layout", o->layout, "Binary output layout: le64, le32, be32, be64")->capture_default_str();
+  o->limits.addTo(*cmd);
+  cmd->callback([o, &exitCode] {
+    if (!isGeneratorSpec(o->in))
+      throw UsageError("generate: '" + o->in + "' is not a generator (docs/primitives.md); zbuf convert copies files");
+    if (o->to.empty()) o->to = "ascii";
+    exitCode = convert(*o);
+  });
 }
 
 void addConvertCommand(CLI::App& app, int& exitCode) {

@@ -2,6 +2,8 @@
 #include "cli/view_options.h"
 
 #include <charconv>
+#include <cmath>
+#include <cstdlib>
 
 #include "renderer/view/sample_offsets.h"
 
@@ -54,8 +56,10 @@ void LimitOptions::applyTo(SceneLoadSettings& settings) const {
 
 void ViewOptions::addTo(CLI::App& app, bool sceneRequired) {
   app.add_option("SCENE", scene,
-                 "Scene: a file, or a generator: random:N[:seed=S][:size=X], sphere:SLICESxSTACKS, "
-                 "grid:NxM")
+                 "Scene: a file (.sc, .bpt patches, or a mesh Assimp reads), or a generator: "
+                 "random:N[:seed=S][:size=X], sphere:SLICESxSTACKS, grid:NxM, torus:R,r,SxT, ellipsoid:A,B,C,SxT, "
+                 "cylinder:R,H,SxT, cone:R,H,SxT, paraboloid:R,H,SxT, teapot:N, teapot:flat=T, bezier:N:FILE, "
+                 "terrain:seed=S,depth=D,roughness=R, mountain:... (docs/primitives.md)")
       ->required(sceneRequired);
   app.add_option("--cam", camFile, "Camera file (.cam); its camera wins over the scene's");
   app.add_option("--size", size, "Canvas WIDTHxHEIGHT in pixels")->capture_default_str();
@@ -68,7 +72,13 @@ void ViewOptions::addTo(CLI::App& app, bool sceneRequired) {
   app.add_option("--tx", tx, "Translation along x, after the rotations");
   app.add_option("--ty", ty, "Translation along y");
   app.add_option("--tz", tz, "Translation along z");
-  app.add_option("--colors", colors, "Triangle colours: random, id or material")->capture_default_str();
+  app.add_option("--colors", colors,
+                 "Triangle colours: random, id, material, or shaded (the material lit by one directional light, "
+                 "flat per triangle)")
+      ->capture_default_str();
+  app.add_option("--light", light,
+                 "X,Y,Z: the direction the light of --colors shaded shines (default: the scene's first "
+                 "directional light, else 0.4,-0.5,-0.77)");
   app.add_option("--depth-format", depthFormat, "Depth buffer: z24 (24-bit integers) or f32")
       ->capture_default_str();
   app.add_option("--samples", samples, "Samples per pixel, 1 to 256: shifted passes, box-filtered (Red Book jitter "
@@ -111,7 +121,7 @@ void ViewOptions::addTo(CLI::App& app, bool sceneRequired) {
 
 ViewingState makeViewingState(const ViewOptions& o) {
   const auto mode = parseColorMode(o.colors);
-  if (!mode) throw UsageError("--colors: expected random, id or material, found '" + o.colors + "'");
+  if (!mode) throw UsageError("--colors: expected random, id, material or shaded, found '" + o.colors + "'");
   const auto format = parseDepthFormat(o.depthFormat);
   if (!format) throw UsageError("--depth-format: expected z24 or f32, found '" + o.depthFormat + "'");
   const auto [w, h] = parseDims(o.size, "--size: expected WIDTHxHEIGHT such as 400x300");
@@ -147,6 +157,21 @@ ViewingState makeViewingState(const ViewOptions& o) {
   if (!o.camFile.empty()) state.setCameraFile(o.camFile, loadCameraFile(o.camFile, settings));
   state.setScene(std::move(scene));
 
+  if (!o.light.empty()) {
+    glm::vec3 l;
+    const char* p = o.light.c_str();
+    bool ok = true;
+    for (int a = 0; a < 3 && ok; ++a) {
+      char* end = nullptr;
+      l[a] = std::strtof(p, &end);
+      ok = end != p && (a == 2 ? *end == '\0' : *end == ',');
+      p = end + 1;
+    }
+    if (!ok || !std::isfinite(l.x) || !std::isfinite(l.y) || !std::isfinite(l.z) || (l.x == 0 && l.y == 0 && l.z == 0))
+      throw UsageError("--light: expected a direction X,Y,Z that is not zero, such as 0.4,-0.5,-0.77, found '" + o.light +
+                       "'");
+    state.setLightDirection(l);
+  }
   if (!o.dof.empty()) {
     const std::size_t comma = o.dof.find(',');
     DepthOfField dof;

@@ -38,6 +38,7 @@ struct ViewOptions {
   std::string face = "xy";
   std::string frustum = "discard";
   std::string dof;                  // APERTURE,FOCUS
+  std::string light;                // X,Y,Z: colour mode shaded's light direction
   std::vector<std::string> motion;  // --motion specs (animation/keyframes.h)
   std::string keys;                 // a keyframe file
   double frame = 0;

@@ -431,6 +431,9 @@ ConformanceCase makeCase(const SuiteCase& sc) {
   c.family = sc.name.find('/') != std::string::npos ? sc.name.substr(0, sc.name.find('/')) : "suite";
   c.description = sc.note;
   c.soup = r.soup();
+  // A --light in the case's view travels with its triangles: every colour table made from
+  // the case (software, reference, candidates) then shades with it.
+  if (state.lightDirection()) c.soup.lightDirection = state.lightDirection();
   c.colorMode = r.colorMode;
   c.job = r.job;
   c.job.depthFormat = DepthFormat::Z24;

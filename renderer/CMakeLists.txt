@@ -13,6 +13,11 @@ add_library(zbuf_core STATIC
   scene/triangle_colors.cpp
   scene/triangle_origin.cpp
   scene/generators.cpp
+  scene/indexed_mesh.cpp
+  scene/quadrics.cpp
+  scene/bezier_patches.cpp
+  scene/fractals.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/teapot_data.cpp
   scene/load_scene.cpp
   scene/scene_file.cpp
   scene/printable.cpp
@@ -28,6 +33,10 @@ add_library(zbuf_core STATIC
   io/module_loader.cpp
 )
 add_library(zbuf::core ALIAS zbuf_core)
+# The teapot's patches compiled in from examples/teapot.bpt (the one copy of the data).
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/examples/teapot.bpt")
+file(READ "${PROJECT_SOURCE_DIR}/examples/teapot.bpt" ZBUF_TEAPOT_TEXT)
+configure_file(scene/teapot_data.cpp.in "${CMAKE_CURRENT_BINARY_DIR}/teapot_data.cpp" @ONLY)
 target_include_directories(zbuf_core PUBLIC "${PROJECT_SOURCE_DIR}")
 target_link_libraries(zbuf_core PUBLIC glm::glm ${CMAKE_DL_LIBS})
 # Position-independent: the reference module links it.

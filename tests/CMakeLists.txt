@@ -18,7 +18,7 @@ endfunction()
 
 zbuf_add_suite(test_math math/test_transform.cpp LIBS zbuf::core)
 zbuf_add_suite(test_view view/test_view.cpp view/test_sample_offsets.cpp LIBS zbuf::renderer)
-zbuf_add_suite(test_scene scene/test_colors.cpp scene/test_triangulate.cpp scene/test_composer.cpp scene/test_limits.cpp LIBS zbuf::core)
+zbuf_add_suite(test_scene scene/test_colors.cpp scene/test_triangulate.cpp scene/test_composer.cpp scene/test_limits.cpp scene/test_primitives.cpp LIBS zbuf::core)
 target_compile_definitions(test_scene PRIVATE ZBUF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 zbuf_add_suite(test_pipeline
   pipeline/test_fill_rule.cpp

@@ -369,7 +369,7 @@ void MainWindow::buildUi() {
   form->addRow("Progressive", progressive_);
   colorMode_ = new QComboBox(switches);
   colorMode_->setObjectName("colorMode");
-  colorMode_->addItems({"random", "id", "material"});
+  colorMode_->addItems({"random", "id", "material", "shaded"});
   form->addRow("Colours", colorMode_);
   depthFormat_ = new QComboBox(switches);
   depthFormat_->setObjectName("depthFormat");
@@ -1041,7 +1041,7 @@ void MainWindow::showPixel(int x, int y) {
     const std::vector<PixelClass>& classes = f.comparison->comparison.classes;
     const std::uint32_t glColour = rgbAt(theirs.rgb);
     s += QString("\nOpenGL: colour #%1").arg(glColour, 6, 16, QChar('0'));
-    if (f.request.samples == 1 && f.request.colorMode != ColorMode::Material) {
+    if (f.request.samples == 1 && colorsNameTriangles(f.request.colorMode)) {
       const auto t = triangleOfColor(f.request.colorMode, glColour);
       s += t ? QString(", triangle %1").arg(*t) : QString(", background");
     }

@@ -139,7 +139,7 @@ void RenderWorker::render(RenderTask task) {
     frame->passesDone = int(req.passes.size());
     frame->depthVis = visualizeDepth(frame->result.depth);
 
-    if (req.samples == 1 && req.colorMode != ColorMode::Material) {
+    if (req.samples == 1 && colorsNameTriangles(req.colorMode)) {
       frame->triangleIds = idsFromColors(frame->result, req.colorMode);
     } else {
       // The unshifted pass in id colours, with the same renderer (its result is copied

@@ -1,6 +1,7 @@
 // Stage: scene. See generators.h.
 #include "renderer/scene/generators.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
@@ -8,7 +9,16 @@
 #include <utility>
 #include <vector>
 
+#include <glm/common.hpp>
+
+#include "renderer/scene/bezier_patches.h"
+#include "renderer/scene/fractals.h"
+#include "renderer/scene/indexed_mesh.h"
 #include "renderer/scene/limits.h"
+#include "renderer/scene/load_scene.h"
+#include "renderer/scene/quadrics.h"
+#include "renderer/scene/scene_file.h"
+#include "renderer/scene/triangle_colors.h"
 #include "renderer/scene/triangulate.h"
 
 namespace zbuf {
@@ -84,6 +94,158 @@ void checkBudget(std::string_view spec, std::uint64_t triangles, std::uint64_t m
     fail(spec, "makes " + std::to_string(triangles) + " triangles, more than " + triangleBudgetHint(maxTriangles));
 }
 
+// The procedural primitives' parameters: positional numbers and key=value pairs,
+// separated by ',' (or ':', as the older generators are).
+struct Parameters {
+  std::vector<std::string_view> positional;
+  std::vector<std::pair<std::string_view, std::string_view>> named;
+};
+
+Parameters parameters(std::string_view spec, std::string_view text) {
+  Parameters out;
+  std::size_t start = 0;
+  for (std::size_t i = 0; i <= text.size(); ++i)
+    if (i == text.size() || text[i] == ',' || text[i] == ':') {
+      const std::string_view part = text.substr(start, i - start);
+      start = i + 1;
+      if (part.empty()) fail(spec, "empty parameter");
+      const auto eq = part.find('=');
+      if (eq == std::string_view::npos) out.positional.push_back(part);
+      else out.named.emplace_back(part.substr(0, eq), part.substr(eq + 1));
+    }
+  return out;
+}
+
+double positiveLength(std::string_view spec, std::string_view text, std::string_view what) {
+  const double v = parseNumber<double>(spec, text, what);
+  if (!(v > 0) || !std::isfinite(v)) fail(spec, std::string(what) + " must be positive, found '" + std::string(text) + "'");
+  return v;
+}
+
+// The primitives carry the shaded colour mode's default light (from the upper left, in
+// front), so that a Composer file written from them keeps it.
+Light defaultDirectionalLight() {
+  Light l;
+  l.type = LightType::Directional;
+  l.direction = kDefaultLightDirection;
+  return l;
+}
+
+Material diffuse(float r, float g, float b) {
+  Material m;
+  m.diffColor = glm::vec3(r, g, b);
+  return m;
+}
+
+// name:A,B[,C],SLICESxSTACKS for the surfaces of revolution.
+Scene quadric(std::string_view spec, std::string_view name, std::string_view rest, std::uint64_t maxTriangles) {
+  const Parameters p = parameters(spec, rest);
+  const std::size_t lengths = name == "ellipsoid" ? 3 : 2;
+  const char* usage = name == "ellipsoid"  ? "ellipsoid:A,B,C,SLICESxSTACKS"
+                      : name == "torus"    ? "torus:R,r,SLICESxSTACKS"
+                      : name == "cylinder" ? "cylinder:R,H,SLICESxSTACKS"
+                      : name == "cone"     ? "cone:R,H,SLICESxSTACKS"
+                                           : "paraboloid:R,H,SLICESxSTACKS";
+  if (p.positional.size() != lengths + 1 || !p.named.empty()) fail(spec, std::string("expected ") + usage);
+  double len[3] = {1, 1, 1};
+  for (std::size_t i = 0; i < lengths; ++i) len[i] = positiveLength(spec, p.positional[i], "a length");
+  const std::pair<int, int> dims = parseDims(spec, p.positional[lengths]);
+  const int slices = dims.first, stacks = dims.second;
+  const int minStacks = name == "torus" ? 3 : name == "ellipsoid" ? 2 : 1;
+  if (slices < 3 || stacks < minStacks || slices > 1000000 || stacks > 1000000)
+    fail(spec, "expected 3 to 1000000 slices and " + std::to_string(minStacks) + " to 1000000 stacks");
+  std::vector<ProfilePoint> profile;
+  bool closed = false;
+  if (name == "ellipsoid") profile = ellipsoidProfile(stacks);
+  else if (name == "cylinder") profile = cylinderProfile(len[0], len[1], stacks);
+  else if (name == "cone") profile = coneProfile(len[0], len[1], stacks);
+  else if (name == "paraboloid") profile = paraboloidProfile(len[0], len[1], stacks);
+  else {
+    if (len[1] >= len[0]) fail(spec, "the tube radius r must be less than R");
+    profile = torusProfile(len[0], len[1], stacks);
+    closed = true;
+  }
+  checkBudget(spec, revolveTriangleCount(profile, slices, closed), maxTriangles);
+  IndexedMesh mesh = revolve(profile, slices, closed);
+  if (name == "ellipsoid")
+    for (glm::vec3& v : mesh.vertices) v = glm::vec3(glm::dvec3(v) * glm::dvec3(len[0], len[1], len[2]));
+  Scene scene;
+  scene.lights.push_back(defaultDirectionalLight());
+  scene.objects.push_back(meshObject(std::string(name), mesh, diffuse(0.75f, 0.6f, 0.45f)));
+  return scene;
+}
+
+// teapot:N | teapot:flat=T, bezier:N:FILE | bezier:flat=T:FILE.
+Scene patches(std::string_view spec, std::string_view name, std::string_view rest, std::uint64_t maxTriangles) {
+  std::string_view how = rest, file;
+  if (name == "bezier") {
+    const auto colon = rest.find(':');
+    if (colon == std::string_view::npos) fail(spec, "expected bezier:SEGMENTS:FILE or bezier:flat=T:FILE");
+    how = rest.substr(0, colon);
+    file = rest.substr(colon + 1);
+  }
+  PatchTessellation tess;
+  if (how.starts_with("flat=")) {
+    tess.flatness = positiveLength(spec, how.substr(5), "a flatness tolerance");
+  } else {
+    tess.segments = parseNumber<int>(spec, how, "segments per patch side or flat=T");
+    if (tess.segments < 1 || tess.segments > 4096) fail(spec, "expected 1 to 4096 segments per patch side");
+  }
+  BezierPatches set;
+  if (name == "teapot") {
+    set = teapotPatches();
+  } else {
+    SceneFile f{std::string(file), kDefaultMaxFileBytes};
+    set = parseBezierPatches(f.readAll(), std::string(file));
+  }
+  if (name == "teapot") {
+    // Newell's teapot is 6.5 wide and stands on z = 0; like the other primitives it is
+    // centred on the origin and fits [-1, 1]^3: its control points' box, centred and scaled
+    // in double before the patches are evaluated (the surface lies inside their hull).
+    glm::dvec3 lo(1e300), hi(-1e300);
+    for (const glm::dvec3& q : set.points) lo = glm::min(lo, q), hi = glm::max(hi, q);
+    const glm::dvec3 centre = (lo + hi) / 2.0;
+    const glm::dvec3 half = (hi - lo) / 2.0;
+    const double scale = 1.0 / std::max({half.x, half.y, half.z});
+    for (glm::dvec3& q : set.points) q = (q - centre) * scale;
+  }
+  const auto resolutions = patchResolutions(set, tess);
+  checkBudget(spec, patchTriangleCount(resolutions), maxTriangles);
+  Scene scene;
+  scene.lights.push_back(defaultDirectionalLight());
+  scene.objects.push_back(meshObject(std::string(name), tessellatePatches(set, resolutions), diffuse(0.8f, 0.78f, 0.72f)));
+  return scene;
+}
+
+// terrain:seed=S,depth=D,roughness=R,height=H and mountain:... (every key optional).
+Scene fractal(std::string_view spec, std::string_view name, std::string_view rest, std::uint64_t maxTriangles) {
+  const Parameters p = parameters(spec, rest);
+  if (!p.positional.empty())
+    fail(spec, "unexpected '" + std::string(p.positional[0]) + "' (seed=, depth=, roughness=, height=)");
+  FractalOptions o;
+  o.depth = name == "terrain" ? 7 : 6;
+  for (const auto& [key, value] : p.named) {
+    if (key == "seed") o.seed = parseNumber<std::uint64_t>(spec, value, "a seed");
+    else if (key == "depth") o.depth = parseNumber<int>(spec, value, "a depth");
+    else if (key == "roughness") o.roughness = parseNumber<double>(spec, value, "a roughness");
+    else if (key == "height") o.height = parseNumber<double>(spec, value, "a height");
+    else fail(spec, "unknown parameter '" + std::string(key) + "' (seed=, depth=, roughness=, height=)");
+  }
+  if (o.depth < 0 || o.depth > 14) fail(spec, "expected a depth of 0 to 14");
+  if (!(o.roughness >= 0 && o.roughness <= 1)) fail(spec, "expected a roughness in [0, 1]");
+  if (!(std::abs(o.height) <= 100)) fail(spec, "expected a height in [-100, 100]");
+  if (name == "terrain" && o.depth < 1) fail(spec, "expected a terrain depth of at least 1");
+  checkBudget(spec, name == "terrain" ? terrainTriangleCount(o.depth) : mountainTriangleCount(o.depth), maxTriangles);
+  const IndexedMesh mesh = name == "terrain" ? diamondSquareTerrain(o) : fractalMountain(o);
+  Scene scene;
+  scene.lights.push_back(defaultDirectionalLight());
+  scene.objects.push_back(meshObject(std::string(name), mesh, diffuse(0.55f, 0.62f, 0.4f)));
+  return scene;
+}
+
+constexpr std::string_view kPrimitiveNames[] = {"ellipsoid", "cylinder", "cone",    "paraboloid", "torus",
+                                                "teapot",    "bezier",   "terrain", "mountain"};
+
 }  // namespace
 
 namespace {
@@ -111,12 +273,26 @@ void registerSceneGenerator(const std::string& prefix, SceneGenerator generator)
 }
 
 bool isGeneratorSpec(std::string_view spec) {
-  return spec.starts_with("random:") || spec.starts_with("sphere:") || spec.starts_with("grid:") ||
-         registeredGenerator(spec);
+  if (spec.starts_with("random:") || spec.starts_with("sphere:") || spec.starts_with("grid:")) return true;
+  for (std::string_view name : kPrimitiveNames)
+    if (spec.size() > name.size() && spec.starts_with(name) && spec[name.size()] == ':') return true;
+  return registeredGenerator(spec) != nullptr;
 }
 
 Scene generateScene(std::string_view spec, std::uint64_t maxTriangles) {
   if (const SceneGenerator* registered = registeredGenerator(spec)) return (*registered)(spec, maxTriangles);
+  const std::size_t colon = spec.find(':');
+  if (colon != std::string_view::npos) {
+    const std::string_view name = spec.substr(0, colon), rest = spec.substr(colon + 1);
+    try {
+      if (name == "ellipsoid" || name == "cylinder" || name == "cone" || name == "paraboloid" || name == "torus")
+        return quadric(spec, name, rest, maxTriangles);
+      if (name == "teapot" || name == "bezier") return patches(spec, name, rest, maxTriangles);
+      if (name == "terrain" || name == "mountain") return fractal(spec, name, rest, maxTriangles);
+    } catch (const SceneError& e) {  // a patch file's own error, already naming its place
+      throw GeneratorError(e.what());
+    }
+  }
   const std::vector<std::string_view> parts = split(spec, ':');
   if (parts.size() < 2) fail(spec, "expected NAME:PARAMETERS");
   Scene scene;
@@ -176,7 +352,9 @@ Scene generateScene(std::string_view spec, std::uint64_t maxTriangles) {
       }
     scene.objects.push_back(makeObject("grid", trianglesToPolySet(tris)));
   } else {
-    fail(spec, "unknown generator '" + std::string(parts[0]) + "' (random, sphere, grid)");
+    fail(spec, "unknown generator '" + std::string(parts[0]) +
+                   "' (random, sphere, grid, ellipsoid, cylinder, cone, paraboloid, torus, teapot, bezier, terrain, "
+                   "mountain)");
   }
   return scene;
 }

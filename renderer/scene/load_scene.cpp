@@ -10,10 +10,18 @@
 
 namespace zbuf {
 
-bool isComposerName(const std::string& path, std::string_view head) {
+namespace {
+
+bool hasExtension(const std::string& path, std::string_view wanted) {
   std::string ext = std::filesystem::path(path).extension().string();
   for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return isComposerData(head) || ext == ".sc" || ext == ".cam";
+  return ext == wanted;
+}
+
+}  // namespace
+
+bool isComposerName(const std::string& path, std::string_view head) {
+  return isComposerData(head) || hasExtension(path, ".sc") || hasExtension(path, ".cam");
 }
 
 LoadedSource readSceneSource(const std::string& name, const LoadOptions& options) {
@@ -28,7 +36,16 @@ LoadedSource readSceneSource(const std::string& name, const LoadOptions& options
   }
   std::error_code ec;
   if (!std::filesystem::exists(name, ec))
-    throw SceneError(name + ": no such file, and not a generator (random:N, sphere:SxT, grid:NxM)");
+    throw SceneError(name + ": no such file, and not a generator (random:N, sphere:SxT, grid:NxM, teapot:N, ...: "
+                            "docs/primitives.md)");
+  if (hasExtension(name, ".bpt")) {  // Bezier patches (docs/patch-format.md), 8x8 segments each
+    try {
+      out.file.scene = generateScene("bezier:8:" + name, options.maxTriangles);
+    } catch (const GeneratorError& e) {
+      throw SceneError(e.what());
+    }
+    return out;
+  }
   // One open, one read of the head: a pipe cannot be read twice, and a header is checked
   // before the rest of the file is read.
   SceneFile file(name, options.maxFileBytes);

@@ -2,6 +2,9 @@
 #include "renderer/scene/triangle_colors.h"
 
 #include <algorithm>
+#include <cmath>
+
+#include <glm/geometric.hpp>
 
 namespace zbuf {
 namespace {
@@ -26,6 +29,7 @@ std::optional<ColorMode> parseColorMode(std::string_view name) {
   if (name == "random") return ColorMode::Random;
   if (name == "id") return ColorMode::Id;
   if (name == "material") return ColorMode::Material;
+  if (name == "shaded") return ColorMode::Shaded;
   return std::nullopt;
 }
 
@@ -34,6 +38,7 @@ std::string_view toString(ColorMode mode) {
     case ColorMode::Random: return "random";
     case ColorMode::Id: return "id";
     case ColorMode::Material: return "material";
+    case ColorMode::Shaded: return "shaded";
   }
   return "random";
 }
@@ -51,6 +56,7 @@ std::uint32_t triangleColor(ColorMode mode, std::uint32_t index, std::uint32_t m
   switch (mode) {
     case ColorMode::Id: return (index + 1) & 0xFFFFFF;
     case ColorMode::Random: return mix24(index + 1);
+    case ColorMode::Shaded:  // needs the triangle's vertices: shadedColor
     case ColorMode::Material: {
       const std::uint32_t m = mix24(index + 1);
       std::uint32_t out = 0;
@@ -67,12 +73,35 @@ std::uint32_t triangleColor(ColorMode mode, std::uint32_t index, std::uint32_t m
 
 std::optional<std::uint32_t> triangleOfColor(ColorMode mode, std::uint32_t colour) {
   colour &= 0xFFFFFF;
-  if (colour == 0 || mode == ColorMode::Material) return std::nullopt;
+  if (colour == 0 || !colorsNameTriangles(mode)) return std::nullopt;
   return (mode == ColorMode::Id ? colour : unmix24(colour)) - 1;
 }
 
-std::vector<std::uint32_t> triangleColors(const TriangleSoup& soup, ColorMode mode) {
+std::uint32_t shadedColor(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c, std::uint32_t materialRgb,
+                          const glm::vec3& lightDirection) {
+  const glm::dvec3 n = glm::cross(glm::dvec3(b) - glm::dvec3(a), glm::dvec3(c) - glm::dvec3(a));
+  const glm::dvec3 l = glm::dvec3(lightDirection);
+  const double nl = glm::length(n) * glm::length(l);
+  const double lambert = nl > 0 ? std::max(0.0, -glm::dot(n, l) / nl) : 0.0;
+  const double factor = kShadedAmbient + (1 - kShadedAmbient) * lambert;
+  std::uint32_t out = 0;
+  for (int ch = 0; ch < 3; ++ch) {
+    const double base = double((materialRgb >> (8 * ch)) & 0xFF);
+    out |= std::uint32_t(std::clamp(std::lround(base * factor), 0L, 255L)) << (8 * ch);
+  }
+  return out;
+}
+
+std::vector<std::uint32_t> triangleColors(const TriangleSoup& soup, ColorMode mode,
+                                          const std::optional<glm::vec3>& light) {
   std::vector<std::uint32_t> out(soup.size());
+  if (mode == ColorMode::Shaded) {
+    const glm::vec3 l = light.value_or(soup.lightDirection.value_or(kDefaultLightDirection));
+    for (std::size_t t = 0; t < soup.size(); ++t)
+      out[t] = shadedColor(soup.positions[3 * t], soup.positions[3 * t + 1], soup.positions[3 * t + 2],
+                           soup.materialRgb[t], l);
+    return out;
+  }
   for (std::size_t t = 0; t < soup.size(); ++t)
     out[t] = triangleColor(mode, soup.index[t], soup.materialRgb[t]);
   return out;

@@ -12,7 +12,7 @@
 
 namespace zbuf {
 
-enum class ColorMode { Random, Id, Material };
+enum class ColorMode { Random, Id, Material, Shaded };
 
 std::optional<ColorMode> parseColorMode(std::string_view name);
 std::string_view toString(ColorMode mode);
@@ -36,9 +36,26 @@ std::uint32_t unmix24(std::uint32_t colour);
 // perturbation, so adjacent triangles of one material stay distinguishable.
 std::uint32_t triangleColor(ColorMode mode, std::uint32_t index, std::uint32_t materialRgb);
 
+// Random and Id colours name their triangle; Material and Shaded ones do not.
+constexpr bool colorsNameTriangles(ColorMode mode) { return mode == ColorMode::Random || mode == ColorMode::Id; }
+
 // The triangle a colour names in Random or Id mode, or nullopt for the background.
 std::optional<std::uint32_t> triangleOfColor(ColorMode mode, std::uint32_t colour);
 
-std::vector<std::uint32_t> triangleColors(const TriangleSoup& soup, ColorMode mode);
+// Shaded mode: the material's diffuse colour lit by one directional light, flat per triangle
+// (Lambert): each channel round(c * (kShadedAmbient + (1 - kShadedAmbient) max(0, n . -l))),
+// n the unit normal of the front face (counter-clockwise), l the light's unit direction, in
+// double. Like every mode a flat colour per triangle, computed once before drawing, so the
+// OpenGL reference draws the same colours.
+constexpr double kShadedAmbient = 0.25;
+std::uint32_t shadedColor(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c, std::uint32_t materialRgb,
+                          const glm::vec3& lightDirection);
+
+// The light the shaded mode uses when neither an option nor the scene gives one.
+inline constexpr glm::vec3 kDefaultLightDirection{0.4f, -0.5f, -0.77f};
+
+// light: overrides the scene's light (soup.lightDirection) in shaded mode.
+std::vector<std::uint32_t> triangleColors(const TriangleSoup& soup, ColorMode mode,
+                                          const std::optional<glm::vec3>& light = std::nullopt);
 
 }  // namespace zbuf

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include <glm/vec3.hpp>
@@ -21,6 +22,7 @@ struct TriangleSoup {
   std::uint64_t degenerate3d = 0;           // zero area or a non-finite coordinate
   std::uint64_t degeneratePolygons = 0;     // polygons of fewer than 3 vertices (no index)
   Bounds3 bounds;                           // of every finite vertex of the scene
+  std::optional<glm::vec3> lightDirection;  // the scene's first directional light (the way it shines)
 
   std::size_t size() const { return index.size(); }
 

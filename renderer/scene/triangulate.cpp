@@ -214,6 +214,11 @@ TriangleSoup triangulate(const Scene& scene, const TessellationOptions& options)
     throw TriangleBudgetError(why);
   }
   TriangleSoup soup;
+  for (const Light& light : scene.lights)
+    if (light.type == LightType::Directional) {
+      soup.lightDirection = light.direction;
+      break;
+    }
   std::vector<glm::vec3> polygon;
   for (const Object& object : scene.objects) {
     auto materialRgb = [&](std::int64_t index) {

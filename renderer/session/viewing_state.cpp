@@ -175,12 +175,20 @@ void ViewingState::setSamples(int samples) {
 
 void ViewingState::setColorMode(ColorMode mode) { colorMode_ = mode; }
 
+void ViewingState::setLightDirection(const std::optional<glm::vec3>& direction) {
+  if (direction && (!std::isfinite(direction->x) || !std::isfinite(direction->y) || !std::isfinite(direction->z) ||
+                    (direction->x == 0 && direction->y == 0 && direction->z == 0)))
+    throw ViewError("the light direction must be finite and not zero");
+  light_ = direction;
+}
+
 RenderRequest ViewingState::request() {
   RenderRequest r;
   r.scene = scene_;
-  if (!colors_ || colorsMode_ != colorMode_) {
-    colors_ = std::make_shared<const std::vector<std::uint32_t>>(triangleColors(scene_->soup, colorMode_));
+  if (!colors_ || colorsMode_ != colorMode_ || (colorMode_ == ColorMode::Shaded && colorsLight_ != light_)) {
+    colors_ = std::make_shared<const std::vector<std::uint32_t>>(triangleColors(scene_->soup, colorMode_, light_));
     colorsMode_ = colorMode_;
+    colorsLight_ = light_;
   }
   r.colorTable = colors_;
   r.colorMode = colorMode_;
@@ -239,6 +247,9 @@ std::vector<std::string> ViewingState::renderArguments() const {
   if (q.kind == Projection::Oblique)
     a.insert(a.end(), {"--oblique", obliqueArgument(q), "--face", std::string(toString(q.face))});
   a.insert(a.end(), {"--colors", std::string(toString(colorMode_))});
+  if (light_)
+    a.insert(a.end(), {"--light", roundTripDecimal(light_->x) + "," + roundTripDecimal(light_->y) + "," +
+                                      roundTripDecimal(light_->z)});
   a.insert(a.end(), {"--depth-format", std::string(toString(depthFormat_))});
   a.insert(a.end(), {"--samples", std::to_string(samples_)});
   if (frustumMode_ == FrustumMode::Clip) a.insert(a.end(), {"--frustum", "clip"});

@@ -113,6 +113,9 @@ class ViewingState {
   void setProjection(const ProjectionParams& projection);
   void setSamples(int samples);  // throws ViewError unless 1 <= samples <= kMaxSamples
   void setColorMode(ColorMode mode);
+  // The light of colour mode shaded (the way it shines, world space); nullopt: the scene's.
+  // Throws ViewError for a zero or non-finite direction.
+  void setLightDirection(const std::optional<glm::vec3>& direction);
   void setDepthFormat(DepthFormat format) { depthFormat_ = format; }
   void setFrustumMode(FrustumMode mode) { frustumMode_ = mode; }
   // Depth of field (view.h); throws ViewError for a bad aperture or focus, or a lens on a
@@ -139,6 +142,7 @@ class ViewingState {
   const std::string& cameraFile() const { return cameraFile_; }
   int samples() const { return samples_; }
   ColorMode colorMode() const { return colorMode_; }
+  const std::optional<glm::vec3>& lightDirection() const { return light_; }
   DepthFormat depthFormat() const { return depthFormat_; }
   FrustumMode frustumMode() const { return frustumMode_; }
   const DepthOfField& depthOfField() const { return dof_; }
@@ -174,6 +178,7 @@ class ViewingState {
   double frame_ = 0, shutter_ = 0;
   std::shared_ptr<const std::vector<std::uint32_t>> colors_;
   ColorMode colorsMode_ = ColorMode::Random;
+  std::optional<glm::vec3> light_, colorsLight_;
   std::uint64_t serial_ = 0;
 };
 

@@ -83,7 +83,13 @@ TEST_CASE("bad options and values exit with status 2 and one line naming the pro
       {"render random:10 --d1 1 --d2 5", "d2 must be less than 2*d1"},
       {"render random:10 --fov 180", "fov must be between 0 and 180"},
       {"render random:10 --size 100", "--size: expected WIDTHxHEIGHT"},
-      {"render random:10 --colors blue", "--colors: expected random, id or material"},
+      {"render random:10 --colors blue", "--colors: expected random, id, material or shaded"},
+      {"render teapot:4 --colors shaded --light 0,0,0", "--light: expected a direction X,Y,Z that is not zero"},
+      {"render teapot:4 --light 1,2", "--light: expected a direction X,Y,Z"},
+      {"render torus:1,2,8x8", "the tube radius r must be less than R"},
+      {"render terrain:depth=12", "makes 33554432 triangles, more than the budget"},
+      {"generate examples/table.sc -o x.sc", "is not a generator"},
+      {"generate teapot:4", "--output is required"},
       {"render random:10 --depth-format z16", "--depth-format: expected z24 or f32"},
       {"render random:10 --repeat 0", "--repeat"},
       {"render random:10 --samples 0", "--samples: expected 1 to 256"},
@@ -104,6 +110,36 @@ TEST_CASE("bad options and values exit with status 2 and one line naming the pro
     CHECK(r.err.find(c.message) != std::string::npos);
     CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
   }
+}
+
+TEST_CASE("zbuf generate writes a primitive as a Composer file that renders as the same picture", "[cli][primitives]") {
+  const fs::path dir = outDir();
+  const std::string sc = (dir / "torus.sc").string(), a = (dir / "gen-a.png").string(),
+                    b = (dir / "gen-b.png").string();
+  fs::remove(sc);
+  REQUIRE(runZbuf("generate torus:1,0.3,32x16 -o '" + sc + "'").status == 0);
+  std::ifstream in(sc);
+  std::stringstream text;
+  text << in.rdbuf();
+  CHECK(text.str().starts_with("Composer format 2.1 ascii"));
+  CHECK(text.str().find("directional_light") != std::string::npos);  // the shaded mode's light goes with it
+  // The same triangles in the same order, so the same colours and the same picture, shaded too.
+  const std::string view = " --size 120x90 --rx -40 --colors shaded -o ";
+  REQUIRE(runZbuf("render torus:1,0.3,32x16" + view + "'" + a + "'").status == 0);
+  REQUIRE(runZbuf("render '" + sc + "'" + view + "'" + b + "'").status == 0);
+  int w = 0, h = 0;
+  const std::vector<std::uint8_t> fromSpec = zbuf::readRgb8(a, w, h), fromFile = zbuf::readRgb8(b, w, h);
+  CHECK(fromSpec == fromFile);
+  std::size_t lit = 0;
+  for (std::size_t i = 0; i < fromSpec.size(); i += 3) lit += (fromSpec[i] | fromSpec[i + 1] | fromSpec[i + 2]) != 0;
+  CHECK(lit > 1000);
+  // A patch file renders directly; a broken one names its place.
+  CHECK(runZbuf("render '" + std::string(ZBUF_SOURCE_DIR) + "/examples/teapot.bpt' --size 64x48").status == 0);
+  const std::string bad = (dir / "bad.bpt").string();
+  std::ofstream(bad) << "1\n1 2 3\n";
+  const Run r = runZbuf("render '" + bad + "'");
+  CHECK(r.status == 2);
+  CHECK(r.err.find("bad.bpt:3:1: expected control point index 4 of 16 of patch 1") != std::string::npos);
 }
 
 TEST_CASE("hostile files and budgets exit with status 2 and one line that names the file", "[cli][errors][limits]") {
