@@ -34,10 +34,10 @@ namespace zbuf::cli {
 namespace {
 
 struct Workload {
-  const char* name;
-  const char* scene;
+  std::string name;
+  std::string scene;
   int width, height, samples;
-  const char* about;
+  std::string about;
   bool clip = false;  // W6: mode clip, the observer inside the scene (d1 1, d2 1.9, fov 60)
 };
 
@@ -55,6 +55,8 @@ const Workload kWorkloads[] = {
 
 struct BenchOptions {
   std::vector<std::string> workloads;
+  std::vector<std::string> scenes;  // --scene: more workloads, S1, S2, ... at --size
+  std::string size = "512x512";
   int frames = 30, warmup = 3, threads = 1;
   bool reference = false;
   std::string jsonPath;
@@ -174,16 +176,23 @@ int bench(const BenchOptions& o) {
   if (o.frames < 1) throw UsageError("--frames: expected at least 1");
   std::vector<const Workload*> selected;
   for (const Workload& w : kWorkloads)
-    if (o.workloads.empty() || std::find(o.workloads.begin(), o.workloads.end(), w.name) != o.workloads.end())
+    if ((o.workloads.empty() && o.scenes.empty()) ||
+        std::find(o.workloads.begin(), o.workloads.end(), w.name) != o.workloads.end())
       selected.push_back(&w);
-  if (selected.empty()) throw UsageError("--workload: expected W1 .. W6");
+  if (selected.empty() && o.scenes.empty()) throw UsageError("--workload: expected W1 .. W6");
+  std::vector<Workload> custom;
+  custom.reserve(o.scenes.size());
+  const auto [width, height] = parseDims(o.size, "--size: expected WIDTHxHEIGHT such as 512x512");
+  for (const std::string& scene : o.scenes)
+    custom.push_back({"S" + std::to_string(custom.size() + 1), scene, width, height, 1, "--scene " + scene});
+  for (const Workload& w : custom) selected.push_back(&w);
 #ifndef ZBUF_HAVE_REFERENCE
   if (o.reference) throw UsageError("--reference: this zbuf was built without OSMesa");
 #endif
   std::vector<std::pair<const Workload*, Timing>> rows;
   for (const Workload* w : selected) {
     rows.emplace_back(w, measure(w->scene, w->width, w->height, w->samples, w->clip, o));
-    std::fprintf(stderr, "%s done\n", w->name);
+    std::fprintf(stderr, "%s done\n", w->name.c_str());
   }
   std::printf("%-3s %9s %10s %3s %10s %10s %9s %9s %9s %9s", "", "triangles", "canvas", "spp", "median ms", "min ms",
               "first ms", "Mtri/s", "Mfrag/s", "+peak MiB");
@@ -192,7 +201,7 @@ int bench(const BenchOptions& o) {
   nlohmann::json doc = {{"frames", o.frames}, {"warmup", o.warmup}, {"workloads", nlohmann::json::array()}};
   for (const auto& [w, r] : rows) {
     const std::string canvas = std::to_string(w->width) + "x" + std::to_string(w->height);
-    std::printf("%-3s %9llu %10s %3d %10.3f %10.3f %9.3f %9.1f %9.1f %9.1f", w->name,
+    std::printf("%-3s %9llu %10s %3d %10.3f %10.3f %9.3f %9.1f %9.1f %9.1f", w->name.c_str(),
                 (unsigned long long)(r.triangles / std::uint64_t(w->samples)), canvas.c_str(), w->samples,
                 r.oursMedian, r.oursMin, r.firstMs, double(r.triangles) / r.oursMedian / 1e3,
                 double(r.fragments) / r.oursMedian / 1e3, r.peakMiB);
@@ -211,7 +220,7 @@ int bench(const BenchOptions& o) {
   for (const char* name : kStageNames) std::printf(" %9s", name);
   std::printf(" %9s\n", "sum");
   for (const auto& [w, r] : rows) {
-    std::printf("%-3s", w->name);
+    std::printf("%-3s", w->name.c_str());
     for (double StageTimes::*f : kStageFields) std::printf(" %9.3f", r.stages.*f);
     std::printf(" %9.3f\n", r.stages.total());
   }
@@ -298,7 +307,11 @@ void addBenchCommand(CLI::App& app, int& exitCode) {
   auto o = std::make_shared<BenchOptions>();
   CLI::App* cmd = app.add_subcommand("bench", "Time redraws of the workloads W1-W6 (docs/performance.md), "
                                               "optionally beside OSMesa llvmpipe");
-  cmd->add_option("--workload", o->workloads, "W1 .. W6 (repeat the option; default all)");
+  cmd->add_option("--workload", o->workloads, "W1 .. W6 (repeat the option; default all, or none with --scene)");
+  cmd->add_option("--scene", o->scenes,
+                  "Also time this scene (a file or generator, e.g. terrain:depth=10 or teapot:64), as S1, S2, ... "
+                  "(repeat the option)");
+  cmd->add_option("--size", o->size, "--scene: the canvas WIDTHxHEIGHT")->capture_default_str();
   cmd->add_option("--frames", o->frames, "Timed redraws per workload, after the warm-up")->capture_default_str();
   cmd->add_option("--warmup", o->warmup, "Untimed redraws first")->capture_default_str();
   cmd->add_option("--threads", o->threads, "Renderer threads (0: one per core, but one on a 2-core machine; more than one takes the tiled path)")->capture_default_str();

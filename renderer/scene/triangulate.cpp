@@ -214,6 +214,11 @@ TriangleSoup triangulate(const Scene& scene, const TessellationOptions& options)
     throw TriangleBudgetError(why);
   }
   TriangleSoup soup;
+  // Reserved from the count above: growing by doubling copied a generated terrain's
+  // 8 million triangles several times over (a fifth of its load time).
+  soup.positions.reserve(std::size_t(3 * count));
+  soup.index.reserve(std::size_t(count));
+  soup.materialRgb.reserve(std::size_t(count));
   for (const Light& light : scene.lights)
     if (light.type == LightType::Directional) {
       soup.lightDirection = light.direction;
