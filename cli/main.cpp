@@ -44,6 +44,7 @@ int main(int argc, char** argv) {
   zbuf::cli::addInfoCommand(app, exitCode);
   zbuf::cli::addConvertCommand(app, exitCode);
   zbuf::cli::addGenerateCommand(app, exitCode);
+  zbuf::cli::addTreeCommand(app, exitCode);
 #ifdef ZBUF_HAVE_REFERENCE
   zbuf::cli::addReferenceCommand(app, exitCode);
   zbuf::cli::addConformCommand(app, exitCode);

@@ -1,6 +1,7 @@
 // `zbuf info` and `zbuf convert`. See scene_commands.h.
 #include "cli/scene_commands.h"
 
+#include <cctype>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -9,8 +10,10 @@
 #include "cli/view_options.h"
 #include "renderer/scene/composer.h"
 #include "renderer/scene/generators.h"
+#include "renderer/scene/gltf_hierarchy.h"
 #include "renderer/scene/load_scene.h"
 #include "renderer/scene/printable.h"
+#include "renderer/scene/triangle_origin.h"
 #include "renderer/scene/triangulate.h"
 
 namespace zbuf::cli {
@@ -100,12 +103,23 @@ int info(const InfoOptions& o) {
   return 0;
 }
 
+bool isGltfName(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+  return ext == ".gltf" || ext == ".glb";
+}
+
 struct ConvertOptions {
   std::string in, out, to, layout = "le64", binaryLayout = "be32";
   LimitOptions limits;
 };
 
 int convert(const ConvertOptions& o) {
+  if (isGltfName(o.out)) {  // the hierarchy, kept (docs/hierarchy.md)
+    const SceneGraph graph = isGeneratorSpec(o.in) ? generateGraph(o.in, o.limits.maxTriangles) : loadHierarchy(o.in);
+    saveGltf(graph, o.out);
+    return 0;
+  }
   const auto layout = BinaryLayout::parse(o.layout);
   if (!layout) throw UsageError("--layout: expected le64, le32, be32 or be64, found '" + o.layout + "'");
   if (!o.to.empty() && o.to != "ascii" && o.to != "binary")
@@ -157,6 +171,42 @@ void addInfoCommand(CLI::App& app, int& exitCode) {
   cmd->callback([o, &exitCode] { exitCode = info(*o); });
 }
 
+struct TreeOptions {
+  std::string file;
+  LimitOptions limits;
+};
+
+int tree(const TreeOptions& o) {
+  const SceneGraph g = isGeneratorSpec(o.file) ? generateGraph(o.file, o.limits.maxTriangles) : loadHierarchy(o.file);
+  const FlatScene flat = flatten(g);
+  const TriangleSoup soup = triangulate(flat.scene);
+  std::vector<std::uint64_t> perNode(g.nodes.size(), 0);
+  const TriangleOrigins origins(flat.scene, {});
+  for (std::uint32_t t = 0; t < origins.triangles(); ++t)
+    if (const auto origin = origins.find(t)) ++perNode[std::size_t(flat.objectNode[origin->object])];
+  std::printf("%s: %zu nodes, %zu triangles\n", o.file.c_str(), g.nodes.size(), soup.size());
+  std::vector<int> depth(g.nodes.size(), 0);
+  for (std::size_t i = 0; i < g.nodes.size(); ++i) {
+    const SceneNode& n = g.nodes[i];
+    if (n.parent >= 0) depth[i] = depth[std::size_t(n.parent)] + 1;
+    const NodeTransform& t = n.transform;
+    std::printf("%*s%zu \"%s\": %zu object%s, %llu triangles; t %g %g %g, r %g %g %g %g (w x y z), s %g %g %g\n",
+                2 * depth[i], "", i, n.name.c_str(), n.geometry.size(), n.geometry.size() == 1 ? "" : "s",
+                (unsigned long long)perNode[i], t.translation.x, t.translation.y, t.translation.z, t.rotation.w,
+                t.rotation.x, t.rotation.y, t.rotation.z, t.scale.x, t.scale.y, t.scale.z);
+  }
+  return 0;
+}
+
+void addTreeCommand(CLI::App& app, int& exitCode) {
+  auto o = std::make_shared<TreeOptions>();
+  CLI::App* cmd = app.add_subcommand("tree", "Print a scene's transformation hierarchy: nodes, their transforms "
+                                             "(translation, rotation, scale) and triangles");
+  cmd->add_option("FILE", o->file, "glTF (or any file Assimp reads), Composer file, or generator (arm:...)")->required();
+  o->limits.addTo(*cmd);
+  cmd->callback([o, &exitCode] { exitCode = tree(*o); });
+}
+
 void addGenerateCommand(CLI::App& app, int& exitCode) {
   auto o = std::make_shared<ConvertOptions>();
   CLI::App* cmd = app.add_subcommand("generate", "Write a generated scene (a procedural primitive, random:, sphere:, "
@@ -164,7 +214,8 @@ void addGenerateCommand(CLI::App& app, int& exitCode) {
   cmd->add_option("SPEC", o->in, "Generator, e.g. torus:1,0.3,64x32, teapot:8, terrain:seed=3,depth=9,roughness=0.6 "
                                  "(docs/primitives.md)")
       ->required();
-  cmd->add_option("-o,--output", o->out, "Output Composer file (.sc)")->required();
+  cmd->add_option("-o,--output", o->out, "Output file: Composer (.sc), or glTF 2.0 (.gltf, .glb) keeping arm:'s hierarchy")
+      ->required();
   cmd->add_option("--to", o->to, "ascii or binary")->default_str("ascii");
   cmd->add_option("--layout", o->layout, "Binary output layout: le64, le32, be32, be64")->capture_default_str();
   o->limits.addTo(*cmd);
@@ -181,7 +232,7 @@ void addConvertCommand(CLI::App& app, int& exitCode) {
   CLI::App* cmd = app.add_subcommand("convert", "Convert a scene to Composer format: binary to ASCII and back "
                                                 "(exact), or any readable scene to Composer");
   cmd->add_option("IN", o->in, "Input scene (Composer, foreign mesh, or generator)")->required();
-  cmd->add_option("OUT", o->out, "Output Composer file")->required();
+  cmd->add_option("OUT", o->out, "Output Composer file, or glTF 2.0 (.gltf, .glb: the hierarchy kept)")->required();
   cmd->add_option("--to", o->to, "ascii or binary (default: the other encoding; ascii for non-Composer input)");
   cmd->add_option("--layout", o->layout, "Binary output layout: le64 (a modern Linux writer), le32, be32 "
                                          "(the course's SGIs), be64")

@@ -17,6 +17,7 @@ add_library(zbuf_core STATIC
   scene/quadrics.cpp
   scene/bezier_patches.cpp
   scene/fractals.cpp
+  scene/scene_graph.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/teapot_data.cpp
   scene/load_scene.cpp
   scene/scene_file.cpp
@@ -94,8 +95,8 @@ target_include_directories(zbuf_imageio PUBLIC "${PROJECT_SOURCE_DIR}")
 zbuf_set_target_options(zbuf_imageio)
 
 # zbuf::assimp: foreign meshes through Assimp, plugged into loadScene by the front ends.
-pkg_check_modules(assimp REQUIRED IMPORTED_TARGET assimp)
-add_library(zbuf_assimp STATIC scene/assimp_mesh.cpp)
+pkg_check_modules(assimp REQUIRED IMPORTED_TARGET GLOBAL assimp)  # GLOBAL: test_hierarchy reads Assimp too
+add_library(zbuf_assimp STATIC scene/assimp_mesh.cpp scene/gltf_hierarchy.cpp)
 add_library(zbuf::assimp ALIAS zbuf_assimp)
 target_link_libraries(zbuf_assimp PUBLIC zbuf::core PRIVATE PkgConfig::assimp)
 zbuf_set_target_options(zbuf_assimp)

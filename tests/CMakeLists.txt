@@ -28,6 +28,8 @@ zbuf_add_suite(test_pipeline
   pipeline/test_clipping.cpp
   LIBS zbuf::renderer)
 zbuf_add_suite(test_assimp_models scene/test_assimp_models.cpp LIBS zbuf::assimp)
+zbuf_add_suite(test_hierarchy scene/test_hierarchy.cpp LIBS zbuf::assimp PkgConfig::assimp)
+target_compile_definitions(test_hierarchy PRIVATE ZBUF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 zbuf_add_suite(test_cli cli/test_cli.cpp LIBS zbuf::imageio nlohmann_json::nlohmann_json)
 target_compile_definitions(test_cli PRIVATE ZBUF_EXE="$<TARGET_FILE:zbuf>" ZBUF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

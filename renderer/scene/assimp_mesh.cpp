@@ -1,5 +1,7 @@
 // Stage: scene. Assimp meshes to the scene model. See assimp_mesh.h.
 #include "renderer/scene/assimp_mesh.h"
+#include "renderer/scene/assimp_sandbox.h"
+#include "renderer/scene/gltf_hierarchy.h"
 
 #include <algorithm>
 #include <cerrno>
@@ -10,6 +12,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 
 #include <poll.h>
 #include <sys/resource.h>
@@ -77,48 +80,6 @@ MemoryUse memoryUse(pid_t pid) {
   return n == 2 ? MemoryUse{size * page, resident * page} : MemoryUse{};
 }
 
-Scene importInProcess(const std::string& path) {
-  Assimp::Importer importer;
-  // Without aiProcess_Triangulate: polygons keep their vertices, and triangulate.h cuts them
-  // by the contract's rule.
-  const aiScene* ai = importer.ReadFile(path, aiProcess_PreTransformVertices | aiProcess_ValidateDataStructure);
-  if (!ai) {
-    // Assimp turns its own std::bad_alloc into this error string.
-    if (std::string_view(importer.GetErrorString()) == "std::bad_alloc") throw std::bad_alloc();
-    throw SceneError(path + ": " + importer.GetErrorString());
-  }
-  if (!ai->mRootNode || (ai->mFlags & AI_SCENE_FLAGS_INCOMPLETE))
-    throw SceneError(path + ": incomplete scene (" + importer.GetErrorString() + ")");
-  Scene scene;
-  for (unsigned m = 0; m < ai->mNumMeshes; ++m) {
-    const aiMesh* mesh = ai->mMeshes[m];
-    Object o;
-    if (mesh->mName.length > 0) o.name = std::string(mesh->mName.C_Str());
-    Material mat;
-    if (mesh->mMaterialIndex < ai->mNumMaterials) {
-      aiColor4D diffuse;
-      if (aiGetMaterialColor(ai->mMaterials[mesh->mMaterialIndex], AI_MATKEY_COLOR_DIFFUSE, &diffuse) == AI_SUCCESS)
-        mat.diffColor = {diffuse.r, diffuse.g, diffuse.b};
-    }
-    o.materials.push_back(mat);
-    PolySet ps;
-    ps.type = PolySetType::FaceSet;
-    for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
-      const aiFace& face = mesh->mFaces[f];
-      for (unsigned k = 0; k < face.mNumIndices; ++k) {
-        const unsigned v = face.mIndices[k];
-        if (v >= mesh->mNumVertices) throw SceneError(path + ": mesh " + std::to_string(m) + " face " + std::to_string(f) + " names vertex " + std::to_string(v) + " of " + std::to_string(mesh->mNumVertices));
-        const aiVector3D& p = mesh->mVertices[v];
-        ps.positions.push_back({p.x, p.y, p.z});
-      }
-      ps.polygonStart.push_back(static_cast<std::uint32_t>(ps.positions.size()));
-    }
-    o.shape = std::move(ps);
-    scene.objects.push_back(std::move(o));
-  }
-  return scene;
-}
-
 // The child's report: 'S' and the scene as Composer binary, or 'E' and a message.
 void writeAll(int fd, std::string_view bytes) {
   while (!bytes.empty()) {
@@ -133,9 +94,9 @@ void writeAll(int fd, std::string_view bytes) {
 // Assimp runs in a child process with an address-space limit and an alarm: some files make
 // it allocate without bound (assimp-testmodels' invalid/OutOfMemory.off asks for 35 billion
 // vertices) or could crash it, and neither may take the user's process down or hang it.
-Scene loadAssimpScene(const std::string& path) {
+std::string runImporterSandboxed(const std::string& path, const std::function<std::string()>& work) {
   int fds[2];
-  if (::pipe(fds) != 0) return importInProcess(path);
+  if (::pipe(fds) != 0) return work();
   // The child starts with the parent's mappings (libraries, thread stacks, the scene so far):
   // the caps are what it has at the fork plus the allowance.
   std::error_code ec;
@@ -147,7 +108,7 @@ Scene loadAssimpScene(const std::string& path) {
   const pid_t pid = ::fork();
   if (pid < 0) {
     ::close(fds[0]), ::close(fds[1]);
-    return importInProcess(path);
+    return work();
   }
   if (pid == 0) {
     ::close(fds[0]);
@@ -163,7 +124,8 @@ Scene loadAssimpScene(const std::string& path) {
     ::alarm(seconds);
     std::string report;
     try {
-      report = "S" + writeComposerBinary(importInProcess(path));
+      report = "S";
+      report += work();  // not "S" + work(): gcc 12 warns (-Wrestrict, a false positive) on that
     } catch (const std::bad_alloc&) {
       report = "E" + path + ": the file needs more memory than the importer may use (is it corrupt?)";
     } catch (const std::exception& e) {
@@ -207,7 +169,9 @@ Scene loadAssimpScene(const std::string& path) {
   }
   if (report.empty()) throw SceneError(path + ": the importer ended without a result");
   if (report[0] == 'E') throw SceneError(report.substr(1));
-  return parseComposer(std::string_view(report).substr(1), path).scene;
+  return report.substr(1);
 }
+
+Scene loadAssimpScene(const std::string& path) { return flatten(importAssimpHierarchy(path)).scene; }
 
 }  // namespace zbuf

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include <glm/common.hpp>
+#include <glm/gtc/quaternion.hpp>
 
 #include "renderer/scene/bezier_patches.h"
 #include "renderer/scene/fractals.h"
@@ -103,6 +104,7 @@ struct Parameters {
 
 Parameters parameters(std::string_view spec, std::string_view text) {
   Parameters out;
+  if (text.empty()) return out;  // "terrain:" and "arm:": every default
   std::size_t start = 0;
   for (std::size_t i = 0; i <= text.size(); ++i)
     if (i == text.size() || text[i] == ',' || text[i] == ':') {
@@ -243,8 +245,86 @@ Scene fractal(std::string_view spec, std::string_view name, std::string_view res
   return scene;
 }
 
-constexpr std::string_view kPrimitiveNames[] = {"ellipsoid", "cylinder", "cone",    "paraboloid", "torus",
-                                                "teapot",    "bezier",   "terrain", "mountain"};
+// arm:turn=T,shoulder=S,elbow=E,wrist=W,slices=N: a base, a turntable, two arm segments and
+// a gripper, each joint a node rotated by its angle (degrees) about its axis, so that
+// editing one joint moves everything below it.
+SceneGraph robotArm(std::string_view spec, std::string_view rest, std::uint64_t maxTriangles) {
+  const Parameters p = parameters(spec, rest);
+  if (!p.positional.empty())
+    fail(spec, "unexpected '" + std::string(p.positional[0]) + "' (turn=, shoulder=, elbow=, wrist=, slices=)");
+  double turn = 30, shoulder = 35, elbow = 70, wrist = 0;
+  int slices = 24;
+  for (const auto& [key, value] : p.named) {
+    if (key == "turn") turn = parseNumber<double>(spec, value, "an angle in degrees");
+    else if (key == "shoulder") shoulder = parseNumber<double>(spec, value, "an angle in degrees");
+    else if (key == "elbow") elbow = parseNumber<double>(spec, value, "an angle in degrees");
+    else if (key == "wrist") wrist = parseNumber<double>(spec, value, "an angle in degrees");
+    else if (key == "slices") slices = parseNumber<int>(spec, value, "a slice count");
+    else fail(spec, "unknown parameter '" + std::string(key) + "' (turn=, shoulder=, elbow=, wrist=, slices=)");
+  }
+  for (double a : {turn, shoulder, elbow, wrist})
+    if (!std::isfinite(a) || std::abs(a) > 3600) fail(spec, "expected angles within +-3600 degrees");
+  if (slices < 3 || slices > 4096) fail(spec, "expected 3 to 4096 slices");
+  // Parts, in the node's frame: a cylinder or cone standing on z = 0, or an ellipsoid.
+  auto standing = [&](std::vector<ProfilePoint> profile, double h) {
+    IndexedMesh m = revolve(profile, slices);
+    for (glm::vec3& v : m.vertices) v.z += float(h / 2);
+    return m;
+  };
+  auto ball = [&](double r) {
+    IndexedMesh m = revolve(ellipsoidProfile(std::max(2, slices / 2)), slices);
+    for (glm::vec3& v : m.vertices) v *= float(r);
+    return m;
+  };
+  const int stacks = 1;
+  std::uint64_t triangles = 0;
+  auto count = [&](const IndexedMesh& m) {
+    triangles += m.triangleCount();
+    return m;
+  };
+  SceneGraph g;
+  auto add = [&](std::string name, int parent, glm::dvec3 t, glm::dvec3 axis, double degrees) {
+    SceneNode n;
+    n.name = std::move(name);
+    n.parent = parent;
+    n.transform.translation = t;
+    n.transform.rotation = glm::angleAxis(glm::radians(degrees), axis);
+    g.nodes.push_back(std::move(n));
+    return int(g.nodes.size()) - 1;
+  };
+  const glm::dvec3 z(0, 0, 1), y(0, 1, 0);
+  const int root = add("arm", -1, {0, 0, 0}, z, 0);
+  const int base = add("base", root, {0, 0, -1}, z, 0);
+  g.nodes[std::size_t(base)].geometry.push_back(
+      meshObject("base", count(standing(cylinderProfile(0.55, 0.2, stacks), 0.2)), diffuse(0.35f, 0.35f, 0.4f)));
+  const int table = add("turntable", base, {0, 0, 0.2}, z, turn);
+  g.nodes[std::size_t(table)].geometry.push_back(
+      meshObject("turntable", count(standing(cylinderProfile(0.3, 0.12, stacks), 0.12)), diffuse(0.8f, 0.5f, 0.1f)));
+  const int shoulderNode = add("shoulder", table, {0, 0, 0.25}, y, shoulder);
+  g.nodes[std::size_t(shoulderNode)].geometry.push_back(
+      meshObject("shoulder joint", count(ball(0.16)), diffuse(0.8f, 0.5f, 0.1f)));
+  g.nodes[std::size_t(shoulderNode)].geometry.push_back(
+      meshObject("upper arm", count(standing(cylinderProfile(0.09, 0.8, stacks), 0.8)), diffuse(0.75f, 0.75f, 0.7f)));
+  const int elbowNode = add("elbow", shoulderNode, {0, 0, 0.8}, y, elbow);
+  g.nodes[std::size_t(elbowNode)].geometry.push_back(
+      meshObject("elbow joint", count(ball(0.12)), diffuse(0.8f, 0.5f, 0.1f)));
+  g.nodes[std::size_t(elbowNode)].geometry.push_back(
+      meshObject("forearm", count(standing(cylinderProfile(0.07, 0.6, stacks), 0.6)), diffuse(0.75f, 0.75f, 0.7f)));
+  const int wristNode = add("wrist", elbowNode, {0, 0, 0.6}, z, wrist);
+  g.nodes[std::size_t(wristNode)].geometry.push_back(
+      meshObject("wrist joint", count(ball(0.09)), diffuse(0.8f, 0.5f, 0.1f)));
+  for (const auto& [name, x] : {std::pair<const char*, double>{"finger left", 0.06}, {"finger right", -0.06}}) {
+    const int finger = add(name, wristNode, {x, 0, 0.05}, z, 0);
+    g.nodes[std::size_t(finger)].geometry.push_back(
+        meshObject(name, count(standing(coneProfile(0.035, 0.25, stacks), 0.25)), diffuse(0.3f, 0.6f, 0.85f)));
+  }
+  checkBudget(spec, triangles, maxTriangles);
+  g.lights.push_back(defaultDirectionalLight());
+  return g;
+}
+
+constexpr std::string_view kPrimitiveNames[] = {"ellipsoid", "cylinder", "cone",     "paraboloid", "torus", "teapot",
+                                                "bezier",    "terrain",  "mountain", "arm"};
 
 }  // namespace
 
@@ -289,6 +369,7 @@ Scene generateScene(std::string_view spec, std::uint64_t maxTriangles) {
         return quadric(spec, name, rest, maxTriangles);
       if (name == "teapot" || name == "bezier") return patches(spec, name, rest, maxTriangles);
       if (name == "terrain" || name == "mountain") return fractal(spec, name, rest, maxTriangles);
+      if (name == "arm") return flatten(robotArm(spec, rest, maxTriangles)).scene;
     } catch (const SceneError& e) {  // a patch file's own error, already naming its place
       throw GeneratorError(e.what());
     }
@@ -354,9 +435,14 @@ Scene generateScene(std::string_view spec, std::uint64_t maxTriangles) {
   } else {
     fail(spec, "unknown generator '" + std::string(parts[0]) +
                    "' (random, sphere, grid, ellipsoid, cylinder, cone, paraboloid, torus, teapot, bezier, terrain, "
-                   "mountain)");
+                   "mountain, arm)");
   }
   return scene;
+}
+
+SceneGraph generateGraph(std::string_view spec, std::uint64_t maxTriangles) {
+  if (spec.starts_with("arm:")) return robotArm(spec, spec.substr(4), maxTriangles);
+  return graphFromScene(generateScene(spec, maxTriangles));
 }
 
 }  // namespace zbuf

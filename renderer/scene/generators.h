@@ -20,6 +20,7 @@
 
 #include "renderer/scene/limits.h"
 #include "renderer/scene/scene.h"
+#include "renderer/scene/scene_graph.h"
 
 namespace zbuf {
 
@@ -40,5 +41,11 @@ void registerSceneGenerator(const std::string& prefix, SceneGenerator generator)
 // Throws GeneratorError with a one-line message for a malformed spec or one that asks for
 // more than maxTriangles (checked before anything is allocated).
 Scene generateScene(std::string_view spec, std::uint64_t maxTriangles = kDefaultMaxTriangles);
+
+// The generator's scene as a hierarchy: arm:... is built as one (a robot arm whose joints
+// are nodes: arm:turn=T,shoulder=S,elbow=E,wrist=W,slices=N, angles in degrees); every
+// other generator gives its flat hierarchy (graphFromScene). generateScene(spec) is the
+// flattened graph's scene.
+SceneGraph generateGraph(std::string_view spec, std::uint64_t maxTriangles = kDefaultMaxTriangles);
 
 }  // namespace zbuf

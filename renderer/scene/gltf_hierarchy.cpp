@@ -1,0 +1,241 @@
+// Stage: scene. See gltf_hierarchy.h.
+#include "renderer/scene/gltf_hierarchy.h"
+
+#include <algorithm>
+#include <filesystem>
+#include <memory>
+#include <system_error>
+
+#include <assimp/Exporter.hpp>
+#include <assimp/Importer.hpp>
+#include <assimp/material.h>
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+
+#include "renderer/scene/assimp_sandbox.h"
+#include "renderer/scene/load_scene.h"
+#include "renderer/scene/scene_file.h"
+#include "renderer/scene/triangulate.h"
+
+namespace zbuf {
+namespace {
+
+Object objectFromMesh(const aiScene* ai, const aiMesh* mesh, const std::string& path) {
+  Object o;
+  if (mesh->mName.length > 0) o.name = std::string(mesh->mName.C_Str());
+  Material mat;
+  if (mesh->mMaterialIndex < ai->mNumMaterials) {
+    const aiMaterial* m = ai->mMaterials[mesh->mMaterialIndex];
+    aiColor4D c;
+    if (aiGetMaterialColor(m, AI_MATKEY_BASE_COLOR, &c) == AI_SUCCESS ||
+        aiGetMaterialColor(m, AI_MATKEY_COLOR_DIFFUSE, &c) == AI_SUCCESS)
+      mat.diffColor = {c.r, c.g, c.b};
+  }
+  o.materials.push_back(mat);
+  PolySet ps;
+  ps.type = PolySetType::FaceSet;
+  for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
+    const aiFace& face = mesh->mFaces[f];
+    for (unsigned k = 0; k < face.mNumIndices; ++k) {
+      const unsigned v = face.mIndices[k];
+      if (v >= mesh->mNumVertices)
+        throw SceneError(path + ": mesh '" + std::string(mesh->mName.C_Str()) + "' face " + std::to_string(f) +
+                         " names vertex " + std::to_string(v) + " of " + std::to_string(mesh->mNumVertices));
+      const aiVector3D& p = mesh->mVertices[v];
+      ps.positions.push_back({p.x, p.y, p.z});
+    }
+    ps.polygonStart.push_back(std::uint32_t(ps.positions.size()));
+  }
+  o.shape = std::move(ps);
+  return o;
+}
+
+NodeTransform transformOf(const aiMatrix4x4& m) {
+  aiVector3D scaling, position;
+  aiQuaternion rotation;
+  m.Decompose(scaling, rotation, position);
+  NodeTransform t;
+  t.translation = {position.x, position.y, position.z};
+  t.rotation = glm::normalize(glm::dquat(rotation.w, rotation.x, rotation.y, rotation.z));
+  t.scale = {scaling.x, scaling.y, scaling.z};
+  return t;
+}
+
+SceneGraph importHierarchyInProcess(const std::string& path) {
+  Assimp::Importer importer;
+  // No aiProcess_PreTransformVertices: the node tree is what this reader is for. No
+  // aiProcess_Triangulate: polygons are cut by triangulate.h's rule, as everywhere.
+  const aiScene* ai = importer.ReadFile(path, aiProcess_ValidateDataStructure);
+  if (!ai) {
+    if (std::string_view(importer.GetErrorString()) == "std::bad_alloc") throw std::bad_alloc();
+    throw SceneError(path + ": " + importer.GetErrorString());
+  }
+  if (!ai->mRootNode || (ai->mFlags & AI_SCENE_FLAGS_INCOMPLETE))
+    throw SceneError(path + ": incomplete scene (" + importer.GetErrorString() + ")");
+  SceneGraph g;
+  // Depth first, children in order: the pre-order SceneGraph asks for.
+  std::vector<std::pair<const aiNode*, int>> stack{{ai->mRootNode, -1}};
+  while (!stack.empty()) {
+    const auto [node, parent] = stack.back();
+    stack.pop_back();
+    SceneNode n;
+    n.name = node->mName.length > 0 ? std::string(node->mName.C_Str()) : "node " + std::to_string(g.nodes.size());
+    n.parent = parent;
+    n.transform = transformOf(node->mTransformation);
+    for (unsigned k = 0; k < node->mNumMeshes; ++k) {
+      if (node->mMeshes[k] >= ai->mNumMeshes) throw SceneError(path + ": node '" + n.name + "' names a mesh it lacks");
+      n.geometry.push_back(objectFromMesh(ai, ai->mMeshes[node->mMeshes[k]], path));
+    }
+    const int self = int(g.nodes.size());
+    g.nodes.push_back(std::move(n));
+    for (unsigned c = node->mNumChildren; c-- > 0;) stack.emplace_back(node->mChildren[c], self);
+  }
+  return g;
+}
+
+// One Assimp mesh for one object, its polygons cut into triangles by the contract's rule
+// first, so that the file holds the very triangles zbuf draws, in its order.
+aiMesh* meshFromObject(const Object& o, unsigned material, int slices, int stacks) {
+  std::vector<glm::vec3> tris;
+  if (const auto* sphere = std::get_if<Sphere>(&o.shape)) {
+    tris = tessellateSphere(*sphere, slices, stacks);
+  } else {
+    const PolySet& ps = std::get<PolySet>(o.shape);
+    std::vector<glm::vec3> polygon;
+    for (std::size_t p = 0; p < ps.polygonCount(); ++p) {
+      polygon.assign(ps.positions.begin() + ps.polygonStart[p], ps.positions.begin() + ps.polygonStart[p + 1]);
+      if (polygon.size() < 3) continue;
+      for (std::uint32_t i : triangulatePolygon(polygon)) tris.push_back(polygon[i]);
+    }
+  }
+  auto* mesh = new aiMesh;
+  mesh->mName = aiString(o.name.value_or(""));
+  mesh->mMaterialIndex = material;
+  mesh->mPrimitiveTypes = aiPrimitiveType_TRIANGLE;
+  mesh->mNumVertices = unsigned(tris.size());
+  mesh->mVertices = new aiVector3D[std::max<std::size_t>(1, tris.size())];
+  for (std::size_t i = 0; i < tris.size(); ++i) mesh->mVertices[i] = aiVector3D(tris[i].x, tris[i].y, tris[i].z);
+  mesh->mNumFaces = unsigned(tris.size() / 3);
+  mesh->mFaces = new aiFace[std::max<std::size_t>(1, tris.size() / 3)];
+  for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
+    aiFace& face = mesh->mFaces[f];
+    face.mNumIndices = 3;
+    face.mIndices = new unsigned[3]{3 * f, 3 * f + 1, 3 * f + 2};
+  }
+  return mesh;
+}
+
+// T R S written out (Assimp's scaling-rotation-position constructor scales the rows, S R,
+// which differs from glTF's R S under a non-uniform scale).
+aiMatrix4x4 matrixOf(const NodeTransform& t) {
+  const glm::dmat4 m = t.matrix();  // column-major: m[column][row]
+  aiMatrix4x4 out;
+  for (unsigned r = 0; r < 4; ++r)
+    for (unsigned c = 0; c < 4; ++c) out[r][c] = ai_real(m[int(c)][int(r)]);
+  return out;
+}
+
+}  // namespace
+
+SceneGraph loadHierarchy(const std::string& path) {
+  {
+    SceneFile file(path, kDefaultMaxFileBytes);
+    if (isComposerName(path, file.head())) return graphFromScene(readComposerFile(file).scene);
+    if (file.empty()) throw SceneError(path + ": the file is empty");
+    file.checkSize();
+  }
+  return importAssimpHierarchy(path);
+}
+
+SceneGraph importAssimpHierarchy(const std::string& path) {
+  const std::string bytes =
+      runImporterSandboxed(path, [&] { return serializeSceneGraph(importHierarchyInProcess(path)); });
+  try {
+    return parseSceneGraph(bytes, path);
+  } catch (const SceneError&) {
+    throw;
+  } catch (const std::runtime_error& e) {
+    throw SceneError(e.what());
+  }
+}
+
+void saveGltf(const SceneGraph& graph, const std::string& path, int sphereSlices, int sphereStacks) {
+  graph.validate();
+  namespace fs = std::filesystem;
+  std::string ext = fs::path(path).extension().string();
+  for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+  if (ext != ".gltf" && ext != ".glb")
+    throw SceneError(path + ": expected a .gltf or .glb file name (glTF 2.0, JSON or binary)");
+  const fs::path target(path);
+  const fs::path folder = target.has_parent_path() ? target.parent_path() : fs::path(".");
+  std::error_code ec;
+  if (!fs::is_directory(folder, ec)) throw SceneError(path + ": the folder " + folder.string() + " does not exist");
+
+  auto scene = std::make_unique<aiScene>();
+  std::vector<const Object*> objects;
+  for (const SceneNode& n : graph.nodes)
+    for (const Object& o : n.geometry) objects.push_back(&o);
+  // One material per object (its first), so each mesh keeps its own base colour.
+  scene->mNumMaterials = unsigned(std::max<std::size_t>(1, objects.size()));
+  scene->mMaterials = new aiMaterial*[scene->mNumMaterials];
+  for (unsigned m = 0; m < scene->mNumMaterials; ++m) {
+    auto* mat = new aiMaterial;
+    const glm::vec3 c = m < objects.size() && !objects[m]->materials.empty() ? objects[m]->materials[0].diffColor
+                                                                            : Material{}.diffColor;
+    const aiColor4D colour(c.r, c.g, c.b, 1.0f);
+    mat->AddProperty(&colour, 1, AI_MATKEY_BASE_COLOR);
+    mat->AddProperty(&colour, 1, AI_MATKEY_COLOR_DIFFUSE);
+    scene->mMaterials[m] = mat;
+  }
+  scene->mNumMeshes = unsigned(objects.size());
+  scene->mMeshes = new aiMesh*[std::max<std::size_t>(1, objects.size())];
+  for (std::size_t i = 0; i < objects.size(); ++i)
+    scene->mMeshes[i] = meshFromObject(*objects[i], unsigned(i), sphereSlices, sphereStacks);
+
+  std::vector<aiNode*> nodes(graph.nodes.size());
+  unsigned nextMesh = 0;
+  for (std::size_t i = 0; i < graph.nodes.size(); ++i) {
+    const SceneNode& n = graph.nodes[i];
+    auto* node = new aiNode(n.name);
+    node->mTransformation = matrixOf(n.transform);
+    node->mNumMeshes = unsigned(n.geometry.size());
+    if (node->mNumMeshes > 0) {
+      node->mMeshes = new unsigned[node->mNumMeshes];
+      for (unsigned k = 0; k < node->mNumMeshes; ++k) node->mMeshes[k] = nextMesh++;
+    }
+    nodes[i] = node;
+  }
+  for (std::size_t i = 0; i < graph.nodes.size(); ++i) {
+    const std::vector<int> kids = graph.children(int(i));
+    if (kids.empty()) continue;
+    nodes[i]->mNumChildren = unsigned(kids.size());
+    nodes[i]->mChildren = new aiNode*[kids.size()];
+    for (std::size_t k = 0; k < kids.size(); ++k) {
+      nodes[i]->mChildren[k] = nodes[std::size_t(kids[k])];
+      nodes[std::size_t(kids[k])]->mParent = nodes[i];
+    }
+  }
+  scene->mRootNode = nodes[0];
+
+  // Exported into a fresh folder beside the target under the target's own name (a .gltf
+  // names its .bin by it), then moved into place: a failure leaves the old files alone.
+  const fs::path staging = folder / (".zbuf-save-" + target.filename().string());
+  fs::remove_all(staging, ec);
+  if (!fs::create_directory(staging, ec)) throw SceneError(path + ": cannot write (" + ec.message() + ")");
+  Assimp::Exporter exporter;
+  const fs::path staged = staging / target.filename();
+  if (exporter.Export(scene.get(), ext == ".glb" ? "glb2" : "gltf2", staged.string()) != AI_SUCCESS) {
+    fs::remove_all(staging, ec);
+    throw SceneError(path + ": cannot write glTF (" + std::string(exporter.GetErrorString()) + ")");
+  }
+  for (const fs::directory_entry& e : fs::directory_iterator(staging)) {
+    fs::rename(e.path(), folder / e.path().filename(), ec);
+    if (ec) {
+      fs::remove_all(staging, ec);
+      throw SceneError(path + ": cannot write (" + ec.message() + ")");
+    }
+  }
+  fs::remove_all(staging, ec);
+}
+
+}  // namespace zbuf
