@@ -16,7 +16,7 @@ function(zbuf_add_suite name)
   catch_discover_tests(${name} TEST_PREFIX "${name}: ")
 endfunction()
 
-zbuf_add_suite(test_math math/test_transform.cpp LIBS zbuf::core)
+zbuf_add_suite(test_math math/test_transform.cpp math/test_trackball.cpp LIBS zbuf::core)
 zbuf_add_suite(test_view view/test_view.cpp view/test_sample_offsets.cpp LIBS zbuf::renderer)
 zbuf_add_suite(test_scene scene/test_colors.cpp scene/test_triangulate.cpp scene/test_composer.cpp scene/test_limits.cpp scene/test_primitives.cpp LIBS zbuf::core)
 target_compile_definitions(test_scene PRIVATE ZBUF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -115,7 +115,7 @@ else()
   set_tests_properties("test_viewer: skipped (Qt 6 not found)" PROPERTIES SKIP_REGULAR_EXPRESSION "skipped:")
 endif()
 
-zbuf_add_suite(test_session session/test_viewing_state.cpp LIBS zbuf::session zbuf::view_options)
+zbuf_add_suite(test_session session/test_viewing_state.cpp session/test_hierarchy_editor.cpp LIBS zbuf::session zbuf::view_options)
 zbuf_add_suite(test_animation animation/test_keyframes.cpp animation/test_blur.cpp
                LIBS zbuf::session zbuf::view_options zbuf::renderer)
 target_compile_definitions(test_animation PRIVATE ZBUF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

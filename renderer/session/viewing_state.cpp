@@ -9,6 +9,8 @@
 #include <glm/matrix.hpp>
 
 #include "renderer/scene/assimp_mesh.h"
+#include "renderer/scene/generators.h"
+#include "renderer/scene/gltf_hierarchy.h"
 #include "renderer/view/sample_offsets.h"
 
 namespace zbuf {
@@ -32,7 +34,25 @@ std::shared_ptr<const LoadedScene> loadSceneSource(const std::string& source, co
   loaded->source = source;
   loaded->settings = settings;
   if (progress) progress(0.0, "reading " + source);
-  loaded->scene = loadScene(source, settings.loadOptions());
+  if (source.starts_with("arm:")) {
+    // A generated hierarchy: kept, so that its joints can be edited.
+    loaded->graph = std::make_shared<const SceneGraph>(generateGraph(source, settings.maxTriangles));
+  } else {
+    LoadOptions options = settings.loadOptions();
+    // A foreign file's node tree is read once and kept beside the scene flattened from it.
+    std::shared_ptr<const SceneGraph> graph;
+    options.foreignMeshes = [&graph](const std::string& path) {
+      graph = std::make_shared<const SceneGraph>(importAssimpHierarchy(path));
+      return Scene{};
+    };
+    loaded->scene = loadScene(source, options);
+    loaded->graph = std::move(graph);
+  }
+  if (loaded->graph) {
+    FlatScene flat = flatten(*loaded->graph);
+    loaded->scene = std::move(flat.scene);
+    loaded->objectNode = std::move(flat.objectNode);
+  }
   if (loaded->scene.camera) checkCamera(*loaded->scene.camera, source);
   if (progress) progress(0.5, "triangulating");
   try {
@@ -87,6 +107,14 @@ void ViewingState::setScene(std::shared_ptr<const LoadedScene> scene) {
   bound_ = std::move(bound);
   colors_.reset();
   resetView();
+}
+
+void ViewingState::replaceScene(std::shared_ptr<const LoadedScene> scene) {
+  std::shared_ptr<const SceneAnimation> bound;
+  if (animation_) bound = bindAnimation(animation_, scene);
+  scene_ = std::move(scene);
+  bound_ = std::move(bound);
+  colors_.reset();
 }
 
 void ViewingState::setDepthOfField(const DepthOfField& dof) {

@@ -27,6 +27,7 @@
 #include "renderer/scene/scene.h"
 #include "renderer/scene/triangle_colors.h"
 #include "renderer/scene/triangle_origin.h"
+#include "renderer/scene/scene_graph.h"
 #include "renderer/scene/triangle_soup.h"
 #include "renderer/scene/triangulate.h"
 #include "renderer/math/decimal.h"
@@ -52,6 +53,11 @@ struct LoadedScene {
   Scene scene;
   TriangleSoup soup;
   TriangleOrigins origins;
+  // The hierarchy the scene was flattened from (glTF and other Assimp files, arm:, or an
+  // edited graph), and per scene object its node; null and empty for a flat source (a
+  // Composer file or a flat generator: graphFromScene(scene) is its hierarchy).
+  std::shared_ptr<const SceneGraph> graph;
+  std::vector<int> objectNode;
 };
 
 // Reporting progress (0..1) while loading; a front end may show it. May be empty.
@@ -99,6 +105,10 @@ class ViewingState {
   // wins, contract section 2); the sliders go to the camera's view (d2 fitted to the new
   // scene), or to the defaults without a camera. Canvas, samples and modes are kept.
   void setScene(std::shared_ptr<const LoadedScene> scene);
+  // The same scene edited (its hierarchy changed): adopted with the view, camera, sliders
+  // and modes as they are. Throws AnimationError, leaving the state as it was, when the
+  // animation's targets are gone.
+  void replaceScene(std::shared_ptr<const LoadedScene> scene);
   // A camera from a file: it wins over the scene's, and the sliders reset to its view.
   void setCameraFile(const std::string& path, const Camera& camera);
   // Back to the scene's own camera (or none).
