@@ -7,6 +7,7 @@ add_library(zbuf_viewer STATIC
   render_worker.cpp render_worker.h
   slider_row.cpp slider_row.h
   canvas.cpp canvas.h
+  hierarchy_tools.cpp hierarchy_tools.h
   slider_mapping.h
 )
 set_target_properties(zbuf_viewer PROPERTIES AUTOMOC ON)
@@ -22,7 +23,7 @@ if(ZBUF_HAVE_REFERENCE)
   target_compile_definitions(zbuf_viewer PUBLIC ZBUF_HAVE_REFERENCE)
 endif()
 target_link_libraries(zbuf_viewer PUBLIC Qt6::Widgets Qt6::Concurrent zbuf::session zbuf::renderer zbuf::compare zbuf::conformance
-                      zbuf::imageio)
+                      zbuf::imageio zbuf::assimp)
 zbuf_set_target_options(zbuf_viewer)
 
 add_executable(zbuf-view main.cpp)

@@ -3,6 +3,7 @@
 
 #include <cstring>
 
+#include <QKeyEvent>
 #include <QMouseEvent>
 #include <QPainter>
 
@@ -11,6 +12,7 @@ namespace zbuf::viewer {
 Canvas::Canvas(const QString& name, const QString& title, QWidget* parent) : QWidget(parent), title_(title) {
   setObjectName("canvas-" + name);
   setMouseTracking(true);
+  setFocusPolicy(Qt::ClickFocus);  // for the keys that constrain a drag (viewer/hierarchy_tools.h)
   setToolTip(title);
 }
 
@@ -29,6 +31,15 @@ void Canvas::paintEvent(QPaintEvent*) {
     return;
   }
   painter.drawImage(0, 0, image_);
+  if (overlay_) {
+    painter.setRenderHint(QPainter::Antialiasing);
+    overlay_(painter);
+  }
+}
+
+void Canvas::setOverlay(std::function<void(QPainter&)> paint) {
+  overlay_ = std::move(paint);
+  update();
 }
 
 bool Canvas::pixelAt(const QPointF& position, int& x, int& y) const {
@@ -40,11 +51,26 @@ bool Canvas::pixelAt(const QPointF& position, int& x, int& y) const {
 void Canvas::mouseMoveEvent(QMouseEvent* event) {
   int x, y;
   if (pixelAt(event->position(), x, y)) emit hovered(x, y);
+  if (dragging_ && (event->buttons() & Qt::LeftButton)) emit dragged(event->position(), event->modifiers());
 }
 
 void Canvas::mousePressEvent(QMouseEvent* event) {
+  if (event->button() != Qt::LeftButton) return;
+  dragging_ = true;
+  emit pressed(event->position(), event->modifiers());
   int x, y;
-  if (event->button() == Qt::LeftButton && pixelAt(event->position(), x, y)) emit clicked(x, y);
+  if (pixelAt(event->position(), x, y)) emit clicked(x, y);
+}
+
+void Canvas::keyPressEvent(QKeyEvent* event) {
+  emit keyPressed(event->key());
+  QWidget::keyPressEvent(event);
+}
+
+void Canvas::mouseReleaseEvent(QMouseEvent* event) {
+  if (event->button() != Qt::LeftButton || !dragging_) return;
+  dragging_ = false;
+  emit released(event->position());
 }
 
 QImage toQImage(int width, int height, const std::vector<std::uint8_t>& rgb) {

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include <QImage>
@@ -19,22 +20,35 @@ class Canvas : public QWidget {
   const QImage& image() const { return image_; }
   const QString& title() const { return title_; }
   QSize sizeHint() const override;
+  // Drawn over the picture (the 3D widgets of the selected node); empty: nothing.
+  void setOverlay(std::function<void(QPainter&)> paint);
 
  signals:
   // Raster pixel: column x, row y from the top.
   void hovered(int x, int y);
   void clicked(int x, int y);
+  // The left button's press, moves while it is down, and release, in canvas coordinates
+  // (one unit per pixel, y down), for the widgets' drags.
+  void pressed(QPointF position, Qt::KeyboardModifiers modifiers);
+  void dragged(QPointF position, Qt::KeyboardModifiers modifiers);
+  void released(QPointF position);
+  // A key pressed while the canvas has focus (the drag constraints X, Y, Z, N).
+  void keyPressed(int key);
 
  protected:
   void paintEvent(QPaintEvent* event) override;
   void mouseMoveEvent(QMouseEvent* event) override;
   void mousePressEvent(QMouseEvent* event) override;
+  void mouseReleaseEvent(QMouseEvent* event) override;
+  void keyPressEvent(QKeyEvent* event) override;
 
  private:
   bool pixelAt(const QPointF& position, int& x, int& y) const;
 
   QString title_;
   QImage image_;
+  std::function<void(QPainter&)> overlay_;
+  bool dragging_ = false;
 };
 
 // RGB8, top row first, as a QImage (deep copy).

@@ -26,6 +26,7 @@ struct ViewerArgs {
   int threads = 1;
   double timeout = 600;
   std::string pixel;  // "X,Y": shown as if clicked, for screenshots
+  std::string select, tool;  // the hierarchy node selected at start (name or index), and the tool
   int redraws = 1;    // with --screenshot: presses of Redraw before it
 };
 
@@ -44,6 +45,9 @@ int main(int argc, char** argv) {
   app.add_flag("--auto-redraw", a.autoRedraw, "Redraw on every slider move");
   app.add_flag("--progressive", a.progressive, "Show each supersampling pass");
   app.add_option("--threads", a.threads, "Render threads (0: one per core, but one on a 2-core machine)")->capture_default_str();
+  app.add_option("--select", a.select, "Select this hierarchy node (its name or index) after loading");
+  app.add_option("--tool", a.tool, "The hierarchy tool: select, move, rotate or trackball")
+      ->check(CLI::IsMember({"select", "move", "rotate", "trackball"}));
   app.add_option("--pixel", a.pixel, "X,Y: show pixel (X, Y) of the colour canvas (column, row from the top) as if clicked");
   app.add_option("--redraws", a.redraws, "With --screenshot: press Redraw N times first (the median shows)")
       ->check(CLI::Range(1, 1000))
@@ -127,6 +131,26 @@ int main(int argc, char** argv) {
     zbuf::ViewParams v = state.view();
     a.view.applySliders(v);
     window.applyView(v);
+    if (!a.tool.empty()) {
+      const char* tools[] = {"select", "move", "rotate", "trackball"};
+      for (int t = 0; t < 4; ++t)
+        if (a.tool == tools[t]) window.hierarchyPanel()->setTool(zbuf::viewer::Tool(t));
+    }
+    if (!a.select.empty()) {
+      const auto& nodes = window.hierarchy().graph().nodes;
+      int found = -1;
+      for (std::size_t i = 0; i < nodes.size(); ++i)
+        if (nodes[i].name == a.select || std::to_string(i) == a.select) found = int(i);
+      if (found < 0) {
+        std::fprintf(stderr, "zbuf-view: --select: no node named '%s' in the scene's hierarchy\n", a.select.c_str());
+        if (!a.screenshot.empty()) {
+          exitCode = 2;
+          qapp.quit();
+          return;
+        }
+      }
+      window.selectNode(found);
+    }
     if (initial.depthOfField().enabled()) state.setDepthOfField(initial.depthOfField());
     if (animation) {
       if (!window.setAnimation(animation, animationArguments)) {

@@ -6,6 +6,7 @@
 #include <functional>
 #include <fstream>
 #include <mutex>
+#include <numbers>
 
 #include <QApplication>
 #include <QClipboard>
@@ -32,6 +33,8 @@
 #include <glm/geometric.hpp>
 
 #include "renderer/animation/keyframes.h"
+#include "renderer/math/trackball.h"
+#include "renderer/scene/gltf_hierarchy.h"
 #include "renderer/io/image_io.h"
 #include "renderer/scene/composer.h"
 #include "renderer/view/sample_offsets.h"
@@ -428,6 +431,28 @@ void MainWindow::buildUi() {
   connect(compareAction, &QAction::triggered, compare_, &QCheckBox::toggle);
   addAction(compareAction);
 
+  hierarchy_ = new HierarchyPanel(panel);
+  column->addWidget(hierarchy_);
+  connect(hierarchy_, &HierarchyPanel::nodeSelected, this, &MainWindow::selectNode);
+  connect(hierarchy_, &HierarchyPanel::transformEdited, this, [this](int node, NodeTransform t) {
+    if (editor_.setTransform(node, t)) hierarchyEdited();
+  });
+  connect(hierarchy_, &HierarchyPanel::undoRequested, this, &MainWindow::undoEdit);
+  connect(hierarchy_, &HierarchyPanel::redoRequested, this, &MainWindow::redoEdit);
+  connect(hierarchy_, &HierarchyPanel::toolChanged, this, &MainWindow::updateOverlay);
+  connect(hierarchy_, &HierarchyPanel::saveRequested, this, [this] {
+    const QString p = pickFile("Save hierarchy (glTF 2.0)", "glTF (*.gltf *.glb)", true);
+    if (!p.isEmpty()) saveHierarchy(p);
+  });
+  for (const auto& [name, key, fn] : std::vector<std::tuple<QString, QKeySequence, void (MainWindow::*)()>>{
+           {"undo", QKeySequence::Undo, &MainWindow::undoEdit}, {"redo", QKeySequence::Redo, &MainWindow::redoEdit}}) {
+    auto* action = new QAction(name == "undo" ? "Undo hierarchy edit" : "Redo hierarchy edit", this);
+    action->setObjectName("action-" + name);
+    action->setShortcut(key);
+    connect(action, &QAction::triggered, this, fn);
+    addAction(action);
+  }
+
   column->addStretch(1);
 
   // The canvases, and under them what the last frame counted and the pixel under the mouse.
@@ -469,6 +494,20 @@ void MainWindow::buildUi() {
     return box;
   };
   addCanvas("color", "zbuf: colour", 0, 0);
+  {
+    Canvas* c = canvases_["color"];
+    connect(c, &Canvas::pressed, this, &MainWindow::canvasPressed);
+    connect(c, &Canvas::dragged, this, &MainWindow::canvasDragged);
+    connect(c, &Canvas::released, this, [this] { canvasReleased(); });
+    connect(c, &Canvas::clicked, this, &MainWindow::pickNode);
+    // Keys on the canvas keep a trackball drag to an axis (X, Y, Z) or free it (N).
+    connect(c, &Canvas::keyPressed, this, [this](int key) {
+      if (key == Qt::Key_X) hierarchy_->setConstraint(0);
+      if (key == Qt::Key_Y) hierarchy_->setConstraint(1);
+      if (key == Qt::Key_Z) hierarchy_->setConstraint(2);
+      if (key == Qt::Key_N) hierarchy_->setConstraint(-1);
+    });
+  }
   addCanvas("depth", "zbuf: depth buffer (near white, far grey, background blue)", 0, 1);
   glBox_ = addCanvas("gl", "OpenGL (OSMesa)", 1, 0);
   maskBox_ = addCanvas("mask", "difference: grey match, blue edge, green tie, red missing, magenta extra, "
@@ -585,6 +624,7 @@ void MainWindow::finishLoad() {
       state_.setScene(r.scene);
     }
   }
+  if (r.scene) setupHierarchy();
   if (!r.scenePath.isEmpty()) addRecent(r.scenePath);
   if (!r.cameraPath.isEmpty()) addRecent(r.cameraPath);
   showError(keysDropped);
@@ -946,6 +986,7 @@ void MainWindow::onFrame(std::shared_ptr<const Frame> frame) {
     if (c->isVisible()) c->repaint();
   const double displayMs = double(display.nsecsElapsed()) / 1e6;
   shown_ = frame;
+  updateOverlay();  // the selected node's widget, projected by this frame's matrices
   updateFrameLabel();
 
   recentMs_.push_back(frame->redrawMs);
@@ -1148,6 +1189,197 @@ void MainWindow::dropEvent(QDropEvent* event) {
   if (scene.isEmpty() && camera.isEmpty()) return;
   event->acceptProposedAction();
   startLoad(scene, camera);
+}
+
+// --- Hierarchy editing (viewer/hierarchy_tools.h, docs/hierarchy.md) ---
+
+namespace {
+// Scenes larger than this are not copied into an editable hierarchy unless they came with
+// one (the copy would double the memory of a scene of millions of triangles).
+constexpr std::size_t kMaxFlatEditableTriangles = 1000000;
+}  // namespace
+
+void MainWindow::setupHierarchy() {
+  drag_ = {};
+  const LoadedScene& s = *state_.scene();
+  if (s.graph) {
+    editor_ = HierarchyEditor(*s.graph);
+  } else if (s.soup.size() <= kMaxFlatEditableTriangles) {
+    editor_ = HierarchyEditor(graphFromScene(s.scene));
+  } else {
+    editor_ = HierarchyEditor();
+    hierarchy_->setGraph(nullptr, QString("Hierarchy editing is off for a flat scene of more than %1 triangles "
+                                          "(it would copy the scene); glTF files keep theirs")
+                                      .arg(kMaxFlatEditableTriangles));
+    updateOverlay();
+    return;
+  }
+  hierarchy_->setGraph(&editor_.graph());
+  hierarchy_->showState(editor_);
+  updateOverlay();
+}
+
+void MainWindow::selectNode(int node) {
+  editor_.select(node);
+  hierarchy_->showState(editor_);
+  updateOverlay();
+}
+
+void MainWindow::hierarchyEdited() {
+  try {
+    state_.replaceScene(sceneFromGraph(*state_.scene(), editor_.graph()));
+  } catch (const std::exception& e) {
+    showError(QString::fromStdString(e.what()));
+    return;
+  }
+  hierarchy_->showState(editor_);
+  redraw();
+}
+
+void MainWindow::undoEdit() {
+  if (editor_.undo()) hierarchyEdited();
+}
+
+void MainWindow::redoEdit() {
+  if (editor_.redo()) hierarchyEdited();
+}
+
+bool MainWindow::saveHierarchy(const QString& path) {
+  if (editor_.empty()) {
+    showError("Nothing to save: this scene has no hierarchy to edit");
+    return false;
+  }
+  try {
+    saveGltf(editor_.graph(), path.toStdString(), state_.scene()->settings.sphereSlices,
+             state_.scene()->settings.sphereStacks);
+  } catch (const std::exception& e) {
+    showError("Not saved: " + QString::fromStdString(e.what()));
+    return false;
+  }
+  showError({});
+  return true;
+}
+
+Gizmo MainWindow::selectedGizmo() const {
+  const LoadedScene& s = *state_.scene();
+  const double diagonal = s.soup.bounds.empty() ? 1.0 : glm::length(glm::dvec3(s.soup.bounds.hi - s.soup.bounds.lo));
+  return gizmoFor(editor_.graph(), editor_.selected(), hierarchy_->worldFrame(), 0.2 * diagonal);
+}
+
+std::optional<QPointF> MainWindow::widgetPoint(const glm::dvec3& pWorld) const {
+  if (!shown_) return std::nullopt;
+  return canvasPoint(shown_->request.job, pWorld);
+}
+
+void MainWindow::updateOverlay() {
+  Canvas* c = canvas("color");
+  if (!c) return;
+  if (editor_.empty() || editor_.selected() < 0 || !shown_) {
+    c->setOverlay({});
+    return;
+  }
+  const Gizmo g = drag_.active ? gizmoFor(editor_.graph(), editor_.selected(), hierarchy_->worldFrame(),
+                                          drag_.gizmo.length)
+                               : selectedGizmo();
+  const RenderJob job = shown_->request.job;
+  const Tool tool = hierarchy_->tool();
+  const int axis = drag_.active ? drag_.axis : (tool == Tool::Trackball ? hierarchy_->constraint() : -1);
+  c->setOverlay([job, g, tool, axis](QPainter& p) { paintGizmo(p, job, g, tool, axis); });
+}
+
+void MainWindow::canvasPressed(QPointF position, Qt::KeyboardModifiers) {
+  drag_ = {};
+  const Tool tool = hierarchy_->tool();
+  if (editor_.empty() || editor_.selected() < 0 || !shown_ || tool == Tool::Select) return;
+  WidgetDrag d;
+  d.tool = tool;
+  d.press = position;
+  d.job = shown_->request.job;
+  d.gizmo = selectedGizmo();
+  if (tool == Tool::Move) d.axis = arrowAt(d.job, d.gizmo, position, 8);
+  if (tool == Tool::Rotate) d.axis = ringAt(d.job, d.gizmo, position, 8);
+  bool hit = d.axis >= 0;
+  if (tool == Tool::Trackball) {
+    const auto o = canvasPoint(d.job, d.gizmo.origin);
+    hit = o && std::hypot(position.x() - o->x(), position.y() - o->y()) <= 1.25 * kTrackballRadius;
+    d.axis = hierarchy_->constraint();
+  }
+  if (!hit) return;  // the click selects instead (pickNode)
+  d.active = true;
+  drag_ = d;
+  editor_.beginDrag(editor_.selected());
+  updateOverlay();
+}
+
+void MainWindow::canvasDragged(QPointF position, Qt::KeyboardModifiers modifiers) {
+  if (!drag_.active) return;
+  const int node = editor_.selected();
+  const NodeTransform& start = editor_.dragStart();
+  const bool snap = hierarchy_->snap() || (modifiers & Qt::ShiftModifier);
+  const double angleStep = snap ? std::numbers::pi / 12 : 0;  // 15 degrees
+  const Gizmo& g = drag_.gizmo;
+  const auto o = canvasPoint(drag_.job, g.origin);
+  if (!o) return;
+  NodeTransform next = start;
+  if (drag_.tool == Tool::Move) {
+    // The mouse's motion along the arrow on the canvas, in the arrow's world length.
+    const auto tip = canvasPoint(drag_.job, g.origin + g.length * g.axes[drag_.axis]);
+    if (!tip) return;
+    const QPointF along = *tip - *o;
+    const double len2 = QPointF::dotProduct(along, along);
+    if (len2 < 1) return;
+    double distance = QPointF::dotProduct(position - drag_.press, along) / len2 * g.length;
+    if (snap) distance = std::round(distance / 0.05) * 0.05;
+    next = editor_.translatedInWorld(node, start, distance * g.axes[drag_.axis]);
+  } else if (drag_.tool == Tool::Rotate) {
+    // The mouse's turn about the widget's centre on the canvas (y down), signed by whether
+    // the axis points at the viewer.
+    const double a0 = std::atan2(-(drag_.press.y() - o->y()), drag_.press.x() - o->x());
+    const double a1 = std::atan2(-(position.y() - o->y()), position.x() - o->x());
+    const glm::dvec3 axisEye = glm::dmat3(drag_.job.eyeFromWorld) * g.axes[drag_.axis];
+    double angle = (a1 - a0) * (axisEye.z >= 0 ? 1 : -1);
+    angle = snapAngle(std::remainder(angle, 2 * std::numbers::pi), angleStep);
+    next = editor_.rotatedInWorld(node, start, glm::angleAxis(angle, g.axes[drag_.axis]));
+  } else {
+    // The trackball in eye space, turned into a world rotation; kept to one axis on request.
+    auto ball = [&](QPointF p) {
+      return glm::dvec2((p.x() - o->x()) / kTrackballRadius, -(p.y() - o->y()) / kTrackballRadius);
+    };
+    const glm::dquat eye = arcballRotation(ball(drag_.press), ball(position));
+    const glm::dquat worldFromEye = glm::inverse(glm::quat_cast(glm::dmat3(drag_.job.eyeFromWorld)));
+    glm::dquat delta = glm::normalize(worldFromEye * eye * glm::inverse(worldFromEye));
+    if (drag_.axis >= 0) {
+      const glm::dvec3 axis = g.axes[drag_.axis];
+      delta = glm::angleAxis(snapAngle(twistAngle(twistAbout(delta, axis), axis), angleStep), axis);
+    }
+    next = editor_.rotatedInWorld(node, start, delta);
+  }
+  editor_.preview(next);
+  hierarchyEdited();
+}
+
+void MainWindow::canvasReleased() {
+  if (!drag_.active) return;
+  editor_.commitDrag();
+  drag_ = {};
+  hierarchy_->showState(editor_);
+  updateOverlay();
+}
+
+void MainWindow::pickNode(int x, int y) {
+  if (drag_.active || editor_.empty() || !shown_) return;
+  const Frame& f = *shown_;
+  const std::size_t k = std::size_t(y) * std::size_t(f.result.width) + std::size_t(x);
+  const std::uint32_t id = k < f.triangleIds.size() ? f.triangleIds[k] : 0;
+  if (id == 0) {
+    if (hierarchy_->tool() == Tool::Select) selectNode(-1);
+    return;
+  }
+  const auto origin = f.request.scene->origins.find(id - 1);
+  if (!origin) return;
+  const std::vector<int>& objectNode = f.request.scene->objectNode;
+  const int node = objectNode.empty() ? int(origin->object) + 1 : objectNode[origin->object];
+  selectNode(node);
 }
 
 }  // namespace zbuf::viewer

@@ -27,7 +27,9 @@
 #include <QTimer>
 
 #include "renderer/session/viewing_state.h"
+#include "renderer/session/hierarchy_editor.h"
 #include "viewer/canvas.h"
+#include "viewer/hierarchy_tools.h"
 #include "viewer/render_worker.h"
 #include "viewer/slider_row.h"
 
@@ -57,6 +59,12 @@ class MainWindow : public QMainWindow {
   QString commandLine() const;  // "zbuf render ..." for the current state
   bool idle() const;            // nothing loading, and the last request's frame is shown
   Canvas* canvas(const QString& name) const;
+  // The hierarchy being edited (docs/hierarchy.md); empty when the scene has none to edit.
+  const HierarchyEditor& hierarchy() const { return editor_; }
+  HierarchyPanel* hierarchyPanel() const { return hierarchy_; }
+  // The world point of the selected node's widget on the colour canvas, or nullopt.
+  std::optional<QPointF> widgetPoint(const glm::dvec3& pWorld) const;
+  Gizmo selectedGizmo() const;
 
  public slots:
   // What the buttons call once their dialogs have named the files. Each loads off the GUI
@@ -80,6 +88,10 @@ class MainWindow : public QMainWindow {
   void setProjection(const ProjectionParams& projection);
   // As a click on pixel (x, y) of the colour canvas (column, row from the top) does.
   void inspectPixel(int x, int y) { showPixel(x, y); }
+  void selectNode(int node);
+  bool saveHierarchy(const QString& path);
+  void undoEdit();
+  void redoEdit();
   // A keyframe file (docs/animation.md) for the loaded scene: the timeline goes to its first
   // frame. On an error the window says so (file, line, column) and keeps what it had.
   bool loadKeys(const QString& path);
@@ -129,6 +141,13 @@ class MainWindow : public QMainWindow {
   void playTick();
   void updateFrameLabel();
   void rebuildRecentMenu();
+  void setupHierarchy();
+  void hierarchyEdited();  // re-flatten the edited graph, adopt it, redraw, refresh the panel
+  void canvasPressed(QPointF position, Qt::KeyboardModifiers modifiers);
+  void canvasDragged(QPointF position, Qt::KeyboardModifiers modifiers);
+  void canvasReleased();
+  void pickNode(int x, int y);
+  void updateOverlay();
   QString pickFile(const QString& title, const QString& filter, bool save);
   // Writes the frame on the canvases with `write`, or says in the window why not.
   bool saveFrame(const QString& what, const QString& path,
@@ -165,6 +184,18 @@ class MainWindow : public QMainWindow {
   QPushButton *play_ = nullptr, *prevFrame_ = nullptr, *nextFrame_ = nullptr, *clearKeys_ = nullptr;
   QLabel* frameLabel_ = nullptr;
   QTimer playTimer_;
+
+  HierarchyPanel* hierarchy_ = nullptr;
+  HierarchyEditor editor_;
+  struct WidgetDrag {
+    bool active = false;
+    Tool tool = Tool::Select;
+    int axis = -1;
+    QPointF press;
+    RenderJob job;  // the frame the drag started on: the widget's projection
+    Gizmo gizmo;
+  };
+  WidgetDrag drag_;
 };
 
 }  // namespace zbuf::viewer

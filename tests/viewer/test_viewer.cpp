@@ -7,8 +7,13 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 
 #include <QApplication>
+#include <QTransform>
+#include <QCheckBox>
+#include <QDoubleSpinBox>
+#include <QTreeWidget>
 #include <QClipboard>
 #include <QComboBox>
 #include <QElapsedTimer>
@@ -25,7 +30,10 @@
 #include <QThread>
 #include <QUrl>
 
+#include <glm/geometric.hpp>
+
 #include "renderer/io/image_io.h"
+#include "renderer/scene/gltf_hierarchy.h"
 #include "renderer/render/software_renderer.h"
 #include "renderer/scene/triangle_colors.h"
 #include "harness/suite.h"
@@ -120,6 +128,33 @@ bool canvasMatchesItsCommandLine(MainWindow& w, QString& why) {
 zbuf::viewer::ViewerOptions options() {
   zbuf::viewer::ViewerOptions o;
   return o;
+}
+
+// A left-button drag on a widget as the platform sends it (the offscreen platform does not
+// deliver QTest::mouseMove): press, moves in `steps`, release.
+void drag(QWidget* w, QPointF from, QPointF to, int steps = 8, Qt::KeyboardModifiers mods = Qt::NoModifier) {
+  auto send = [&](QEvent::Type type, QPointF at, Qt::MouseButton button, Qt::MouseButtons buttons) {
+    QMouseEvent e(type, at, w->mapToGlobal(at), button, buttons, mods);
+    QApplication::sendEvent(w, &e);
+  };
+  send(QEvent::MouseButtonPress, from, Qt::LeftButton, Qt::LeftButton);
+  for (int i = 1; i <= steps; ++i) send(QEvent::MouseMove, from + (to - from) * (double(i) / steps), Qt::NoButton, Qt::LeftButton);
+  send(QEvent::MouseButtonRelease, to, Qt::LeftButton, Qt::NoButton);
+}
+
+// A pixel of the shown frame whose triangle belongs to hierarchy node `node`.
+std::optional<QPoint> pixelOfNode(const MainWindow& w, int node) {
+  const zbuf::viewer::Frame& f = *w.frame();
+  const auto& objectNode = f.request.scene->objectNode;
+  for (int y = 0; y < f.result.height; ++y)
+    for (int x = 0; x < f.result.width; ++x) {
+      const std::uint32_t id = f.triangleIds[std::size_t(y) * std::size_t(f.result.width) + std::size_t(x)];
+      if (id == 0) continue;
+      const auto o = f.request.scene->origins.find(id - 1);
+      // Away from the edges of its part, so that the click is not ambiguous.
+      if (o && objectNode[o->object] == node && x > 2 && y > 2) return QPoint(x, y);
+    }
+  return std::nullopt;
 }
 
 }  // namespace
@@ -502,6 +537,169 @@ class TestViewer : public QObject {
                      Qt::NoButton, Qt::NoModifier);
     QApplication::sendEvent(w.canvas("color"), &move);
     QVERIFY2(w.pixelInfo().contains("background"), qPrintable(w.pixelInfo()));
+  }
+
+  void aClickSelectsTheNodeUnderThePixelAndTheArrowsMoveItAlongItsAxisWithUndo() {
+    MainWindow w(options());
+    w.show();
+    w.state().setColorMode(zbuf::ColorMode::Shaded);
+    w.loadScene(kExamples + "/arm.gltf");
+    QVERIFY(waitIdle(w));
+    QVERIFY2(w.errorText().isEmpty(), qPrintable(w.errorText()));
+    zbuf::ViewParams v = w.state().view();
+    v.rx = -70, v.rz = 30, v.d1 = 4;
+    w.applyView(v);
+    w.state().setFrustumMode(zbuf::FrustumMode::Clip);
+    w.redraw();
+    QVERIFY(waitIdle(w));
+    auto* tree = w.findChild<QTreeWidget*>("nodeTree");
+    QVERIFY(tree);
+    QCOMPARE(QTreeWidgetItemIterator(tree).operator*()->text(0), QString("arm"));
+    int items = 0;
+    for (QTreeWidgetItemIterator it(tree); *it; ++it) ++items;
+    QCOMPARE(items, 8);
+
+    // Select the elbow by clicking its forearm on the canvas.
+    const int elbow = 4;
+    QCOMPARE(QString::fromStdString(w.hierarchy().graph().nodes[elbow].name), QString("elbow"));
+    const auto at = pixelOfNode(w, elbow);
+    QVERIFY(at);
+    QTest::mouseClick(w.canvas("color"), Qt::LeftButton, {}, *at);
+    QCOMPARE(w.hierarchy().selected(), elbow);
+    QCOMPARE(tree->currentItem()->text(0), QString("elbow"));
+
+    // Drag the elbow's x arrow from its middle outward.
+    w.findChild<QComboBox*>("tool")->setCurrentText("move");
+    const zbuf::SceneGraph before = w.hierarchy().graph();
+    const std::vector<std::uint8_t> pictureBefore = w.frame()->result.rgb;
+    const zbuf::viewer::Gizmo g = w.selectedGizmo();
+    const auto origin = w.widgetPoint(g.origin), tip = w.widgetPoint(g.origin + g.length * g.axes[0]);
+    QVERIFY(origin && tip);
+    const QPointF middle = (*origin + *tip) / 2;
+    drag(w.canvas("color"), middle, middle + (*tip - *origin));  // one arrow length further
+    QVERIFY(waitIdle(w));
+    const zbuf::SceneGraph after = w.hierarchy().graph();
+    // The elbow moved by about one arrow length along its own x axis, in world space.
+    const glm::dvec3 moved = glm::dvec3(after.worldFromNode(elbow)[3]) - glm::dvec3(before.worldFromNode(elbow)[3]);
+    QVERIFY2(std::abs(glm::length(moved) - g.length) < 0.05 * g.length, qPrintable(QString::number(glm::length(moved))));
+    QVERIFY(glm::dot(glm::normalize(moved), g.axes[0]) > 0.999);
+    // Only the elbow's own transform changed; what hangs below it moved with it.
+    for (std::size_t n = 0; n < before.nodes.size(); ++n)
+      if (int(n) != elbow) QVERIFY(after.nodes[n].transform == before.nodes[n].transform);
+    QVERIFY(w.frame()->result.rgb != pictureBefore);
+    // The number fields show the new translation.
+    QVERIFY(std::abs(w.findChild<QDoubleSpinBox*>("node-tx")->value() - after.nodes[elbow].transform.translation.x) <
+            1e-6);  // shown to six decimals
+
+    // Undo restores the exact graph and picture; Redo the edited one.
+    QTest::mouseClick(w.findChild<QPushButton*>("undo"), Qt::LeftButton);
+    QVERIFY(waitIdle(w));
+    QVERIFY(w.hierarchy().graph() == before);
+    QVERIFY(w.frame()->result.rgb == pictureBefore);
+    QTest::keySequence(&w, QKeySequence::Redo);
+    QVERIFY(waitIdle(w));
+    QVERIFY(w.hierarchy().graph() == after);
+  }
+
+  void theTrackballAndTheRingsTurnTheSelectedNodeAndTypedNumbersAreExact() {
+    MainWindow w(options());
+    w.show();
+    w.loadScene("arm:slices=16");
+    QVERIFY(waitIdle(w));
+    w.selectNode(3);  // the shoulder
+    QVERIFY(waitIdle(w));
+    w.findChild<QComboBox*>("tool")->setCurrentText("trackball");
+    const zbuf::SceneGraph before = w.hierarchy().graph();
+    const auto o = w.widgetPoint(w.selectedGizmo().origin);
+    QVERIFY(o);
+    drag(w.canvas("color"), *o + QPointF(-30, 10), *o + QPointF(40, -20), 12);
+    QVERIFY(waitIdle(w));
+    const zbuf::NodeTransform& turned = w.hierarchy().graph().nodes[3].transform;
+    QVERIFY(!(turned == before.nodes[3].transform));
+    QVERIFY(std::abs(glm::length(turned.rotation) - 1) < 1e-12);
+    QCOMPARE(turned.translation, before.nodes[3].transform.translation);  // a turn, not a move
+
+    // Key Z on the canvas keeps the next trackball drag to the node's z axis.
+    QTest::keyClick(w.canvas("color"), Qt::Key_Z);
+    QCOMPARE(w.findChild<QComboBox*>("constraint")->currentText(), QString("z"));
+    const glm::dquat start = turned.rotation;
+    drag(w.canvas("color"), *o + QPointF(-50, 30), *o + QPointF(50, 35), 10);
+    QVERIFY(waitIdle(w));
+    const glm::dquat end = w.hierarchy().graph().nodes[3].transform.rotation;
+    // end = start composed with a turn about the node's own z (its local frame before the drag).
+    const glm::dquat local = glm::inverse(start) * end;
+    QVERIFY2(std::abs(local.x) < 1e-9 && std::abs(local.y) < 1e-9, "the constrained drag turned about another axis");
+
+    // A ring drag with snapping turns in whole 15-degree steps.
+    QTest::keyClick(w.canvas("color"), Qt::Key_N);
+    w.findChild<QComboBox*>("tool")->setCurrentText("rotate");
+    w.findChild<QCheckBox*>("snap")->setChecked(true);
+    const zbuf::viewer::Gizmo g = w.selectedGizmo();
+    // A point on one of the rings, found as a user finds it: where the ring is drawn.
+    int axis = -1;
+    QPointF grab;
+    for (int a = 0; a < 3 && axis < 0; ++a)
+      for (int i = 0; i < 48 && axis < 0; ++i) {
+        const double t = 2 * 3.14159265358979 * i / 48;
+        const glm::dvec3 p = g.origin + g.length * (std::cos(t) * g.axes[(a + 1) % 3] + std::sin(t) * g.axes[(a + 2) % 3]);
+        const auto q = w.widgetPoint(p);
+        if (q && zbuf::viewer::ringAt(w.frame()->request.job, g, *q, 2) == a) axis = a, grab = *q;
+      }
+    QVERIFY(axis >= 0);
+    const glm::dquat ringStart = w.hierarchy().graph().nodes[3].transform.rotation;
+    const QPointF around = *o + QTransform().rotate(-37).map(grab - *o);
+    drag(w.canvas("color"), grab, around, 10);
+    QVERIFY(waitIdle(w));
+    const glm::dquat ringEnd = w.hierarchy().graph().nodes[3].transform.rotation;
+    const double angle = glm::degrees(glm::angle(glm::normalize(ringEnd * glm::inverse(ringStart))));
+    QVERIFY2(std::abs(angle - 15 * std::round(angle / 15)) < 1e-6, qPrintable(QString::number(angle)));
+
+    // A typed translation is exact, and leaves the rotation as it was.
+    auto* tx = w.findChild<QDoubleSpinBox*>("node-tx");
+    tx->setFocus();
+    tx->setValue(0.125);
+    QMetaObject::invokeMethod(tx, "editingFinished");
+    QVERIFY(waitIdle(w));
+    QCOMPARE(w.hierarchy().graph().nodes[3].transform.translation.x, 0.125);
+    QVERIFY(w.hierarchy().graph().nodes[3].transform.rotation == ringEnd);
+
+    // Undo all the way back restores the exact start.
+    for (int i = 0; i < 10 && w.hierarchy().canUndo(); ++i) QTest::keySequence(&w, QKeySequence::Undo);
+    QVERIFY(waitIdle(w));
+    QVERIFY(w.hierarchy().graph() == before);
+  }
+
+  void anEditedHierarchyIsSavedAsGltfThatZbufRendersAsTheWindowShowsIt() {
+    QTemporaryDir dir;
+    MainWindow w(options());
+    w.show();
+    w.loadScene("arm:slices=16");
+    QVERIFY(waitIdle(w));
+    zbuf::NodeTransform t = w.hierarchy().graph().nodes[4].transform;
+    t.rotation = glm::angleAxis(glm::radians(-30.0), glm::dvec3(0, 1, 0));
+    w.selectNode(4);
+    auto* ry = w.findChild<QDoubleSpinBox*>("node-ry");
+    ry->setValue(-30);
+    QMetaObject::invokeMethod(ry, "editingFinished");
+    QVERIFY(waitIdle(w));
+    const QString path = dir.filePath("edited.glb");
+    QVERIFY2(w.saveHierarchy(path), qPrintable(w.errorText()));
+    const zbuf::SceneGraph saved = zbuf::loadHierarchy(path.toStdString());
+    QCOMPARE(saved.nodes.size(), w.hierarchy().graph().nodes.size());
+    QVERIFY(std::abs(std::abs(glm::dot(saved.nodes[4].transform.rotation, t.rotation)) - 1) < 1e-6);
+    // zbuf render of the saved file draws the window's picture.
+    const QString png = dir.filePath("cli.png");
+    const zbuf::ViewParams& v = w.state().view();
+    QCOMPARE(runShell(QString("%1 render '%2' --size %3x%4 -o '%5'")
+                          .arg(ZBUF_EXE, path).arg(v.width).arg(v.height).arg(png)),
+             0);
+    int iw = 0, ih = 0;
+    const std::vector<std::uint8_t> cli = zbuf::readRgb8(png.toStdString(), iw, ih);
+    QString why;
+    QVERIFY2(sameImage(w.canvas("color")->image(), iw, ih, cli, why), qPrintable(why));
+    // A bad name is reported in the window, and nothing is written.
+    QVERIFY(!w.saveHierarchy(dir.filePath("edited.obj")));
+    QVERIFY(w.errorText().contains("expected a .gltf or .glb"));
   }
 
   void theTriangleUnderAPixelIsKnownInMaterialModeAndWithSamplesToo() {
