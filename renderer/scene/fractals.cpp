@@ -6,23 +6,9 @@
 #include <unordered_map>
 #include <vector>
 
+#include "renderer/scene/splitmix64.h"
+
 namespace zbuf {
-namespace {
-
-// SplitMix64 (Steele, Lea and Flood 2014), as generators.cpp: fully specified, unlike the
-// standard library's distributions, so every platform draws the same surface.
-struct SplitMix64 {
-  std::uint64_t state;
-  std::uint64_t next() {
-    std::uint64_t z = (state += 0x9E3779B97F4A7C15ull);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    return z ^ (z >> 31);
-  }
-  double symmetric() { return double(next() >> 11) * (2.0 / 9007199254740992.0) - 1.0; }  // [-1, 1)
-};
-
-}  // namespace
 
 std::uint64_t terrainTriangleCount(int depth) { return 2ull << (2 * std::uint64_t(depth)); }
 std::uint64_t mountainTriangleCount(int depth) { return 1ull << (2 * std::uint64_t(depth)); }
@@ -38,7 +24,7 @@ IndexedMesh diamondSquareTerrain(const FractalOptions& o) {
     for (int j = half; j < n; j += step)  // diamond: the centre of each square
       for (int i = half; i < n; i += step)
         at(i, j) = (at(i - half, j - half) + at(i + half, j - half) + at(i - half, j + half) + at(i + half, j + half)) / 4 +
-                   h * rng.symmetric();
+                   h * rng.symmetricDouble();
     for (int j = 0; j <= n; j += half)  // square: the midpoints of the edges, 3 or 4 neighbours
       for (int i = (j / half) % 2 == 0 ? half : 0; i <= n; i += step) {
         double sum = 0;
@@ -47,7 +33,7 @@ IndexedMesh diamondSquareTerrain(const FractalOptions& o) {
         if (i + half <= n) sum += at(i + half, j), ++count;
         if (j >= half) sum += at(i, j - half), ++count;
         if (j + half <= n) sum += at(i, j + half), ++count;
-        at(i, j) = sum / count + h * rng.symmetric();
+        at(i, j) = sum / count + h * rng.symmetricDouble();
       }
   }
   IndexedMesh mesh;
@@ -85,7 +71,7 @@ IndexedMesh fractalMountain(const FractalOptions& o) {
         const Point& p = points[a];
         const Point& q = points[b];
         const double length = std::hypot(q.x - p.x, q.y - p.y, q.z - p.z);
-        points.push_back({(p.x + q.x) / 2, (p.y + q.y) / 2, (p.z + q.z) / 2 + scale * length * rng.symmetric()});
+        points.push_back({(p.x + q.x) / 2, (p.y + q.y) / 2, (p.z + q.z) / 2 + scale * length * rng.symmetricDouble()});
       }
       return it->second;
     };

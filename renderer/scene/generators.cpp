@@ -19,25 +19,12 @@
 #include "renderer/scene/load_scene.h"
 #include "renderer/scene/quadrics.h"
 #include "renderer/scene/scene_file.h"
+#include "renderer/scene/splitmix64.h"
 #include "renderer/scene/triangle_colors.h"
 #include "renderer/scene/triangulate.h"
 
 namespace zbuf {
 namespace {
-
-// SplitMix64 (Steele, Lea and Flood 2014): tiny, well mixed, and fully specified, where
-// the standard library's distributions are not.
-struct SplitMix64 {
-  std::uint64_t state;
-  std::uint64_t next() {
-    std::uint64_t z = (state += 0x9E3779B97F4A7C15ull);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    return z ^ (z >> 31);
-  }
-  // Uniform in [-1, 1): 24 random bits, exact in float.
-  float symmetric() { return static_cast<float>(next() >> 40) * (2.0f / 16777216.0f) - 1.0f; }
-};
 
 std::vector<std::string_view> split(std::string_view s, char sep) {
   std::vector<std::string_view> parts;

@@ -101,11 +101,7 @@ std::shared_ptr<const SceneAnimation> bindAnimation(const std::shared_ptr<const 
 }  // namespace
 
 void ViewingState::setScene(std::shared_ptr<const LoadedScene> scene) {
-  std::shared_ptr<const SceneAnimation> bound;
-  if (animation_) bound = bindAnimation(animation_, scene);
-  scene_ = std::move(scene);
-  bound_ = std::move(bound);
-  colors_.reset();
+  replaceScene(std::move(scene));
   resetView();
 }
 
