@@ -265,7 +265,7 @@ SceneGraph robotArm(std::string_view spec, std::string_view rest, std::uint64_t 
   };
   const int stacks = 1;
   std::uint64_t triangles = 0;
-  auto count = [&](const IndexedMesh& m) {
+  auto count = [&](const IndexedMesh& m) -> const IndexedMesh& {  // the part, counted for the budget
     triangles += m.triangleCount();
     return m;
   };
