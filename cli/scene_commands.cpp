@@ -209,8 +209,8 @@ void addTreeCommand(CLI::App& app, int& exitCode) {
 
 void addGenerateCommand(CLI::App& app, int& exitCode) {
   auto o = std::make_shared<ConvertOptions>();
-  CLI::App* cmd = app.add_subcommand("generate", "Write a generated scene (a procedural primitive, random:, sphere:, "
-                                                 "grid:) as a Composer file, its light included");
+  CLI::App* cmd = app.add_subcommand("generate", "Write a generated scene (a procedural primitive, arm:, random:, "
+                                                 "sphere:, grid:) as a Composer or glTF file, its light included");
   cmd->add_option("SPEC", o->in, "Generator, e.g. torus:1,0.3,64x32, teapot:8, terrain:seed=3,depth=9,roughness=0.6 "
                                  "(docs/primitives.md)")
       ->required();
@@ -230,7 +230,8 @@ void addGenerateCommand(CLI::App& app, int& exitCode) {
 void addConvertCommand(CLI::App& app, int& exitCode) {
   auto o = std::make_shared<ConvertOptions>();
   CLI::App* cmd = app.add_subcommand("convert", "Convert a scene to Composer format: binary to ASCII and back "
-                                                "(exact), or any readable scene to Composer");
+                                                "(exact), or any readable scene to Composer, or to glTF 2.0 keeping "
+                                                "its hierarchy");
   cmd->add_option("IN", o->in, "Input scene (Composer, foreign mesh, or generator)")->required();
   cmd->add_option("OUT", o->out, "Output Composer file, or glTF 2.0 (.gltf, .glb: the hierarchy kept)")->required();
   cmd->add_option("--to", o->to, "ascii or binary (default: the other encoding; ascii for non-Composer input)");
