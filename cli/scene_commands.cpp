@@ -1,7 +1,6 @@
 // `zbuf info` and `zbuf convert`. See scene_commands.h.
 #include "cli/scene_commands.h"
 
-#include <cctype>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -101,12 +100,6 @@ int info(const InfoOptions& o) {
                 soup.bounds.hi.x, soup.bounds.hi.y, soup.bounds.hi.z);
   }
   return 0;
-}
-
-bool isGltfName(const std::string& path) {
-  std::string ext = std::filesystem::path(path).extension().string();
-  for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
-  return ext == ".gltf" || ext == ".glb";
 }
 
 struct ConvertOptions {

@@ -159,12 +159,12 @@ SceneGraph importAssimpHierarchy(const std::string& path) {
   }
 }
 
+bool isGltfName(const std::string& path) { return hasExtension(path, ".gltf") || hasExtension(path, ".glb"); }
+
 void saveGltf(const SceneGraph& graph, const std::string& path, int sphereSlices, int sphereStacks) {
   graph.validate();
   namespace fs = std::filesystem;
-  std::string ext = fs::path(path).extension().string();
-  for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
-  if (ext != ".gltf" && ext != ".glb")
+  if (!isGltfName(path))
     throw SceneError(path + ": expected a .gltf or .glb file name (glTF 2.0, JSON or binary)");
   const fs::path target(path);
   const fs::path folder = target.has_parent_path() ? target.parent_path() : fs::path(".");
@@ -224,7 +224,7 @@ void saveGltf(const SceneGraph& graph, const std::string& path, int sphereSlices
   if (!fs::create_directory(staging, ec)) throw SceneError(path + ": cannot write (" + ec.message() + ")");
   Assimp::Exporter exporter;
   const fs::path staged = staging / target.filename();
-  if (exporter.Export(scene.get(), ext == ".glb" ? "glb2" : "gltf2", staged.string()) != AI_SUCCESS) {
+  if (exporter.Export(scene.get(), hasExtension(path, ".glb") ? "glb2" : "gltf2", staged.string()) != AI_SUCCESS) {
     fs::remove_all(staging, ec);
     throw SceneError(path + ": cannot write glTF (" + std::string(exporter.GetErrorString()) + ")");
   }

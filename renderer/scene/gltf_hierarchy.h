@@ -26,6 +26,9 @@ SceneGraph importAssimpHierarchy(const std::string& path);
 // Throws SceneError naming the file. Spheres are written as their tessellation at
 // slices x stacks. The file is written beside its target and renamed over it, so a failed
 // save leaves the old file as it was.
+// True for a .gltf or .glb file name (any case): the names saveGltf writes.
+bool isGltfName(const std::string& path);
+
 void saveGltf(const SceneGraph& graph, const std::string& path, int sphereSlices = 32, int sphereStacks = 16);
 
 }  // namespace zbuf

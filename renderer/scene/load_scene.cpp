@@ -10,15 +10,11 @@
 
 namespace zbuf {
 
-namespace {
-
 bool hasExtension(const std::string& path, std::string_view wanted) {
   std::string ext = std::filesystem::path(path).extension().string();
   for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   return ext == wanted;
 }
-
-}  // namespace
 
 bool isComposerName(const std::string& path, std::string_view head) {
   return isComposerData(head) || hasExtension(path, ".sc") || hasExtension(path, ".cam");

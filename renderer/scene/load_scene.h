@@ -40,6 +40,9 @@ struct LoadedSource {
 };
 LoadedSource readSceneSource(const std::string& nameOrPath, const LoadOptions& options = {});
 
+// True when the path's extension, in any case, is `wanted` (".sc", ".bpt", ...).
+bool hasExtension(const std::string& path, std::string_view wanted);
+
 // A file is read as Composer when it starts with "Composer format", or its extension is
 // .sc or .cam (so that a broken header gets the header message, not a mesh loader's).
 bool isComposerName(const std::string& path, std::string_view head);

@@ -13,12 +13,11 @@
 #include "renderer/scene/load_scene.h"
 #include "renderer/session/viewing_state.h"
 #include "renderer/view/view.h"
+#include "tests/fuzz/fuzz_require.h"
 
 namespace {
 
-void require(bool ok) {
-  if (!ok) std::abort();
-}
+using zbuf::fuzz::require;
 
 bool finite(const glm::dmat4& m) {
   for (int c = 0; c < 4; ++c)

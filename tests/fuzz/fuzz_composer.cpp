@@ -10,15 +10,9 @@
 #include "renderer/scene/composer.h"
 #include "renderer/scene/load_scene.h"
 #include "renderer/scene/triangulate.h"
+#include "tests/fuzz/fuzz_require.h"
 
-namespace {
-
-// A broken property is a crash on purpose: libFuzzer keeps the input that caused it.
-void require(bool ok) {
-  if (!ok) std::abort();
-}
-
-}  // namespace
+using zbuf::fuzz::require;
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace zbuf;

@@ -2,7 +2,7 @@
 // the reader, the resolutions (fixed and adaptive, the first byte picks the tolerance), the
 // budget, the tessellation and the edge walk. Every file is a BezierPatches or a SceneError
 // naming the file at a line and column; a tessellation has as many triangles as counted at
-// most, and indices inside its vertices; a fixed one of a shared-edge set never misorients.
+// most, and indices inside its vertices.
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
@@ -12,14 +12,9 @@
 #include "renderer/scene/bezier_patches.h"
 #include "renderer/scene/indexed_mesh.h"
 #include "renderer/scene/load_scene.h"
+#include "tests/fuzz/fuzz_require.h"
 
-namespace {
-
-void require(bool ok) {
-  if (!ok) std::abort();
-}
-
-}  // namespace
+using zbuf::fuzz::require;
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace zbuf;

@@ -15,12 +15,11 @@
 #include "renderer/scene/generators.h"
 #include "renderer/scene/load_scene.h"
 #include "renderer/session/viewing_state.h"
+#include "tests/fuzz/fuzz_require.h"
 
 namespace {
 
-void require(bool ok) {
-  if (!ok) std::abort();
-}
+using zbuf::fuzz::require;
 
 constexpr std::size_t kViewBytes = 40;
 
