@@ -172,6 +172,10 @@ HierarchyPanel::HierarchyPanel(QWidget* parent) : QGroupBox("Hierarchy (docs/hie
     f->setRange(i >= 3 && i < 6 ? -180 : -1e6, i >= 3 && i < 6 ? 180 : 1e6);
     f->setSingleStep(i >= 3 && i < 6 ? 5 : 0.05);
     f->setKeyboardTracking(false);
+    // Three to a row in the panel: their width is the row's share, not what six decimals of
+    // a million ask for (that widened the whole panel past its pane and hid the sliders' fields).
+    f->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Fixed);
+    f->setMinimumWidth(60);
     fields_[i] = f;
     connect(f, &QDoubleSpinBox::editingFinished, this, [this, i] { fieldsEdited(i); });
   }
