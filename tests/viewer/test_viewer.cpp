@@ -950,6 +950,11 @@ int main(int argc, char** argv) {
   if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
   QStandardPaths::setTestModeEnabled(true);  // settings in a test location, not the user's
   QApplication app(argc, argv);
+  // Settings of this process's own: CTest runs the test functions as parallel processes, and
+  // one's init() clearing shared settings raced another's check of its recent files.
+  QTemporaryDir settingsDir;
+  QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope, settingsDir.path());
+  QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, settingsDir.path());
   QApplication::setOrganizationName("zbuf-test");
   QApplication::setApplicationName("zbuf-view-test");
   TestViewer test;
