@@ -60,7 +60,7 @@ if(ZBUF_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 
-# Installed layout: PREFIX/bin/zbuf (and zbuf-view), PREFIX/lib/<arch>/zbuf/*.so, PREFIX/share/zbuf/{examples,golden,suites}
+# Installed layout: PREFIX/bin/zbuf (and zbuf-view), PREFIX/lib/<arch>/zbuf/*.so and zbuf-import, PREFIX/share/zbuf/{examples,golden,suites}
 # (where an installed zbuf finds them, cli/data_dir.h), PREFIX/share/doc/zbuf. `cpack -G DEB`
 # in the build folder (scripts/package) makes the Debian package.
 include(GNUInstallDirs)

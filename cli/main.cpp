@@ -17,6 +17,7 @@
 #include "harness/conformance_patterns.h"
 #include "renderer/io/image_io_module.h"
 #include "renderer/io/module_loader.h"
+#include "renderer/scene/assimp_sandbox.h"
 #include "renderer/scene/printable.h"
 
 int main(int argc, char** argv) {
@@ -35,8 +36,10 @@ int main(int argc, char** argv) {
 #else
     const std::string modules = zbuf::moduleDirectory(zbuf::kImageIoModuleFile);
 #endif
+    std::string importer = zbuf::importHelperPath();
+    if (importer.empty()) importer = "not found, foreign files import in a forked child";
     return std::string("zbuf ") + ZBUF_VERSION + " (data: " + data + "; modules: " +
-           (modules.empty() ? std::string("not found") : modules) + ")";
+           (modules.empty() ? std::string("not found") : modules) + "; importer: " + importer + ")";
   });
   int exitCode = 0;
   zbuf::cli::addRenderCommand(app, exitCode);

@@ -97,9 +97,26 @@ zbuf_set_target_options(zbuf_imageio)
 
 # zbuf::assimp: foreign meshes through Assimp, plugged into loadScene by the front ends.
 pkg_check_modules(assimp REQUIRED IMPORTED_TARGET GLOBAL assimp)  # GLOBAL: test_hierarchy reads Assimp too
-add_library(zbuf_assimp STATIC scene/assimp_mesh.cpp scene/gltf_hierarchy.cpp)
+# Assimp itself runs in zbuf-import, a helper process (scene/assimp_sandbox.h), built beside
+# the modules and installed with them, where the sandbox looks for it.
+add_library(zbuf_assimp_import STATIC scene/assimp_import.cpp)
+target_link_libraries(zbuf_assimp_import PUBLIC zbuf::core PRIVATE PkgConfig::assimp)
+zbuf_set_target_options(zbuf_assimp_import)
+add_executable(zbuf-import scene/import_helper_main.cpp)
+target_link_libraries(zbuf-import PRIVATE zbuf_assimp_import)
+set_target_properties(zbuf-import PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${ZBUF_MODULE_BUILD_DIR}")
+zbuf_set_target_options(zbuf-import)
+if(ZBUF_BUILD_FUZZERS)
+  # Its code carries libFuzzer's coverage hooks (zbuf_set_target_options); the runtime
+  # without libFuzzer's main defines them.
+  target_link_options(zbuf-import PRIVATE -fsanitize=fuzzer-no-link)
+endif()
+install(TARGETS zbuf-import RUNTIME DESTINATION "${ZBUF_MODULE_INSTALL_SUBDIR}")
+add_library(zbuf_assimp STATIC scene/assimp_mesh.cpp scene/gltf_hierarchy.cpp scene/assimp_sandbox.cpp)
 add_library(zbuf::assimp ALIAS zbuf_assimp)
-target_link_libraries(zbuf_assimp PUBLIC zbuf::core PRIVATE PkgConfig::assimp)
+# zbuf_assimp_import for the fork fallback, when a program runs without its helper.
+target_link_libraries(zbuf_assimp PUBLIC zbuf::core PRIVATE zbuf_assimp_import PkgConfig::assimp)
+add_dependencies(zbuf_assimp zbuf-import)
 zbuf_set_target_options(zbuf_assimp)
 
 # zbuf::session: the viewing state every front end drives (session/viewing_state.h): the

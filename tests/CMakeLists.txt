@@ -27,7 +27,8 @@ zbuf_add_suite(test_pipeline
   pipeline/test_kernels.cpp
   pipeline/test_clipping.cpp
   LIBS zbuf::renderer)
-zbuf_add_suite(test_assimp_models scene/test_assimp_models.cpp LIBS zbuf::assimp)
+zbuf_add_suite(test_assimp_models scene/test_assimp_models.cpp scene/test_import_sandbox.cpp LIBS zbuf::assimp)
+target_compile_definitions(test_assimp_models PRIVATE ZBUF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 zbuf_add_suite(test_hierarchy scene/test_hierarchy.cpp LIBS zbuf::assimp PkgConfig::assimp)
 target_compile_definitions(test_hierarchy PRIVATE ZBUF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 

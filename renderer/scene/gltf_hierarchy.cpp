@@ -7,9 +7,7 @@
 #include <system_error>
 
 #include <assimp/Exporter.hpp>
-#include <assimp/Importer.hpp>
 #include <assimp/material.h>
-#include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
 #include "renderer/scene/assimp_sandbox.h"
@@ -19,79 +17,6 @@
 
 namespace zbuf {
 namespace {
-
-Object objectFromMesh(const aiScene* ai, const aiMesh* mesh, const std::string& path) {
-  Object o;
-  if (mesh->mName.length > 0) o.name = std::string(mesh->mName.C_Str());
-  Material mat;
-  if (mesh->mMaterialIndex < ai->mNumMaterials) {
-    const aiMaterial* m = ai->mMaterials[mesh->mMaterialIndex];
-    aiColor4D c;
-    if (aiGetMaterialColor(m, AI_MATKEY_BASE_COLOR, &c) == AI_SUCCESS ||
-        aiGetMaterialColor(m, AI_MATKEY_COLOR_DIFFUSE, &c) == AI_SUCCESS)
-      mat.diffColor = {c.r, c.g, c.b};
-  }
-  o.materials.push_back(mat);
-  PolySet ps;
-  ps.type = PolySetType::FaceSet;
-  for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
-    const aiFace& face = mesh->mFaces[f];
-    for (unsigned k = 0; k < face.mNumIndices; ++k) {
-      const unsigned v = face.mIndices[k];
-      if (v >= mesh->mNumVertices)
-        throw SceneError(path + ": mesh '" + std::string(mesh->mName.C_Str()) + "' face " + std::to_string(f) +
-                         " names vertex " + std::to_string(v) + " of " + std::to_string(mesh->mNumVertices));
-      const aiVector3D& p = mesh->mVertices[v];
-      ps.positions.push_back({p.x, p.y, p.z});
-    }
-    ps.polygonStart.push_back(std::uint32_t(ps.positions.size()));
-  }
-  o.shape = std::move(ps);
-  return o;
-}
-
-NodeTransform transformOf(const aiMatrix4x4& m) {
-  aiVector3D scaling, position;
-  aiQuaternion rotation;
-  m.Decompose(scaling, rotation, position);
-  NodeTransform t;
-  t.translation = {position.x, position.y, position.z};
-  t.rotation = glm::normalize(glm::dquat(rotation.w, rotation.x, rotation.y, rotation.z));
-  t.scale = {scaling.x, scaling.y, scaling.z};
-  return t;
-}
-
-SceneGraph importHierarchyInProcess(const std::string& path) {
-  Assimp::Importer importer;
-  // No aiProcess_PreTransformVertices: the node tree is what this reader is for. No
-  // aiProcess_Triangulate: polygons are cut by triangulate.h's rule, as everywhere.
-  const aiScene* ai = importer.ReadFile(path, aiProcess_ValidateDataStructure);
-  if (!ai) {
-    if (std::string_view(importer.GetErrorString()) == "std::bad_alloc") throw std::bad_alloc();
-    throw SceneError(path + ": " + importer.GetErrorString());
-  }
-  if (!ai->mRootNode || (ai->mFlags & AI_SCENE_FLAGS_INCOMPLETE))
-    throw SceneError(path + ": incomplete scene (" + importer.GetErrorString() + ")");
-  SceneGraph g;
-  // Depth first, children in order: the pre-order SceneGraph asks for.
-  std::vector<std::pair<const aiNode*, int>> stack{{ai->mRootNode, -1}};
-  while (!stack.empty()) {
-    const auto [node, parent] = stack.back();
-    stack.pop_back();
-    SceneNode n;
-    n.name = node->mName.length > 0 ? std::string(node->mName.C_Str()) : "node " + std::to_string(g.nodes.size());
-    n.parent = parent;
-    n.transform = transformOf(node->mTransformation);
-    for (unsigned k = 0; k < node->mNumMeshes; ++k) {
-      if (node->mMeshes[k] >= ai->mNumMeshes) throw SceneError(path + ": node '" + n.name + "' names a mesh it lacks");
-      n.geometry.push_back(objectFromMesh(ai, ai->mMeshes[node->mMeshes[k]], path));
-    }
-    const int self = int(g.nodes.size());
-    g.nodes.push_back(std::move(n));
-    for (unsigned c = node->mNumChildren; c-- > 0;) stack.emplace_back(node->mChildren[c], self);
-  }
-  return g;
-}
 
 // One Assimp mesh for one object, its polygons cut into triangles by the contract's rule
 // first, so that the file holds the very triangles zbuf draws, in its order.
@@ -148,8 +73,7 @@ SceneGraph loadHierarchy(const std::string& path) {
 }
 
 SceneGraph importAssimpHierarchy(const std::string& path) {
-  const std::string bytes =
-      runImporterSandboxed(path, [&] { return serializeSceneGraph(importHierarchyInProcess(path)); });
+  const std::string bytes = importInSandbox(path);
   try {
     return parseSceneGraph(bytes, path);
   } catch (const SceneError&) {

@@ -18,17 +18,18 @@ namespace zbuf {
 // goes to importAssimpHierarchy.
 SceneGraph loadHierarchy(const std::string& path);
 
-// Assimp's node tree, read in a sandboxed child (assimp_sandbox.h): nodes depth first,
-// children in order, each node's transform decomposed into translation, rotation and scale
-// (glTF forbids shear; another format's sheared node matrix is taken as its decomposition).
+// Assimp's node tree, read by the import helper in a process of its own (assimp_sandbox.h):
+// nodes depth first, children in order, each node's transform decomposed into translation,
+// rotation and scale (glTF forbids shear; another format's sheared node matrix is taken as
+// its decomposition).
 SceneGraph importAssimpHierarchy(const std::string& path);
+
+// True for a .gltf or .glb file name (any case): the names saveGltf writes.
+bool isGltfName(const std::string& path);
 
 // Throws SceneError naming the file. Spheres are written as their tessellation at
 // slices x stacks. The file is written beside its target and renamed over it, so a failed
 // save leaves the old file as it was.
-// True for a .gltf or .glb file name (any case): the names saveGltf writes.
-bool isGltfName(const std::string& path);
-
 void saveGltf(const SceneGraph& graph, const std::string& path, int sphereSlices = 32, int sphereStacks = 16);
 
 }  // namespace zbuf

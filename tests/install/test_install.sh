@@ -19,8 +19,12 @@ echo "$version"
 [[ $version == *"data: $prefix/share/zbuf"* ]] || { echo "installed zbuf does not use its prefix's data" >&2; exit 1; }
 # The modules (OpenImageIO, the reference) from the prefix, not from the build tree.
 # (A sanitizer build links them in: "modules: linked in".)
-[[ $version == *"modules: $prefix/"*"/zbuf)"* || $version == *"modules: linked in)"* ]] ||
+[[ $version == *"modules: $prefix/"*"/zbuf;"* || $version == *"modules: linked in;"* ]] ||
   { echo "installed zbuf does not use its prefix's modules" >&2; exit 1; }
+# Foreign files through the installed import helper (renderer/scene/assimp_sandbox.h).
+[[ $version == *"importer: $prefix/"*"/zbuf/zbuf-import)"* ]] ||
+  { echo "installed zbuf does not use its prefix's import helper" >&2; exit 1; }
+"$zbuf" info "$prefix/share/zbuf/examples/arm.gltf" | grep -q '^objects: 9$'
 cd "$prefix"
 "$zbuf" golden
 if "$zbuf" conform --help > /dev/null 2>&1; then
