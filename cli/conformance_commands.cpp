@@ -115,7 +115,7 @@ struct GoldenOptions {
 };
 
 RenderResult renderOurs(const ConformanceCase& c) {
-  return renderSoftware(c.soup, triangleColors(c.soup, c.colorMode), c.job);
+  return renderSoftware(c.soup, renderColors(c.soup, c.colorMode, c.job.shading), c.job);
 }
 
 int golden(GoldenOptions o) {
@@ -130,7 +130,7 @@ int golden(GoldenOptions o) {
   }
 #ifdef ZBUF_HAVE_REFERENCE
   const CaseRenderer llvmpipe = [](const ConformanceCase& c) {
-    return renderReference(c.soup, triangleColors(c.soup, c.colorMode), c.job, ReferenceDriver::Llvmpipe);
+    return renderReference(c.soup, renderColors(c.soup, c.colorMode, c.job.shading), c.job, ReferenceDriver::Llvmpipe);
   };
   if (o.update) {
     std::string renderer;

@@ -101,6 +101,10 @@ void ViewOptions::addTo(CLI::App& app, bool sceneRequired) {
                  "discard: drop a triangle with a vertex on or outside the frustum (the handout's rule); "
                  "clip: clip it as OpenGL does (contract 4.3)")
       ->capture_default_str();
+  app.add_option("--shading", shading,
+                 "flat: one colour per triangle (the contract's); smooth: the vertices' colours interpolated "
+                 "perspective-correct as GL_SMOOTH (per-vertex materials and normals; docs/shading.md)")
+      ->capture_default_str();
   app.add_option("--dof", dof,
                  "Depth of field APERTURE,FOCUS: the eye moves across a lens of radius APERTURE (world units), "
                  "the plane at distance FOCUS stays sharp; one lens point per --samples pass (docs/blur.md)");
@@ -130,6 +134,8 @@ ViewingState makeViewingState(const ViewOptions& o) {
 
   const auto frustumMode = parseFrustumMode(o.frustum);
   if (!frustumMode) throw UsageError("--frustum: expected discard or clip, found '" + o.frustum + "'");
+  const auto shading = parseShading(o.shading);
+  if (!shading) throw UsageError("--shading: expected flat or smooth, found '" + o.shading + "'");
   ProjectionParams projection;
   const auto kind = parseProjection(o.projection);
   if (!kind)
@@ -153,6 +159,7 @@ ViewingState makeViewingState(const ViewOptions& o) {
   state.setSamples(o.samples);
   state.setProjection(projection);
   state.setFrustumMode(*frustumMode);
+  state.setShading(*shading);
   std::shared_ptr<const LoadedScene> scene = loadSceneSource(o.scene, settings);
   if (!o.camFile.empty()) state.setCameraFile(o.camFile, loadCameraFile(o.camFile, settings));
   state.setScene(std::move(scene));

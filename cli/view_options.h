@@ -37,6 +37,7 @@ struct ViewOptions {
   std::string oblique = "cavalier";
   std::string face = "xy";
   std::string frustum = "discard";
+  std::string shading = "flat";
   std::string dof;                  // APERTURE,FOCUS
   std::string light;                // X,Y,Z: colour mode shaded's light direction
   std::vector<std::string> motion;  // --motion specs (animation/keyframes.h)

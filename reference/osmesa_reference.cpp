@@ -145,14 +145,14 @@ class OsmesaBackend final : public ReferenceBackend {
     // Mode discard, on the CPU: OpenGL would clip instead.
     const std::vector<std::uint8_t> ownRule = discard ? std::vector<std::uint8_t>{}
                                                       : outsideInAnyPass(soup, std::span<const RenderJob>(&job, 1));
-    r.counts.outside = loadArrays(*drawn, colors, discard ? *discard : ownRule);
+    r.counts.outside = loadArrays(*drawn, colors, discard ? *discard : ownRule, colorsPerTriangle(job));
 
     glViewport(0, 0, job.width, job.height);
     glMatrixMode(GL_PROJECTION);
     glLoadMatrixd(glm::value_ptr(job.clipFromEye));
     glMatrixMode(GL_MODELVIEW);
     glLoadMatrixd(glm::value_ptr(job.eyeFromWorld));
-    applyContractState();
+    applyContractState(job.shading);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
 
     const auto genQueries = reinterpret_cast<GenQueries>(OSMesaGetProcAddress("glGenQueries"));
@@ -214,12 +214,12 @@ class OsmesaBackend final : public ReferenceBackend {
     movingArrays_.clear();
     for (const RenderJob& job : passes)
       if (job.motion) {
-        loadArrays(*passSoup(job, soup), colors, outside);
+        loadArrays(*passSoup(job, soup), colors, outside, colorsPerTriangle(job));
         movingArrays_.push_back(positions_);
       }
-    loadArrays(soup, colors, outside);
+    loadArrays(soup, colors, outside, colorsPerTriangle(passes[0]));
     makeCurrent(passes[0].width, passes[0].height);
-    applyContractState();
+    applyContractState(passes[0].shading);
     glEnableClientState(GL_VERTEX_ARRAY);
     glEnableClientState(GL_COLOR_ARRAY);
     glVertexPointer(3, GL_FLOAT, 0, positions_.data());
@@ -255,9 +255,12 @@ class OsmesaBackend final : public ReferenceBackend {
   }
 
   // The vertex arrays (positions, and each triangle's colour on all three vertices, so GL_FLAT's
-  // provoking vertex gives it) of the triangles not marked outside. Returns how many were.
+  // provoking vertex gives it; smooth: each vertex's own, three colours per triangle) of the
+  // triangles not marked outside. Returns how many were.
   std::uint64_t loadArrays(const TriangleSoup& soup, std::span<const std::uint32_t> colors,
-                           const std::vector<std::uint8_t>& outside) {
+                           const std::vector<std::uint8_t>& outside, std::size_t colorsPerTriangle) {
+    if (colors.size() < soup.size() * colorsPerTriangle)
+      throw ReferenceError(std::to_string(colors.size()) + " colours for " + std::to_string(soup.size()) + " triangles");
     positions_.clear();
     vertexColors_.clear();
     std::uint64_t skipped = 0;
@@ -269,17 +272,18 @@ class OsmesaBackend final : public ReferenceBackend {
       for (int v = 0; v < 3; ++v) {
         const glm::vec3& p = soup.positions[3 * t + v];
         positions_.insert(positions_.end(), {p.x, p.y, p.z});
-        vertexColors_.insert(vertexColors_.end(),
-                             {std::uint8_t(colors[t] >> 16), std::uint8_t(colors[t] >> 8), std::uint8_t(colors[t])});
+        const std::uint32_t c = colorsPerTriangle == 3 ? colors[3 * t + std::size_t(v)] : colors[t];
+        vertexColors_.insert(vertexColors_.end(), {std::uint8_t(c >> 16), std::uint8_t(c >> 8), std::uint8_t(c)});
       }
     }
     return skipped;
   }
 
   // Contract section 7's state: flat colour, back faces culled (front = counter-clockwise),
-  // GL_LESS against a depth buffer cleared to 1, no lighting, no dithering.
-  static void applyContractState() {
-    glShadeModel(GL_FLAT);
+  // GL_LESS against a depth buffer cleared to 1, no lighting, no dithering. Smooth shading (an
+  // extension of the contract, triangle_colors.h) is GL_SMOOTH.
+  static void applyContractState(Shading shading) {
+    glShadeModel(shading == Shading::Smooth ? GL_SMOOTH : GL_FLAT);
     glDisable(GL_LIGHTING);
     glDisable(GL_DITHER);
     glEnable(GL_CULL_FACE);

@@ -265,11 +265,11 @@ void rasterizeLargeAvx2(const TriangleSetup& t, std::uint32_t color, int width, 
 }
 #endif
 
-template <typename Depth>
-void rasterize(const TriangleSetup& t, std::uint32_t color, int width, int limitX, std::uint32_t* colors, Depth depth,
-               Counts& counts) {
-  (void)limitX;
-  if (t.maxX - t.minX < 64 && t.maxY - t.minY < 64) return rasterizeSmall(t, color, width, colors, depth, counts);
+// Any box, 64-bit edge functions; colorAt(px, py) gives the colour of a pixel that passes the
+// depth test (flat: the triangle's; smooth shading: rasterize_smooth.h).
+template <typename Depth, typename ColorAt>
+void rasterizeRows(const TriangleSetup& t, int width, std::uint32_t* colors, Depth depth, Counts& counts,
+                   const ColorAt& colorAt) {
   const EdgeFunction& e0 = t.edge[0];
   const EdgeFunction& e1 = t.edge[1];
   const EdgeFunction& e2 = t.edge[2];
@@ -288,7 +288,7 @@ void rasterize(const TriangleSetup& t, std::uint32_t color, int width, int limit
         auto& stored = depth.plane[row + px];
         if (z < stored) {
           stored = z;
-          colors[row + px] = color;
+          colors[row + px] = colorAt(px, py);
           ++written;
         }
       }
@@ -299,6 +299,14 @@ void rasterize(const TriangleSetup& t, std::uint32_t color, int width, int limit
   }
   counts.fragmentsTested += tested;
   counts.fragmentsWritten += written;
+}
+
+template <typename Depth>
+void rasterize(const TriangleSetup& t, std::uint32_t color, int width, int limitX, std::uint32_t* colors, Depth depth,
+               Counts& counts) {
+  (void)limitX;
+  if (t.maxX - t.minX < 64 && t.maxY - t.minY < 64) return rasterizeSmall(t, color, width, colors, depth, counts);
+  rasterizeRows(t, width, colors, depth, counts, [color](int, int) { return color; });
 }
 
 // Triangles setups[0 .. n) in order with their colours. limitX: pixels at and right of it

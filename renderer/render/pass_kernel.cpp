@@ -12,6 +12,7 @@
 #include "renderer/pipeline/vertex_raster.h"
 #include "renderer/pipeline/vertex_transform.h"
 #include "renderer/pipeline/viewport.h"
+#include "renderer/raster/rasterize_smooth.h"
 #include "renderer/raster/rasterize_triangle.h"
 #include "renderer/render/pass_kernel.h"
 #include "renderer/render/worker_pool.h"
@@ -161,7 +162,10 @@ Counts renderPass(const TriangleSoup& soup, std::span<const std::uint32_t> color
   StageClock clock(scratch.times);
   fb.reset(job.width, job.height, job.depthFormat);
   clock.lap(&StageTimes::clear);
-  WorkerPool* pool = scratch.pool && scratch.pool->threads() > 1 ? scratch.pool : nullptr;
+  const bool smooth = job.shading == Shading::Smooth;
+  // Smooth shading is drawn by one thread (its raster is the scalar loop; speed is the flat
+  // mode's concern).
+  WorkerPool* pool = scratch.pool && scratch.pool->threads() > 1 && !smooth ? scratch.pool : nullptr;
 
   // Phase 1: every vertex to clip space; in mode discard on to raster space and snapped
   // (one thread in mode discard: batch by batch below, fused with the setup).
@@ -208,12 +212,24 @@ Counts renderPass(const TriangleSoup& soup, std::span<const std::uint32_t> color
           job, discard, scratch, first, last, counts,
           [&](const TriangleSetup& setup, std::size_t t) {
             scratch.setups.push_back(setup);
-            scratch.setupColors.push_back(colors[t]);
+            scratch.setupColors.push_back(smooth ? std::uint32_t(t) : colors[t]);  // smooth: the triangle
           },
           clip ? 0 : 3 * first);
       clock.lap(&StageTimes::setup);
-      rasterizeTriangles(scratch.setups.data(), scratch.setupColors.data(), scratch.setups.size(), fb, job.width,
-                         counts);
+      if (smooth) {
+        for (std::size_t k = 0; k < scratch.setups.size(); ++k) {
+          const std::size_t t = scratch.setupColors[k];
+          glm::vec4 pClip[3];
+          for (int v = 0; v < 3; ++v)
+            pClip[v] = clip ? scratch.pClip[3 * t + std::size_t(v)]
+                            : transformToClip(clipFromWorld, soup.positions[3 * t + std::size_t(v)]);
+          const SmoothColors shade = smoothColors(pClip, &colors[3 * t], job.width, job.height);
+          rasterizeSmoothTriangle(scratch.setups[k], shade, fb, counts);
+        }
+      } else {
+        rasterizeTriangles(scratch.setups.data(), scratch.setupColors.data(), scratch.setups.size(), fb, job.width,
+                           counts);
+      }
       clock.lap(&StageTimes::raster);
     }
     return counts;

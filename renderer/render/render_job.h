@@ -15,6 +15,7 @@
 
 #include "renderer/framebuffer/framebuffer.h"
 #include "renderer/pipeline/counts.h"
+#include "renderer/scene/triangle_colors.h"
 #include "renderer/scene/triangle_soup.h"
 #include "renderer/view/view.h"
 
@@ -47,7 +48,13 @@ struct RenderJob {
   // Null: the redraw's own triangles, where they are.
   std::shared_ptr<const MovingSoup> motion = nullptr;
   double time = 0;  // the pass's time, in frames (0 unless something moves)
+  // Smooth: the colours come three per triangle (vertexColors) and are interpolated; flat:
+  // one per triangle.
+  Shading shading = Shading::Flat;
 };
+
+// How many colours a job's triangles take: one each when flat, three when smooth.
+inline std::size_t colorsPerTriangle(const RenderJob& job) { return job.shading == Shading::Smooth ? 3 : 1; }
 
 // The triangles a pass draws: where they are at its time when they move (made now, on the
 // caller's thread), else the redraw's own (not copied).

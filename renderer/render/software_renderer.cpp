@@ -2,6 +2,8 @@
 #include "renderer/render/software_renderer.h"
 
 #include <algorithm>
+#include <stdexcept>
+#include <string>
 #include <thread>
 
 #include "renderer/pipeline/frustum_rule.h"
@@ -42,7 +44,7 @@ void SoftwareRenderer::prepare(const TriangleSoup& soup, std::span<const std::ui
   head.index.assign(soup.index.begin(), soup.index.begin() + kChunkTriangles);
   head.materialRgb.assign(soup.materialRgb.begin(), soup.materialRgb.begin() + kChunkTriangles);
   head.input = kChunkTriangles;
-  redraw(head, colors.first(kChunkTriangles), passes);
+  redraw(head, colors.first(kChunkTriangles * colorsPerTriangle(passes[0])), passes);
 }
 
 const Counts& SoftwareRenderer::redraw(const TriangleSoup& soup, std::span<const std::uint32_t> colors,
@@ -52,6 +54,10 @@ const Counts& SoftwareRenderer::redraw(const TriangleSoup& soup, std::span<const
 
 const Counts& SoftwareRenderer::redraw(const TriangleSoup& soup, std::span<const std::uint32_t> colors,
                                        std::span<const RenderJob> passes, const PassObserver& observer) {
+  for (const RenderJob& job : passes)
+    if (colors.size() < soup.size() * colorsPerTriangle(job))
+      throw std::invalid_argument(std::to_string(colors.size()) + " colours for " + std::to_string(soup.size()) +
+                                  " triangles, " + std::string(toString(job.shading)) + " shading");
   counts_ = Counts{};
   passCounts_.clear();
   meanDepth_.clear();

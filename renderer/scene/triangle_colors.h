@@ -58,4 +58,24 @@ inline constexpr glm::vec3 kDefaultLightDirection{0.4f, -0.5f, -0.77f};
 std::vector<std::uint32_t> triangleColors(const TriangleSoup& soup, ColorMode mode,
                                           const std::optional<glm::vec3>& light = std::nullopt);
 
+// Flat: one colour per triangle (the contract's). Smooth (Gouraud, `--shading smooth`): a
+// colour per vertex, interpolated across the triangle perspective-correct as OpenGL's
+// GL_SMOOTH (raster/rasterize_smooth.h).
+enum class Shading { Flat, Smooth };
+std::optional<Shading> parseShading(std::string_view name);  // flat, smooth
+std::string_view toString(Shading shading);
+
+// Three colours per triangle, its vertices' in order, for smooth shading. Random and Id: the
+// triangle's colour on all three (a pixel still names its triangle). Material: each vertex's
+// material colour (soup.vertexRgb, else the triangle's), unperturbed, so that a vertex shared by
+// triangles has one colour. Shaded: that colour lit as shadedColor is, with the vertex's normal
+// (soup.vertexNormals; without them, the mean of the normals of the faces that meet at
+// the vertex, or the face's own across a crease of more than 60 degrees).
+std::vector<std::uint32_t> vertexColors(const TriangleSoup& soup, ColorMode mode,
+                                        const std::optional<glm::vec3>& light = std::nullopt);
+
+// What a renderer draws with: triangleColors when flat, vertexColors when smooth.
+std::vector<std::uint32_t> renderColors(const TriangleSoup& soup, ColorMode mode, Shading shading,
+                                        const std::optional<glm::vec3>& light = std::nullopt);
+
 }  // namespace zbuf

@@ -23,6 +23,13 @@ struct TriangleSoup {
   std::uint64_t degeneratePolygons = 0;     // polygons of fewer than 3 vertices (no index)
   Bounds3 bounds;                           // of every finite vertex of the scene
   std::optional<glm::vec3> lightDirection;  // the scene's first directional light (the way it shines)
+  // Per vertex, three per triangle, or empty when the scene has none: each vertex's material
+  // colour where an object binds materials per vertex (the others' vertices take their
+  // triangle's), and each vertex's unit normal where an object gives normals per vertex or is a
+  // sphere (the others' take their triangle's face normal). Smooth shading reads them
+  // (triangle_colors.h vertexColors).
+  std::vector<std::uint32_t> vertexRgb;
+  std::vector<glm::vec3> vertexNormals;
 
   std::size_t size() const { return index.size(); }
 

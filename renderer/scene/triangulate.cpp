@@ -224,6 +224,33 @@ TriangleSoup triangulate(const Scene& scene, const TessellationOptions& options)
       soup.lightDirection = light.direction;
       break;
     }
+  // The per-vertex arrays start at the first triangle that has per-vertex data; the
+  // triangles before it get their own colour and face normal then.
+  auto faceNormal = [&](std::size_t t) {
+    const glm::vec3* p = &soup.positions[3 * t];
+    return glm::vec3(glm::normalize(glm::cross(glm::dvec3(p[1]) - glm::dvec3(p[0]), glm::dvec3(p[2]) - glm::dvec3(p[0]))));
+  };
+  bool vertexRgb = false, vertexNormals = false;  // the arrays have started
+  auto addVertexData = [&](std::size_t before, const std::uint32_t* rgb3, const glm::vec3* normals3) {
+    if (soup.size() == before) return;  // dropped as degenerate
+    const std::size_t t = before;
+    if (rgb3 && !vertexRgb) {
+      for (std::size_t k = 0; k < t; ++k) soup.vertexRgb.insert(soup.vertexRgb.end(), 3, soup.materialRgb[k]);
+      vertexRgb = true;
+    }
+    if (normals3 && !vertexNormals) {
+      for (std::size_t k = 0; k < t; ++k) soup.vertexNormals.insert(soup.vertexNormals.end(), 3, faceNormal(k));
+      vertexNormals = true;
+    }
+    if (vertexRgb) {
+      if (rgb3) soup.vertexRgb.insert(soup.vertexRgb.end(), rgb3, rgb3 + 3);
+      else soup.vertexRgb.insert(soup.vertexRgb.end(), 3, soup.materialRgb[t]);
+    }
+    if (vertexNormals) {
+      if (normals3) soup.vertexNormals.insert(soup.vertexNormals.end(), normals3, normals3 + 3);
+      else soup.vertexNormals.insert(soup.vertexNormals.end(), 3, faceNormal(t));
+    }
+  };
   std::vector<glm::vec3> polygon;
   for (const Object& object : scene.objects) {
     auto materialRgb = [&](std::int64_t index) {
@@ -236,13 +263,32 @@ TriangleSoup triangulate(const Scene& scene, const TessellationOptions& options)
       const std::vector<glm::vec3> tris =
           tessellateSphere(*sphere, options.sphereSlices, options.sphereStacks);
       const std::uint32_t rgb = materialRgb(0);
-      for (std::size_t t = 0; t + 2 < tris.size(); t += 3)
+      // The ellipsoid's normal at a point: its coordinates along the axes, each divided by
+      // its length again (the gradient of the implicit surface; the axes are orthonormal).
+      auto normalAt = [&](const glm::vec3& p) {
+        const glm::dvec3 q = glm::dvec3(p) - glm::dvec3(sphere->origin);
+        glm::dvec3 n(0);
+        const glm::vec3* axes[3] = {&sphere->xaxis, &sphere->yaxis, &sphere->zaxis};
+        const float lengths[3] = {sphere->xlength, sphere->ylength, sphere->zlength};
+        for (int k = 0; k < 3; ++k) {
+          const double len = double(lengths[k]) * double(lengths[k]);
+          n += (glm::dot(q, glm::dvec3(*axes[k])) / (len != 0 ? len : 1.0)) * glm::dvec3(*axes[k]);
+        }
+        const double l = glm::length(n);
+        return l > 0 && std::isfinite(l) ? glm::vec3(n / l) : glm::vec3(0, 0, 1);
+      };
+      for (std::size_t t = 0; t + 2 < tris.size(); t += 3) {
+        const std::size_t before = soup.size();
         soup.add(tris[t], tris[t + 1], tris[t + 2], rgb);
+        const glm::vec3 normals[3] = {normalAt(tris[t]), normalAt(tris[t + 1]), normalAt(tris[t + 2])};
+        addVertexData(before, nullptr, normals);
+      }
       continue;
     }
     const PolySet& ps = std::get<PolySet>(object.shape);
     const bool perVertexMaterial = ps.materialBinding == MaterialBinding::PerVertex &&
                                    ps.materialIndices.size() == ps.positions.size();
+    const bool perVertexNormal = ps.normType == NormalType::PerVertex && ps.normals.size() == ps.positions.size();
     for (std::size_t p = 0; p < ps.polygonCount(); ++p) {
       const std::uint32_t first = ps.polygonStart[p], last = ps.polygonStart[p + 1];
       polygon.assign(ps.positions.begin() + first, ps.positions.begin() + last);
@@ -255,7 +301,24 @@ TriangleSoup triangulate(const Scene& scene, const TessellationOptions& options)
         // GL_FLAT takes the colour of a triangle's last vertex (the provoking vertex).
         const std::uint32_t rgb =
             materialRgb(perVertexMaterial ? ps.materialIndices[first + tris[t + 2]] : 0);
+        const std::size_t before = soup.size();
         soup.add(polygon[tris[t]], polygon[tris[t + 1]], polygon[tris[t + 2]], rgb);
+        if (!perVertexMaterial && !perVertexNormal && !vertexRgb && !vertexNormals) continue;
+        std::uint32_t rgb3[3];
+        glm::vec3 normals3[3];
+        for (int k = 0; k < 3; ++k) {
+          const std::size_t v = first + tris[t + std::size_t(k)];
+          if (perVertexMaterial) rgb3[k] = materialRgb(ps.materialIndices[v]);
+          if (perVertexNormal) {
+            const glm::dvec3 n(ps.normals[v]);
+            const double l = glm::length(n);
+            normals3[k] = l > 0 && std::isfinite(l) ? glm::vec3(n / l) : glm::vec3(0);
+          }
+        }
+        if (perVertexNormal && soup.size() > before)  // a zero normal in the file: the face's
+          for (glm::vec3& n : normals3)
+            if (n == glm::vec3(0)) n = faceNormal(before);
+        addVertexData(before, perVertexMaterial ? rgb3 : nullptr, perVertexNormal ? normals3 : nullptr);
       }
     }
   }

@@ -209,13 +209,16 @@ void ViewingState::setLightDirection(const std::optional<glm::vec3>& direction) 
 RenderRequest ViewingState::request() {
   RenderRequest r;
   r.scene = scene_;
-  if (!colors_ || colorsMode_ != colorMode_ || (colorMode_ == ColorMode::Shaded && colorsLight_ != light_)) {
-    colors_ = std::make_shared<const std::vector<std::uint32_t>>(triangleColors(scene_->soup, colorMode_, light_));
+  if (!colors_ || colorsMode_ != colorMode_ || colorsShading_ != shading_ ||
+      (colorMode_ == ColorMode::Shaded && colorsLight_ != light_)) {
+    colors_ = std::make_shared<const std::vector<std::uint32_t>>(renderColors(scene_->soup, colorMode_, shading_, light_));
     colorsMode_ = colorMode_;
+    colorsShading_ = shading_;
     colorsLight_ = light_;
   }
   r.colorTable = colors_;
   r.colorMode = colorMode_;
+  r.shading = shading_;
   r.depthFormat = depthFormat_;
   r.frustumMode = frustumMode_;
   r.view = view_;
@@ -245,6 +248,8 @@ RenderRequest ViewingState::request() {
       r.passes.push_back(std::move(pass));
     }
   }
+  for (RenderJob& pass : r.passes) pass.shading = shading_;
+  r.job.shading = shading_;
   if (samples_ == 1) {
     // One pass is the picture: the job, the sliders and the matrices are that pass's (with a
     // shutter open, its time is the middle of the shutter, not the frame).
@@ -277,6 +282,7 @@ std::vector<std::string> ViewingState::renderArguments() const {
   a.insert(a.end(), {"--depth-format", std::string(toString(depthFormat_))});
   a.insert(a.end(), {"--samples", std::to_string(samples_)});
   if (frustumMode_ == FrustumMode::Clip) a.insert(a.end(), {"--frustum", "clip"});
+  if (shading_ == Shading::Smooth) a.insert(a.end(), {"--shading", "smooth"});
   if (dof_.enabled()) a.insert(a.end(), {"--dof", roundTripDecimal(dof_.aperture) + "," + roundTripDecimal(dof_.focus)});
   if (animation_) {
     a.insert(a.end(), animationArguments_.begin(), animationArguments_.end());

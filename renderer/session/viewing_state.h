@@ -80,8 +80,10 @@ void checkCamera(const Camera& camera, const std::string& file);
 struct RenderRequest {
   std::uint64_t serial = 0;  // increases with every request a state hands out
   std::shared_ptr<const LoadedScene> scene;
-  std::shared_ptr<const std::vector<std::uint32_t>> colorTable;  // one 0xRRGGBB per soup triangle
+  // 0xRRGGBB, one per soup triangle, or three (its vertices') when the shading is smooth
+  std::shared_ptr<const std::vector<std::uint32_t>> colorTable;
   ColorMode colorMode = ColorMode::Random;
+  Shading shading = Shading::Flat;
   DepthFormat depthFormat = DepthFormat::Z24;
   FrustumMode frustumMode = FrustumMode::Discard;
   ViewParams view;
@@ -128,6 +130,7 @@ class ViewingState {
   void setLightDirection(const std::optional<glm::vec3>& direction);
   void setDepthFormat(DepthFormat format) { depthFormat_ = format; }
   void setFrustumMode(FrustumMode mode) { frustumMode_ = mode; }
+  void setShading(Shading shading) { shading_ = shading; }
   // Depth of field (view.h); throws ViewError for a bad aperture or focus, or a lens on a
   // parallel projection (then at request()).
   void setDepthOfField(const DepthOfField& dof);
@@ -155,6 +158,7 @@ class ViewingState {
   const std::optional<glm::vec3>& lightDirection() const { return light_; }
   DepthFormat depthFormat() const { return depthFormat_; }
   FrustumMode frustumMode() const { return frustumMode_; }
+  Shading shading() const { return shading_; }
   const DepthOfField& depthOfField() const { return dof_; }
   const std::shared_ptr<const Animation>& animation() const { return animation_; }
   double frame() const { return frame_; }
@@ -181,6 +185,7 @@ class ViewingState {
   ColorMode colorMode_ = ColorMode::Random;
   DepthFormat depthFormat_ = DepthFormat::Z24;
   FrustumMode frustumMode_ = FrustumMode::Discard;
+  Shading shading_ = Shading::Flat, colorsShading_ = Shading::Flat;
   DepthOfField dof_;
   std::shared_ptr<const Animation> animation_;
   std::vector<std::string> animationArguments_;

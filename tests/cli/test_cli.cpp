@@ -91,6 +91,7 @@ TEST_CASE("bad options and values exit with status 2 and one line naming the pro
       {"generate examples/table.sc -o x.sc", "is not a generator"},
       {"generate teapot:4", "--output is required"},
       {"render random:10 --depth-format z16", "--depth-format: expected z24 or f32"},
+      {"render random:10 --shading phong", "--shading: expected flat or smooth, found 'phong'"},
       {"render random:10 --repeat 0", "--repeat"},
       {"render random:10 --samples 0", "--samples: expected 1 to 256"},
       {"render random:10 --samples 300", "--samples: expected 1 to 256"},
