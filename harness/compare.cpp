@@ -308,4 +308,48 @@ Comparison compare(const RenderResult& a, const RenderResult& b, const Tolerance
   return c;
 }
 
+SmoothComparison compareSmooth(const RenderResult& smoothA, const RenderResult& smoothB, const RenderResult& idA,
+                               const RenderResult& idB, const Tolerances& tol, const CompareGeometry& idGeometry) {
+  SmoothComparison s;
+  Comparison& c = s.comparison;
+  c = compare(idA, idB, tol, &idGeometry);
+  if (c.width == 0 || smoothA.width != c.width || smoothA.height != c.height || smoothB.width != c.width ||
+      smoothB.height != c.height) {
+    c.passed = false;
+    c.verdict = "the smooth and Id pictures differ in size";
+    return s;
+  }
+  std::uint64_t beyond = 0;
+  double largest = 0;
+  for (std::size_t i = 0; i < c.pixels; ++i) {
+    const std::uint32_t ta = rgbAt(idA, i);
+    if (ta == 0 || ta != rgbAt(idB, i)) continue;
+    double d = 0;
+    for (int k = 0; k < 3; ++k) d = std::max(d, std::abs(double(smoothA.rgb[3 * i + k]) - double(smoothB.rgb[3 * i + k])));
+    largest = std::max(largest, d);
+    ++s.colourDifferences[std::min<std::size_t>(3, std::size_t(d))];
+    if (d <= tol.colorTolerance) continue;
+    ++beyond;
+    if (c.classes[i] == PixelClass::Match) {
+      --c.matching, ++c.wrong;
+      c.classes[i] = PixelClass::Wrong;
+      const std::uint32_t m = maskColor(PixelClass::Wrong, true);
+      c.mask[3 * i] = std::uint8_t(m >> 16), c.mask[3 * i + 1] = std::uint8_t(m >> 8), c.mask[3 * i + 2] = std::uint8_t(m);
+    }
+  }
+  c.maxChannelDifference = largest;
+  std::ostringstream why;
+  why << "; smooth colours: " << s.colourDifferences[0] + s.colourDifferences[1] + s.colourDifferences[2] +
+                                     s.colourDifferences[3]
+      << " pixels inside triangles, " << s.colourDifferences[1] << " differ by 1, "
+      << s.colourDifferences[2] + s.colourDifferences[3] << " by more (allowed " << tol.colorTolerance << ")";
+  if (beyond > 0 && c.realErrors() > tol.allowedFailures && c.passed) {
+    c.passed = false;
+    c.verdict = std::to_string(beyond) + " pixels inside triangles differ in colour by more than " +
+                std::to_string(int(tol.colorTolerance)) + " (largest " + std::to_string(int(largest)) + ")";
+  }
+  c.verdict += why.str();
+  return s;
+}
+
 }  // namespace zbuf

@@ -29,6 +29,9 @@ struct Tolerances {
   std::uint64_t maxEdge = std::numeric_limits<std::uint64_t>::max();
   std::uint64_t maxTie = std::numeric_limits<std::uint64_t>::max();
   double edgeSubpixels = 2;     // the edge zone: pixel centre within this many 1/256 px of an edge
+  // Smooth shading (compareSmooth): the channel difference allowed where both pictures show
+  // the same triangle.
+  double colorTolerance = 0;
 };
 
 enum class PixelClass : std::uint8_t {
@@ -90,5 +93,18 @@ std::vector<glm::dvec2> triangleOutline(const CompareGeometry& geometry, std::ui
 
 Comparison compare(const RenderResult& a, const RenderResult& b, const Tolerances& tolerances,
                    const CompareGeometry* geometry = nullptr);
+
+// Smooth shading, whose colours name no triangle: the coverage and depth are judged on the
+// same job drawn flat in Id colours by both (idA, idB: compare with geometry in Id mode, the
+// bar's edges, ties and real errors); then, on every pixel where both Id pictures show the same
+// triangle, the smooth pictures' channels may differ by at most tolerances.colorTolerance;
+// a pixel beyond it is a real error (class Wrong). `colourDifferences[d]` counts those pixels
+// by their largest channel difference d (0, 1, 2, and 3 for 3 or more).
+struct SmoothComparison {
+  Comparison comparison;
+  std::uint64_t colourDifferences[4] = {0, 0, 0, 0};
+};
+SmoothComparison compareSmooth(const RenderResult& smoothA, const RenderResult& smoothB, const RenderResult& idA,
+                               const RenderResult& idB, const Tolerances& tolerances, const CompareGeometry& idGeometry);
 
 }  // namespace zbuf

@@ -58,11 +58,23 @@ bool caseUses(const SuiteCase& c, const std::string& driver) {
 }
 
 // A case as this run draws it: candidates are asked for triangle-id colours (--colors id),
-// so the reference draws those too.
+// so the reference draws those too (flat: Id colours are the same on every vertex).
 ConformanceCase caseForRun(const SuiteCase& sc, const ConformOptions& o) {
   ConformanceCase c = makeCase(sc);
-  if (!o.candidates.empty()) c.colorMode = ColorMode::Id;
+  if (!o.candidates.empty()) {
+    c.colorMode = ColorMode::Id;
+    c.job.shading = Shading::Flat;
+    for (RenderJob& p : c.passes) p.shading = Shading::Flat;
+  }
+  if (c.job.shading == Shading::Smooth && c.samples > 1)
+    throw std::runtime_error("smooth shading is compared in single-pass cases only (this one has " +
+                             std::to_string(c.samples) + " samples)");
   return c;
+}
+
+RenderJob flatJob(RenderJob job) {
+  job.shading = Shading::Flat;
+  return job;
 }
 
 // Runs in the child: every selected case that names this driver, pictures into outDir.
@@ -73,10 +85,16 @@ int renderReferenceCases(ReferenceDriver driver, const std::vector<SuiteCase>& c
     const fs::path dir = fs::path(o.outDir) / "cases" / name;
     try {
       const ConformanceCase c = caseForRun(sc, o);
-      const std::vector<std::uint32_t> colors = triangleColors(c.soup, c.colorMode);
+      const std::vector<std::uint32_t> colors = renderColors(c.soup, c.colorMode, c.job.shading);
       ReferenceBackend& gl = osmesaBackend(driver);
       fs::create_directories(dir);
       const std::string base = (dir / driverName(driver)).string();
+      if (c.job.shading == Shading::Smooth) {
+        // The coverage and depth that smooth colours cannot show (compareSmooth).
+        const RenderResult id = gl.render(c.soup, triangleColors(c.soup, ColorMode::Id), flatJob(c.job));
+        writeRgb8(base + "-id.png", id.width, id.height, id.rgb);
+        writeZ24(base + "-id-z24.exr", id.width, id.height, id.depthZ24);
+      }
       const RenderResult r = c.samples > 1
           ? gl.render(c.soup, colors, c.passes, [&](int k, const RenderResult& pass) {
               const std::string p = base + "-pass-" + std::to_string(k);
@@ -226,6 +244,7 @@ struct Judged {
   std::string renderer = "zbuf", variant, picture;
   DepthFormat format = DepthFormat::Z24;
   RenderResult final;
+  RenderResult id;                   // smooth shading: the same job flat in Id colours
   std::vector<RenderResult> passes;  // zbuf's sample passes, when several
   int exitStatus = 0;
   double seconds = -1;
@@ -436,7 +455,7 @@ ConformResult runConformance(const ConformOptions& options) {
       result.errors.push_back(sc.name + ": " + e.what());
       continue;
     }
-    const std::vector<std::uint32_t> colors = triangleColors(entry.c.soup, entry.c.colorMode);
+    const std::vector<std::uint32_t> colors = renderColors(entry.c.soup, entry.c.colorMode, entry.c.job.shading);
     const fs::path dir = fs::path(o.outDir) / "cases" / sc.name;
     fs::create_directories(dir);
     if (!o.candidates.empty()) {
@@ -469,6 +488,8 @@ ConformResult runConformance(const ConformOptions& options) {
         j.final = renderer.result();
       } else {
         j.final = renderSoftware(entry.c.soup, colors, job);
+        if (job.shading == Shading::Smooth)
+          j.id = renderSoftware(entry.c.soup, triangleColors(entry.c.soup, ColorMode::Id), flatJob(job));
       }
       const std::string base = (dir / ("zbuf-" + formatName)).string();
       writeRgb8(base + ".png", j.final.width, j.final.height, j.final.rgb);
@@ -552,6 +573,10 @@ ConformResult runConformance(const ConformOptions& options) {
           averaged.allowedFailures = std::min(pixels, bar.allowedFailures + std::min(bar.maxEdge, pixels) +
                                                           std::min(bar.maxTie, pixels));
           out.comparison = compare(j.final, ref, averaged);
+        } else if (entry.c.job.shading == Shading::Smooth && !isCandidate) {
+          const RenderResult refId = loadPictures((dir / driverName(driver)).string() + "-id");
+          const CompareGeometry idGeometry{&entry.c.soup, ColorMode::Id, j.id.width ? flatJob(entry.c.job) : entry.c.job};
+          out.comparison = compareSmooth(j.final, ref, j.id, refId, bar, idGeometry).comparison;
         } else {
           out.comparison = compare(j.final, ref, bar, &geometry);
         }

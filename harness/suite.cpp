@@ -136,11 +136,12 @@ std::vector<std::string> checkedList(const SourceText& src, const json& doc, con
 const std::set<std::string> kDrivers{"llvmpipe", "softpipe"};
 const std::set<std::string> kFormats{"z24", "f32"};
 
-// One bar: {"edge": N|"any", "tie": N|"any", "real": N, "depth": Z, "edge_subpixels": S, "why": TEXT};
+// One bar: {"edge": N|"any", "tie": N|"any", "real": N, "depth": Z, "edge_subpixels": S, "color": C,
+// "why": TEXT};
 // fields left out keep `base`'s values.
 BarSpec readBar(const SourceText& src, const json& j, const std::string& key, BarSpec base) {
   if (!j.is_object()) src.fail({"bars", key}, "bars: " + key + ": expected an object, found " + j.dump());
-  knownFields(src, j, {"edge", "tie", "real", "depth", "edge_subpixels", "why"}, {"bars", key});
+  knownFields(src, j, {"edge", "tie", "real", "depth", "edge_subpixels", "color", "why"}, {"bars", key});
   auto count = [&](const char* field, std::uint64_t& out) {
     if (!j.contains(field)) return;
     const json& v = j.at(field);
@@ -168,6 +169,7 @@ BarSpec readBar(const SourceText& src, const json& j, const std::string& key, Ba
   count("real", t.allowedFailures);
   number("depth", t.depthTolerance);
   number("edge_subpixels", t.edgeSubpixels);
+  number("color", t.colorTolerance);
   if (j.contains("why")) base.rationale = getString(src, j, "why");
   return base;
 }

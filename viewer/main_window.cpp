@@ -374,6 +374,12 @@ void MainWindow::buildUi() {
   colorMode_->setObjectName("colorMode");
   colorMode_->addItems({"random", "id", "material", "shaded"});
   form->addRow("Colours", colorMode_);
+  shading_ = new QComboBox(switches);
+  shading_->setObjectName("shading");
+  shading_->addItems({"flat", "smooth"});
+  shading_->setToolTip("--shading: flat, one colour per triangle (the contract's), or smooth, the vertices' colours "
+                       "interpolated as GL_SMOOTH (material and shaded colours; docs/shading.md)");
+  form->addRow("Shading", shading_);
   depthFormat_ = new QComboBox(switches);
   depthFormat_->setObjectName("depthFormat");
   depthFormat_->addItems({"z24", "f32"});
@@ -403,6 +409,10 @@ void MainWindow::buildUi() {
   column->addWidget(switches);
   connect(colorMode_, &QComboBox::currentTextChanged, this, [this](const QString& t) {
     if (auto m = parseColorMode(t.toStdString())) state_.setColorMode(*m);
+    changed();
+  });
+  connect(shading_, &QComboBox::currentTextChanged, this, [this](const QString& t) {
+    if (auto s = parseShading(t.toStdString())) state_.setShading(*s);
     changed();
   });
   connect(depthFormat_, &QComboBox::currentTextChanged, this, [this](const QString& t) {
@@ -702,8 +712,9 @@ void MainWindow::syncWidgets(bool recentre) {
     clip_->setChecked(state_.frustumMode() == FrustumMode::Clip);
   }
   {
-    QSignalBlocker a(colorMode_), b(depthFormat_);
+    QSignalBlocker a(colorMode_), b(depthFormat_), c(shading_);
     colorMode_->setCurrentText(q(std::string(toString(state_.colorMode()))));
+    shading_->setCurrentText(q(std::string(toString(state_.shading()))));
     depthFormat_->setCurrentText(q(std::string(toString(state_.depthFormat()))));
   }
   const LoadedScene& scene = *state_.scene();

@@ -168,7 +168,8 @@ class MainWindow : public QMainWindow {
   std::map<QString, SliderRow*> sliders_;
   QSpinBox *width_ = nullptr, *height_ = nullptr;
   QComboBox *projection_ = nullptr, *projectionPreset_ = nullptr, *face_ = nullptr;
-  QComboBox *sizePreset_ = nullptr, *colorMode_ = nullptr, *depthFormat_ = nullptr, *driver_ = nullptr;
+  QComboBox *sizePreset_ = nullptr, *colorMode_ = nullptr, *shading_ = nullptr, *depthFormat_ = nullptr,
+            *driver_ = nullptr;
   QCheckBox* clip_ = nullptr;
   QCheckBox *autoRedraw_ = nullptr, *progressive_ = nullptr, *compare_ = nullptr;
   QLabel *error_ = nullptr, *time_ = nullptr, *counts_ = nullptr, *compareCounts_ = nullptr, *pixelInfo_ = nullptr,

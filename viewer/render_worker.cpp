@@ -91,6 +91,7 @@ void RenderWorker::render(RenderTask task) {
   frame->serial = req.serial;
   frame->request = req;
   frame->passes = int(req.passes.size());
+  std::optional<RenderResult> zbufIds;  // the id pass, when one is drawn
   try {
     if (!renderer_ || rendererThreads_ != task.threads) {
       renderer_ = std::make_unique<SoftwareRenderer>(task.threads);
@@ -148,8 +149,11 @@ void RenderWorker::render(RenderTask task) {
         idColors_ = triangleColors(req.soup(), ColorMode::Id);
         idScene_ = req.scene;
       }
-      renderer->redraw(req.soup(), idColors_, req.job);
-      frame->triangleIds = idsFromColors(renderer->result(), ColorMode::Id);
+      RenderJob idJob = req.job;
+      idJob.shading = Shading::Flat;  // one Id colour per triangle
+      renderer->redraw(req.soup(), idColors_, idJob);
+      zbufIds = renderer->result();
+      frame->triangleIds = idsFromColors(*zbufIds, ColorMode::Id);
     }
     if (superseded()) return;
 
@@ -171,9 +175,20 @@ void RenderWorker::render(RenderTask task) {
       ReferenceBackend& gl = osmesaBackend(driver);
       ComparisonFrame cf;
       cf.theirs = gl.render(req.soup(), req.colors(), passes);
-      const CompareGeometry geometry{&req.scene->soup, req.colorMode, req.job};
-      cf.comparison = compare(frame->result, cf.theirs, barFor(driver, req.depthFormat).tolerances,
-                              req.samples == 1 ? &geometry : nullptr);
+      Tolerances bar = barFor(driver, req.depthFormat).tolerances;
+      if (req.shading == Shading::Smooth && req.samples == 1 && zbufIds) {
+        // Smooth colours name no triangle: coverage and depth from both sides' Id pictures,
+        // then the colours inside triangles within the shading family's bar (compareSmooth).
+        RenderJob idJob = passes.front();
+        idJob.shading = Shading::Flat;
+        const RenderResult theirIds = gl.render(req.soup(), idColors_, idJob);
+        const CompareGeometry idGeometry{&req.scene->soup, ColorMode::Id, idJob};
+        bar.colorTolerance = 1;
+        cf.comparison = compareSmooth(frame->result, cf.theirs, *zbufIds, theirIds, bar, idGeometry).comparison;
+      } else {
+        const CompareGeometry geometry{&req.scene->soup, req.colorMode, req.job};
+        cf.comparison = compare(frame->result, cf.theirs, bar, req.samples == 1 ? &geometry : nullptr);
+      }
       frame->comparison = std::move(cf);
 #else
       frame->error = "this zbuf-view was built without OSMesa: no OpenGL to compare with";

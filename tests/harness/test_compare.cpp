@@ -135,3 +135,34 @@ TEST_CASE("without geometry, idiff's threshold, percent and allowed count decide
   tol.hardFail = 8;
   CHECK_FALSE(compare(a, b, tol).passed);
 }
+
+TEST_CASE("smooth colours inside a triangle may differ by the colour bar and no more", "[compare][smooth]") {
+  WindowScene scene{32, 32};
+  scene.add({2, 2}, {30, 3}, {15, 28});
+  const RenderResult ids = scene.render(ColorMode::Id);
+  RenderJob job = scene.job();
+  job.shading = Shading::Smooth;
+  const std::vector<std::uint32_t> colours = {0xFF0000, 0x00FF00, 0x0000FF};
+  const RenderResult smooth = renderSoftware(scene.soup, colours, job);
+  const CompareGeometry g{&scene.soup, ColorMode::Id, scene.job()};
+  Tolerances bar;
+  bar.colorTolerance = 1;
+  const SmoothComparison same = compareSmooth(smooth, smooth, ids, ids, bar, g);
+  CHECK(same.comparison.passed);
+  CHECK(same.colourDifferences[0] > 200);
+  CHECK(same.colourDifferences[1] + same.colourDifferences[2] + same.colourDifferences[3] == 0);
+  // One pixel inside off by 1 (within the bar), another off by 2 (a real error).
+  RenderResult other = smooth;
+  const std::size_t inside1 = std::size_t(31 - 10) * 32 + 15, inside2 = std::size_t(31 - 12) * 32 + 15;
+  REQUIRE(ids.rgb[3 * inside1] + ids.rgb[3 * inside1 + 1] + ids.rgb[3 * inside1 + 2] > 0);
+  REQUIRE(ids.rgb[3 * inside2] + ids.rgb[3 * inside2 + 1] + ids.rgb[3 * inside2 + 2] > 0);
+  other.rgb[3 * inside1 + 1] = std::uint8_t(other.rgb[3 * inside1 + 1] ^ 1);
+  other.rgb[3 * inside2 + 2] = std::uint8_t(other.rgb[3 * inside2 + 2] > 128 ? other.rgb[3 * inside2 + 2] - 2 : other.rgb[3 * inside2 + 2] + 2);
+  const SmoothComparison c = compareSmooth(smooth, other, ids, ids, bar, g);
+  CHECK(c.colourDifferences[1] == 1);
+  CHECK(c.colourDifferences[2] == 1);
+  CHECK(c.comparison.wrong == 1);
+  CHECK_FALSE(c.comparison.passed);
+  bar.colorTolerance = 2;
+  CHECK(compareSmooth(smooth, other, ids, ids, bar, g).comparison.passed);
+}

@@ -55,6 +55,9 @@ TEST_CASE("parallel projections have no real error against softpipe", "[conforma
 TEST_CASE("clipped cases agree with llvmpipe exactly", "[conformance][clip][llvmpipe]") { runFamily("clip", ReferenceDriver::Llvmpipe); }
 TEST_CASE("clipped cases have no real error against softpipe", "[conformance][clip][softpipe]") { runFamily("clip", ReferenceDriver::Softpipe); }
 
+TEST_CASE("smooth-shaded cases agree with llvmpipe, colours within 1 inside triangles", "[conformance][shading][llvmpipe]") { runFamily("shading", ReferenceDriver::Llvmpipe); }
+TEST_CASE("smooth-shaded cases have no real error against softpipe", "[conformance][shading][softpipe]") { runFamily("shading", ReferenceDriver::Softpipe); }
+
 TEST_CASE("a filter and shards select disjoint slices that cover the cases", "[conformance]") {
   ConformOptions o;
   o.context.sourceDir = ZBUF_SOURCE_DIR;

@@ -44,11 +44,11 @@ std::string loadError(const fs::path& suite) {
 
 }  // namespace
 
-TEST_CASE("the bundled suite holds 71 cases, each with a note, tags and a bar for every driver and format",
+TEST_CASE("the bundled suite holds 77 cases, each with a note, tags and a bar for every driver and format",
           "[suite]") {
   const Suite s = loadSuite(bundledSuitePath(ZBUF_SOURCE_DIR));
   CHECK(s.name == "bundled");
-  REQUIRE(s.cases.size() == 71);
+  REQUIRE(s.cases.size() == 77);
   CHECK(std::is_sorted(s.cases.begin(), s.cases.end(), [](const auto& a, const auto& b) { return a.name < b.name; }));
   for (const SuiteCase& c : s.cases) {
     CAPTURE(c.name);

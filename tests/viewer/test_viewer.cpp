@@ -870,6 +870,38 @@ class TestViewer : public QObject {
   }
 
 #ifdef ZBUF_HAVE_REFERENCE
+  void theComparisonOfSmoothShadingIsZbufRendersPictureAndOpenGLsWithinOne() {
+    MainWindow w(options());
+    w.show();
+    w.loadBoth(kScene, kCamera);
+    QVERIFY(waitIdle(w));
+    auto* colours = w.findChild<QComboBox*>("colorMode");
+    auto* shading = w.findChild<QComboBox*>("shading");
+    QVERIFY(colours && shading);
+    colours->setFocus();
+    colours->setCurrentText("material");
+    shading->setFocus();
+    QTest::keyClick(shading, Qt::Key_Down);  // flat -> smooth, as the keyboard picks it
+    QCOMPARE(shading->currentText(), QString("smooth"));
+    QVERIFY(w.state().shading() == zbuf::Shading::Smooth);
+    QVERIFY2(w.commandLine().contains("--shading smooth"), qPrintable(w.commandLine()));
+    w.redraw();
+    QVERIFY(waitIdle(w));
+    QString why;
+    QVERIFY2(canvasMatchesItsCommandLine(w, why), qPrintable(why));
+    // The lamp's per-vertex materials make colours that vary inside its triangles.
+    QCOMPARE(w.frame()->request.colors().size(), 3 * w.frame()->request.soup().size());
+    QTest::mouseClick(w.findChild<QCheckBox*>("compare"), Qt::LeftButton);  // redraws
+    QVERIFY(waitIdle(w));
+    const zbuf::viewer::Frame& f = *w.frame();
+    QVERIFY2(f.comparison, f.error.c_str());
+    const zbuf::Comparison& c = f.comparison->comparison;
+    QVERIFY2(c.passed, c.verdict.c_str());
+    QCOMPARE(c.realErrors(), std::uint64_t(0));
+    QVERIFY2(QString::fromStdString(c.verdict).contains("smooth colours"), c.verdict.c_str());
+    QVERIFY(c.maxChannelDifference <= 1);
+  }
+
   void theComparisonCanvasesAgreeWithZbufReferenceAndZbufCompare() {
     MainWindow w(options());
     w.show();
