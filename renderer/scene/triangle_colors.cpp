@@ -104,9 +104,11 @@ constexpr double kCreaseDegrees = 60;
 std::vector<glm::dvec3> weldedNormals(const TriangleSoup& soup) {
   const std::size_t vertices = soup.positions.size();
   std::vector<glm::dvec3> faces(soup.size());
+  std::vector<double> lengths(soup.size());
   for (std::size_t t = 0; t < soup.size(); ++t) {
     const glm::vec3* p = &soup.positions[3 * t];
     faces[t] = glm::cross(glm::dvec3(p[1]) - glm::dvec3(p[0]), glm::dvec3(p[2]) - glm::dvec3(p[0]));
+    lengths[t] = glm::length(faces[t]);
   }
   // The vertices sorted by position (its bits; -0 as +0), so that each position's vertices
   // are one run: sorting measured several times faster than a hash map of 3 million positions.
@@ -131,13 +133,12 @@ std::vector<glm::dvec3> weldedNormals(const TriangleSoup& soup) {
     for (std::size_t i = first; i < last; ++i) {
       const std::size_t t = keys[i].vertex / 3;
       const glm::dvec3 face = faces[t];
-      const double lf = glm::length(face);
       glm::dvec3 sum = face;
       for (std::size_t j = first; j < last; ++j) {
         const std::size_t u = keys[j].vertex / 3;
         if (u == t) continue;
-        const double lu = glm::length(faces[u]);
-        if (lu > 0 && lf > 0 && glm::dot(faces[u], face) >= cosCrease * lu * lf) sum += faces[u];
+        if (lengths[u] > 0 && lengths[t] > 0 && glm::dot(faces[u], face) >= cosCrease * lengths[u] * lengths[t])
+          sum += faces[u];
       }
       out[keys[i].vertex] = sum;
     }

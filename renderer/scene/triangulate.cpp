@@ -224,6 +224,11 @@ TriangleSoup triangulate(const Scene& scene, const TessellationOptions& options)
       soup.lightDirection = light.direction;
       break;
     }
+  // n at unit length, or `fallback` where it has none (zero or not finite).
+  auto unitOr = [](const glm::dvec3& n, const glm::vec3& fallback) {
+    const double l = glm::length(n);
+    return l > 0 && std::isfinite(l) ? glm::vec3(n / l) : fallback;
+  };
   // The per-vertex arrays start at the first triangle that has per-vertex data; the
   // triangles before it get their own colour and face normal then.
   auto faceNormal = [&](std::size_t t) {
@@ -274,8 +279,7 @@ TriangleSoup triangulate(const Scene& scene, const TessellationOptions& options)
           const double len = double(lengths[k]) * double(lengths[k]);
           n += (glm::dot(q, glm::dvec3(*axes[k])) / (len != 0 ? len : 1.0)) * glm::dvec3(*axes[k]);
         }
-        const double l = glm::length(n);
-        return l > 0 && std::isfinite(l) ? glm::vec3(n / l) : glm::vec3(0, 0, 1);
+        return unitOr(n, glm::vec3(0, 0, 1));
       };
       for (std::size_t t = 0; t + 2 < tris.size(); t += 3) {
         const std::size_t before = soup.size();
@@ -309,11 +313,7 @@ TriangleSoup triangulate(const Scene& scene, const TessellationOptions& options)
         for (int k = 0; k < 3; ++k) {
           const std::size_t v = first + tris[t + std::size_t(k)];
           if (perVertexMaterial) rgb3[k] = materialRgb(ps.materialIndices[v]);
-          if (perVertexNormal) {
-            const glm::dvec3 n(ps.normals[v]);
-            const double l = glm::length(n);
-            normals3[k] = l > 0 && std::isfinite(l) ? glm::vec3(n / l) : glm::vec3(0);
-          }
+          if (perVertexNormal) normals3[k] = unitOr(glm::dvec3(ps.normals[v]), glm::vec3(0));
         }
         if (perVertexNormal && soup.size() > before)  // a zero normal in the file: the face's
           for (glm::vec3& n : normals3)
