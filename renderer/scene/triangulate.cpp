@@ -258,12 +258,12 @@ TriangleSoup triangulate(const Scene& scene, const TessellationOptions& options)
   };
   std::vector<glm::vec3> polygon;
   for (const Object& object : scene.objects) {
-    auto materialRgb = [&](std::int64_t index) {
+    auto materialDiffuse = [&](std::int64_t index) {
       if (index < 0 || static_cast<std::size_t>(index) >= object.materials.size())
         index = 0;
-      return object.materials.empty() ? packRgb(Material{}.diffColor)
-                                       : packRgb(object.materials[index].diffColor);
+      return object.materials.empty() ? Material{}.diffColor : object.materials[index].diffColor;
     };
+    auto materialRgb = [&](std::int64_t index) { return packRgb(materialDiffuse(index)); };
     if (const Sphere* sphere = std::get_if<Sphere>(&object.shape)) {
       const std::vector<glm::vec3> tris =
           tessellateSphere(*sphere, options.sphereSlices, options.sphereStacks);
@@ -302,9 +302,16 @@ TriangleSoup triangulate(const Scene& scene, const TessellationOptions& options)
       }
       const std::vector<std::uint32_t> tris = triangulatePolygon(polygon);
       for (std::size_t t = 0; t + 2 < tris.size(); t += 3) {
-        // GL_FLAT takes the colour of a triangle's last vertex (the provoking vertex).
+        // With materials per vertex (painted ones among them), a flat triangle shows the mean
+        // of its vertices' colours, not GL_FLAT's last vertex: a painted stroke's edge then
+        // fades over one triangle instead of jumping with the triangulation's order. Both sides
+        // of a comparison take the colour from here.
         const std::uint32_t rgb =
-            materialRgb(perVertexMaterial ? ps.materialIndices[first + tris[t + 2]] : 0);
+            perVertexMaterial ? packRgb((materialDiffuse(ps.materialIndices[first + tris[t]]) +
+                                         materialDiffuse(ps.materialIndices[first + tris[t + 1]]) +
+                                         materialDiffuse(ps.materialIndices[first + tris[t + 2]])) /
+                                        3.0f)
+                              : materialRgb(0);
         const std::size_t before = soup.size();
         soup.add(polygon[tris[t]], polygon[tris[t + 1]], polygon[tris[t + 2]], rgb);
         if (!perVertexMaterial && !perVertexNormal && !vertexRgb && !vertexNormals) continue;

@@ -134,14 +134,15 @@ TEST_CASE("an ASCII 2.1 file with every block reads field by field", "[scene][co
   CHECK(ps.texCoords[2] == glm::vec2(1, 1));
 }
 
-TEST_CASE("per-vertex materials colour a triangle by its last (provoking) vertex", "[scene][composer][materials]") {
+TEST_CASE("per-vertex materials colour a flat triangle by the mean of its vertices' colours", "[scene][composer][materials]") {
   const Scene s = loadScene((kData / "good" / "all-blocks.sc").string());
   Scene quadOnly;
   quadOnly.objects.push_back(s.objects[1]);
   const TriangleSoup soup = triangulate(quadOnly);
   REQUIRE(soup.size() == 2);  // the fan (0, 1, 2), (0, 2, 3)
-  CHECK(soup.materialRgb[0] == packRgb({0, 0, 1}));  // vertex 2: material 1
-  CHECK(soup.materialRgb[1] == packRgb({0, 1, 0}));  // vertex 3: material 0
+  // Materials 0 (green) and 1 (blue); the vertices' materials 0, 1, 1, 0.
+  CHECK(soup.materialRgb[0] == packRgb(glm::vec3(0, 1, 2) / 3.0f));  // vertices 0, 1, 2
+  CHECK(soup.materialRgb[1] == packRgb(glm::vec3(0, 2, 1) / 3.0f));  // vertices 0, 2, 3
 }
 
 TEST_CASE("a version 2.0 ASCII file has one material and no binding or texture fields", "[scene][composer][legacy]") {
