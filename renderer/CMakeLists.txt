@@ -121,7 +121,7 @@ zbuf_set_target_options(zbuf_assimp)
 
 # zbuf::session: the viewing state every front end drives (session/viewing_state.h): the
 # loaded scene and camera, the sliders, the modes, render requests and the command line.
-add_library(zbuf_session STATIC session/viewing_state.cpp session/hierarchy_editor.cpp)
+add_library(zbuf_session STATIC session/viewing_state.cpp session/hierarchy_editor.cpp session/mesh_editing.cpp)
 add_library(zbuf::session ALIAS zbuf_session)
 target_link_libraries(zbuf_session PUBLIC zbuf::core zbuf::animation PRIVATE zbuf::assimp)
 zbuf_set_target_options(zbuf_session)

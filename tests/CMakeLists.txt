@@ -117,7 +117,8 @@ else()
   set_tests_properties("test_viewer: skipped (Qt 6 not found)" PROPERTIES SKIP_REGULAR_EXPRESSION "skipped:")
 endif()
 
-zbuf_add_suite(test_session session/test_viewing_state.cpp session/test_hierarchy_editor.cpp LIBS zbuf::session zbuf::view_options)
+zbuf_add_suite(test_session session/test_viewing_state.cpp session/test_hierarchy_editor.cpp session/test_mesh_editing.cpp
+               LIBS zbuf::session zbuf::view_options zbuf::renderer)
 zbuf_add_suite(test_animation animation/test_keyframes.cpp animation/test_blur.cpp
                LIBS zbuf::session zbuf::view_options zbuf::renderer)
 target_compile_definitions(test_animation PRIVATE ZBUF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

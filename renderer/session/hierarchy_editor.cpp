@@ -1,7 +1,10 @@
 // Stage: session. See hierarchy_editor.h.
 #include "renderer/session/hierarchy_editor.h"
 
+#include <algorithm>
+#include <cmath>
 #include <utility>
+#include <variant>
 
 #include <glm/matrix.hpp>
 
@@ -45,12 +48,21 @@ bool HierarchyEditor::setTransform(int node, const NodeTransform& t) {
   const NodeTransform before = graph_.nodes[std::size_t(node)].transform;
   if (next == before) return false;
   apply(node, next);
-  undo_.push_back({node, before, next});
-  redo_.clear();
+  Step s;
+  s.node = node;
+  s.before = before;
+  s.after = next;
+  push(std::move(s));
   return true;
 }
 
+void HierarchyEditor::push(Step s) {
+  undo_.push_back(std::move(s));
+  redo_.clear();
+}
+
 void HierarchyEditor::beginDrag(int node) {
+  if (dragging()) cancelDrag();
   if (node < 0 || node >= int(graph_.nodes.size())) return;
   dragNode_ = node;
   dragStart_ = graph_.nodes[std::size_t(node)].transform;
@@ -64,38 +76,184 @@ void HierarchyEditor::preview(const NodeTransform& t) {
 }
 
 void HierarchyEditor::commitDrag() {
-  if (dragNode_ < 0) return;
-  const int node = dragNode_;
-  dragNode_ = -1;
-  const NodeTransform now = graph_.nodes[std::size_t(node)].transform;
-  if (now == dragStart_) return;
-  undo_.push_back({node, dragStart_, now});
-  redo_.clear();
+  if (dragNode_ >= 0) {
+    const int node = dragNode_;
+    dragNode_ = -1;
+    const NodeTransform now = graph_.nodes[std::size_t(node)].transform;
+    if (now == dragStart_) return;
+    Step s;
+    s.node = node;
+    s.before = dragStart_;
+    s.after = now;
+    push(std::move(s));
+  } else if (!dragVertices_.empty()) {
+    Step s;
+    for (VertexChange c : dragVertices_) {
+      c.after = polySetOf(graph_, c.vertex)->positions[c.vertex.vertex];
+      if (c.after != c.before) s.moves.push_back(c);
+    }
+    dragVertices_.clear();
+    lastEditSize_ = s.moves.size();
+    if (!s.moves.empty()) push(std::move(s));
+  } else if (stroke_) {
+    Step s;
+    s.materialsBefore = std::move(stroke_->materialsBefore);
+    for (const Materials& m : s.materialsBefore) s.materialsAfter.push_back(materialsOf(m.node, m.object));
+    for (const auto& [v, painted] : stroke_->painted) {
+      const glm::vec3 now = polySetOf(graph_, v) ? graph_.nodes[std::size_t(v.node)]
+                                                       .geometry[std::size_t(v.object)]
+                                                       .materials[v.vertex]
+                                                       .diffColor
+                                                 : painted.first;
+      if (now != painted.first) s.colors.push_back({v, painted.first, now});
+    }
+    stroke_.reset();
+    lastEditSize_ = s.colors.size();
+    if (!s.colors.empty() || !s.materialsBefore.empty()) push(std::move(s));
+  }
 }
 
 void HierarchyEditor::cancelDrag() {
-  if (dragNode_ < 0) return;
-  apply(dragNode_, dragStart_);
-  dragNode_ = -1;
+  if (dragNode_ >= 0) {
+    apply(dragNode_, dragStart_);
+    dragNode_ = -1;
+  } else if (!dragVertices_.empty()) {
+    for (const VertexChange& c : dragVertices_) polySetOf(graph_, c.vertex)->positions[c.vertex.vertex] = c.before;
+    dragVertices_.clear();
+    ++revision_;
+  } else if (stroke_) {
+    for (const auto& [v, painted] : stroke_->painted)
+      graph_.nodes[std::size_t(v.node)].geometry[std::size_t(v.object)].materials[v.vertex].diffColor = painted.first;
+    for (const Materials& m : stroke_->materialsBefore) setMaterials(m);
+    stroke_.reset();
+    ++revision_;
+  }
+}
+
+bool HierarchyEditor::beginVertexDrag(const std::vector<VertexRef>& vertices) {
+  if (dragging()) cancelDrag();
+  for (const VertexRef& v : vertices)
+    if (const PolySet* ps = polySetOf(graph_, v)) dragVertices_.push_back({v, ps->positions[v.vertex], {}});
+  return !dragVertices_.empty();
+}
+
+void HierarchyEditor::previewVertexOffset(const glm::dvec3& worldOffset) {
+  if (dragVertices_.empty()) return;
+  int node = -1;
+  glm::dvec3 local(0);
+  for (const VertexChange& c : dragVertices_) {
+    if (c.vertex.node != node) {
+      node = c.vertex.node;
+      // The offset in the node's frame: through the inverse of its world transform's linear part
+      // (a singular one, a node scaled to nothing, leaves its vertices where they are).
+      const glm::dmat3 linear(graph_.worldFromNode(node));
+      const double det = glm::determinant(linear);
+      local = det != 0 && std::isfinite(det) ? glm::inverse(linear) * worldOffset : glm::dvec3(0);
+    }
+    polySetOf(graph_, c.vertex)->positions[c.vertex.vertex] = glm::vec3(glm::dvec3(c.before) + local);
+  }
+  lastEditSize_ = dragVertices_.size();
+  ++revision_;
+}
+
+HierarchyEditor::Materials HierarchyEditor::materialsOf(int node, int object) const {
+  const Object& o = graph_.nodes[std::size_t(node)].geometry[std::size_t(object)];
+  const PolySet& ps = std::get<PolySet>(o.shape);
+  return {node, object, ps.materialBinding, o.materials, ps.materialIndices};
+}
+
+void HierarchyEditor::setMaterials(const Materials& m) {
+  Object& o = graph_.nodes[std::size_t(m.node)].geometry[std::size_t(m.object)];
+  PolySet& ps = std::get<PolySet>(o.shape);
+  ps.materialBinding = m.binding;
+  o.materials = m.materials;
+  ps.materialIndices = m.indices;
+}
+
+void HierarchyEditor::beginStroke(const glm::vec3& color) {
+  if (dragging()) cancelDrag();
+  stroke_ = Stroke{color, {}, {}, {}};
+  lastEditSize_ = 0;
+}
+
+void HierarchyEditor::paint(const std::vector<PaintedVertex>& dabs) {
+  if (!stroke_) return;
+  bool changed = false;
+  for (const PaintedVertex& d : dabs) {
+    const VertexRef& v = d.vertex;
+    if (!polySetOf(graph_, v) || !(d.strength > 0)) continue;
+    Object& o = graph_.nodes[std::size_t(v.node)].geometry[std::size_t(v.object)];
+    PolySet& ps = std::get<PolySet>(o.shape);
+    const std::size_t n = ps.positions.size();
+    const bool ownMaterials = stroke_->ready.count({v.node, v.object}) ||
+                              (ps.materialBinding == MaterialBinding::PerVertex && o.materials.size() == n &&
+                               ps.materialIndices.size() == n && [&] {
+                                 for (std::size_t i = 0; i < n; ++i)
+                                   if (ps.materialIndices[i] != std::int64_t(i)) return false;
+                                 return true;
+                               }());
+    if (!ownMaterials) {
+      // One material per vertex, each the one it had (contract: an index out of range is 0).
+      stroke_->materialsBefore.push_back(materialsOf(v.node, v.object));
+      const bool perVertex = ps.materialBinding == MaterialBinding::PerVertex && ps.materialIndices.size() == n;
+      std::vector<Material> own(n);
+      for (std::size_t i = 0; i < n; ++i) {
+        std::int64_t k = perVertex ? ps.materialIndices[i] : 0;
+        if (k < 0 || std::size_t(k) >= o.materials.size()) k = 0;
+        own[i] = o.materials.empty() ? Material{} : o.materials[std::size_t(k)];
+      }
+      o.materials = std::move(own);
+      ps.materialBinding = MaterialBinding::PerVertex;
+      ps.materialIndices.resize(n);
+      for (std::size_t i = 0; i < n; ++i) ps.materialIndices[i] = std::int64_t(i);
+    }
+    stroke_->ready.insert({v.node, v.object});
+    glm::vec3& colour = o.materials[v.vertex].diffColor;
+    auto [it, inserted] = stroke_->painted.try_emplace(v, colour, 0.0f);
+    if (d.strength <= it->second.second) continue;
+    it->second.second = std::min(d.strength, 1.0f);
+    colour = it->second.first + (stroke_->color - it->second.first) * it->second.second;
+    changed = true;
+  }
+  lastEditSize_ = stroke_->painted.size();
+  if (changed) ++revision_;
+}
+
+void HierarchyEditor::applyStep(const Step& s, bool forward) {
+  if (s.node >= 0) {
+    apply(s.node, forward ? s.after : s.before);
+    return;
+  }
+  for (const VertexChange& c : s.moves) polySetOf(graph_, c.vertex)->positions[c.vertex.vertex] = forward ? c.after : c.before;
+  // Materials are restored before the colours that index them going forward, after them going back.
+  if (forward)
+    for (const Materials& m : s.materialsAfter) setMaterials(m);
+  for (const VertexChange& c : s.colors)
+    graph_.nodes[std::size_t(c.vertex.node)].geometry[std::size_t(c.vertex.object)].materials[c.vertex.vertex].diffColor =
+        forward ? c.after : c.before;
+  if (!forward)
+    for (const Materials& m : s.materialsBefore) setMaterials(m);
+  lastEditSize_ = s.moves.size() + s.colors.size();
+  ++revision_;
 }
 
 bool HierarchyEditor::undo() {
   if (dragging()) cancelDrag();
   if (undo_.empty()) return false;
-  const Step s = undo_.back();
+  Step s = std::move(undo_.back());
   undo_.pop_back();
-  apply(s.node, s.before);
-  redo_.push_back(s);
+  applyStep(s, false);
+  redo_.push_back(std::move(s));
   return true;
 }
 
 bool HierarchyEditor::redo() {
   if (dragging()) cancelDrag();
   if (redo_.empty()) return false;
-  const Step s = redo_.back();
+  Step s = std::move(redo_.back());
   redo_.pop_back();
-  apply(s.node, s.after);
-  undo_.push_back(s);
+  applyStep(s, true);
+  undo_.push_back(std::move(s));
   return true;
 }
 

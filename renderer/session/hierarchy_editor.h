@@ -1,17 +1,24 @@
 // Stage: session. The transformation hierarchy a front end edits (scene/scene_graph.h): the
 // selected node, changes to node transforms as undoable steps, and the world-frame algebra
-// the 3D widgets need (a drag along an axis, a rotation about one, the trackball). Front ends
+// the 3D widgets need (a drag along an axis, a rotation about one, the trackball), and the
+// geometry's own edits (session/mesh_editing.h): vertices dragged, vertex colours painted,
+// each drag or stroke one undoable step in the same history as the transforms. Front ends
 // show what it returns and hand the flattened scene (sceneFromGraph) to the viewing state;
 // the renderer never sees the hierarchy.
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <memory>
+#include <optional>
+#include <set>
+#include <utility>
 #include <vector>
 
 #include <glm/gtc/quaternion.hpp>
 
 #include "renderer/scene/scene_graph.h"
+#include "renderer/session/mesh_editing.h"
 #include "renderer/session/viewing_state.h"
 
 namespace zbuf {
@@ -41,11 +48,27 @@ class HierarchyEditor {
   // A widget drag: previews change the node without a step; commit makes the one step from
   // the transform at beginDrag to the last preview, cancel restores it.
   void beginDrag(int node);
-  bool dragging() const { return dragNode_ >= 0; }
+  bool dragging() const { return dragNode_ >= 0 || !dragVertices_.empty() || stroke_; }
   const NodeTransform& dragStart() const { return dragStart_; }
   void preview(const NodeTransform& t);
+  // commitDrag and cancelDrag end vertex drags and paint strokes too.
   void commitDrag();
   void cancelDrag();
+
+  // A vertex drag: the vertices that move (references the graph does not have are left out);
+  // each preview puts them at their start positions plus a world-space offset (through the
+  // inverse of each node's world transform). False when none of them exists.
+  bool beginVertexDrag(const std::vector<VertexRef>& vertices);
+  void previewVertexOffset(const glm::dvec3& worldOffset);
+  // A paint stroke in one colour: each dab sets a painted vertex's diffuse colour to its colour
+  // when the stroke began, blended toward the brush's by the greatest strength any dab of the
+  // stroke gave it (so going over a spot again within a stroke does not build up). An object
+  // painted for the first time gets one material per vertex (materialBinding PER_VERTEX),
+  // each a copy of the material the vertex had. Spheres are not painted.
+  void beginStroke(const glm::vec3& color);
+  void paint(const std::vector<PaintedVertex>& dabs);
+  // The vertices the step in progress or the last step changed (for a front end to say so).
+  std::size_t lastEditSize() const { return lastEditSize_; }
 
   bool canUndo() const { return !undo_.empty(); }
   bool canRedo() const { return !redo_.empty(); }
@@ -61,11 +84,29 @@ class HierarchyEditor {
   NodeTransform translatedInWorld(int node, const NodeTransform& start, const glm::dvec3& worldOffset) const;
 
  private:
+  struct VertexChange {
+    VertexRef vertex;
+    glm::vec3 before, after;
+  };
+  // An object's materials as they were before a stroke gave it one per vertex, and after.
+  struct Materials {
+    int node = -1, object = -1;
+    MaterialBinding binding = MaterialBinding::PerObject;
+    std::vector<Material> materials;
+    std::vector<std::int64_t> indices;
+  };
   struct Step {
-    int node;
+    int node = -1;  // a transform step when >= 0
     NodeTransform before, after;
+    std::vector<VertexChange> moves;   // positions, local frame
+    std::vector<VertexChange> colors;  // diffuse colours of the vertices' own materials
+    std::vector<Materials> materialsBefore, materialsAfter;
   };
   void apply(int node, const NodeTransform& t);
+  void applyStep(const Step& s, bool forward);
+  void push(Step s);
+  Materials materialsOf(int node, int object) const;
+  void setMaterials(const Materials& m);
 
   SceneGraph graph_;
   int selected_ = -1;
@@ -73,6 +114,19 @@ class HierarchyEditor {
   std::vector<Step> undo_, redo_;
   int dragNode_ = -1;
   NodeTransform dragStart_;
+  // A vertex drag: the vertices, their local start positions, each node's local-from-world
+  // linear part.
+  std::vector<VertexChange> dragVertices_;
+  // A stroke: its colour, per painted vertex its colour at the start and the greatest
+  // strength so far, and the objects it gave per-vertex materials.
+  struct Stroke {
+    glm::vec3 color;
+    std::map<VertexRef, std::pair<glm::vec3, float>> painted;
+    std::vector<Materials> materialsBefore;
+    std::set<std::pair<int, int>> ready;  // (node, object) known to have one material per vertex
+  };
+  std::optional<Stroke> stroke_;
+  std::size_t lastEditSize_ = 0;
 };
 
 }  // namespace zbuf
