@@ -20,17 +20,28 @@ namespace {
 
 // One Assimp mesh for one object, its polygons cut into triangles by the contract's rule
 // first, so that the file holds the very triangles zbuf draws, in its order.
+// With materials per vertex (painted ones), every vertex also carries its material's diffuse
+// colour as vertex colour 0 (glTF's COLOR_0, PLY's red, green, blue).
 aiMesh* meshFromObject(const Object& o, unsigned material, int slices, int stacks) {
-  std::vector<glm::vec3> tris;
+  std::vector<glm::vec3> tris, colours;
   if (const auto* sphere = std::get_if<Sphere>(&o.shape)) {
     tris = tessellateSphere(*sphere, slices, stacks);
   } else {
     const PolySet& ps = std::get<PolySet>(o.shape);
+    const bool perVertex = ps.materialBinding == MaterialBinding::PerVertex && !o.materials.empty() &&
+                           ps.materialIndices.size() == ps.positions.size();
     std::vector<glm::vec3> polygon;
     for (std::size_t p = 0; p < ps.polygonCount(); ++p) {
-      polygon.assign(ps.positions.begin() + ps.polygonStart[p], ps.positions.begin() + ps.polygonStart[p + 1]);
+      const std::uint32_t first = ps.polygonStart[p];
+      polygon.assign(ps.positions.begin() + first, ps.positions.begin() + ps.polygonStart[p + 1]);
       if (polygon.size() < 3) continue;
-      for (std::uint32_t i : triangulatePolygon(polygon)) tris.push_back(polygon[i]);
+      for (std::uint32_t i : triangulatePolygon(polygon)) {
+        tris.push_back(polygon[i]);
+        if (!perVertex) continue;
+        std::int64_t m = ps.materialIndices[first + i];
+        if (m < 0 || std::size_t(m) >= o.materials.size()) m = 0;
+        colours.push_back(o.materials[std::size_t(m)].diffColor);
+      }
     }
   }
   auto* mesh = new aiMesh;
@@ -40,6 +51,11 @@ aiMesh* meshFromObject(const Object& o, unsigned material, int slices, int stack
   mesh->mNumVertices = unsigned(tris.size());
   mesh->mVertices = new aiVector3D[std::max<std::size_t>(1, tris.size())];
   for (std::size_t i = 0; i < tris.size(); ++i) mesh->mVertices[i] = aiVector3D(tris[i].x, tris[i].y, tris[i].z);
+  if (!colours.empty()) {
+    mesh->mColors[0] = new aiColor4D[colours.size()];
+    for (std::size_t i = 0; i < colours.size(); ++i)
+      mesh->mColors[0][i] = aiColor4D(colours[i].r, colours[i].g, colours[i].b, 1.0f);
+  }
   mesh->mNumFaces = unsigned(tris.size() / 3);
   mesh->mFaces = new aiFace[std::max<std::size_t>(1, tris.size() / 3)];
   for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
@@ -85,11 +101,13 @@ SceneGraph importAssimpHierarchy(const std::string& path) {
 
 bool isGltfName(const std::string& path) { return hasExtension(path, ".gltf") || hasExtension(path, ".glb"); }
 
-void saveGltf(const SceneGraph& graph, const std::string& path, int sphereSlices, int sphereStacks) {
+namespace {
+
+// The graph through Assimp's exporter `format` ("gltf2", "ply", ...), written as `path`.
+void exportGraph(const SceneGraph& graph, const std::string& path, const char* format, const char* what,
+                 int sphereSlices, int sphereStacks) {
   graph.validate();
   namespace fs = std::filesystem;
-  if (!isGltfName(path))
-    throw SceneError(path + ": expected a .gltf or .glb file name (glTF 2.0, JSON or binary)");
   const fs::path target(path);
   const fs::path folder = target.has_parent_path() ? target.parent_path() : fs::path(".");
   std::error_code ec;
@@ -148,9 +166,9 @@ void saveGltf(const SceneGraph& graph, const std::string& path, int sphereSlices
   if (!fs::create_directory(staging, ec)) throw SceneError(path + ": cannot write (" + ec.message() + ")");
   Assimp::Exporter exporter;
   const fs::path staged = staging / target.filename();
-  if (exporter.Export(scene.get(), hasExtension(path, ".glb") ? "glb2" : "gltf2", staged.string()) != AI_SUCCESS) {
+  if (exporter.Export(scene.get(), format, staged.string()) != AI_SUCCESS) {
     fs::remove_all(staging, ec);
-    throw SceneError(path + ": cannot write glTF (" + std::string(exporter.GetErrorString()) + ")");
+    throw SceneError(path + ": cannot write " + what + " (" + std::string(exporter.GetErrorString()) + ")");
   }
   for (const fs::directory_entry& e : fs::directory_iterator(staging)) {
     fs::rename(e.path(), folder / e.path().filename(), ec);
@@ -160,6 +178,21 @@ void saveGltf(const SceneGraph& graph, const std::string& path, int sphereSlices
     }
   }
   fs::remove_all(staging, ec);
+}
+
+}  // namespace
+
+void saveGltf(const SceneGraph& graph, const std::string& path, int sphereSlices, int sphereStacks) {
+  if (!isGltfName(path))
+    throw SceneError(path + ": expected a .gltf or .glb file name (glTF 2.0, JSON or binary)");
+  exportGraph(graph, path, hasExtension(path, ".glb") ? "glb2" : "gltf2", "glTF", sphereSlices, sphereStacks);
+}
+
+void savePly(const SceneGraph& graph, const std::string& path, bool binary, int sphereSlices, int sphereStacks) {
+  if (!hasExtension(path, ".ply")) throw SceneError(path + ": expected a .ply file name");
+  graph.validate();
+  // PLY has no hierarchy: the geometry goes in world space.
+  exportGraph(graphFromScene(flatten(graph).scene), path, binary ? "plyb" : "ply", "PLY", sphereSlices, sphereStacks);
 }
 
 }  // namespace zbuf

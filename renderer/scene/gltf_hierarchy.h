@@ -1,7 +1,7 @@
 // Stage: scene. Files with a transformation hierarchy in and out through Assimp:
 // loadHierarchy reads any file Assimp reads keeping its node tree (glTF 2.0 above all;
 // Composer files load as a flat hierarchy), saveGltf writes glTF 2.0 (.gltf with its .bin,
-// or one .glb) that Blender and other tools open. Kept: nodes (names, order), their
+// or one .glb) that Blender and other tools open, and savePly writes PLY with vertex colours. Kept: nodes (names, order), their
 // transforms (translation, rotation, scale), meshes (polygons, positions) and each mesh's
 // base colour. Left out: cameras and lights (zbuf's camera is the view's; the shaded mode's
 // light comes from the scene or --light), textures, normals, skins, animations, morph targets
@@ -31,5 +31,11 @@ bool isGltfName(const std::string& path);
 // slices x stacks. The file is written beside its target and renamed over it, so a failed
 // save leaves the old file as it was.
 void saveGltf(const SceneGraph& graph, const std::string& path, int sphereSlices = 32, int sphereStacks = 16);
+
+// The same for a .ply file (ASCII, or binary little-endian), written by Assimp's exporter: every
+// object's triangles in world space, with each vertex's colour where the object has materials
+// per vertex (painted ones: docs/editing.md). Throws SceneError naming the file.
+void savePly(const SceneGraph& graph, const std::string& path, bool binary = false, int sphereSlices = 32,
+             int sphereStacks = 16);
 
 }  // namespace zbuf
