@@ -8,6 +8,8 @@ add_library(zbuf_viewer STATIC
   slider_row.cpp slider_row.h
   canvas.cpp canvas.h
   hierarchy_tools.cpp hierarchy_tools.h
+  edit_tools.cpp edit_tools.h
+  main_window_editing.cpp
   slider_mapping.h
 )
 set_target_properties(zbuf_viewer PROPERTIES AUTOMOC ON)

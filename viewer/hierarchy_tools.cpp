@@ -142,10 +142,13 @@ HierarchyPanel::HierarchyPanel(QWidget* parent) : QGroupBox("Hierarchy (docs/hie
   auto* tools = new QHBoxLayout;
   tool_ = new QComboBox(this);
   tool_->setObjectName("tool");
-  tool_->addItems({"select", "move", "rotate", "trackball"});
+  tool_->addItems({"select", "move", "rotate", "trackball", "vertex", "paint"});
   tool_->setToolTip("What a drag on the colour canvas does to the selected node: move it along an arrow, turn it "
                     "about a ring's axis, or turn it freely with the trackball (keys X, Y, Z keep a trackball drag "
-                    "to that axis, N frees it). A click that misses the widget selects the node under the mouse.");
+                    "to that axis, N frees it). A click that misses the widget selects the node under the mouse. "
+                    "vertex: drag the vertex nearest the mouse (or the triangle under it) in the canvas's plane, "
+                    "on the colour canvas or an edit view; paint: paint vertex colours with the brush "
+                    "(docs/editing.md).");
   frame_ = new QComboBox(this);
   frame_->setObjectName("frame");
   frame_->addItems({"local", "world"});

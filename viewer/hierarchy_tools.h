@@ -25,7 +25,8 @@
 
 namespace zbuf::viewer {
 
-enum class Tool { Select, Move, Rotate, Trackball };
+// Vertex and Paint edit the geometry (viewer/edit_tools.h), on the colour canvas and the edit views.
+enum class Tool { Select, Move, Rotate, Trackball, Vertex, Paint };
 
 // Where a world point lands on a canvas drawn by `job` (x right, y down, in pixels), or
 // nullopt when it is behind the eye.

@@ -27,6 +27,7 @@ struct ViewerArgs {
   double timeout = 600;
   std::string pixel;  // "X,Y": shown as if clicked, for screenshots
   std::string select, tool;  // the hierarchy node selected at start (name or index), and the tool
+  std::string editViews;     // "A,B": the two edit views shown at start (front, side, top)
   int redraws = 1;    // with --screenshot: presses of Redraw before it
 };
 
@@ -46,8 +47,16 @@ int main(int argc, char** argv) {
   app.add_flag("--progressive", a.progressive, "Show each supersampling pass");
   app.add_option("--threads", a.threads, "Render threads (0: one per core, but one on a 2-core machine)")->capture_default_str();
   app.add_option("--select", a.select, "Select this hierarchy node (its name or index) after loading");
-  app.add_option("--tool", a.tool, "The hierarchy tool: select, move, rotate or trackball")
-      ->check(CLI::IsMember({"select", "move", "rotate", "trackball"}));
+  app.add_option("--tool", a.tool, "The tool: select, move, rotate, trackball, vertex or paint")
+      ->check(CLI::IsMember({"select", "move", "rotate", "trackball", "vertex", "paint"}));
+  app.add_option("--edit-views", a.editViews, "A,B: show two orthographic edit views (front, side or top), e.g. front,side")
+      ->check([](const std::string& text) -> std::string {
+        const auto comma = text.find(',');
+        if (comma == std::string::npos || !zbuf::parseEditView(text.substr(0, comma)) ||
+            !zbuf::parseEditView(text.substr(comma + 1)))
+          return "expected two of front, side and top, as A,B (found '" + text + "')";
+        return {};
+      });
   app.add_option("--pixel", a.pixel, "X,Y: show pixel (X, Y) of the colour canvas (column, row from the top) as if clicked");
   app.add_option("--redraws", a.redraws, "With --screenshot: press Redraw N times first (the median shows)")
       ->check(CLI::Range(1, 1000))
@@ -132,8 +141,8 @@ int main(int argc, char** argv) {
     a.view.applySliders(v);
     window.applyView(v);
     if (!a.tool.empty()) {
-      const char* tools[] = {"select", "move", "rotate", "trackball"};
-      for (int t = 0; t < 4; ++t)
+      const char* tools[] = {"select", "move", "rotate", "trackball", "vertex", "paint"};
+      for (int t = 0; t < 6; ++t)
         if (a.tool == tools[t]) window.hierarchyPanel()->setTool(zbuf::viewer::Tool(t));
     }
     if (!a.select.empty()) {
@@ -150,6 +159,11 @@ int main(int argc, char** argv) {
         }
       }
       window.selectNode(found);
+    }
+    if (!a.editViews.empty()) {
+      const auto comma = a.editViews.find(',');
+      window.setEditViews(true, *zbuf::parseEditView(a.editViews.substr(0, comma)),
+                          *zbuf::parseEditView(a.editViews.substr(comma + 1)));
     }
     if (initial.depthOfField().enabled()) state.setDepthOfField(initial.depthOfField());
     if (animation) {

@@ -80,6 +80,11 @@ MainWindow::MainWindow(ViewerOptions options, QWidget* parent)
   buildUi();
   buildMenus();
   connect(worker_.get(), &RenderWorker::frameReady, this, &MainWindow::onFrame, Qt::QueuedConnection);
+  for (int i = 0; i < 2; ++i) {
+    editViews_[std::size_t(i)].worker = std::make_unique<RenderWorker>();
+    connect(editViews_[std::size_t(i)].worker.get(), &RenderWorker::frameReady, this,
+            [this, i](std::shared_ptr<const Frame> frame) { onEditFrame(i + 1, std::move(frame)); }, Qt::QueuedConnection);
+  }
   connect(&loadWatcher_, &QFutureWatcher<Loaded>::finished, this, &MainWindow::finishLoad);
   QSettings settings;
   restoreGeometry(settings.value("window/geometry").toByteArray());
@@ -91,6 +96,7 @@ MainWindow::MainWindow(ViewerOptions options, QWidget* parent)
 MainWindow::~MainWindow() {
   loadWatcher_.waitForFinished();
   worker_.reset();  // joins the render thread before the widgets go
+  for (EditViewSlot& slot : editViews_) slot.worker.reset();
 }
 
 Canvas* MainWindow::canvas(const QString& name) const {
@@ -100,7 +106,12 @@ Canvas* MainWindow::canvas(const QString& name) const {
 
 // The worker may still be returning to its queue after sending the frame; the frame on the
 // canvases is what counts.
-bool MainWindow::idle() const { return !loading_ && wantedSerial_ == (shown_ ? shown_->serial : 0); }
+bool MainWindow::idle() const {
+  if (loading_ || wantedSerial_ != (shown_ ? shown_->serial : 0)) return false;
+  for (const EditViewSlot& slot : editViews_)
+    if (edit_->viewsShown() && slot.wanted != (slot.shown ? slot.shown->serial : 0)) return false;
+  return true;
+}
 
 void MainWindow::buildUi() {
   auto* splitter = new QSplitter(Qt::Horizontal, this);
@@ -449,7 +460,7 @@ void MainWindow::buildUi() {
   });
   connect(hierarchy_, &HierarchyPanel::undoRequested, this, &MainWindow::undoEdit);
   connect(hierarchy_, &HierarchyPanel::redoRequested, this, &MainWindow::redoEdit);
-  connect(hierarchy_, &HierarchyPanel::toolChanged, this, &MainWindow::updateOverlay);
+  connect(hierarchy_, &HierarchyPanel::toolChanged, this, &MainWindow::toolChanged);
   connect(hierarchy_, &HierarchyPanel::saveRequested, this, [this] {
     const QString p = pickFile("Save hierarchy (glTF 2.0)", "glTF (*.gltf *.glb)", true);
     if (!p.isEmpty()) saveHierarchy(p);
@@ -462,6 +473,17 @@ void MainWindow::buildUi() {
     connect(action, &QAction::triggered, this, fn);
     addAction(action);
   }
+
+  edit_ = new EditPanel(panel);
+  column->addWidget(edit_);
+  connect(edit_, &EditPanel::viewsChanged, this, [this] {
+    setupEditViews(true);
+    redraw();
+  });
+  connect(edit_, &EditPanel::saveRequested, this, [this] {
+    const QString p = pickFile("Save the edited scene", "Composer (*.sc);;glTF 2.0 (*.gltf *.glb);;PLY (*.ply)", true);
+    if (!p.isEmpty()) saveScene(p, edit_->binary());
+  });
 
   column->addStretch(1);
 
@@ -524,6 +546,16 @@ void MainWindow::buildUi() {
                                "orange wrong, yellow depth", 1, 1);
   glBox_->setVisible(false);
   maskBox_->setVisible(false);
+  for (int i = 0; i < 2; ++i) {
+    const QString name = QString("edit%1").arg(i + 1);
+    editBox_[i] = addCanvas(name, "edit view", 2, i);
+    Canvas* c = canvases_[name];
+    disconnect(c, nullptr, this, nullptr);  // no pixel report: that names the colour canvas's frame
+    connect(c, &Canvas::pressed, this, [this, i](QPointF p, Qt::KeyboardModifiers m) { editPressed(i + 1, p, m); });
+    connect(c, &Canvas::dragged, this, [this, i](QPointF p, Qt::KeyboardModifiers) { editDragged(i + 1, p); });
+    connect(c, &Canvas::released, this, [this] { editReleased(); });
+    editBox_[i]->setVisible(false);
+  }
   grid->setColumnStretch(0, 1);
   grid->setColumnStretch(1, 1);
   splitter->addWidget(panelArea);
@@ -635,6 +667,7 @@ void MainWindow::finishLoad() {
     }
   }
   if (r.scene) setupHierarchy();
+  if (r.scene) setupEditViews(true);
   if (!r.scenePath.isEmpty()) addRecent(r.scenePath);
   if (!r.cameraPath.isEmpty()) addRecent(r.cameraPath);
   showError(keysDropped);
@@ -964,6 +997,7 @@ void MainWindow::redraw() {
   wantedSerial_ = task.request.serial;
   time_->setText("rendering...");
   worker_->submit(std::move(task));
+  redrawEditViews();
 }
 
 void MainWindow::onFrame(std::shared_ptr<const Frame> frame) {
@@ -1212,6 +1246,7 @@ constexpr std::size_t kMaxFlatEditableTriangles = 1000000;
 
 void MainWindow::setupHierarchy() {
   drag_ = {};
+  meshDrag_ = {};
   const LoadedScene& s = *state_.scene();
   if (s.graph) {
     editor_ = HierarchyEditor(*s.graph);
@@ -1239,11 +1274,13 @@ void MainWindow::selectNode(int node) {
 void MainWindow::hierarchyEdited() {
   try {
     state_.replaceScene(sceneFromGraph(*state_.scene(), editor_.graph()));
+    for (EditViewSlot& slot : editViews_) slot.state.replaceScene(state_.scene());
   } catch (const std::exception& e) {
     showError(QString::fromStdString(e.what()));
     return;
   }
   hierarchy_->showState(editor_);
+  showEditStatus({});
   redraw();
 }
 
@@ -1298,9 +1335,13 @@ void MainWindow::updateOverlay() {
   c->setOverlay([job, g, tool, axis](QPainter& p) { paintGizmo(p, job, g, tool, axis); });
 }
 
-void MainWindow::canvasPressed(QPointF position, Qt::KeyboardModifiers) {
+void MainWindow::canvasPressed(QPointF position, Qt::KeyboardModifiers modifiers) {
   drag_ = {};
   const Tool tool = hierarchy_->tool();
+  if (tool == Tool::Vertex || tool == Tool::Paint) {
+    editPressed(0, position, modifiers);
+    return;
+  }
   if (editor_.empty() || editor_.selected() < 0 || !shown_ || tool == Tool::Select) return;
   WidgetDrag d;
   d.tool = tool;
@@ -1323,6 +1364,7 @@ void MainWindow::canvasPressed(QPointF position, Qt::KeyboardModifiers) {
 }
 
 void MainWindow::canvasDragged(QPointF position, Qt::KeyboardModifiers modifiers) {
+  if (meshDrag_.active) editDragged(0, position);
   if (!drag_.active) return;
   const int node = editor_.selected();
   const NodeTransform& start = editor_.dragStart();
@@ -1370,6 +1412,7 @@ void MainWindow::canvasDragged(QPointF position, Qt::KeyboardModifiers modifiers
 }
 
 void MainWindow::canvasReleased() {
+  if (meshDrag_.active) editReleased();
   if (!drag_.active) return;
   editor_.commitDrag();
   drag_ = {};
@@ -1379,6 +1422,7 @@ void MainWindow::canvasReleased() {
 
 void MainWindow::pickNode(int x, int y) {
   if (drag_.active || editor_.empty() || !shown_) return;
+  if (hierarchy_->tool() == Tool::Vertex || hierarchy_->tool() == Tool::Paint) return;
   const Frame& f = *shown_;
   const std::size_t k = std::size_t(y) * std::size_t(f.result.width) + std::size_t(x);
   const std::uint32_t id = k < f.triangleIds.size() ? f.triangleIds[k] : 0;

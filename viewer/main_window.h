@@ -6,6 +6,7 @@
 // and leaves the scene, camera and sliders as they were.
 #pragma once
 
+#include <array>
 #include <deque>
 #include <functional>
 #include <map>
@@ -29,6 +30,7 @@
 #include "renderer/session/viewing_state.h"
 #include "renderer/session/hierarchy_editor.h"
 #include "viewer/canvas.h"
+#include "viewer/edit_tools.h"
 #include "viewer/hierarchy_tools.h"
 #include "viewer/render_worker.h"
 #include "viewer/slider_row.h"
@@ -65,6 +67,10 @@ class MainWindow : public QMainWindow {
   // The world point of the selected node's widget on the colour canvas, or nullopt.
   std::optional<QPointF> widgetPoint(const glm::dvec3& pWorld) const;
   Gizmo selectedGizmo() const;
+  // Geometry editing (docs/editing.md): the panel, and the frame on edit view 1 or 2 (null
+  // before the first, or while the views are hidden).
+  EditPanel* editPanel() const { return edit_; }
+  const std::shared_ptr<const Frame>& editFrame(int view) const { return editViews_[std::size_t(view - 1)].shown; }
 
  public slots:
   // What the buttons call once their dialogs have named the files. Each loads off the GUI
@@ -90,6 +96,10 @@ class MainWindow : public QMainWindow {
   void inspectPixel(int x, int y) { showPixel(x, y); }
   void selectNode(int node);
   bool saveHierarchy(const QString& path);
+  // The edited scene: glTF for .gltf and .glb, PLY for .ply, else Composer (ASCII, or binary
+  // when asked); written beside the target and renamed over it. On an error the window says so.
+  bool saveScene(const QString& path, bool binary = false);
+  void setEditViews(bool shown, EditView first, EditView second);
   void undoEdit();
   void redoEdit();
   // A keyframe file (docs/animation.md) for the loaded scene: the timeline goes to its first
@@ -147,6 +157,16 @@ class MainWindow : public QMainWindow {
   void canvasDragged(QPointF position, Qt::KeyboardModifiers modifiers);
   void canvasReleased();
   void pickNode(int x, int y);
+  // Editing (main_window_editing.cpp): view 0 is the colour canvas, 1 and 2 the edit views.
+  void setupEditViews(bool refit);
+  void redrawEditViews();
+  void onEditFrame(int view, std::shared_ptr<const Frame> frame);
+  void editPressed(int view, QPointF position, Qt::KeyboardModifiers modifiers);
+  void editDragged(int view, QPointF position);
+  void editReleased();
+  void dab(QPointF position);
+  void showEditStatus(const QString& what);
+  void toolChanged();
   void updateOverlay();
   QString pickFile(const QString& title, const QString& filter, bool save);
   // Writes the frame on the canvases with `write`, or says in the window why not.
@@ -197,6 +217,25 @@ class MainWindow : public QMainWindow {
     Gizmo gizmo;
   };
   WidgetDrag drag_;
+
+  EditPanel* edit_ = nullptr;
+  QWidget* editBox_[2] = {};
+  struct EditViewSlot {
+    ViewingState state;
+    std::unique_ptr<RenderWorker> worker;
+    std::shared_ptr<const Frame> shown;
+    std::uint64_t wanted = 0;
+  };
+  std::array<EditViewSlot, 2> editViews_;
+  struct MeshDrag {
+    bool active = false;
+    Tool tool = Tool::Select;
+    QPointF press, last;
+    std::shared_ptr<const Frame> frame;  // the frame the drag started on: its job, ids and depth
+    glm::dvec3 pWindow{0};               // the picked vertex (or the pixel) where it started
+  };
+  MeshDrag meshDrag_;
+  QString editWhat_;  // what the last edit did, shown with the degenerate count
 };
 
 }  // namespace zbuf::viewer

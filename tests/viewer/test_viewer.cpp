@@ -22,6 +22,8 @@
 #include <QProcess>
 #include <QPushButton>
 #include <QSettings>
+#include <QSplitter>
+#include <QDir>
 #include <QSignalSpy>
 #include <QSlider>
 #include <QStandardPaths>
@@ -34,6 +36,8 @@
 
 #include "renderer/io/image_io.h"
 #include "renderer/scene/gltf_hierarchy.h"
+#include "renderer/scene/load_scene.h"
+#include "renderer/session/mesh_editing.h"
 #include "renderer/render/software_renderer.h"
 #include "renderer/scene/triangle_colors.h"
 #include "harness/suite.h"
@@ -155,6 +159,16 @@ std::optional<QPoint> pixelOfNode(const MainWindow& w, int node) {
       if (o && objectNode[o->object] == node && x > 2 && y > 2) return QPoint(x, y);
     }
   return std::nullopt;
+}
+
+// scripts/doc-images sets ZBUF_DOC_IMAGES to a folder: the editing tests then also leave
+// there the canvases as the user saw them (the pictures in docs/editing.md).
+void keepForDocs(MainWindow& w, const QString& name) {
+  const QString folder = qEnvironmentVariable("ZBUF_DOC_IMAGES");
+  if (folder.isEmpty()) return;
+  auto* splitter = w.findChild<QSplitter*>("splitter");
+  QWidget* canvases = splitter ? splitter->widget(1) : &w;
+  QVERIFY(canvases->grab().save(QDir(folder).filePath(name)));
 }
 
 }  // namespace
@@ -949,6 +963,147 @@ class TestViewer : public QObject {
     QVERIFY2(w.pixelInfo().contains("OpenGL: colour #") && w.pixelInfo().contains("Comparison: "), qPrintable(w.pixelInfo()));
   }
 #endif
+
+  void aVertexDraggedInTheFrontViewMovesInItsPlaneAndATriangleMovesWholeAndBothUndo() {
+    MainWindow w(options());
+    w.show();
+    w.loadScene("grid:4x4");
+    QVERIFY(waitIdle(w));
+    w.setEditViews(true, zbuf::EditView::Front, zbuf::EditView::Side);
+    QVERIFY(waitIdle(w));
+    QVERIFY(w.editFrame(1) && w.editFrame(2));
+    w.findChild<QComboBox*>("tool")->setCurrentText("vertex");
+    const zbuf::SceneGraph original = w.hierarchy().graph();
+    const std::vector<std::uint8_t> frontBefore = w.editFrame(1)->result.rgb, mainBefore = w.frame()->result.rgb;
+
+    // The grid's centre vertex, a corner of six triangles, dragged right and up in the front view.
+    const zbuf::VertexRef centre = [&] {
+      const zbuf::PolySet& ps = *zbuf::polySetOf(original, {1, 0, 0});
+      for (std::uint32_t i = 0; i < ps.positions.size(); ++i)
+        if (ps.positions[i] == glm::vec3(0)) return zbuf::VertexRef{1, 0, i};
+      return zbuf::VertexRef{};
+    }();
+    const zbuf::RenderJob front = w.editFrame(1)->request.job;
+    const auto at = zbuf::windowPoint(front, zbuf::worldPosition(original, centre));
+    QVERIFY(at);
+    const QPointF from(at->x + 2, at->y - 1);  // a little off: picking takes the nearest within 6 pixels
+    drag(w.canvas("edit1"), from, from + QPointF(30, -20));
+    QVERIFY(waitIdle(w));
+    const zbuf::SceneGraph moved = w.hierarchy().graph();
+    const glm::dvec3 expected = zbuf::planeOffset(front, *at, 30, -20);
+    QVERIFY(expected.x > 0 && expected.y > 0 && expected.z == 0);
+    const std::vector<zbuf::VertexRef> shared = zbuf::sharedVertices(original, centre);
+    QCOMPARE(int(shared.size()), 6);
+    for (const zbuf::VertexRef& v : shared) {
+      const glm::dvec3 d = zbuf::worldPosition(moved, v) - zbuf::worldPosition(original, v);
+      QVERIFY2(glm::length(d - expected) < 1e-5, qPrintable(QString("%1 %2 %3").arg(d.x).arg(d.y).arg(d.z)));
+    }
+    QVERIFY(w.editFrame(1)->result.rgb != frontBefore);  // every view shows the edit
+    QVERIFY(w.frame()->result.rgb != mainBefore);
+    QVERIFY2(w.editPanel()->status().contains("Moved 6 vertices"), qPrintable(w.editPanel()->status()));
+    keepForDocs(w, "editing.png");
+
+    // A press inside a triangle, away from its vertices, moves the whole triangle.
+    const zbuf::viewer::Frame& f = *w.editFrame(1);
+    zbuf::FrameBuffers buffers{&f.request.job, &f.triangleIds, &f.result.depth, f.request.scene.get()};
+    std::optional<QPointF> inside;
+    std::optional<std::array<zbuf::VertexRef, 3>> triangle;
+    for (int y = 10; y < f.result.height && !inside; y += 3)
+      for (int x = 10; x < f.result.width && !inside; x += 3) {
+        const auto t = zbuf::triangleAt(buffers, x, y);
+        if (!t || zbuf::pickVertex(buffers, moved, x + 0.5, y + 0.5, 6)) continue;
+        triangle = zbuf::triangleVertices(*f.request.scene, moved, *t);
+        inside = QPointF(x + 0.5, y + 0.5);
+      }
+    QVERIFY(inside && triangle);
+    drag(w.canvas("edit1"), *inside, *inside + QPointF(-15, 0));
+    QVERIFY(waitIdle(w));
+    const zbuf::SceneGraph movedTriangle = w.hierarchy().graph();
+    const glm::dvec3 left = zbuf::planeOffset(f.request.job, {inside->x(), inside->y(), 0.5}, -15, 0);
+    for (const zbuf::VertexRef& v : *triangle)
+      QVERIFY(glm::length(zbuf::worldPosition(movedTriangle, v) - zbuf::worldPosition(moved, v) - left) < 1e-5);
+
+    // Undo both, with the panel's button and the key; redo one.
+    QTest::mouseClick(w.findChild<QPushButton*>("undo"), Qt::LeftButton);
+    QVERIFY(waitIdle(w));
+    QVERIFY(w.hierarchy().graph() == moved);
+    QTest::keySequence(&w, QKeySequence::Undo);
+    QVERIFY(waitIdle(w));
+    QVERIFY(w.hierarchy().graph() == original);
+    QVERIFY(w.editFrame(1)->result.rgb == frontBefore);
+    QVERIFY(w.frame()->result.rgb == mainBefore);
+    QTest::keySequence(&w, QKeySequence::Redo);
+    QVERIFY(waitIdle(w));
+    QVERIFY(w.hierarchy().graph() == moved);
+
+    // Saved back to Composer and read again: the moved vertex is where the drag put it.
+    QTemporaryDir dir;
+    const QString path = dir.filePath("edited.sc");
+    QVERIFY2(w.saveScene(path), qPrintable(w.errorText()));
+    const zbuf::Scene back = zbuf::loadScene(path.toStdString());
+    const auto& backPositions = std::get<zbuf::PolySet>(back.objects.at(0).shape).positions;
+    QVERIFY(glm::length(glm::dvec3(backPositions.at(centre.vertex)) - expected) < 1e-5);
+  }
+
+  void aPaintStrokeColoursTheVisibleVerticesUnderItLeavesHiddenOnesAloneAndUndoes() {
+    MainWindow w(options());
+    w.show();
+    w.loadScene("sphere:24x12");
+    QVERIFY(waitIdle(w));
+    w.findChild<QComboBox*>("tool")->setCurrentText("paint");
+    QVERIFY(waitIdle(w));
+    QVERIFY(w.state().colorMode() == zbuf::ColorMode::Material);  // painted colours are materials
+    w.editPanel()->setBrushColor({1, 0, 0});
+    w.findChild<QDoubleSpinBox*>("brushSize")->setValue(20);
+    const zbuf::SceneGraph original = w.hierarchy().graph();
+    const std::vector<std::uint8_t> before = w.frame()->result.rgb;
+    // Across the middle of the sphere as the perspective canvas shows it (the eye on +z).
+    const QPointF centre(w.frame()->result.width / 2.0, w.frame()->result.height / 2.0);
+    drag(w.canvas("color"), centre - QPointF(30, 0), centre + QPointF(30, 0), 12);
+    QVERIFY(waitIdle(w));
+    const zbuf::Object& o = w.hierarchy().graph().nodes[1].geometry[0];
+    const zbuf::PolySet& ps = std::get<zbuf::PolySet>(o.shape);
+    QVERIFY(ps.materialBinding == zbuf::MaterialBinding::PerVertex);
+    int painted = 0, hiddenPainted = 0, red = 0;
+    for (std::uint32_t i = 0; i < ps.positions.size(); ++i) {
+      const glm::vec3 c = o.materials[std::size_t(ps.materialIndices[i])].diffColor;
+      if (c == zbuf::Material{}.diffColor) continue;
+      ++painted;
+      if (ps.positions[i].z < 0) ++hiddenPainted;  // the far side of the sphere
+      if (c.r > 0.99f && c.g < 0.01f) ++red;
+    }
+    QVERIFY2(painted > 10, qPrintable(QString::number(painted)));
+    QCOMPARE(hiddenPainted, 0);
+    QVERIFY(red > 0);
+    QVERIFY(w.frame()->result.rgb != before);
+    QVERIFY2(w.editPanel()->status().contains(QString("Painted %1 vertices").arg(painted)),
+             qPrintable(w.editPanel()->status()));
+    keepForDocs(w, "painting.png");
+
+    // Saved as PLY with vertex colours, and as Composer per-vertex materials.
+    QTemporaryDir dir;
+    QVERIFY2(w.saveScene(dir.filePath("painted.ply")), qPrintable(w.errorText()));
+    std::ifstream ply(dir.filePath("painted.ply").toStdString());
+    std::string header, line;
+    while (std::getline(ply, line) && line != "end_header") header += line + "\n";
+    const bool colours = header.find("property uchar red") != std::string::npos ||
+                         header.find("property float r\n") != std::string::npos;
+    QVERIFY2(header.find("element vertex") != std::string::npos && colours, header.c_str());
+    QVERIFY2(w.saveScene(dir.filePath("painted.sc"), true), qPrintable(w.errorText()));
+    const zbuf::Scene back = zbuf::loadScene(dir.filePath("painted.sc").toStdString());
+    const zbuf::Object& b = back.objects.at(0);
+    const zbuf::PolySet& bps = std::get<zbuf::PolySet>(b.shape);
+    QVERIFY(bps.materialBinding == zbuf::MaterialBinding::PerVertex);
+    for (std::uint32_t i = 0; i < bps.positions.size(); ++i)
+      QVERIFY(b.materials[std::size_t(bps.materialIndices[i])].diffColor ==
+              o.materials[std::size_t(ps.materialIndices[i])].diffColor);
+
+    // Undo takes the whole stroke back.
+    QTest::mouseClick(w.findChild<QPushButton*>("undo"), Qt::LeftButton);
+    QVERIFY(waitIdle(w));
+    QVERIFY(w.hierarchy().graph() == original);
+    QVERIFY(w.frame()->result.rgb == before);
+  }
 
   void screenshotWritesTheWholeWindowAndABadFileExitsWithItsMessage() {
     QTemporaryDir dir;

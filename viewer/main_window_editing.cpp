@@ -1,0 +1,258 @@
+// The viewer's window, its geometry editing (docs/editing.md): the two orthographic edit
+// views (each a ViewingState of its own, drawn on a render thread of its own, newest request
+// wins), and the mouse of the vertex and paint tools on the colour canvas and the edit views,
+// turned into HierarchyEditor steps. The picking and the brush are session/mesh_editing.h's.
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include <QLabel>
+
+#include "renderer/scene/composer.h"
+#include "renderer/scene/gltf_hierarchy.h"
+#include "renderer/scene/load_scene.h"
+#include "viewer/main_window.h"
+
+namespace zbuf::viewer {
+
+namespace {
+
+QString q(const std::string& s) { return QString::fromStdString(s); }
+
+constexpr int kEditViewSize = 320;
+constexpr double kPickRadius = 6;  // pixels
+
+FrameBuffers buffersOf(const Frame& f) {
+  return {&f.request.job, &f.triangleIds, &f.result.depth, f.request.scene.get()};
+}
+
+}  // namespace
+
+void MainWindow::setEditViews(bool shown, EditView first, EditView second) {
+  {
+    QSignalBlocker block(edit_);
+    edit_->setViews(first, second);
+  }
+  if (edit_->viewsShown() != shown) edit_->setViewsShown(shown);  // emits viewsChanged
+  else {
+    setupEditViews(true);
+    redraw();
+  }
+}
+
+void MainWindow::setupEditViews(bool refit) {
+  const bool shown = edit_->viewsShown();
+  for (int i = 0; i < 2; ++i) {
+    editBox_[i]->setVisible(shown);
+    EditViewSlot& slot = editViews_[std::size_t(i)];
+    if (!shown) {
+      slot.shown.reset();
+      slot.wanted = 0;
+      continue;
+    }
+    const EditView which = edit_->view(i);
+    if (auto* title = findChild<QLabel*>(QString("title-edit%1").arg(i + 1)))
+      title->setText(q(toString(which)) + " (orthographic): the vertex tool drags a vertex or a triangle in this plane");
+    if (!refit && slot.state.scene() == state_.scene()) continue;
+    try {
+      slot.state.setScene(state_.scene());
+      const EditViewSetup setup = editViewSetup(which, state_.scene()->soup.bounds, kEditViewSize, kEditViewSize);
+      slot.state.setCameraFile(toString(which), setup.camera);
+      slot.state.setProjection(setup.view.projection);
+      slot.state.setView(setup.view);
+    } catch (const std::exception& e) {
+      showError("Edit view " + q(toString(which)) + ": " + q(e.what()));
+    }
+  }
+}
+
+void MainWindow::redrawEditViews() {
+  if (!edit_ || !edit_->viewsShown()) return;
+  for (EditViewSlot& slot : editViews_) {
+    if (slot.state.scene() != state_.scene()) slot.state.replaceScene(state_.scene());
+    slot.state.setColorMode(state_.colorMode());
+    slot.state.setShading(state_.shading());
+    try {
+      slot.state.setLightDirection(state_.lightDirection());
+      RenderTask task;
+      task.request = slot.state.request();
+      slot.wanted = task.request.serial;
+      slot.worker->submit(std::move(task));
+    } catch (const std::exception& e) {
+      showError("Edit view: " + q(e.what()));
+    }
+  }
+}
+
+void MainWindow::onEditFrame(int view, std::shared_ptr<const Frame> frame) {
+  EditViewSlot& slot = editViews_[std::size_t(view - 1)];
+  if (frame->serial != slot.wanted || !frame->final) return;
+  slot.shown = frame;
+  if (!frame->result.rgb.empty()) {
+    Canvas* c = canvas(QString("edit%1").arg(view));
+    c->setImage(toQImage(frame->result.width, frame->result.height, frame->result.rgb));
+    c->repaint();
+  }
+  emit frameShown(true);
+}
+
+void MainWindow::toolChanged() {
+  updateOverlay();
+  // Painted colours are materials: the random and id colours would hide them.
+  if (hierarchy_->tool() == Tool::Paint &&
+      (state_.colorMode() == ColorMode::Random || state_.colorMode() == ColorMode::Id)) {
+    state_.setColorMode(ColorMode::Material);
+    syncWidgets(false);
+    showEditStatus("Painting shows in the material colours: the colour mode is now material");
+    redraw();
+  }
+}
+
+void MainWindow::editPressed(int view, QPointF position, Qt::KeyboardModifiers modifiers) {
+  meshDrag_ = {};
+  const Tool tool = hierarchy_->tool();
+  if (tool != Tool::Vertex && tool != Tool::Paint) return;
+  const std::shared_ptr<const Frame>& frame = view == 0 ? shown_ : editViews_[std::size_t(view - 1)].shown;
+  if (!frame || frame->triangleIds.empty() || frame->result.depth.size() != frame->triangleIds.size()) return;
+  if (editor_.empty()) {
+    showEditStatus("Editing is off for this scene (it is too large to copy into an editable hierarchy)");
+    return;
+  }
+  const FrameBuffers buffers = buffersOf(*frame);
+  MeshDrag d;
+  d.tool = tool;
+  d.press = d.last = position;
+  d.frame = frame;
+  if (tool == Tool::Vertex) {
+    const bool apart = edit_->apart() || (modifiers & Qt::AltModifier);
+    std::vector<VertexRef> moving;
+    QString what;
+    if (const auto v = pickVertex(buffers, editor_.graph(), position.x(), position.y(), kPickRadius)) {
+      moving = sharedVertices(editor_.graph(), *v, apart);
+      const auto w = windowPoint(frame->request.job, worldPosition(editor_.graph(), *v));
+      if (!w) return;
+      d.pWindow = *w;
+      what = QString("vertex %1 of node '%2'").arg(v->vertex).arg(q(editor_.graph().nodes[std::size_t(v->node)].name));
+    } else if (const auto t = triangleAt(buffers, int(std::floor(position.x())), int(std::floor(position.y())))) {
+      const auto vs = triangleVertices(*frame->request.scene, editor_.graph(), *t);
+      if (!vs) {
+        showEditStatus(QString("Triangle %1 is part of a sphere, which has no vertices to move").arg(*t));
+        return;
+      }
+      moving = sharedVertices(editor_.graph(), std::vector<VertexRef>(vs->begin(), vs->end()), apart);
+      const std::size_t k = std::size_t(std::floor(position.y())) * std::size_t(frame->result.width) +
+                            std::size_t(std::floor(position.x()));
+      d.pWindow = {position.x(), position.y(), frame->result.depth[k]};
+      what = QString("triangle %1").arg(*t);
+    }
+    if (moving.empty() || !editor_.beginVertexDrag(moving)) return;
+    showEditStatus(QString("Moving %1 (%2 vertices%3)").arg(what).arg(moving.size()).arg(apart ? ", apart" : ""));
+  } else {
+    editor_.beginStroke(edit_->brush().color);
+  }
+  d.active = true;
+  meshDrag_ = d;
+  if (tool == Tool::Paint) dab(position);
+}
+
+void MainWindow::dab(QPointF position) {
+  const Brush brush = edit_->brush();
+  // Dabs along the mouse's path, a quarter of the radius apart, so a fast stroke has no gaps.
+  const QPointF from = meshDrag_.last;
+  const double length = std::hypot(position.x() - from.x(), position.y() - from.y());
+  const int steps = std::max(1, int(std::ceil(length / std::max(1.0, brush.radius / 4))));
+  const FrameBuffers buffers = buffersOf(*meshDrag_.frame);
+  for (int k = 1; k <= steps; ++k) {
+    const QPointF p = from + (position - from) * (double(k) / steps);
+    editor_.paint(brushFootprint(buffers, editor_.graph(), p.x(), p.y(), brush));
+  }
+  meshDrag_.last = position;
+  hierarchyEdited();
+}
+
+void MainWindow::editDragged(int, QPointF position) {
+  if (!meshDrag_.active) return;
+  if (meshDrag_.tool == Tool::Paint) {
+    dab(position);
+    return;
+  }
+  editor_.previewVertexOffset(planeOffset(meshDrag_.frame->request.job, meshDrag_.pWindow,
+                                          position.x() - meshDrag_.press.x(), position.y() - meshDrag_.press.y()));
+  meshDrag_.last = position;
+  hierarchyEdited();
+}
+
+void MainWindow::editReleased() {
+  if (!meshDrag_.active) return;
+  const Tool tool = meshDrag_.tool;
+  editor_.commitDrag();
+  meshDrag_ = {};
+  hierarchy_->showState(editor_);
+  showEditStatus(tool == Tool::Paint ? QString("Painted %1 vertices").arg(editor_.lastEditSize())
+                                     : QString("Moved %1 vertices").arg(editor_.lastEditSize()));
+}
+
+void MainWindow::showEditStatus(const QString& what) {
+  if (!what.isEmpty()) editWhat_ = what;
+  QString text = editWhat_;
+  const LoadedScene& scene = *state_.scene();
+  const std::vector<std::uint32_t> squashed = degenerateTriangles(scene);
+  if (!squashed.empty()) {
+    QString first = QString::number(squashed[0]);
+    if (const auto o = scene.origins.find(squashed[0]))
+      first += QString(" (object %1, polygon %2)").arg(q(o->objectName.value_or(std::to_string(o->object)))).arg(o->polygon);
+    text += QString("%1%2 degenerate triangle%3 (zero area, not drawn): the first is triangle %4")
+                .arg(text.isEmpty() ? "" : ". ")
+                .arg(squashed.size())
+                .arg(squashed.size() == 1 ? "" : "s")
+                .arg(first);
+  }
+  edit_->showStatus(text);
+}
+
+bool MainWindow::saveScene(const QString& path, bool binary) {
+  if (editor_.empty()) {
+    showError("Nothing to save: editing is off for this scene");
+    return false;
+  }
+  const std::string file = path.toStdString();
+  const LoadedScene& s = *state_.scene();
+  try {
+    if (isGltfName(file)) {
+      saveGltf(editor_.graph(), file, s.settings.sphereSlices, s.settings.sphereStacks);
+    } else if (hasExtension(file, ".ply")) {
+      savePly(editor_.graph(), file, binary, s.settings.sphereSlices, s.settings.sphereStacks);
+    } else {
+      const Scene scene = sceneForSaving(editor_.graph());
+      const std::string bytes = binary ? writeComposerBinary(scene) : writeComposerAscii(scene);
+      // Beside the target, then renamed over it: a failed save leaves the old file alone.
+      namespace fs = std::filesystem;
+      const fs::path target(file);
+      const fs::path staged = target.parent_path() / (".zbuf-save-" + target.filename().string());
+      {
+        std::ofstream out(staged, std::ios::binary | std::ios::trunc);
+        out.write(bytes.data(), std::streamsize(bytes.size()));
+        out.close();
+        if (!out) {
+          std::error_code ec;
+          fs::remove(staged, ec);
+          throw SceneError(file + ": cannot write");
+        }
+      }
+      std::error_code ec;
+      fs::rename(staged, target, ec);
+      if (ec) {
+        fs::remove(staged, ec);
+        throw SceneError(file + ": cannot write (" + ec.message() + ")");
+      }
+    }
+  } catch (const std::exception& e) {
+    showError("Not saved: " + q(e.what()));
+    return false;
+  }
+  showError({});
+  showEditStatus("Saved " + path);
+  return true;
+}
+
+}  // namespace zbuf::viewer
