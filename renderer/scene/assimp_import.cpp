@@ -3,6 +3,8 @@
 
 #include <csignal>
 #include <cstdio>
+#include <array>
+#include <map>
 #include <new>
 #include <string_view>
 #include <utility>
@@ -49,6 +51,15 @@ Object objectFromMesh(const aiScene* ai, const aiMesh* mesh, const std::string& 
   o.materials.push_back(mat);
   PolySet ps;
   ps.type = PolySetType::FaceSet;
+  // Vertex colours (PLY's red, green, blue; glTF's COLOR_0) become per-vertex materials, one per
+  // distinct colour, each the mesh's material with that diffuse colour: what painting makes
+  // (docs/editing.md), so a painted PLY or glTF reads back as it was saved.
+  const bool coloured = mesh->HasVertexColors(0);
+  std::map<std::array<float, 3>, std::int64_t> colourIndex;
+  if (coloured) {
+    ps.materialBinding = MaterialBinding::PerVertex;
+    o.materials.clear();
+  }
   for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
     const aiFace& face = mesh->mFaces[f];
     for (unsigned k = 0; k < face.mNumIndices; ++k) {
@@ -58,9 +69,20 @@ Object objectFromMesh(const aiScene* ai, const aiMesh* mesh, const std::string& 
                          " names vertex " + std::to_string(v) + " of " + std::to_string(mesh->mNumVertices));
       const aiVector3D& p = mesh->mVertices[v];
       ps.positions.push_back({p.x, p.y, p.z});
+      if (!coloured) continue;
+      const aiColor4D& c = mesh->mColors[0][v];
+      const std::array<float, 3> key{c.r, c.g, c.b};
+      auto [it, inserted] = colourIndex.try_emplace(key, std::int64_t(o.materials.size()));
+      if (inserted) {
+        Material m = mat;
+        m.diffColor = {c.r, c.g, c.b};
+        o.materials.push_back(m);
+      }
+      ps.materialIndices.push_back(it->second);
     }
     ps.polygonStart.push_back(std::uint32_t(ps.positions.size()));
   }
+  if (o.materials.empty()) o.materials.push_back(mat);
   o.shape = std::move(ps);
   return o;
 }

@@ -230,3 +230,47 @@ TEST_CASE("Saving names the file when it cannot be written, and leaves an old fi
   CHECK(fs::file_size(path) == size);
   CHECK_THROWS_WITH(loadHierarchy(tempPath("missing.gltf")), Catch::Contains("missing.gltf"));
 }
+
+TEST_CASE("Per-vertex colours saved as PLY and glTF read back as per-vertex materials with those colours",
+          "[scene][hierarchy][ply][gltf]") {
+  // A grid whose vertices carry colours on the 1/255 lattice (PLY may keep bytes), as painting
+  // leaves them (one material per vertex).
+  SceneGraph g = generateGraph("grid:3x3");
+  Object& o = g.nodes[1].geometry[0];
+  PolySet& ps = std::get<PolySet>(o.shape);
+  ps.materialBinding = MaterialBinding::PerVertex;
+  o.materials.assign(ps.positions.size(), o.materials.at(0));
+  ps.materialIndices.clear();
+  for (std::size_t i = 0; i < ps.positions.size(); ++i) {
+    const glm::vec3 p = ps.positions[i];
+    o.materials[i].diffColor = glm::round(glm::vec3((p.x + 1) / 2, (p.y + 1) / 2, 0.5f) * 255.0f) / 255.0f;
+    ps.materialIndices.push_back(std::int64_t(i));
+  }
+  const TriangleSoup want = triangulate(flatten(g).scene);
+  REQUIRE(want.size() == 18);
+  for (const char* name : {"painted.ply", "painted.gltf"}) {
+    const std::string path = tempPath(name);
+    if (std::string(name).ends_with(".ply")) savePly(g, path);
+    else saveGltf(g, path);
+    const Scene back = flatten(loadHierarchy(path)).scene;
+    const TriangleSoup got = triangulate(back);
+    REQUIRE(got.size() == want.size());
+    // The same triangles (in the same order) with the same colour at each vertex.
+    std::vector<glm::vec3> colours;
+    for (const Object& b : back.objects) {
+      const PolySet& bps = std::get<PolySet>(b.shape);
+      REQUIRE(bps.materialBinding == MaterialBinding::PerVertex);
+      for (std::size_t i = 0; i < bps.positions.size(); ++i)
+        colours.push_back(b.materials.at(std::size_t(bps.materialIndices.at(i))).diffColor);
+    }
+    REQUIRE(colours.size() == 3 * want.size());
+    for (std::size_t k = 0; k < 3 * want.size(); ++k) {
+      INFO(name << " vertex " << k);
+      CHECK(glm::length(got.positions[k] - want.positions[k]) < 1e-6f);
+      const glm::vec3 p = want.positions[k];
+      const glm::vec3 expected = glm::round(glm::vec3((p.x + 1) / 2, (p.y + 1) / 2, 0.5f) * 255.0f) / 255.0f;
+      CHECK(glm::length(colours[k] - expected) < 1e-3f);
+    }
+  }
+  CHECK_THROWS_WITH(savePly(g, tempPath("painted.obj")), Catch::Contains("expected a .ply file name"));
+}
