@@ -7,6 +7,8 @@
 #include <fstream>
 
 #include <QLabel>
+#include <QPainter>
+#include <QPen>
 
 #include "renderer/scene/composer.h"
 #include "renderer/scene/gltf_hierarchy.h"
@@ -21,6 +23,7 @@ QString q(const std::string& s) { return QString::fromStdString(s); }
 
 constexpr int kEditViewSize = 320;
 constexpr double kPickRadius = 6;  // pixels
+constexpr std::size_t kMaxOutlinedTriangles = 20000;
 
 FrameBuffers buffersOf(const Frame& f) {
   return {&f.request.job, &f.triangleIds, &f.result.depth, f.request.scene.get()};
@@ -91,6 +94,28 @@ void MainWindow::onEditFrame(int view, std::shared_ptr<const Frame> frame) {
   if (!frame->result.rgb.empty()) {
     Canvas* c = canvas(QString("edit%1").arg(view));
     c->setImage(toQImage(frame->result.width, frame->result.height, frame->result.rgb));
+    // The triangles' edges over the picture, so geometry seen edge-on (which covers no pixel)
+    // shows where its vertices are; left out for scenes too large to outline at every repaint.
+    if (frame->request.soup().size() <= kMaxOutlinedTriangles) {
+      const std::shared_ptr<const LoadedScene> scene = frame->request.scene;
+      const RenderJob job = frame->request.job;
+      c->setOverlay([scene, job](QPainter& p) {
+        p.setPen(QPen(QColor(255, 255, 255, 90), 1));
+        const std::vector<glm::vec3>& v = scene->soup.positions;
+        for (std::size_t t = 0; t + 2 < v.size(); t += 3) {
+          QPointF corner[3];
+          bool ok = true;
+          for (int k = 0; k < 3 && ok; ++k) {
+            const auto w = windowPoint(job, glm::dvec3(v[t + std::size_t(k)]));
+            ok = bool(w);
+            if (w) corner[k] = QPointF(w->x, w->y);
+          }
+          if (ok) p.drawPolygon(corner, 3);
+        }
+      });
+    } else {
+      c->setOverlay({});
+    }
     c->repaint();
   }
   emit frameShown(true);

@@ -178,6 +178,27 @@ std::optional<VertexRef> pickVertex(const FrameBuffers& frame, const SceneGraph&
       }
     }
   }
+  if (best) return best;
+  // No drawn triangle has a vertex there: geometry seen edge-on (a flat mesh in a side view
+  // covers no pixel) or facing away. Every vertex of the graph is a candidate, still only where
+  // nothing drawn hides it.
+  for (std::size_t n = 0; n < graph.nodes.size(); ++n) {
+    const glm::dmat4 world = graph.worldFromNode(int(n));
+    for (std::size_t j = 0; j < graph.nodes[n].geometry.size(); ++j) {
+      const PolySet* ps = std::get_if<PolySet>(&graph.nodes[n].geometry[j].shape);
+      if (!ps) continue;
+      for (std::uint32_t i = 0; i < ps->positions.size(); ++i) {
+        const auto pWindow = windowPoint(*frame.job, glm::dvec3(world * glm::dvec4(glm::dvec3(ps->positions[i]), 1.0)));
+        if (!pWindow) continue;
+        const double d = std::hypot(pWindow->x - x, pWindow->y - y);
+        if (d > radius || (best && (d > bestDistance || (d == bestDistance && pWindow->z >= bestDepth)))) continue;
+        if (!vertexVisible(frame, *pWindow)) continue;
+        best = VertexRef{int(n), int(j), i};
+        bestDistance = d;
+        bestDepth = pWindow->z;
+      }
+    }
+  }
   return best;
 }
 

@@ -81,8 +81,9 @@ bool vertexVisible(const FrameBuffers& frame, const glm::dvec3& pWindow);
 constexpr double kVisibleDepthSlack = 2e-3;
 
 // The visible vertex nearest the point (x, y: canvas coordinates, pixels, y down) within
-// `radius` pixels, among the vertices of the triangles drawn within that radius; nullopt when
-// there is none.
+// `radius` pixels, among the vertices of the triangles drawn within that radius; when none of
+// those is near, among all the graph's vertices (geometry seen edge-on draws no pixel); nullopt
+// when there is none.
 std::optional<VertexRef> pickVertex(const FrameBuffers& frame, const SceneGraph& graph, double x, double y,
                                     double radius);
 

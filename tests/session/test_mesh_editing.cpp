@@ -268,3 +268,19 @@ TEST_CASE("Painted colours saved to Composer are per-vertex materials, one per c
     CHECK(r.materials[std::size_t(ps.materialIndices[i])].diffColor ==
           (i < 10 ? glm::vec3(0, 0, 1) : Material{}.diffColor));
 }
+
+TEST_CASE("A vertex of a mesh seen edge-on, which draws no pixel, is still picked in the edit view",
+          "[session][editing][picking]") {
+  const SceneGraph g = generateGraph("grid:2x2");  // flat at z = 0: the side view sees it edge-on
+  ViewingState state = stateFor(g, EditView::Side);
+  const Drawn d = draw(state);
+  CHECK(std::all_of(d.ids.begin(), d.ids.end(), [](std::uint32_t id) { return id == 0; }));
+  // The top edge's three vertices land on one point of the side view; the one nearest the eye
+  // (on +x) is picked.
+  const auto w = windowPoint(d.request.job, {0, 1, 0});
+  REQUIRE(w);
+  const auto picked = pickVertex(d.buffers(), g, w->x + 1, w->y, 4);
+  REQUIRE(picked);
+  CHECK(glm::length(worldPosition(g, *picked) - glm::dvec3(1, 1, 0)) < 1e-6);
+  CHECK_FALSE(pickVertex(d.buffers(), g, w->x + 40, w->y, 4));
+}

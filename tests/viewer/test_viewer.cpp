@@ -1036,6 +1036,30 @@ class TestViewer : public QObject {
     QVERIFY(waitIdle(w));
     QVERIFY(w.hierarchy().graph() == moved);
 
+    // In the side view the flat grid is edge-on and covers no pixel; its outline shows where the
+    // vertices are, and a drag there still moves the one nearest the eye (on +x), up.
+    const zbuf::RenderJob side = w.editFrame(2)->request.job;
+    const auto edge = zbuf::windowPoint(side, {1, 1, 0});
+    QVERIFY(edge);
+    const zbuf::SceneGraph beforeSide = w.hierarchy().graph();
+    drag(w.canvas("edit2"), QPointF(edge->x, edge->y + 2), QPointF(edge->x, edge->y - 18));
+    QVERIFY(waitIdle(w));
+    const glm::dvec3 up = zbuf::planeOffset(side, *edge, 0, -20);
+    QVERIFY(up.y > 0 && up.x == 0);
+    bool movedUp = false;
+    for (std::uint32_t i = 0; i < std::get<zbuf::PolySet>(beforeSide.nodes[1].geometry[0].shape).positions.size(); ++i) {
+      const zbuf::VertexRef v{1, 0, i};
+      const glm::dvec3 d = zbuf::worldPosition(w.hierarchy().graph(), v) - zbuf::worldPosition(beforeSide, v);
+      if (glm::length(d) == 0) continue;
+      QVERIFY(glm::length(zbuf::worldPosition(beforeSide, v) - glm::dvec3(1, 1, 0)) < 1e-6);  // only that corner
+      QVERIFY(glm::length(d - up) < 1e-5);
+      movedUp = true;
+    }
+    QVERIFY(movedUp);
+    QTest::keySequence(&w, QKeySequence::Undo);
+    QVERIFY(waitIdle(w));
+    QVERIFY(w.hierarchy().graph() == moved);
+
     // Saved back to Composer and read again: the moved vertex is where the drag put it.
     QTemporaryDir dir;
     const QString path = dir.filePath("edited.sc");
