@@ -22,6 +22,7 @@
 #include <QGroupBox>
 #include <QHBoxLayout>
 #include <QMenuBar>
+#include <QMessageBox>
 #include <QMimeData>
 #include <QSettings>
 #include <QSignalBlocker>
@@ -1214,6 +1215,23 @@ void MainWindow::rebuildRecentMenu() {
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
+  // Edits not saved since the scene was loaded (or last saved): ask before they are lost.
+  if (!editor_.empty() && editor_.canUndo() && editor_.revision() != savedRevision_) {
+    const auto answer = QMessageBox::question(
+        this, "Unsaved edits", "The scene has edits that are not saved. Save them before closing?",
+        QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
+    if (answer == QMessageBox::Cancel) {
+      event->ignore();
+      return;
+    }
+    if (answer == QMessageBox::Save) {
+      const QString p = pickFile("Save the edited scene", "Composer (*.sc);;glTF 2.0 (*.gltf *.glb);;PLY (*.ply)", true);
+      if (p.isEmpty() || !saveScene(p, edit_->binary())) {
+        event->ignore();
+        return;
+      }
+    }
+  }
   QSettings settings;
   settings.setValue("window/geometry", saveGeometry());
   if (auto* splitter = findChild<QSplitter*>("splitter")) settings.setValue("window/splitter", splitter->saveState());
@@ -1247,6 +1265,7 @@ constexpr std::size_t kMaxFlatEditableTriangles = 1000000;
 void MainWindow::setupHierarchy() {
   drag_ = {};
   meshDrag_ = {};
+  savedRevision_ = 0;
   const LoadedScene& s = *state_.scene();
   if (s.graph) {
     editor_ = HierarchyEditor(*s.graph);
@@ -1304,6 +1323,7 @@ bool MainWindow::saveHierarchy(const QString& path) {
     showError("Not saved: " + QString::fromStdString(e.what()));
     return false;
   }
+  savedRevision_ = editor_.revision();
   showError({});
   return true;
 }

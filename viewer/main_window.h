@@ -236,6 +236,7 @@ class MainWindow : public QMainWindow {
   };
   MeshDrag meshDrag_;
   QString editWhat_;  // what the last edit did, shown with the degenerate count
+  std::uint64_t savedRevision_ = 0;  // the editor's revision when last loaded or saved
 };
 
 }  // namespace zbuf::viewer

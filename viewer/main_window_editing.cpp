@@ -275,6 +275,7 @@ bool MainWindow::saveScene(const QString& path, bool binary) {
     showError("Not saved: " + q(e.what()));
     return false;
   }
+  savedRevision_ = editor_.revision();
   showError({});
   showEditStatus("Saved " + path);
   return true;

@@ -17,6 +17,7 @@
 #include <QClipboard>
 #include <QComboBox>
 #include <QElapsedTimer>
+#include <QMessageBox>
 #include <QMimeData>
 #include <QMouseEvent>
 #include <QProcess>
@@ -1127,6 +1128,27 @@ class TestViewer : public QObject {
     QVERIFY(waitIdle(w));
     QVERIFY(w.hierarchy().graph() == original);
     QVERIFY(w.frame()->result.rgb == before);
+
+    // Closing with an edit not saved asks first: Cancel keeps the window, Discard closes it.
+    QTest::keySequence(&w, QKeySequence::Redo);
+    QVERIFY(waitIdle(w));
+    auto answer = [](QMessageBox::StandardButton button, bool* asked) {
+      QTimer::singleShot(100, [button, asked] {
+        if (auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget())) {
+          *asked = box->text().contains("not saved");
+          box->button(button)->click();
+        }
+      });
+    };
+    bool asked = false;
+    answer(QMessageBox::Cancel, &asked);
+    QVERIFY(!w.close());
+    QVERIFY(asked);
+    QVERIFY(w.isVisible());
+    asked = false;
+    answer(QMessageBox::Discard, &asked);
+    QVERIFY(w.close());
+    QVERIFY(asked);
   }
 
   void screenshotWritesTheWholeWindowAndABadFileExitsWithItsMessage() {
