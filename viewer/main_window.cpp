@@ -468,7 +468,7 @@ void MainWindow::buildUi() {
   });
   for (const auto& [name, key, fn] : std::vector<std::tuple<QString, QKeySequence, void (MainWindow::*)()>>{
            {"undo", QKeySequence::Undo, &MainWindow::undoEdit}, {"redo", QKeySequence::Redo, &MainWindow::redoEdit}}) {
-    auto* action = new QAction(name == "undo" ? "Undo hierarchy edit" : "Redo hierarchy edit", this);
+    auto* action = new QAction(name == "undo" ? "Undo edit" : "Redo edit", this);
     action->setObjectName("action-" + name);
     action->setShortcut(key);
     connect(action, &QAction::triggered, this, fn);
