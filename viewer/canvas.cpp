@@ -6,6 +6,7 @@
 #include <QKeyEvent>
 #include <QMouseEvent>
 #include <QPainter>
+#include <QPen>
 
 namespace zbuf::viewer {
 
@@ -35,6 +36,25 @@ void Canvas::paintEvent(QPaintEvent*) {
     painter.setRenderHint(QPainter::Antialiasing);
     overlay_(painter);
   }
+  if (brushRadius_ > 0 && mouse_) {
+    painter.setRenderHint(QPainter::Antialiasing);
+    painter.setBrush(Qt::NoBrush);
+    painter.setPen(QPen(QColor(0, 0, 0, 160), 3));
+    painter.drawEllipse(*mouse_, brushRadius_, brushRadius_);
+    painter.setPen(QPen(Qt::white, 1));
+    painter.drawEllipse(*mouse_, brushRadius_, brushRadius_);
+  }
+}
+
+void Canvas::setBrushRadius(double radius) {
+  brushRadius_ = radius;
+  update();
+}
+
+void Canvas::leaveEvent(QEvent* event) {
+  mouse_.reset();
+  if (brushRadius_ > 0) update();
+  QWidget::leaveEvent(event);
 }
 
 void Canvas::setOverlay(std::function<void(QPainter&)> paint) {
@@ -49,6 +69,8 @@ bool Canvas::pixelAt(const QPointF& position, int& x, int& y) const {
 }
 
 void Canvas::mouseMoveEvent(QMouseEvent* event) {
+  mouse_ = event->position();
+  if (brushRadius_ > 0) update();
   int x, y;
   if (pixelAt(event->position(), x, y)) emit hovered(x, y);
   if (dragging_ && (event->buttons() & Qt::LeftButton)) emit dragged(event->position(), event->modifiers());

@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <vector>
 
 #include <QImage>
@@ -22,6 +23,8 @@ class Canvas : public QWidget {
   QSize sizeHint() const override;
   // Drawn over the picture (the 3D widgets of the selected node); empty: nothing.
   void setOverlay(std::function<void(QPainter&)> paint);
+  // The paint tool's brush, outlined at the mouse while it is over the canvas; 0: none.
+  void setBrushRadius(double radius);
 
  signals:
   // Raster pixel: column x, row y from the top.
@@ -41,6 +44,7 @@ class Canvas : public QWidget {
   void mousePressEvent(QMouseEvent* event) override;
   void mouseReleaseEvent(QMouseEvent* event) override;
   void keyPressEvent(QKeyEvent* event) override;
+  void leaveEvent(QEvent* event) override;
 
  private:
   bool pixelAt(const QPointF& position, int& x, int& y) const;
@@ -49,6 +53,8 @@ class Canvas : public QWidget {
   QImage image_;
   std::function<void(QPainter&)> overlay_;
   bool dragging_ = false;
+  double brushRadius_ = 0;
+  std::optional<QPointF> mouse_;  // where the mouse is over the canvas, for the brush outline
 };
 
 // RGB8, top row first, as a QImage (deep copy).

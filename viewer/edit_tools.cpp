@@ -60,6 +60,7 @@ EditPanel::EditPanel(QWidget* parent) : QGroupBox("Editing and painting (docs/ed
     if (c.isValid()) setBrushColor({float(c.redF()), float(c.greenF()), float(c.blueF())});
   });
   for (QWidget* w : std::initializer_list<QWidget*>{size_, hardness_, color_}) brushRow->addWidget(w);
+  connect(size_, &QDoubleSpinBox::valueChanged, this, [this] { emit brushChanged(); });
   form->addRow("brush", brushRow);
   column->addLayout(form);
   showColor();

@@ -37,6 +37,7 @@ class EditPanel : public QGroupBox {
  signals:
   void viewsChanged();
   void saveRequested();
+  void brushChanged();
 
  private:
   void showColor();

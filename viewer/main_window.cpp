@@ -481,6 +481,7 @@ void MainWindow::buildUi() {
     setupEditViews(true);
     redraw();
   });
+  connect(edit_, &EditPanel::brushChanged, this, &MainWindow::showBrush);
   connect(edit_, &EditPanel::saveRequested, this, [this] {
     const QString p = pickFile("Save the edited scene", "Composer (*.sc);;glTF 2.0 (*.gltf *.glb);;PLY (*.ply)", true);
     if (!p.isEmpty()) saveScene(p, edit_->binary());

@@ -99,7 +99,18 @@ void MainWindow::onEditFrame(int view, std::shared_ptr<const Frame> frame) {
     if (frame->request.soup().size() <= kMaxOutlinedTriangles) {
       const std::shared_ptr<const LoadedScene> scene = frame->request.scene;
       const RenderJob job = frame->request.job;
-      c->setOverlay([scene, job](QPainter& p) {
+      // The triangles an edit squashed to zero area are not drawn: a red ring marks each (the
+      // first hundred), where its vertices are.
+      std::vector<QPointF> squashed;
+      for (const std::uint32_t t : degenerateTriangles(*scene)) {
+        if (squashed.size() == 100) break;
+        const auto vs = triangleVertices(*scene, editor_.graph(), t);
+        if (!vs) continue;
+        glm::dvec3 centre(0);
+        for (const VertexRef& v : *vs) centre += worldPosition(editor_.graph(), v) / 3.0;
+        if (const auto w = windowPoint(job, centre)) squashed.emplace_back(w->x, w->y);
+      }
+      c->setOverlay([scene, job, squashed](QPainter& p) {
         p.setPen(QPen(QColor(255, 255, 255, 90), 1));
         const std::vector<glm::vec3>& v = scene->soup.positions;
         for (std::size_t t = 0; t + 2 < v.size(); t += 3) {
@@ -112,6 +123,9 @@ void MainWindow::onEditFrame(int view, std::shared_ptr<const Frame> frame) {
           }
           if (ok) p.drawPolygon(corner, 3);
         }
+        p.setPen(QPen(QColor(255, 40, 40), 2));
+        p.setBrush(Qt::NoBrush);
+        for (const QPointF& at : squashed) p.drawEllipse(at, 6, 6);
       });
     } else {
       c->setOverlay({});
@@ -121,8 +135,15 @@ void MainWindow::onEditFrame(int view, std::shared_ptr<const Frame> frame) {
   emit frameShown(true);
 }
 
+void MainWindow::showBrush() {
+  const double radius = hierarchy_->tool() == Tool::Paint ? edit_->brush().radius : 0;
+  for (const char* name : {"color", "edit1", "edit2"})
+    if (Canvas* c = canvas(name)) c->setBrushRadius(radius);
+}
+
 void MainWindow::toolChanged() {
   updateOverlay();
+  showBrush();
   // Painted colours are materials: the random and id colours would hide them.
   if (hierarchy_->tool() == Tool::Paint &&
       (state_.colorMode() == ColorMode::Random || state_.colorMode() == ColorMode::Id)) {

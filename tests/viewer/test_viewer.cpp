@@ -1070,6 +1070,34 @@ class TestViewer : public QObject {
     QVERIFY(glm::length(glm::dvec3(backPositions.at(centre.vertex)) - expected) < 1e-5);
   }
 
+  void aTriangleSquashedToZeroAreaByADragIsCountedNamedAndUndone() {
+    MainWindow w(options());
+    w.show();
+    w.loadScene("grid:1x1");  // triangles (a, b, c) and (a, c, d)
+    QVERIFY(waitIdle(w));
+    w.setEditViews(true, zbuf::EditView::Front, zbuf::EditView::Top);
+    QVERIFY(waitIdle(w));
+    w.findChild<QComboBox*>("tool")->setCurrentText("vertex");
+    w.findChild<QCheckBox*>("moveApart")->setChecked(true);
+    const zbuf::SceneGraph original = w.hierarchy().graph();
+    const zbuf::PolySet& ps = *zbuf::polySetOf(original, {1, 0, 0});
+    // Drag the first triangle's b (vertex 1) exactly onto its a (vertex 0), alone.
+    const zbuf::RenderJob front = w.editFrame(1)->request.job;
+    const auto a = zbuf::windowPoint(front, glm::dvec3(ps.positions[0])), b = zbuf::windowPoint(front, glm::dvec3(ps.positions[1]));
+    QVERIFY(a && b);
+    drag(w.canvas("edit1"), QPointF(b->x, b->y), QPointF(a->x, a->y));
+    QVERIFY(waitIdle(w));
+    QVERIFY(zbuf::polySetOf(w.hierarchy().graph(), {1, 0, 1})->positions[1] == ps.positions[0]);
+    QVERIFY2(w.editPanel()->status().contains("1 degenerate triangle (zero area, not drawn): the first is triangle 0"),
+             qPrintable(w.editPanel()->status()));
+    QCOMPARE(w.frame()->result.counts.degenerate3d, std::uint64_t(1));
+    QTest::keySequence(&w, QKeySequence::Undo);
+    QVERIFY(waitIdle(w));
+    QVERIFY(w.hierarchy().graph() == original);
+    QVERIFY(!w.editPanel()->status().contains("degenerate"));
+    QCOMPARE(w.frame()->result.counts.degenerate3d, std::uint64_t(0));
+  }
+
   void aPaintStrokeColoursTheVisibleVerticesUnderItLeavesHiddenOnesAloneAndUndoes() {
     MainWindow w(options());
     w.show();
