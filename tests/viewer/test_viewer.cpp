@@ -1005,7 +1005,8 @@ class TestViewer : public QObject {
     keepForDocs(w, "editing.png");
 
     // A press inside a triangle, away from its vertices, moves the whole triangle.
-    const zbuf::viewer::Frame& f = *w.editFrame(1);
+    const std::shared_ptr<const zbuf::viewer::Frame> held = w.editFrame(1);  // the view redraws during the drag
+    const zbuf::viewer::Frame& f = *held;
     zbuf::FrameBuffers buffers{&f.request.job, &f.triangleIds, &f.result.depth, f.request.scene.get()};
     std::optional<QPointF> inside;
     std::optional<std::array<zbuf::VertexRef, 3>> triangle;
