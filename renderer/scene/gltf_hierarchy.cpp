@@ -38,9 +38,7 @@ aiMesh* meshFromObject(const Object& o, unsigned material, int slices, int stack
       for (std::uint32_t i : triangulatePolygon(polygon)) {
         tris.push_back(polygon[i]);
         if (!perVertex) continue;
-        std::int64_t m = ps.materialIndices[first + i];
-        if (m < 0 || std::size_t(m) >= o.materials.size()) m = 0;
-        colours.push_back(o.materials[std::size_t(m)].diffColor);
+        colours.push_back(o.material(ps.materialIndices[first + i]).diffColor);
       }
     }
   }

@@ -82,6 +82,13 @@ struct Object {
   std::vector<Material> materials;
   std::variant<Sphere, PolySet> shape;
 
+  // Material `index` (a per-vertex index, or 0): one out of range is material 0, and an object
+  // without materials has the default one (contract section 5).
+  Material material(std::int64_t index) const {
+    if (materials.empty()) return Material{};
+    return index >= 0 && std::size_t(index) < materials.size() ? materials[std::size_t(index)] : materials[0];
+  }
+
   bool operator==(const Object&) const = default;
 };
 

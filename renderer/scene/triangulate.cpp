@@ -258,11 +258,7 @@ TriangleSoup triangulate(const Scene& scene, const TessellationOptions& options)
   };
   std::vector<glm::vec3> polygon;
   for (const Object& object : scene.objects) {
-    auto materialDiffuse = [&](std::int64_t index) {
-      if (index < 0 || static_cast<std::size_t>(index) >= object.materials.size())
-        index = 0;
-      return object.materials.empty() ? Material{}.diffColor : object.materials[index].diffColor;
-    };
+    auto materialDiffuse = [&](std::int64_t index) { return object.material(index).diffColor; };
     auto materialRgb = [&](std::int64_t index) { return packRgb(materialDiffuse(index)); };
     if (const Sphere* sphere = std::get_if<Sphere>(&object.shape)) {
       const std::vector<glm::vec3> tris =

@@ -100,11 +100,7 @@ void HierarchyEditor::commitDrag() {
     s.materialsBefore = std::move(stroke_->materialsBefore);
     for (const Materials& m : s.materialsBefore) s.materialsAfter.push_back(materialsOf(m.node, m.object));
     for (const auto& [v, painted] : stroke_->painted) {
-      const glm::vec3 now = polySetOf(graph_, v) ? graph_.nodes[std::size_t(v.node)]
-                                                       .geometry[std::size_t(v.object)]
-                                                       .materials[v.vertex]
-                                                       .diffColor
-                                                 : painted.first;
+      const glm::vec3 now = vertexColor(v);
       if (now != painted.first) s.colors.push_back({v, painted.first, now});
     }
     stroke_.reset();
@@ -122,8 +118,7 @@ void HierarchyEditor::cancelDrag() {
     dragVertices_.clear();
     ++revision_;
   } else if (stroke_) {
-    for (const auto& [v, painted] : stroke_->painted)
-      graph_.nodes[std::size_t(v.node)].geometry[std::size_t(v.object)].materials[v.vertex].diffColor = painted.first;
+    for (const auto& [v, painted] : stroke_->painted) vertexColor(v) = painted.first;
     for (const Materials& m : stroke_->materialsBefore) setMaterials(m);
     stroke_.reset();
     ++revision_;
@@ -154,6 +149,10 @@ void HierarchyEditor::previewVertexOffset(const glm::dvec3& worldOffset) {
   }
   lastEditSize_ = dragVertices_.size();
   ++revision_;
+}
+
+glm::vec3& HierarchyEditor::vertexColor(const VertexRef& v) {
+  return graph_.nodes[std::size_t(v.node)].geometry[std::size_t(v.object)].materials[v.vertex].diffColor;
 }
 
 HierarchyEditor::Materials HierarchyEditor::materialsOf(int node, int object) const {
@@ -193,22 +192,18 @@ void HierarchyEditor::paint(const std::vector<PaintedVertex>& dabs) {
                                  return true;
                                }());
     if (!ownMaterials) {
-      // One material per vertex, each the one it had (contract: an index out of range is 0).
+      // One material per vertex, each the one it had.
       stroke_->materialsBefore.push_back(materialsOf(v.node, v.object));
       const bool perVertex = ps.materialBinding == MaterialBinding::PerVertex && ps.materialIndices.size() == n;
       std::vector<Material> own(n);
-      for (std::size_t i = 0; i < n; ++i) {
-        std::int64_t k = perVertex ? ps.materialIndices[i] : 0;
-        if (k < 0 || std::size_t(k) >= o.materials.size()) k = 0;
-        own[i] = o.materials.empty() ? Material{} : o.materials[std::size_t(k)];
-      }
+      for (std::size_t i = 0; i < n; ++i) own[i] = o.material(perVertex ? ps.materialIndices[i] : 0);
       o.materials = std::move(own);
       ps.materialBinding = MaterialBinding::PerVertex;
       ps.materialIndices.resize(n);
       for (std::size_t i = 0; i < n; ++i) ps.materialIndices[i] = std::int64_t(i);
     }
     stroke_->ready.insert({v.node, v.object});
-    glm::vec3& colour = o.materials[v.vertex].diffColor;
+    glm::vec3& colour = vertexColor(v);
     auto [it, inserted] = stroke_->painted.try_emplace(v, colour, 0.0f);
     if (d.strength <= it->second.second) continue;
     it->second.second = std::min(d.strength, 1.0f);
@@ -228,9 +223,7 @@ void HierarchyEditor::applyStep(const Step& s, bool forward) {
   // Materials are restored before the colours that index them going forward, after them going back.
   if (forward)
     for (const Materials& m : s.materialsAfter) setMaterials(m);
-  for (const VertexChange& c : s.colors)
-    graph_.nodes[std::size_t(c.vertex.node)].geometry[std::size_t(c.vertex.object)].materials[c.vertex.vertex].diffColor =
-        forward ? c.after : c.before;
+  for (const VertexChange& c : s.colors) vertexColor(c.vertex) = forward ? c.after : c.before;
   if (!forward)
     for (const Materials& m : s.materialsBefore) setMaterials(m);
   lastEditSize_ = s.moves.size() + s.colors.size();

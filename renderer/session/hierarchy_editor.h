@@ -106,6 +106,9 @@ class HierarchyEditor {
   void applyStep(const Step& s, bool forward);
   void push(Step s);
   Materials materialsOf(int node, int object) const;
+  // The diffuse colour of the vertex's own material: only for a vertex of an object a stroke
+  // has given one material per vertex.
+  glm::vec3& vertexColor(const VertexRef& v);
   void setMaterials(const Materials& m);
 
   SceneGraph graph_;

@@ -17,6 +17,19 @@
 
 namespace zbuf {
 
+namespace {
+
+// Vertices "at exactly the same position": the same bits, with -0 taken as 0.
+using PositionKey = std::array<std::uint32_t, 3>;
+PositionKey positionKey(const glm::vec3& p) {
+  const glm::vec3 q = p + glm::vec3(0);
+  PositionKey b;
+  std::memcpy(b.data(), &q, sizeof b);
+  return b;
+}
+
+}  // namespace
+
 const PolySet* polySetOf(const SceneGraph& graph, const VertexRef& v) {
   if (v.node < 0 || std::size_t(v.node) >= graph.nodes.size()) return nullptr;
   const std::vector<Object>& geometry = graph.nodes[std::size_t(v.node)].geometry;
@@ -77,16 +90,11 @@ std::vector<VertexRef> sharedVertices(const SceneGraph& graph, const std::vector
     if (!apart) wanted[{v.node, v.object}].push_back(ps->positions[v.vertex]);
   }
   for (auto& [key, positions] : wanted) {
-    auto bits = [](const glm::vec3& p) {
-      std::array<std::uint32_t, 3> b;
-      std::memcpy(b.data(), &p, sizeof b);
-      return b;
-    };
-    std::set<std::array<std::uint32_t, 3>> keys;
-    for (const glm::vec3& p : positions) keys.insert(bits(p + glm::vec3(0)));  // -0 is 0
+    std::set<PositionKey> keys;
+    for (const glm::vec3& p : positions) keys.insert(positionKey(p));
     const PolySet& ps = *polySetOf(graph, {key.first, key.second, 0});
     for (std::uint32_t i = 0; i < ps.positions.size(); ++i)
-      if (keys.count(bits(ps.positions[i] + glm::vec3(0)))) out.insert({key.first, key.second, i});
+      if (keys.count(positionKey(ps.positions[i]))) out.insert({key.first, key.second, i});
   }
   return {out.begin(), out.end()};
 }
@@ -243,16 +251,14 @@ std::vector<PaintedVertex> brushFootprint(const FrameBuffers& frame, const Scene
   // or not) take the strongest strength given there.
   std::vector<VertexRef> painted;
   for (const auto& [v, s] : strength) painted.push_back(v);
-  std::map<std::tuple<int, int, float, float, float>, float> atPosition;
+  using Place = std::tuple<int, int, PositionKey>;  // node, object, position
+  auto placeOf = [&](const VertexRef& v) { return Place{v.node, v.object, positionKey(polySetOf(graph, v)->positions[v.vertex])}; };
+  std::map<Place, float> atPosition;
   for (const auto& [v, s] : strength) {
-    const glm::vec3 p = polySetOf(graph, v)->positions[v.vertex] + glm::vec3(0);
-    float& best = atPosition[{v.node, v.object, p.x, p.y, p.z}];
+    float& best = atPosition[placeOf(v)];
     best = std::max(best, s);
   }
-  for (const VertexRef& v : sharedVertices(graph, painted)) {
-    const glm::vec3 p = polySetOf(graph, v)->positions[v.vertex] + glm::vec3(0);
-    out.push_back({v, atPosition[{v.node, v.object, p.x, p.y, p.z}]});
-  }
+  for (const VertexRef& v : sharedVertices(graph, painted)) out.push_back({v, atPosition[placeOf(v)]});
   return out;
 }
 
@@ -338,9 +344,7 @@ Scene sceneForSaving(const SceneGraph& graph) {
     std::map<std::array<float, 14>, std::int64_t> index;
     std::vector<Material> kept;
     for (std::int64_t& i : ps->materialIndices) {
-      const Material m = i >= 0 && std::size_t(i) < o.materials.size() ? o.materials[std::size_t(i)]
-                         : o.materials.empty()                          ? Material{}
-                                                                        : o.materials[0];
+      const Material m = o.material(i);
       auto [it, inserted] = index.try_emplace(key(m), std::int64_t(kept.size()));
       if (inserted) kept.push_back(m);
       i = it->second;
