@@ -482,10 +482,7 @@ void MainWindow::buildUi() {
     redraw();
   });
   connect(edit_, &EditPanel::brushChanged, this, &MainWindow::showBrush);
-  connect(edit_, &EditPanel::saveRequested, this, [this] {
-    const QString p = pickFile("Save the edited scene", "Composer (*.sc);;glTF 2.0 (*.gltf *.glb);;PLY (*.ply)", true);
-    if (!p.isEmpty()) saveScene(p, edit_->binary());
-  });
+  connect(edit_, &EditPanel::saveRequested, this, &MainWindow::saveSceneAs);
 
   column->addStretch(1);
 
@@ -1225,12 +1222,9 @@ void MainWindow::closeEvent(QCloseEvent* event) {
       event->ignore();
       return;
     }
-    if (answer == QMessageBox::Save) {
-      const QString p = pickFile("Save the edited scene", "Composer (*.sc);;glTF 2.0 (*.gltf *.glb);;PLY (*.ply)", true);
-      if (p.isEmpty() || !saveScene(p, edit_->binary())) {
-        event->ignore();
-        return;
-      }
+    if (answer == QMessageBox::Save && !saveSceneAs()) {
+      event->ignore();
+      return;
     }
   }
   QSettings settings;

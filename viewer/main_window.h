@@ -168,6 +168,7 @@ class MainWindow : public QMainWindow {
   void showEditStatus(const QString& what);
   void toolChanged();
   void showBrush();  // the brush outlined on the canvases while the paint tool is chosen
+  bool saveSceneAs();  // a file dialog, then saveScene; false when cancelled or not saved
   void updateOverlay();
   QString pickFile(const QString& title, const QString& filter, bool save);
   // Writes the frame on the canvases with `write`, or says in the window why not.

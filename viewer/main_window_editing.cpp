@@ -256,6 +256,11 @@ void MainWindow::showEditStatus(const QString& what) {
   edit_->showStatus(text);
 }
 
+bool MainWindow::saveSceneAs() {
+  const QString p = pickFile("Save the edited scene", "Composer (*.sc);;glTF 2.0 (*.gltf *.glb);;PLY (*.ply)", true);
+  return !p.isEmpty() && saveScene(p, edit_->binary());
+}
+
 bool MainWindow::saveScene(const QString& path, bool binary) {
   if (editor_.empty()) {
     showError("Nothing to save: editing is off for this scene");
