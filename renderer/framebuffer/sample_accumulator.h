@@ -5,12 +5,65 @@
 // so both average the same way.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
 #include "renderer/framebuffer/framebuffer.h"
 
 namespace zbuf {
+
+// A pixel's colour sums as one 64-bit word, 16 bits per channel (blue lowest, as in the
+// packed 0xRRGGBB colour): one add per pixel and pass, and no channel can carry into the
+// next while at most kMaxAccumulatedPasses passes are added (255 x 257 = 65,535).
+constexpr int kMaxAccumulatedPasses = 257;
+
+// The per-pixel loops, inline so that each pass kernel (render/pass_kernel.h) compiles them
+// for its CPU level: the x86-64-v3 build vectorizes them (W5's eight adds and its resolve
+// took a fifth of its redraw in the portable build). Both keep the portable arithmetic:
+// the depth sums add the same floats in double, in pass order.
+inline namespace ZBUF_KERNEL_ABI {
+
+inline std::uint64_t spreadChannels(std::uint32_t packed) {
+  const std::uint64_t c = packed;
+  return (c & 0xff) | ((c & 0xff00) << 8) | ((c & 0xff0000) << 16);
+}
+
+// One pass's planes (n pixels) added to the sums, depth as Framebuffer::depthAsFloat gives it.
+inline void addPlanesToSums(const Framebuffer& fb, std::size_t n, std::uint64_t* colorSum, double* depthSum) {
+  const std::uint32_t* color = fb.color.data();
+  for (std::size_t i = 0; i < n; ++i) colorSum[i] += spreadChannels(color[i]);
+  if (fb.depthFormat == DepthFormat::F32) {
+    const float* depth = fb.depthF32.data();
+    for (std::size_t i = 0; i < n; ++i) depthSum[i] += double(depth[i]);
+  } else {
+    // z24 values are below 2^24: as int32 they convert to double in one vector instruction.
+    const std::uint32_t* depth = fb.depthZ24.data();
+    for (std::size_t i = 0; i < n; ++i) depthSum[i] += double(z24ToFloat(std::uint32_t(std::int32_t(depth[i]))));
+  }
+}
+
+// The averages of `passes` passes into RGB8 and depth: per channel floor((sum + N/2) / N),
+// per pixel the mean depth. The quotient is taken in float: sum + N/2 is an integer below
+// 2^24, and the true quotient is an integer or at least 1 / N from one, far more than
+// float's rounding error for N <= kMaxAccumulatedPasses, so truncating gives the integer one.
+inline void resolveSums(const std::uint64_t* colorSum, const double* depthSum, std::size_t n, std::uint32_t passes,
+                        std::uint8_t* rgb, float* depth) {
+  const float divisor = float(passes);
+  const std::int32_t half = std::int32_t(passes / 2);
+  auto average = [&](std::uint64_t sum, int shift) {
+    return std::uint8_t(std::int32_t(float(std::int32_t((sum >> shift) & 0xffff) + half) / divisor));
+  };
+  for (std::size_t i = 0; i < n; ++i) {
+    rgb[3 * i + 0] = average(colorSum[i], 32);
+    rgb[3 * i + 1] = average(colorSum[i], 16);
+    rgb[3 * i + 2] = average(colorSum[i], 0);
+  }
+  const double count = double(passes);
+  for (std::size_t i = 0; i < n; ++i) depth[i] = float(depthSum[i] / count);
+}
+
+}  // inline namespace ZBUF_KERNEL_ABI
 
 class SampleAccumulator {
  public:
@@ -19,14 +72,18 @@ class SampleAccumulator {
   void add(const std::vector<std::uint8_t>& rgb, const std::vector<float>& depth);
   // The same straight from a framebuffer's planes (packed colour, f32 or z24 depth), with
   // the depth as Framebuffer::depthAsFloat gives it: no RGB8 or float copy per pass.
-  void add(const Framebuffer& fb);
+  // addPlanes: the loop as a pass kernel compiled it (PassKernel::addPlanesToSums).
+  using AddPlanesFn = void (*)(const Framebuffer&, std::size_t, std::uint64_t*, double*);
+  void add(const Framebuffer& fb, AddPlanesFn addPlanes = &addPlanesToSums);
   int passes() const { return passes_; }
-  // The average of the passes added so far.
-  void resolve(std::vector<std::uint8_t>& rgb, std::vector<float>& depth) const;
+  // The average of the passes added so far; resolveLoop as PassKernel::resolveSums.
+  using ResolveSumsFn = void (*)(const std::uint64_t*, const double*, std::size_t, std::uint32_t, std::uint8_t*, float*);
+  void resolve(std::vector<std::uint8_t>& rgb, std::vector<float>& depth, ResolveSumsFn resolveLoop = &resolveSums) const;
 
  private:
+  void checkRoom() const;  // throws past kMaxAccumulatedPasses
   int passes_ = 0;
-  std::vector<std::uint32_t> colorSum_;
+  std::vector<std::uint64_t> colorSum_;  // spreadChannels, per pixel
   std::vector<double> depthSum_;
 };
 

@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "renderer/framebuffer/framebuffer.h"
+#include "renderer/framebuffer/sample_accumulator.h"
 #include "renderer/pipeline/clip_triangle.h"
 #include "renderer/pipeline/frustum_rule.h"
 #include "renderer/pipeline/triangle_setup.h"
@@ -300,6 +301,15 @@ void toRgb8(const Framebuffer& fb, std::vector<std::uint8_t>& rgb) {
     out[3 * i + 1] = std::uint8_t(in[i] >> 8);
     out[3 * i + 2] = std::uint8_t(in[i]);
   }
+}
+
+void addPlanes(const Framebuffer& fb, std::size_t n, std::uint64_t* colorSum, double* depthSum) {
+  addPlanesToSums(fb, n, colorSum, depthSum);
+}
+
+void resolvePasses(const std::uint64_t* colorSum, const double* depthSum, std::size_t n, std::uint32_t passes,
+                   std::uint8_t* rgb, float* depth) {
+  resolveSums(colorSum, depthSum, n, passes, rgb, depth);
 }
 
 }  // namespace zbuf::ZBUF_KERNEL_NAMESPACE

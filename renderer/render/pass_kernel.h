@@ -20,6 +20,7 @@
 #include <glm/vec4.hpp>
 
 #include "renderer/framebuffer/framebuffer.h"
+#include "renderer/framebuffer/sample_accumulator.h"
 #include "renderer/pipeline/counts.h"
 #include "renderer/pipeline/vertex_raster.h"
 #include "renderer/pipeline/triangle_setup.h"
@@ -111,6 +112,8 @@ struct PassKernel {
   PassKernelFn run;
   ResolveFn toRgb8;
   FrustumFn outsideInAnyPass;
+  SampleAccumulator::AddPlanesFn addPlanesToSums;  // supersampling's per-pass add and
+  SampleAccumulator::ResolveSumsFn resolveSums;    // final average (sample_accumulator.h)
 };
 
 // The fastest kernel this CPU runs; ZBUF_KERNEL=portable in the environment forces the

@@ -11,6 +11,8 @@ Counts renderPass(const TriangleSoup&, std::span<const std::uint32_t>, const Ren
                   Framebuffer&, PassScratch&);
 void toRgb8(const Framebuffer&, std::vector<std::uint8_t>&);
 void outsideInAnyPass(const TriangleSoup&, std::span<const RenderJob>, std::vector<std::uint8_t>&, PassScratch&);
+void addPlanes(const Framebuffer&, std::size_t, std::uint64_t*, double*);
+void resolvePasses(const std::uint64_t*, const double*, std::size_t, std::uint32_t, std::uint8_t*, float*);
 }
 #ifdef ZBUF_HAVE_X86_64_V3
 namespace kernel_x86_64_v3 {
@@ -18,19 +20,23 @@ Counts renderPass(const TriangleSoup&, std::span<const std::uint32_t>, const Ren
                   Framebuffer&, PassScratch&);
 void toRgb8(const Framebuffer&, std::vector<std::uint8_t>&);
 void outsideInAnyPass(const TriangleSoup&, std::span<const RenderJob>, std::vector<std::uint8_t>&, PassScratch&);
+void addPlanes(const Framebuffer&, std::size_t, std::uint64_t*, double*);
+void resolvePasses(const std::uint64_t*, const double*, std::size_t, std::uint32_t, std::uint8_t*, float*);
 }
 #endif
 
 const PassKernel& portablePassKernel() {
   static const PassKernel k{"portable", &kernel_portable::renderPass, &kernel_portable::toRgb8,
-                               &kernel_portable::outsideInAnyPass};
+                               &kernel_portable::outsideInAnyPass, &kernel_portable::addPlanes,
+                            &kernel_portable::resolvePasses};
   return k;
 }
 
 const PassKernel* x86_64_v3PassKernel() {
 #ifdef ZBUF_HAVE_X86_64_V3
   static const PassKernel k{"x86-64-v3", &kernel_x86_64_v3::renderPass, &kernel_x86_64_v3::toRgb8,
-                               &kernel_x86_64_v3::outsideInAnyPass};
+                               &kernel_x86_64_v3::outsideInAnyPass, &kernel_x86_64_v3::addPlanes,
+                            &kernel_x86_64_v3::resolvePasses};
   __builtin_cpu_init();
   if (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma") && __builtin_cpu_supports("bmi2")) return &k;
 #endif

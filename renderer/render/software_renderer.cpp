@@ -8,8 +8,11 @@
 
 #include "renderer/pipeline/frustum_rule.h"
 #include "renderer/render/pass_kernel.h"
+#include "renderer/view/sample_offsets.h"
 
 namespace zbuf {
+
+static_assert(kMaxSamples <= kMaxAccumulatedPasses, "a redraw's passes must fit the accumulator's 16-bit sums");
 
 SoftwareRenderer::SoftwareRenderer(int threads) {
   const int cores = int(std::max(1u, std::thread::hardware_concurrency()));
@@ -97,7 +100,7 @@ const Counts& SoftwareRenderer::redraw(const TriangleSoup& soup, std::span<const
       for (std::size_t j = 0; j < n; ++j) {
         passCounts_.push_back(lanes_[j].counts);
         counts_ += lanes_[j].counts;
-        accumulator_.add(lanes_[j].fb);
+        accumulator_.add(lanes_[j].fb, passKernel().addPlanesToSums);
         if (progress_) progress_(int(k0 + j + 1), int(passes.size()));
       }
       clock.lap(&StageTimes::resolve);
@@ -107,7 +110,7 @@ const Counts& SoftwareRenderer::redraw(const TriangleSoup& soup, std::span<const
       times_ += lane.times;
       lane.times = StageTimes{};
     }
-    accumulator_.resolve(rgb_, meanDepth_);
+    accumulator_.resolve(rgb_, meanDepth_, passKernel().resolveSums);
     clock.lap(&StageTimes::resolve);
     return counts_;
   }
@@ -116,12 +119,12 @@ const Counts& SoftwareRenderer::redraw(const TriangleSoup& soup, std::span<const
     passCounts_.push_back(c);
     counts_ += c;
     clock.restart();  // renderPass timed its own stages
-    accumulator_.add(fb_);
+    accumulator_.add(fb_, passKernel().addPlanesToSums);
     clock.lap(&StageTimes::resolve);
     if (observer) observer(int(k + 1), passResult(c));
     if (progress_) progress_(int(k + 1), int(passes.size()));
   }
-  accumulator_.resolve(rgb_, meanDepth_);
+  accumulator_.resolve(rgb_, meanDepth_, passKernel().resolveSums);
   clock.lap(&StageTimes::resolve);
   return counts_;
 }

@@ -5,6 +5,7 @@
 #include <set>
 
 #include "renderer/framebuffer/sample_accumulator.h"
+#include "renderer/render/pass_kernel.h"
 #include "renderer/render/render_job.h"
 #include "renderer/render/software_renderer.h"
 #include "renderer/scene/generators.h"
@@ -122,6 +123,64 @@ TEST_CASE("the box filter reads a framebuffer's planes as it reads their RGB8 an
     std::vector<float> depthA, depthB;
     fromPlanes.resolve(rgbA, depthA);
     fromCopies.resolve(rgbB, depthB);
+    CHECK(rgbA == rgbB);
+    CHECK(depthA == depthB);
+  }
+}
+
+TEST_CASE("the box filter's float quotient is the integer one for every channel sum of 1 to 257 passes", "[framebuffer][samples]") {
+  for (std::uint32_t n = 1; n <= std::uint32_t(kMaxAccumulatedPasses); ++n) {
+    CAPTURE(n);
+    const std::size_t pixels = 255 * std::size_t(n) + 1;  // one pixel per sum, the same in all three channels
+    std::vector<std::uint64_t> sums(pixels);
+    for (std::size_t s = 0; s < pixels; ++s) sums[s] = s | s << 16 | std::uint64_t(s) << 32;
+    const std::vector<double> depth(pixels, 0.0);
+    std::vector<std::uint8_t> rgb(3 * pixels);
+    std::vector<float> meanDepth(pixels);
+    resolveSums(sums.data(), depth.data(), pixels, n, rgb.data(), meanDepth.data());
+    std::size_t wrong = 0;
+    for (std::size_t s = 0; s < pixels; ++s)
+      for (int c = 0; c < 3; ++c) wrong += rgb[3 * s + std::size_t(c)] != std::uint8_t((s + n / 2) / n);
+    REQUIRE(wrong == 0);
+  }
+}
+
+TEST_CASE("the box filter refuses a pass past the 257 its 16-bit sums hold", "[framebuffer][samples]") {
+  SampleAccumulator acc;
+  acc.reset(1, 1);
+  for (int k = 0; k < kMaxAccumulatedPasses; ++k) acc.add({255, 255, 255}, {1.0f});
+  std::vector<std::uint8_t> rgb;
+  std::vector<float> depth;
+  acc.resolve(rgb, depth);
+  CHECK(rgb == std::vector<std::uint8_t>{255, 255, 255});
+  CHECK_THROWS_AS(acc.add({255, 255, 255}, {1.0f}), std::length_error);
+}
+
+TEST_CASE("every pass kernel's box filter loops give the portable build's sums and averages", "[framebuffer][samples][kernel]") {
+  const PassKernel* fast = x86_64_v3PassKernel();
+  if (!fast) {
+    WARN("skipped: this CPU or build has no x86-64-v3 kernel");
+    return;
+  }
+  const TriangleSoup soup = triangulate(generateScene("random:2000:seed=5"));
+  const std::vector<std::uint32_t> colors = triangleColors(soup, ColorMode::Random);
+  for (DepthFormat format : {DepthFormat::Z24, DepthFormat::F32}) {
+    CAPTURE(toString(format));
+    ViewParams view;
+    view.width = 101, view.height = 37;
+    SampleAccumulator portable, vector;
+    portable.reset(view.width, view.height);
+    vector.reset(view.width, view.height);
+    SoftwareRenderer r;
+    for (const RenderJob& job : samplePasses(view, std::nullopt, 7, format)) {
+      r.redraw(soup, colors, job);
+      portable.add(r.framebuffer(), portablePassKernel().addPlanesToSums);
+      vector.add(r.framebuffer(), fast->addPlanesToSums);
+    }
+    std::vector<std::uint8_t> rgbA, rgbB;
+    std::vector<float> depthA, depthB;
+    portable.resolve(rgbA, depthA, portablePassKernel().resolveSums);
+    vector.resolve(rgbB, depthB, fast->resolveSums);
     CHECK(rgbA == rgbB);
     CHECK(depthA == depthB);
   }
