@@ -4,6 +4,10 @@
 #include <cmath>
 #include <optional>
 
+#ifdef __AVX2__
+#include <immintrin.h>
+#endif
+
 #include "renderer/framebuffer/framebuffer.h"
 #include "renderer/framebuffer/sample_accumulator.h"
 #include "renderer/pipeline/clip_triangle.h"
@@ -296,7 +300,17 @@ void toRgb8(const Framebuffer& fb, std::vector<std::uint8_t>& rgb) {
   rgb.resize(3 * n);
   const std::uint32_t* in = fb.color.data();
   std::uint8_t* out = rgb.data();
-  for (std::size_t i = 0; i < n; ++i) {
+  std::size_t i = 0;
+#ifdef __AVX2__
+  // Four pixels per shuffle: 12 bytes of each 16-byte store are theirs, the other 4 are
+  // overwritten by the next store (the compiler's own loop moved a byte at a time: 6% of W1).
+  const __m128i toRgb = _mm_setr_epi8(2, 1, 0, 6, 5, 4, 10, 9, 8, 14, 13, 12, -1, -1, -1, -1);
+  for (; i + 6 <= n; i += 4) {  // the store reaches 16 bytes: 5 pixels and a third, so stop 6 before the end
+    const __m128i packed = _mm_loadu_si128(reinterpret_cast<const __m128i*>(in + i));
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(out + 3 * i), _mm_shuffle_epi8(packed, toRgb));
+  }
+#endif
+  for (; i < n; ++i) {
     out[3 * i + 0] = std::uint8_t(in[i] >> 16);
     out[3 * i + 1] = std::uint8_t(in[i] >> 8);
     out[3 * i + 2] = std::uint8_t(in[i]);

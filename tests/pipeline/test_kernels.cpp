@@ -41,6 +41,10 @@ TEST_CASE("the x86-64-v3 kernel and the portable kernel give identical framebuff
       CHECK(a.depthZ24 == b.depthZ24);
       CHECK(a.depthF32 == b.depthF32);
       CHECK(cb.fragmentsWritten > 1000);
+      std::vector<std::uint8_t> rgbA, rgbB;  // 333 x 217 pixels: the four-at-a-time loop has a tail
+      portablePassKernel().toRgb8(b, rgbA);
+      fast->toRgb8(b, rgbB);
+      CHECK(rgbA == rgbB);
     }
   }
 }
