@@ -16,10 +16,13 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
+#include <type_traits>
 
 #include <immintrin.h>
 
 #include "renderer/pipeline/counts.h"
+#include "renderer/pipeline/raster_batch.h"
 #include "renderer/pipeline/kernel_abi.h"
 #include "renderer/pipeline/triangle_setup.h"
 #include "renderer/pipeline/vertex_raster.h"
@@ -55,6 +58,69 @@ inline void areaSigns(__m256i dx1, __m256i dy2, __m256i dy1, __m256i dx2, int& n
 
 inline int laneBits(__m256i mask) { return _mm256_movemask_ps(_mm256_castsi256_ps(mask)); }
 inline int count(int bits) { return __builtin_popcount(unsigned(bits)); }
+
+// The records of raster_batch.h for the lanes in drawBits, in lane order, straight from the
+// lanes: edge k runs from vertex k to vertex k + 1 (edgeFunctions' order), taken at the
+// centre of the box's top-left pixel in int32. A small box keeps every product far inside
+// int32; a large box's lanes may wrap, and those triangles are set up whole instead.
+inline void emitToBatch(const __m256i X[3], const __m256i Y[3], __m256i bx0, __m256i by0, __m256i bx1, __m256i by1,
+                        __m256 a0, __m256 dzdx, __m256 dzdy, int drawBits, std::size_t t, const BatchSink& sink) {
+  const __m256i zero = _mm256_setzero_si256(), ones = _mm256_set1_epi32(-1);
+  const __m256i cornerX = _mm256_slli_epi32(bx0, kSubpixelBits), cornerY = _mm256_slli_epi32(by0, kSubpixelBits);
+  const __m256i extentX = _mm256_sub_epi32(bx1, bx0), extentY = _mm256_sub_epi32(by1, by0);
+  const __m256i limit = _mm256_set1_epi32(kSmallBox);
+  const int smallBits = laneBits(_mm256_and_si256(_mm256_cmpgt_epi32(limit, extentX), _mm256_cmpgt_epi32(limit, extentY)));
+  alignas(32) std::int32_t field[16][8];
+  for (int k = 0; k < 3; ++k) {
+    const int j = (k + 1) % 3;
+    const __m256i a = _mm256_sub_epi32(Y[j], Y[k]), b = _mm256_sub_epi32(X[k], X[j]);
+    // The fill rule (edgeFunctions): an edge the triangle does not own loses its zero.
+    const __m256i owned =
+        _mm256_or_si256(_mm256_cmpgt_epi32(a, zero), _mm256_and_si256(_mm256_cmpeq_epi32(a, zero), _mm256_cmpgt_epi32(zero, b)));
+    const __m256i f = _mm256_add_epi32(_mm256_mullo_epi32(a, _mm256_sub_epi32(cornerX, X[k])),
+                                       _mm256_mullo_epi32(b, _mm256_sub_epi32(cornerY, Y[k])));
+    _mm256_store_si256(reinterpret_cast<__m256i*>(field[k]), _mm256_add_epi32(f, _mm256_andnot_si256(owned, ones)));
+    _mm256_store_si256(reinterpret_cast<__m256i*>(field[3 + k]), _mm256_slli_epi32(a, kSubpixelBits));
+    _mm256_store_si256(reinterpret_cast<__m256i*>(field[6 + k]), _mm256_slli_epi32(b, kSubpixelBits));
+  }
+  _mm256_store_ps(reinterpret_cast<float*>(field[9]), a0);
+  _mm256_store_ps(reinterpret_cast<float*>(field[10]), dzdx);
+  _mm256_store_ps(reinterpret_cast<float*>(field[11]), dzdy);
+  _mm256_store_si256(reinterpret_cast<__m256i*>(field[12]), bx0);
+  _mm256_store_si256(reinterpret_cast<__m256i*>(field[13]), by0);
+  _mm256_store_si256(reinterpret_cast<__m256i*>(field[14]), _mm256_or_si256(extentX, _mm256_slli_epi32(extentY, 16)));
+  _mm256_store_si256(reinterpret_cast<__m256i*>(field[15]),
+                     _mm256_loadu_si256(reinterpret_cast<const __m256i*>(sink.colors + t)));
+  RasterBatch& batch = *sink.batch;
+  for (int bits = drawBits; bits != 0; bits &= bits - 1) {
+    const int lane = __builtin_ctz(unsigned(bits));
+    if (smallBits & (1 << lane)) {
+      alignas(64) std::int32_t record[16];
+      for (int f = 0; f < 16; ++f) record[f] = field[f][lane];
+      std::memcpy(&batch.triangles.emplace_back(), record, sizeof record);
+    } else {
+      alignas(32) std::int32_t corner[2][3][8], far[2][8];
+      for (int k = 0; k < 3; ++k) {
+        _mm256_store_si256(reinterpret_cast<__m256i*>(corner[0][k]), X[k]);
+        _mm256_store_si256(reinterpret_cast<__m256i*>(corner[1][k]), Y[k]);
+      }
+      _mm256_store_si256(reinterpret_cast<__m256i*>(far[0]), bx1);
+      _mm256_store_si256(reinterpret_cast<__m256i*>(far[1]), by1);
+      const std::int64_t Xs[3] = {corner[0][0][lane], corner[0][1][lane], corner[0][2][lane]};
+      const std::int64_t Ys[3] = {corner[1][0][lane], corner[1][1][lane], corner[1][2][lane]};
+      TriangleSetup setup;
+      edgeFunctions(Xs, Ys, setup.edge);
+      setup.minX = field[12][lane], setup.minY = field[13][lane];
+      setup.maxX = far[0][lane], setup.maxY = far[1][lane];
+      float plane[3];
+      std::memcpy(plane, &field[9][lane], sizeof(float));
+      std::memcpy(plane + 1, &field[10][lane], sizeof(float));
+      std::memcpy(plane + 2, &field[11][lane], sizeof(float));
+      setup.depth = {plane[0], plane[1], plane[2]};
+      batch.addLarge(setup, std::uint32_t(field[15][lane]));
+    }
+  }
+}
 
 }  // namespace setup_x8_detail
 
@@ -124,6 +190,10 @@ std::size_t setupEightAtATime(const VertexRasterArrays& v, std::size_t vertexBas
     const __m256 dzdx = _mm256_sub_ps(_mm256_mul_ps(dz01, dy20o), _mm256_mul_ps(dz20, dy01o));
     const __m256 dzdy = _mm256_sub_ps(_mm256_mul_ps(dz20, dx01o), _mm256_mul_ps(dz01, dx20o));
     const __m256 a0 = _mm256_sub_ps(z[0], _mm256_add_ps(_mm256_mul_ps(dzdx, x0c), _mm256_mul_ps(dzdy, y0c)));
+    if constexpr (std::is_same_v<std::remove_cvref_t<Draw>, BatchSink>) {
+      emitToBatch(X, Y, bx0, by0, bx1, by1, a0, dzdx, dzdy, drawBits, t, draw);
+      continue;
+    }
     alignas(32) std::int32_t lanesX[3][8], lanesY[3][8], box[4][8];
     alignas(32) float plane[3][8];
     for (int k = 0; k < 3; ++k) {

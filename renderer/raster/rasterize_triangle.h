@@ -1,5 +1,6 @@
-// Stage: raster. One set-up triangle in; its covered pixels depth-tested (GL_LESS) and
-// written into the framebuffer with the triangle's flat colour (contract 4.7 to 4.9).
+// Stage: raster. Set-up triangles in (a batch of raster_batch.h's records, or one setup
+// clipped to a tile); their covered pixels depth-tested (GL_LESS) and written into the
+// framebuffer with each triangle's flat colour (contract 4.7 to 4.9).
 #pragma once
 
 #include <algorithm>
@@ -13,6 +14,7 @@
 
 #include "renderer/framebuffer/framebuffer.h"
 #include "renderer/pipeline/counts.h"
+#include "renderer/pipeline/raster_batch.h"
 #include "renderer/pipeline/triangle_setup.h"
 #include "renderer/pipeline/viewport.h"
 #include "renderer/pipeline/kernel_abi.h"
@@ -42,29 +44,22 @@ struct Z24Depth {
   std::uint32_t fromWindow(float z) const { return toZ24(z); }
 };
 
-// Triangles whose box is under 64 pixels on a side (nearly all of them in a big scene):
-// edge functions relative to the box fit in 32 bits, so the row loop steps three int32s.
+// Triangles whose box is under kSmallBox pixels on a side (nearly all of them in a big
+// scene): the row loop steps three int32 edge functions from the record's corner values.
 // (A branch-free 8-wide version that shaded every pixel of the box measured 2x slower on
 // random:10000: most of a small triangle's box is not covered.)
 template <typename Depth>
-void rasterizeSmall(const TriangleSetup& t, std::uint32_t color, int width, std::uint32_t* colors, Depth depth,
-                    Counts& counts) {
-  const std::int64_t x0 = std::int64_t(t.minX) * kSubpixelOne;
-  const int w = t.maxX - t.minX + 1;
-  const std::int32_t s0 = std::int32_t(t.edge[0].a * kSubpixelOne), s1 = std::int32_t(t.edge[1].a * kSubpixelOne),
-                     s2 = std::int32_t(t.edge[2].a * kSubpixelOne);
+void rasterizeSmall(const RasterTriangle& t, int width, std::uint32_t* colors, Depth depth, Counts& counts) {
+  const int w = t.width(), h = t.height();
   std::uint32_t tested = 0, written = 0;
-  for (int py = t.minY; py <= t.maxY; ++py) {
-    const std::int64_t y = std::int64_t(py) * kSubpixelOne;
-    const std::int32_t f0 = std::int32_t(t.edge[0].a * x0 + t.edge[0].b * y + t.edge[0].c);
-    const std::int32_t f1 = std::int32_t(t.edge[1].a * x0 + t.edge[1].b * y + t.edge[1].c);
-    const std::int32_t f2 = std::int32_t(t.edge[2].a * x0 + t.edge[2].b * y + t.edge[2].c);
+  std::int32_t f0 = t.edge[0], f1 = t.edge[1], f2 = t.edge[2];
+  for (int py = t.minY; py < t.minY + h; ++py, f0 += t.stepY[0], f1 += t.stepY[1], f2 += t.stepY[2]) {
     const std::size_t row = std::size_t(py) * std::size_t(width) + std::size_t(t.minX);
     auto* stored = depth.plane + row;
     std::uint32_t* pixel = colors + row;
     const float fy = float(py);
     std::int32_t g0 = f0, g1 = f1, g2 = f2;
-    for (int i = 0; i < w; ++i, g0 += s0, g1 += s1, g2 += s2) {
+    for (int i = 0; i < w; ++i, g0 += t.stepX[0], g1 += t.stepX[1], g2 += t.stepX[2]) {
       if ((g0 | g1 | g2) < 0) continue;
       ++tested;
       const float z = std::clamp(std::fma(t.depth.dzdy, fy, std::fma(t.depth.dzdx, float(t.minX + i), t.depth.a0)),
@@ -72,7 +67,7 @@ void rasterizeSmall(const TriangleSetup& t, std::uint32_t color, int width, std:
       const auto value = depth.fromWindow(z);
       if (value < stored[i]) {
         stored[i] = value;
-        pixel[i] = color;
+        pixel[i] = t.color;
         ++written;
       }
     }
@@ -153,23 +148,21 @@ struct LaneCounts {
 };
 
 template <typename Depth>
-void rasterizeSmallAvx2(const TriangleSetup& t, std::uint32_t color, int width, int limitX, std::uint32_t* colors,
-                        Depth depth, LaneCounts& lanes) {
+void rasterizeSmallAvx2(const RasterTriangle& t, int width, int limitX, std::uint32_t* colors, Depth depth,
+                        LaneCounts& lanes) {
   constexpr bool z24 = std::is_same_v<Depth, Z24Depth>;
-  const std::int64_t x0 = std::int64_t(t.minX) * kSubpixelOne, y0 = std::int64_t(t.minY) * kSubpixelOne;
-  const int w = t.maxX - t.minX + 1;
+  const int w = t.width();
   const __m256i iota = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
   __m256i rowStart[3], stepX8[3], stepY[3];
   for (int k = 0; k < 3; ++k) {
-    const EdgeFunction& e = t.edge[k];
-    const __m256i sx = _mm256_set1_epi32(std::int32_t(e.a * kSubpixelOne));
-    rowStart[k] = _mm256_add_epi32(_mm256_set1_epi32(std::int32_t(e.a * x0 + e.b * y0 + e.c)), _mm256_mullo_epi32(iota, sx));
+    const __m256i sx = _mm256_set1_epi32(t.stepX[k]);
+    rowStart[k] = _mm256_add_epi32(_mm256_set1_epi32(t.edge[k]), _mm256_mullo_epi32(iota, sx));
     stepX8[k] = _mm256_slli_epi32(sx, 3);
-    stepY[k] = _mm256_set1_epi32(std::int32_t(e.b * kSubpixelOne));
+    stepY[k] = _mm256_set1_epi32(t.stepY[k]);
   }
   const __m256 dzdx = _mm256_set1_ps(t.depth.dzdx), dzdy = _mm256_set1_ps(t.depth.dzdy), a0 = _mm256_set1_ps(t.depth.a0);
   const __m256 zero = _mm256_setzero_ps(), one = _mm256_set1_ps(1.0f);
-  const __m256i colorv = _mm256_set1_epi32(std::int32_t(color));
+  const __m256i colorv = _mm256_set1_epi32(std::int32_t(t.color));
   const __m256 fx0 = _mm256_cvtepi32_ps(_mm256_add_epi32(_mm256_set1_epi32(t.minX), iota));
   const int wholeSpans = std::max(0, limitX - t.minX) / 8;  // spans [minX + 8i, +8) left of limitX
   // Counted per lane (a covered lane's mask is -1).
@@ -192,7 +185,7 @@ void rasterizeSmallAvx2(const TriangleSetup& t, std::uint32_t color, int width, 
 
   const int spans = (w + 7) / 8;
   std::size_t row = std::size_t(t.minY) * std::size_t(width) + std::size_t(t.minX);
-  for (int py = t.minY; py <= t.maxY; ++py, row += std::size_t(width)) {
+  for (int py = t.minY, endY = t.minY + t.height(); py < endY; ++py, row += std::size_t(width)) {
     const __m256 fy = _mm256_set1_ps(float(py));
     if (spans == 1) {  // most small triangles: no loop across the row
       shadeSpan(rowStart[0], rowStart[1], rowStart[2], row, 0, fx0, fy);
@@ -301,50 +294,72 @@ void rasterizeRows(const TriangleSetup& t, int width, std::uint32_t* colors, Dep
   counts.fragmentsWritten += written;
 }
 
+// One setup (a tile's part of a triangle): small ones through their record.
 template <typename Depth>
 void rasterize(const TriangleSetup& t, std::uint32_t color, int width, int limitX, std::uint32_t* colors, Depth depth,
                Counts& counts) {
+#ifdef __AVX2__
+  if (isSmall(t)) {
+    LaneCounts lanes;
+    rasterizeSmallAvx2(smallTriangle(t, color), width, limitX, colors, depth, lanes);
+    lanes.addTo(counts);
+  } else {
+    rasterizeLargeAvx2(t, color, width, limitX, colors, depth, counts);
+  }
+#else
   (void)limitX;
-  if (t.maxX - t.minX < 64 && t.maxY - t.minY < 64) return rasterizeSmall(t, color, width, colors, depth, counts);
+  if (isSmall(t)) return rasterizeSmall(smallTriangle(t, color), width, colors, depth, counts);
   rasterizeRows(t, width, colors, depth, counts, [color](int, int) { return color; });
+#endif
 }
 
-// Triangles setups[0 .. n) in order with their colours. limitX: pixels at and right of it
-// belong to someone else (another thread's tile); the canvas width when one thread draws
-// it all.
+// A batch in order. limitX: pixels at and right of it belong to someone else (another
+// thread's tile); the canvas width when one thread draws it all.
 template <typename Depth>
-void rasterizeBatch(const TriangleSetup* setups, const std::uint32_t* colors, std::size_t n, int width, int limitX,
-                    std::uint32_t* colorPlane, Depth depth, Counts& counts) {
+void rasterizeBatch(const RasterBatch& batch, int width, int limitX, std::uint32_t* colorPlane, Depth depth,
+                    Counts& counts) {
 #ifdef __AVX2__
   LaneCounts lanes;
-  for (std::size_t k = 0; k < n; ++k) {
-    const TriangleSetup& t = setups[k];
-    if (t.maxX - t.minX < 64 && t.maxY - t.minY < 64)
-      rasterizeSmallAvx2(t, colors[k], width, limitX, colorPlane, depth, lanes);
+  for (const RasterTriangle& t : batch.triangles) {
+    if (!t.large())
+      rasterizeSmallAvx2(t, width, limitX, colorPlane, depth, lanes);
     else
-      rasterizeLargeAvx2(t, colors[k], width, limitX, colorPlane, depth, counts);
+      rasterizeLargeAvx2(batch.large[std::size_t(t.minX)], t.color, width, limitX, colorPlane, depth, counts);
   }
   lanes.addTo(counts);
 #else
-  for (std::size_t k = 0; k < n; ++k) rasterize(setups[k], colors[k], width, limitX, colorPlane, depth, counts);
+  (void)limitX;
+  for (const RasterTriangle& t : batch.triangles) {
+    if (!t.large()) {
+      rasterizeSmall(t, width, colorPlane, depth, counts);
+    } else {
+      const std::uint32_t color = t.color;
+      rasterizeRows(batch.large[std::size_t(t.minX)], width, colorPlane, depth, counts,
+                    [color](int, int) { return color; });
+    }
+  }
 #endif
 }
 
 }  // namespace raster_detail
 
-inline void rasterizeTriangles(const TriangleSetup* setups, const std::uint32_t* colors, std::size_t n,
-                               Framebuffer& fb, int limitX, Counts& counts) {
+inline void rasterizeBatch(const RasterBatch& batch, Framebuffer& fb, int limitX, Counts& counts) {
   if (fb.depthFormat == DepthFormat::F32)
-    raster_detail::rasterizeBatch(setups, colors, n, fb.width, limitX, fb.color.data(),
-                                  raster_detail::F32Depth{fb.depthF32.data()}, counts);
+    raster_detail::rasterizeBatch(batch, fb.width, limitX, fb.color.data(), raster_detail::F32Depth{fb.depthF32.data()},
+                                  counts);
   else
-    raster_detail::rasterizeBatch(setups, colors, n, fb.width, limitX, fb.color.data(),
-                                  raster_detail::Z24Depth{fb.depthZ24.data()}, counts);
+    raster_detail::rasterizeBatch(batch, fb.width, limitX, fb.color.data(), raster_detail::Z24Depth{fb.depthZ24.data()},
+                                  counts);
 }
 
 inline void rasterizeTriangle(const TriangleSetup& setup, std::uint32_t color, Framebuffer& fb, int limitX,
                               Counts& counts) {
-  rasterizeTriangles(&setup, &color, 1, fb, limitX, counts);
+  if (fb.depthFormat == DepthFormat::F32)
+    raster_detail::rasterize(setup, color, fb.width, limitX, fb.color.data(), raster_detail::F32Depth{fb.depthF32.data()},
+                             counts);
+  else
+    raster_detail::rasterize(setup, color, fb.width, limitX, fb.color.data(), raster_detail::Z24Depth{fb.depthZ24.data()},
+                             counts);
 }
 
 }  // inline namespace ZBUF_KERNEL_ABI

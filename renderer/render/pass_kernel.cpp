@@ -211,29 +211,33 @@ Counts renderPass(const TriangleSoup& soup, std::span<const std::uint32_t> color
                           scratch.vertices);
         clock.lap(&StageTimes::vertex);
       }
+      if (!smooth) {
+        scratch.batch.clear();
+        setupTriangles(job, discard, scratch, first, last, counts, BatchSink{&scratch.batch, colors.data()},
+                       clip ? 0 : 3 * first);
+        clock.lap(&StageTimes::setup);
+        rasterizeBatch(scratch.batch, fb, job.width, counts);
+        clock.lap(&StageTimes::raster);
+        continue;
+      }
       scratch.setups.clear();
       scratch.setupColors.clear();
       setupTriangles(
           job, discard, scratch, first, last, counts,
           [&](const TriangleSetup& setup, std::size_t t) {
             scratch.setups.push_back(setup);
-            scratch.setupColors.push_back(smooth ? std::uint32_t(t) : colors[t]);  // smooth: the triangle
+            scratch.setupColors.push_back(std::uint32_t(t));  // the triangle, for its vertex colours
           },
           clip ? 0 : 3 * first);
       clock.lap(&StageTimes::setup);
-      if (smooth) {
-        for (std::size_t k = 0; k < scratch.setups.size(); ++k) {
-          const std::size_t t = scratch.setupColors[k];
-          glm::vec4 pClip[3];
-          for (int v = 0; v < 3; ++v)
-            pClip[v] = clip ? scratch.pClip[3 * t + std::size_t(v)]
-                            : transformToClip(clipFromWorld, soup.positions[3 * t + std::size_t(v)]);
-          const SmoothColors shade = smoothColors(pClip, &colors[3 * t], job.width, job.height);
-          rasterizeSmoothTriangle(scratch.setups[k], shade, fb, counts);
-        }
-      } else {
-        rasterizeTriangles(scratch.setups.data(), scratch.setupColors.data(), scratch.setups.size(), fb, job.width,
-                           counts);
+      for (std::size_t k = 0; k < scratch.setups.size(); ++k) {
+        const std::size_t t = scratch.setupColors[k];
+        glm::vec4 pClip[3];
+        for (int v = 0; v < 3; ++v)
+          pClip[v] = clip ? scratch.pClip[3 * t + std::size_t(v)]
+                          : transformToClip(clipFromWorld, soup.positions[3 * t + std::size_t(v)]);
+        const SmoothColors shade = smoothColors(pClip, &colors[3 * t], job.width, job.height);
+        rasterizeSmoothTriangle(scratch.setups[k], shade, fb, counts);
       }
       clock.lap(&StageTimes::raster);
     }

@@ -22,6 +22,7 @@
 #include "renderer/framebuffer/framebuffer.h"
 #include "renderer/framebuffer/sample_accumulator.h"
 #include "renderer/pipeline/counts.h"
+#include "renderer/pipeline/raster_batch.h"
 #include "renderer/pipeline/vertex_raster.h"
 #include "renderer/pipeline/triangle_setup.h"
 #include "renderer/render/render_job.h"
@@ -86,7 +87,8 @@ class StageClock {
 struct PassScratch {
   std::vector<glm::vec4> pClip;  // mode clip
   VertexRasterArrays vertices;   // mode discard
-  std::vector<TriangleSetup> setups;  // one thread: a batch of triangles to rasterize, in order
+  RasterBatch batch;                  // one thread: a batch of triangles to rasterize, in order
+  std::vector<TriangleSetup> setups;  // the same for smooth shading, with each one's triangle
   std::vector<std::uint32_t> setupColors;
   StageTimes* times = nullptr;   // null: not timed
   std::vector<TriangleChunk> chunks;

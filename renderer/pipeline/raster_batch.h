@@ -1,0 +1,98 @@
+// Stage: pipeline, the hand-over to the raster. Set-up triangles (triangle_setup.h) and
+// their flat colours in; out, a batch in draw order as the raster's loops read it: a small
+// triangle as one cache line whose edge functions need no 64-bit arithmetic, a large one kept
+// whole beside it.
+//
+// Why: most triangles of a big scene cover a few pixels, and for them the raster's own
+// per-triangle work (three 64-bit edge functions turned into int32 row starts) and the
+// setup's (64-bit edge constants, a 104-byte record) cost as much as their pixels; the
+// eight-at-a-time setup (triangle_setup_x8.h) fills these records straight from its lanes.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "renderer/pipeline/kernel_abi.h"
+#include "renderer/pipeline/triangle_setup.h"
+
+namespace zbuf {
+
+// Boxes under this many pixels on a side take the small-triangle loop: edge functions
+// relative to the box's corner stay below 2^30 in magnitude (a box under 64 pixels holds a
+// triangle whose sub-pixel extent is under 2^14), so int32 steps them exactly.
+constexpr int kSmallBox = 64;
+
+// extent's value for a triangle kept whole in RasterBatch::large, at index minX.
+constexpr std::uint32_t kLargeTriangle = 0xffffffffu;
+
+// One small triangle: F_k(minX + i, minY + j) = edge[k] + i stepX[k] + j stepY[k], covered
+// where all three are >= 0 (the fill rule is in edge[]), depth as DepthPlane.
+struct alignas(64) RasterTriangle {
+  std::int32_t edge[3];
+  std::int32_t stepX[3];
+  std::int32_t stepY[3];
+  DepthPlane depth;
+  std::int32_t minX, minY;
+  std::uint32_t extent;  // (maxX - minX) | (maxY - minY) << 16, or kLargeTriangle
+  std::uint32_t color;
+
+  bool large() const { return extent == kLargeTriangle; }
+  int width() const { return int(extent & 0xffff) + 1; }
+  int height() const { return int(extent >> 16) + 1; }
+};
+static_assert(sizeof(RasterTriangle) == 64);
+
+struct RasterBatch {
+  std::vector<RasterTriangle> triangles;  // in draw order
+  std::vector<TriangleSetup> large;       // the large ones, in draw order
+
+  void clear() {
+    triangles.clear();
+    large.clear();
+  }
+  void addLarge(const TriangleSetup& t, std::uint32_t color) {
+    RasterTriangle& r = triangles.emplace_back();
+    r.minX = std::int32_t(large.size());
+    r.extent = kLargeTriangle;
+    r.color = color;
+    large.push_back(t);
+  }
+};
+
+inline namespace ZBUF_KERNEL_ABI {
+
+inline bool isSmall(const TriangleSetup& t) { return t.maxX - t.minX < kSmallBox && t.maxY - t.minY < kSmallBox; }
+
+// A small triangle's record from its full setup (its box already clipped to a tile, if any).
+inline RasterTriangle smallTriangle(const TriangleSetup& t, std::uint32_t color) {
+  RasterTriangle r;
+  const std::int64_t x0 = std::int64_t(t.minX) * kSubpixelOne, y0 = std::int64_t(t.minY) * kSubpixelOne;
+  for (int k = 0; k < 3; ++k) {
+    const EdgeFunction& e = t.edge[k];
+    r.edge[k] = std::int32_t(e.a * x0 + e.b * y0 + e.c);
+    r.stepX[k] = std::int32_t(e.a * kSubpixelOne);
+    r.stepY[k] = std::int32_t(e.b * kSubpixelOne);
+  }
+  r.depth = t.depth;
+  r.minX = t.minX, r.minY = t.minY;
+  r.extent = std::uint32_t(t.maxX - t.minX) | std::uint32_t(t.maxY - t.minY) << 16;
+  r.color = color;
+  return r;
+}
+
+// What setupTriangles (render/pass_kernel.cpp) hands its triangles to when one thread draws a
+// batch: the eight-at-a-time setup recognises it and writes the records from its lanes.
+struct BatchSink {
+  RasterBatch* batch;
+  const std::uint32_t* colors;  // per scene triangle
+
+  void operator()(const TriangleSetup& t, std::size_t triangle) const {
+    if (isSmall(t)) batch->triangles.push_back(smallTriangle(t, colors[triangle]));
+    else batch->addLarge(t, colors[triangle]);
+  }
+};
+
+}  // inline namespace ZBUF_KERNEL_ABI
+
+}  // namespace zbuf
