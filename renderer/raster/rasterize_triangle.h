@@ -183,25 +183,38 @@ void rasterizeSmallAvx2(const RasterTriangle& t, int width, int limitX, std::uin
     writtenLanes = _mm256_sub_epi32(writtenLanes, pass);
   };
 
-  const int spans = (w + 7) / 8;
-  std::size_t row = std::size_t(t.minY) * std::size_t(width) + std::size_t(t.minX);
-  for (int py = t.minY, endY = t.minY + t.height(); py < endY; ++py, row += std::size_t(width)) {
-    const __m256 fy = _mm256_set1_ps(float(py));
-    if (spans == 1) {  // most small triangles: no loop across the row
-      shadeSpan(rowStart[0], rowStart[1], rowStart[2], row, 0, fx0, fy);
-    } else {
-      __m256i g0 = rowStart[0], g1 = rowStart[1], g2 = rowStart[2];
-      __m256 fx = fx0;
-      for (int span = 0; span < spans; ++span) {
-        shadeSpan(g0, g1, g2, row, span, fx, fy);
-        g0 = _mm256_add_epi32(g0, stepX8[0]), g1 = _mm256_add_epi32(g1, stepX8[1]), g2 = _mm256_add_epi32(g2, stepX8[2]);
-        fx = _mm256_add_ps(fx, _mm256_set1_ps(8.0f));
+  // The row loop, compiled once for one span per row, once for two and once for any number,
+  // so that the choice costs one branch per triangle, not one per row.
+  auto rows = [&](auto spansPerRow) {
+    constexpr int kSpans = decltype(spansPerRow)::value;
+    const int spans = (w + 7) / 8;
+    std::size_t row = std::size_t(t.minY) * std::size_t(width) + std::size_t(t.minX);
+    __m256 fy = _mm256_set1_ps(float(t.minY));  // whole numbers below 2^24: adding 1 is exact
+    for (int y = 0, h = t.height(); y < h; ++y, row += std::size_t(width)) {
+      if constexpr (kSpans == 1) {
+        shadeSpan(rowStart[0], rowStart[1], rowStart[2], row, 0, fx0, fy);
+      } else if constexpr (kSpans == 2) {
+        shadeSpan(rowStart[0], rowStart[1], rowStart[2], row, 0, fx0, fy);
+        shadeSpan(_mm256_add_epi32(rowStart[0], stepX8[0]), _mm256_add_epi32(rowStart[1], stepX8[1]),
+                  _mm256_add_epi32(rowStart[2], stepX8[2]), row, 1, _mm256_add_ps(fx0, _mm256_set1_ps(8.0f)), fy);
+      } else {
+        __m256i g0 = rowStart[0], g1 = rowStart[1], g2 = rowStart[2];
+        __m256 fx = fx0;
+        for (int span = 0; span < spans; ++span) {
+          shadeSpan(g0, g1, g2, row, span, fx, fy);
+          g0 = _mm256_add_epi32(g0, stepX8[0]), g1 = _mm256_add_epi32(g1, stepX8[1]), g2 = _mm256_add_epi32(g2, stepX8[2]);
+          fx = _mm256_add_ps(fx, _mm256_set1_ps(8.0f));
+        }
       }
+      rowStart[0] = _mm256_add_epi32(rowStart[0], stepY[0]);
+      rowStart[1] = _mm256_add_epi32(rowStart[1], stepY[1]);
+      rowStart[2] = _mm256_add_epi32(rowStart[2], stepY[2]);
+      fy = _mm256_add_ps(fy, one);
     }
-    rowStart[0] = _mm256_add_epi32(rowStart[0], stepY[0]);
-    rowStart[1] = _mm256_add_epi32(rowStart[1], stepY[1]);
-    rowStart[2] = _mm256_add_epi32(rowStart[2], stepY[2]);
-  }
+  };
+  if (w <= 8) rows(std::integral_constant<int, 1>{});
+  else if (w <= 16) rows(std::integral_constant<int, 2>{});
+  else rows(std::integral_constant<int, 0>{});
   lanes.tested = testedLanes;
   lanes.written = writtenLanes;
 }
