@@ -9,6 +9,7 @@
 // eight-at-a-time setup (triangle_setup_x8.h) fills these records straight from its lanes.
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -60,6 +61,25 @@ struct RasterBatch {
   }
 };
 
+// The multi-thread raster's share-out of a canvas's rows: stripe k is rows
+// [k rows, (k + 1) rows), drawn by thread band[k]; ofRow[y] is row y's stripe (tables, since
+// a division per triangle cost a fifth of W1's raster).
+struct BandStripes {
+  int rows = 0;
+  std::vector<std::int32_t> ofRow, band;
+
+  // About `about` rows a stripe, the same number of stripes for each of `bands` threads,
+  // dealt out in turn so that a scene filling part of the canvas is shared too.
+  void plan(int height, int bands, int about) {
+    const int perBand = std::max(1, int((height + bands * about / 2) / (bands * about)));
+    rows = std::max(1, (height + bands * perBand - 1) / (bands * perBand));
+    ofRow.resize(std::size_t(height));
+    for (int y = 0; y < height; ++y) ofRow[std::size_t(y)] = y / rows;
+    band.resize(std::size_t(height / rows + 1));
+    for (std::size_t k = 0; k < band.size(); ++k) band[k] = std::int32_t(k % std::size_t(bands));
+  }
+};
+
 inline namespace ZBUF_KERNEL_ABI {
 
 inline bool isSmall(const TriangleSetup& t) { return t.maxX - t.minX < kSmallBox && t.maxY - t.minY < kSmallBox; }
@@ -79,6 +99,19 @@ inline RasterTriangle smallTriangle(const TriangleSetup& t, std::uint32_t color)
   r.extent = std::uint32_t(t.maxX - t.minX) | std::uint32_t(t.maxY - t.minY) << 16;
   r.color = color;
   return r;
+}
+
+// A small triangle's part in the box [x0, x1] x [y0, y1], which its own box meets (a band
+// of rows, for the multi-thread path): the corner moves to the box's, and the edge functions
+// with it.
+inline RasterTriangle clippedTo(const RasterTriangle& r, int x0, int y0, int x1, int y1) {
+  RasterTriangle c = r;
+  const int minX = std::max(r.minX, x0), minY = std::max(r.minY, y0);
+  const int maxX = std::min(r.minX + r.width() - 1, x1), maxY = std::min(r.minY + r.height() - 1, y1);
+  for (int k = 0; k < 3; ++k) c.edge[k] = r.edge[k] + r.stepX[k] * (minX - r.minX) + r.stepY[k] * (minY - r.minY);
+  c.minX = minX, c.minY = minY;
+  c.extent = std::uint32_t(maxX - minX) | std::uint32_t(maxY - minY) << 16;
+  return c;
 }
 
 // What setupTriangles (render/pass_kernel.cpp) hands its triangles to when one thread draws a

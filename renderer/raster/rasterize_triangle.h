@@ -354,6 +354,55 @@ void rasterizeBatch(const RasterBatch& batch, int width, int limitX, std::uint32
 #endif
 }
 
+// One thread's share of the batches' triangles: the stripes k of rows (BandStripes) whose
+// band is `band`. Batch after batch,
+// each in draw order, the part of each triangle in each of these stripes, clipped to it.
+// Stripes span whole rows, so the spans stay as wide as with one thread; interleaved, they
+// share out a scene that fills only part of the canvas.
+template <typename Depth>
+void rasterizeBand(const RasterBatch* batches, std::size_t count, const BandStripes& stripes, int band, int width,
+                   std::uint32_t* colorPlane, Depth depth, Counts& counts) {
+  const int stripeRows = stripes.rows;
+  const std::int32_t* stripeOf = stripes.ofRow.data();
+  const std::int32_t* bandOf = stripes.band.data();
+#ifdef __AVX2__
+  LaneCounts lanes;
+  int sinceSum = 0;  // lane counts are summed every 1,024 triangles, far inside int32
+  auto drawSmall = [&](const RasterTriangle& t) {
+    rasterizeSmallAvx2(t, width, width, colorPlane, depth, lanes);
+    if (++sinceSum == 1024) {
+      lanes.addTo(counts);
+      lanes = LaneCounts{};
+      sinceSum = 0;
+    }
+  };
+#else
+  auto drawSmall = [&](const RasterTriangle& t) { rasterizeSmall(t, width, colorPlane, depth, counts); };
+#endif
+  for (std::size_t b = 0; b < count; ++b) {
+    const RasterBatch& batch = batches[b];
+    for (const RasterTriangle& r : batch.triangles) {
+      const TriangleSetup* large = r.large() ? &batch.large[std::size_t(r.minX)] : nullptr;
+      const int minY = large ? large->minY : r.minY, maxY = large ? large->maxY : r.minY + r.height() - 1;
+      for (int k = stripeOf[minY], last = stripeOf[maxY]; k <= last; ++k) {
+        if (bandOf[k] != band) continue;
+        const int y0 = std::max(minY, k * stripeRows), y1 = std::min(maxY, (k + 1) * stripeRows - 1);
+        if (!large) {
+          drawSmall(y0 == minY && y1 == maxY ? r : clippedTo(r, r.minX, y0, r.minX + r.width() - 1, y1));
+          continue;
+        }
+        TriangleSetup s = *large;
+        s.minY = y0, s.maxY = y1;
+        if (isSmall(s)) drawSmall(smallTriangle(s, r.color));
+        else rasterize(s, r.color, width, width, colorPlane, depth, counts);
+      }
+    }
+  }
+#ifdef __AVX2__
+  lanes.addTo(counts);
+#endif
+}
+
 }  // namespace raster_detail
 
 inline void rasterizeBatch(const RasterBatch& batch, Framebuffer& fb, int limitX, Counts& counts) {
@@ -365,14 +414,14 @@ inline void rasterizeBatch(const RasterBatch& batch, Framebuffer& fb, int limitX
                                   counts);
 }
 
-inline void rasterizeTriangle(const TriangleSetup& setup, std::uint32_t color, Framebuffer& fb, int limitX,
-                              Counts& counts) {
+inline void rasterizeBand(const RasterBatch* batches, std::size_t count, const BandStripes& stripes, int band,
+                          Framebuffer& fb, Counts& counts) {
   if (fb.depthFormat == DepthFormat::F32)
-    raster_detail::rasterize(setup, color, fb.width, limitX, fb.color.data(), raster_detail::F32Depth{fb.depthF32.data()},
-                             counts);
+    raster_detail::rasterizeBand(batches, count, stripes, band, fb.width, fb.color.data(),
+                                 raster_detail::F32Depth{fb.depthF32.data()}, counts);
   else
-    raster_detail::rasterize(setup, color, fb.width, limitX, fb.color.data(), raster_detail::Z24Depth{fb.depthZ24.data()},
-                             counts);
+    raster_detail::rasterizeBand(batches, count, stripes, band, fb.width, fb.color.data(),
+                                 raster_detail::Z24Depth{fb.depthZ24.data()}, counts);
 }
 
 }  // inline namespace ZBUF_KERNEL_ABI

@@ -129,37 +129,6 @@ void setupTriangles(const RenderJob& job, const std::vector<std::uint8_t>* disca
   }
 }
 
-// Sets up triangles [first, last) and bins them into the tiles their boxes touch.
-void setupChunk(std::span<const std::uint32_t> colors, const RenderJob& job,
-                const std::vector<std::uint8_t>* discard, const PassScratch& scratch, std::size_t first,
-                std::size_t last, int tilesX, int tiles, TriangleChunk& chunk) {
-  chunk.setups.clear();
-  chunk.colors.clear();
-  chunk.counts = Counts{};
-  setupTriangles(job, discard, scratch, first, last, chunk.counts, [&](const TriangleSetup& setup, std::size_t t) {
-    chunk.setups.push_back(setup);
-    chunk.colors.push_back(colors[t]);
-  });
-  // Counting sort of (tile, triangle) pairs, so each tile lists its triangles in order.
-  chunk.start.assign(std::size_t(tiles) + 1, 0);
-  for (const TriangleSetup& s : chunk.setups)
-    for (int ty = s.minY / kTileSize; ty <= s.maxY / kTileSize; ++ty)
-      for (int tx = s.minX / kTileSize; tx <= s.maxX / kTileSize; ++tx) ++chunk.start[std::size_t(ty * tilesX + tx) + 1];
-  for (int k = 0; k < tiles; ++k) chunk.start[std::size_t(k) + 1] += chunk.start[std::size_t(k)];
-  chunk.binned.resize(chunk.start.back());
-  chunk.binnedColors.resize(chunk.start.back());
-  chunk.fill.assign(chunk.start.begin(), chunk.start.end() - 1);
-  for (std::size_t i = 0; i < chunk.setups.size(); ++i) {
-    const TriangleSetup& s = chunk.setups[i];
-    for (int ty = s.minY / kTileSize; ty <= s.maxY / kTileSize; ++ty)
-      for (int tx = s.minX / kTileSize; tx <= s.maxX / kTileSize; ++tx) {
-        const std::uint32_t slot = chunk.fill[std::size_t(ty * tilesX + tx)]++;
-        chunk.binned[slot] = s;
-        chunk.binnedColors[slot] = chunk.colors[i];
-      }
-  }
-}
-
 }  // namespace
 
 Counts renderPass(const TriangleSoup& soup, std::span<const std::uint32_t> colors, const RenderJob& job,
@@ -244,43 +213,33 @@ Counts renderPass(const TriangleSoup& soup, std::span<const std::uint32_t> color
     return counts;
   }
 
-  // Phase 2: triangle setup and binning, chunk by chunk.
-  const int tilesX = (job.width + kTileSize - 1) / kTileSize, tilesY = (job.height + kTileSize - 1) / kTileSize;
-  const int tiles = tilesX * tilesY;
+  // Phase 2: triangle setup, batch by batch side by side, each batch's triangles in order.
   const std::size_t chunks = std::max<std::size_t>(1, (soup.size() + kChunkTriangles - 1) / kChunkTriangles);
   if (scratch.chunks.size() < chunks) scratch.chunks.resize(chunks);
+  scratch.chunkCounts.assign(chunks, Counts{});
   forEach(pool, chunks, [&](std::size_t c) {
-    setupChunk(colors, job, discard, scratch, c * kChunkTriangles,
-               std::min(soup.size(), (c + 1) * kChunkTriangles), tilesX, tiles, scratch.chunks[c]);
+    RasterBatch& batch = scratch.chunks[c];
+    batch.clear();
+    setupTriangles(job, discard, scratch, c * kChunkTriangles, std::min(soup.size(), (c + 1) * kChunkTriangles),
+                   scratch.chunkCounts[c], BatchSink{&batch, colors.data()});
   });
-
   clock.lap(&StageTimes::setup);
 
-  // Phase 3: tile by tile, each tile's triangles in submission order, clipped to the tile.
-  scratch.tileCounts.assign(std::size_t(tiles), Counts{});
-  forEach(pool, std::size_t(tiles), [&](std::size_t k) {
-    const int tx = int(k) % tilesX, ty = int(k) / tilesX;
-    const int x0 = tx * kTileSize, y0 = ty * kTileSize;
-    const int x1 = std::min(job.width, x0 + kTileSize) - 1, y1 = std::min(job.height, y0 + kTileSize) - 1;
-    Counts& counts = scratch.tileCounts[k];
-    for (std::size_t c = 0; c < chunks; ++c) {
-      const TriangleChunk& chunk = scratch.chunks[c];
-      for (std::uint32_t e = chunk.start[k]; e < chunk.start[k + 1]; ++e) {
-        TriangleSetup s = chunk.binned[e];
-        s.minX = std::max(s.minX, x0), s.maxX = std::min(s.maxX, x1);
-        s.minY = std::max(s.minY, y0), s.maxY = std::min(s.maxY, y1);
-        rasterizeTriangle(s, chunk.binnedColors[e], fb, x1 + 1, counts);
-      }
-    }
+  // Phase 3: each thread draws every batch, in order, into its own stripes of rows, so the
+  // picture is one thread's. About kStripeRows rows a stripe, as many stripes for each thread.
+  const int bands = pool->threads();
+  scratch.stripes.plan(job.height, bands, kStripeRows);
+  scratch.bandCounts.assign(std::size_t(bands), Counts{});
+  forEach(pool, std::size_t(bands), [&](std::size_t b) {
+    rasterizeBand(scratch.chunks.data(), chunks, scratch.stripes, int(b), fb, scratch.bandCounts[b]);
   });
-
   clock.lap(&StageTimes::raster);
 
   Counts total;
   total.input = soup.input;
   total.degenerate3d = soup.degenerate3d;
-  for (std::size_t c = 0; c < chunks; ++c) total += scratch.chunks[c].counts;
-  for (const Counts& t : scratch.tileCounts) total += t;
+  for (std::size_t c = 0; c < chunks; ++c) total += scratch.chunkCounts[c];
+  for (const Counts& b : scratch.bandCounts) total += b;
   return total;
 }
 

@@ -32,17 +32,6 @@ namespace zbuf {
 
 class WorkerPool;
 
-// A run of consecutive triangles, set up, and binned into the canvas's tiles: tile k's
-// triangles are binned[start[k] .. start[k + 1]), in submission order, stored by value so
-// that the tile pass reads them in sequence (indices into one array of setups made it
-// wait on memory: 73% of W4's time was one load).
-struct TriangleChunk {
-  std::vector<TriangleSetup> setups, binned;
-  std::vector<std::uint32_t> colors, binnedColors;
-  std::vector<std::uint32_t> start, fill;
-  Counts counts;
-};
-
 // Where a redraw's time went, in milliseconds, summed over its passes (docs/performance.md).
 // With several threads each phase is timed from the calling thread, start to finish.
 struct StageTimes {
@@ -91,12 +80,14 @@ struct PassScratch {
   std::vector<TriangleSetup> setups;  // the same for smooth shading, with each one's triangle
   std::vector<std::uint32_t> setupColors;
   StageTimes* times = nullptr;   // null: not timed
-  std::vector<TriangleChunk> chunks;
-  std::vector<Counts> tileCounts;
+  std::vector<RasterBatch> chunks;  // several threads: the batches, set up side by side
+  std::vector<Counts> chunkCounts;
+  BandStripes stripes;
+  std::vector<Counts> bandCounts;
   WorkerPool* pool = nullptr;  // null: this thread alone
 };
 
-constexpr int kTileSize = 64;                 // pixels on a side
+constexpr int kStripeRows = 64;               // several threads: about this many rows a stripe
 constexpr std::size_t kChunkTriangles = 1024;  // triangles set up and binned together
 
 using PassKernelFn = Counts (*)(const TriangleSoup& soup, std::span<const std::uint32_t> colors, const RenderJob& job,

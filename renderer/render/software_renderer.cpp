@@ -14,9 +14,9 @@ namespace zbuf {
 
 static_assert(kMaxSamples <= kMaxAccumulatedPasses, "a redraw's passes must fit the accumulator's 16-bit sums");
 
-SoftwareRenderer::SoftwareRenderer(int threads) {
+SoftwareRenderer::SoftwareRenderer(int threads) : choose_(threads <= 0) {
   const int cores = int(std::max(1u, std::thread::hardware_concurrency()));
-  const int n = threads > 0 ? threads : cores > 2 ? cores : 1;
+  const int n = threads > 0 ? threads : cores;
   if (n > 1) {
     pool_ = std::make_unique<WorkerPool>(n);
     scratch_.pool = pool_.get();
@@ -66,6 +66,15 @@ const Counts& SoftwareRenderer::redraw(const TriangleSoup& soup, std::span<const
   meanDepth_.clear();
   times_ = StageTimes{};
   scratch_.times = &times_;
+  // A pass drawn alone (one pass, or passes one after another for an observer) shares out
+  // its rows if the pool may and the pass is big enough.
+  if (!passes.empty()) {
+    const RenderJob& job = passes[0];
+    const bool share = !choose_ || soup.size() >= kShareTriangles || long(job.width) * long(job.height) >= kSharePixels;
+    scratch_.pool = share ? pool_.get() : nullptr;
+    // Several passes with a pool and no observer go side by side (below), else each shares.
+    threadsUsed_ = (passes.size() > 1 && pool_ && !observer) || scratch_.pool ? threads() : 1;
+  }
   if (passes.size() == 1) {
     counts_ = renderPass(soup, colors, passes[0], nullptr, fb_, scratch_);
     passCounts_.push_back(counts_);

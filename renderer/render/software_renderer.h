@@ -26,12 +26,18 @@ class SoftwareRenderer {
  public:
   // threads: how many may render, this one included; the picture does not depend on it.
   // With several passes (and no PassObserver) the threads draw whole passes side by side;
-  // with one, they share it in tiles (pass_kernel.h). 0 chooses: one per hardware thread on a machine with more than two, else one, since
-  // on 2 cores the tiled path's binning costs more than the second core gives back on every
-  // workload measured (W1-W6 1.2-1.5x slower, docs/performance.md), and `--threads 0` must
+  // with one, they share it in stripes of rows (pass_kernel.h). 0 chooses: one per hardware
+  // thread, but a single pass of a scene under kShareTriangles triangles on a canvas under
+  // kSharePixels is drawn by one, since there a second thread gave nothing back on 2 cores
+  // (W1, W2: the same time within the noise; docs/performance.md), and `--threads 0` must
   // never be slower than one thread. One is the default.
   explicit SoftwareRenderer(int threads = 1);
   int threads() const { return pool_ ? pool_->threads() : 1; }
+  bool choosesThreads() const { return choose_; }
+  // How many threads drew the last redraw.
+  int threadsUsed() const { return threadsUsed_; }
+  static constexpr std::size_t kShareTriangles = 20000;
+  static constexpr long kSharePixels = 1000000;
 
   // colors holds one 0xRRGGBB per soup triangle (scene/triangle_colors.h). Storage is kept
   // between redraws, so a redraw of the same size allocates nothing.
@@ -69,6 +75,8 @@ class SoftwareRenderer {
                            const std::vector<std::uint8_t>* discard, Framebuffer& fb, PassScratch& scratch);
 
   std::unique_ptr<WorkerPool> pool_;
+  bool choose_ = false;  // threads 0: a single pass uses the pool only when it is big enough
+  int threadsUsed_ = 1;
   Framebuffer fb_;
   PassScratch scratch_;
   std::vector<std::uint8_t> rgb_;

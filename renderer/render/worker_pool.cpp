@@ -3,6 +3,29 @@
 
 namespace zbuf {
 
+namespace {
+
+inline void relax() {
+#if defined(__x86_64__) || defined(__i386__)
+  __builtin_ia32_pause();
+#else
+  std::this_thread::yield();
+#endif
+}
+
+// Spins until done() or kSpin has passed; true if done() came first.
+template <typename Done>
+bool spinUntil(const Done& done) {
+  const auto deadline = std::chrono::steady_clock::now() + WorkerPool::kSpin;
+  for (int i = 0;; ++i) {
+    if (done()) return true;
+    relax();
+    if ((i & 63) == 63 && std::chrono::steady_clock::now() > deadline) return done();
+  }
+}
+
+}  // namespace
+
 WorkerPool::WorkerPool(int threads) {
   if (threads <= 0) threads = int(std::max(1u, std::thread::hardware_concurrency()));
   for (int i = 1; i < threads; ++i) workers_.emplace_back([this] { work(); });
@@ -17,46 +40,65 @@ WorkerPool::~WorkerPool() {
   for (std::thread& t : workers_) t.join();
 }
 
-void WorkerPool::runShare() {
-  for (std::size_t i = next_.fetch_add(1); i < count_; i = next_.fetch_add(1)) (*body_)(i);
+void WorkerPool::runShare(std::uint32_t generation) {
+  std::uint64_t claim = next_.load();
+  for (;;) {
+    if (std::uint32_t(claim >> 32) != generation) return;
+    const std::size_t i = std::size_t(claim & 0xffffffffu), n = count_.load();
+    if (i >= n) return;
+    if (!next_.compare_exchange_weak(claim, claim + 1)) continue;  // claim now holds the current value
+    (*body_.load())(i);
+    // The last index done wakes a caller that stopped spinning.
+    if (completed_.fetch_add(1) + 1 == n && callerSleeping_.load()) {
+      std::lock_guard<std::mutex> lock(mutex_);
+      done_.notify_all();
+    }
+    claim = next_.load();
+  }
 }
 
 void WorkerPool::work() {
-  std::size_t seen = 0;
+  std::uint32_t seen = 0;
   for (;;) {
-    {
+    const auto fresh = [&] { return stop_.load() || generation_.load() != seen; };
+    if (!spinUntil(fresh)) {
       std::unique_lock<std::mutex> lock(mutex_);
-      wake_.wait(lock, [&] { return stop_ || generation_ != seen; });
-      if (stop_) return;
-      seen = generation_;
-      ++busy_;
+      ++sleepingWorkers_;
+      wake_.wait(lock, fresh);
+      --sleepingWorkers_;
     }
-    runShare();
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      if (--busy_ == 0) done_.notify_all();
-    }
+    if (stop_.load()) return;
+    seen = generation_.load();
+    runShare(seen);
   }
 }
 
 void WorkerPool::parallelFor(std::size_t n, const std::function<void(std::size_t)>& body) {
   if (n == 0) return;
-  if (workers_.empty() || n == 1) {
+  if (workers_.empty() || n == 1 || n > 0xffffffffu) {  // the index has 32 bits beside the generation
     for (std::size_t i = 0; i < n; ++i) body(i);
     return;
   }
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    body_ = &body;
-    count_ = n;
-    next_.store(0);
-    ++generation_;
+  // The last generation's indices are all done (this call waited for them), so no worker
+  // is inside body: the new one can be published.
+  const std::uint32_t generation = generation_.load() + 1;
+  body_.store(&body);
+  count_.store(n);
+  completed_.store(0);
+  next_.store(std::uint64_t(generation) << 32);
+  generation_.store(generation);
+  if (sleepingWorkers_.load() > 0) {
+    std::lock_guard<std::mutex> lock(mutex_);  // a worker between its check and its wait holds it
+    wake_.notify_all();
   }
-  wake_.notify_all();
-  runShare();
-  std::unique_lock<std::mutex> lock(mutex_);
-  done_.wait(lock, [&] { return busy_ == 0 && next_.load() >= count_; });
-  body_ = nullptr;
+  runShare(generation);
+  const auto finished = [&] { return completed_.load() == n; };
+  if (!spinUntil(finished)) {
+    std::unique_lock<std::mutex> lock(mutex_);
+    callerSleeping_ = true;
+    done_.wait(lock, finished);
+    callerSleeping_ = false;
+  }
 }
 
 }  // namespace zbuf

@@ -2,11 +2,18 @@
 // hands out the indices 0 .. n-1 (the caller's thread works too) and returns when all are
 // done. What runs in parallel is chosen so that the result never depends on which thread
 // took which index (render/pass_kernel.cpp), so the picture is the same with any count.
+//
+// Why the waiting spins before it sleeps: a redraw runs three parallel phases of a tenth of a
+// millisecond or so, and a worker woken through a condition variable on this VM came too late
+// to take its share (two threads drew W1 slower than one). A worker spins for kSpin after its
+// last index, the caller for as long while the others finish, then each blocks.
 #pragma once
 
 #include <atomic>
+#include <chrono>
 #include <condition_variable>
 #include <cstddef>
+#include <cstdint>
 #include <functional>
 #include <mutex>
 #include <thread>
@@ -25,19 +32,24 @@ class WorkerPool {
   int threads() const { return int(workers_.size()) + 1; }
   void parallelFor(std::size_t n, const std::function<void(std::size_t)>& body);
 
+  static constexpr std::chrono::microseconds kSpin{200};
+
  private:
   void work();
-  void runShare();
+  void runShare(std::uint32_t generation);
 
   std::vector<std::thread> workers_;
   std::mutex mutex_;
   std::condition_variable wake_, done_;
-  const std::function<void(std::size_t)>* body_ = nullptr;
-  std::size_t count_ = 0;
-  std::atomic<std::size_t> next_{0};
-  std::size_t generation_ = 0;
-  int busy_ = 0;
-  bool stop_ = false;
+  std::atomic<const std::function<void(std::size_t)>*> body_{nullptr};
+  std::atomic<std::size_t> count_{0}, completed_{0};
+  // The next index to hand out, with its call's generation in the high 32 bits: a worker late
+  // for one call can then never take an index of the next (it took one and ran it with the
+  // next call's count, and the count of done indices overshot: a deadlock).
+  std::atomic<std::uint64_t> next_{0};
+  std::atomic<std::uint32_t> generation_{0};
+  std::atomic<int> sleepingWorkers_{0};
+  std::atomic<bool> callerSleeping_{false}, stop_{false};
 };
 
 }  // namespace zbuf

@@ -81,7 +81,8 @@ TEST_CASE("the kernels agree where many triangles straddle the frustum, with sam
 }
 
 TEST_CASE("the picture and the counts are identical for 1, 2, 4 and 8 threads, and across runs", "[raster][threads]") {
-  // One pass: the threads share it in tiles; three: they draw whole passes side by side.
+  // One pass: the threads share it in stripes of rows; three: they draw whole passes side
+  // by side.
   for (const char* spec : {"random:30000:seed=8", "sphere:120x60", "random:2000:seed=9:size=0.8"})
   for (int samples : {1, 3}) {
     CAPTURE(spec, samples);
@@ -174,4 +175,32 @@ TEST_CASE("a redraw's stage times are each non-negative and together within its 
   CHECK(s.raster > 0);
   CHECK(s.setup > 0);
   CHECK(s.total() <= wallMs);
+}
+
+TEST_CASE("mode clip and an f32 depth buffer give the same picture and counts for 1, 2 and 3 threads", "[raster][threads][clipping]") {
+  // The observer inside the scene (W6's view): clipped pieces, large triangles split between
+  // stripes, and three threads, so that stripes are not dealt out in pairs.
+  const TriangleSoup soup = triangulate(generateScene("random:20000:seed=6:size=0.3"));
+  const std::vector<std::uint32_t> colors = triangleColors(soup, ColorMode::Random);
+  ViewParams view;
+  view.width = 331, view.height = 257, view.d1 = 1, view.d2 = 1.9, view.fov = 60;
+  for (DepthFormat format : {DepthFormat::F32, DepthFormat::Z24}) {
+    CAPTURE(toString(format));
+    const ViewMatrices m = makeViewMatrices(view, std::nullopt);
+    RenderJob job{view.width, view.height, m.eyeFromWorld, m.clipFromEye, format};
+    job.frustumMode = FrustumMode::Clip;
+    SoftwareRenderer one(1);
+    one.redraw(soup, colors, job);
+    const RenderResult reference = one.result();
+    REQUIRE(reference.counts.clipped > 100);
+    for (int threads : {2, 3}) {
+      CAPTURE(threads);
+      SoftwareRenderer many(threads);
+      many.redraw(soup, colors, job);
+      const RenderResult r = many.result();
+      CHECK(r.rgb == reference.rgb);
+      CHECK(r.depth == reference.depth);
+      CHECK(r.counts == reference.counts);
+    }
+  }
 }

@@ -1,0 +1,49 @@
+// The render threads' pool (renderer/render/worker_pool.h): every index of every call runs
+// exactly once, whether the workers are spinning, asleep, or late.
+#include <catch2/catch.hpp>
+
+#include <atomic>
+#include <chrono>
+#include <random>
+#include <thread>
+#include <vector>
+
+#include "renderer/render/worker_pool.h"
+
+using namespace zbuf;
+
+TEST_CASE("a worker pool runs every index once, call after call, spinning or woken from sleep", "[render][threads]") {
+  const unsigned seed = 20261217;
+  CAPTURE(seed);
+  std::mt19937 random(seed);
+  for (int threads : {2, 3, 8}) {
+    CAPTURE(threads);
+    WorkerPool pool(threads);
+    REQUIRE(pool.threads() == threads);
+    for (int call = 0; call < 400; ++call) {
+      CAPTURE(call);
+      const std::size_t n = std::uniform_int_distribution<std::size_t>(0, 40)(random);
+      std::vector<std::atomic<int>> runs(n);
+      pool.parallelFor(n, [&](std::size_t i) {
+        if (i % 7 == 3) std::this_thread::sleep_for(std::chrono::microseconds(50));  // a slow index
+        runs[i].fetch_add(1);
+      });
+      int wrong = 0;
+      for (const std::atomic<int>& r : runs) wrong += r.load() != 1;
+      REQUIRE(wrong == 0);
+      // Now and then a pause longer than the spin, so the workers and the caller sleep.
+      if (call % 50 == 49) std::this_thread::sleep_for(WorkerPool::kSpin * 3);
+    }
+  }
+}
+
+TEST_CASE("a worker pool's calls from one thread after another see each other's writes", "[render][threads]") {
+  WorkerPool pool(2);
+  std::vector<int> data(1000, 0);
+  for (int round = 1; round <= 50; ++round) {
+    pool.parallelFor(data.size(), [&](std::size_t i) { data[i] += 1; });
+    int wrong = 0;
+    for (int v : data) wrong += v != round;
+    REQUIRE(wrong == 0);
+  }
+}
