@@ -57,7 +57,7 @@ struct BenchOptions {
   std::vector<std::string> workloads;
   std::vector<std::string> scenes;  // --scene: more workloads, S1, S2, ... at --size
   std::string size = "512x512";
-  int frames = 30, warmup = 3, threads = 1;
+  int frames = 30, warmup = 3, threads = 0;
   bool reference = false;
   std::string jsonPath;
   // --sweep
@@ -118,7 +118,6 @@ Timing measure(const std::string& scene, int width, int height, int samples, boo
   const std::vector<std::uint32_t>& colors = request.colors();
   const std::vector<RenderJob>& passes = request.passes;
   SoftwareRenderer renderer(o.threads);
-  row.threads = renderer.threads();
   std::vector<double> ours, ref;
   StageTimes stages;
   auto timeOurs = [&] {
@@ -163,11 +162,16 @@ Timing measure(const std::string& scene, int width, int height, int samples, boo
   for (double StageTimes::*f : kStageFields) row.stages.*f /= double(ours.size());
   row.oursMedian = median(ours);
   row.oursMin = *std::min_element(ours.begin(), ours.end());
+  row.threads = renderer.threadsUsed();
   return row;
 }
 
 void printReferenceLine(const BenchOptions& o, const std::string& renderer, int threads) {
-  std::printf("zbuf: %d thread%s\n", threads, threads == 1 ? "" : "s");
+  if (o.threads == 0)
+    std::printf("zbuf: --threads 0, one per core (%d here) for passes of 20,000 triangles or 1 Mpx and more, else one\n",
+                threads);
+  else
+    std::printf("zbuf: %d thread%s\n", o.threads, o.threads == 1 ? "" : "s");
   if (o.reference && !renderer.empty())
     std::printf("reference: %s, its default threads; glFinish and read-back included\n", renderer.c_str());
 }
@@ -194,21 +198,22 @@ int bench(const BenchOptions& o) {
     rows.emplace_back(w, measure(w->scene, w->width, w->height, w->samples, w->clip, o));
     std::fprintf(stderr, "%s done\n", w->name.c_str());
   }
-  std::printf("%-3s %9s %10s %3s %10s %10s %9s %9s %9s %9s", "", "triangles", "canvas", "spp", "median ms", "min ms",
-              "first ms", "Mtri/s", "Mfrag/s", "+peak MiB");
+  std::printf("%-3s %9s %10s %3s %3s %10s %10s %9s %9s %9s %9s", "", "triangles", "canvas", "spp", "thr", "median ms",
+              "min ms", "first ms", "Mtri/s", "Mfrag/s", "+peak MiB");
   if (o.reference) std::printf(" %12s %10s %8s", "llvmpipe ms", "min ms", "ratio");
   std::printf("\n");
   nlohmann::json doc = {{"frames", o.frames}, {"warmup", o.warmup}, {"workloads", nlohmann::json::array()}};
   for (const auto& [w, r] : rows) {
     const std::string canvas = std::to_string(w->width) + "x" + std::to_string(w->height);
-    std::printf("%-3s %9llu %10s %3d %10.3f %10.3f %9.3f %9.1f %9.1f %9.1f", w->name.c_str(),
-                (unsigned long long)(r.triangles / std::uint64_t(w->samples)), canvas.c_str(), w->samples,
+    std::printf("%-3s %9llu %10s %3d %3d %10.3f %10.3f %9.3f %9.1f %9.1f %9.1f", w->name.c_str(),
+                (unsigned long long)(r.triangles / std::uint64_t(w->samples)), canvas.c_str(), w->samples, r.threads,
                 r.oursMedian, r.oursMin, r.firstMs, double(r.triangles) / r.oursMedian / 1e3,
                 double(r.fragments) / r.oursMedian / 1e3, r.peakMiB);
     if (o.reference) std::printf(" %12.3f %10.3f %7.1fx", r.refMedian, r.refMin, r.refMedian / r.oursMedian);
     std::printf("\n");
     doc["workloads"].push_back({{"name", w->name}, {"scene", w->scene}, {"about", w->about},
                                 {"width", w->width}, {"height", w->height}, {"samples", w->samples},
+                                {"threads", r.threads},
                                 {"median_ms", r.oursMedian}, {"min_ms", r.oursMin}, {"first_ms", r.firstMs},
                                 {"prepare_ms", r.prepareMs}, {"peak_mib", r.peakMiB},
                                 {"fragments_tested", r.fragments}, {"reference_median_ms", r.refMedian},
@@ -224,7 +229,7 @@ int bench(const BenchOptions& o) {
     for (double StageTimes::*f : kStageFields) std::printf(" %9.3f", r.stages.*f);
     std::printf(" %9.3f\n", r.stages.total());
   }
-  printReferenceLine(o, rows.front().second.refRenderer, rows.front().second.threads);
+  printReferenceLine(o, rows.front().second.refRenderer, SoftwareRenderer(o.threads).threads());
   if (!o.jsonPath.empty()) writeJson(o.jsonPath, doc);
   return 0;
 }
@@ -275,12 +280,11 @@ int sweep(const BenchOptions& o) {
               "min ms", "llvmpipe ms", "ratio");
   nlohmann::json doc = {{"frames", o.frames}, {"warmup", o.warmup}, {"points", nlohmann::json::array()}};
   std::string refRenderer;
-  int threads = 1;
   for (const Point& p : points) {
     char scene[96];
     std::snprintf(scene, sizeof scene, "random:%lld:seed=1:size=%.6g", p.triangles, 10.0 / std::sqrt(double(p.triangles)));
     const Timing r = measure(scene, p.side, p.side, 1, false, o);
-    refRenderer = r.refRenderer, threads = r.threads;
+    refRenderer = r.refRenderer;
     const std::string canvas = std::to_string(p.side) + "x" + std::to_string(p.side);
     std::printf("%-9s %10lld %11s %11llu %10.3f %10.3f", p.axis.c_str(), p.triangles, canvas.c_str(),
                 (unsigned long long)r.fragments, r.oursMedian, r.oursMin);
@@ -296,7 +300,7 @@ int sweep(const BenchOptions& o) {
                              {"min_ms", r.oursMin}, {"first_ms", r.firstMs}, {"peak_mib", r.peakMiB},
                              {"reference_median_ms", r.refMedian}, {"reference_min_ms", r.refMin}});
   }
-  printReferenceLine(o, refRenderer, threads);
+  printReferenceLine(o, refRenderer, SoftwareRenderer(o.threads).threads());
   if (!o.jsonPath.empty()) writeJson(o.jsonPath, doc);
   return 0;
 }
@@ -314,7 +318,7 @@ void addBenchCommand(CLI::App& app, int& exitCode) {
   cmd->add_option("--size", o->size, "--scene: the canvas WIDTHxHEIGHT")->capture_default_str();
   cmd->add_option("--frames", o->frames, "Timed redraws per workload, after the warm-up")->capture_default_str();
   cmd->add_option("--warmup", o->warmup, "Untimed redraws first")->capture_default_str();
-  cmd->add_option("--threads", o->threads, "Renderer threads (0: one per core, but one on a 2-core machine; more than one takes the tiled path)")->capture_default_str();
+  cmd->add_option("--threads", o->threads, "Renderer threads (0, the default: one per core, but a single pass under 20,000 triangles and 1 Mpx is drawn by one; the thr column says how many drew each workload)")->capture_default_str();
   cmd->add_flag("--reference", o->reference, "Also time OSMesa llvmpipe, interleaved, and print the ratio");
   cmd->add_option("--json", o->jsonPath, "Write the table as JSON");
   cmd->add_flag("--sweep", o->sweep,
