@@ -138,7 +138,7 @@ void addAnimateCommand(CLI::App& app, int& exitCode) {
   cmd->add_option("--gif", o->gif, "Also write the frames as an animated GIF");
   cmd->add_option("--fps", o->fps, "Frames per second of the GIF (default: the file's fps, else 24)");
   cmd->add_option("--shard", o->shard, "Render only the K-th of N slices of the frames, K/N")->capture_default_str();
-  cmd->add_option("--threads", o->threads, "Render threads (0, the default: one per core, but a single pass under 20,000 triangles and 1 Mpx is drawn by one); the pictures are the same for any")
+  cmd->add_option("--threads", o->threads, "Render threads (0, the default: one per core, but a single pass under 2,000 triangles and 1 Mpx is drawn by one); the pictures are the same for any")
       ->capture_default_str();
   cmd->add_flag("-q,--quiet", o->quiet, "Print nothing on success");
   cmd->callback([o, &exitCode] { exitCode = run(*o); });

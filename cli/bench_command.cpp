@@ -168,7 +168,7 @@ Timing measure(const std::string& scene, int width, int height, int samples, boo
 
 void printReferenceLine(const BenchOptions& o, const std::string& renderer, int threads) {
   if (o.threads == 0)
-    std::printf("zbuf: --threads 0, one per core (%d here) for passes of 20,000 triangles or 1 Mpx and more, else one\n",
+    std::printf("zbuf: --threads 0, one per core (%d here) for passes of 2,000 triangles or 1 Mpx and more, else one\n",
                 threads);
   else
     std::printf("zbuf: %d thread%s\n", o.threads, o.threads == 1 ? "" : "s");
@@ -318,7 +318,7 @@ void addBenchCommand(CLI::App& app, int& exitCode) {
   cmd->add_option("--size", o->size, "--scene: the canvas WIDTHxHEIGHT")->capture_default_str();
   cmd->add_option("--frames", o->frames, "Timed redraws per workload, after the warm-up")->capture_default_str();
   cmd->add_option("--warmup", o->warmup, "Untimed redraws first")->capture_default_str();
-  cmd->add_option("--threads", o->threads, "Renderer threads (0, the default: one per core, but a single pass under 20,000 triangles and 1 Mpx is drawn by one; the thr column says how many drew each workload)")->capture_default_str();
+  cmd->add_option("--threads", o->threads, "Renderer threads (0, the default: one per core, but a single pass under 2,000 triangles and 1 Mpx is drawn by one; the thr column says how many drew each workload)")->capture_default_str();
   cmd->add_flag("--reference", o->reference, "Also time OSMesa llvmpipe, interleaved, and print the ratio");
   cmd->add_option("--json", o->jsonPath, "Write the table as JSON");
   cmd->add_flag("--sweep", o->sweep,

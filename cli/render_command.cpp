@@ -156,7 +156,7 @@ void addRenderCommand(CLI::App& app, int& exitCode) {
   cmd->add_option("--json", options->jsonPath, "Render result to write as JSON");
   cmd->add_option("--repeat", options->repeat, "Redraw N times and report the median and minimum time")
       ->capture_default_str();
-  cmd->add_option("--threads", options->threads, "Render threads (0, the default: one per core, but a single pass under 20,000 triangles and 1 Mpx is drawn by one); the picture is the same for any")
+  cmd->add_option("--threads", options->threads, "Render threads (0, the default: one per core, but a single pass under 2,000 triangles and 1 Mpx is drawn by one); the picture is the same for any")
       ->capture_default_str();
   cmd->add_option("--progressive", options->progressiveDir,
                   "Also write the image after each sample pass, DIR/pass-001.png ... (the average so far)");

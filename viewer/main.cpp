@@ -45,7 +45,7 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_flag("--auto-redraw", a.autoRedraw, "Redraw on every slider move");
   app.add_flag("--progressive", a.progressive, "Show each supersampling pass");
-  app.add_option("--threads", a.threads, "Render threads (0, the default: one per core, but a single pass under 20,000 triangles and 1 Mpx is drawn by one)")->capture_default_str();
+  app.add_option("--threads", a.threads, "Render threads (0, the default: one per core, but a single pass under 2,000 triangles and 1 Mpx is drawn by one)")->capture_default_str();
   app.add_option("--select", a.select, "Select this hierarchy node (its name or index) after loading");
   app.add_option("--tool", a.tool, "The tool: select, move, rotate, trackball, vertex or paint")
       ->check(CLI::IsMember({"select", "move", "rotate", "trackball", "vertex", "paint"}));

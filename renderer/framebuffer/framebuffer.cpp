@@ -14,6 +14,11 @@ std::optional<DepthFormat> parseDepthFormat(std::string_view name) {
 std::string_view toString(DepthFormat format) { return format == DepthFormat::F32 ? "f32" : "z24"; }
 
 void Framebuffer::reset(int w, int h, DepthFormat format) {
+  resize(w, h, format);
+  clear();
+}
+
+void Framebuffer::resize(int w, int h, DepthFormat format) {
   width = w;
   height = h;
   depthFormat = format;
@@ -26,7 +31,15 @@ void Framebuffer::reset(int w, int h, DepthFormat format) {
     depthZ24.resize(n);
     depthF32.clear();
   }
-  clear();
+}
+
+void Framebuffer::clearRows(int y0, int y1) {
+  const std::size_t first = std::size_t(y0) * std::size_t(width), last = std::size_t(y1) * std::size_t(width);
+  std::fill(color.begin() + std::ptrdiff_t(first), color.begin() + std::ptrdiff_t(last), 0u);
+  if (depthFormat == DepthFormat::F32)
+    std::fill(depthF32.begin() + std::ptrdiff_t(first), depthF32.begin() + std::ptrdiff_t(last), 1.0f);
+  else
+    std::fill(depthZ24.begin() + std::ptrdiff_t(first), depthZ24.begin() + std::ptrdiff_t(last), kZ24Max);
 }
 
 void Framebuffer::clear() {

@@ -46,6 +46,9 @@ struct Framebuffer {
   // Sizes the planes (reusing their storage) and clears them.
   void reset(int width, int height, DepthFormat format);
   void clear();
+  // The same in two steps, so that threads can clear rows [y0, y1) each.
+  void resize(int width, int height, DepthFormat format);
+  void clearRows(int y0, int y1);
 
   // Window z of every pixel (raster order): the float, or the integer / (2^24 - 1).
   std::vector<float> depthAsFloat() const;

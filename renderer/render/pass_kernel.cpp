@@ -134,12 +134,16 @@ void setupTriangles(const RenderJob& job, const std::vector<std::uint8_t>* disca
 Counts renderPass(const TriangleSoup& soup, std::span<const std::uint32_t> colors, const RenderJob& job,
                   const std::vector<std::uint8_t>* discard, Framebuffer& fb, PassScratch& scratch) {
   StageClock clock(scratch.times);
-  fb.reset(job.width, job.height, job.depthFormat);
-  clock.lap(&StageTimes::clear);
   const bool smooth = job.shading == Shading::Smooth;
   // Smooth shading is drawn by one thread (its raster is the scalar loop; speed is the flat
   // mode's concern).
   WorkerPool* pool = scratch.pool && scratch.pool->threads() > 1 && !smooth ? scratch.pool : nullptr;
+  fb.resize(job.width, job.height, job.depthFormat);
+  const std::size_t clearBlocks = pool ? std::size_t(pool->threads()) : 1;
+  forEach(pool, clearBlocks, [&](std::size_t b) {
+    fb.clearRows(int(std::size_t(job.height) * b / clearBlocks), int(std::size_t(job.height) * (b + 1) / clearBlocks));
+  });
+  clock.lap(&StageTimes::clear);
 
   // Phase 1: every vertex to clip space; in mode discard on to raster space and snapped
   // (one thread in mode discard: batch by batch below, fused with the setup).
@@ -258,11 +262,17 @@ void outsideInAnyPass(const TriangleSoup& soup, std::span<const RenderJob> passe
   }
 }
 
+void toRgb8Pixels(const Framebuffer& fb, std::uint8_t* rgb, std::size_t first, std::size_t last);
+
 void toRgb8(const Framebuffer& fb, std::vector<std::uint8_t>& rgb) {
-  const std::size_t n = fb.color.size();
-  rgb.resize(3 * n);
-  const std::uint32_t* in = fb.color.data();
-  std::uint8_t* out = rgb.data();
+  rgb.resize(3 * fb.color.size());
+  toRgb8Pixels(fb, rgb.data(), 0, fb.color.size());
+}
+
+void toRgb8Pixels(const Framebuffer& fb, std::uint8_t* rgb, std::size_t first, std::size_t last) {
+  const std::size_t n = last - first;
+  const std::uint32_t* in = fb.color.data() + first;
+  std::uint8_t* out = rgb + 3 * first;
   std::size_t i = 0;
 #ifdef __AVX2__
   // Four pixels per shuffle: 12 bytes of each 16-byte store are theirs, the other 4 are

@@ -107,6 +107,8 @@ struct PassKernel {
   FrustumFn outsideInAnyPass;
   SampleAccumulator::AddPlanesFn addPlanesToSums;  // supersampling's per-pass add and
   SampleAccumulator::ResolveSumsFn resolveSums;    // final average (sample_accumulator.h)
+  // toRgb8 of pixels [first, last) into rgb (3 bytes a pixel), for threads sharing the work.
+  void (*toRgb8Pixels)(const Framebuffer& fb, std::uint8_t* rgb, std::size_t first, std::size_t last);
 };
 
 // The fastest kernel this CPU runs; ZBUF_KERNEL=portable in the environment forces the

@@ -79,7 +79,15 @@ const Counts& SoftwareRenderer::redraw(const TriangleSoup& soup, std::span<const
     counts_ = renderPass(soup, colors, passes[0], nullptr, fb_, scratch_);
     passCounts_.push_back(counts_);
     StageClock clock(&times_);
-    passKernel().toRgb8(fb_, rgb_);
+    if (scratch_.pool) {
+      const std::size_t n = fb_.color.size(), blocks = std::size_t(pool_->threads());
+      rgb_.resize(3 * n);
+      pool_->parallelFor(blocks, [&](std::size_t b) {
+        passKernel().toRgb8Pixels(fb_, rgb_.data(), n * b / blocks, n * (b + 1) / blocks);
+      });
+    } else {
+      passKernel().toRgb8(fb_, rgb_);
+    }
     clock.lap(&StageTimes::resolve);
     if (observer) observer(1, passResult(counts_));
     if (progress_) progress_(1, 1);

@@ -28,15 +28,16 @@ class SoftwareRenderer {
   // With several passes (and no PassObserver) the threads draw whole passes side by side;
   // with one, they share it in stripes of rows (pass_kernel.h). 0 chooses: one per hardware
   // thread, but a single pass of a scene under kShareTriangles triangles on a canvas under
-  // kSharePixels is drawn by one, since there a second thread gave nothing back on 2 cores
-  // (W1, W2: the same time within the noise; docs/performance.md), and `--threads 0` must
-  // never be slower than one thread. One is the default.
+  // kSharePixels is drawn by one: there a second thread gave nothing back on 2 cores (500
+  // random triangles at 300 x 300: 0.049 ms either way; 2,000: 0.102 against 0.095; W1
+  // 0.44 against 0.32; docs/performance.md), and `--threads 0` must never be slower than
+  // one thread. One is the default.
   explicit SoftwareRenderer(int threads = 1);
   int threads() const { return pool_ ? pool_->threads() : 1; }
   bool choosesThreads() const { return choose_; }
   // How many threads drew the last redraw.
   int threadsUsed() const { return threadsUsed_; }
-  static constexpr std::size_t kShareTriangles = 20000;
+  static constexpr std::size_t kShareTriangles = 2000;
   static constexpr long kSharePixels = 1000000;
 
   // colors holds one 0xRRGGBB per soup triangle (scene/triangle_colors.h). Storage is kept

@@ -102,6 +102,7 @@ TEST_CASE("the picture and the counts are identical for 1, 2, 4 and 8 threads, a
         many.redraw(soup, colors, passes);
         const RenderResult r = many.result();
         CHECK(r.rgb == reference.rgb);
+        CHECK(many.rgb() == one.rgb());  // the redraw's own RGB8, converted by the threads too
         CHECK(r.depth == reference.depth);
         CHECK(r.counts == reference.counts);
         CHECK(r.passCounts == reference.passCounts);
@@ -199,6 +200,7 @@ TEST_CASE("mode clip and an f32 depth buffer give the same picture and counts fo
       many.redraw(soup, colors, job);
       const RenderResult r = many.result();
       CHECK(r.rgb == reference.rgb);
+      CHECK(many.rgb() == one.rgb());
       CHECK(r.depth == reference.depth);
       CHECK(r.counts == reference.counts);
     }
