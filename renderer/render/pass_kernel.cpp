@@ -99,10 +99,11 @@ void clipAndDraw(const glm::vec4* c, const RasterFromNdc& rasterFromNdc, const R
 // viewport, snap, cull. Each triangle is counted under its outcome; `draw(setup, t)` gets
 // the ones to rasterize (several pieces of one triangle in mode clip). In mode discard the
 // vertex stage (vertex_raster.h) has done the per-vertex part already; vertex 3 t + k is
-// scratch.vertices[3 t + k - vertexBase].
+// vertices[3 t + k - vertexBase].
 template <typename Draw>
 void setupTriangles(const RenderJob& job, const std::vector<std::uint8_t>* discard, const PassScratch& scratch,
-                    std::size_t first, std::size_t last, Counts& counts, Draw&& draw, std::size_t vertexBase = 0) {
+                    const VertexRasterArrays& vertices, std::size_t first, std::size_t last, Counts& counts, Draw&& draw,
+                    std::size_t vertexBase = 0) {
   TriangleSetup setup;
   if (job.frustumMode == FrustumMode::Clip) {
     const RasterFromNdc rasterFromNdc = RasterFromNdc::forCanvas(job.width, job.height);
@@ -110,7 +111,7 @@ void setupTriangles(const RenderJob& job, const std::vector<std::uint8_t>* disca
       clipAndDraw(&scratch.pClip[3 * t], rasterFromNdc, job, t, counts, setup, draw);
     return;
   }
-  const VertexRasterArrays& v = scratch.vertices;
+  const VertexRasterArrays& v = vertices;
 #ifdef __AVX2__
   first = setupEightAtATime(v, vertexBase, discard ? discard->data() : nullptr, first, last, job.width, job.height,
                             counts, draw);
@@ -160,12 +161,6 @@ Counts renderPass(const TriangleSoup& soup, std::span<const std::uint32_t> color
       for (std::size_t v = b * kVertexBlock; v < end; ++v)
         scratch.pClip[v] = transformToClip(clipFromWorld, soup.positions[v]);
     });
-  } else if (pool) {
-    scratch.vertices.resize(vertices);
-    forEach(pool, vertexBlocks, [&](std::size_t b) {
-      rasterizeVertices(clipFromWorld, rasterFromNdc, soup.positions.data(), b * kVertexBlock,
-                        std::min(vertices, (b + 1) * kVertexBlock), scratch.vertices);
-    });
   }
   clock.lap(&StageTimes::vertex);
 
@@ -186,7 +181,7 @@ Counts renderPass(const TriangleSoup& soup, std::span<const std::uint32_t> color
       }
       if (!smooth) {
         scratch.batch.clear();
-        setupTriangles(job, discard, scratch, first, last, counts, BatchSink{&scratch.batch, colors.data()},
+        setupTriangles(job, discard, scratch, scratch.vertices, first, last, counts, BatchSink{&scratch.batch, colors.data()},
                        clip ? 0 : 3 * first);
         clock.lap(&StageTimes::setup);
         rasterizeBatch(scratch.batch, fb, job.width, counts);
@@ -196,7 +191,7 @@ Counts renderPass(const TriangleSoup& soup, std::span<const std::uint32_t> color
       scratch.setups.clear();
       scratch.setupColors.clear();
       setupTriangles(
-          job, discard, scratch, first, last, counts,
+          job, discard, scratch, scratch.vertices, first, last, counts,
           [&](const TriangleSetup& setup, std::size_t t) {
             scratch.setups.push_back(setup);
             scratch.setupColors.push_back(std::uint32_t(t));  // the triangle, for its vertex colours
@@ -218,14 +213,26 @@ Counts renderPass(const TriangleSoup& soup, std::span<const std::uint32_t> color
   }
 
   // Phase 2: triangle setup, batch by batch side by side, each batch's triangles in order.
+  // In mode discard each batch's vertices are done first, by the thread that sets it up,
+  // into arrays of its own that stay in its first-level cache (all of W4's vertices at once
+  // took 63 MB), so the vertex stage's time is counted here, under setup.
   const std::size_t chunks = std::max<std::size_t>(1, (soup.size() + kChunkTriangles - 1) / kChunkTriangles);
   if (scratch.chunks.size() < chunks) scratch.chunks.resize(chunks);
   scratch.chunkCounts.assign(chunks, Counts{});
   forEach(pool, chunks, [&](std::size_t c) {
     RasterBatch& batch = scratch.chunks[c];
     batch.clear();
-    setupTriangles(job, discard, scratch, c * kChunkTriangles, std::min(soup.size(), (c + 1) * kChunkTriangles),
-                   scratch.chunkCounts[c], BatchSink{&batch, colors.data()});
+    const std::size_t first = c * kChunkTriangles, last = std::min(soup.size(), (c + 1) * kChunkTriangles);
+    if (clip) {
+      setupTriangles(job, discard, scratch, scratch.vertices, first, last, scratch.chunkCounts[c],
+                     BatchSink{&batch, colors.data()});
+      return;
+    }
+    thread_local VertexRasterArrays local;
+    local.resize(3 * kChunkTriangles);
+    rasterizeVertices(clipFromWorld, rasterFromNdc, soup.positions.data() + 3 * first, 0, 3 * (last - first), local);
+    setupTriangles(job, discard, scratch, local, first, last, scratch.chunkCounts[c], BatchSink{&batch, colors.data()},
+                   3 * first);
   });
   clock.lap(&StageTimes::setup);
 
