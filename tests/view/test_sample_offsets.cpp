@@ -103,28 +103,37 @@ TEST_CASE("a z24 value becomes the same float by the reciprocal as by the divisi
   CHECK(differ == 0);
 }
 
-TEST_CASE("the box filter reads a framebuffer's planes as it reads their RGB8 and float copies", "[framebuffer][samples]") {
+TEST_CASE("the box filter reads a framebuffer's planes as it reads their RGB8 and float copies, in every kernel", "[framebuffer][samples][kernels]") {
+  const PassKernel* fast = x86_64_v3PassKernel();
+  if (!fast) WARN("the x86-64-v3 kernel's loops: skipped: this CPU or build has none");
   const TriangleSoup soup = triangulate(generateScene("random:2000:seed=3"));
   const std::vector<std::uint32_t> colors = triangleColors(soup, ColorMode::Random);
   for (DepthFormat format : {DepthFormat::Z24, DepthFormat::F32}) {
     CAPTURE(toString(format));
     ViewParams view;
     view.width = 97, view.height = 61;
-    SampleAccumulator fromPlanes, fromCopies;
+    SampleAccumulator fromPlanes, fromCopies, fromKernel;
     fromPlanes.reset(view.width, view.height);
     fromCopies.reset(view.width, view.height);
+    fromKernel.reset(view.width, view.height);
     SoftwareRenderer r;
     for (const RenderJob& job : samplePasses(view, std::nullopt, 5, format)) {
       r.redraw(soup, colors, job);
       fromPlanes.add(r.framebuffer());
       fromCopies.add(r.rgb(), r.framebuffer().depthAsFloat());
+      if (fast) fromKernel.add(r.framebuffer(), fast->addPlanesToSums);
     }
-    std::vector<std::uint8_t> rgbA, rgbB;
-    std::vector<float> depthA, depthB;
+    std::vector<std::uint8_t> rgbA, rgbB, rgbC;
+    std::vector<float> depthA, depthB, depthC;
     fromPlanes.resolve(rgbA, depthA);
     fromCopies.resolve(rgbB, depthB);
     CHECK(rgbA == rgbB);
     CHECK(depthA == depthB);
+    if (fast) {
+      fromKernel.resolve(rgbC, depthC, fast->resolveSums);
+      CHECK(rgbC == rgbA);
+      CHECK(depthC == depthA);
+    }
   }
 }
 
@@ -156,32 +165,3 @@ TEST_CASE("the box filter refuses a pass past the 257 its 16-bit sums hold", "[f
   CHECK_THROWS_AS(acc.add({255, 255, 255}, {1.0f}), std::length_error);
 }
 
-TEST_CASE("every pass kernel's box filter loops give the portable build's sums and averages", "[framebuffer][samples][kernel]") {
-  const PassKernel* fast = x86_64_v3PassKernel();
-  if (!fast) {
-    WARN("skipped: this CPU or build has no x86-64-v3 kernel");
-    return;
-  }
-  const TriangleSoup soup = triangulate(generateScene("random:2000:seed=5"));
-  const std::vector<std::uint32_t> colors = triangleColors(soup, ColorMode::Random);
-  for (DepthFormat format : {DepthFormat::Z24, DepthFormat::F32}) {
-    CAPTURE(toString(format));
-    ViewParams view;
-    view.width = 101, view.height = 37;
-    SampleAccumulator portable, vector;
-    portable.reset(view.width, view.height);
-    vector.reset(view.width, view.height);
-    SoftwareRenderer r;
-    for (const RenderJob& job : samplePasses(view, std::nullopt, 7, format)) {
-      r.redraw(soup, colors, job);
-      portable.add(r.framebuffer(), portablePassKernel().addPlanesToSums);
-      vector.add(r.framebuffer(), fast->addPlanesToSums);
-    }
-    std::vector<std::uint8_t> rgbA, rgbB;
-    std::vector<float> depthA, depthB;
-    portable.resolve(rgbA, depthA, portablePassKernel().resolveSums);
-    vector.resolve(rgbB, depthB, fast->resolveSums);
-    CHECK(rgbA == rgbB);
-    CHECK(depthA == depthB);
-  }
-}
