@@ -13,7 +13,9 @@ function(zbuf_add_suite name)
   target_include_directories(${name} PRIVATE "${PROJECT_SOURCE_DIR}")
   target_link_libraries(${name} PRIVATE zbuf_test_main ${S_LIBS})
   zbuf_set_target_options(${name})
-  catch_discover_tests(${name} TEST_PREFIX "${name}: ")
+  # A test case that cannot run here (no x86-64-v3 kernel, no test models) says "skipped:"
+  # and CTest reports it skipped, not passed.
+  catch_discover_tests(${name} TEST_PREFIX "${name}: " PROPERTIES SKIP_REGULAR_EXPRESSION "skipped:")
 endfunction()
 
 zbuf_add_suite(test_math math/test_transform.cpp math/test_trackball.cpp LIBS zbuf::core)

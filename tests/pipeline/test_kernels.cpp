@@ -19,7 +19,7 @@ using namespace zbuf;
 TEST_CASE("the x86-64-v3 kernel and the portable kernel give identical framebuffers", "[raster][kernels]") {
   const PassKernel* fast = x86_64_v3PassKernel();
   if (!fast) {
-    WARN("this CPU has no x86-64-v3 (AVX2, FMA): only the portable kernel exists here");
+    WARN("skipped: this CPU has no x86-64-v3 (AVX2, FMA): only the portable kernel exists here");
     return;
   }
   const char* specs[] = {"random:20000:seed=4", "random:3000:seed=5:size=0.6", "sphere:80x40", "grid:30x20"};
@@ -52,7 +52,7 @@ TEST_CASE("the x86-64-v3 kernel and the portable kernel give identical framebuff
 TEST_CASE("the kernels agree where many triangles straddle the frustum, with sample passes' discard flags", "[raster][kernels][frustum]") {
   const PassKernel* fast = x86_64_v3PassKernel();
   if (!fast) {
-    WARN("this CPU has no x86-64-v3 (AVX2, FMA): only the portable kernel exists here");
+    WARN("skipped: this CPU has no x86-64-v3 (AVX2, FMA): only the portable kernel exists here");
     return;
   }
   // 10,007 triangles: the eight-at-a-time setup and its scalar tail both run, in batches.

@@ -15,7 +15,7 @@ using namespace zbuf;
 TEST_CASE("every assimp test model loads or fails with a clear error", "[scene][assimp]") {
   const fs::path root = "/usr/share/assimp/models";
   if (!fs::is_directory(root)) {
-    WARN("assimp-testmodels is not installed: nothing to check");
+    WARN("skipped: assimp-testmodels is not installed: nothing to check");
     return;
   }
   std::map<std::string, std::pair<int, int>> perFolder;  // loaded, refused

@@ -105,7 +105,7 @@ TEST_CASE("a z24 value becomes the same float by the reciprocal as by the divisi
 
 TEST_CASE("the box filter reads a framebuffer's planes as it reads their RGB8 and float copies, in every kernel", "[framebuffer][samples][kernels]") {
   const PassKernel* fast = x86_64_v3PassKernel();
-  if (!fast) WARN("the x86-64-v3 kernel's loops: skipped: this CPU or build has none");
+  if (!fast) WARN("the x86-64-v3 kernel's loops are not compared: this CPU or build has none");
   const TriangleSoup soup = triangulate(generateScene("random:2000:seed=3"));
   const std::vector<std::uint32_t> colors = triangleColors(soup, ColorMode::Random);
   for (DepthFormat format : {DepthFormat::Z24, DepthFormat::F32}) {
