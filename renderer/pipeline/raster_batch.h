@@ -84,7 +84,7 @@ inline namespace ZBUF_KERNEL_ABI {
 
 inline bool isSmall(const TriangleSetup& t) { return t.maxX - t.minX < kSmallBox && t.maxY - t.minY < kSmallBox; }
 
-// A small triangle's record from its full setup (its box already clipped to a tile, if any).
+// A small triangle's record from its full setup (its box already clipped to a stripe, if any).
 inline RasterTriangle smallTriangle(const TriangleSetup& t, std::uint32_t color) {
   RasterTriangle r;
   const std::int64_t x0 = std::int64_t(t.minX) * kSubpixelOne, y0 = std::int64_t(t.minY) * kSubpixelOne;

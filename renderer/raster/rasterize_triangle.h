@@ -1,6 +1,6 @@
-// Stage: raster. Set-up triangles in (a batch of raster_batch.h's records, or one setup
-// clipped to a tile); their covered pixels depth-tested (GL_LESS) and written into the
-// framebuffer with each triangle's flat colour (contract 4.7 to 4.9).
+// Stage: raster. Set-up triangles in (batches of raster_batch.h's records, drawn whole or in
+// one thread's stripes of rows); their covered pixels depth-tested (GL_LESS) and written into
+// the framebuffer with each triangle's flat colour (contract 4.7 to 4.9).
 #pragma once
 
 #include <algorithm>
@@ -132,10 +132,10 @@ inline __m256i testAndWrite(__m256i hit, __m256 z, Stored* stored, std::uint32_t
 //
 // Measured on W1 (docs/performance.md): a span of eight pixels is shaded whether or not it
 // covers any (skipping empty spans cost a branch that mispredicts; 0.44 to 0.31 ms), the
-// counts are summed per lane, and eight pixels that lie left of `limitX` (the canvas's or
-// the tile's right edge) are read and written whole, the lanes off the triangle keeping
-// their values; nearer that edge masked moves touch nothing beyond it, so that no thread
-// writes another's tile.
+// counts are summed per lane, and eight pixels that lie left of `limitX` (the canvas's
+// right edge) are read and written whole, the lanes off the triangle keeping their values;
+// nearer that edge masked moves touch nothing beyond it, so that no span runs into the
+// next row.
 // Fragment counts kept per lane across a batch of triangles and summed once at its end
 // (summing them per triangle cost a sixth of W1's raster time). A lane counts at most one
 // fragment per pixel of a box under 64x64, so 1,024 triangles stay far inside int32.
@@ -307,7 +307,7 @@ void rasterizeRows(const TriangleSetup& t, int width, std::uint32_t* colors, Dep
   counts.fragmentsWritten += written;
 }
 
-// One setup (a tile's part of a triangle): small ones through their record.
+// One full setup (a large triangle, or its part in a stripe): small ones through their record.
 template <typename Depth>
 void rasterize(const TriangleSetup& t, std::uint32_t color, int width, int limitX, std::uint32_t* colors, Depth depth,
                Counts& counts) {
@@ -326,8 +326,8 @@ void rasterize(const TriangleSetup& t, std::uint32_t color, int width, int limit
 #endif
 }
 
-// A batch in order. limitX: pixels at and right of it belong to someone else (another
-// thread's tile); the canvas width when one thread draws it all.
+// A batch in order. limitX: pixels at and right of it are not this call's (the canvas width:
+// spans that reach it use masked moves).
 template <typename Depth>
 void rasterizeBatch(const RasterBatch& batch, int width, int limitX, std::uint32_t* colorPlane, Depth depth,
                     Counts& counts) {
@@ -341,22 +341,16 @@ void rasterizeBatch(const RasterBatch& batch, int width, int limitX, std::uint32
   }
   lanes.addTo(counts);
 #else
-  (void)limitX;
   for (const RasterTriangle& t : batch.triangles) {
-    if (!t.large()) {
-      rasterizeSmall(t, width, colorPlane, depth, counts);
-    } else {
-      const std::uint32_t color = t.color;
-      rasterizeRows(batch.large[std::size_t(t.minX)], width, colorPlane, depth, counts,
-                    [color](int, int) { return color; });
-    }
+    if (!t.large()) rasterizeSmall(t, width, colorPlane, depth, counts);
+    else rasterize(batch.large[std::size_t(t.minX)], t.color, width, limitX, colorPlane, depth, counts);
   }
 #endif
 }
 
 // One thread's share of the batches' triangles: the stripes k of rows (BandStripes) whose
-// band is `band`. Batch after batch,
-// each in draw order, the part of each triangle in each of these stripes, clipped to it.
+// band is `band`. Batch after batch, each in draw order, the part of each triangle in each
+// of these stripes, clipped to it.
 // Stripes span whole rows, so the spans stay as wide as with one thread; interleaved, they
 // share out a scene that fills only part of the canvas.
 template <typename Depth>

@@ -5,11 +5,11 @@
 // multiply-adds and roundings that the contract fixes are single instructions on v3 and
 // library calls on the portable build. Both give the same bits (a test checks it).
 //
-// With several threads the pass runs in three phases, each split among them: transform the
-// vertices; set up the triangles chunk by chunk and bin them into 64 x 64 tiles; rasterize
-// tile by tile, each tile's triangles in submission order. A pixel belongs to one tile and
-// sees its triangles in the order they were submitted, so the picture is the same for any
-// number of threads.
+// With several threads the pass runs in phases, each split among them: clear the planes by
+// rows; set up the triangles chunk by chunk (in mode discard each chunk's vertices first);
+// rasterize every chunk, in order, into each thread's own stripes of rows. A pixel belongs to
+// one stripe and sees its triangles in the order they were submitted, so the picture is the
+// same for any number of threads.
 #pragma once
 
 #include <chrono>
