@@ -7,6 +7,8 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
+#include <span>
 #include <vector>
 
 #include "renderer/framebuffer/framebuffer.h"
@@ -29,18 +31,31 @@ inline std::uint64_t spreadChannels(std::uint32_t packed) {
   return (c & 0xff) | ((c & 0xff00) << 8) | ((c & 0xff0000) << 16);
 }
 
-// One pass's planes (n pixels) added to the sums, depth as Framebuffer::depthAsFloat gives it.
-inline void addPlanesToSums(const Framebuffer& fb, std::size_t n, std::uint64_t* colorSum, double* depthSum) {
+// Pixels [first, last) of one pass's planes added to the sums (indexed as the planes), depth
+// as Framebuffer::depthAsFloat gives it; `start`: the first pass, whose values are stored,
+// not added (0 + x is x in double too), so that the sums need no clearing.
+template <bool start>
+inline void addPlanesToSumsLoop(const Framebuffer& fb, std::size_t first, std::size_t last, std::uint64_t* colorSum,
+                                double* depthSum) {
+  auto put = [](auto& sum, auto value) {
+    if constexpr (start) sum = value;
+    else sum += value;
+  };
   const std::uint32_t* color = fb.color.data();
-  for (std::size_t i = 0; i < n; ++i) colorSum[i] += spreadChannels(color[i]);
+  for (std::size_t i = first; i < last; ++i) put(colorSum[i], spreadChannels(color[i]));
   if (fb.depthFormat == DepthFormat::F32) {
     const float* depth = fb.depthF32.data();
-    for (std::size_t i = 0; i < n; ++i) depthSum[i] += double(depth[i]);
+    for (std::size_t i = first; i < last; ++i) put(depthSum[i], double(depth[i]));
   } else {
     // z24 values are below 2^24: as int32 they convert to double in one vector instruction.
     const std::uint32_t* depth = fb.depthZ24.data();
-    for (std::size_t i = 0; i < n; ++i) depthSum[i] += double(z24ToFloat(std::uint32_t(std::int32_t(depth[i]))));
+    for (std::size_t i = first; i < last; ++i) put(depthSum[i], double(z24ToFloat(std::uint32_t(std::int32_t(depth[i])))));
   }
+}
+inline void addPlanesToSums(const Framebuffer& fb, std::size_t first, std::size_t last, std::uint64_t* colorSum,
+                            double* depthSum, bool start) {
+  if (start) addPlanesToSumsLoop<true>(fb, first, last, colorSum, depthSum);
+  else addPlanesToSumsLoop<false>(fb, first, last, colorSum, depthSum);
 }
 
 // The averages of `passes` passes into RGB8 and depth: per channel floor((sum + N/2) / N),
@@ -67,22 +82,34 @@ inline void resolveSums(const std::uint64_t* colorSum, const double* depthSum, s
 
 class SampleAccumulator {
  public:
+  // How the per-pixel loops are shared out: calls body(first, last) on ranges that cover
+  // [0, n) once each, maybe side by side on several threads. Each pixel's sums do not depend
+  // on the others', so the sums are the same for any share-out.
+  using PixelRangeBody = std::function<void(std::size_t first, std::size_t last)>;
+  using ForPixelRanges = std::function<void(std::size_t n, const PixelRangeBody& body)>;
+  static void serially(std::size_t n, const PixelRangeBody& body) { body(0, n); }
+
   void reset(int width, int height);
   // rgb: 3 bytes per pixel; depth: window z per pixel; both in the same pixel order.
   void add(const std::vector<std::uint8_t>& rgb, const std::vector<float>& depth);
   // The same straight from a framebuffer's planes (packed colour, f32 or z24 depth), with
   // the depth as Framebuffer::depthAsFloat gives it: no RGB8 or float copy per pass.
   // addPlanes: the loop as a pass kernel compiled it (PassKernel::addPlanesToSums).
-  using AddPlanesFn = void (*)(const Framebuffer&, std::size_t, std::uint64_t*, double*);
+  using AddPlanesFn = void (*)(const Framebuffer&, std::size_t, std::size_t, std::uint64_t*, double*, bool);
   void add(const Framebuffer& fb, AddPlanesFn addPlanes = &addPlanesToSums);
+  // Several passes' framebuffers, in pass order: the same sums as adding them one by one
+  // (each pixel's depths are added in pass order), the pixels shared out by forRanges.
+  void add(std::span<const Framebuffer* const> passes, AddPlanesFn addPlanes, const ForPixelRanges& forRanges);
   int passes() const { return passes_; }
   // The average of the passes added so far; resolveLoop as PassKernel::resolveSums.
   using ResolveSumsFn = void (*)(const std::uint64_t*, const double*, std::size_t, std::uint32_t, std::uint8_t*, float*);
-  void resolve(std::vector<std::uint8_t>& rgb, std::vector<float>& depth, ResolveSumsFn resolveLoop = &resolveSums) const;
+  void resolve(std::vector<std::uint8_t>& rgb, std::vector<float>& depth, ResolveSumsFn resolveLoop = &resolveSums,
+               const ForPixelRanges& forRanges = &serially) const;
 
  private:
-  void checkRoom() const;  // throws past kMaxAccumulatedPasses
-  int passes_ = 0;
+  void checkRoom(std::size_t more) const;  // throws past kMaxAccumulatedPasses
+  void clearSums();  // before a first pass that does not store its values
+  int passes_ = 0;  // the sums hold stale values while it is 0
   std::vector<std::uint64_t> colorSum_;  // spreadChannels, per pixel
   std::vector<double> depthSum_;
 };

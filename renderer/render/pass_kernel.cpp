@@ -2,7 +2,9 @@
 // ZBUF_KERNEL_NAMESPACE (see pass_kernel.h and renderer/CMakeLists.txt).
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <optional>
+#include <vector>
 
 #ifdef __AVX2__
 #include <immintrin.h>
@@ -257,16 +259,30 @@ Counts renderPass(const TriangleSoup& soup, std::span<const std::uint32_t> color
 void outsideInAnyPass(const TriangleSoup& soup, std::span<const RenderJob> passes, std::vector<std::uint8_t>& outside,
                       PassScratch& scratch) {
   outside.assign(soup.size(), 0);
-  for (const RenderJob& job : passes) {
-    if (job.frustumMode == FrustumMode::Clip) continue;  // each pass clips on its own
-    const glm::mat4 clipFromWorld = clipFromWorldFloat(job.clipFromEye, job.eyeFromWorld);
-    const std::shared_ptr<const TriangleSoup> drawn = passSoup(job, soup);  // where the triangles are in this pass
-    std::vector<std::uint8_t>& codes = scratch.vertices.outcode;
-    codes.resize(drawn->positions.size());
-    outcodeVertices(clipFromWorld, drawn->positions.data(), 0, drawn->positions.size(), codes.data());
-    for (std::size_t t = 0; t < soup.size(); ++t)
-      outside[t] |= std::uint8_t((codes[3 * t] | codes[3 * t + 1] | codes[3 * t + 2]) != 0);
-  }
+  struct Pass {
+    glm::mat4 clipFromWorld;
+    std::shared_ptr<const TriangleSoup> drawn;  // where the triangles are in this pass
+  };
+  std::vector<Pass> discarding;
+  for (const RenderJob& job : passes)
+    if (job.frustumMode != FrustumMode::Clip)  // each pass in mode clip clips on its own
+      discarding.push_back({clipFromWorldFloat(job.clipFromEye, job.eyeFromWorld), passSoup(job, soup)});
+  if (discarding.empty()) return;
+  // Blocks of triangles side by side, each through every pass: a block's outcodes stay in
+  // the first-level cache, and each triangle's flag is one thread's.
+  const std::size_t blocks = (soup.size() + kChunkTriangles - 1) / kChunkTriangles;
+  forEach(scratch.pool, blocks, [&](std::size_t b) {
+    const std::size_t first = b * kChunkTriangles, last = std::min(soup.size(), first + kChunkTriangles);
+    thread_local std::vector<std::uint8_t> codes;
+    codes.resize(3 * kChunkTriangles);
+    for (const Pass& pass : discarding) {
+      outcodeVertices(pass.clipFromWorld, pass.drawn->positions.data() + 3 * first, 0, 3 * (last - first), codes.data());
+      for (std::size_t t = first; t < last; ++t) {
+        const std::size_t i = 3 * (t - first);
+        outside[t] |= std::uint8_t((codes[i] | codes[i + 1] | codes[i + 2]) != 0);
+      }
+    }
+  });
 }
 
 void toRgb8Pixels(const Framebuffer& fb, std::uint8_t* rgb, std::size_t first, std::size_t last);
@@ -297,8 +313,9 @@ void toRgb8Pixels(const Framebuffer& fb, std::uint8_t* rgb, std::size_t first, s
   }
 }
 
-void addPlanes(const Framebuffer& fb, std::size_t n, std::uint64_t* colorSum, double* depthSum) {
-  addPlanesToSums(fb, n, colorSum, depthSum);
+void addPlanes(const Framebuffer& fb, std::size_t first, std::size_t last, std::uint64_t* colorSum, double* depthSum,
+               bool start) {
+  addPlanesToSums(fb, first, last, colorSum, depthSum, start);
 }
 
 void resolvePasses(const std::uint64_t* colorSum, const double* depthSum, std::size_t n, std::uint32_t passes,

@@ -12,7 +12,7 @@ Counts renderPass(const TriangleSoup&, std::span<const std::uint32_t>, const Ren
 void toRgb8(const Framebuffer&, std::vector<std::uint8_t>&);
 void toRgb8Pixels(const Framebuffer&, std::uint8_t*, std::size_t, std::size_t);
 void outsideInAnyPass(const TriangleSoup&, std::span<const RenderJob>, std::vector<std::uint8_t>&, PassScratch&);
-void addPlanes(const Framebuffer&, std::size_t, std::uint64_t*, double*);
+void addPlanes(const Framebuffer&, std::size_t, std::size_t, std::uint64_t*, double*, bool);
 void resolvePasses(const std::uint64_t*, const double*, std::size_t, std::uint32_t, std::uint8_t*, float*);
 }
 #ifdef ZBUF_HAVE_X86_64_V3
@@ -22,7 +22,7 @@ Counts renderPass(const TriangleSoup&, std::span<const std::uint32_t>, const Ren
 void toRgb8(const Framebuffer&, std::vector<std::uint8_t>&);
 void toRgb8Pixels(const Framebuffer&, std::uint8_t*, std::size_t, std::size_t);
 void outsideInAnyPass(const TriangleSoup&, std::span<const RenderJob>, std::vector<std::uint8_t>&, PassScratch&);
-void addPlanes(const Framebuffer&, std::size_t, std::uint64_t*, double*);
+void addPlanes(const Framebuffer&, std::size_t, std::size_t, std::uint64_t*, double*, bool);
 void resolvePasses(const std::uint64_t*, const double*, std::size_t, std::uint32_t, std::uint8_t*, float*);
 }
 #endif

@@ -105,6 +105,15 @@ const Counts& SoftwareRenderer::redraw(const TriangleSoup& soup, std::span<const
     // picture are those of one thread. The stage times are then summed over the threads.
     const std::size_t lanes = std::size_t(pool_->threads());
     if (lanes_.size() < lanes) lanes_.resize(lanes);
+    // The sums are added and resolved by all threads too, each in its own range of pixels
+    // (multiples of 16, so that no two threads write one cache line of sums).
+    const SampleAccumulator::ForPixelRanges shareOut = [this](std::size_t pixels,
+                                                              const SampleAccumulator::PixelRangeBody& body) {
+      const std::size_t blocks = std::size_t(pool_->threads()), units = (pixels + 15) / 16;
+      pool_->parallelFor(blocks, [&](std::size_t b) {
+        body(std::min(pixels, 16 * (units * b / blocks)), std::min(pixels, 16 * (units * (b + 1) / blocks)));
+      });
+    };
     for (std::size_t k0 = 0; k0 < passes.size(); k0 += lanes) {
       const std::size_t n = std::min(lanes, passes.size() - k0);
       pool_->parallelFor(n, [&](std::size_t j) {
@@ -114,12 +123,15 @@ const Counts& SoftwareRenderer::redraw(const TriangleSoup& soup, std::span<const
         lane.counts = renderPass(soup, colors, passes[k0 + j], &discard, lane.fb, lane.scratch);
       });
       clock.restart();
+      std::vector<const Framebuffer*> drawn;
       for (std::size_t j = 0; j < n; ++j) {
         passCounts_.push_back(lanes_[j].counts);
         counts_ += lanes_[j].counts;
-        accumulator_.add(lanes_[j].fb, passKernel().addPlanesToSums);
-        if (progress_) progress_(int(k0 + j + 1), int(passes.size()));
+        drawn.push_back(&lanes_[j].fb);
       }
+      accumulator_.add(drawn, passKernel().addPlanesToSums, shareOut);
+      if (progress_)
+        for (std::size_t j = 0; j < n; ++j) progress_(int(k0 + j + 1), int(passes.size()));
       clock.lap(&StageTimes::resolve);
       if (k0 + n == passes.size()) std::swap(fb_, lanes_[n - 1].fb);  // framebuffer(): the last pass's
     }
@@ -127,7 +139,7 @@ const Counts& SoftwareRenderer::redraw(const TriangleSoup& soup, std::span<const
       times_ += lane.times;
       lane.times = StageTimes{};
     }
-    accumulator_.resolve(rgb_, meanDepth_, passKernel().resolveSums);
+    accumulator_.resolve(rgb_, meanDepth_, passKernel().resolveSums, shareOut);
     clock.lap(&StageTimes::resolve);
     return counts_;
   }

@@ -165,3 +165,57 @@ TEST_CASE("the box filter refuses a pass past the 257 its 16-bit sums hold", "[f
   CHECK_THROWS_AS(acc.add({255, 255, 255}, {1.0f}), std::length_error);
 }
 
+
+TEST_CASE("passes added together, their pixels shared out in uneven ranges, sum as passes added one by one", "[framebuffer][samples]") {
+  const TriangleSoup soup = triangulate(generateScene("random:2000:seed=5"));
+  const std::vector<std::uint32_t> colors = triangleColors(soup, ColorMode::Random);
+  for (DepthFormat format : {DepthFormat::Z24, DepthFormat::F32}) {
+    CAPTURE(toString(format));
+    ViewParams view;
+    view.width = 53, view.height = 37;
+    std::vector<Framebuffer> drawn;
+    SoftwareRenderer r;
+    for (const RenderJob& job : samplePasses(view, std::nullopt, 7, format)) {
+      r.redraw(soup, colors, job);
+      drawn.push_back(r.framebuffer());
+    }
+    // A reset accumulator holds the last redraw's sums until its first pass stores over them.
+    SampleAccumulator oneByOne, together;
+    oneByOne.reset(view.width, view.height);
+    together.reset(view.width, view.height);
+    for (const Framebuffer& fb : drawn) together.add(fb);  // stale sums, as after an earlier redraw
+    together.reset(view.width, view.height);
+    for (const Framebuffer& fb : drawn) oneByOne.add(fb);
+    // Ranges of 1, 2, 3, ... pixels, the last one what is left.
+    const SampleAccumulator::ForPixelRanges uneven = [](std::size_t n, const SampleAccumulator::PixelRangeBody& body) {
+      for (std::size_t first = 0, size = 1; first < n; first += size, ++size) body(first, std::min(n, first + size));
+    };
+    std::vector<const Framebuffer*> firstThree, rest;
+    for (std::size_t k = 0; k < drawn.size(); ++k) (k < 3 ? firstThree : rest).push_back(&drawn[k]);
+    together.add(firstThree, &addPlanesToSums, uneven);
+    together.add(rest, &addPlanesToSums, uneven);
+    CHECK(together.passes() == oneByOne.passes());
+    std::vector<std::uint8_t> rgbA, rgbB;
+    std::vector<float> depthA, depthB;
+    oneByOne.resolve(rgbA, depthA);
+    together.resolve(rgbB, depthB, &resolveSums, uneven);
+    CHECK(rgbA == rgbB);
+    CHECK(depthA == depthB);
+  }
+}
+
+TEST_CASE("the box filter with no passes added resolves to black at depth 0, even after a reset that kept old sums", "[framebuffer][samples]") {
+  SampleAccumulator acc;
+  acc.reset(2, 1);
+  acc.add({200, 100, 50, 1, 2, 3}, {0.5f, 0.25f});
+  acc.reset(2, 1);
+  std::vector<std::uint8_t> rgb;
+  std::vector<float> depth;
+  acc.resolve(rgb, depth);
+  CHECK(rgb == std::vector<std::uint8_t>(6, 0));
+  CHECK(depth == std::vector<float>(2, 0.0f));
+  acc.add({10, 20, 30, 40, 50, 60}, {0.75f, 1.0f});  // the first add after a reset starts from zero
+  acc.resolve(rgb, depth);
+  CHECK(rgb == std::vector<std::uint8_t>{10, 20, 30, 40, 50, 60});
+  CHECK(depth == std::vector<float>{0.75f, 1.0f});
+}
