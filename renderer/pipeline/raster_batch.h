@@ -61,22 +61,18 @@ struct RasterBatch {
   }
 };
 
-// The multi-thread raster's share-out of a canvas's rows: stripe k is rows
-// [k rows, (k + 1) rows), drawn by thread band[k]; ofRow[y] is row y's stripe (tables, since
-// a division per triangle cost a fifth of W1's raster).
-struct BandStripes {
-  int rows = 0;
-  std::vector<std::int32_t> ofRow, band;
+// The multi-thread raster's bins: stripe k is rows [k rows, (k + 1) rows), drawn whole by
+// one thread; ofRow[y] is row y's stripe (a table: a division per triangle cost a fifth of
+// W1's raster).
+struct RowStripes {
+  int rows = 1, count = 1;
+  std::vector<std::int32_t> ofRow;
 
-  // About `about` rows a stripe, the same number of stripes for each of `bands` threads,
-  // dealt out in turn so that a scene filling part of the canvas is shared too.
-  void plan(int height, int bands, int about) {
-    const int perBand = std::max(1, int((height + bands * about / 2) / (bands * about)));
-    rows = std::max(1, (height + bands * perBand - 1) / (bands * perBand));
+  void plan(int height, int rowsPerStripe) {
+    rows = std::max(1, rowsPerStripe);
+    count = std::max(1, (height + rows - 1) / rows);
     ofRow.resize(std::size_t(height));
     for (int y = 0; y < height; ++y) ofRow[std::size_t(y)] = y / rows;
-    band.resize(std::size_t(height / rows + 1));
-    for (std::size_t k = 0; k < band.size(); ++k) band[k] = std::int32_t(k % std::size_t(bands));
   }
 };
 
@@ -114,15 +110,27 @@ inline RasterTriangle clippedTo(const RasterTriangle& r, int x0, int y0, int x1,
   return c;
 }
 
-// What setupTriangles (render/pass_kernel.cpp) hands its triangles to when one thread draws a
-// batch: the eight-at-a-time setup recognises it and writes the records from its lanes.
+// What setupTriangles (render/pass_kernel.cpp) hands its triangles to: the eight-at-a-time
+// setup recognises it and writes the records from its lanes. With stripes (several threads)
+// a triangle goes, whole, into the batch of each stripe that holds one of its rows, so that
+// a thread drawing a stripe reads only its records (stripeOfRow: RowStripes::ofRow).
 struct BatchSink {
-  RasterBatch* batch;
+  RasterBatch* batches;         // one per stripe; one in all without stripes
   const std::uint32_t* colors;  // per scene triangle
+  const std::int32_t* stripeOfRow = nullptr;
 
+  template <typename F>
+  void toBatches(int minY, int maxY, F&& f) const {
+    if (!stripeOfRow) return f(batches[0]);
+    const int k0 = stripeOfRow[minY], k1 = stripeOfRow[maxY];
+    f(batches[k0]);
+    for (int k = k0 + 1; k <= k1; ++k) f(batches[k]);
+  }
   void operator()(const TriangleSetup& t, std::size_t triangle) const {
-    if (isSmall(t)) batch->triangles.push_back(smallTriangle(t, colors[triangle]));
-    else batch->addLarge(t, colors[triangle]);
+    toBatches(t.minY, t.maxY, [&](RasterBatch& batch) {
+      if (isSmall(t)) batch.triangles.push_back(smallTriangle(t, colors[triangle]));
+      else batch.addLarge(t, colors[triangle]);
+    });
   }
 };
 

@@ -91,13 +91,17 @@ inline void emitToBatch(const __m256i X[3], const __m256i Y[3], __m256i bx0, __m
   _mm256_store_si256(reinterpret_cast<__m256i*>(field[14]), _mm256_or_si256(extentX, _mm256_slli_epi32(extentY, 16)));
   _mm256_store_si256(reinterpret_cast<__m256i*>(field[15]),
                      _mm256_loadu_si256(reinterpret_cast<const __m256i*>(sink.colors + t)));
-  RasterBatch& batch = *sink.batch;
   for (int bits = drawBits; bits != 0; bits &= bits - 1) {
     const int lane = __builtin_ctz(unsigned(bits));
     if (smallBits & (1 << lane)) {
       alignas(64) std::int32_t record[16];
       for (int f = 0; f < 16; ++f) record[f] = field[f][lane];
-      std::memcpy(&batch.triangles.emplace_back(), record, sizeof record);
+      const int minY = record[13], maxY = minY + int(std::uint32_t(record[14]) >> 16);
+      sink.toBatches(minY, maxY, [&](RasterBatch& batch) {
+        RasterTriangle* at = &batch.triangles.emplace_back();
+        std::memcpy(at, record, sizeof record);
+        __builtin_prefetch(reinterpret_cast<const void*>(reinterpret_cast<std::uintptr_t>(at) + 4 * sizeof record), 1);
+      });
     } else {
       alignas(32) std::int32_t corner[2][3][8], far[2][8];
       for (int k = 0; k < 3; ++k) {
@@ -117,7 +121,8 @@ inline void emitToBatch(const __m256i X[3], const __m256i Y[3], __m256i bx0, __m
       std::memcpy(plane + 1, &field[10][lane], sizeof(float));
       std::memcpy(plane + 2, &field[11][lane], sizeof(float));
       setup.depth = {plane[0], plane[1], plane[2]};
-      batch.addLarge(setup, std::uint32_t(field[15][lane]));
+      sink.toBatches(setup.minY, setup.maxY,
+                     [&](RasterBatch& batch) { batch.addLarge(setup, std::uint32_t(field[15][lane])); });
     }
   }
 }

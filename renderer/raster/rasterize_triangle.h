@@ -1,5 +1,5 @@
-// Stage: raster. Set-up triangles in (batches of raster_batch.h's records, drawn whole or in
-// one thread's stripes of rows); their covered pixels depth-tested (GL_LESS) and written into
+// Stage: raster. Set-up triangles in (batches of raster_batch.h's records, drawn whole or
+// stripe of rows by stripe); their covered pixels depth-tested (GL_LESS) and written into
 // the framebuffer with each triangle's flat colour (contract 4.7 to 4.9).
 #pragma once
 
@@ -348,17 +348,12 @@ void rasterizeBatch(const RasterBatch& batch, int width, int limitX, std::uint32
 #endif
 }
 
-// One thread's share of the batches' triangles: the stripes k of rows (BandStripes) whose
-// band is `band`. Batch after batch, each in draw order, the part of each triangle in each
-// of these stripes, clipped to it.
-// Stripes span whole rows, so the spans stay as wide as with one thread; interleaved, they
-// share out a scene that fills only part of the canvas.
+// One stripe of rows, [y0, y1], drawn by one thread: batches[0 .. runs) at `stride` apart hold
+// its triangles (BatchSink), in draw order; each triangle's part in the stripe, clipped to it.
+// Stripes span whole rows, so the spans stay as wide as with one thread.
 template <typename Depth>
-void rasterizeBand(const RasterBatch* batches, std::size_t count, const BandStripes& stripes, int band, int width,
-                   std::uint32_t* colorPlane, Depth depth, Counts& counts) {
-  const int stripeRows = stripes.rows;
-  const std::int32_t* stripeOf = stripes.ofRow.data();
-  const std::int32_t* bandOf = stripes.band.data();
+void rasterizeStripe(const RasterBatch* batches, std::size_t runs, std::size_t stride, int y0, int y1, int width,
+                     std::uint32_t* colorPlane, Depth depth, Counts& counts) {
 #ifdef __AVX2__
   LaneCounts lanes;
   int sinceSum = 0;  // lane counts are summed every 1,024 triangles, far inside int32
@@ -373,23 +368,19 @@ void rasterizeBand(const RasterBatch* batches, std::size_t count, const BandStri
 #else
   auto drawSmall = [&](const RasterTriangle& t) { rasterizeSmall(t, width, colorPlane, depth, counts); };
 #endif
-  for (std::size_t b = 0; b < count; ++b) {
-    const RasterBatch& batch = batches[b];
+  for (std::size_t run = 0; run < runs; ++run) {
+    const RasterBatch& batch = batches[run * stride];
     for (const RasterTriangle& r : batch.triangles) {
-      const TriangleSetup* large = r.large() ? &batch.large[std::size_t(r.minX)] : nullptr;
-      const int minY = large ? large->minY : r.minY, maxY = large ? large->maxY : r.minY + r.height() - 1;
-      for (int k = stripeOf[minY], last = stripeOf[maxY]; k <= last; ++k) {
-        if (bandOf[k] != band) continue;
-        const int y0 = std::max(minY, k * stripeRows), y1 = std::min(maxY, (k + 1) * stripeRows - 1);
-        if (!large) {
-          drawSmall(y0 == minY && y1 == maxY ? r : clippedTo(r, r.minX, y0, r.minX + r.width() - 1, y1));
-          continue;
-        }
-        TriangleSetup s = *large;
-        s.minY = y0, s.maxY = y1;
-        if (isSmall(s)) drawSmall(smallTriangle(s, r.color));
-        else rasterize(s, r.color, width, width, colorPlane, depth, counts);
+      if (!r.large()) {
+        const int minY = r.minY, maxY = r.minY + r.height() - 1;
+        drawSmall(minY >= y0 && maxY <= y1 ? r
+                                           : clippedTo(r, r.minX, std::max(minY, y0), r.minX + r.width() - 1, std::min(maxY, y1)));
+        continue;
       }
+      TriangleSetup s = batch.large[std::size_t(r.minX)];
+      s.minY = std::max(s.minY, y0), s.maxY = std::min(s.maxY, y1);
+      if (isSmall(s)) drawSmall(smallTriangle(s, r.color));
+      else rasterize(s, r.color, width, width, colorPlane, depth, counts);
     }
   }
 #ifdef __AVX2__
@@ -408,14 +399,14 @@ inline void rasterizeBatch(const RasterBatch& batch, Framebuffer& fb, int limitX
                                   counts);
 }
 
-inline void rasterizeBand(const RasterBatch* batches, std::size_t count, const BandStripes& stripes, int band,
-                          Framebuffer& fb, Counts& counts) {
+inline void rasterizeStripe(const RasterBatch* batches, std::size_t runs, std::size_t stride, int y0, int y1,
+                            Framebuffer& fb, Counts& counts) {
   if (fb.depthFormat == DepthFormat::F32)
-    raster_detail::rasterizeBand(batches, count, stripes, band, fb.width, fb.color.data(),
-                                 raster_detail::F32Depth{fb.depthF32.data()}, counts);
+    raster_detail::rasterizeStripe(batches, runs, stride, y0, y1, fb.width, fb.color.data(),
+                                   raster_detail::F32Depth{fb.depthF32.data()}, counts);
   else
-    raster_detail::rasterizeBand(batches, count, stripes, band, fb.width, fb.color.data(),
-                                 raster_detail::Z24Depth{fb.depthZ24.data()}, counts);
+    raster_detail::rasterizeStripe(batches, runs, stride, y0, y1, fb.width, fb.color.data(),
+                                   raster_detail::Z24Depth{fb.depthZ24.data()}, counts);
 }
 
 }  // inline namespace ZBUF_KERNEL_ABI

@@ -214,45 +214,52 @@ Counts renderPass(const TriangleSoup& soup, std::span<const std::uint32_t> color
     return counts;
   }
 
-  // Phase 2: triangle setup, batch by batch side by side, each batch's triangles in order.
-  // In mode discard each batch's vertices are done first, by the thread that sets it up,
-  // into arrays of its own that stay in its first-level cache (all of W4's vertices at once
-  // took 63 MB), so the vertex stage's time is counted here, under setup.
+  // Phase 2: triangle setup in runs of consecutive chunks side by side, each run's triangles
+  // in order, binned by stripe of rows. In mode discard each chunk's vertices are done
+  // first, by the thread that sets it up, into arrays of its own that stay in its
+  // first-level cache (all of W4's vertices at once took 63 MB), so the vertex stage's time
+  // is counted here, under setup.
+  const int threads = pool->threads();
+  const std::size_t planeBytes = std::size_t(job.width) * (sizeof(std::uint32_t) + sizeof(float));
+  const int rows = std::max(kMinStripeRows, int(kStripeBytes / planeBytes));
+  scratch.stripes.plan(job.height, std::max(1, std::min(rows, job.height / (kStripesPerThread * threads))));
+  const std::size_t stripes = std::size_t(scratch.stripes.count);
   const std::size_t chunks = std::max<std::size_t>(1, (soup.size() + kChunkTriangles - 1) / kChunkTriangles);
-  if (scratch.chunks.size() < chunks) scratch.chunks.resize(chunks);
-  scratch.chunkCounts.assign(chunks, Counts{});
-  forEach(pool, chunks, [&](std::size_t c) {
-    RasterBatch& batch = scratch.chunks[c];
-    batch.clear();
-    const std::size_t first = c * kChunkTriangles, last = std::min(soup.size(), (c + 1) * kChunkTriangles);
-    if (clip) {
-      setupTriangles(job, discard, scratch, scratch.vertices, first, last, scratch.chunkCounts[c],
-                     BatchSink{&batch, colors.data()});
-      return;
+  const std::size_t runs = std::min(chunks, kRunsPerThread * std::size_t(threads));
+  if (scratch.bins.size() < runs * stripes) scratch.bins.resize(runs * stripes);
+  scratch.runCounts.assign(runs, Counts{});
+  forEach(pool, runs, [&](std::size_t run) {
+    RasterBatch* bins = &scratch.bins[run * stripes];
+    for (std::size_t k = 0; k < stripes; ++k) bins[k].clear();
+    const BatchSink sink{bins, colors.data(), scratch.stripes.ofRow.data()};
+    for (std::size_t c = chunks * run / runs; c < chunks * (run + 1) / runs; ++c) {
+      const std::size_t first = c * kChunkTriangles, last = std::min(soup.size(), (c + 1) * kChunkTriangles);
+      if (clip) {
+        setupTriangles(job, discard, scratch, scratch.vertices, first, last, scratch.runCounts[run], sink);
+        continue;
+      }
+      thread_local VertexRasterArrays local;
+      local.resize(3 * kChunkTriangles);
+      rasterizeVertices(clipFromWorld, rasterFromNdc, soup.positions.data() + 3 * first, 0, 3 * (last - first), local);
+      setupTriangles(job, discard, scratch, local, first, last, scratch.runCounts[run], sink, 3 * first);
     }
-    thread_local VertexRasterArrays local;
-    local.resize(3 * kChunkTriangles);
-    rasterizeVertices(clipFromWorld, rasterFromNdc, soup.positions.data() + 3 * first, 0, 3 * (last - first), local);
-    setupTriangles(job, discard, scratch, local, first, last, scratch.chunkCounts[c], BatchSink{&batch, colors.data()},
-                   3 * first);
   });
   clock.lap(&StageTimes::setup);
 
-  // Phase 3: each thread draws every batch, in order, into its own stripes of rows, so the
-  // picture is one thread's. About kStripeRows rows a stripe, as many stripes for each thread.
-  const int bands = pool->threads();
-  scratch.stripes.plan(job.height, bands, kStripeRows);
-  scratch.bandCounts.assign(std::size_t(bands), Counts{});
-  forEach(pool, std::size_t(bands), [&](std::size_t b) {
-    rasterizeBand(scratch.chunks.data(), chunks, scratch.stripes, int(b), fb, scratch.bandCounts[b]);
+  // Phase 3: the stripes side by side, each drawn by one thread through every run's bin in
+  // run order, so the picture is one thread's.
+  scratch.stripeCounts.assign(stripes, Counts{});
+  forEach(pool, stripes, [&](std::size_t k) {
+    const int y0 = int(k) * scratch.stripes.rows, y1 = std::min(job.height, y0 + scratch.stripes.rows) - 1;
+    rasterizeStripe(&scratch.bins[k], runs, stripes, y0, y1, fb, scratch.stripeCounts[k]);
   });
   clock.lap(&StageTimes::raster);
 
   Counts total;
   total.input = soup.input;
   total.degenerate3d = soup.degenerate3d;
-  for (std::size_t c = 0; c < chunks; ++c) total += scratch.chunkCounts[c];
-  for (const Counts& b : scratch.bandCounts) total += b;
+  for (const Counts& c : scratch.runCounts) total += c;
+  for (const Counts& c : scratch.stripeCounts) total += c;
   return total;
 }
 

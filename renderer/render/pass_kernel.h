@@ -6,10 +6,11 @@
 // library calls on the portable build. Both give the same bits (a test checks it).
 //
 // With several threads the pass runs in phases, each split among them: clear the planes by
-// rows; set up the triangles chunk by chunk (in mode discard each chunk's vertices first);
-// rasterize every chunk, in order, into each thread's own stripes of rows. A pixel belongs to
-// one stripe and sees its triangles in the order they were submitted, so the picture is the
-// same for any number of threads.
+// rows; set up the triangles in runs of consecutive chunks (in mode discard each chunk's
+// vertices first), each run binning them by stripe of rows; draw the stripes, each by one
+// thread, through every run's bin in order. A pixel belongs to one stripe and sees its
+// triangles in the order they were submitted, so the picture is the same for any number of
+// threads.
 #pragma once
 
 #include <chrono>
@@ -80,14 +81,20 @@ struct PassScratch {
   std::vector<TriangleSetup> setups;  // the same for smooth shading, with each one's triangle
   std::vector<std::uint32_t> setupColors;
   StageTimes* times = nullptr;   // null: not timed
-  std::vector<RasterBatch> chunks;  // several threads: the batches, set up side by side
-  std::vector<Counts> chunkCounts;
-  BandStripes stripes;
-  std::vector<Counts> bandCounts;
+  // Several threads: bins[run * stripes.count + k] holds the triangles of a run of chunks
+  // (set up side by side) that meet stripe k, in draw order.
+  RowStripes stripes;
+  std::vector<RasterBatch> bins;
+  std::vector<Counts> runCounts, stripeCounts;
   WorkerPool* pool = nullptr;  // null: this thread alone
 };
 
-constexpr int kStripeRows = 64;               // several threads: about this many rows a stripe
+// Several threads: a stripe's two planes fill about kStripeBytes (inside a core's
+// second-level cache), in at least kMinStripeRows rows, and each thread has at least
+// kStripesPerThread of them to draw.
+constexpr std::size_t kStripeBytes = 256 * 1024;
+constexpr int kMinStripeRows = 16, kStripesPerThread = 4;
+constexpr std::size_t kRunsPerThread = 2;  // runs of chunks set up (and binned) by each thread
 constexpr std::size_t kChunkTriangles = 1024;  // triangles set up and binned together
 
 using PassKernelFn = Counts (*)(const TriangleSoup& soup, std::span<const std::uint32_t> colors, const RenderJob& job,
