@@ -44,7 +44,7 @@ struct alignas(64) RasterTriangle {
 };
 static_assert(sizeof(RasterTriangle) == 64);
 
-struct RasterBatch {
+struct alignas(64) RasterBatch {  // a line of its own: threads fill neighbouring bins
   std::vector<RasterTriangle> triangles;  // in draw order
   std::vector<TriangleSetup> large;       // the large ones, in draw order
 

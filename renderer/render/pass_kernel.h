@@ -94,7 +94,7 @@ struct PassScratch {
 // kStripesPerThread of them to draw.
 constexpr std::size_t kStripeBytes = 256 * 1024;
 constexpr int kMinStripeRows = 16, kStripesPerThread = 4;
-constexpr std::size_t kRunsPerThread = 2;  // runs of chunks set up (and binned) by each thread
+constexpr std::size_t kRunsPerThread = 8;  // runs of chunks set up (and binned), per thread: enough to share them out evenly
 constexpr std::size_t kChunkTriangles = 1024;  // triangles set up and binned together
 
 using PassKernelFn = Counts (*)(const TriangleSoup& soup, std::span<const std::uint32_t> colors, const RenderJob& job,
