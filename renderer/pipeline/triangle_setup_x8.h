@@ -59,6 +59,35 @@ inline void areaSigns(__m256i dx1, __m256i dy2, __m256i dy1, __m256i dx2, int& n
 inline int laneBits(__m256i mask) { return _mm256_movemask_ps(_mm256_castsi256_ps(mask)); }
 inline int count(int bits) { return __builtin_popcount(unsigned(bits)); }
 
+// Eight triangles' snapped corners, pixel boxes and depth planes, out of the registers, and a
+// lane's full setup (triangle_setup.h) from them.
+struct LaneSetups {
+  alignas(32) std::int32_t X[3][8], Y[3][8], box[4][8];
+  alignas(32) float plane[3][8];
+
+  void store(const __m256i Xv[3], const __m256i Yv[3], __m256i bx0, __m256i by0, __m256i bx1, __m256i by1, __m256 a0,
+             __m256 dzdx, __m256 dzdy) {
+    for (int k = 0; k < 3; ++k) {
+      _mm256_store_si256(reinterpret_cast<__m256i*>(X[k]), Xv[k]);
+      _mm256_store_si256(reinterpret_cast<__m256i*>(Y[k]), Yv[k]);
+    }
+    _mm256_store_si256(reinterpret_cast<__m256i*>(box[0]), bx0);
+    _mm256_store_si256(reinterpret_cast<__m256i*>(box[1]), by0);
+    _mm256_store_si256(reinterpret_cast<__m256i*>(box[2]), bx1);
+    _mm256_store_si256(reinterpret_cast<__m256i*>(box[3]), by1);
+    _mm256_store_ps(plane[0], a0);
+    _mm256_store_ps(plane[1], dzdx);
+    _mm256_store_ps(plane[2], dzdy);
+  }
+  void setupOf(int lane, TriangleSetup& setup) const {
+    const std::int64_t Xs[3] = {X[0][lane], X[1][lane], X[2][lane]};
+    const std::int64_t Ys[3] = {Y[0][lane], Y[1][lane], Y[2][lane]};
+    edgeFunctions(Xs, Ys, setup.edge);
+    setup.minX = box[0][lane], setup.minY = box[1][lane], setup.maxX = box[2][lane], setup.maxY = box[3][lane];
+    setup.depth = {plane[0][lane], plane[1][lane], plane[2][lane]};
+  }
+};
+
 // The records of raster_batch.h for the lanes in drawBits, in lane order, straight from the
 // lanes: edge k runs from vertex k to vertex k + 1 (edgeFunctions' order), taken at the
 // centre of the box's top-left pixel in int32. A small box keeps every product far inside
@@ -91,6 +120,8 @@ inline void emitToBatch(const __m256i X[3], const __m256i Y[3], __m256i bx0, __m
   _mm256_store_si256(reinterpret_cast<__m256i*>(field[14]), _mm256_or_si256(extentX, _mm256_slli_epi32(extentY, 16)));
   _mm256_store_si256(reinterpret_cast<__m256i*>(field[15]),
                      _mm256_loadu_si256(reinterpret_cast<const __m256i*>(sink.colors + t)));
+  LaneSetups large;  // spilled at the first large lane
+  bool spilled = false;
   for (int bits = drawBits; bits != 0; bits &= bits - 1) {
     const int lane = __builtin_ctz(unsigned(bits));
     if (smallBits & (1 << lane)) {
@@ -103,24 +134,12 @@ inline void emitToBatch(const __m256i X[3], const __m256i Y[3], __m256i bx0, __m
         __builtin_prefetch(reinterpret_cast<const void*>(reinterpret_cast<std::uintptr_t>(at) + 4 * sizeof record), 1);
       });
     } else {
-      alignas(32) std::int32_t corner[2][3][8], far[2][8];
-      for (int k = 0; k < 3; ++k) {
-        _mm256_store_si256(reinterpret_cast<__m256i*>(corner[0][k]), X[k]);
-        _mm256_store_si256(reinterpret_cast<__m256i*>(corner[1][k]), Y[k]);
+      if (!spilled) {
+        large.store(X, Y, bx0, by0, bx1, by1, a0, dzdx, dzdy);
+        spilled = true;
       }
-      _mm256_store_si256(reinterpret_cast<__m256i*>(far[0]), bx1);
-      _mm256_store_si256(reinterpret_cast<__m256i*>(far[1]), by1);
-      const std::int64_t Xs[3] = {corner[0][0][lane], corner[0][1][lane], corner[0][2][lane]};
-      const std::int64_t Ys[3] = {corner[1][0][lane], corner[1][1][lane], corner[1][2][lane]};
       TriangleSetup setup;
-      edgeFunctions(Xs, Ys, setup.edge);
-      setup.minX = field[12][lane], setup.minY = field[13][lane];
-      setup.maxX = far[0][lane], setup.maxY = far[1][lane];
-      float plane[3];
-      std::memcpy(plane, &field[9][lane], sizeof(float));
-      std::memcpy(plane + 1, &field[10][lane], sizeof(float));
-      std::memcpy(plane + 2, &field[11][lane], sizeof(float));
-      setup.depth = {plane[0], plane[1], plane[2]};
+      large.setupOf(lane, setup);
       sink.toBatches(setup.minY, setup.maxY,
                      [&](RasterBatch& batch) { batch.addLarge(setup, std::uint32_t(field[15][lane])); });
     }
@@ -199,27 +218,12 @@ std::size_t setupEightAtATime(const VertexRasterArrays& v, std::size_t vertexBas
       emitToBatch(X, Y, bx0, by0, bx1, by1, a0, dzdx, dzdy, drawBits, t, draw);
       continue;
     }
-    alignas(32) std::int32_t lanesX[3][8], lanesY[3][8], box[4][8];
-    alignas(32) float plane[3][8];
-    for (int k = 0; k < 3; ++k) {
-      _mm256_store_si256(reinterpret_cast<__m256i*>(lanesX[k]), X[k]);
-      _mm256_store_si256(reinterpret_cast<__m256i*>(lanesY[k]), Y[k]);
-    }
-    _mm256_store_si256(reinterpret_cast<__m256i*>(box[0]), bx0);
-    _mm256_store_si256(reinterpret_cast<__m256i*>(box[1]), by0);
-    _mm256_store_si256(reinterpret_cast<__m256i*>(box[2]), bx1);
-    _mm256_store_si256(reinterpret_cast<__m256i*>(box[3]), by1);
-    _mm256_store_ps(plane[0], a0);
-    _mm256_store_ps(plane[1], dzdx);
-    _mm256_store_ps(plane[2], dzdy);
+    LaneSetups lanes;
+    lanes.store(X, Y, bx0, by0, bx1, by1, a0, dzdx, dzdy);
     TriangleSetup setup;
     for (int bits = drawBits; bits != 0; bits &= bits - 1) {
       const int lane = __builtin_ctz(unsigned(bits));
-      const std::int64_t Xs[3] = {lanesX[0][lane], lanesX[1][lane], lanesX[2][lane]};
-      const std::int64_t Ys[3] = {lanesY[0][lane], lanesY[1][lane], lanesY[2][lane]};
-      edgeFunctions(Xs, Ys, setup.edge);
-      setup.minX = box[0][lane], setup.minY = box[1][lane], setup.maxX = box[2][lane], setup.maxY = box[3][lane];
-      setup.depth = {plane[0][lane], plane[1][lane], plane[2][lane]};
+      lanes.setupOf(lane, setup);
       draw(setup, t + std::size_t(lane));
     }
   }
