@@ -103,26 +103,38 @@ TEST_CASE("a z24 value becomes the same float by the reciprocal as by the divisi
   CHECK(differ == 0);
 }
 
+namespace {
+
+// The n sample passes of `scene` at width x height, each drawn alone; use(renderer) after each.
+template <typename Use>
+void drawSamplePasses(const char* scene, int width, int height, int n, DepthFormat format, Use&& use) {
+  const TriangleSoup soup = triangulate(generateScene(scene));
+  const std::vector<std::uint32_t> colors = triangleColors(soup, ColorMode::Random);
+  ViewParams view;
+  view.width = width, view.height = height;
+  SoftwareRenderer r;
+  for (const RenderJob& job : samplePasses(view, std::nullopt, n, format)) {
+    r.redraw(soup, colors, job);
+    use(r);
+  }
+}
+
+}  // namespace
+
 TEST_CASE("the box filter reads a framebuffer's planes as it reads their RGB8 and float copies, in every kernel", "[framebuffer][samples][kernels]") {
   const PassKernel* fast = x86_64_v3PassKernel();
   if (!fast) WARN("the x86-64-v3 kernel's loops are not compared: this CPU or build has none");
-  const TriangleSoup soup = triangulate(generateScene("random:2000:seed=3"));
-  const std::vector<std::uint32_t> colors = triangleColors(soup, ColorMode::Random);
   for (DepthFormat format : {DepthFormat::Z24, DepthFormat::F32}) {
     CAPTURE(toString(format));
-    ViewParams view;
-    view.width = 97, view.height = 61;
     SampleAccumulator fromPlanes, fromCopies, fromKernel;
-    fromPlanes.reset(view.width, view.height);
-    fromCopies.reset(view.width, view.height);
-    fromKernel.reset(view.width, view.height);
-    SoftwareRenderer r;
-    for (const RenderJob& job : samplePasses(view, std::nullopt, 5, format)) {
-      r.redraw(soup, colors, job);
+    fromPlanes.reset(97, 61);
+    fromCopies.reset(97, 61);
+    fromKernel.reset(97, 61);
+    drawSamplePasses("random:2000:seed=3", 97, 61, 5, format, [&](const SoftwareRenderer& r) {
       fromPlanes.add(r.framebuffer());
       fromCopies.add(r.rgb(), r.framebuffer().depthAsFloat());
       if (fast) fromKernel.add(r.framebuffer(), fast->addPlanesToSums);
-    }
+    });
     std::vector<std::uint8_t> rgbA, rgbB, rgbC;
     std::vector<float> depthA, depthB, depthC;
     fromPlanes.resolve(rgbA, depthA);
@@ -165,26 +177,19 @@ TEST_CASE("the box filter refuses a pass past the 257 its 16-bit sums hold", "[f
   CHECK_THROWS_AS(acc.add({255, 255, 255}, {1.0f}), std::length_error);
 }
 
-
 TEST_CASE("passes added together, their pixels shared out in uneven ranges, sum as passes added one by one", "[framebuffer][samples]") {
-  const TriangleSoup soup = triangulate(generateScene("random:2000:seed=5"));
-  const std::vector<std::uint32_t> colors = triangleColors(soup, ColorMode::Random);
   for (DepthFormat format : {DepthFormat::Z24, DepthFormat::F32}) {
     CAPTURE(toString(format));
-    ViewParams view;
-    view.width = 53, view.height = 37;
+    const int width = 53, height = 37;
     std::vector<Framebuffer> drawn;
-    SoftwareRenderer r;
-    for (const RenderJob& job : samplePasses(view, std::nullopt, 7, format)) {
-      r.redraw(soup, colors, job);
-      drawn.push_back(r.framebuffer());
-    }
+    drawSamplePasses("random:2000:seed=5", width, height, 7, format,
+                     [&](const SoftwareRenderer& r) { drawn.push_back(r.framebuffer()); });
     // A reset accumulator holds the last redraw's sums until its first pass stores over them.
     SampleAccumulator oneByOne, together;
-    oneByOne.reset(view.width, view.height);
-    together.reset(view.width, view.height);
+    oneByOne.reset(width, height);
+    together.reset(width, height);
     for (const Framebuffer& fb : drawn) together.add(fb);  // stale sums, as after an earlier redraw
-    together.reset(view.width, view.height);
+    together.reset(width, height);
     for (const Framebuffer& fb : drawn) oneByOne.add(fb);
     // Ranges of 1, 2, 3, ... pixels, the last one what is left.
     const SampleAccumulator::ForPixelRanges uneven = [](std::size_t n, const SampleAccumulator::PixelRangeBody& body) {
