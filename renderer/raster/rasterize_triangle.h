@@ -349,7 +349,8 @@ void rasterizeBatch(const RasterBatch& batch, int width, int limitX, std::uint32
 }
 
 // One stripe of rows, [y0, y1], drawn by one thread: batches[0 .. runs) at `stride` apart hold
-// its triangles (BatchSink), in draw order; each triangle's part in the stripe, clipped to it.
+// its triangles (BatchSink) in draw order, and maybe others (unbinned, they hold all); each
+// triangle's part in the stripe, clipped to it.
 // Stripes span whole rows, so the spans stay as wide as with one thread.
 template <typename Depth>
 void rasterizeStripe(const RasterBatch* batches, std::size_t runs, std::size_t stride, int y0, int y1, int width,
@@ -373,12 +374,14 @@ void rasterizeStripe(const RasterBatch* batches, std::size_t runs, std::size_t s
     for (const RasterTriangle& r : batch.triangles) {
       if (!r.large()) {
         const int minY = r.minY, maxY = r.minY + r.height() - 1;
+        if (maxY < y0 || minY > y1) continue;
         drawSmall(minY >= y0 && maxY <= y1 ? r
                                            : clippedTo(r, r.minX, std::max(minY, y0), r.minX + r.width() - 1, std::min(maxY, y1)));
         continue;
       }
       TriangleSetup s = batch.large[std::size_t(r.minX)];
       s.minY = std::max(s.minY, y0), s.maxY = std::min(s.maxY, y1);
+      if (s.minY > s.maxY) continue;
       if (isSmall(s)) drawSmall(smallTriangle(s, r.color));
       else rasterize(s, r.color, width, width, colorPlane, depth, counts);
     }

@@ -1,6 +1,7 @@
 // Stage: render. The pass kernel's body, compiled once per CPU level into the namespace
 // ZBUF_KERNEL_NAMESPACE (see pass_kernel.h and renderer/CMakeLists.txt).
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <memory>
 #include <optional>
@@ -132,6 +133,61 @@ void setupTriangles(const RenderJob& job, const std::vector<std::uint8_t>* disca
   }
 }
 
+// One thread: set up a batch of triangles, in order, into a list; then rasterize it; no
+// binning. A batch's setups stay in cache (the whole of W4's took 100 MB). In mode clip the
+// vertices are in scratch.pClip already.
+Counts drawBatchByBatch(const TriangleSoup& soup, std::span<const std::uint32_t> colors, const RenderJob& job,
+                        const std::vector<std::uint8_t>* discard, Framebuffer& fb, PassScratch& scratch,
+                        StageClock& clock) {
+  const bool smooth = job.shading == Shading::Smooth;
+  const bool clip = job.frustumMode == FrustumMode::Clip;
+  const glm::mat4 clipFromWorld = clipFromWorldFloat(job.clipFromEye, job.eyeFromWorld);
+  const RasterFromNdc rasterFromNdc = RasterFromNdc::forCanvas(job.width, job.height);
+  Counts counts;
+  counts.input = soup.input;
+  counts.degenerate3d = soup.degenerate3d;
+  for (std::size_t first = 0; first < soup.size(); first += kChunkTriangles) {
+    const std::size_t last = std::min(soup.size(), first + kChunkTriangles);
+    if (!clip) {
+      // The batch's vertices, into arrays that stay in the first-level cache.
+      scratch.vertices.resize(3 * kChunkTriangles);
+      rasterizeVertices(clipFromWorld, rasterFromNdc, soup.positions.data() + 3 * first, 0, 3 * (last - first),
+                        scratch.vertices);
+      clock.lap(&StageTimes::vertex);
+    }
+    if (!smooth) {
+      scratch.batch.clear();
+      setupTriangles(job, discard, scratch, scratch.vertices, first, last, counts, BatchSink{&scratch.batch, colors.data()},
+                     clip ? 0 : 3 * first);
+      clock.lap(&StageTimes::setup);
+      rasterizeBatch(scratch.batch, fb, job.width, counts);
+      clock.lap(&StageTimes::raster);
+      continue;
+    }
+    scratch.setups.clear();
+    scratch.setupColors.clear();
+    setupTriangles(
+        job, discard, scratch, scratch.vertices, first, last, counts,
+        [&](const TriangleSetup& setup, std::size_t t) {
+          scratch.setups.push_back(setup);
+          scratch.setupColors.push_back(std::uint32_t(t));  // the triangle, for its vertex colours
+        },
+        clip ? 0 : 3 * first);
+    clock.lap(&StageTimes::setup);
+    for (std::size_t k = 0; k < scratch.setups.size(); ++k) {
+      const std::size_t t = scratch.setupColors[k];
+      glm::vec4 pClip[3];
+      for (int v = 0; v < 3; ++v)
+        pClip[v] = clip ? scratch.pClip[3 * t + std::size_t(v)]
+                        : transformToClip(clipFromWorld, soup.positions[3 * t + std::size_t(v)]);
+      const SmoothColors shade = smoothColors(pClip, &colors[3 * t], job.width, job.height);
+      rasterizeSmoothTriangle(scratch.setups[k], shade, fb, counts);
+    }
+    clock.lap(&StageTimes::raster);
+  }
+  return counts;
+}
+
 }  // namespace
 
 Counts renderPass(const TriangleSoup& soup, std::span<const std::uint32_t> colors, const RenderJob& job,
@@ -166,53 +222,7 @@ Counts renderPass(const TriangleSoup& soup, std::span<const std::uint32_t> color
   }
   clock.lap(&StageTimes::vertex);
 
-  if (!pool) {
-    // One thread: set up a batch of triangles, in order, into a list; then rasterize it;
-    // no binning. A batch's setups stay in cache (the whole of W4's took 100 MB).
-    Counts counts;
-    counts.input = soup.input;
-    counts.degenerate3d = soup.degenerate3d;
-    for (std::size_t first = 0; first < soup.size(); first += kChunkTriangles) {
-      const std::size_t last = std::min(soup.size(), first + kChunkTriangles);
-      if (!clip) {
-        // The batch's vertices, into arrays that stay in the first-level cache.
-        scratch.vertices.resize(3 * kChunkTriangles);
-        rasterizeVertices(clipFromWorld, rasterFromNdc, soup.positions.data() + 3 * first, 0, 3 * (last - first),
-                          scratch.vertices);
-        clock.lap(&StageTimes::vertex);
-      }
-      if (!smooth) {
-        scratch.batch.clear();
-        setupTriangles(job, discard, scratch, scratch.vertices, first, last, counts, BatchSink{&scratch.batch, colors.data()},
-                       clip ? 0 : 3 * first);
-        clock.lap(&StageTimes::setup);
-        rasterizeBatch(scratch.batch, fb, job.width, counts);
-        clock.lap(&StageTimes::raster);
-        continue;
-      }
-      scratch.setups.clear();
-      scratch.setupColors.clear();
-      setupTriangles(
-          job, discard, scratch, scratch.vertices, first, last, counts,
-          [&](const TriangleSetup& setup, std::size_t t) {
-            scratch.setups.push_back(setup);
-            scratch.setupColors.push_back(std::uint32_t(t));  // the triangle, for its vertex colours
-          },
-          clip ? 0 : 3 * first);
-      clock.lap(&StageTimes::setup);
-      for (std::size_t k = 0; k < scratch.setups.size(); ++k) {
-        const std::size_t t = scratch.setupColors[k];
-        glm::vec4 pClip[3];
-        for (int v = 0; v < 3; ++v)
-          pClip[v] = clip ? scratch.pClip[3 * t + std::size_t(v)]
-                          : transformToClip(clipFromWorld, soup.positions[3 * t + std::size_t(v)]);
-        const SmoothColors shade = smoothColors(pClip, &colors[3 * t], job.width, job.height);
-        rasterizeSmoothTriangle(scratch.setups[k], shade, fb, counts);
-      }
-      clock.lap(&StageTimes::raster);
-    }
-    return counts;
-  }
+  if (!pool) return drawBatchByBatch(soup, colors, job, discard, fb, scratch, clock);
 
   // Phase 2: triangle setup in runs of consecutive chunks side by side, each run's triangles
   // in order, binned by stripe of rows. In mode discard each chunk's vertices are done
@@ -220,38 +230,79 @@ Counts renderPass(const TriangleSoup& soup, std::span<const std::uint32_t> color
   // first-level cache (all of W4's vertices at once took 63 MB), so the vertex stage's time
   // is counted here, under setup.
   const int threads = pool->threads();
-  const std::size_t planeBytes = std::size_t(job.width) * (sizeof(std::uint32_t) + sizeof(float));
-  const int rows = std::max(kMinStripeRows, int(kStripeBytes / planeBytes));
-  scratch.stripes.plan(job.height, std::max(1, std::min(rows, job.height / (kStripesPerThread * threads))));
-  const std::size_t stripes = std::size_t(scratch.stripes.count);
   const std::size_t chunks = std::max<std::size_t>(1, (soup.size() + kChunkTriangles - 1) / kChunkTriangles);
   const std::size_t runs = std::min(chunks, kRunsPerThread * std::size_t(threads));
-  if (scratch.bins.size() < runs * stripes) scratch.bins.resize(runs * stripes);
-  scratch.runCounts.assign(runs, Counts{});
-  forEach(pool, runs, [&](std::size_t run) {
-    RasterBatch* bins = &scratch.bins[run * stripes];
-    for (std::size_t k = 0; k < stripes; ++k) bins[k].clear();
-    const BatchSink sink{bins, colors.data(), scratch.stripes.ofRow.data()};
-    for (std::size_t c = chunks * run / runs; c < chunks * (run + 1) / runs; ++c) {
-      const std::size_t first = c * kChunkTriangles, last = std::min(soup.size(), (c + 1) * kChunkTriangles);
-      if (clip) {
-        setupTriangles(job, discard, scratch, scratch.vertices, first, last, scratch.runCounts[run], sink);
-        continue;
+  std::size_t stripes = 1;
+  const auto planStripes = [&](int rowsPerStripe) {
+    scratch.stripes.plan(job.height, std::max(1, rowsPerStripe));
+    stripes = std::size_t(scratch.stripes.count);
+    if (scratch.bins.size() < runs * stripes) scratch.bins.resize(runs * stripes);
+  };
+  const std::size_t planeBytes = std::size_t(job.width) * (sizeof(std::uint32_t) + sizeof(float));
+  const int rows = std::max(kMinStripeRows, int(kStripeBytes / planeBytes));
+  planStripes(std::min(rows, job.height / (kStripesPerThread * threads)));
+  // A triangle binned in every stripe it meets costs a record in each: a scene of long
+  // slivers (a cone of two million, say) took 2.3 GB so. Past the budget (checked after each
+  // batch of each run: kBinSlack and kBinRecordsPerTriangle records for each triangle set up
+  // so far) the bins are given up: each run's triangles go into one batch, and one stripe a
+  // thread reads them all.
+  std::atomic<std::size_t> binnedBytes{0}, setUpTriangles{0};
+  std::atomic<bool> overBudget{false};
+  const auto withinBudget = [&](std::size_t addedBytes, std::size_t addedTriangles) {
+    const std::size_t bytes = binnedBytes.fetch_add(addedBytes, std::memory_order_relaxed) + addedBytes;
+    const std::size_t triangles = setUpTriangles.fetch_add(addedTriangles, std::memory_order_relaxed) + addedTriangles;
+    const std::size_t budget = scratch.binBudgetBytes ? scratch.binBudgetBytes
+                                                      : kBinSlack + kBinRecordsPerTriangle * sizeof(RasterTriangle) * triangles;
+    return bytes <= budget;
+  };
+  // Returns false if the bins outgrew the budget (byStripe only).
+  const auto setUp = [&](bool byStripe) {
+    scratch.runCounts.assign(runs, Counts{});
+    forEach(pool, runs, [&](std::size_t run) {
+      RasterBatch* bins = &scratch.bins[run * stripes];
+      for (std::size_t k = 0; k < stripes; ++k) bins[k].clear();
+      const BatchSink sink{bins, colors.data(), byStripe ? scratch.stripes.ofRow.data() : nullptr};
+      std::size_t runBytes = 0;
+      for (std::size_t c = chunks * run / runs; c < chunks * (run + 1) / runs; ++c) {
+        if (byStripe && c > chunks * run / runs) {
+          if (overBudget.load(std::memory_order_relaxed)) return;
+          std::size_t bytes = 0;
+          for (std::size_t k = 0; k < stripes; ++k)
+            bytes += bins[k].triangles.size() * sizeof(RasterTriangle) + bins[k].large.size() * sizeof(TriangleSetup);
+          if (!withinBudget(bytes - runBytes, kChunkTriangles)) {
+            overBudget.store(true, std::memory_order_relaxed);
+            return;
+          }
+          runBytes = bytes;
+        }
+        const std::size_t first = c * kChunkTriangles, last = std::min(soup.size(), (c + 1) * kChunkTriangles);
+        if (clip) {
+          setupTriangles(job, discard, scratch, scratch.vertices, first, last, scratch.runCounts[run], sink);
+          continue;
+        }
+        thread_local VertexRasterArrays local;
+        local.resize(3 * kChunkTriangles);
+        rasterizeVertices(clipFromWorld, rasterFromNdc, soup.positions.data() + 3 * first, 0, 3 * (last - first), local);
+        setupTriangles(job, discard, scratch, local, first, last, scratch.runCounts[run], sink, 3 * first);
       }
-      thread_local VertexRasterArrays local;
-      local.resize(3 * kChunkTriangles);
-      rasterizeVertices(clipFromWorld, rasterFromNdc, soup.positions.data() + 3 * first, 0, 3 * (last - first), local);
-      setupTriangles(job, discard, scratch, local, first, last, scratch.runCounts[run], sink, 3 * first);
-    }
-  });
+    });
+    return !overBudget.load();
+  };
+  const bool binned = setUp(true);
+  if (!binned) {
+    std::vector<RasterBatch>().swap(scratch.bins);  // their memory back
+    ++scratch.binOverflows;
+    planStripes((job.height + threads - 1) / threads);
+    setUp(false);
+  }
   clock.lap(&StageTimes::setup);
 
-  // Phase 3: the stripes side by side, each drawn by one thread through every run's bin in
-  // run order, so the picture is one thread's.
+  // Phase 3: the stripes side by side, each drawn by one thread through every run's bin (or
+  // unbinned, every run's batch) in run order, so the picture is one thread's.
   scratch.stripeCounts.assign(stripes, Counts{});
   forEach(pool, stripes, [&](std::size_t k) {
     const int y0 = int(k) * scratch.stripes.rows, y1 = std::min(job.height, y0 + scratch.stripes.rows) - 1;
-    rasterizeStripe(&scratch.bins[k], runs, stripes, y0, y1, fb, scratch.stripeCounts[k]);
+    rasterizeStripe(&scratch.bins[binned ? k : 0], runs, stripes, y0, y1, fb, scratch.stripeCounts[k]);
   });
   clock.lap(&StageTimes::raster);
 

@@ -86,6 +86,8 @@ struct PassScratch {
   RowStripes stripes;
   std::vector<RasterBatch> bins;
   std::vector<Counts> runCounts, stripeCounts;
+  std::size_t binBudgetBytes = 0;  // the bins' memory at most (0: as kBinSlack and kBinRecordsPerTriangle say)
+  std::size_t binOverflows = 0;    // passes drawn unbinned because the bins outgrew it
   WorkerPool* pool = nullptr;  // null: this thread alone
 };
 
@@ -94,6 +96,8 @@ struct PassScratch {
 // kStripesPerThread of them to draw.
 constexpr std::size_t kStripeBytes = 256 * 1024;
 constexpr int kMinStripeRows = 16, kStripesPerThread = 4;
+// Several threads: the stripe bins' memory budget (pass_kernel.cpp).
+constexpr std::size_t kBinSlack = std::size_t(8) << 20, kBinRecordsPerTriangle = 2;
 constexpr std::size_t kRunsPerThread = 8;  // runs of chunks set up (and binned), per thread: enough to share them out evenly
 constexpr std::size_t kChunkTriangles = 1024;  // triangles set up and binned together
 

@@ -37,6 +37,9 @@ class SoftwareRenderer {
   bool choosesThreads() const { return choose_; }
   // How many threads drew the last redraw.
   int threadsUsed() const { return threadsUsed_; }
+  // Passes so far whose stripe bins outgrew their budget and were drawn unbinned (a scene
+  // of long slivers: render/pass_kernel.cpp).
+  std::size_t binOverflows() const { return scratch_.binOverflows; }
   static constexpr std::size_t kShareTriangles = 2000;
   static constexpr long kSharePixels = 1000000;
 

@@ -112,6 +112,29 @@ TEST_CASE("the picture and the counts are identical for 1, 2, 4 and 8 threads, a
   }
 }
 
+TEST_CASE("a scene of long slivers that outgrows the stripe bins is drawn by one thread, to the same picture and counts", "[raster][threads]") {
+  // A cone of 100,000 slices seen from the side: each side triangle is a sliver from the base
+  // to the apex across about five of the stripes, binned in each.
+  const TriangleSoup slivers = triangulate(generateScene("cone:1,2,100000x1"));
+  const TriangleSoup ordinary = triangulate(generateScene("random:30000:seed=8"));
+  ViewParams view;
+  view.width = 517, view.height = 301, view.rx = 80;
+  const RenderJob job = samplePasses(view, std::nullopt, 1, DepthFormat::Z24)[0];
+  for (const TriangleSoup* soup : {&slivers, &ordinary}) {
+    const bool fan = soup == &slivers;
+    CAPTURE(fan);
+    const std::vector<std::uint32_t> colors = triangleColors(*soup, ColorMode::Random);
+    SoftwareRenderer one(1), two(2);
+    one.redraw(*soup, colors, job);
+    two.redraw(*soup, colors, job);
+    CHECK(two.binOverflows() == (fan ? 1u : 0u));
+    CHECK(two.rgb() == one.rgb());
+    CHECK(two.framebuffer().depthZ24 == one.framebuffer().depthZ24);
+    CHECK(two.result().counts == one.result().counts);
+    CHECK(one.result().counts.fragmentsTested > 10000);  // it drew something
+  }
+}
+
 TEST_CASE("each kernel's frustum rule across passes flags exactly the triangles the core's flags", "[pipeline][frustum][kernels]") {
   // Triangles straddling the frustum, behind the eye, and with NaN and infinite vertices; a
   // count that is not a multiple of eight, so the kernels' scalar tails run too.
