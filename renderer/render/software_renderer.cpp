@@ -80,10 +80,9 @@ const Counts& SoftwareRenderer::redraw(const TriangleSoup& soup, std::span<const
     passCounts_.push_back(counts_);
     StageClock clock(&times_);
     if (scratch_.pool) {
-      const std::size_t n = fb_.color.size(), blocks = std::size_t(pool_->threads());
-      rgb_.resize(3 * n);
-      pool_->parallelFor(blocks, [&](std::size_t b) {
-        passKernel().toRgb8Pixels(fb_, rgb_.data(), n * b / blocks, n * (b + 1) / blocks);
+      rgb_.resize(3 * fb_.color.size());
+      forPixelRanges(fb_.color.size(), [&](std::size_t first, std::size_t last) {
+        passKernel().toRgb8Pixels(fb_, rgb_.data(), first, last);
       });
     } else {
       passKernel().toRgb8(fb_, rgb_);
@@ -105,14 +104,10 @@ const Counts& SoftwareRenderer::redraw(const TriangleSoup& soup, std::span<const
     // picture are those of one thread. The stage times are then summed over the threads.
     const std::size_t lanes = std::size_t(pool_->threads());
     if (lanes_.size() < lanes) lanes_.resize(lanes);
-    // The sums are added and resolved by all threads too, each in its own range of pixels
-    // (multiples of 16, so that no two threads write one cache line of sums).
+    // The sums are added and resolved by all threads too, each in its own range of pixels.
     const SampleAccumulator::ForPixelRanges shareOut = [this](std::size_t pixels,
                                                               const SampleAccumulator::PixelRangeBody& body) {
-      const std::size_t blocks = std::size_t(pool_->threads()), units = (pixels + 15) / 16;
-      pool_->parallelFor(blocks, [&](std::size_t b) {
-        body(std::min(pixels, 16 * (units * b / blocks)), std::min(pixels, 16 * (units * (b + 1) / blocks)));
-      });
+      forPixelRanges(pixels, body);
     };
     for (std::size_t k0 = 0; k0 < passes.size(); k0 += lanes) {
       const std::size_t n = std::min(lanes, passes.size() - k0);
@@ -156,6 +151,14 @@ const Counts& SoftwareRenderer::redraw(const TriangleSoup& soup, std::span<const
   accumulator_.resolve(rgb_, meanDepth_, passKernel().resolveSums);
   clock.lap(&StageTimes::resolve);
   return counts_;
+}
+
+void SoftwareRenderer::forPixelRanges(std::size_t pixels, const SampleAccumulator::PixelRangeBody& body) {
+  // Multiples of 16 pixels, so that no two threads write one cache line of sums or RGB8.
+  const std::size_t blocks = std::size_t(pool_->threads()), units = (pixels + 15) / 16;
+  pool_->parallelFor(blocks, [&](std::size_t b) {
+    body(std::min(pixels, 16 * (units * b / blocks)), std::min(pixels, 16 * (units * (b + 1) / blocks)));
+  });
 }
 
 std::vector<float> SoftwareRenderer::depth() const {

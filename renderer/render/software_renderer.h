@@ -74,6 +74,8 @@ class SoftwareRenderer {
   RenderResult passResult(const Counts& counts) const;
 
  private:
+  // body(first, last) on the pool's threads, pixels [0, pixels) shared out among them.
+  void forPixelRanges(std::size_t pixels, const SampleAccumulator::PixelRangeBody& body);
   // One pass where it is drawn (passSoup: a moving scene's triangles at the pass's time).
   static Counts renderPass(const TriangleSoup& soup, std::span<const std::uint32_t> colors, const RenderJob& job,
                            const std::vector<std::uint8_t>* discard, Framebuffer& fb, PassScratch& scratch);
