@@ -160,6 +160,8 @@ Timing measure(const std::string& scene, int width, int height, int samples, boo
 #endif
   row.stages = stages;
   for (double StageTimes::*f : kStageFields) row.stages.*f /= double(ours.size());
+  row.stages.setupThreads /= double(ours.size());
+  row.stages.rasterThreads /= double(ours.size());
   row.oursMedian = median(ours);
   row.oursMin = *std::min_element(ours.begin(), ours.end());
   row.threads = renderer.threadsUsed();
@@ -220,14 +222,17 @@ int bench(const BenchOptions& o) {
                                 {"reference_min_ms", r.refMin}, {"reference", r.refRenderer}});
     nlohmann::json& stagesJson = doc["workloads"].back()["stages_ms"];
     for (std::size_t k = 0; k < std::size(kStageNames); ++k) stagesJson[kStageNames[k]] = r.stages.*kStageFields[k];
+    doc["workloads"].back()["thread_ms"] = {{"setup", r.stages.setupThreads}, {"raster", r.stages.rasterThreads}};
   }
-  std::printf("\nzbuf's stages, mean ms per redraw (pass_kernel.h: StageTimes):\n%-3s", "");
+  std::printf("\nzbuf's stages, mean ms per redraw (pass_kernel.h: StageTimes), and the setup's and raster's\n"
+              "thread time, summed over the threads that ran them:\n%-3s",
+              "");
   for (const char* name : kStageNames) std::printf(" %9s", name);
-  std::printf(" %9s\n", "sum");
+  std::printf(" %9s %10s %10s\n", "sum", "setup thr", "raster thr");
   for (const auto& [w, r] : rows) {
     std::printf("%-3s", w->name.c_str());
     for (double StageTimes::*f : kStageFields) std::printf(" %9.3f", r.stages.*f);
-    std::printf(" %9.3f\n", r.stages.total());
+    std::printf(" %9.3f %10.3f %10.3f\n", r.stages.total(), r.stages.setupThreads, r.stages.rasterThreads);
   }
   printReferenceLine(o, rows.front().second.refRenderer, SoftwareRenderer(o.threads).threads());
   if (!o.jsonPath.empty()) writeJson(o.jsonPath, doc);

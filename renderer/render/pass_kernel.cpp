@@ -4,6 +4,7 @@
 #include <atomic>
 #include <cmath>
 #include <memory>
+#include <numeric>
 #include <optional>
 #include <vector>
 
@@ -222,7 +223,24 @@ Counts renderPass(const TriangleSoup& soup, std::span<const std::uint32_t> color
   }
   clock.lap(&StageTimes::vertex);
 
-  if (!pool) return drawBatchByBatch(soup, colors, job, discard, fb, scratch, clock);
+  if (!pool) {
+    const StageTimes before = scratch.times ? *scratch.times : StageTimes{};
+    const Counts counts = drawBatchByBatch(soup, colors, job, discard, fb, scratch, clock);
+    if (StageTimes* t = scratch.times) {
+      t->setupThreads += (t->vertex - before.vertex) + (t->setup - before.setup);
+      t->rasterThreads += t->raster - before.raster;
+    }
+    return counts;
+  }
+  // Each run's and stripe's own time, when timed: summed after its phase, so no thread
+  // writes a shared total.
+  const auto timed = [&](std::vector<double>& ms, std::size_t i, auto&& body) {
+    if (!scratch.times) return body();
+    const auto start = std::chrono::steady_clock::now();
+    body();
+    ms[i] += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  };
+  const auto sum = [](const std::vector<double>& ms) { return std::accumulate(ms.begin(), ms.end(), 0.0); };
 
   // Phase 2: triangle setup in runs of consecutive chunks side by side, each run's triangles
   // in order, binned by stripe of rows. In mode discard each chunk's vertices are done
@@ -258,7 +276,8 @@ Counts renderPass(const TriangleSoup& soup, std::span<const std::uint32_t> color
   // Returns false if the bins outgrew the budget (byStripe only).
   const auto setUp = [&](bool byStripe) {
     scratch.runCounts.assign(runs, Counts{});
-    forEach(pool, runs, [&](std::size_t run) {
+    // One run of chunks, in order, into its bins; returns early once over the budget.
+    const auto setUpRun = [&](std::size_t run) {
       RasterBatch* bins = &scratch.bins[run * stripes];
       for (std::size_t k = 0; k < stripes; ++k) bins[k].clear();
       const BatchSink sink{bins, colors.data(), byStripe ? scratch.stripes.ofRow.data() : nullptr};
@@ -285,9 +304,11 @@ Counts renderPass(const TriangleSoup& soup, std::span<const std::uint32_t> color
         rasterizeVertices(clipFromWorld, rasterFromNdc, soup.positions.data() + 3 * first, 0, 3 * (last - first), local);
         setupTriangles(job, discard, scratch, local, first, last, scratch.runCounts[run], sink, 3 * first);
       }
-    });
+    };
+    forEach(pool, runs, [&](std::size_t run) { timed(scratch.runMs, run, [&] { setUpRun(run); }); });
     return !overBudget.load();
   };
+  scratch.runMs.assign(runs, 0.0);
   const bool binned = setUp(true);
   if (!binned) {
     std::vector<RasterBatch>().swap(scratch.bins);  // their memory back
@@ -296,15 +317,20 @@ Counts renderPass(const TriangleSoup& soup, std::span<const std::uint32_t> color
     setUp(false);
   }
   clock.lap(&StageTimes::setup);
+  if (scratch.times) scratch.times->setupThreads += sum(scratch.runMs);
 
   // Phase 3: the stripes side by side, each drawn by one thread through every run's bin (or
   // unbinned, every run's batch) in run order, so the picture is one thread's.
   scratch.stripeCounts.assign(stripes, Counts{});
+  scratch.stripeMs.assign(stripes, 0.0);
   forEach(pool, stripes, [&](std::size_t k) {
-    const int y0 = int(k) * scratch.stripes.rows, y1 = std::min(job.height, y0 + scratch.stripes.rows) - 1;
-    rasterizeStripe(&scratch.bins[binned ? k : 0], runs, stripes, y0, y1, fb, scratch.stripeCounts[k]);
+    timed(scratch.stripeMs, k, [&] {
+      const int y0 = int(k) * scratch.stripes.rows, y1 = std::min(job.height, y0 + scratch.stripes.rows) - 1;
+      rasterizeStripe(&scratch.bins[binned ? k : 0], runs, stripes, y0, y1, fb, scratch.stripeCounts[k]);
+    });
   });
   clock.lap(&StageTimes::raster);
+  if (scratch.times) scratch.times->rasterThreads += sum(scratch.stripeMs);
 
   Counts total;
   total.input = soup.input;

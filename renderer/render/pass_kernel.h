@@ -42,11 +42,16 @@ struct StageTimes {
   double setup = 0;    // frustum rule, cull, box, edges, depth plane (and the clipper; binning)
   double raster = 0;   // coverage, depth test and writes
   double resolve = 0;  // to RGB8, and with several passes the accumulation and average
+  // The thread time of the triangle phases: the setup (with its vertex stage in mode discard)
+  // and the raster, each summed over the threads that ran it. With one thread they are
+  // vertex + setup and raster; beside them they show what a second thread cost in all.
+  double setupThreads = 0, rasterThreads = 0;
 
-  double total() const { return clear + frustum + vertex + setup + raster + resolve; }
+  double total() const { return clear + frustum + vertex + setup + raster + resolve; }  // wall time
   StageTimes& operator+=(const StageTimes& o) {
     clear += o.clear, frustum += o.frustum, vertex += o.vertex;
     setup += o.setup, raster += o.raster, resolve += o.resolve;
+    setupThreads += o.setupThreads, rasterThreads += o.rasterThreads;
     return *this;
   }
 };
@@ -86,6 +91,7 @@ struct PassScratch {
   RowStripes stripes;
   std::vector<RasterBatch> bins;
   std::vector<Counts> runCounts, stripeCounts;
+  std::vector<double> runMs, stripeMs;  // timed: each run's and stripe's thread time
   std::size_t binBudgetBytes = 0;  // the bins' memory at most (0: as kBinSlack and kBinRecordsPerTriangle say)
   std::size_t binOverflows = 0;    // passes drawn unbinned because the bins outgrew it
   WorkerPool* pool = nullptr;  // null: this thread alone

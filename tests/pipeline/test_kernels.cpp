@@ -201,6 +201,29 @@ TEST_CASE("a redraw's stage times are each non-negative and together within its 
   CHECK(s.total() <= wallMs);
 }
 
+TEST_CASE("the setup's and raster's thread times are their stage times with one thread, and within threads x wall with two", "[render][stages][threads]") {
+  const TriangleSoup soup = triangulate(generateScene("random:20000:seed=1"));
+  const std::vector<std::uint32_t> colors = triangleColors(soup, ColorMode::Random);
+  ViewParams view;
+  view.width = 300, view.height = 300;
+  const std::vector<RenderJob> passes = samplePasses(view, std::nullopt, 1, DepthFormat::Z24);
+  SoftwareRenderer one(1);
+  one.redraw(soup, colors, passes);
+  const StageTimes& s1 = one.stageTimes();
+  CHECK(s1.setupThreads == Approx(s1.vertex + s1.setup).margin(0.01));  // vertex has a lap of its own before them
+  CHECK(s1.rasterThreads == Approx(s1.raster).margin(0.01));
+  SoftwareRenderer two(2);
+  two.redraw(soup, colors, passes);
+  const StageTimes& s2 = two.stageTimes();
+  REQUIRE(two.threadsUsed() == 2);
+  // Every run and stripe is timed inside its phase, so two threads' sum can not pass twice
+  // the phase's wall time (a small allowance for the clock's reads).
+  CHECK(s2.setupThreads > 0);
+  CHECK(s2.rasterThreads > 0);
+  CHECK(s2.setupThreads <= 2 * s2.setup + 0.01);
+  CHECK(s2.rasterThreads <= 2 * s2.raster + 0.01);
+}
+
 TEST_CASE("mode clip and an f32 depth buffer give the same picture and counts for 1, 2 and 3 threads", "[raster][threads][clipping]") {
   // The observer inside the scene (W6's view): clipped pieces, large triangles split between
   // stripes, and three threads, so that stripes are not dealt out in pairs.
