@@ -184,15 +184,24 @@ TEST_CASE("preparing at load changes no picture, count or depth of the redraws a
   }
 }
 
+// The stage-time tests' scene: 20,000 random triangles at 300 x 300, in `samples` passes.
+struct TimedScene {
+  TriangleSoup soup = triangulate(generateScene("random:20000:seed=1"));
+  std::vector<std::uint32_t> colors = triangleColors(soup, ColorMode::Random);
+  std::vector<RenderJob> passes;
+  explicit TimedScene(int samples) {
+    ViewParams view;
+    view.width = 300, view.height = 300;
+    passes = samplePasses(view, std::nullopt, samples, DepthFormat::Z24);
+  }
+  const Counts& redraw(SoftwareRenderer& r) const { return r.redraw(soup, colors, passes); }
+};
+
 TEST_CASE("a redraw's stage times are each non-negative and together within its wall time", "[render][stages]") {
-  const TriangleSoup soup = triangulate(generateScene("random:20000:seed=1"));
-  const std::vector<std::uint32_t> colors = triangleColors(soup, ColorMode::Random);
-  ViewParams view;
-  view.width = 300, view.height = 300;
-  const std::vector<RenderJob> passes = samplePasses(view, std::nullopt, 3, DepthFormat::Z24);
+  const TimedScene scene(3);
   SoftwareRenderer r;
   const auto t0 = std::chrono::steady_clock::now();
-  r.redraw(soup, colors, passes);
+  scene.redraw(r);
   const double wallMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   const StageTimes& s = r.stageTimes();
   for (double v : {s.clear, s.frustum, s.vertex, s.setup, s.raster, s.resolve}) CHECK(v >= 0);
@@ -202,18 +211,16 @@ TEST_CASE("a redraw's stage times are each non-negative and together within its 
 }
 
 TEST_CASE("the setup's and raster's thread times are their stage times with one thread, and within threads x wall with two", "[render][stages][threads]") {
-  const TriangleSoup soup = triangulate(generateScene("random:20000:seed=1"));
-  const std::vector<std::uint32_t> colors = triangleColors(soup, ColorMode::Random);
-  ViewParams view;
-  view.width = 300, view.height = 300;
-  const std::vector<RenderJob> passes = samplePasses(view, std::nullopt, 1, DepthFormat::Z24);
+  const TimedScene scene(1);
   SoftwareRenderer one(1);
-  one.redraw(soup, colors, passes);
+  scene.redraw(one);
   const StageTimes& s1 = one.stageTimes();
-  CHECK(s1.setupThreads == Approx(s1.vertex + s1.setup).margin(0.01));  // vertex has a lap of its own before them
+  // The margin: a lap of the vertex stage before the batches (mode clip's transform; next to
+  // nothing here) is in vertex but not in setupThreads.
+  CHECK(s1.setupThreads == Approx(s1.vertex + s1.setup).margin(0.01));
   CHECK(s1.rasterThreads == Approx(s1.raster).margin(0.01));
   SoftwareRenderer two(2);
-  two.redraw(soup, colors, passes);
+  scene.redraw(two);
   const StageTimes& s2 = two.stageTimes();
   REQUIRE(two.threadsUsed() == 2);
   // Every run and stripe is timed inside its phase, so two threads' sum can not pass twice
