@@ -29,9 +29,11 @@
 namespace zbuf::ZBUF_KERNEL_NAMESPACE {
 namespace {
 
+// body(i) for i in 0 .. n - 1, shared among the pool's threads (each taking the same part of
+// the indices call after call: WorkerPool::forEachAffine), or on this thread alone.
 void forEach(WorkerPool* pool, std::size_t n, const std::function<void(std::size_t)>& body) {
   if (pool) {
-    pool->parallelFor(n, body);
+    pool->forEachAffine(n, body);
   } else {
     for (std::size_t i = 0; i < n; ++i) body(i);
   }
@@ -199,10 +201,29 @@ Counts renderPass(const TriangleSoup& soup, std::span<const std::uint32_t> color
   // mode's concern).
   WorkerPool* pool = scratch.pool && scratch.pool->threads() > 1 && !smooth ? scratch.pool : nullptr;
   fb.resize(job.width, job.height, job.depthFormat);
-  const std::size_t clearBlocks = pool ? std::size_t(pool->threads()) : 1;
-  forEach(pool, clearBlocks, [&](std::size_t b) {
-    fb.clearRows(int(std::size_t(job.height) * b / clearBlocks), int(std::size_t(job.height) * (b + 1) / clearBlocks));
-  });
+  // Several threads: the stripes of rows (pass_kernel.h), planned first, since each thread
+  // clears the stripes that it will draw (WorkerPool::forEachAffine gives a thread the same
+  // stripes, runs and so cache lines redraw after redraw).
+  const int threads = pool ? pool->threads() : 1;
+  const std::size_t chunks = std::max<std::size_t>(1, (soup.size() + kChunkTriangles - 1) / kChunkTriangles);
+  const std::size_t runs = std::min(chunks, kRunsPerThread * std::size_t(threads));
+  std::size_t stripes = 1;
+  const auto planStripes = [&](int rowsPerStripe) {
+    scratch.stripes.plan(job.height, std::max(1, rowsPerStripe));
+    stripes = std::size_t(scratch.stripes.count);
+    if (scratch.bins.size() < runs * stripes) scratch.bins.resize(runs * stripes);
+  };
+  const std::size_t planeBytes = std::size_t(job.width) * (sizeof(std::uint32_t) + sizeof(float));
+  const int rows = std::max(kMinStripeRows, int(kStripeBytes / planeBytes));
+  if (pool) {
+    planStripes(std::min(rows, job.height / (kStripesPerThread * threads)));
+    forEach(pool, stripes, [&](std::size_t k) {
+      const int y0 = int(k) * scratch.stripes.rows;
+      fb.clearRows(y0, std::min(job.height, y0 + scratch.stripes.rows));
+    });
+  } else {
+    fb.clearRows(0, job.height);
+  }
   clock.lap(&StageTimes::clear);
 
   // Phase 1: every vertex to clip space; in mode discard on to raster space and snapped
@@ -247,18 +268,6 @@ Counts renderPass(const TriangleSoup& soup, std::span<const std::uint32_t> color
   // first, by the thread that sets it up, into arrays of its own that stay in its
   // first-level cache (all of W4's vertices at once took 63 MB), so the vertex stage's time
   // is counted here, under setup.
-  const int threads = pool->threads();
-  const std::size_t chunks = std::max<std::size_t>(1, (soup.size() + kChunkTriangles - 1) / kChunkTriangles);
-  const std::size_t runs = std::min(chunks, kRunsPerThread * std::size_t(threads));
-  std::size_t stripes = 1;
-  const auto planStripes = [&](int rowsPerStripe) {
-    scratch.stripes.plan(job.height, std::max(1, rowsPerStripe));
-    stripes = std::size_t(scratch.stripes.count);
-    if (scratch.bins.size() < runs * stripes) scratch.bins.resize(runs * stripes);
-  };
-  const std::size_t planeBytes = std::size_t(job.width) * (sizeof(std::uint32_t) + sizeof(float));
-  const int rows = std::max(kMinStripeRows, int(kStripeBytes / planeBytes));
-  planStripes(std::min(rows, job.height / (kStripesPerThread * threads)));
   // A triangle binned in every stripe it meets costs a record in each: a scene of long
   // slivers (a cone of two million, say) took 2.3 GB so. Past the budget (checked after each
   // batch of each run: kBinSlack and kBinRecordsPerTriangle records for each triangle set up

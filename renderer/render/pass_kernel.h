@@ -6,11 +6,12 @@
 // library calls on the portable build. Both give the same bits (a test checks it).
 //
 // With several threads the pass runs in phases, each split among them: clear the planes by
-// rows; set up the triangles in runs of consecutive chunks (in mode discard each chunk's
-// vertices first), each run binning them by stripe of rows; draw the stripes, each by one
+// stripe of rows; set up the triangles in runs of consecutive chunks (in mode discard each
+// chunk's vertices first), each run binning them by stripe; draw the stripes, each by one
 // thread, through every run's bin in order. A pixel belongs to one stripe and sees its
 // triangles in the order they were submitted, so the picture is the same for any number of
-// threads.
+// threads. Each thread takes the same part of every phase's work redraw after redraw
+// (WorkerPool::forEachAffine), so its stripes and chunks are still in its own cache.
 #pragma once
 
 #include <chrono>

@@ -111,7 +111,7 @@ const Counts& SoftwareRenderer::redraw(const TriangleSoup& soup, std::span<const
     };
     for (std::size_t k0 = 0; k0 < passes.size(); k0 += lanes) {
       const std::size_t n = std::min(lanes, passes.size() - k0);
-      pool_->parallelFor(n, [&](std::size_t j) {
+      pool_->forEachAffine(n, [&](std::size_t j) {  // lane j's framebuffer stays on thread j
         PassLane& lane = lanes_[j];
         lane.scratch.pool = nullptr;
         lane.scratch.times = &lane.times;
@@ -154,9 +154,11 @@ const Counts& SoftwareRenderer::redraw(const TriangleSoup& soup, std::span<const
 }
 
 void SoftwareRenderer::forPixelRanges(std::size_t pixels, const SampleAccumulator::PixelRangeBody& body) {
-  // Multiples of 16 pixels, so that no two threads write one cache line of sums or RGB8.
+  // Multiples of 16 pixels, so that no two threads write one cache line of sums or RGB8; range
+  // b on thread b, as the pass kernel gives thread b the b-th part of the rows.
   const std::size_t blocks = std::size_t(pool_->threads()), units = (pixels + 15) / 16;
-  pool_->parallelFor(blocks, [&](std::size_t b) {
+  pool_->forEachShare([&](int share) {
+    const std::size_t b = std::size_t(share);
     body(std::min(pixels, 16 * (units * b / blocks)), std::min(pixels, 16 * (units * (b + 1) / blocks)));
   });
 }

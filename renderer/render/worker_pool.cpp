@@ -24,11 +24,49 @@ bool spinUntil(const Done& done) {
   }
 }
 
+thread_local int tSlot = 0;
+
 }  // namespace
 
 WorkerPool::WorkerPool(int threads) {
   if (threads <= 0) threads = int(std::max(1u, std::thread::hardware_concurrency()));
-  for (int i = 1; i < threads; ++i) workers_.emplace_back([this] { work(); });
+  for (int i = 1; i < threads; ++i)
+    workers_.emplace_back([this, i] {
+      tSlot = i;
+      work();
+    });
+}
+
+int WorkerPool::slot() { return tSlot; }
+
+void WorkerPool::forEachShare(const std::function<void(int)>& body) {
+  const int n = threads();
+  if (n == 1) return body(0);
+  std::vector<std::atomic<bool>> taken(static_cast<std::size_t>(n));
+  parallelFor(std::size_t(n), [&](std::size_t) {
+    // Each index takes one share, its own thread's if still free: n indices for n shares.
+    int share = slot() < n ? slot() : 0;
+    if (taken[std::size_t(share)].exchange(true))
+      for (share = 0; taken[std::size_t(share)].exchange(true);) ++share;
+    body(share);
+  });
+}
+
+void WorkerPool::forEachAffine(std::size_t n, const std::function<void(std::size_t)>& body) {
+  const std::size_t shares = std::size_t(threads());
+  if (shares == 1 || n <= 1) {
+    for (std::size_t i = 0; i < n; ++i) body(i);
+    return;
+  }
+  const auto end = [&](std::size_t share) { return n * (share + 1) / shares; };
+  std::vector<std::atomic<std::size_t>> next(shares);
+  for (std::size_t k = 0; k < shares; ++k) next[k] = n * k / shares;
+  forEachShare([&](int share) {
+    for (std::size_t j = 0; j < shares; ++j) {
+      const std::size_t k = (std::size_t(share) + j) % shares;
+      for (std::size_t i; (i = next[k].fetch_add(1)) < end(k);) body(i);
+    }
+  });
 }
 
 WorkerPool::~WorkerPool() {

@@ -31,6 +31,17 @@ class WorkerPool {
 
   int threads() const { return int(workers_.size()) + 1; }
   void parallelFor(std::size_t n, const std::function<void(std::size_t)>& body);
+  // body(share) for every share 0 .. threads() - 1, once each, share k on thread k when it is
+  // awake to take it (the caller is thread 0), else on whichever thread is. Why: a thread that
+  // draws the same stripes, batches and framebuffer every redraw finds them in its own cache,
+  // where indices handed out as threads come free move them between cores.
+  void forEachShare(const std::function<void(int)>& body);
+  // body(i) for i in 0 .. n - 1, once each: thread k first takes, in order, the k-th of
+  // threads() contiguous ranges of the indices, then helps with the others' (so a thread
+  // keeps the same part of the work from call to call, and none waits while work is left).
+  void forEachAffine(std::size_t n, const std::function<void(std::size_t)>& body);
+  // The calling thread's place in its pool: 1 .. threads() - 1 on a worker, else 0.
+  static int slot();
 
   static constexpr std::chrono::microseconds kSpin{200};
 

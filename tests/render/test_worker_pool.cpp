@@ -47,3 +47,37 @@ TEST_CASE("a worker pool's calls from one thread after another see each other's 
     REQUIRE(wrong == 0);
   }
 }
+
+TEST_CASE("a worker pool's shares run once each, and its affine calls every index once, on threads of its own", "[render][threads]") {
+  const unsigned seed = 20261218;
+  CAPTURE(seed);
+  std::mt19937 random(seed);
+  for (int threads : {1, 2, 3, 8}) {
+    CAPTURE(threads);
+    WorkerPool pool(threads);
+    for (int call = 0; call < 200; ++call) {
+      CAPTURE(call);
+      std::vector<std::atomic<int>> shares(static_cast<std::size_t>(threads));
+      std::atomic<int> foreignSlots{0};
+      pool.forEachShare([&](int share) {
+        shares[std::size_t(share)].fetch_add(1);
+        foreignSlots += WorkerPool::slot() < 0 || WorkerPool::slot() >= threads;
+      });
+      int wrong = 0;
+      for (const std::atomic<int>& s : shares) wrong += s.load() != 1;
+      REQUIRE(wrong == 0);
+      REQUIRE(foreignSlots == 0);
+      // Uneven indices (some slow), so that threads finish their own range early and help.
+      const std::size_t n = std::uniform_int_distribution<std::size_t>(0, 60)(random);
+      std::vector<std::atomic<int>> runs(n);
+      pool.forEachAffine(n, [&](std::size_t i) {
+        if (i % 5 == 1) std::this_thread::sleep_for(std::chrono::microseconds(30));
+        runs[i].fetch_add(1);
+      });
+      for (const std::atomic<int>& r : runs) wrong += r.load() != 1;
+      REQUIRE(wrong == 0);
+      if (call % 40 == 39) std::this_thread::sleep_for(WorkerPool::kSpin * 3);  // the workers asleep
+    }
+  }
+  CHECK(WorkerPool::slot() == 0);  // a thread outside any pool
+}
