@@ -19,6 +19,7 @@
 #include <cstring>
 #include <type_traits>
 
+#include <cpuid.h>
 #include <immintrin.h>
 
 #include "renderer/pipeline/counts.h"
@@ -54,6 +55,23 @@ inline void areaSigns(__m256i dx1, __m256i dy2, __m256i dy1, __m256i dx2, int& n
     negative |= _mm256_movemask_pd(_mm256_cmp_pd(area, _mm256_setzero_pd(), _CMP_LT_OQ)) << (4 * half);
     zero |= _mm256_movemask_pd(_mm256_cmp_pd(area, _mm256_setzero_pd(), _CMP_EQ_OQ)) << (4 * half);
   }
+}
+
+// Whether the CPU has PREFETCHW (CPUID 0x80000001, ECX bit 8: every AMD CPU of this kernel's
+// level, Intel's from Broadwell on). x86-64-v3 does not promise it, and without it gcc makes
+// __builtin_prefetch(p, 1) a read prefetch.
+inline const bool kHasPrefetchW = [] {
+  unsigned a = 0, b = 0, c = 0, d = 0;
+  return __get_cpuid(0x80000001u, &a, &b, &c, &d) != 0 && (c & bit_PRFCHW) != 0;
+}();
+
+// The line at p, fetched for writing. Why not a read prefetch: a bin's line was last read by
+// the thread that drew its stripe, often on the other core; fetched for reading it came
+// shared, and the store then asked that core for it a second time (PREFETCHW took W1 from
+// 0.543 to 0.440 ms and W2 from 0.336 to 0.280 on two threads, interleaved rounds).
+inline void prefetchForWrite(const char* p) {
+  if (kHasPrefetchW) asm volatile("prefetchw %0" : : "m"(*p));
+  else __builtin_prefetch(p, 1);
 }
 
 inline int laneBits(__m256i mask) { return _mm256_movemask_ps(_mm256_castsi256_ps(mask)); }
@@ -131,7 +149,7 @@ inline void emitToBatch(const __m256i X[3], const __m256i Y[3], __m256i bx0, __m
       sink.toBatches(minY, maxY, [&](RasterBatch& batch) {
         RasterTriangle* at = &batch.triangles.emplace_back();
         std::memcpy(at, record, sizeof record);
-        __builtin_prefetch(reinterpret_cast<const void*>(reinterpret_cast<std::uintptr_t>(at) + 4 * sizeof record), 1);
+        prefetchForWrite(reinterpret_cast<const char*>(at) + 4 * sizeof record);
       });
     } else {
       if (!spilled) {
