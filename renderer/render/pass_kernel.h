@@ -100,9 +100,11 @@ struct PassScratch {
 
 // Several threads: a stripe's two planes fill about kStripeBytes (inside a core's
 // second-level cache), in at least kMinStripeRows rows, and each thread has at least
-// kStripesPerThread of them to draw.
+// kStripesPerThread of them to draw (two, since each thread keeps its own part of the
+// stripes and helps with the others' when done: fewer triangles straddle two stripes. One
+// balanced worse; docs/performance.md).
 constexpr std::size_t kStripeBytes = 256 * 1024;
-constexpr int kMinStripeRows = 16, kStripesPerThread = 4;
+constexpr int kMinStripeRows = 16, kStripesPerThread = 2;
 // Several threads: the stripe bins' memory budget (pass_kernel.cpp).
 constexpr std::size_t kBinSlack = std::size_t(8) << 20, kBinRecordsPerTriangle = 2;
 constexpr std::size_t kRunsPerThread = 8;  // runs of chunks set up (and binned), per thread: enough to share them out evenly

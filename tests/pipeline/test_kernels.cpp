@@ -114,11 +114,11 @@ TEST_CASE("the picture and the counts are identical for 1, 2, 4 and 8 threads, a
 
 TEST_CASE("a scene of long slivers that outgrows the stripe bins is drawn by one thread, to the same picture and counts", "[raster][threads]") {
   // A cone of 100,000 slices seen from the side: each side triangle is a sliver from the base
-  // to the apex across about five of the stripes, binned in each.
+  // to the apex across most of the ten stripes, binned in each.
   const TriangleSoup slivers = triangulate(generateScene("cone:1,2,100000x1"));
   const TriangleSoup ordinary = triangulate(generateScene("random:30000:seed=8"));
   ViewParams view;
-  view.width = 517, view.height = 301, view.rx = 80;
+  view.width = 517, view.height = 601, view.rx = 80;
   const RenderJob job = samplePasses(view, std::nullopt, 1, DepthFormat::Z24)[0];
   for (const TriangleSoup* soup : {&slivers, &ordinary}) {
     const bool fan = soup == &slivers;
