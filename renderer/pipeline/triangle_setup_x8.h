@@ -65,13 +65,15 @@ inline const bool kHasPrefetchW = [] {
   return __get_cpuid(0x80000001u, &a, &b, &c, &d) != 0 && (c & bit_PRFCHW) != 0;
 }();
 
-// The line at p, fetched for writing. Why not a read prefetch: a bin's line was last read by
+// The line at `address`, fetched for writing. Why not a read prefetch: a bin's line was last read by
 // the thread that drew its stripe, often on the other core; fetched for reading it came
 // shared, and the store then asked that core for it a second time (PREFETCHW took W1 from
 // 0.543 to 0.440 ms and W2 from 0.336 to 0.280 on two threads, interleaved rounds).
-inline void prefetchForWrite(const char* p) {
-  if (kHasPrefetchW) asm volatile("prefetchw %0" : : "m"(*p));
-  else __builtin_prefetch(p, 1);
+// The address is an integer: four records ahead may lie past the bin's end (a prefetch never
+// faults), and no pointer is formed there.
+inline void prefetchForWrite(std::uintptr_t address) {
+  if (kHasPrefetchW) asm volatile("prefetchw (%0)" : : "r"(address));
+  else __builtin_prefetch(reinterpret_cast<const void*>(address), 1);
 }
 
 inline int laneBits(__m256i mask) { return _mm256_movemask_ps(_mm256_castsi256_ps(mask)); }
@@ -149,7 +151,7 @@ inline void emitToBatch(const __m256i X[3], const __m256i Y[3], __m256i bx0, __m
       sink.toBatches(minY, maxY, [&](RasterBatch& batch) {
         RasterTriangle* at = &batch.triangles.emplace_back();
         std::memcpy(at, record, sizeof record);
-        prefetchForWrite(reinterpret_cast<const char*>(at) + 4 * sizeof record);
+        prefetchForWrite(reinterpret_cast<std::uintptr_t>(at) + 4 * sizeof record);
       });
     } else {
       if (!spilled) {
