@@ -74,6 +74,9 @@ struct RowStripes {
     ofRow.resize(std::size_t(height));
     for (int y = 0; y < height; ++y) ofRow[std::size_t(y)] = y / rows;
   }
+  // Stripe k's rows, [first(k), end(k)).
+  int first(std::size_t k) const { return int(k) * rows; }
+  int end(std::size_t k) const { return std::min(int(ofRow.size()), first(k) + rows); }
 };
 
 inline namespace ZBUF_KERNEL_ABI {

@@ -217,10 +217,7 @@ Counts renderPass(const TriangleSoup& soup, std::span<const std::uint32_t> color
   const int rows = std::max(kMinStripeRows, int(kStripeBytes / planeBytes));
   if (pool) {
     planStripes(std::min(rows, job.height / (kStripesPerThread * threads)));
-    forEach(pool, stripes, [&](std::size_t k) {
-      const int y0 = int(k) * scratch.stripes.rows;
-      fb.clearRows(y0, std::min(job.height, y0 + scratch.stripes.rows));
-    });
+    forEach(pool, stripes, [&](std::size_t k) { fb.clearRows(scratch.stripes.first(k), scratch.stripes.end(k)); });
   } else {
     fb.clearRows(0, job.height);
   }
@@ -334,8 +331,8 @@ Counts renderPass(const TriangleSoup& soup, std::span<const std::uint32_t> color
   scratch.stripeMs.assign(stripes, 0.0);
   forEach(pool, stripes, [&](std::size_t k) {
     timed(scratch.stripeMs, k, [&] {
-      const int y0 = int(k) * scratch.stripes.rows, y1 = std::min(job.height, y0 + scratch.stripes.rows) - 1;
-      rasterizeStripe(&scratch.bins[binned ? k : 0], runs, stripes, y0, y1, fb, scratch.stripeCounts[k]);
+      rasterizeStripe(&scratch.bins[binned ? k : 0], runs, stripes, scratch.stripes.first(k), scratch.stripes.end(k) - 1,
+                      fb, scratch.stripeCounts[k]);
     });
   });
   clock.lap(&StageTimes::raster);
