@@ -56,6 +56,12 @@ class SoftwareRenderer {
   // scene). Leaves that redraw's result behind; the next redraw replaces it.
   void prepare(const TriangleSoup& soup, std::span<const std::uint32_t> colors, std::span<const RenderJob> passes);
 
+  // The render threads stop spinning and sleep until the next redraw (WorkerPool::rest):
+  // for a caller that gives the cores to other work at once.
+  void rest() {
+    if (pool_) pool_->rest();
+  }
+
   // Called after every pass of a redraw with (passes done, passes in all); cheap, unlike a
   // PassObserver, which gets each pass's planes. For a front end's progress display.
   void setProgress(std::function<void(int done, int total)> progress) { progress_ = std::move(progress); }

@@ -1,6 +1,10 @@
 // Stage: render. See worker_pool.h.
 #include "renderer/render/worker_pool.h"
 
+#ifdef __linux__
+#include <sched.h>
+#endif
+
 namespace zbuf {
 
 namespace {
@@ -13,15 +17,23 @@ inline void relax() {
 #endif
 }
 
-// Spins until done() or kSpin has passed; true if done() came first.
-template <typename Done>
-bool spinUntil(const Done& done) {
+// Spins until done() or kSpin has passed, or giveUp() says to stop; true if done() came first.
+template <typename Done, typename GiveUp>
+bool spinUntil(const Done& done, const GiveUp& giveUp) {
   const auto deadline = std::chrono::steady_clock::now() + WorkerPool::kSpin;
   for (int i = 0;; ++i) {
     if (done()) return true;
     relax();
-    if ((i & 63) == 63 && std::chrono::steady_clock::now() > deadline) return done();
+    if ((i & 63) == 63 && (giveUp() || std::chrono::steady_clock::now() > deadline)) return done();
   }
+}
+
+int currentCpu() {
+#ifdef __linux__
+  return sched_getcpu();
+#else
+  return -1;
+#endif
 }
 
 thread_local int tSlot = 0;
@@ -38,6 +50,13 @@ WorkerPool::WorkerPool(int threads) {
 }
 
 int WorkerPool::slot() { return tSlot; }
+
+void WorkerPool::rest() {
+  if (workers_.empty()) return;
+  resting_.store(true);
+  // Returns once every worker sleeps, so that none is spinning when the caller goes on.
+  while (sleepingWorkers_.load() < int(workers_.size())) relax();
+}
 
 void WorkerPool::forEachShare(const std::function<void(int)>& body) {
   const int n = threads();
@@ -95,11 +114,22 @@ void WorkerPool::runShare(std::uint32_t generation) {
   }
 }
 
+bool WorkerPool::onCallersCore() const {
+  const int caller = callerCpu_.load(std::memory_order_relaxed);
+  return caller >= 0 && currentCpu() == caller;
+}
+
 void WorkerPool::work() {
   std::uint32_t seen = 0;
+  // Allowed every core the process may use; moved off one only when the caller is on it.
+#ifdef __linux__
+  cpu_set_t processCores;
+  const bool haveCores = sched_getaffinity(0, sizeof processCores, &processCores) == 0;
+#endif
   for (;;) {
     const auto fresh = [&] { return stop_.load() || generation_.load() != seen; };
-    if (!spinUntil(fresh)) {
+    // No spinning on the caller's core: the caller would wait for it to stop.
+    if (!spinUntil(fresh, [&] { return resting_.load(std::memory_order_relaxed) || onCallersCore(); })) {
       std::unique_lock<std::mutex> lock(mutex_);
       ++sleepingWorkers_;
       wake_.wait(lock, fresh);
@@ -107,6 +137,15 @@ void WorkerPool::work() {
     }
     if (stop_.load()) return;
     seen = generation_.load();
+#ifdef __linux__
+    // Woken onto the caller's core: leave it for any other of the process's (the scheduler
+    // moves the thread at once). The affinity then stays until the caller comes to this core.
+    if (haveCores && onCallersCore()) {
+      cpu_set_t others = processCores;
+      CPU_CLR(callerCpu_.load(std::memory_order_relaxed), &others);
+      if (CPU_COUNT(&others) > 0) sched_setaffinity(0, sizeof others, &others);
+    }
+#endif
     runShare(seen);
   }
 }
@@ -124,6 +163,8 @@ void WorkerPool::parallelFor(std::size_t n, const std::function<void(std::size_t
   count_.store(n);
   completed_.store(0);
   next_.store(std::uint64_t(generation) << 32);
+  callerCpu_.store(currentCpu(), std::memory_order_relaxed);
+  resting_.store(false, std::memory_order_relaxed);
   generation_.store(generation);
   if (sleepingWorkers_.load() > 0) {
     std::lock_guard<std::mutex> lock(mutex_);  // a worker between its check and its wait holds it
@@ -131,7 +172,7 @@ void WorkerPool::parallelFor(std::size_t n, const std::function<void(std::size_t
   }
   runShare(generation);
   const auto finished = [&] { return completed_.load() == n; };
-  if (!spinUntil(finished)) {
+  if (!spinUntil(finished, [] { return false; })) {
     std::unique_lock<std::mutex> lock(mutex_);
     callerSleeping_ = true;
     done_.wait(lock, finished);

@@ -7,6 +7,14 @@
 // millisecond or so, and a worker woken through a condition variable on this VM came too late
 // to take its share (two threads drew W1 slower than one). A worker spins for kSpin after its
 // last index, the caller for as long while the others finish, then each blocks.
+//
+// Why a worker moves off the caller's core: this VM's kernel wakes a thread on the core of
+// the thread that woke it where it can (its vCPUs are packed), so a worker woken by the
+// caller ran on the caller's core, took it over, then spun there while the caller waited to
+// run again: a wake-up cost the caller 100 us on average in `zbuf bench --reference`, where
+// llvmpipe's frames put the worker to sleep before every redraw. A worker that finds itself
+// on the caller's core leaves it (its affinity then excludes that core, and no more), and
+// does not spin there.
 #pragma once
 
 #include <atomic>
@@ -42,12 +50,18 @@ class WorkerPool {
   void forEachAffine(std::size_t n, const std::function<void(std::size_t)>& body);
   // The calling thread's place in its pool: 1 .. threads() - 1 on a worker, else 0.
   static int slot();
+  // The workers stop spinning and sleep at once, until the next call: for a caller that
+  // hands the cores to other work now (a benchmark timing another renderer next, which a
+  // spinning worker would slow).
+  void rest();
 
   static constexpr std::chrono::microseconds kSpin{200};
 
  private:
   void work();
   void runShare(std::uint32_t generation);
+  // True if this thread runs on the core the caller last ran parallelFor on.
+  bool onCallersCore() const;
 
   std::vector<std::thread> workers_;
   std::mutex mutex_;
@@ -60,7 +74,8 @@ class WorkerPool {
   std::atomic<std::uint64_t> next_{0};
   std::atomic<std::uint32_t> generation_{0};
   std::atomic<int> sleepingWorkers_{0};
-  std::atomic<bool> callerSleeping_{false}, stop_{false};
+  std::atomic<bool> callerSleeping_{false}, stop_{false}, resting_{false};
+  std::atomic<int> callerCpu_{-1};  // the caller's core at its last parallelFor, -1 unknown
 };
 
 }  // namespace zbuf

@@ -8,11 +8,15 @@
 #include <thread>
 #include <vector>
 
+#ifdef __linux__
+#include <sched.h>
+#endif
+
 #include "renderer/render/worker_pool.h"
 
 using namespace zbuf;
 
-TEST_CASE("a worker pool runs every index once, call after call, spinning or woken from sleep", "[render][threads]") {
+TEST_CASE("a worker pool runs every index once, call after call, spinning, woken from sleep, or after a rest", "[render][threads]") {
   const unsigned seed = 20261217;
   CAPTURE(seed);
   std::mt19937 random(seed);
@@ -31,8 +35,10 @@ TEST_CASE("a worker pool runs every index once, call after call, spinning or wok
       int wrong = 0;
       for (const std::atomic<int>& r : runs) wrong += r.load() != 1;
       REQUIRE(wrong == 0);
-      // Now and then a pause longer than the spin, so the workers and the caller sleep.
+      // Now and then a pause longer than the spin, so the workers and the caller sleep, or
+      // the workers sent to sleep at once.
       if (call % 50 == 49) std::this_thread::sleep_for(WorkerPool::kSpin * 3);
+      if (call % 50 == 24) pool.rest();
     }
   }
 }
@@ -81,3 +87,51 @@ TEST_CASE("a worker pool's shares run once each, and its affine calls every inde
   }
   CHECK(WorkerPool::slot() == 0);  // a thread outside any pool
 }
+
+#ifdef __linux__
+TEST_CASE("a worker woken from sleep never starts a call's work on the caller's core", "[render][threads]") {
+  // Where the kernel wakes a thread on its waker's core (as on this project's VMs), the worker
+  // took that core from the caller; it must move off it before it works. The caller keeps to
+  // one core, so that "the caller's core" is one core for the whole test, and lets the worker
+  // fall asleep before every call.
+  cpu_set_t process;
+  REQUIRE(sched_getaffinity(0, sizeof process, &process) == 0);
+  if (CPU_COUNT(&process) < 2) {
+    WARN("skipped: the process may use one core only");
+    return;
+  }
+  WorkerPool pool(2);  // before the caller is pinned: its worker may use every core
+  int callerCore = 0;
+  while (!CPU_ISSET(callerCore, &process)) ++callerCore;
+  cpu_set_t one;
+  CPU_ZERO(&one);
+  CPU_SET(callerCore, &one);
+  REQUIRE(sched_setaffinity(0, sizeof one, &one) == 0);
+  struct Restore {
+    cpu_set_t set;
+    ~Restore() { sched_setaffinity(0, sizeof set, &set); }
+  } restore{process};
+  // Busy, not asleep, inside an index: a wake-up there would be the kernel's choice, not ours.
+  const auto busy = [](std::chrono::microseconds d) {
+    for (const auto end = std::chrono::steady_clock::now() + d; std::chrono::steady_clock::now() < end;) {}
+  };
+  int callsJoined = 0, startedOnCallersCore = 0;
+  // Before the fix, with 3 ms pauses, the worker started 15 of 25 calls it joined there.
+  for (int call = 0; call < 40; ++call) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(3));
+    std::atomic<int> firstCore{-1};
+    pool.parallelFor(32, [&](std::size_t) {
+      if (WorkerPool::slot() != 0) {
+        int none = -1;
+        firstCore.compare_exchange_strong(none, sched_getcpu());
+      }
+      busy(std::chrono::microseconds(20));
+    });
+    callsJoined += firstCore.load() >= 0;
+    startedOnCallersCore += firstCore.load() == callerCore;
+  }
+  INFO("calls the worker joined: " << callsJoined << " of 40");
+  CHECK(callsJoined > 0);
+  CHECK(startedOnCallersCore == 0);
+}
+#endif
