@@ -150,6 +150,9 @@ Timing measure(const std::string& scene, int width, int height, int samples, boo
     stages = StageTimes{};
     for (int i = 0; i < o.frames; ++i) {
       timeOurs();
+      // zbuf's threads asleep before llvmpipe's frame, as llvmpipe's are before zbuf's: a
+      // worker spinning on after its redraw took a core from llvmpipe's first 0.2 ms.
+      renderer.rest();
       const auto t0 = std::chrono::steady_clock::now();
       gl.redrawPrepared(rgb);
       ref.push_back(ms(std::chrono::steady_clock::now() - t0));
