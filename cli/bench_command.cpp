@@ -22,6 +22,7 @@
 
 #include "cli/json_result.h"
 #include "cli/view_options.h"
+#include "renderer/render/pass_kernel.h"
 #include "renderer/render/software_renderer.h"
 #include "renderer/scene/generators.h"
 #include "renderer/scene/triangle_colors.h"
@@ -173,10 +174,11 @@ Timing measure(const std::string& scene, int width, int height, int samples, boo
 
 void printReferenceLine(const BenchOptions& o, const std::string& renderer, int threads) {
   if (o.threads == 0)
-    std::printf("zbuf: --threads 0, one per core (%d here) for passes of 2,000 triangles or 1 Mpx and more, else one\n",
-                threads);
+    std::printf("zbuf: the %s kernel, --threads 0, one per core (%d here) for passes of 2,000 triangles or 1 Mpx and "
+                "more, else one\n",
+                passKernel().name, threads);
   else
-    std::printf("zbuf: %d thread%s\n", o.threads, o.threads == 1 ? "" : "s");
+    std::printf("zbuf: the %s kernel, %d thread%s\n", passKernel().name, o.threads, o.threads == 1 ? "" : "s");
   if (o.reference && !renderer.empty())
     std::printf("reference: %s, its default threads; glFinish and read-back included\n", renderer.c_str());
 }
@@ -207,7 +209,8 @@ int bench(const BenchOptions& o) {
               "min ms", "first ms", "Mtri/s", "Mfrag/s", "+peak MiB");
   if (o.reference) std::printf(" %12s %10s %8s", "llvmpipe ms", "min ms", "ratio");
   std::printf("\n");
-  nlohmann::json doc = {{"frames", o.frames}, {"warmup", o.warmup}, {"workloads", nlohmann::json::array()}};
+  nlohmann::json doc = {{"frames", o.frames}, {"warmup", o.warmup}, {"kernel", passKernel().name},
+                        {"workloads", nlohmann::json::array()}};
   for (const auto& [w, r] : rows) {
     const std::string canvas = std::to_string(w->width) + "x" + std::to_string(w->height);
     std::printf("%-3s %9llu %10s %3d %3d %10.3f %10.3f %9.3f %9.1f %9.1f %9.1f", w->name.c_str(),

@@ -48,7 +48,9 @@ target_compile_definitions(zbuf_core PRIVATE ZBUF_MODULE_BUILD_DIR="${ZBUF_MODUL
 zbuf_set_target_options(zbuf_core)
 
 # The pass kernel is compiled once per CPU level (render/pass_kernel.h): a portable build,
-# and on x86-64 one for x86-64-v3 (AVX2, FMA), chosen at run time.
+# and on x86-64 one for x86-64-v3 (AVX2, FMA) and one for x86-64-v4 (AVX-512), chosen at run
+# time. The v4 build is the v3 source compiled for AVX-512: the compiler's masked moves and
+# compares made W1 12% faster on a Zen 5 (docs/performance.md), with the same bits.
 add_library(zbuf_kernel_portable OBJECT render/pass_kernel.cpp)
 target_compile_definitions(zbuf_kernel_portable PRIVATE ZBUF_KERNEL_NAMESPACE=kernel_portable)
 target_link_libraries(zbuf_kernel_portable PUBLIC zbuf::core)
@@ -62,6 +64,12 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND CMAKE_CXX_COMPILER_ID MATCH
   zbuf_set_target_options(zbuf_kernel_v3)
   list(APPEND zbuf_kernels $<TARGET_OBJECTS:zbuf_kernel_v3>)
   set(zbuf_have_v3 ON)
+  add_library(zbuf_kernel_v4 OBJECT render/pass_kernel.cpp)
+  target_compile_definitions(zbuf_kernel_v4 PRIVATE ZBUF_KERNEL_NAMESPACE=kernel_x86_64_v4 ZBUF_KERNEL_ABI=abi_x86_64_v4)
+  target_compile_options(zbuf_kernel_v4 PRIVATE -march=x86-64-v4)
+  target_link_libraries(zbuf_kernel_v4 PUBLIC zbuf::core)
+  zbuf_set_target_options(zbuf_kernel_v4)
+  list(APPEND zbuf_kernels $<TARGET_OBJECTS:zbuf_kernel_v4>)
 endif()
 
 find_package(Threads REQUIRED)
@@ -74,7 +82,7 @@ add_library(zbuf_renderer STATIC
 add_library(zbuf::renderer ALIAS zbuf_renderer)
 target_link_libraries(zbuf_renderer PUBLIC zbuf::core Threads::Threads)
 if(zbuf_have_v3)
-  target_compile_definitions(zbuf_renderer PRIVATE ZBUF_HAVE_X86_64_V3)
+  target_compile_definitions(zbuf_renderer PRIVATE ZBUF_HAVE_X86_64_V3 ZBUF_HAVE_X86_64_V4)
 endif()
 zbuf_set_target_options(zbuf_renderer)
 

@@ -121,7 +121,7 @@ using FrustumFn = void (*)(const TriangleSoup& soup, std::span<const RenderJob> 
                            std::vector<std::uint8_t>& outside, PassScratch& scratch);
 
 struct PassKernel {
-  const char* name;  // "x86-64-v3" or "portable"
+  const char* name;  // "x86-64-v4", "x86-64-v3" or "portable"
   PassKernelFn run;
   ResolveFn toRgb8;
   FrustumFn outsideInAnyPass;
@@ -131,11 +131,15 @@ struct PassKernel {
   void (*toRgb8Pixels)(const Framebuffer& fb, std::uint8_t* rgb, std::size_t first, std::size_t last);
 };
 
-// The fastest kernel this CPU runs; ZBUF_KERNEL=portable in the environment forces the
-// portable one.
+// The fastest kernel this CPU runs; ZBUF_KERNEL=portable (or x86-64-v3, x86-64-v4) in the
+// environment forces that one, and a name the CPU or the build lacks stops the process with
+// a message (exit 2) rather than measure another kernel.
 const PassKernel& passKernel();
 const PassKernel& portablePassKernel();
 // Null where the CPU or the build lacks it.
 const PassKernel* x86_64_v3PassKernel();
+const PassKernel* x86_64_v4PassKernel();
+// By name ("portable", "x86-64-v3", "x86-64-v4"); null where absent.
+const PassKernel* passKernelNamed(const char* name);
 
 }  // namespace zbuf

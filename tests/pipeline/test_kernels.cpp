@@ -1,5 +1,6 @@
-// The pass kernel is compiled twice (render/pass_kernel.h): the x86-64-v3 build (AVX2 and FMA,
-// eight pixels at a time) must give the portable build's bits exactly, in every depth format.
+// The pass kernel is compiled once per CPU level (render/pass_kernel.h): the x86-64-v3 build
+// (AVX2 and FMA, eight pixels at a time) and the x86-64-v4 build (the same source for AVX-512)
+// must give the portable build's bits exactly, in every depth format.
 #include <catch2/catch.hpp>
 
 #include <chrono>
@@ -16,12 +17,9 @@
 
 using namespace zbuf;
 
-TEST_CASE("the x86-64-v3 kernel and the portable kernel give identical framebuffers", "[raster][kernels]") {
-  const PassKernel* fast = x86_64_v3PassKernel();
-  if (!fast) {
-    WARN("skipped: this CPU has no x86-64-v3 (AVX2, FMA): only the portable kernel exists here");
-    return;
-  }
+namespace {
+
+void checkFramebuffersAgree(const PassKernel* fast) {
   const char* specs[] = {"random:20000:seed=4", "random:3000:seed=5:size=0.6", "sphere:80x40", "grid:30x20"};
   for (const char* spec : specs) {
     for (DepthFormat format : {DepthFormat::Z24, DepthFormat::F32}) {
@@ -49,12 +47,7 @@ TEST_CASE("the x86-64-v3 kernel and the portable kernel give identical framebuff
   }
 }
 
-TEST_CASE("the kernels agree where many triangles straddle the frustum, with sample passes' discard flags", "[raster][kernels][frustum]") {
-  const PassKernel* fast = x86_64_v3PassKernel();
-  if (!fast) {
-    WARN("skipped: this CPU has no x86-64-v3 (AVX2, FMA): only the portable kernel exists here");
-    return;
-  }
+void checkFrustumStraddlersAgree(const PassKernel* fast) {
   // 10,007 triangles: the eight-at-a-time setup and its scalar tail both run, in batches.
   const TriangleSoup soup = triangulate(generateScene("random:10007:seed=12:size=0.4"));
   const std::vector<std::uint32_t> colors = triangleColors(soup, ColorMode::Random);
@@ -78,6 +71,28 @@ TEST_CASE("the kernels agree where many triangles straddle the frustum, with sam
     CHECK(cb.rasterized > 1000);
     CHECK(cb.backfacing > 1000);
   }
+}
+
+}  // namespace
+
+TEST_CASE("the x86-64-v3 kernel and the portable kernel give identical framebuffers", "[raster][kernels]") {
+  if (const PassKernel* fast = x86_64_v3PassKernel()) return checkFramebuffersAgree(fast);
+  WARN("skipped: this CPU has no x86-64-v3 (AVX2, FMA): only the portable kernel exists here");
+}
+
+TEST_CASE("the x86-64-v4 kernel and the portable kernel give identical framebuffers", "[raster][kernels]") {
+  if (const PassKernel* fast = x86_64_v4PassKernel()) return checkFramebuffersAgree(fast);
+  WARN("skipped: this CPU has no x86-64-v4 (AVX-512): that kernel cannot run here");
+}
+
+TEST_CASE("the x86-64-v3 kernel agrees where many triangles straddle the frustum, with sample passes' discard flags", "[raster][kernels][frustum]") {
+  if (const PassKernel* fast = x86_64_v3PassKernel()) return checkFrustumStraddlersAgree(fast);
+  WARN("skipped: this CPU has no x86-64-v3 (AVX2, FMA): only the portable kernel exists here");
+}
+
+TEST_CASE("the x86-64-v4 kernel agrees where many triangles straddle the frustum, with sample passes' discard flags", "[raster][kernels][frustum]") {
+  if (const PassKernel* fast = x86_64_v4PassKernel()) return checkFrustumStraddlersAgree(fast);
+  WARN("skipped: this CPU has no x86-64-v4 (AVX-512): that kernel cannot run here");
 }
 
 TEST_CASE("the picture and the counts are identical for 1, 2, 4 and 8 threads, and across runs", "[raster][threads]") {
@@ -152,7 +167,8 @@ TEST_CASE("each kernel's frustum rule across passes flags exactly the triangles 
   CHECK(flagged > 100);
   CHECK(flagged < soup.size() - 100);
   std::vector<const PassKernel*> kernels = {&portablePassKernel()};
-  if (const PassKernel* fast = x86_64_v3PassKernel()) kernels.push_back(fast);
+  for (const PassKernel* fast : {x86_64_v3PassKernel(), x86_64_v4PassKernel()})
+    if (fast) kernels.push_back(fast);
   for (const PassKernel* k : kernels) {
     CAPTURE(k->name);
     PassScratch scratch;

@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include <set>
+#include <vector>
 
 #include "renderer/framebuffer/sample_accumulator.h"
 #include "renderer/render/pass_kernel.h"
@@ -122,27 +123,33 @@ void drawSamplePasses(const char* scene, int width, int height, int n, DepthForm
 }  // namespace
 
 TEST_CASE("the box filter reads a framebuffer's planes as it reads their RGB8 and float copies, in every kernel", "[framebuffer][samples][kernels]") {
-  const PassKernel* fast = x86_64_v3PassKernel();
-  if (!fast) WARN("the x86-64-v3 kernel's loops are not compared: this CPU or build has none");
+  std::vector<const PassKernel*> fast;
+  for (const PassKernel* k : {x86_64_v3PassKernel(), x86_64_v4PassKernel()})
+    if (k) fast.push_back(k);
+  if (fast.empty()) WARN("the x86-64 kernels' loops are not compared: this CPU or build has none");
   for (DepthFormat format : {DepthFormat::Z24, DepthFormat::F32}) {
     CAPTURE(toString(format));
-    SampleAccumulator fromPlanes, fromCopies, fromKernel;
+    SampleAccumulator fromPlanes, fromCopies;
+    std::vector<SampleAccumulator> fromKernel(fast.size());
     fromPlanes.reset(97, 61);
     fromCopies.reset(97, 61);
-    fromKernel.reset(97, 61);
+    for (SampleAccumulator& k : fromKernel) k.reset(97, 61);
     drawSamplePasses("random:2000:seed=3", 97, 61, 5, format, [&](const SoftwareRenderer& r) {
       fromPlanes.add(r.framebuffer());
       fromCopies.add(r.rgb(), r.framebuffer().depthAsFloat());
-      if (fast) fromKernel.add(r.framebuffer(), fast->addPlanesToSums);
+      for (std::size_t k = 0; k < fast.size(); ++k) fromKernel[k].add(r.framebuffer(), fast[k]->addPlanesToSums);
     });
-    std::vector<std::uint8_t> rgbA, rgbB, rgbC;
-    std::vector<float> depthA, depthB, depthC;
+    std::vector<std::uint8_t> rgbA, rgbB;
+    std::vector<float> depthA, depthB;
     fromPlanes.resolve(rgbA, depthA);
     fromCopies.resolve(rgbB, depthB);
     CHECK(rgbA == rgbB);
     CHECK(depthA == depthB);
-    if (fast) {
-      fromKernel.resolve(rgbC, depthC, fast->resolveSums);
+    for (std::size_t k = 0; k < fast.size(); ++k) {
+      CAPTURE(fast[k]->name);
+      std::vector<std::uint8_t> rgbC;
+      std::vector<float> depthC;
+      fromKernel[k].resolve(rgbC, depthC, fast[k]->resolveSums);
       CHECK(rgbC == rgbA);
       CHECK(depthC == depthA);
     }
