@@ -124,6 +124,29 @@ inline __m256i testAndWrite(__m256i hit, __m256 z, Stored* stored, std::uint32_t
   return pass;
 }
 
+#ifdef __AVX512VL__
+// testAndWrite for the x86-64-v4 kernel: AVX-512's masked loads and stores touch only the
+// covered lanes (and fault on no other), so no span needs the whole-span read and blend, and
+// the colour plane is written without being read. Same arithmetic, same bits.
+template <bool z24, typename Stored>
+inline __mmask8 testAndWriteMasked(__mmask8 hit, __m256 z, Stored* stored, std::uint32_t* pixel, __m256i colorv) {
+  __mmask8 pass;
+  if constexpr (z24) {
+    const __m256i value = _mm256_cvttps_epi32(
+        _mm256_round_ps(_mm256_mul_ps(z, _mm256_set1_ps(float(kZ24Max))), _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC));
+    const __m256i old = _mm256_maskz_loadu_epi32(hit, stored);
+    pass = _mm256_mask_cmpgt_epi32_mask(hit, old, value);
+    _mm256_mask_storeu_epi32(stored, pass, value);
+  } else {
+    const __m256 old = _mm256_maskz_loadu_ps(hit, stored);
+    pass = _mm256_mask_cmp_ps_mask(hit, z, old, _CMP_LT_OQ);
+    _mm256_mask_storeu_ps(stored, pass, z);
+  }
+  _mm256_mask_storeu_epi32(pixel, pass, colorv);
+  return pass;
+}
+#endif
+
 // The same loop eight pixels at a time, for the x86-64-v3 kernel: coverage as a lane mask,
 // then the depth plane, the z24 conversion and the GL_LESS test, and the writes on the lanes
 // that pass. Every lane does exactly the scalar loop's arithmetic (fma, clamp, round to
@@ -164,13 +187,26 @@ void rasterizeSmallAvx2(const RasterTriangle& t, int width, int limitX, std::uin
   const __m256 zero = _mm256_setzero_ps(), one = _mm256_set1_ps(1.0f);
   const __m256i colorv = _mm256_set1_epi32(std::int32_t(t.color));
   const __m256 fx0 = _mm256_cvtepi32_ps(_mm256_add_epi32(_mm256_set1_epi32(t.minX), iota));
-  const int wholeSpans = std::max(0, limitX - t.minX) / 8;  // spans [minX + 8i, +8) left of limitX
+  // Spans [minX + 8i, +8) left of limitX (AVX-512's masked moves need no such bound).
+  [[maybe_unused]] const int wholeSpans = std::max(0, limitX - t.minX) / 8;
   // Counted per lane (a covered lane's mask is -1).
   __m256i testedLanes = lanes.tested, writtenLanes = lanes.written;
 
   // Pixels minX + 8 span + (0 .. 7) of the row starting at `row`, edge functions g0, g1, g2.
   auto shadeSpan = [&](__m256i g0, __m256i g1, __m256i g2, std::size_t row, int span, __m256 fx, __m256 fy) {
     const int i = 8 * span;
+#ifdef __AVX512VL__
+    const __mmask8 inside = w - i >= 8 ? __mmask8(0xff) : __mmask8((1u << (w - i)) - 1);
+    // Covered where g0 | g1 | g2 (one ternary-logic op) has no sign bit.
+    const __mmask8 hit =
+        _mm256_mask_cmpge_epi32_mask(inside, _mm256_ternarylogic_epi32(g0, g1, g2, 0xfe), _mm256_setzero_si256());
+    const __m256i oneLane = _mm256_set1_epi32(1);
+    testedLanes = _mm256_mask_add_epi32(testedLanes, hit, testedLanes, oneLane);
+    __m256 z = _mm256_fmadd_ps(dzdy, fy, _mm256_fmadd_ps(dzdx, fx, a0));
+    z = _mm256_min_ps(_mm256_max_ps(z, zero), one);
+    const __mmask8 pass = testAndWriteMasked<z24>(hit, z, depth.plane + row + std::size_t(i), colors + row + std::size_t(i), colorv);
+    writtenLanes = _mm256_mask_add_epi32(writtenLanes, pass, writtenLanes, oneLane);
+#else
     const __m256i inside = _mm256_cmpgt_epi32(_mm256_set1_epi32(w - i), iota);
     // The sign bit of g0 | g1 | g2 is set where some edge function is negative.
     const __m256i outside = _mm256_srai_epi32(_mm256_or_si256(_mm256_or_si256(g0, g1), g2), 31);
@@ -181,6 +217,7 @@ void rasterizeSmallAvx2(const RasterTriangle& t, int width, int limitX, std::uin
     const __m256i pass = testAndWrite<z24>(hit, z, depth.plane + row + std::size_t(i), colors + row + std::size_t(i),
                                            span < wholeSpans, colorv);
     writtenLanes = _mm256_sub_epi32(writtenLanes, pass);
+#endif
   };
 
   // The row loop, compiled once for one span per row, once for two and once for any number,
