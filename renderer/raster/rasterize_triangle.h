@@ -294,13 +294,20 @@ void rasterizeLargeAvx2(const TriangleSetup& t, std::uint32_t color, int width, 
     const std::size_t row = std::size_t(py) * std::size_t(width);
     const __m256 fy = _mm256_set1_ps(float(py));
     for (int x = first; x <= last; x += 8) {
-      const __m256i hit = _mm256_cmpgt_epi32(_mm256_set1_epi32(last - x + 1), iota);
       const __m256 fx = _mm256_cvtepi32_ps(_mm256_add_epi32(_mm256_set1_epi32(x), iota));
       __m256 z = _mm256_fmadd_ps(dzdy, fy, _mm256_fmadd_ps(dzdx, fx, a0));
       z = _mm256_min_ps(_mm256_max_ps(z, zero), one);
+#ifdef __AVX512VL__
+      const __mmask8 hit = last - x + 1 >= 8 ? __mmask8(0xff) : __mmask8((1u << (last - x + 1)) - 1);
+      const __mmask8 pass = testAndWriteMasked<z24>(hit, z, depth.plane + row + std::size_t(x), colors + row + std::size_t(x), colorv);
+      writtenLanes = _mm256_mask_add_epi32(writtenLanes, pass, writtenLanes, _mm256_set1_epi32(1));
+      (void)limitX;
+#else
+      const __m256i hit = _mm256_cmpgt_epi32(_mm256_set1_epi32(last - x + 1), iota);
       const __m256i pass =
           testAndWrite<z24>(hit, z, depth.plane + row + std::size_t(x), colors + row + std::size_t(x), x + 8 <= limitX, colorv);
       writtenLanes = _mm256_sub_epi32(writtenLanes, pass);
+#endif
     }
   }
   counts.fragmentsTested += tested;
