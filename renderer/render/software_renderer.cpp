@@ -70,7 +70,11 @@ const Counts& SoftwareRenderer::redraw(const TriangleSoup& soup, std::span<const
   // its rows if the pool may and the pass is big enough.
   if (!passes.empty()) {
     const RenderJob& job = passes[0];
-    const bool share = !choose_ || soup.size() >= kShareTriangles || long(job.width) * long(job.height) >= kSharePixels;
+    const long pixels = long(job.width) * long(job.height);
+    bool share = !choose_ || soup.size() >= kShareTriangles || pixels >= kSharePixels;
+    if (choose_ && share && pool_ && pool_->asleep() && lastPassFragments_ < kColdShareFragments &&
+        soup.size() < kColdShareTriangles && pixels < kSharePixels)
+      share = false;
     scratch_.pool = share ? pool_.get() : nullptr;
     // Several passes with a pool and no observer go side by side (below), else each shares.
     threadsUsed_ = (passes.size() > 1 && pool_ && !observer) || scratch_.pool ? threads() : 1;
@@ -90,6 +94,7 @@ const Counts& SoftwareRenderer::redraw(const TriangleSoup& soup, std::span<const
     clock.lap(&StageTimes::resolve);
     if (observer) observer(1, passResult(counts_));
     if (progress_) progress_(1, 1);
+    lastPassFragments_ = counts_.fragmentsTested;
     return counts_;
   }
   StageClock clock(&times_);
@@ -136,6 +141,7 @@ const Counts& SoftwareRenderer::redraw(const TriangleSoup& soup, std::span<const
     }
     accumulator_.resolve(rgb_, meanDepth_, passKernel().resolveSums, shareOut);
     clock.lap(&StageTimes::resolve);
+    lastPassFragments_ = counts_.fragmentsTested / passes.size();
     return counts_;
   }
   for (std::size_t k = 0; k < passes.size(); ++k) {
@@ -150,6 +156,7 @@ const Counts& SoftwareRenderer::redraw(const TriangleSoup& soup, std::span<const
   }
   accumulator_.resolve(rgb_, meanDepth_, passKernel().resolveSums);
   clock.lap(&StageTimes::resolve);
+  lastPassFragments_ = counts_.fragmentsTested / passes.size();
   return counts_;
 }
 

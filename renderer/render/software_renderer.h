@@ -32,6 +32,13 @@ class SoftwareRenderer {
   // random triangles at 300 x 300: 0.049 ms either way; 2,000: 0.102 against 0.095; W1
   // 0.44 against 0.32; docs/performance.md), and `--threads 0` must never be slower than
   // one thread. One is the default.
+  //
+  // And a pass that is small by its last redraw's fragments (under kColdShareFragments, with
+  // under kColdShareTriangles triangles and kSharePixels pixels) is drawn by one thread when
+  // the pool's workers are asleep, as they are at a Redraw button's press: on the 2-core VM a
+  // worker that slept did its first work slowly enough (W2 two threads 0.186 ms against one
+  // thread's 0.120 in `zbuf bench --reference`, 0.214 against 0.118 after 2 ms of rest with no
+  // llvmpipe at all) that sharing a small pass lost. W1 (110,000 fragments) still shares.
   explicit SoftwareRenderer(int threads = 1);
   int threads() const { return pool_ ? pool_->threads() : 1; }
   bool choosesThreads() const { return choose_; }
@@ -42,6 +49,8 @@ class SoftwareRenderer {
   std::size_t binOverflows() const { return scratch_.binOverflows; }
   static constexpr std::size_t kShareTriangles = 2000;
   static constexpr long kSharePixels = 1000000;
+  static constexpr std::uint64_t kColdShareFragments = 50000;
+  static constexpr std::size_t kColdShareTriangles = 50000;
 
   // colors holds one 0xRRGGBB per soup triangle (scene/triangle_colors.h). Storage is kept
   // between redraws, so a redraw of the same size allocates nothing.
@@ -88,6 +97,8 @@ class SoftwareRenderer {
 
   std::unique_ptr<WorkerPool> pool_;
   bool choose_ = false;  // threads 0: a single pass uses the pool only when it is big enough
+  // Fragments tested per pass by the last redraw (none yet: as many as could be).
+  std::uint64_t lastPassFragments_ = ~std::uint64_t(0);
   int threadsUsed_ = 1;
   Framebuffer fb_;
   PassScratch scratch_;

@@ -54,6 +54,8 @@ class WorkerPool {
   // hands the cores to other work now (a benchmark timing another renderer next, which a
   // spinning worker would slow).
   void rest();
+  // True while every worker is blocked (none spinning): a call now pays for waking them.
+  bool asleep() const { return sleepingWorkers_.load() == int(workers_.size()); }
 
   static constexpr std::chrono::microseconds kSpin{200};
 

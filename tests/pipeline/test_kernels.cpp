@@ -247,6 +247,33 @@ TEST_CASE("the setup's and raster's thread times are their stage times with one 
   CHECK(s2.rasterThreads <= 2 * s2.raster + 0.01);
 }
 
+TEST_CASE("with threads 0 a pass small by its last redraw's fragments is drawn by one thread when the workers sleep", "[render][threads]") {
+  if (SoftwareRenderer(0).threads() < 2) {
+    WARN("skipped: one hardware thread here: threads 0 means one thread");
+    return;
+  }
+  // W2 (a closed sphere: 22,000 fragments at 300 x 300) and W1 (random triangles: 110,000).
+  for (const char* spec : {"sphere:100x51", "random:10000:seed=1"}) {
+    const bool small = spec[0] == 's';
+    CAPTURE(spec);
+    const TriangleSoup soup = triangulate(generateScene(spec));
+    const std::vector<std::uint32_t> colors = triangleColors(soup, ColorMode::Random);
+    ViewParams view;
+    view.width = 300, view.height = 300;
+    const RenderJob job = samplePasses(view, std::nullopt, 1, DepthFormat::Z24)[0];
+    SoftwareRenderer chooser(0), one(1);
+    one.redraw(soup, colors, job);
+    chooser.redraw(soup, colors, job);
+    CHECK(chooser.threadsUsed() == 2);  // the first redraw: nothing known yet, 10,000 triangles share
+    CHECK((chooser.counts().fragmentsTested < SoftwareRenderer::kColdShareFragments) == small);
+    chooser.rest();  // as after a while with nothing to draw
+    chooser.redraw(soup, colors, job);
+    CHECK(chooser.threadsUsed() == (small ? 1 : 2));
+    CHECK(chooser.rgb() == one.rgb());
+    CHECK(chooser.counts() == one.counts());
+  }
+}
+
 TEST_CASE("mode clip and an f32 depth buffer give the same picture and counts for 1, 2 and 3 threads", "[raster][threads][clipping]") {
   // The observer inside the scene (W6's view): clipped pieces, large triangles split between
   // stripes, and three threads, so that stripes are not dealt out in pairs.
