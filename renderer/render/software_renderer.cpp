@@ -2,6 +2,7 @@
 #include "renderer/render/software_renderer.h"
 
 #include <algorithm>
+#include <chrono>
 #include <stdexcept>
 #include <string>
 #include <thread>
@@ -50,6 +51,11 @@ void SoftwareRenderer::prepare(const TriangleSoup& soup, std::span<const std::ui
   redraw(head, colors.first(kChunkTriangles * colorsPerTriangle(passes[0])), passes);
 }
 
+void SoftwareRenderer::finishRedraw(std::size_t passes) {
+  lastPassFragments_ = counts_.fragmentsTested / std::max<std::size_t>(1, passes);
+  lastRedrawEnd_ = std::chrono::steady_clock::now();
+}
+
 const Counts& SoftwareRenderer::redraw(const TriangleSoup& soup, std::span<const std::uint32_t> colors,
                                        const RenderJob& job) {
   return redraw(soup, colors, std::span<const RenderJob>(&job, 1));
@@ -72,8 +78,11 @@ const Counts& SoftwareRenderer::redraw(const TriangleSoup& soup, std::span<const
     const RenderJob& job = passes[0];
     const long pixels = long(job.width) * long(job.height);
     bool share = !choose_ || soup.size() >= kShareTriangles || pixels >= kSharePixels;
-    if (choose_ && share && pool_ && pool_->asleep() && lastPassFragments_ < kColdShareFragments &&
-        soup.size() < kColdShareTriangles && pixels < kSharePixels)
+    // Cold: the workers asleep, and no redraw just before this one (after which a redraw
+    // would share, and so keep them spinning, in a loop of redraws).
+    const bool cold = pool_ && pool_->asleep() && std::chrono::steady_clock::now() - lastRedrawEnd_ > WorkerPool::kSpin;
+    if (choose_ && share && cold && lastPassFragments_ < kColdShareFragments && soup.size() < kColdShareTriangles &&
+        pixels < kSharePixels)
       share = false;
     scratch_.pool = share ? pool_.get() : nullptr;
     // Several passes with a pool and no observer go side by side (below), else each shares.
@@ -94,7 +103,7 @@ const Counts& SoftwareRenderer::redraw(const TriangleSoup& soup, std::span<const
     clock.lap(&StageTimes::resolve);
     if (observer) observer(1, passResult(counts_));
     if (progress_) progress_(1, 1);
-    lastPassFragments_ = counts_.fragmentsTested;
+    finishRedraw(1);
     return counts_;
   }
   StageClock clock(&times_);
@@ -141,7 +150,7 @@ const Counts& SoftwareRenderer::redraw(const TriangleSoup& soup, std::span<const
     }
     accumulator_.resolve(rgb_, meanDepth_, passKernel().resolveSums, shareOut);
     clock.lap(&StageTimes::resolve);
-    lastPassFragments_ = counts_.fragmentsTested / passes.size();
+    finishRedraw(passes.size());
     return counts_;
   }
   for (std::size_t k = 0; k < passes.size(); ++k) {
@@ -156,7 +165,7 @@ const Counts& SoftwareRenderer::redraw(const TriangleSoup& soup, std::span<const
   }
   accumulator_.resolve(rgb_, meanDepth_, passKernel().resolveSums);
   clock.lap(&StageTimes::resolve);
-  lastPassFragments_ = counts_.fragmentsTested / passes.size();
+  finishRedraw(passes.size());
   return counts_;
 }
 

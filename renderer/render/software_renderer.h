@@ -5,6 +5,7 @@
 // several passes, the box-filtered average of contract section 6.
 #pragma once
 
+#include <chrono>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -35,7 +36,8 @@ class SoftwareRenderer {
   //
   // And a pass that is small by its last redraw's fragments (under kColdShareFragments, with
   // under kColdShareTriangles triangles and kSharePixels pixels) is drawn by one thread when
-  // the pool's workers are asleep, as they are at a Redraw button's press: on the 2-core VM a
+  // the pool's workers are asleep and no redraw came just before (as at a Redraw button's
+  // press, or between llvmpipe's frames in `zbuf bench --reference`): on the 2-core VM a
   // worker that slept did its first work slowly enough (W2 two threads 0.186 ms against one
   // thread's 0.120 in `zbuf bench --reference`, 0.214 against 0.118 after 2 ms of rest with no
   // llvmpipe at all) that sharing a small pass lost. W1 (110,000 fragments) still shares.
@@ -97,8 +99,11 @@ class SoftwareRenderer {
 
   std::unique_ptr<WorkerPool> pool_;
   bool choose_ = false;  // threads 0: a single pass uses the pool only when it is big enough
-  // Fragments tested per pass by the last redraw (none yet: as many as could be).
+  // Fragments tested per pass by the last redraw (none yet: as many as could be), and when
+  // it ended.
   std::uint64_t lastPassFragments_ = ~std::uint64_t(0);
+  std::chrono::steady_clock::time_point lastRedrawEnd_{};
+  void finishRedraw(std::size_t passes);
   int threadsUsed_ = 1;
   Framebuffer fb_;
   PassScratch scratch_;

@@ -5,6 +5,7 @@
 
 #include <chrono>
 #include <limits>
+#include <thread>
 
 #include "renderer/pipeline/frustum_rule.h"
 #include "renderer/render/pass_kernel.h"
@@ -267,8 +268,11 @@ TEST_CASE("with threads 0 a pass small by its last redraw's fragments is drawn b
     CHECK(chooser.threadsUsed() == 2);  // the first redraw: nothing known yet, 10,000 triangles share
     CHECK((chooser.counts().fragmentsTested < SoftwareRenderer::kColdShareFragments) == small);
     chooser.rest();  // as after a while with nothing to draw
+    std::this_thread::sleep_for(WorkerPool::kSpin * 3);
     chooser.redraw(soup, colors, job);
     CHECK(chooser.threadsUsed() == (small ? 1 : 2));
+    chooser.redraw(soup, colors, job);  // right after another: shared, as in a loop of redraws
+    CHECK(chooser.threadsUsed() == 2);
     CHECK(chooser.rgb() == one.rgb());
     CHECK(chooser.counts() == one.counts());
   }
