@@ -39,6 +39,10 @@ void SoftwareRenderer::prepare(const TriangleSoup& soup, std::span<const std::ui
   scratch_.setupColors.reserve(kChunkTriangles);
   if (std::any_of(passes.begin(), passes.end(), [](const RenderJob& j) { return j.frustumMode == FrustumMode::Clip; }))
     scratch_.pClip.resize(soup.positions.size());
+  // Passes drawn side by side leave the last lane's framebuffer in fb_ and take fb_'s in
+  // exchange: sized and touched now, it is not a fresh allocation at the first redraw (W5's
+  // first redraw after preparing took 3.0 ms against its 1.3 median, 1.7 of them in "clear").
+  fb_.resize(passes[0].width, passes[0].height, passes[0].depthFormat);
   if (pool_ || moving || soup.size() <= kChunkTriangles) {
     redraw(soup, colors, passes);
     return;
