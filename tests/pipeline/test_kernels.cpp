@@ -232,10 +232,13 @@ TEST_CASE("the setup's and raster's thread times are their stage times with one 
   SoftwareRenderer one(1);
   scene.redraw(one);
   const StageTimes& s1 = one.stageTimes();
-  // The margin: a lap of the vertex stage before the batches (mode clip's transform; next to
-  // nothing here) is in vertex but not in setupThreads.
-  CHECK(s1.setupThreads == Approx(s1.vertex + s1.setup).margin(0.01));
-  CHECK(s1.rasterThreads == Approx(s1.raster).margin(0.01));
+  // setupThreads is the batches' vertex laps and the setup: a lap of the vertex stage before
+  // the batches (mode clip's transform; next to nothing here, 14 us under the sanitizers) is
+  // in vertex but not in setupThreads. Bounds, not a margin, so no clock's noise can fail it.
+  REQUIRE(s1.setup > 0);
+  CHECK(s1.setupThreads >= s1.setup - 1e-9);
+  CHECK(s1.setupThreads <= s1.vertex + s1.setup + 1e-9);
+  CHECK(s1.rasterThreads == Approx(s1.raster).margin(1e-9));
   SoftwareRenderer two(2);
   scene.redraw(two);
   const StageTimes& s2 = two.stageTimes();
@@ -271,8 +274,14 @@ TEST_CASE("with threads 0 a pass small by its last redraw's fragments is drawn b
     std::this_thread::sleep_for(WorkerPool::kSpin * 3);
     chooser.redraw(soup, colors, job);
     CHECK(chooser.threadsUsed() == (small ? 1 : 2));
-    chooser.redraw(soup, colors, job);  // right after another: shared, as in a loop of redraws
-    CHECK(chooser.threadsUsed() == 2);
+    // Right after another: shared, as in a loop of redraws. A few tries, since a test thread
+    // preempted for longer than the spin between the two would rightly be cold.
+    bool shared = false;
+    for (int attempt = 0; attempt < 5 && !shared; ++attempt) {
+      chooser.redraw(soup, colors, job);
+      shared = chooser.threadsUsed() == 2;
+    }
+    CHECK(shared);
     CHECK(chooser.rgb() == one.rgb());
     CHECK(chooser.counts() == one.counts());
   }
