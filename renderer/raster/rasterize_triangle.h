@@ -85,6 +85,12 @@ inline std::uint64_t sumLanes(__m256i v) {
   return sum;
 }
 
+// Window depth to z24 in eight lanes: round to nearest even, as toZ24.
+inline __m256i z24Lanes(__m256 z) {
+  return _mm256_cvttps_epi32(
+      _mm256_round_ps(_mm256_mul_ps(z, _mm256_set1_ps(float(kZ24Max))), _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC));
+}
+
 // Eight pixels (depth at `stored`, colour at `pixel`) whose covered lanes are `hit`, at window
 // depths z: the GL_LESS test and the writes; the lanes that passed come back. `whole`: the
 // eight may be read and written whole (lanes off the triangle keep their values); else
@@ -93,8 +99,7 @@ template <bool z24, typename Stored>
 inline __m256i testAndWrite(__m256i hit, __m256 z, Stored* stored, std::uint32_t* pixel, bool whole, __m256i colorv) {
   __m256i pass;
   if constexpr (z24) {
-    const __m256i value = _mm256_cvttps_epi32(
-        _mm256_round_ps(_mm256_mul_ps(z, _mm256_set1_ps(float(kZ24Max))), _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC));
+    const __m256i value = z24Lanes(z);
     if (whole) {
       const __m256i old = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(stored));
       pass = _mm256_and_si256(hit, _mm256_cmpgt_epi32(old, value));
@@ -128,12 +133,14 @@ inline __m256i testAndWrite(__m256i hit, __m256 z, Stored* stored, std::uint32_t
 // testAndWrite for the x86-64-v4 kernel: AVX-512's masked loads and stores touch only the
 // covered lanes (and fault on no other), so no span needs the whole-span read and blend, and
 // the colour plane is written without being read. Same arithmetic, same bits.
+// The first n lanes (all eight from n = 8 on).
+inline __mmask8 firstLanes(int n) { return n >= 8 ? __mmask8(0xff) : __mmask8((1u << n) - 1); }
+
 template <bool z24, typename Stored>
 inline __mmask8 testAndWriteMasked(__mmask8 hit, __m256 z, Stored* stored, std::uint32_t* pixel, __m256i colorv) {
   __mmask8 pass;
   if constexpr (z24) {
-    const __m256i value = _mm256_cvttps_epi32(
-        _mm256_round_ps(_mm256_mul_ps(z, _mm256_set1_ps(float(kZ24Max))), _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC));
+    const __m256i value = z24Lanes(z);
     const __m256i old = _mm256_maskz_loadu_epi32(hit, stored);
     pass = _mm256_mask_cmpgt_epi32_mask(hit, old, value);
     _mm256_mask_storeu_epi32(stored, pass, value);
@@ -195,15 +202,14 @@ void rasterizeSmallAvx2(const RasterTriangle& t, int width, int limitX, std::uin
   // Pixels minX + 8 span + (0 .. 7) of the row starting at `row`, edge functions g0, g1, g2.
   auto shadeSpan = [&](__m256i g0, __m256i g1, __m256i g2, std::size_t row, int span, __m256 fx, __m256 fy) {
     const int i = 8 * span;
-#ifdef __AVX512VL__
-    const __mmask8 inside = w - i >= 8 ? __mmask8(0xff) : __mmask8((1u << (w - i)) - 1);
-    // Covered where g0 | g1 | g2 (one ternary-logic op) has no sign bit.
-    const __mmask8 hit =
-        _mm256_mask_cmpge_epi32_mask(inside, _mm256_ternarylogic_epi32(g0, g1, g2, 0xfe), _mm256_setzero_si256());
-    const __m256i oneLane = _mm256_set1_epi32(1);
-    testedLanes = _mm256_mask_add_epi32(testedLanes, hit, testedLanes, oneLane);
     __m256 z = _mm256_fmadd_ps(dzdy, fy, _mm256_fmadd_ps(dzdx, fx, a0));
     z = _mm256_min_ps(_mm256_max_ps(z, zero), one);
+#ifdef __AVX512VL__
+    // Covered where g0 | g1 | g2 (one ternary-logic op) has no sign bit.
+    const __mmask8 hit =
+        _mm256_mask_cmpge_epi32_mask(firstLanes(w - i), _mm256_ternarylogic_epi32(g0, g1, g2, 0xfe), _mm256_setzero_si256());
+    const __m256i oneLane = _mm256_set1_epi32(1);
+    testedLanes = _mm256_mask_add_epi32(testedLanes, hit, testedLanes, oneLane);
     const __mmask8 pass = testAndWriteMasked<z24>(hit, z, depth.plane + row + std::size_t(i), colors + row + std::size_t(i), colorv);
     writtenLanes = _mm256_mask_add_epi32(writtenLanes, pass, writtenLanes, oneLane);
 #else
@@ -212,8 +218,6 @@ void rasterizeSmallAvx2(const RasterTriangle& t, int width, int limitX, std::uin
     const __m256i outside = _mm256_srai_epi32(_mm256_or_si256(_mm256_or_si256(g0, g1), g2), 31);
     const __m256i hit = _mm256_andnot_si256(outside, inside);
     testedLanes = _mm256_sub_epi32(testedLanes, hit);
-    __m256 z = _mm256_fmadd_ps(dzdy, fy, _mm256_fmadd_ps(dzdx, fx, a0));
-    z = _mm256_min_ps(_mm256_max_ps(z, zero), one);
     const __m256i pass = testAndWrite<z24>(hit, z, depth.plane + row + std::size_t(i), colors + row + std::size_t(i),
                                            span < wholeSpans, colorv);
     writtenLanes = _mm256_sub_epi32(writtenLanes, pass);
@@ -298,8 +302,7 @@ void rasterizeLargeAvx2(const TriangleSetup& t, std::uint32_t color, int width, 
       __m256 z = _mm256_fmadd_ps(dzdy, fy, _mm256_fmadd_ps(dzdx, fx, a0));
       z = _mm256_min_ps(_mm256_max_ps(z, zero), one);
 #ifdef __AVX512VL__
-      const __mmask8 hit = last - x + 1 >= 8 ? __mmask8(0xff) : __mmask8((1u << (last - x + 1)) - 1);
-      const __mmask8 pass = testAndWriteMasked<z24>(hit, z, depth.plane + row + std::size_t(x), colors + row + std::size_t(x), colorv);
+      const __mmask8 pass = testAndWriteMasked<z24>(firstLanes(last - x + 1), z, depth.plane + row + std::size_t(x), colors + row + std::size_t(x), colorv);
       writtenLanes = _mm256_mask_add_epi32(writtenLanes, pass, writtenLanes, _mm256_set1_epi32(1));
       (void)limitX;
 #else
