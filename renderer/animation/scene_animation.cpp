@@ -128,6 +128,7 @@ SceneAnimation::SceneAnimation(std::shared_ptr<const Animation> animation, const
 std::shared_ptr<const TriangleSoup> SceneAnimation::soupAt(double frame) const {
   if (!movesGeometry()) return rest_;
   auto soup = std::make_shared<TriangleSoup>(*rest_);
+  soup->unshareCorners();  // its corners move apart
   // In double: each track's matrix, then each chain's product; each corner transformed once
   // by its chain's matrix and rounded to float32 once.
   std::vector<glm::dmat4> groupMatrix(groups_.size());

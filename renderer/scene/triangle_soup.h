@@ -4,6 +4,7 @@
 // counted here (contract section 4, step 1).
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <vector>
@@ -30,8 +31,26 @@ struct TriangleSoup {
   // (triangle_colors.h vertexColors).
   std::vector<std::uint32_t> vertexRgb;
   std::vector<glm::vec3> vertexNormals;
+  // Where corners share a position (a closed mesh's vertex is a corner of about six
+  // triangles): sharedPositions holds each distinct position once, and corner k is
+  // sharedPositions[sharedCorners[k]], bit for bit. Empty, or as long as positions. The
+  // renderer then transforms each position once per pass, not once per corner (W2, a sphere:
+  // 30,000 corners, 5,100 positions). Whoever changes positions calls shareCorners() again
+  // or unshareCorners(); hasSharedCorners() checks only the sizes.
+  std::vector<glm::vec3> sharedPositions;
+  std::vector<std::uint32_t> sharedCorners;
 
   std::size_t size() const { return index.size(); }
+  bool hasSharedCorners() const { return !positions.empty() && sharedCorners.size() == positions.size(); }
+  // Fills sharedPositions and sharedCorners where at most `mostDistinct` of the corners have
+  // distinct positions (else leaves them empty: a soup of separate triangles, such as
+  // random:, gains nothing and is given up after its first kShareProbeCorners corners; 1
+  // shares any soup, for tests). Positions are equal when their bits are: -0 and +0 stay
+  // apart, as the transform's results may keep the sign.
+  void shareCorners(double mostDistinct = kMostSharedFraction);
+  void unshareCorners();
+  static constexpr double kMostSharedFraction = 0.5;
+  static constexpr std::size_t kShareProbeCorners = 3 * 4096;
 
   // Appends the scene triangle with the next index, or counts it as degenerate_3d.
   void add(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c, std::uint32_t rgb);

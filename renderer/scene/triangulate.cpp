@@ -325,6 +325,7 @@ TriangleSoup triangulate(const Scene& scene, const TessellationOptions& options)
       }
     }
   }
+  soup.shareCorners();
   return soup;
 }
 

@@ -2,6 +2,7 @@
 // documented triangle order, degenerate counting, closed spheres.
 #include <catch2/catch.hpp>
 
+#include <bit>
 #include <map>
 #include <tuple>
 
@@ -106,4 +107,66 @@ TEST_CASE("generators are deterministic and reject malformed names with one line
   CHECK_THROWS_WITH(generateScene("cube:3"), Catch::Contains("unknown generator 'cube'"));
   CHECK(isGeneratorSpec("grid:2x2"));
   CHECK_FALSE(isGeneratorSpec("scene.sc"));
+}
+
+namespace {
+
+std::tuple<std::uint32_t, std::uint32_t, std::uint32_t> bitsOf(const glm::vec3& p) {
+  return {std::bit_cast<std::uint32_t>(p.x), std::bit_cast<std::uint32_t>(p.y), std::bit_cast<std::uint32_t>(p.z)};
+}
+
+}  // namespace
+
+TEST_CASE("a closed mesh's soup holds each distinct position once, and every corner names its position bit for bit",
+          "[scene][triangulate][shared]") {
+  for (const char* spec : {"sphere:100x51", "grid:30x20", "sphere:7x3"}) {
+    CAPTURE(spec);
+    const TriangleSoup soup = triangulate(generateScene(spec));
+    REQUIRE(soup.hasSharedCorners());
+    std::map<std::tuple<std::uint32_t, std::uint32_t, std::uint32_t>, std::uint32_t> distinct;
+    for (std::size_t k = 0; k < soup.positions.size(); ++k) {
+      REQUIRE(soup.sharedCorners[k] < soup.sharedPositions.size());
+      CHECK(bitsOf(soup.sharedPositions[soup.sharedCorners[k]]) == bitsOf(soup.positions[k]));
+      distinct.emplace(bitsOf(soup.positions[k]), soup.sharedCorners[k]);
+    }
+    CHECK(distinct.size() == soup.sharedPositions.size());  // none twice
+    CHECK(soup.sharedPositions.size() <= soup.positions.size() / 2);
+  }
+  // The sphere of W2 (docs/performance.md): 100 slices of 51 stacks, 5,100 triangles' worth
+  // of corners to a position.
+  const TriangleSoup w2 = triangulate(generateScene("sphere:100x51"));
+  CHECK(w2.positions.size() == 30000);
+  CHECK(w2.sharedPositions.size() < 5200);
+}
+
+TEST_CASE("the shared form keeps a corner at -0 apart from one at +0, and makes equal bits one position", "[scene][shared]") {
+  TriangleSoup soup;
+  soup.add({0, 0, 0}, {1, 0, 0}, {0, 1, 0}, 0xff0000);
+  soup.add({-0.0f, 0, 0}, {1, 0, 0}, {0, 1, 0}, 0x00ff00);
+  soup.shareCorners(1.0);
+  REQUIRE(soup.hasSharedCorners());
+  CHECK(soup.sharedPositions.size() == 4);
+  CHECK(soup.sharedCorners[0] != soup.sharedCorners[3]);
+  CHECK(soup.sharedCorners[1] == soup.sharedCorners[4]);
+  CHECK(soup.sharedCorners[2] == soup.sharedCorners[5]);
+  soup.unshareCorners();
+  CHECK_FALSE(soup.hasSharedCorners());
+}
+
+TEST_CASE("a soup of separate triangles gets no shared form, nor does one with more distinct positions than the bar",
+          "[scene][shared]") {
+  CHECK_FALSE(triangulate(generateScene("random:10000:seed=1")).hasSharedCorners());
+  CHECK_FALSE(triangulate(generateScene("random:20:seed=1")).hasSharedCorners());
+  // Two triangles with one shared edge: 4 of 6 corners distinct, over a half and under 0.7.
+  TriangleSoup soup;
+  soup.add({0, 0, 0}, {1, 0, 0}, {0, 1, 0}, 0);
+  soup.add({1, 0, 0}, {1, 1, 0}, {0, 1, 0}, 0);
+  soup.shareCorners();
+  CHECK_FALSE(soup.hasSharedCorners());
+  soup.shareCorners(0.7);
+  CHECK(soup.hasSharedCorners());
+  CHECK(soup.sharedPositions.size() == 4);
+  TriangleSoup empty;
+  empty.shareCorners(1.0);
+  CHECK_FALSE(empty.hasSharedCorners());
 }
