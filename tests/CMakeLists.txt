@@ -64,7 +64,7 @@ endif()
 # Suites against the OpenGL reference: reported skipped, never passed, where OSMesa is absent.
 zbuf_add_suite(test_compare harness/test_compare.cpp LIBS zbuf::compare zbuf::renderer)
 
-zbuf_add_suite(test_suite harness/test_suite.cpp LIBS zbuf::conformance CLI11::CLI11)
+zbuf_add_suite(test_suite harness/test_suite.cpp LIBS zbuf::conformance zbuf::renderer CLI11::CLI11)
 target_compile_definitions(test_suite PRIVATE ZBUF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 zbuf_add_suite(test_golden golden/test_golden.cpp LIBS zbuf::compare zbuf::renderer zbuf::imageio)

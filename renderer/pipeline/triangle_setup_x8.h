@@ -44,6 +44,38 @@ inline void corners(const float* p, __m256 c[3]) {
   vertex_detail::deinterleave3(_mm256_loadu_ps(p), _mm256_loadu_ps(p + 8), _mm256_loadu_ps(p + 16), c[0], c[1], c[2]);
 }
 
+// Eight triangles' outcodes and snapped corners (corner k of triangle t + l in lane l of
+// code[k], X[k], Y[k]), from the soup-order arrays or the shared records.
+inline void snappedCorners(const SoupCorners& s, std::size_t t, __m256i code[3], __m256i X[3], __m256i Y[3]) {
+  const std::size_t i = 3 * t - s.base;
+  const __m128i codes16 = _mm_loadu_si128(reinterpret_cast<const __m128i*>(&s.arrays.outcode[i]));
+  const __m128i codes8 = _mm_loadl_epi64(reinterpret_cast<const __m128i*>(&s.arrays.outcode[i + 16]));
+  vertex_detail::deinterleave3(_mm256_cvtepu8_epi32(codes16), _mm256_cvtepu8_epi32(_mm_srli_si128(codes16, 8)),
+                               _mm256_cvtepu8_epi32(codes8), code[0], code[1], code[2]);
+  corners(&s.arrays.X[i], X);
+  corners(&s.arrays.Y[i], Y);
+}
+inline void snappedCorners(const SharedCorners& s, std::size_t t, __m256i code[3], __m256i X[3], __m256i Y[3]) {
+  const float* records = reinterpret_cast<const float*>(s.records.snapped.data());
+  for (int k = 0; k < 3; ++k) {
+    __m256 x, y, c;
+    vertex_detail::loadRecords(records, s.corners + 3 * t, k, x, y, c);
+    X[k] = _mm256_castps_si256(x), Y[k] = _mm256_castps_si256(y), code[k] = _mm256_castps_si256(c);
+  }
+}
+
+// Their raster positions, the same way.
+inline void rasterCorners(const SoupCorners& s, std::size_t t, __m256 x[3], __m256 y[3], __m256 z[3]) {
+  const std::size_t i = 3 * t - s.base;
+  corners(&s.arrays.x[i], x);
+  corners(&s.arrays.y[i], y);
+  corners(&s.arrays.z[i], z);
+}
+inline void rasterCorners(const SharedCorners& s, std::size_t t, __m256 x[3], __m256 y[3], __m256 z[3]) {
+  const float* records = reinterpret_cast<const float*>(s.records.raster.data());
+  for (int k = 0; k < 3; ++k) vertex_detail::loadRecords(records, s.corners + 3 * t, k, x[k], y[k], z[k]);
+}
+
 // Sign of twice the signed area, exactly: two 4-lane halves in double.
 inline void areaSigns(__m256i dx1, __m256i dy2, __m256i dy1, __m256i dx2, int& negative, int& zero) {
   negative = 0, zero = 0;
@@ -168,33 +200,27 @@ inline void emitToBatch(const __m256i X[3], const __m256i Y[3], __m256i bx0, __m
 
 }  // namespace setup_x8_detail
 
-// Triangles first, first + 8, ... while eight remain before `last`; vertex 3 t + k is
-// v[3 t + k - vertexBase]; discard (one byte per scene triangle, 1 = outside in some pass)
-// may be null. Calls draw(setup, t) in triangle order. Returns the first triangle not done.
-template <typename Draw>
-std::size_t setupEightAtATime(const VertexRasterArrays& v, std::size_t vertexBase, const std::uint8_t* discard,
-                              std::size_t first, std::size_t last, int width, int height, Counts& counts, Draw&& draw) {
+// Triangles first, first + 8, ... while eight remain before `last`; their corners' values
+// from `corners` (SoupCorners or SharedCorners, vertex_raster.h); discard (one byte per scene
+// triangle, 1 = outside in some pass) may be null. Calls draw(setup, t) in triangle order.
+// Returns the first triangle not done.
+template <typename Corners, typename Draw>
+std::size_t setupEightAtATime(const Corners& corners, const std::uint8_t* discard, std::size_t first, std::size_t last,
+                              int width, int height, Counts& counts, Draw&& draw) {
   using namespace setup_x8_detail;
   const __m256i zero = _mm256_setzero_si256();
   const __m256i maxX = _mm256_set1_epi32(width - 1), maxY = _mm256_set1_epi32(height - 1);
   const __m256i roundUp = _mm256_set1_epi32(kSubpixelOne - 1);
   std::size_t t = first;
   for (; t + 8 <= last; t += 8) {
-    const std::size_t i = 3 * t - vertexBase;
-    // Frustum rule: the three outcodes of each triangle, from 24 bytes.
-    const __m128i codes16 = _mm_loadu_si128(reinterpret_cast<const __m128i*>(&v.outcode[i]));
-    const __m128i codes8 = _mm_loadl_epi64(reinterpret_cast<const __m128i*>(&v.outcode[i + 16]));
-    __m256i code[3];
-    vertex_detail::deinterleave3(_mm256_cvtepu8_epi32(codes16), _mm256_cvtepu8_epi32(_mm_srli_si128(codes16, 8)),
-                                 _mm256_cvtepu8_epi32(codes8), code[0], code[1], code[2]);
+    // Frustum rule: the three outcodes of each triangle.
+    __m256i code[3], X[3], Y[3];
+    snappedCorners(corners, t, code, X, Y);
     __m256i outside = _mm256_or_si256(_mm256_or_si256(code[0], code[1]), code[2]);
     if (discard)
       outside = _mm256_or_si256(outside, _mm256_cvtepu8_epi32(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(discard + t))));
     const int outBits = 0xff & ~laneBits(_mm256_cmpeq_epi32(outside, zero));
     // Cull: twice the signed area from the snapped positions (negative: a front face).
-    __m256i X[3], Y[3];
-    corners(&v.X[i], X);
-    corners(&v.Y[i], Y);
     int negative = 0, flat = 0;
     areaSigns(_mm256_sub_epi32(X[1], X[0]), _mm256_sub_epi32(Y[2], Y[0]), _mm256_sub_epi32(Y[1], Y[0]),
               _mm256_sub_epi32(X[2], X[0]), negative, flat);
@@ -219,9 +245,7 @@ std::size_t setupEightAtATime(const VertexRasterArrays& v, std::size_t vertexBas
     if (drawBits == 0) continue;
     // The depth plane, in depthPlane's order of float32 operations.
     __m256 x[3], y[3], z[3];
-    corners(&v.x[i], x);
-    corners(&v.y[i], y);
-    corners(&v.z[i], z);
+    rasterCorners(corners, t, x, y, z);
     const __m256 half = _mm256_set1_ps(0.5f);
     const __m256 x0c = _mm256_sub_ps(x[0], half), y0c = _mm256_sub_ps(y[0], half);
     const __m256 dx01 = _mm256_sub_ps(x[0], x[1]), dy01 = _mm256_sub_ps(y[0], y[1]);

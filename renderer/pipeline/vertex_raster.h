@@ -1,6 +1,8 @@
 // Stage: pipeline, steps 2 to 5 of contract section 4 done once per vertex, for mode discard.
 // World-space float32 vertices in; out, per vertex, its outcode, its raster position (the
-// divide and the viewport) and its snapped sub-pixel position, in structure-of-arrays form.
+// divide and the viewport) and its snapped sub-pixel position: in structure-of-arrays form
+// for the soup's own order, or as records for its shared form (TriangleSoup::sharedCorners),
+// one per distinct position, which a closed mesh has a sixth as many of as corners.
 //
 // Why a stage of its own: a soup vertex belongs to one triangle, but the per-triangle loop
 // that did this work paid three divides and six roundings per triangle one at a time; here
@@ -42,19 +44,75 @@ struct VertexRasterArrays {
   }
 };
 
+// The same values for the shared form of a soup (TriangleSoup::sharedCorners), one record
+// pair per distinct position. Records, not arrays: a triangle's corners are scattered there,
+// and eight corners' 16-byte records are eight loads and a 4 x 4 transpose in each 128-bit
+// half (triangle_setup_x8.h), where eight separate arrays would be a gather each.
+struct alignas(16) SnappedVertex {
+  std::int32_t X, Y;
+  std::uint32_t outcode, unused;
+};
+struct alignas(16) RasterVertex {
+  float x, y, z, unused;
+};
+struct VertexRecords {
+  std::vector<SnappedVertex> snapped;
+  std::vector<RasterVertex> raster;
+
+  void resize(std::size_t n) { snapped.resize(n), raster.resize(n); }
+};
+
+// One corner's values, as the scalar triangle loop reads them.
+struct CornerValues {
+  float x, y, z;
+  std::int32_t X, Y;
+  std::uint32_t outcode;
+};
+
+// Where the triangle loop finds corner k of triangle t. The soup's own order: vertex 3 t + k
+// is arrays[3 t + k - base] (the arrays hold a batch of triangles).
+struct SoupCorners {
+  const VertexRasterArrays& arrays;
+  std::size_t base;
+
+  CornerValues operator()(std::size_t corner) const {
+    const std::size_t i = corner - base;
+    return {arrays.x[i], arrays.y[i], arrays.z[i], arrays.X[i], arrays.Y[i], arrays.outcode[i]};
+  }
+};
+// The shared form: corner c is records[corners[c]].
+struct SharedCorners {
+  const VertexRecords& records;
+  const std::uint32_t* corners;
+
+  CornerValues operator()(std::size_t corner) const {
+    const SnappedVertex& s = records.snapped[corners[corner]];
+    const RasterVertex& r = records.raster[corners[corner]];
+    return {r.x, r.y, r.z, s.X, s.Y, s.outcode};
+  }
+};
+
 inline namespace ZBUF_KERNEL_ABI {
 
 namespace vertex_detail {
 
-inline void one(const glm::mat4& clipFromWorld, const RasterFromNdc& rasterFromNdc, const glm::vec3& pWorld,
-                std::size_t v, VertexRasterArrays& out) {
+inline CornerValues one(const glm::mat4& clipFromWorld, const RasterFromNdc& rasterFromNdc, const glm::vec3& pWorld) {
   const glm::vec4 pClip = transformToClip(clipFromWorld, pWorld);
   const std::uint8_t code = outcode(pClip);
-  out.outcode[v] = code;
   const glm::vec3 pRaster = rasterFromClip(rasterFromNdc, pClip);
-  out.x[v] = pRaster.x, out.y[v] = pRaster.y, out.z[v] = pRaster.z;
-  out.X[v] = code ? 0 : snapToSubpixel(pRaster.x);
-  out.Y[v] = code ? 0 : snapToSubpixel(pRaster.y);
+  return {pRaster.x, pRaster.y, pRaster.z, code ? 0 : snapToSubpixel(pRaster.x), code ? 0 : snapToSubpixel(pRaster.y),
+          code};
+}
+
+inline void store(const CornerValues& c, std::size_t v, VertexRasterArrays& out) {
+  out.x[v] = c.x, out.y[v] = c.y, out.z[v] = c.z;
+  out.X[v] = c.X, out.Y[v] = c.Y;
+  out.outcode[v] = std::uint8_t(c.outcode);
+}
+
+inline void store(const CornerValues& c, std::size_t v, VertexRecords& out) {
+  out.snapped[v] = {c.X, c.Y, c.outcode, 0};
+  out.raster[v] = {c.x, c.y, c.z, 0};
 }
 
 #ifdef __AVX2__
@@ -113,8 +171,13 @@ inline void storeCodes(__m256i code, std::uint8_t* out) {
   _mm_storel_epi64(reinterpret_cast<__m128i*>(out), _mm_packus_epi16(packed16, packed16));
 }
 
-inline void eight(const glm::mat4& clipFromWorld, const RasterFromNdc& v, const float* pWorld, std::size_t first,
-                  VertexRasterArrays& out) {
+// Eight vertices' values, lane by lane one()'s.
+struct EightCorners {
+  __m256 x, y, z;
+  __m256i X, Y, outcode;
+};
+
+inline EightCorners eight(const glm::mat4& clipFromWorld, const RasterFromNdc& v, const float* pWorld) {
   __m256 px, py, pz;
   loadXyz(pWorld, px, py, pz);
   const __m256 cx = row(clipFromWorld, 0, px, py, pz), cy = row(clipFromWorld, 1, px, py, pz);
@@ -125,34 +188,77 @@ inline void eight(const glm::mat4& clipFromWorld, const RasterFromNdc& v, const 
   const __m256 rx = _mm256_fmadd_ps(_mm256_mul_ps(cx, invW), _mm256_set1_ps(v.scaleX), _mm256_set1_ps(v.offsetX));
   const __m256 ry = _mm256_fmadd_ps(_mm256_mul_ps(cy, invW), _mm256_set1_ps(v.scaleY), _mm256_set1_ps(v.offsetY));
   const __m256 rz = _mm256_fmadd_ps(_mm256_mul_ps(cz, invW), _mm256_set1_ps(v.scaleZ), _mm256_set1_ps(v.offsetZ));
-  _mm256_storeu_ps(&out.x[first], rx);
-  _mm256_storeu_ps(&out.y[first], ry);
-  _mm256_storeu_ps(&out.z[first], rz);
   // snapToSubpixel(): (x - 0.5) * 256, rounded to nearest even; 0 off the frustum.
   const __m256i inside = _mm256_cmpeq_epi32(code, _mm256_setzero_si256());
   const __m256 half = _mm256_set1_ps(0.5f), one = _mm256_set1_ps(float(kSubpixelOne));
   constexpr int kNearest = _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC;
   const __m256i sx = _mm256_cvtps_epi32(_mm256_round_ps(_mm256_mul_ps(_mm256_sub_ps(rx, half), one), kNearest));
   const __m256i sy = _mm256_cvtps_epi32(_mm256_round_ps(_mm256_mul_ps(_mm256_sub_ps(ry, half), one), kNearest));
-  _mm256_storeu_si256(reinterpret_cast<__m256i*>(&out.X[first]), _mm256_and_si256(sx, inside));
-  _mm256_storeu_si256(reinterpret_cast<__m256i*>(&out.Y[first]), _mm256_and_si256(sy, inside));
-  storeCodes(code, &out.outcode[first]);
+  return {rx, ry, rz, _mm256_and_si256(sx, inside), _mm256_and_si256(sy, inside), code};
+}
+
+inline void store(const EightCorners& c, std::size_t first, VertexRasterArrays& out) {
+  _mm256_storeu_ps(&out.x[first], c.x);
+  _mm256_storeu_ps(&out.y[first], c.y);
+  _mm256_storeu_ps(&out.z[first], c.z);
+  _mm256_storeu_si256(reinterpret_cast<__m256i*>(&out.X[first]), c.X);
+  _mm256_storeu_si256(reinterpret_cast<__m256i*>(&out.Y[first]), c.Y);
+  storeCodes(c.outcode, &out.outcode[first]);
+}
+
+// Four vectors of eight lanes as eight 16-byte records (a, b, c, d) at out[0 .. 7]: a 4 x 4
+// transpose in each 128-bit half, whose records are 0 .. 3 and 4 .. 7.
+inline void storeRecords(__m256 a, __m256 b, __m256 c, __m256 d, float* out) {
+  const __m256 ab0 = _mm256_unpacklo_ps(a, b), ab1 = _mm256_unpackhi_ps(a, b);
+  const __m256 cd0 = _mm256_unpacklo_ps(c, d), cd1 = _mm256_unpackhi_ps(c, d);
+  const __m256 r04 = _mm256_shuffle_ps(ab0, cd0, 0x44), r15 = _mm256_shuffle_ps(ab0, cd0, 0xEE);
+  const __m256 r26 = _mm256_shuffle_ps(ab1, cd1, 0x44), r37 = _mm256_shuffle_ps(ab1, cd1, 0xEE);
+  _mm256_storeu_ps(out, _mm256_permute2f128_ps(r04, r15, 0x20));
+  _mm256_storeu_ps(out + 8, _mm256_permute2f128_ps(r26, r37, 0x20));
+  _mm256_storeu_ps(out + 16, _mm256_permute2f128_ps(r04, r15, 0x31));
+  _mm256_storeu_ps(out + 24, _mm256_permute2f128_ps(r26, r37, 0x31));
+}
+
+inline void store(const EightCorners& c, std::size_t first, VertexRecords& out) {
+  static_assert(sizeof(SnappedVertex) == 16 && sizeof(RasterVertex) == 16);
+  const __m256 zero = _mm256_setzero_ps();
+  storeRecords(_mm256_castsi256_ps(c.X), _mm256_castsi256_ps(c.Y), _mm256_castsi256_ps(c.outcode), zero,
+               reinterpret_cast<float*>(&out.snapped[first]));
+  storeRecords(c.x, c.y, c.z, zero, reinterpret_cast<float*>(&out.raster[first]));
+}
+
+// The inverse, for eight triangles' corner k: its four values in each triangle's lane, from
+// the records at the eight indices corners[3 l + k] (l the lane).
+inline void loadRecords(const float* records, const std::uint32_t* corners, int k, __m256& a, __m256& b, __m256& c,
+                        __m256* d = nullptr) {
+  const auto pair = [&](int lo) {
+    return _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_load_ps(records + 4 * std::size_t(corners[3 * lo + k]))),
+                                _mm_load_ps(records + 4 * std::size_t(corners[3 * (lo + 4) + k])), 1);
+  };
+  const __m256 r04 = pair(0), r15 = pair(1), r26 = pair(2), r37 = pair(3);
+  const __m256 t0 = _mm256_unpacklo_ps(r04, r15), t1 = _mm256_unpackhi_ps(r04, r15);
+  const __m256 t2 = _mm256_unpacklo_ps(r26, r37), t3 = _mm256_unpackhi_ps(r26, r37);
+  a = _mm256_shuffle_ps(t0, t2, 0x44), b = _mm256_shuffle_ps(t0, t2, 0xEE);
+  c = _mm256_shuffle_ps(t1, t3, 0x44);
+  if (d) *d = _mm256_shuffle_ps(t1, t3, 0xEE);
 }
 #endif
 
 }  // namespace vertex_detail
 
-// Vertices [first, last) of `positions`; `out` holds at least `last` of each.
-inline void rasterizeVertices(const glm::mat4& clipFromWorld, const RasterFromNdc& rasterFromNdc,
-                              const glm::vec3* positions, std::size_t first, std::size_t last,
-                              VertexRasterArrays& out) {
+// Vertices [first, last) of `positions`; `out` (VertexRasterArrays or VertexRecords) holds at
+// least `last` of each.
+template <typename Out>
+void rasterizeVertices(const glm::mat4& clipFromWorld, const RasterFromNdc& rasterFromNdc, const glm::vec3* positions,
+                       std::size_t first, std::size_t last, Out& out) {
   std::size_t v = first;
 #ifdef __AVX2__
   static_assert(sizeof(glm::vec3) == 3 * sizeof(float));
   for (; v + 8 <= last; v += 8)
-    vertex_detail::eight(clipFromWorld, rasterFromNdc, reinterpret_cast<const float*>(positions + v), v, out);
+    vertex_detail::store(vertex_detail::eight(clipFromWorld, rasterFromNdc, reinterpret_cast<const float*>(positions + v)),
+                         v, out);
 #endif
-  for (; v < last; ++v) vertex_detail::one(clipFromWorld, rasterFromNdc, positions[v], v, out);
+  for (; v < last; ++v) vertex_detail::store(vertex_detail::one(clipFromWorld, rasterFromNdc, positions[v]), v, out);
 }
 
 // The outcodes alone, of vertices [first, last), into codes[first ..]: for the frustum rule

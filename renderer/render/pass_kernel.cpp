@@ -104,12 +104,11 @@ void clipAndDraw(const glm::vec4* c, const RasterFromNdc& rasterFromNdc, const R
 // Steps 3 to 6 for triangles [first, last): frustum rule (or clipping), divide and
 // viewport, snap, cull. Each triangle is counted under its outcome; `draw(setup, t)` gets
 // the ones to rasterize (several pieces of one triangle in mode clip). In mode discard the
-// vertex stage (vertex_raster.h) has done the per-vertex part already; vertex 3 t + k is
-// vertices[3 t + k - vertexBase].
-template <typename Draw>
+// vertex stage (vertex_raster.h) has done the per-vertex part already; `corners` (SoupCorners
+// or SharedCorners) finds its values.
+template <typename Corners, typename Draw>
 void setupTriangles(const RenderJob& job, const std::vector<std::uint8_t>* discard, const PassScratch& scratch,
-                    const VertexRasterArrays& vertices, std::size_t first, std::size_t last, Counts& counts, Draw&& draw,
-                    std::size_t vertexBase = 0) {
+                    const Corners& corners, std::size_t first, std::size_t last, Counts& counts, Draw&& draw) {
   TriangleSetup setup;
   if (job.frustumMode == FrustumMode::Clip) {
     const RasterFromNdc rasterFromNdc = RasterFromNdc::forCanvas(job.width, job.height);
@@ -117,23 +116,28 @@ void setupTriangles(const RenderJob& job, const std::vector<std::uint8_t>* disca
       clipAndDraw(&scratch.pClip[3 * t], rasterFromNdc, job, t, counts, setup, draw);
     return;
   }
-  const VertexRasterArrays& v = vertices;
 #ifdef __AVX2__
-  first = setupEightAtATime(v, vertexBase, discard ? discard->data() : nullptr, first, last, job.width, job.height,
-                            counts, draw);
+  first = setupEightAtATime(corners, discard ? discard->data() : nullptr, first, last, job.width, job.height, counts,
+                            draw);
 #endif
   for (std::size_t t = first; t < last; ++t) {
-    const std::size_t i = 3 * t - vertexBase;
-    if ((discard && (*discard)[t]) || (v.outcode[i] | v.outcode[i + 1] | v.outcode[i + 2]) != 0) {
+    const CornerValues c[3] = {corners(3 * t), corners(3 * t + 1), corners(3 * t + 2)};
+    if ((discard && (*discard)[t]) || (c[0].outcode | c[1].outcode | c[2].outcode) != 0) {
       ++counts.outside;
       continue;
     }
-    const glm::vec3 pRaster[3] = {{v.x[i], v.y[i], v.z[i]}, {v.x[i + 1], v.y[i + 1], v.z[i + 1]},
-                                  {v.x[i + 2], v.y[i + 2], v.z[i + 2]}};
-    const SetupOutcome outcome = setupSnapped(&v.X[i], &v.Y[i], pRaster, job.width, job.height, setup);
+    const glm::vec3 pRaster[3] = {{c[0].x, c[0].y, c[0].z}, {c[1].x, c[1].y, c[1].z}, {c[2].x, c[2].y, c[2].z}};
+    const std::int32_t X[3] = {c[0].X, c[1].X, c[2].X}, Y[3] = {c[0].Y, c[1].Y, c[2].Y};
+    const SetupOutcome outcome = setupSnapped(X, Y, pRaster, job.width, job.height, setup);
     if (outcome == SetupOutcome::Rasterize) draw(setup, t);
     count(outcome, counts);
   }
+}
+
+// In mode discard, whether the pass reads the soup's shared form: every distinct position
+// through the vertex stage once, into scratch.records, before any triangle.
+bool readsShared(const TriangleSoup& soup, const RenderJob& job) {
+  return job.frustumMode != FrustumMode::Clip && soup.hasSharedCorners();
 }
 
 // One thread: set up a batch of triangles, in order, into a list; then rasterize it; no
@@ -149,19 +153,34 @@ Counts drawBatchByBatch(const TriangleSoup& soup, std::span<const std::uint32_t>
   Counts counts;
   counts.input = soup.input;
   counts.degenerate3d = soup.degenerate3d;
+  const bool shared = readsShared(soup, job);
+  if (shared) {
+    scratch.records.resize(soup.sharedPositions.size());
+    rasterizeVertices(clipFromWorld, rasterFromNdc, soup.sharedPositions.data(), 0, soup.sharedPositions.size(),
+                      scratch.records);
+    clock.lap(&StageTimes::vertex);
+  }
   for (std::size_t first = 0; first < soup.size(); first += kChunkTriangles) {
     const std::size_t last = std::min(soup.size(), first + kChunkTriangles);
-    if (!clip) {
+    if (!clip && !shared) {
       // The batch's vertices, into arrays that stay in the first-level cache.
       scratch.vertices.resize(3 * kChunkTriangles);
       rasterizeVertices(clipFromWorld, rasterFromNdc, soup.positions.data() + 3 * first, 0, 3 * (last - first),
                         scratch.vertices);
       clock.lap(&StageTimes::vertex);
     }
+    // The triangles' setups, handed to `draw`, from the form the vertex stage wrote.
+    const auto setUp = [&](auto&& draw) {
+      if (shared)
+        setupTriangles(job, discard, scratch, SharedCorners{scratch.records, soup.sharedCorners.data()}, first, last,
+                       counts, draw);
+      else
+        setupTriangles(job, discard, scratch, SoupCorners{scratch.vertices, clip ? 0 : 3 * first}, first, last, counts,
+                       draw);
+    };
     if (!smooth) {
       scratch.batch.clear();
-      setupTriangles(job, discard, scratch, scratch.vertices, first, last, counts, BatchSink{&scratch.batch, colors.data()},
-                     clip ? 0 : 3 * first);
+      setUp(BatchSink{&scratch.batch, colors.data()});
       clock.lap(&StageTimes::setup);
       rasterizeBatch(scratch.batch, fb, job.width, counts);
       clock.lap(&StageTimes::raster);
@@ -169,13 +188,10 @@ Counts drawBatchByBatch(const TriangleSoup& soup, std::span<const std::uint32_t>
     }
     scratch.setups.clear();
     scratch.setupColors.clear();
-    setupTriangles(
-        job, discard, scratch, scratch.vertices, first, last, counts,
-        [&](const TriangleSetup& setup, std::size_t t) {
-          scratch.setups.push_back(setup);
-          scratch.setupColors.push_back(std::uint32_t(t));  // the triangle, for its vertex colours
-        },
-        clip ? 0 : 3 * first);
+    setUp([&](const TriangleSetup& setup, std::size_t t) {
+      scratch.setups.push_back(setup);
+      scratch.setupColors.push_back(std::uint32_t(t));  // the triangle, for its vertex colours
+    });
     clock.lap(&StageTimes::setup);
     for (std::size_t k = 0; k < scratch.setups.size(); ++k) {
       const std::size_t t = scratch.setupColors[k];
@@ -223,8 +239,9 @@ Counts renderPass(const TriangleSoup& soup, std::span<const std::uint32_t> color
   }
   clock.lap(&StageTimes::clear);
 
-  // Phase 1: every vertex to clip space; in mode discard on to raster space and snapped
-  // (one thread in mode discard: batch by batch below, fused with the setup).
+  // Phase 1: every vertex to clip space in mode clip; in mode discard, a soup's shared form
+  // (every distinct position once) on to raster space and snapped. A soup without one is done
+  // batch by batch below, fused with the setup, as is the shared form with one thread.
   const glm::mat4 clipFromWorld = clipFromWorldFloat(job.clipFromEye, job.eyeFromWorld);
   const std::size_t vertices = soup.positions.size();
   constexpr std::size_t kVertexBlock = 16384;
@@ -237,6 +254,15 @@ Counts renderPass(const TriangleSoup& soup, std::span<const std::uint32_t> color
       const std::size_t end = std::min(vertices, (b + 1) * kVertexBlock);
       for (std::size_t v = b * kVertexBlock; v < end; ++v)
         scratch.pClip[v] = transformToClip(clipFromWorld, soup.positions[v]);
+    });
+  }
+  const bool shared = readsShared(soup, job);
+  if (shared && pool) {
+    const std::size_t distinct = soup.sharedPositions.size();
+    scratch.records.resize(distinct);
+    forEach(pool, (distinct + kVertexBlock - 1) / kVertexBlock, [&](std::size_t b) {
+      rasterizeVertices(clipFromWorld, rasterFromNdc, soup.sharedPositions.data(), b * kVertexBlock,
+                        std::min(distinct, (b + 1) * kVertexBlock), scratch.records);
     });
   }
   clock.lap(&StageTimes::vertex);
@@ -301,14 +327,19 @@ Counts renderPass(const TriangleSoup& soup, std::span<const std::uint32_t> color
           runBytes = bytes;
         }
         const std::size_t first = c * kChunkTriangles, last = std::min(soup.size(), (c + 1) * kChunkTriangles);
-        if (clip) {
-          setupTriangles(job, discard, scratch, scratch.vertices, first, last, scratch.runCounts[run], sink);
+        if (clip) {  // clipAndDraw reads scratch.pClip, not the corners
+          setupTriangles(job, discard, scratch, SoupCorners{scratch.vertices, 0}, first, last, scratch.runCounts[run], sink);
+          continue;
+        }
+        if (shared) {
+          setupTriangles(job, discard, scratch, SharedCorners{scratch.records, soup.sharedCorners.data()}, first, last,
+                         scratch.runCounts[run], sink);
           continue;
         }
         thread_local VertexRasterArrays local;
         local.resize(3 * kChunkTriangles);
         rasterizeVertices(clipFromWorld, rasterFromNdc, soup.positions.data() + 3 * first, 0, 3 * (last - first), local);
-        setupTriangles(job, discard, scratch, local, first, last, scratch.runCounts[run], sink, 3 * first);
+        setupTriangles(job, discard, scratch, SoupCorners{local, 3 * first}, first, last, scratch.runCounts[run], sink);
       }
     };
     forEach(pool, runs, [&](std::size_t run) { timed(scratch.runMs, run, [&] { setUpRun(run); }); });

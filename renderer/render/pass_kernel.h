@@ -83,6 +83,7 @@ class StageClock {
 struct PassScratch {
   std::vector<glm::vec4> pClip;  // mode clip
   VertexRasterArrays vertices;   // mode discard
+  VertexRecords records;         // mode discard, a soup's shared form (TriangleSoup::sharedCorners)
   RasterBatch batch;                  // one thread: a batch of triangles to rasterize, in order
   std::vector<TriangleSetup> setups;  // the same for smooth shading, with each one's triangle
   std::vector<std::uint32_t> setupColors;

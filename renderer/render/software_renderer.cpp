@@ -39,6 +39,7 @@ void SoftwareRenderer::prepare(const TriangleSoup& soup, std::span<const std::ui
   scratch_.setupColors.reserve(kChunkTriangles);
   if (std::any_of(passes.begin(), passes.end(), [](const RenderJob& j) { return j.frustumMode == FrustumMode::Clip; }))
     scratch_.pClip.resize(soup.positions.size());
+  scratch_.records.resize(soup.sharedPositions.size());
   // Passes drawn side by side leave the last lane's framebuffer in fb_ and take fb_'s in
   // exchange: sized and touched now, it is not a fresh allocation at the first redraw (W5's
   // first redraw after preparing took 3.0 ms against its 1.3 median, 1.7 of them in "clear").
@@ -52,6 +53,7 @@ void SoftwareRenderer::prepare(const TriangleSoup& soup, std::span<const std::ui
   head.index.assign(soup.index.begin(), soup.index.begin() + kChunkTriangles);
   head.materialRgb.assign(soup.materialRgb.begin(), soup.materialRgb.begin() + kChunkTriangles);
   head.input = kChunkTriangles;
+  if (soup.hasSharedCorners()) head.shareCorners();  // so the shared form's code is paged in too
   redraw(head, colors.first(kChunkTriangles * colorsPerTriangle(passes[0])), passes);
 }
 

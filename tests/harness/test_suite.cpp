@@ -13,7 +13,9 @@
 #include "cli/view_options.h"
 #include "harness/conformance_patterns.h"
 #include "harness/suite.h"
+#include "renderer/render/software_renderer.h"
 #include "renderer/scene/generators.h"
+#include "renderer/scene/triangle_colors.h"
 
 namespace fs = std::filesystem;
 using namespace zbuf;
@@ -256,4 +258,28 @@ TEST_CASE("a case's keyframe file is written relative to the case and read from 
   } catch (const SuiteError& e) {
     CHECK_THAT(e.what(), Catch::Contains("view: ") && Catch::Contains("keys.json:1:41: object 'ball' is not in the scene"));
   }
+}
+
+TEST_CASE("every bundled case draws the same picture, depth and counts with its corners shared and apart",
+          "[suite][shared][render]") {
+  // What zbuf conform proves of the soup as loaded holds for both forms.
+  const Suite s = loadSuite(bundledSuitePath(ZBUF_SOURCE_DIR));
+  std::size_t sharedAsLoaded = 0;
+  for (const SuiteCase& sc : s.cases) {
+    CAPTURE(sc.name);
+    const ConformanceCase c = makeCase(sc);
+    sharedAsLoaded += c.soup.hasSharedCorners();
+    TriangleSoup shared = c.soup, apart = c.soup;
+    shared.shareCorners(1.0);
+    apart.unshareCorners();
+    const std::vector<RenderJob> passes = c.passes.empty() ? std::vector<RenderJob>{c.job} : c.passes;
+    const std::vector<std::uint32_t> colors =
+        renderColors(c.soup, c.colorMode, c.job.shading);
+    const RenderResult a = renderSoftware(apart, colors, passes), b = renderSoftware(shared, colors, passes);
+    CHECK(a.rgb == b.rgb);
+    CHECK(a.depth == b.depth);
+    CHECK(a.depthZ24 == b.depthZ24);
+    CHECK(a.counts == b.counts);
+  }
+  CHECK(sharedAsLoaded > 5);  // the meshes among them were shared by triangulate() already
 }

@@ -315,3 +315,54 @@ TEST_CASE("mode clip and an f32 depth buffer give the same picture and counts fo
     }
   }
 }
+
+TEST_CASE("a soup's shared form draws the same picture, depth and counts as its own order, in every kernel, depth "
+          "format, shading and thread count",
+          "[render][shared][kernels][threads]") {
+  // A sphere and a grid share their corners as triangulate() leaves them; the random soups are
+  // shared by force (every position distinct but for chance), one of them seen through a
+  // narrow field so that many triangles are outside, with sample passes' discard flags.
+  struct Scene {
+    const char* spec;
+    double fov;
+  };
+  WorkerPool pool(2);
+  for (const Scene& s : {Scene{"sphere:120x60", 45}, Scene{"grid:30x20", 45}, Scene{"random:10007:seed=12:size=0.4", 18},
+                         Scene{"random:3000:seed=5:size=0.6", 45}}) {
+    TriangleSoup shared = triangulate(generateScene(s.spec));
+    if (!shared.hasSharedCorners()) shared.shareCorners(1.0);
+    REQUIRE(shared.hasSharedCorners());
+    TriangleSoup apart = shared;
+    apart.unshareCorners();
+    ViewParams view;
+    view.width = 203, view.height = 151, view.fov = s.fov, view.rx = 25, view.rz = 30;
+    const std::vector<RenderJob> passes = samplePasses(view, std::nullopt, 4, DepthFormat::Z24);
+    std::vector<std::uint8_t> discard;
+    PassScratch flags;
+    portablePassKernel().outsideInAnyPass(apart, passes, discard, flags);
+    const std::vector<std::uint8_t>* noFlags = nullptr;
+    for (const PassKernel* kernel : {&portablePassKernel(), x86_64_v3PassKernel(), x86_64_v4PassKernel()}) {
+      if (!kernel) continue;  // this CPU has no such level; the others still run
+      for (DepthFormat format : {DepthFormat::Z24, DepthFormat::F32})
+        for (Shading shading : {Shading::Flat, Shading::Smooth})
+          for (WorkerPool* threads : {static_cast<WorkerPool*>(nullptr), &pool})
+            for (const std::vector<std::uint8_t>* d : {noFlags, static_cast<const std::vector<std::uint8_t>*>(&discard)}) {
+              CAPTURE(s.spec, kernel->name, toString(format), int(shading), threads != nullptr, d != nullptr);
+              RenderJob job = passes[1];
+              job.depthFormat = format;
+              job.shading = shading;
+              const std::vector<std::uint32_t> colors = renderColors(apart, ColorMode::Random, shading);
+              Framebuffer a, b;
+              PassScratch sa, sb;
+              sa.pool = sb.pool = shading == Shading::Flat ? threads : nullptr;
+              const Counts ca = kernel->run(apart, colors, job, d, a, sa);
+              const Counts cb = kernel->run(shared, colors, job, d, b, sb);
+              CHECK(ca == cb);
+              CHECK(a.color == b.color);
+              CHECK(a.depthZ24 == b.depthZ24);
+              CHECK(a.depthF32 == b.depthF32);
+              CHECK(cb.rasterized > 500);
+            }
+    }
+  }
+}
