@@ -383,12 +383,31 @@ void outsideInAnyPass(const TriangleSoup& soup, std::span<const RenderJob> passe
   struct Pass {
     glm::mat4 clipFromWorld;
     std::shared_ptr<const TriangleSoup> drawn;  // where the triangles are in this pass
+    std::uint8_t* sharedCodes = nullptr;  // its soup's shared form: each distinct position's outcode
   };
   std::vector<Pass> discarding;
   for (const RenderJob& job : passes)
     if (job.frustumMode != FrustumMode::Clip)  // each pass in mode clip clips on its own
       discarding.push_back({clipFromWorldFloat(job.clipFromEye, job.eyeFromWorld), passSoup(job, soup)});
   if (discarding.empty()) return;
+  // A soup with a shared form (a still one: a moving scene's pass soups have none): each
+  // distinct position's outcode once per pass, before the triangles read them by index.
+  std::vector<std::size_t> codesAt;  // where each shared pass's codes start in scratch.sharedCodes
+  std::vector<Pass*> shared;
+  std::size_t codes = 0;
+  for (Pass& pass : discarding)
+    if (pass.drawn->hasSharedCorners()) {
+      shared.push_back(&pass);
+      codesAt.push_back(codes);
+      codes += pass.drawn->sharedPositions.size();
+    }
+  scratch.sharedCodes.resize(codes);
+  for (std::size_t p = 0; p < shared.size(); ++p) shared[p]->sharedCodes = scratch.sharedCodes.data() + codesAt[p];
+  forEach(scratch.pool, shared.size(), [&](std::size_t p) {
+    const TriangleSoup& drawn = *shared[p]->drawn;
+    outcodeVertices(shared[p]->clipFromWorld, drawn.sharedPositions.data(), 0, drawn.sharedPositions.size(),
+                    shared[p]->sharedCodes);
+  });
   // Blocks of triangles side by side, each through every pass: a block's outcodes stay in
   // the first-level cache, and each triangle's flag is one thread's.
   const std::size_t blocks = (soup.size() + kChunkTriangles - 1) / kChunkTriangles;
@@ -397,6 +416,12 @@ void outsideInAnyPass(const TriangleSoup& soup, std::span<const RenderJob> passe
     thread_local std::vector<std::uint8_t> codes;
     codes.resize(3 * kChunkTriangles);
     for (const Pass& pass : discarding) {
+      if (const std::uint8_t* c = pass.sharedCodes) {
+        const std::uint32_t* corner = pass.drawn->sharedCorners.data();
+        for (std::size_t t = first; t < last; ++t)
+          outside[t] |= std::uint8_t((c[corner[3 * t]] | c[corner[3 * t + 1]] | c[corner[3 * t + 2]]) != 0);
+        continue;
+      }
       outcodeVertices(pass.clipFromWorld, pass.drawn->positions.data() + 3 * first, 0, 3 * (last - first), codes.data());
       for (std::size_t t = first; t < last; ++t) {
         const std::size_t i = 3 * (t - first);

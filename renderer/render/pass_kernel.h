@@ -84,6 +84,7 @@ struct PassScratch {
   std::vector<glm::vec4> pClip;  // mode clip
   VertexRasterArrays vertices;   // mode discard
   VertexRecords records;         // mode discard, a soup's shared form (TriangleSoup::sharedCorners)
+  std::vector<std::uint8_t> sharedCodes;  // outsideInAnyPass: each pass's outcodes of the shared form's positions
   RasterBatch batch;                  // one thread: a batch of triangles to rasterize, in order
   std::vector<TriangleSetup> setups;  // the same for smooth shading, with each one's triangle
   std::vector<std::uint32_t> setupColors;

@@ -170,13 +170,20 @@ TEST_CASE("each kernel's frustum rule across passes flags exactly the triangles 
   std::vector<const PassKernel*> kernels = {&portablePassKernel()};
   for (const PassKernel* fast : {x86_64_v3PassKernel(), x86_64_v4PassKernel()})
     if (fast) kernels.push_back(fast);
-  for (const PassKernel* k : kernels) {
-    CAPTURE(k->name);
-    PassScratch scratch;
-    std::vector<std::uint8_t> outside;
-    k->outsideInAnyPass(soup, passes, outside, scratch);
-    CHECK(outside == expected);
-  }
+  TriangleSoup shared = soup;
+  shared.shareCorners(1.0);  // the same positions, NaN and infinity too, read through the index
+  REQUIRE(shared.hasSharedCorners());
+  WorkerPool pool(2);
+  for (const PassKernel* k : kernels)
+    for (const TriangleSoup* s : {&soup, &shared})
+      for (WorkerPool* threads : {static_cast<WorkerPool*>(nullptr), &pool}) {
+        CAPTURE(k->name, s == &shared, threads != nullptr);
+        PassScratch scratch;
+        scratch.pool = threads;
+        std::vector<std::uint8_t> outside;
+        k->outsideInAnyPass(*s, passes, outside, scratch);
+        CHECK(outside == expected);
+      }
 }
 
 TEST_CASE("preparing at load changes no picture, count or depth of the redraws after it", "[render][prepare]") {
