@@ -8,3 +8,9 @@
 #ifndef ZBUF_KERNEL_ABI
 #define ZBUF_KERNEL_ABI abi_portable
 #endif
+
+// For the raster's and setup's inner lambdas: gcc 12 inlines them by a budget that the rest
+// of the translation unit shares, and once the shared-corner setup grew the pass kernel it
+// stopped inlining the v3 kernel's span lambda (W1's raster on one thread 0.155 -> 0.405 ms,
+// the call and its spilled vectors per span).
+#define ZBUF_ALWAYS_INLINE __attribute__((always_inline))

@@ -180,7 +180,7 @@ inline void emitToBatch(const __m256i X[3], const __m256i Y[3], __m256i bx0, __m
       alignas(64) std::int32_t record[16];
       for (int f = 0; f < 16; ++f) record[f] = field[f][lane];
       const int minY = record[13], maxY = minY + int(std::uint32_t(record[14]) >> 16);
-      sink.toBatches(minY, maxY, [&](RasterBatch& batch) {
+      sink.toBatches(minY, maxY, [&](RasterBatch& batch) ZBUF_ALWAYS_INLINE {
         RasterTriangle* at = &batch.triangles.emplace_back();
         std::memcpy(at, record, sizeof record);
         prefetchForWrite(reinterpret_cast<std::uintptr_t>(at) + 4 * sizeof record);

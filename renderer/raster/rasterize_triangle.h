@@ -14,6 +14,7 @@
 
 #include "renderer/framebuffer/framebuffer.h"
 #include "renderer/pipeline/counts.h"
+#include "renderer/pipeline/kernel_abi.h"
 #include "renderer/pipeline/raster_batch.h"
 #include "renderer/pipeline/triangle_setup.h"
 #include "renderer/pipeline/viewport.h"
@@ -200,7 +201,8 @@ void rasterizeSmallAvx2(const RasterTriangle& t, int width, int limitX, std::uin
   __m256i testedLanes = lanes.tested, writtenLanes = lanes.written;
 
   // Pixels minX + 8 span + (0 .. 7) of the row starting at `row`, edge functions g0, g1, g2.
-  auto shadeSpan = [&](__m256i g0, __m256i g1, __m256i g2, std::size_t row, int span, __m256 fx, __m256 fy) {
+  auto shadeSpan = [&](__m256i g0, __m256i g1, __m256i g2, std::size_t row, int span, __m256 fx,
+                       __m256 fy) ZBUF_ALWAYS_INLINE {
     const int i = 8 * span;
     __m256 z = _mm256_fmadd_ps(dzdy, fy, _mm256_fmadd_ps(dzdx, fx, a0));
     z = _mm256_min_ps(_mm256_max_ps(z, zero), one);
@@ -226,7 +228,7 @@ void rasterizeSmallAvx2(const RasterTriangle& t, int width, int limitX, std::uin
 
   // The row loop, compiled once for one span per row, once for two and once for any number,
   // so that the choice costs one branch per triangle, not one per row.
-  auto rows = [&](auto spansPerRow) {
+  auto rows = [&](auto spansPerRow) ZBUF_ALWAYS_INLINE {
     constexpr int kSpans = decltype(spansPerRow)::value;
     const int spans = (w + 7) / 8;
     std::size_t row = std::size_t(t.minY) * std::size_t(width) + std::size_t(t.minX);
