@@ -46,6 +46,21 @@ void SoftwareRenderer::prepare(const TriangleSoup& soup, std::span<const std::ui
   fb_.resize(passes[0].width, passes[0].height, passes[0].depthFormat);
   if (pool_ || moving || soup.size() <= kChunkTriangles) {
     redraw(soup, colors, passes);
+    // The first redraw comes when the user asks for it, and finds the workers asleep: spinning
+    // on after load would only let a redraw right after prepare (`zbuf render`'s first) find
+    // them awake, which no Redraw button's press does (W2's first redraw in `zbuf bench
+    // --reference` was drawn by two threads so, 0.16 ms against the cold single thread's 0.10).
+    // For the cold rule (software_renderer.h) prepare's redraw is not one that came just before.
+    rest();
+    lastRedrawEnd_ = {};
+    // By that rule a small pass's first redraw is drawn by one thread, whose scratch (its
+    // batch, its vertex arrays) the shared redraw above left untouched: draw it so too (W2's
+    // first redraw took 0.34 ms against a 0.10 median without).
+    if (pool_ && passes.size() == 1 && !sharesPass(soup, passes[0])) {
+      redraw(soup, colors, passes);
+      rest();
+      lastRedrawEnd_ = {};
+    }
     return;
   }
   TriangleSoup head;
@@ -55,6 +70,17 @@ void SoftwareRenderer::prepare(const TriangleSoup& soup, std::span<const std::ui
   head.input = kChunkTriangles;
   if (soup.hasSharedCorners()) head.shareCorners();  // so the shared form's code is paged in too
   redraw(head, colors.first(kChunkTriangles * colorsPerTriangle(passes[0])), passes);
+}
+
+bool SoftwareRenderer::sharesPass(const TriangleSoup& soup, const RenderJob& job) const {
+  const long pixels = long(job.width) * long(job.height);
+  const bool share = !choose_ || soup.size() >= kShareTriangles || pixels >= kSharePixels;
+  // Cold: the workers asleep, and no redraw just before this one (after which a redraw
+  // would share, and so keep them spinning, in a loop of redraws).
+  const bool cold = pool_ && pool_->asleep() && std::chrono::steady_clock::now() - lastRedrawEnd_ > WorkerPool::kSpin;
+  return !(choose_ && share && cold && lastPassFragments_ < kColdShareFragments && soup.size() < kColdShareTriangles &&
+           pixels < kSharePixels) &&
+         share;
 }
 
 void SoftwareRenderer::finishRedraw(std::size_t passes) {
@@ -81,16 +107,7 @@ const Counts& SoftwareRenderer::redraw(const TriangleSoup& soup, std::span<const
   // A pass drawn alone (one pass, or passes one after another for an observer) shares out
   // its rows if the pool may and the pass is big enough.
   if (!passes.empty()) {
-    const RenderJob& job = passes[0];
-    const long pixels = long(job.width) * long(job.height);
-    bool share = !choose_ || soup.size() >= kShareTriangles || pixels >= kSharePixels;
-    // Cold: the workers asleep, and no redraw just before this one (after which a redraw
-    // would share, and so keep them spinning, in a loop of redraws).
-    const bool cold = pool_ && pool_->asleep() && std::chrono::steady_clock::now() - lastRedrawEnd_ > WorkerPool::kSpin;
-    if (choose_ && share && cold && lastPassFragments_ < kColdShareFragments && soup.size() < kColdShareTriangles &&
-        pixels < kSharePixels)
-      share = false;
-    scratch_.pool = share ? pool_.get() : nullptr;
+    scratch_.pool = sharesPass(soup, passes[0]) ? pool_.get() : nullptr;
     // Several passes with a pool and no observer go side by side (below), else each shares.
     threadsUsed_ = (passes.size() > 1 && pool_ && !observer) || scratch_.pool ? threads() : 1;
   }

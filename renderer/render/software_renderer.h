@@ -104,6 +104,8 @@ class SoftwareRenderer {
   std::uint64_t lastPassFragments_ = ~std::uint64_t(0);
   std::chrono::steady_clock::time_point lastRedrawEnd_{};
   void finishRedraw(std::size_t passes);
+  // Whether a redraw now would share this single pass among the pool's threads (the rule above).
+  bool sharesPass(const TriangleSoup& soup, const RenderJob& job) const;
   int threadsUsed_ = 1;
   Framebuffer fb_;
   PassScratch scratch_;

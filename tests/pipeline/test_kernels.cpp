@@ -294,6 +294,37 @@ TEST_CASE("with threads 0 a pass small by its last redraw's fragments is drawn b
   }
 }
 
+TEST_CASE("after preparing at load the workers sleep, and the first redraw is drawn as a Redraw button's press would be", "[render][threads][prepare]") {
+  if (SoftwareRenderer(0).threads() < 2) {
+    WARN("skipped: one hardware thread here: threads 0 means one thread");
+    return;
+  }
+  for (const char* spec : {"sphere:100x51", "random:10000:seed=1"}) {
+    const bool small = spec[0] == 's';
+    CAPTURE(spec);
+    const TriangleSoup soup = triangulate(generateScene(spec));
+    const std::vector<std::uint32_t> colors = triangleColors(soup, ColorMode::Random);
+    ViewParams view;
+    view.width = 300, view.height = 300;
+    const RenderJob job = samplePasses(view, std::nullopt, 1, DepthFormat::Z24)[0];
+    SoftwareRenderer chooser(0), one(1);
+    one.redraw(soup, colors, job);
+    chooser.prepare(soup, colors, std::span<const RenderJob>(&job, 1));
+    CHECK(chooser.threadsUsed() == (small ? 1 : 2));  // prepare's last redraw: the path the next one takes
+    // Asleep at once (WorkerPool::rest), not after their spin; a preempted test thread could
+    // only make the redraw below colder.
+    bool asExpected = false;
+    for (int attempt = 0; attempt < 5 && !asExpected; ++attempt) {
+      if (attempt > 0) chooser.prepare(soup, colors, std::span<const RenderJob>(&job, 1));
+      chooser.redraw(soup, colors, job);  // not right after another: prepare's does not count
+      asExpected = chooser.threadsUsed() == (small ? 1 : 2);
+    }
+    CHECK(asExpected);
+    CHECK(chooser.rgb() == one.rgb());
+    CHECK(chooser.counts() == one.counts());
+  }
+}
+
 TEST_CASE("mode clip and an f32 depth buffer give the same picture and counts for 1, 2 and 3 threads", "[raster][threads][clipping]") {
   // The observer inside the scene (W6's view): clipped pieces, large triangles split between
   // stripes, and three threads, so that stripes are not dealt out in pairs.
