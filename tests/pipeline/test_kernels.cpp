@@ -258,39 +258,53 @@ TEST_CASE("the setup's and raster's thread times are their stage times with one 
   CHECK(s2.rasterThreads <= 2 * s2.raster + 0.01);
 }
 
+// The thread-choice tests' scenes at 300 x 300: W2 (a closed sphere: 22,000 fragments, small
+// by kColdShareFragments) and W1 (random triangles: 110,000), each with one thread's picture.
+struct ChoiceScene {
+  const char* spec;
+  bool small = spec[0] == 's';
+  TriangleSoup soup = triangulate(generateScene(spec));
+  std::vector<std::uint32_t> colors = triangleColors(soup, ColorMode::Random);
+  RenderJob job = [] {
+    ViewParams view;
+    view.width = 300, view.height = 300;
+    return samplePasses(view, std::nullopt, 1, DepthFormat::Z24)[0];
+  }();
+  SoftwareRenderer one{1};
+  explicit ChoiceScene(const char* s) : spec(s) { one.redraw(soup, colors, job); }
+  void redraw(SoftwareRenderer& r) const { r.redraw(soup, colors, job); }
+  void prepare(SoftwareRenderer& r) const { r.prepare(soup, colors, std::span<const RenderJob>(&job, 1)); }
+  void checkSameAsOneThread(const SoftwareRenderer& r) const {
+    CHECK(r.rgb() == one.rgb());
+    CHECK(r.counts() == one.counts());
+  }
+};
+
 TEST_CASE("with threads 0 a pass small by its last redraw's fragments is drawn by one thread when the workers sleep", "[render][threads]") {
   if (SoftwareRenderer(0).threads() < 2) {
     WARN("skipped: one hardware thread here: threads 0 means one thread");
     return;
   }
-  // W2 (a closed sphere: 22,000 fragments at 300 x 300) and W1 (random triangles: 110,000).
   for (const char* spec : {"sphere:100x51", "random:10000:seed=1"}) {
-    const bool small = spec[0] == 's';
     CAPTURE(spec);
-    const TriangleSoup soup = triangulate(generateScene(spec));
-    const std::vector<std::uint32_t> colors = triangleColors(soup, ColorMode::Random);
-    ViewParams view;
-    view.width = 300, view.height = 300;
-    const RenderJob job = samplePasses(view, std::nullopt, 1, DepthFormat::Z24)[0];
-    SoftwareRenderer chooser(0), one(1);
-    one.redraw(soup, colors, job);
-    chooser.redraw(soup, colors, job);
+    const ChoiceScene s(spec);
+    SoftwareRenderer chooser(0);
+    s.redraw(chooser);
     CHECK(chooser.threadsUsed() == 2);  // the first redraw: nothing known yet, 10,000 triangles share
-    CHECK((chooser.counts().fragmentsTested < SoftwareRenderer::kColdShareFragments) == small);
+    CHECK((chooser.counts().fragmentsTested < SoftwareRenderer::kColdShareFragments) == s.small);
     chooser.rest();  // as after a while with nothing to draw
     std::this_thread::sleep_for(WorkerPool::kSpin * 3);
-    chooser.redraw(soup, colors, job);
-    CHECK(chooser.threadsUsed() == (small ? 1 : 2));
+    s.redraw(chooser);
+    CHECK(chooser.threadsUsed() == (s.small ? 1 : 2));
     // Right after another: shared, as in a loop of redraws. A few tries, since a test thread
     // preempted for longer than the spin between the two would rightly be cold.
     bool shared = false;
     for (int attempt = 0; attempt < 5 && !shared; ++attempt) {
-      chooser.redraw(soup, colors, job);
+      s.redraw(chooser);
       shared = chooser.threadsUsed() == 2;
     }
     CHECK(shared);
-    CHECK(chooser.rgb() == one.rgb());
-    CHECK(chooser.counts() == one.counts());
+    s.checkSameAsOneThread(chooser);
   }
 }
 
@@ -300,28 +314,21 @@ TEST_CASE("after preparing at load the workers sleep, and the first redraw is dr
     return;
   }
   for (const char* spec : {"sphere:100x51", "random:10000:seed=1"}) {
-    const bool small = spec[0] == 's';
     CAPTURE(spec);
-    const TriangleSoup soup = triangulate(generateScene(spec));
-    const std::vector<std::uint32_t> colors = triangleColors(soup, ColorMode::Random);
-    ViewParams view;
-    view.width = 300, view.height = 300;
-    const RenderJob job = samplePasses(view, std::nullopt, 1, DepthFormat::Z24)[0];
-    SoftwareRenderer chooser(0), one(1);
-    one.redraw(soup, colors, job);
-    chooser.prepare(soup, colors, std::span<const RenderJob>(&job, 1));
-    CHECK(chooser.threadsUsed() == (small ? 1 : 2));  // prepare's last redraw: the path the next one takes
-    // Asleep at once (WorkerPool::rest), not after their spin; a preempted test thread could
-    // only make the redraw below colder.
+    const ChoiceScene s(spec);
+    SoftwareRenderer chooser(0);
+    s.prepare(chooser);
+    CHECK(chooser.threadsUsed() == (s.small ? 1 : 2));  // prepare's last redraw: the path the next one takes
+    // Asleep at once (WorkerPool::rest), not after their spin: the redraw after prepare is
+    // cold. A few tries, since a worker woken spuriously would be awake for it.
     bool asExpected = false;
     for (int attempt = 0; attempt < 5 && !asExpected; ++attempt) {
-      if (attempt > 0) chooser.prepare(soup, colors, std::span<const RenderJob>(&job, 1));
-      chooser.redraw(soup, colors, job);  // not right after another: prepare's does not count
-      asExpected = chooser.threadsUsed() == (small ? 1 : 2);
+      if (attempt > 0) s.prepare(chooser);
+      s.redraw(chooser);  // not right after another: prepare's does not count
+      asExpected = chooser.threadsUsed() == (s.small ? 1 : 2);
     }
     CHECK(asExpected);
-    CHECK(chooser.rgb() == one.rgb());
-    CHECK(chooser.counts() == one.counts());
+    s.checkSameAsOneThread(chooser);
   }
 }
 
