@@ -20,6 +20,14 @@ using namespace zbuf;
 
 namespace {
 
+// Two passes that must agree: counts, colour and both depth planes, bit for bit.
+void checkSamePass(const Counts& ca, const Framebuffer& a, const Counts& cb, const Framebuffer& b) {
+  CHECK(ca == cb);
+  CHECK(a.color == b.color);
+  CHECK(a.depthZ24 == b.depthZ24);
+  CHECK(a.depthF32 == b.depthF32);
+}
+
 void checkFramebuffersAgree(const PassKernel* fast) {
   const char* specs[] = {"random:20000:seed=4", "random:3000:seed=5:size=0.6", "sphere:80x40", "grid:30x20"};
   for (const char* spec : specs) {
@@ -35,10 +43,7 @@ void checkFramebuffersAgree(const PassKernel* fast) {
       PassScratch sa, sb;
       const Counts ca = portablePassKernel().run(soup, colors, job, nullptr, a, sa);
       const Counts cb = fast->run(soup, colors, job, nullptr, b, sb);
-      CHECK(ca == cb);
-      CHECK(a.color == b.color);
-      CHECK(a.depthZ24 == b.depthZ24);
-      CHECK(a.depthF32 == b.depthF32);
+      checkSamePass(ca, a, cb, b);
       CHECK(cb.fragmentsWritten > 1000);
       std::vector<std::uint8_t> rgbA, rgbB;  // 333 x 217 pixels: the four-at-a-time loop has a tail
       portablePassKernel().toRgb8(b, rgbA);
@@ -280,7 +285,9 @@ struct ChoiceScene {
   }
 };
 
-TEST_CASE("with threads 0 a pass small by its last redraw's fragments is drawn by one thread when the workers sleep", "[render][threads]") {
+// body(scene, a renderer with threads 0) for each scene; skipped with one hardware thread.
+template <typename Body>
+void forEachChoiceScene(Body&& body) {
   if (SoftwareRenderer(0).threads() < 2) {
     WARN("skipped: one hardware thread here: threads 0 means one thread");
     return;
@@ -289,6 +296,12 @@ TEST_CASE("with threads 0 a pass small by its last redraw's fragments is drawn b
     CAPTURE(spec);
     const ChoiceScene s(spec);
     SoftwareRenderer chooser(0);
+    body(s, chooser);
+  }
+}
+
+TEST_CASE("with threads 0 a pass small by its last redraw's fragments is drawn by one thread when the workers sleep", "[render][threads]") {
+  forEachChoiceScene([](const ChoiceScene& s, SoftwareRenderer& chooser) {
     s.redraw(chooser);
     CHECK(chooser.threadsUsed() == 2);  // the first redraw: nothing known yet, 10,000 triangles share
     CHECK((chooser.counts().fragmentsTested < SoftwareRenderer::kColdShareFragments) == s.small);
@@ -305,18 +318,11 @@ TEST_CASE("with threads 0 a pass small by its last redraw's fragments is drawn b
     }
     CHECK(shared);
     s.checkSameAsOneThread(chooser);
-  }
+  });
 }
 
 TEST_CASE("after preparing at load the workers sleep, and the first redraw is drawn as a Redraw button's press would be", "[render][threads][prepare]") {
-  if (SoftwareRenderer(0).threads() < 2) {
-    WARN("skipped: one hardware thread here: threads 0 means one thread");
-    return;
-  }
-  for (const char* spec : {"sphere:100x51", "random:10000:seed=1"}) {
-    CAPTURE(spec);
-    const ChoiceScene s(spec);
-    SoftwareRenderer chooser(0);
+  forEachChoiceScene([](const ChoiceScene& s, SoftwareRenderer& chooser) {
     s.prepare(chooser);
     CHECK(chooser.threadsUsed() == (s.small ? 1 : 2));  // prepare's last redraw: the path the next one takes
     // Asleep at once (WorkerPool::rest), not after their spin: the redraw after prepare is
@@ -329,7 +335,7 @@ TEST_CASE("after preparing at load the workers sleep, and the first redraw is dr
     }
     CHECK(asExpected);
     s.checkSameAsOneThread(chooser);
-  }
+  });
 }
 
 TEST_CASE("mode clip and an f32 depth buffer give the same picture and counts for 1, 2 and 3 threads", "[raster][threads][clipping]") {
@@ -402,10 +408,7 @@ TEST_CASE("a soup's shared form draws the same picture, depth and counts as its 
               sa.pool = sb.pool = shading == Shading::Flat ? threads : nullptr;
               const Counts ca = kernel->run(apart, colors, job, d, a, sa);
               const Counts cb = kernel->run(shared, colors, job, d, b, sb);
-              CHECK(ca == cb);
-              CHECK(a.color == b.color);
-              CHECK(a.depthZ24 == b.depthZ24);
-              CHECK(a.depthF32 == b.depthF32);
+              checkSamePass(ca, a, cb, b);
               CHECK(cb.rasterized > 500);
             }
     }
