@@ -217,9 +217,9 @@ Counts renderPass(const TriangleSoup& soup, std::span<const std::uint32_t> color
   // mode's concern).
   WorkerPool* pool = scratch.pool && scratch.pool->threads() > 1 && !smooth ? scratch.pool : nullptr;
   fb.resize(job.width, job.height, job.depthFormat);
-  // Several threads: the stripes of rows (pass_kernel.h), planned first, since each thread
-  // clears the stripes that it will draw (WorkerPool::forEachAffine gives a thread the same
-  // stripes, runs and so cache lines redraw after redraw).
+  // Several threads: the stripes of rows (pass_kernel.h), planned first, since the setup bins
+  // its triangles by stripe (WorkerPool::forEachAffine gives a thread the same stripes, runs
+  // and so cache lines redraw after redraw).
   const int threads = pool ? pool->threads() : 1;
   const std::size_t chunks = std::max<std::size_t>(1, (soup.size() + kChunkTriangles - 1) / kChunkTriangles);
   const std::size_t runs = std::min(chunks, kRunsPerThread * std::size_t(threads));
@@ -231,12 +231,9 @@ Counts renderPass(const TriangleSoup& soup, std::span<const std::uint32_t> color
   };
   const std::size_t planeBytes = std::size_t(job.width) * (sizeof(std::uint32_t) + sizeof(float));
   const int rows = std::max(kMinStripeRows, int(kStripeBytes / planeBytes));
-  if (pool) {
-    planStripes(std::min(rows, job.height / (kStripesPerThread * threads)));
-    forEach(pool, stripes, [&](std::size_t k) { fb.clearRows(scratch.stripes.first(k), scratch.stripes.end(k)); });
-  } else {
-    fb.clearRows(0, job.height);
-  }
+  // Several threads clear each stripe in phase 3, by the thread that draws it, just before.
+  if (pool) planStripes(std::min(rows, job.height / (kStripesPerThread * threads)));
+  else fb.clearRows(0, job.height);
   clock.lap(&StageTimes::clear);
 
   // Phase 1: every vertex to clip space in mode clip; in mode discard, a soup's shared form
@@ -356,12 +353,16 @@ Counts renderPass(const TriangleSoup& soup, std::span<const std::uint32_t> color
   clock.lap(&StageTimes::setup);
   if (scratch.times) scratch.times->setupThreads += sum(scratch.runMs);
 
-  // Phase 3: the stripes side by side, each drawn by one thread through every run's bin (or
-  // unbinned, every run's batch) in run order, so the picture is one thread's.
+  // Phase 3: the stripes side by side, each cleared and then drawn by one thread through every
+  // run's bin (or unbinned, every run's batch) in run order, so the picture is one thread's.
+  // Why the clear is here, not a phase of its own before the setup: a worker woken for the
+  // redraw came late for that phase, the caller cleared the worker's stripes too, and the
+  // worker then drew them out of the caller's cache.
   scratch.stripeCounts.assign(stripes, Counts{});
   scratch.stripeMs.assign(stripes, 0.0);
   forEach(pool, stripes, [&](std::size_t k) {
     timed(scratch.stripeMs, k, [&] {
+      fb.clearRows(scratch.stripes.first(k), scratch.stripes.end(k));
       rasterizeStripe(&scratch.bins[binned ? k : 0], runs, stripes, scratch.stripes.first(k), scratch.stripes.end(k) - 1,
                       fb, scratch.stripeCounts[k]);
     });

@@ -156,6 +156,36 @@ TEST_CASE("a scene of long slivers that outgrows the stripe bins is drawn by one
   }
 }
 
+TEST_CASE("a redraw leaves nothing of the one before it, binned or not, on one to three threads", "[raster][threads]") {
+  // Each stripe is cleared by the thread that draws it, in the raster phase: a stripe left
+  // uncleared would keep the first view's pixels and depths. The slivers overflow the bins,
+  // so their stripes are planned a second time.
+  const TriangleSoup slivers = triangulate(generateScene("cone:1,2,100000x1"));
+  const TriangleSoup ordinary = triangulate(generateScene("random:30000:seed=8"));
+  ViewParams first, second;
+  first.width = second.width = 517, first.height = second.height = 601;
+  first.rx = 80, second.rx = 10, second.ry = 70;
+  const RenderJob a = samplePasses(first, std::nullopt, 1, DepthFormat::Z24)[0];
+  const RenderJob b = samplePasses(second, std::nullopt, 1, DepthFormat::Z24)[0];
+  for (const TriangleSoup* soup : {&slivers, &ordinary}) {
+    CAPTURE(soup == &slivers);
+    const std::vector<std::uint32_t> colors = triangleColors(*soup, ColorMode::Random);
+    SoftwareRenderer fresh(1);
+    fresh.redraw(*soup, colors, b);
+    for (int threads : {1, 2, 3}) {
+      CAPTURE(threads);
+      SoftwareRenderer r(threads);
+      r.redraw(*soup, colors, a);
+      const std::vector<std::uint8_t> firstRgb = r.rgb();
+      r.redraw(*soup, colors, b);
+      CHECK(r.rgb() != firstRgb);  // the views differ
+      CHECK(r.rgb() == fresh.rgb());
+      CHECK(r.framebuffer().depthZ24 == fresh.framebuffer().depthZ24);
+      CHECK(r.counts() == fresh.counts());
+    }
+  }
+}
+
 TEST_CASE("each kernel's frustum rule across passes flags exactly the triangles the core's flags", "[pipeline][frustum][kernels]") {
   // Triangles straddling the frustum, behind the eye, and with NaN and infinite vertices; a
   // count that is not a multiple of eight, so the kernels' scalar tails run too.
