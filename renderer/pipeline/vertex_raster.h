@@ -227,10 +227,9 @@ inline void store(const EightCorners& c, std::size_t first, VertexRecords& out) 
   storeRecords(c.x, c.y, c.z, zero, reinterpret_cast<float*>(&out.raster[first]));
 }
 
-// The inverse, for eight triangles' corner k: its four values in each triangle's lane, from
-// the records at the eight indices corners[3 l + k] (l the lane).
-inline void loadRecords(const float* records, const std::uint32_t* corners, int k, __m256& a, __m256& b, __m256& c,
-                        __m256* d = nullptr) {
+// The inverse, for eight triangles' corner k: the first three values of each record in that
+// triangle's lane, from the records at the eight indices corners[3 l + k] (l the lane).
+inline void loadRecords(const float* records, const std::uint32_t* corners, int k, __m256& a, __m256& b, __m256& c) {
   const auto pair = [&](int lo) {
     return _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_load_ps(records + 4 * std::size_t(corners[3 * lo + k]))),
                                 _mm_load_ps(records + 4 * std::size_t(corners[3 * (lo + 4) + k])), 1);
@@ -240,7 +239,6 @@ inline void loadRecords(const float* records, const std::uint32_t* corners, int 
   const __m256 t2 = _mm256_unpacklo_ps(r26, r37), t3 = _mm256_unpackhi_ps(r26, r37);
   a = _mm256_shuffle_ps(t0, t2, 0x44), b = _mm256_shuffle_ps(t0, t2, 0xEE);
   c = _mm256_shuffle_ps(t1, t3, 0x44);
-  if (d) *d = _mm256_shuffle_ps(t1, t3, 0xEE);
 }
 #endif
 

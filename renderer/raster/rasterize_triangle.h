@@ -131,12 +131,12 @@ inline __m256i testAndWrite(__m256i hit, __m256 z, Stored* stored, std::uint32_t
 }
 
 #ifdef __AVX512VL__
-// testAndWrite for the x86-64-v4 kernel: AVX-512's masked loads and stores touch only the
-// covered lanes (and fault on no other), so no span needs the whole-span read and blend, and
-// the colour plane is written without being read. Same arithmetic, same bits.
 // The first n lanes (all eight from n = 8 on).
 inline __mmask8 firstLanes(int n) { return n >= 8 ? __mmask8(0xff) : __mmask8((1u << n) - 1); }
 
+// testAndWrite for the x86-64-v4 kernel: AVX-512's masked loads and stores touch only the
+// covered lanes (and fault on no other), so no span needs the whole-span read and blend, and
+// the colour plane is written without being read. Same arithmetic, same bits.
 template <bool z24, typename Stored>
 inline __mmask8 testAndWriteMasked(__mmask8 hit, __m256 z, Stored* stored, std::uint32_t* pixel, __m256i colorv) {
   __mmask8 pass;

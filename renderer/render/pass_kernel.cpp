@@ -393,17 +393,19 @@ void outsideInAnyPass(const TriangleSoup& soup, std::span<const RenderJob> passe
   if (discarding.empty()) return;
   // A soup with a shared form (a still one: a moving scene's pass soups have none): each
   // distinct position's outcode once per pass, before the triangles read them by index.
-  std::vector<std::size_t> codesAt;  // where each shared pass's codes start in scratch.sharedCodes
   std::vector<Pass*> shared;
   std::size_t codes = 0;
   for (Pass& pass : discarding)
     if (pass.drawn->hasSharedCorners()) {
       shared.push_back(&pass);
-      codesAt.push_back(codes);
       codes += pass.drawn->sharedPositions.size();
     }
   scratch.sharedCodes.resize(codes);
-  for (std::size_t p = 0; p < shared.size(); ++p) shared[p]->sharedCodes = scratch.sharedCodes.data() + codesAt[p];
+  codes = 0;
+  for (Pass* pass : shared) {
+    pass->sharedCodes = scratch.sharedCodes.data() + codes;
+    codes += pass->drawn->sharedPositions.size();
+  }
   forEach(scratch.pool, shared.size(), [&](std::size_t p) {
     const TriangleSoup& drawn = *shared[p]->drawn;
     outcodeVertices(shared[p]->clipFromWorld, drawn.sharedPositions.data(), 0, drawn.sharedPositions.size(),

@@ -45,22 +45,21 @@ void SoftwareRenderer::prepare(const TriangleSoup& soup, std::span<const std::ui
   // first redraw after preparing took 3.0 ms against its 1.3 median, 1.7 of them in "clear").
   fb_.resize(passes[0].width, passes[0].height, passes[0].depthFormat);
   if (pool_ || moving || soup.size() <= kChunkTriangles) {
-    redraw(soup, colors, passes);
     // The first redraw comes when the user asks for it, and finds the workers asleep: spinning
     // on after load would only let a redraw right after prepare (`zbuf render`'s first) find
     // them awake, which no Redraw button's press does (W2's first redraw in `zbuf bench
     // --reference` was drawn by two threads so, 0.16 ms against the cold single thread's 0.10).
     // For the cold rule (software_renderer.h) prepare's redraw is not one that came just before.
-    rest();
-    lastRedrawEnd_ = {};
-    // By that rule a small pass's first redraw is drawn by one thread, whose scratch (its
-    // batch, its vertex arrays) the shared redraw above left untouched: draw it so too (W2's
-    // first redraw took 0.34 ms against a 0.10 median without).
-    if (pool_ && passes.size() == 1 && !sharesPass(soup, passes[0])) {
+    const auto redrawThenRest = [&] {
       redraw(soup, colors, passes);
       rest();
       lastRedrawEnd_ = {};
-    }
+    };
+    redrawThenRest();
+    // By that rule a small pass's first redraw is drawn by one thread, whose scratch (its
+    // batch, its vertex arrays) the shared redraw above left untouched: draw it so too (W2's
+    // first redraw took 0.34 ms against a 0.10 median without).
+    if (pool_ && passes.size() == 1 && !sharesPass(soup, passes[0])) redrawThenRest();
     return;
   }
   TriangleSoup head;
@@ -73,14 +72,15 @@ void SoftwareRenderer::prepare(const TriangleSoup& soup, std::span<const std::ui
 }
 
 bool SoftwareRenderer::sharesPass(const TriangleSoup& soup, const RenderJob& job) const {
+  if (!choose_) return true;
   const long pixels = long(job.width) * long(job.height);
-  const bool share = !choose_ || soup.size() >= kShareTriangles || pixels >= kSharePixels;
+  if (soup.size() < kShareTriangles && pixels < kSharePixels) return false;
   // Cold: the workers asleep, and no redraw just before this one (after which a redraw
   // would share, and so keep them spinning, in a loop of redraws).
   const bool cold = pool_ && pool_->asleep() && std::chrono::steady_clock::now() - lastRedrawEnd_ > WorkerPool::kSpin;
-  return !(choose_ && share && cold && lastPassFragments_ < kColdShareFragments && soup.size() < kColdShareTriangles &&
-           pixels < kSharePixels) &&
-         share;
+  const bool small =
+      lastPassFragments_ < kColdShareFragments && soup.size() < kColdShareTriangles && pixels < kSharePixels;
+  return !(cold && small);
 }
 
 void SoftwareRenderer::finishRedraw(std::size_t passes) {

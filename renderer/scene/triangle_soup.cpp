@@ -62,9 +62,8 @@ void TriangleSoup::shareCorners(double mostDistinct) {
     while (table[slot] != 0) slot = (slot + 1) & mask;
     table[slot] = id + 1;
   };
-  const double most = mostDistinct;
   for (std::size_t k = 0; k < corners; ++k) {
-    if (k == kShareProbeCorners && double(distinct.size()) > most * double(k)) return;
+    if (k == kShareProbeCorners && double(distinct.size()) > mostDistinct * double(k)) return;
     const glm::vec3& p = positions[k];
     std::size_t slot = hash(p) & mask;
     std::uint32_t id = 0;
@@ -87,7 +86,7 @@ void TriangleSoup::shareCorners(double mostDistinct) {
       for (std::uint32_t d = 0; d < distinct.size(); ++d) insert(d);
     }
   }
-  if (double(distinct.size()) > most * double(corners)) return;
+  if (double(distinct.size()) > mostDistinct * double(corners)) return;
   distinct.shrink_to_fit();
   sharedPositions = std::move(distinct);
   sharedCorners = std::move(cornerOf);

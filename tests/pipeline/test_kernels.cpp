@@ -70,9 +70,7 @@ void checkFrustumStraddlersAgree(const PassKernel* fast) {
     PassScratch sa, sb;
     const Counts ca = portablePassKernel().run(soup, colors, passes[1], d, a, sa);
     const Counts cb = fast->run(soup, colors, passes[1], d, b, sb);
-    CHECK(ca == cb);
-    CHECK(a.color == b.color);
-    CHECK(a.depthZ24 == b.depthZ24);
+    checkSamePass(ca, a, cb, b);
     CHECK(cb.outside > 1000);
     CHECK(cb.rasterized > 1000);
     CHECK(cb.backfacing > 1000);
