@@ -14,8 +14,9 @@ function(zbuf_add_suite name)
   target_link_libraries(${name} PRIVATE zbuf_test_main ${S_LIBS})
   zbuf_set_target_options(${name})
   # A test case that cannot run here (no x86-64-v3 kernel, no test models) says "skipped:"
-  # and CTest reports it skipped, not passed.
-  catch_discover_tests(${name} TEST_PREFIX "${name}: " PROPERTIES SKIP_REGULAR_EXPRESSION "skipped:")
+  # and CTest reports it skipped, not passed. A case that hangs (a thread pool's deadlock)
+  # fails after 10 minutes, named, rather than running until CI's own limit.
+  catch_discover_tests(${name} TEST_PREFIX "${name}: " PROPERTIES SKIP_REGULAR_EXPRESSION "skipped:" TIMEOUT 600)
 endfunction()
 
 zbuf_add_suite(test_math math/test_transform.cpp math/test_trackball.cpp LIBS zbuf::core)

@@ -159,6 +159,10 @@ void WorkerPool::parallelFor(std::size_t n, const std::function<void(std::size_t
   // The last generation's indices are all done (this call waited for them), so no worker
   // is inside body: the new one can be published.
   const std::uint32_t generation = generation_.load() + 1;
+  // First closed: a worker still in the last call's runShare, between its load of next_ and
+  // its compare-exchange, may read the count stored below; its exchange must then fail, and
+  // does, since next_ no longer holds the last call's value. The closed index is past any n.
+  next_.store(std::uint64_t(generation) << 32 | 0xffffffffu);
   body_.store(&body);
   count_.store(n);
   completed_.store(0);

@@ -72,7 +72,9 @@ class WorkerPool {
   std::atomic<std::size_t> count_{0}, completed_{0};
   // The next index to hand out, with its call's generation in the high 32 bits: a worker late
   // for one call can then never take an index of the next (it took one and ran it with the
-  // next call's count, and the count of done indices overshot: a deadlock).
+  // next call's count, and the count of done indices overshot: a deadlock). A call closes the
+  // last one's word before it stores its count: a late worker that read the new count with the
+  // last call's word took one index too many, ran it twice or with the last call's body.
   std::atomic<std::uint64_t> next_{0};
   std::atomic<std::uint32_t> generation_{0};
   std::atomic<int> sleepingWorkers_{0};

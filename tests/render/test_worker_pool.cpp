@@ -43,6 +43,35 @@ TEST_CASE("a worker pool runs every index once, call after call, spinning, woken
   }
 }
 
+TEST_CASE("a worker late from one call never takes an index of the next", "[render][threads]") {
+  // Many short calls back to back, no sleeps: a worker preempted after its last index of one
+  // call is still in that call's loop when the caller starts the next. Before the fix (the
+  // new call's count was stored while the word a late worker compares against still held the
+  // last call's value) such a worker took one index too many: it ran twice, or was counted for
+  // the wrong call, and the caller returned early (a crash) or waited for ever (a hang, which
+  // the suite's time limit turns into a failure). This is a chance, not a proof: on the 2-core
+  // VM, 20 runs of it before the fix all failed (10 wrong, 10 hung); 20 after all passed, in
+  // 0.25 s each.
+  const unsigned seed = 20261220;
+  CAPTURE(seed);
+  std::mt19937 random(seed);
+  for (int threads : {3, 8}) {
+    CAPTURE(threads);
+    WorkerPool pool(threads);
+    for (int call = 0; call < 60000; ++call) {
+      const std::size_t n = std::uniform_int_distribution<std::size_t>(2, 12)(random);
+      std::vector<std::atomic<int>> runs(n);
+      pool.parallelFor(n, [&](std::size_t i) { runs[i].fetch_add(1); });
+      int wrong = 0;
+      for (const std::atomic<int>& r : runs) wrong += r.load() != 1;
+      if (wrong != 0) {
+        CAPTURE(call);
+        REQUIRE(wrong == 0);
+      }
+    }
+  }
+}
+
 TEST_CASE("a worker pool's calls from one thread after another see each other's writes", "[render][threads]") {
   WorkerPool pool(2);
   std::vector<int> data(1000, 0);
