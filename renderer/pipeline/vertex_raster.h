@@ -14,6 +14,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <new>
 #include <vector>
 
 #include <glm/mat4x4.hpp>
@@ -30,12 +31,29 @@
 
 namespace zbuf {
 
+// Storage that starts on a cache line. Why: the kernels store eight or sixteen lanes at a
+// time from the array's start, and with malloc's 16-byte alignment every such store could
+// straddle two lines, or not, by where the array happened to land.
+template <typename T>
+struct CacheLineAllocator {
+  using value_type = T;
+  CacheLineAllocator() = default;
+  template <typename U>
+  CacheLineAllocator(const CacheLineAllocator<U>&) {}
+  T* allocate(std::size_t n) { return static_cast<T*>(::operator new(n * sizeof(T), std::align_val_t(64))); }
+  void deallocate(T* p, std::size_t) { ::operator delete(p, std::align_val_t(64)); }
+  template <typename U>
+  bool operator==(const CacheLineAllocator<U>&) const { return true; }
+};
+template <typename T>
+using CacheLineVector = std::vector<T, CacheLineAllocator<T>>;
+
 // What the triangle loop reads of vertex v: x[v], y[v], z[v] (raster), X[v], Y[v] (snapped;
 // 0 where the outcode is not 0, since only a vertex inside the frustum is snapped).
 struct VertexRasterArrays {
-  std::vector<float> x, y, z;
-  std::vector<std::int32_t> X, Y;
-  std::vector<std::uint8_t> outcode;
+  CacheLineVector<float> x, y, z;
+  CacheLineVector<std::int32_t> X, Y;
+  CacheLineVector<std::uint8_t> outcode;
 
   void resize(std::size_t n) {
     x.resize(n), y.resize(n), z.resize(n);
