@@ -333,8 +333,7 @@ Counts renderPass(const TriangleSoup& soup, std::span<const std::uint32_t> color
                          scratch.runCounts[run], sink);
           continue;
         }
-        thread_local VertexRasterArrays local;
-        local.resize(3 * kChunkTriangles);
+        VertexRasterArrays& local = scratch.threadVertices[pool ? std::size_t(pool->place()) : 0];
         rasterizeVertices(clipFromWorld, rasterFromNdc, soup.positions.data() + 3 * first, 0, 3 * (last - first), local);
         setupTriangles(job, discard, scratch, SoupCorners{local, 3 * first}, first, last, scratch.runCounts[run], sink);
       }
@@ -343,6 +342,10 @@ Counts renderPass(const TriangleSoup& soup, std::span<const std::uint32_t> color
     return !overBudget.load();
   };
   scratch.runMs.assign(runs, 0.0);
+  if (!clip && !shared) {
+    scratch.threadVertices.resize(std::size_t(threads));
+    for (VertexRasterArrays& local : scratch.threadVertices) local.resize(3 * kChunkTriangles);
+  }
   const bool binned = setUp(true);
   if (!binned) {
     std::vector<RasterBatch>().swap(scratch.bins);  // their memory back
@@ -414,10 +417,11 @@ void outsideInAnyPass(const TriangleSoup& soup, std::span<const RenderJob> passe
   // Blocks of triangles side by side, each through every pass: a block's outcodes stay in
   // the first-level cache, and each triangle's flag is one thread's.
   const std::size_t blocks = (soup.size() + kChunkTriangles - 1) / kChunkTriangles;
+  scratch.threadCodes.resize(scratch.pool ? std::size_t(scratch.pool->threads()) : 1);
+  for (std::vector<std::uint8_t>& codes : scratch.threadCodes) codes.resize(3 * kChunkTriangles);
   forEach(scratch.pool, blocks, [&](std::size_t b) {
     const std::size_t first = b * kChunkTriangles, last = std::min(soup.size(), first + kChunkTriangles);
-    thread_local std::vector<std::uint8_t> codes;
-    codes.resize(3 * kChunkTriangles);
+    std::vector<std::uint8_t>& codes = scratch.threadCodes[scratch.pool ? std::size_t(scratch.pool->place()) : 0];
     for (const Pass& pass : discarding) {
       if (const std::uint8_t* c = pass.sharedCodes) {
         const std::uint32_t* corner = pass.drawn->sharedCorners.data();

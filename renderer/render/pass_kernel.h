@@ -85,6 +85,15 @@ struct PassScratch {
   VertexRasterArrays vertices;   // mode discard
   VertexRecords records;         // mode discard, a soup's shared form (TriangleSoup::sharedCorners)
   std::vector<std::uint8_t> sharedCodes;  // outsideInAnyPass: each pass's outcodes of the shared form's positions
+  // Each thread's own, by WorkerPool::place(): a chunk's vertices (mode discard, several
+  // threads, no shared form) and a block's outcodes (outsideInAnyPass). Why not thread_local:
+  // those were the worker's own allocations, made and first touched in its first redraw, and
+  // a worker woken too late to take a share of prepare's redraw made them in the user's first
+  // one. W1's first redraw in `zbuf render` took 0.43-0.90 ms in 10 of 20 runs, against a
+  // 0.14-0.15 ms median: on this VM a thread's first 36 KB took 90-380 us, a fresh page's first
+  // touch 10-15 us. The caller sizes these, so they are made and touched before prepare returns.
+  std::vector<VertexRasterArrays> threadVertices;
+  std::vector<std::vector<std::uint8_t>> threadCodes;
   RasterBatch batch;                  // one thread: a batch of triangles to rasterize, in order
   std::vector<TriangleSetup> setups;  // the same for smooth shading, with each one's triangle
   std::vector<std::uint32_t> setupColors;

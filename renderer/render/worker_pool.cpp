@@ -37,6 +37,7 @@ int currentCpu() {
 }
 
 thread_local int tSlot = 0;
+thread_local const WorkerPool* tPool = nullptr;
 
 }  // namespace
 
@@ -45,11 +46,14 @@ WorkerPool::WorkerPool(int threads) {
   for (int i = 1; i < threads; ++i)
     workers_.emplace_back([this, i] {
       tSlot = i;
+      tPool = this;
       work();
     });
 }
 
 int WorkerPool::slot() { return tSlot; }
+
+int WorkerPool::place() const { return tPool == this ? tSlot : 0; }
 
 void WorkerPool::rest() {
   if (workers_.empty()) return;
@@ -64,7 +68,7 @@ void WorkerPool::forEachShare(const std::function<void(int)>& body) {
   std::vector<std::atomic<bool>> taken(static_cast<std::size_t>(n));
   parallelFor(std::size_t(n), [&](std::size_t) {
     // Each index takes one share, its own thread's if still free: n indices for n shares.
-    int share = slot() < n ? slot() : 0;
+    int share = place();
     if (taken[std::size_t(share)].exchange(true))
       for (share = 0; taken[std::size_t(share)].exchange(true);) ++share;
     body(share);

@@ -50,6 +50,10 @@ class WorkerPool {
   void forEachAffine(std::size_t n, const std::function<void(std::size_t)>& body);
   // The calling thread's place in its pool: 1 .. threads() - 1 on a worker, else 0.
   static int slot();
+  // The calling thread's place in this pool: slot() on one of its workers, else 0 (the
+  // caller, even a worker of another pool), so that the threads inside one call have
+  // distinct places, 0 .. threads() - 1, for arrays of their own.
+  int place() const;
   // The workers stop spinning and sleep at once, until the next call: for a caller that
   // hands the cores to other work now (a benchmark timing another renderer next, which a
   // spinning worker would slow).
