@@ -5,14 +5,6 @@
 
 namespace zbuf {
 
-std::optional<DepthFormat> parseDepthFormat(std::string_view name) {
-  if (name == "f32") return DepthFormat::F32;
-  if (name == "z24") return DepthFormat::Z24;
-  return std::nullopt;
-}
-
-std::string_view toString(DepthFormat format) { return format == DepthFormat::F32 ? "f32" : "z24"; }
-
 void Framebuffer::reset(int w, int h, DepthFormat format) {
   resize(w, h, format);
   clear();

@@ -8,14 +8,16 @@
 #include <optional>
 #include <string_view>
 #include <vector>
+#include "renderer/math/name_table.h"
 #include "renderer/pipeline/kernel_abi.h"
 
 namespace zbuf {
 
 enum class DepthFormat { F32, Z24 };
 
-std::optional<DepthFormat> parseDepthFormat(std::string_view name);
-std::string_view toString(DepthFormat format);
+inline constexpr NameTable<DepthFormat, 2> kDepthFormatNames{{{{"z24", DepthFormat::Z24}, {"f32", DepthFormat::F32}}}};
+constexpr std::optional<DepthFormat> parseDepthFormat(std::string_view name) { return kDepthFormatNames.parse(name); }
+constexpr std::string_view toString(DepthFormat format) { return kDepthFormatNames.name(format); }
 
 constexpr std::uint32_t kZ24Max = (1u << 24) - 1;
 

@@ -5,14 +5,6 @@
 
 namespace zbuf {
 
-std::optional<FrustumMode> parseFrustumMode(std::string_view name) {
-  if (name == "discard") return FrustumMode::Discard;
-  if (name == "clip") return FrustumMode::Clip;
-  return std::nullopt;
-}
-
-std::string_view toString(FrustumMode mode) { return mode == FrustumMode::Clip ? "clip" : "discard"; }
-
 std::shared_ptr<const TriangleSoup> passSoup(const RenderJob& job, const TriangleSoup& redrawSoup) {
   if (job.motion) return job.motion->at(job.time);
   return std::shared_ptr<const TriangleSoup>(std::shared_ptr<const TriangleSoup>(), &redrawSoup);  // not owned

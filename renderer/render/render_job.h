@@ -14,6 +14,7 @@
 #include <glm/mat4x4.hpp>
 
 #include "renderer/framebuffer/framebuffer.h"
+#include "renderer/math/name_table.h"
 #include "renderer/pipeline/counts.h"
 #include "renderer/scene/triangle_colors.h"
 #include "renderer/scene/triangle_soup.h"
@@ -25,8 +26,10 @@ namespace zbuf {
 // handout's rule, the default), or clip it as OpenGL does (Mesa's draw module).
 enum class FrustumMode { Discard, Clip };
 
-std::optional<FrustumMode> parseFrustumMode(std::string_view name);  // discard, clip
-std::string_view toString(FrustumMode mode);
+inline constexpr NameTable<FrustumMode, 2> kFrustumModeNames{
+    {{{"discard", FrustumMode::Discard}, {"clip", FrustumMode::Clip}}}};
+constexpr std::optional<FrustumMode> parseFrustumMode(std::string_view name) { return kFrustumModeNames.parse(name); }
+constexpr std::string_view toString(FrustumMode mode) { return kFrustumModeNames.name(mode); }
 
 // The triangles of a redraw where they are at a time, for the passes of a redraw during which
 // they move (motion blur, an animation: animation/scene_animation.h implements it): index for

@@ -27,24 +27,6 @@ constexpr std::uint32_t unxorshift(std::uint32_t y, int s) {
 
 }  // namespace
 
-std::optional<ColorMode> parseColorMode(std::string_view name) {
-  if (name == "random") return ColorMode::Random;
-  if (name == "id") return ColorMode::Id;
-  if (name == "material") return ColorMode::Material;
-  if (name == "shaded") return ColorMode::Shaded;
-  return std::nullopt;
-}
-
-std::string_view toString(ColorMode mode) {
-  switch (mode) {
-    case ColorMode::Random: return "random";
-    case ColorMode::Id: return "id";
-    case ColorMode::Material: return "material";
-    case ColorMode::Shaded: return "shaded";
-  }
-  return "random";
-}
-
 std::uint32_t unmix24(std::uint32_t c) {
   constexpr std::uint32_t inv1 = inverseMod24(0x9E3779u), inv2 = inverseMod24(0x5BD1E9u);
   static_assert(((0x9E3779u * inv1) & 0xFFFFFF) == 1 && ((0x5BD1E9u * inv2) & 0xFFFFFF) == 1);
@@ -154,14 +136,6 @@ std::uint32_t shadedColor(const glm::vec3& a, const glm::vec3& b, const glm::vec
   return litColor(glm::cross(glm::dvec3(b) - glm::dvec3(a), glm::dvec3(c) - glm::dvec3(a)), materialRgb,
                   lightDirection);
 }
-
-std::optional<Shading> parseShading(std::string_view name) {
-  if (name == "flat") return Shading::Flat;
-  if (name == "smooth") return Shading::Smooth;
-  return std::nullopt;
-}
-
-std::string_view toString(Shading shading) { return shading == Shading::Smooth ? "smooth" : "flat"; }
 
 std::vector<std::uint32_t> vertexColors(const TriangleSoup& soup, ColorMode mode,
                                         const std::optional<glm::vec3>& light) {

@@ -8,14 +8,18 @@
 #include <string_view>
 #include <vector>
 
+#include "renderer/math/name_table.h"
 #include "renderer/scene/triangle_soup.h"
 
 namespace zbuf {
 
 enum class ColorMode { Random, Id, Material, Shaded };
-
-std::optional<ColorMode> parseColorMode(std::string_view name);
-std::string_view toString(ColorMode mode);
+inline constexpr NameTable<ColorMode, 4> kColorModeNames{{{{"random", ColorMode::Random},
+                                                           {"id", ColorMode::Id},
+                                                           {"material", ColorMode::Material},
+                                                           {"shaded", ColorMode::Shaded}}}};
+constexpr std::optional<ColorMode> parseColorMode(std::string_view name) { return kColorModeNames.parse(name); }
+constexpr std::string_view toString(ColorMode mode) { return kColorModeNames.name(mode); }
 
 // x = x * 0x9E3779; x ^= x >> 12; x = x * 0x5BD1E9; x ^= x >> 11, all mod 2^24.
 // Every step is invertible, so distinct inputs give distinct colours.
@@ -62,8 +66,9 @@ std::vector<std::uint32_t> triangleColors(const TriangleSoup& soup, ColorMode mo
 // colour per vertex, interpolated across the triangle perspective-correct as OpenGL's
 // GL_SMOOTH (raster/rasterize_smooth.h).
 enum class Shading { Flat, Smooth };
-std::optional<Shading> parseShading(std::string_view name);  // flat, smooth
-std::string_view toString(Shading shading);
+inline constexpr NameTable<Shading, 2> kShadingNames{{{{"flat", Shading::Flat}, {"smooth", Shading::Smooth}}}};
+constexpr std::optional<Shading> parseShading(std::string_view name) { return kShadingNames.parse(name); }
+constexpr std::string_view toString(Shading shading) { return kShadingNames.name(shading); }
 
 // Three colours per triangle, its vertices' in order, for smooth shading. Random and Id: the
 // triangle's colour on all three (a pixel still names its triangle). Material: each vertex's

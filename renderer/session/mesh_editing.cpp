@@ -262,22 +262,6 @@ std::vector<PaintedVertex> brushFootprint(const FrameBuffers& frame, const Scene
   return out;
 }
 
-std::optional<EditView> parseEditView(const std::string& name) {
-  if (name == "front") return EditView::Front;
-  if (name == "side") return EditView::Side;
-  if (name == "top") return EditView::Top;
-  return std::nullopt;
-}
-
-std::string toString(EditView view) {
-  switch (view) {
-    case EditView::Front: return "front";
-    case EditView::Side: return "side";
-    case EditView::Top: return "top";
-  }
-  return "front";
-}
-
 EditViewSetup editViewSetup(EditView which, const Bounds3& bounds, int width, int height) {
   glm::dvec3 lo(-1), hi(1);
   if (!bounds.empty() && std::isfinite(glm::length(bounds.hi - bounds.lo))) lo = bounds.lo, hi = bounds.hi;

@@ -16,10 +16,12 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <glm/vec3.hpp>
 
+#include "renderer/math/name_table.h"
 #include "renderer/render/render_job.h"
 #include "renderer/scene/scene_graph.h"
 #include "renderer/session/viewing_state.h"
@@ -115,8 +117,10 @@ std::vector<PaintedVertex> brushFootprint(const FrameBuffers& frame, const Scene
 // The orthographic views of the two-view editor: looking along -z (x right, y up), along -x
 // (-z right, y up) and down -y (x right, -z up).
 enum class EditView { Front, Side, Top };
-std::optional<EditView> parseEditView(const std::string& name);  // front, side, top
-std::string toString(EditView view);
+inline constexpr NameTable<EditView, 3> kEditViewNames{
+    {{{"front", EditView::Front}, {"side", EditView::Side}, {"top", EditView::Top}}}};
+inline std::optional<EditView> parseEditView(std::string_view name) { return kEditViewNames.parse(name); }
+inline std::string toString(EditView view) { return std::string(kEditViewNames.name(view)); }
 
 // A camera and sliders that show the whole of `bounds` in the view, orthographically, on a
 // canvas of width x height (the scene a little inside the canvas's shorter side).

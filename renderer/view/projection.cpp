@@ -23,42 +23,6 @@ bool parsePair(std::string_view s, double& a, double& b) {
 
 }  // namespace
 
-std::optional<Projection> parseProjection(std::string_view n) {
-  if (n == "perspective") return Projection::Perspective;
-  if (n == "orthographic") return Projection::Orthographic;
-  if (n == "axonometric") return Projection::Axonometric;
-  if (n == "oblique") return Projection::Oblique;
-  if (n == "clip-space") return Projection::ClipSpace;
-  return std::nullopt;
-}
-
-std::string_view toString(Projection p) {
-  switch (p) {
-    case Projection::Perspective: return "perspective";
-    case Projection::Orthographic: return "orthographic";
-    case Projection::Axonometric: return "axonometric";
-    case Projection::Oblique: return "oblique";
-    case Projection::ClipSpace: return "clip-space";
-  }
-  return "perspective";
-}
-
-std::optional<ObliqueFace> parseObliqueFace(std::string_view n) {
-  if (n == "xy") return ObliqueFace::XY;
-  if (n == "zy") return ObliqueFace::ZY;
-  if (n == "xz") return ObliqueFace::XZ;
-  return std::nullopt;
-}
-
-std::string_view toString(ObliqueFace f) {
-  switch (f) {
-    case ObliqueFace::XY: return "xy";
-    case ObliqueFace::ZY: return "zy";
-    case ObliqueFace::XZ: return "xz";
-  }
-  return "xy";
-}
-
 bool parseAxonometric(std::string_view t, ProjectionParams& out) {
   if (t == "isometric") {
     out.alpha = kIsometricAlpha, out.beta = kIsometricBeta;

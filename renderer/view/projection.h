@@ -10,6 +10,8 @@
 
 #include <glm/mat4x4.hpp>
 
+#include "renderer/math/name_table.h"
+
 namespace zbuf {
 
 // ClipSpace: V = P = identity, so the scene's coordinates are clip coordinates (w = 1) and a
@@ -33,10 +35,17 @@ struct ProjectionParams {
   bool operator==(const ProjectionParams&) const = default;
 };
 
-std::optional<Projection> parseProjection(std::string_view name);  // perspective, orthographic, ...
-std::string_view toString(Projection p);
-std::optional<ObliqueFace> parseObliqueFace(std::string_view name);  // xy, zy, xz
-std::string_view toString(ObliqueFace f);
+inline constexpr NameTable<Projection, 5> kProjectionNames{{{{"perspective", Projection::Perspective},
+                                                             {"orthographic", Projection::Orthographic},
+                                                             {"axonometric", Projection::Axonometric},
+                                                             {"oblique", Projection::Oblique},
+                                                             {"clip-space", Projection::ClipSpace}}}};
+inline constexpr NameTable<ObliqueFace, 3> kObliqueFaceNames{
+    {{{"xy", ObliqueFace::XY}, {"zy", ObliqueFace::ZY}, {"xz", ObliqueFace::XZ}}}};
+constexpr std::optional<Projection> parseProjection(std::string_view name) { return kProjectionNames.parse(name); }
+constexpr std::string_view toString(Projection p) { return kProjectionNames.name(p); }
+constexpr std::optional<ObliqueFace> parseObliqueFace(std::string_view name) { return kObliqueFaceNames.parse(name); }
+constexpr std::string_view toString(ObliqueFace f) { return kObliqueFaceNames.name(f); }
 
 // `--axonometric isometric|dimetric:ALPHA,BETA|trimetric:ALPHA,BETA` into alpha and beta;
 // false for text of another shape.
