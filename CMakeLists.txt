@@ -61,7 +61,7 @@ if(ZBUF_BUILD_TESTS)
 endif()
 
 # Installed layout: PREFIX/bin/zbuf (and zbuf-view), PREFIX/lib/<arch>/zbuf/*.so and zbuf-import, PREFIX/share/zbuf/{examples,golden,suites}
-# (where an installed zbuf finds them, cli/data_dir.h), PREFIX/share/doc/zbuf. `cpack -G DEB`
+# (where an installed zbuf finds them, renderer/io/data_dir.h), PREFIX/share/doc/zbuf. `cpack -G DEB`
 # in the build folder (scripts/package) makes the Debian package.
 include(GNUInstallDirs)
 install(TARGETS zbuf RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,12 +1,4 @@
-# The scene and view options of every command that renders, shared with zbuf-view.
-add_library(zbuf_view_options STATIC view_options.cpp data_dir.cpp)
-add_library(zbuf::view_options ALIAS zbuf_view_options)
-target_include_directories(zbuf_view_options PUBLIC "${PROJECT_SOURCE_DIR}")
-target_link_libraries(zbuf_view_options PUBLIC zbuf::session CLI11::CLI11)
-zbuf_set_target_options(zbuf_view_options)
-# The source tree, for a binary run from its build folder (data_dir.h).
-target_compile_definitions(zbuf_view_options PRIVATE ZBUF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-
+# The zbuf command: one file per group of subcommands, each a thin layer over the library.
 add_executable(zbuf
   main.cpp
   json_result.cpp
@@ -16,9 +8,10 @@ add_executable(zbuf
   conformance_commands.cpp
   suite_commands.cpp
   bench_command.cpp
+  command_options.cpp
 )
 target_include_directories(zbuf PRIVATE "${PROJECT_SOURCE_DIR}")
-target_link_libraries(zbuf PRIVATE zbuf::view_options zbuf::renderer zbuf::imageio zbuf::assimp CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(zbuf PRIVATE zbuf::command_line zbuf::renderer zbuf::imageio zbuf::assimp CLI11::CLI11 nlohmann_json::nlohmann_json)
 zbuf_set_target_options(zbuf)
 target_compile_definitions(zbuf PRIVATE ZBUF_VERSION="${PROJECT_VERSION}")
 if(ZBUF_LINK_MODULES)

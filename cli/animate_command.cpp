@@ -14,7 +14,8 @@
 
 #include <unistd.h>
 
-#include "cli/view_options.h"
+#include "cli/command_options.h"
+#include "renderer/session/render_options_cli11.h"
 #include "renderer/io/image_io.h"
 #include "renderer/render/software_renderer.h"
 
@@ -22,7 +23,7 @@ namespace zbuf::cli {
 namespace {
 
 struct AnimateOptions {
-  ViewOptions view;
+  RenderOptions view;
   std::string keysFile, frames, output = "frames/frame-%04d.png", gif, shard = "1/1";
   double fps = 0;  // 0: the file's
   int threads = 0;
@@ -130,7 +131,7 @@ int run(AnimateOptions o) {
 void addAnimateCommand(CLI::App& app, int& exitCode) {
   auto o = std::make_shared<AnimateOptions>();
   CLI::App* cmd = app.add_subcommand("animate", "Render a keyframed animation frame by frame (docs/animation.md)");
-  o->view.addTo(*cmd);
+  addRenderOptions(*cmd, o->view);
   cmd->add_option("KEYS", o->keysFile, "The keyframe file (.json)")->required();
   cmd->add_option("--frames", o->frames, "The frames A..B to render (default: the file's \"frames\", else its keys')");
   cmd->add_option("-o,--output", o->output, "Frame images, with one %d conversion for the frame number")

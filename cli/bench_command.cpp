@@ -21,7 +21,8 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/json_result.h"
-#include "cli/view_options.h"
+#include "cli/command_options.h"
+#include "renderer/session/render_options_cli11.h"
 #include "renderer/render/pass_kernel.h"
 #include "renderer/render/software_renderer.h"
 #include "renderer/scene/generators.h"

@@ -10,9 +10,10 @@
 
 #include <unistd.h>
 
-#include "cli/data_dir.h"
+#include "renderer/io/data_dir.h"
 #include "cli/json_result.h"
-#include "cli/view_options.h"
+#include "cli/command_options.h"
+#include "renderer/session/render_options_cli11.h"
 #include "harness/compare.h"
 #include "harness/golden.h"
 #include "renderer/render/software_renderer.h"
@@ -37,7 +38,7 @@ ReferenceDriver parseDriver(const std::string& name) {
 }
 
 struct ReferenceOptions {
-  ViewOptions view;
+  RenderOptions view;
   std::string driver = "llvmpipe", output, depthPath, depthVisPath, jsonPath;
   int repeat = 1;
 };
@@ -257,7 +258,7 @@ int conform(ConformOptionsCli o) {
 void addReferenceCommand(CLI::App& app, int& exitCode) {
   auto o = std::make_shared<ReferenceOptions>();
   CLI::App* cmd = app.add_subcommand("reference", "Render a scene with OpenGL (OSMesa) exactly as the contract says");
-  o->view.addTo(*cmd);
+  addRenderOptions(*cmd, o->view);
   cmd->add_option("--driver", o->driver, "llvmpipe (the strict oracle) or softpipe")->capture_default_str();
   cmd->add_option("-o,--output", o->output, "Colour image to write");
   cmd->add_option("--depth", o->depthPath, "Depth image to write (float window z from the 24-bit buffer)");

@@ -9,7 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "cli/view_options.h"
+#include "renderer/session/viewing_state.h"
 #include "renderer/pipeline/counts.h"
 
 namespace zbuf::cli {

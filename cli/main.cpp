@@ -9,11 +9,12 @@
 #include "cli/animate_command.h"
 #include "cli/bench_command.h"
 #include "cli/conformance_commands.h"
-#include "cli/data_dir.h"
+#include "renderer/io/data_dir.h"
 #include "cli/render_command.h"
 #include "cli/scene_commands.h"
 #include "cli/suite_commands.h"
-#include "cli/view_options.h"
+#include "cli/command_options.h"
+#include "renderer/session/render_options_cli11.h"
 #include "harness/conformance_patterns.h"
 #include "renderer/io/image_io_module.h"
 #include "renderer/io/module_loader.h"
@@ -27,7 +28,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", [] {
     std::string data;
     try {
-      data = zbuf::cli::dataDirectory();
+      data = zbuf::dataDirectory();
     } catch (const std::exception& e) {
       data = e.what();
     }

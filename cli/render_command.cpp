@@ -11,7 +11,8 @@
 #include <unistd.h>
 
 #include "cli/json_result.h"
-#include "cli/view_options.h"
+#include "cli/command_options.h"
+#include "renderer/session/render_options_cli11.h"
 #include "renderer/framebuffer/depth_visualization.h"
 #include "renderer/framebuffer/sample_accumulator.h"
 #include "renderer/io/image_io.h"
@@ -20,8 +21,8 @@
 namespace zbuf::cli {
 namespace {
 
-struct RenderOptions {
-  ViewOptions view;
+struct RenderCommandOptions {
+  RenderOptions view;
   std::string output, depthPath, depthVisPath, jsonPath, progressiveDir;
   int repeat = 1, threads = 0;
   bool quiet = false;
@@ -39,7 +40,7 @@ void printCounts(const Counts& c) {
 }
 
 // Outputs are checked before any work, so that a typo in a path does not cost a render.
-void checkOutputs(const RenderOptions& o) {
+void checkOutputs(const RenderCommandOptions& o) {
   const std::pair<const char*, const std::string*> outputs[] = {
       {"-o", &o.output}, {"--depth", &o.depthPath}, {"--depth-vis", &o.depthVisPath}, {"--json", &o.jsonPath}};
   for (const auto& [option, path] : outputs) {
@@ -58,7 +59,7 @@ void checkOutputs(const RenderOptions& o) {
   }
 }
 
-int run(const RenderOptions& o) {
+int run(const RenderCommandOptions& o) {
   if (o.repeat < 1) throw UsageError("--repeat: expected a count of at least 1");
   checkOutputs(o);
   RenderRequest p = prepare(o.view);
@@ -147,9 +148,9 @@ int run(const RenderOptions& o) {
 }  // namespace
 
 void addRenderCommand(CLI::App& app, int& exitCode) {
-  auto options = std::make_shared<RenderOptions>();
+  auto options = std::make_shared<RenderCommandOptions>();
   CLI::App* cmd = app.add_subcommand("render", "Render a scene with the software Z-buffer renderer");
-  options->view.addTo(*cmd);
+  addRenderOptions(*cmd, options->view);
   cmd->add_option("-o,--output", options->output, "Colour image to write (PNG, TIFF, EXR, ... by extension)");
   cmd->add_option("--depth", options->depthPath, "Depth image to write: float window z (EXR or TIFF)");
   cmd->add_option("--depth-vis", options->depthVisPath, "Depth visualization to write (PNG)");

@@ -6,7 +6,8 @@
 #include <fstream>
 #include <memory>
 
-#include "cli/view_options.h"
+#include "cli/command_options.h"
+#include "renderer/session/render_options_cli11.h"
 #include "renderer/scene/composer.h"
 #include "renderer/scene/generators.h"
 #include "renderer/scene/gltf_hierarchy.h"
@@ -160,7 +161,7 @@ void addInfoCommand(CLI::App& app, int& exitCode) {
   cmd->add_option("--binary-layout", o->binaryLayout, "Layout of binary Composer files older than 2.1")
       ->capture_default_str();
   cmd->add_option("--sphere-res", o->sphereRes, "Sphere tessellation SLICESxSTACKS")->capture_default_str();
-  o->limits.addTo(*cmd);
+  addLimitOptions(*cmd, o->limits);
   cmd->callback([o, &exitCode] { exitCode = info(*o); });
 }
 
@@ -196,7 +197,7 @@ void addTreeCommand(CLI::App& app, int& exitCode) {
   CLI::App* cmd = app.add_subcommand("tree", "Print a scene's transformation hierarchy: nodes, their transforms "
                                              "(translation, rotation, scale) and triangles");
   cmd->add_option("FILE", o->file, "glTF (or any file Assimp reads), Composer file, or generator (arm:...)")->required();
-  o->limits.addTo(*cmd);
+  addLimitOptions(*cmd, o->limits);
   cmd->callback([o, &exitCode] { exitCode = tree(*o); });
 }
 
@@ -211,7 +212,7 @@ void addGenerateCommand(CLI::App& app, int& exitCode) {
       ->required();
   cmd->add_option("--to", o->to, "ascii or binary")->default_str("ascii");
   cmd->add_option("--layout", o->layout, "Binary output layout: le64, le32, be32, be64")->capture_default_str();
-  o->limits.addTo(*cmd);
+  addLimitOptions(*cmd, o->limits);
   cmd->callback([o, &exitCode] {
     if (!isGeneratorSpec(o->in))
       throw UsageError("generate: '" + o->in + "' is not a generator (docs/primitives.md); zbuf convert copies files");
@@ -233,7 +234,7 @@ void addConvertCommand(CLI::App& app, int& exitCode) {
       ->capture_default_str();
   cmd->add_option("--binary-layout", o->binaryLayout, "Layout of binary input files older than 2.1")
       ->capture_default_str();
-  o->limits.addTo(*cmd);
+  addLimitOptions(*cmd, o->limits);
   cmd->callback([o, &exitCode] { exitCode = convert(*o); });
 }
 

@@ -6,7 +6,8 @@
 #include <memory>
 #include <set>
 
-#include "cli/view_options.h"
+#include "cli/command_options.h"
+#include "renderer/session/render_options_cli11.h"
 #include "harness/suite.h"
 
 namespace fs = std::filesystem;
@@ -18,7 +19,7 @@ struct AddOptions {
   std::string target, note;
   std::vector<std::string> tags, drivers;
   bool force = false;
-  ViewOptions view;
+  RenderOptions view;
 };
 
 // The view options given on the command line, in the order CLI11 keeps them, as arguments.
@@ -82,7 +83,7 @@ void addSuiteCommand(CLI::App& app, int& exitCode) {
   CLI::App* addCmd = suite->add_subcommand("add", "Write a case: PATH/NAME.json with a scene, a camera and a view "
                                                   "(zbuf render's options), run by zbuf conform --suite PATH");
   addCmd->add_option("CASE", o->target, "The case file to write: SUITE/[FAMILY/]NAME (.json is added)")->required();
-  o->view.addTo(*addCmd);
+  addRenderOptions(*addCmd, o->view);
   addCmd->add_option("--note", o->note, "What the case tests (shown in the report)");
   addCmd->add_option("--tag", o->tags, "A tag (repeat the option); default: the case's folder");
   addCmd->add_option("--driver", o->drivers, "Compare only against this driver (llvmpipe or softpipe; repeat)");

@@ -5,8 +5,8 @@
 # `zbuf render` takes, and the hand-built scenes they name ("pattern:NAME").
 add_library(zbuf_conformance STATIC conformance_cases.cpp conformance_patterns.cpp suite.cpp)
 add_library(zbuf::conformance ALIAS zbuf_conformance)
-target_link_libraries(zbuf_conformance PUBLIC zbuf::core zbuf::view_options
-                      PRIVATE zbuf::assimp nlohmann_json::nlohmann_json CLI11::CLI11)
+target_link_libraries(zbuf_conformance PUBLIC zbuf::core zbuf::session
+                      PRIVATE zbuf::assimp nlohmann_json::nlohmann_json)
 zbuf_set_target_options(zbuf_conformance)
 
 # zbuf::compare: the per-pixel, triangle-aware comparison and the golden images.
@@ -22,7 +22,6 @@ if(ZBUF_HAVE_REFERENCE)
   # The reference's functions come from the program's choice of zbuf::reference or
   # zbuf::reference_osmesa (reference/osmesa_reference.h), linked after the harness.
   target_link_libraries(zbuf_harness PUBLIC zbuf::compare zbuf::conformance
-                        PRIVATE zbuf::renderer zbuf::imageio zbuf::view_options nlohmann_json::nlohmann_json
-                                CLI11::CLI11)
+                        PRIVATE zbuf::renderer zbuf::imageio nlohmann_json::nlohmann_json)
   zbuf_set_target_options(zbuf_harness)
 endif()

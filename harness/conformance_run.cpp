@@ -18,7 +18,6 @@
 
 #include <nlohmann/json.hpp>
 
-#include "cli/view_options.h"
 #include "renderer/scene/composer.h"
 #include "renderer/scene/generators.h"
 #include "renderer/scene/load_scene.h"
@@ -335,7 +334,7 @@ std::string candidateScene(const SuiteCase& sc, const fs::path& dir) {
   const fs::path out = dir / "scene.sc";
   if (!fs::exists(out)) {
     // The sphere resolution and the other load settings of the case's view.
-    const SceneLoadSettings settings = viewOptions(sc).loadSettings();
+    const SceneLoadSettings settings = renderOptions(sc).loadSettings();
     Scene scene = loadScene(sc.scene, settings.loadOptions());
     std::ofstream(out) << writeComposerAscii(scene);
   }

@@ -9,10 +9,10 @@
 #include <set>
 #include <sstream>
 
-#include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
-#include "cli/view_options.h"
+#include "renderer/io/json_places.h"
+#include "renderer/session/render_options.h"
 #include "harness/conformance_patterns.h"
 #include "renderer/scene/generators.h"
 
@@ -389,33 +389,35 @@ std::vector<std::string> withoutOptions(const std::vector<std::string>& args,
   return out;
 }
 
-cli::ViewOptions viewOptions(const SuiteCase& sc) {
-  cli::ViewOptions options;
-  CLI::App app;
-  options.addTo(app);
-  std::vector<std::string> args = sc.renderArguments();
-  std::reverse(args.begin(), args.end());  // CLI11 takes a vector last argument first
+RenderOptions renderOptions(const SuiteCase& sc) {
+  const std::vector<std::string> args = sc.renderArguments();
   try {
-    app.parse(args);
-  } catch (const CLI::ExtrasError&) {
-    // CLI11 names the extras last first (it took them reversed); say them in the file's order.
-    const std::vector<std::string> left = app.remaining();
-    std::string extras;
-    for (const std::string& a : left) extras += (extras.empty() ? "" : " ") + a;
-    failInCase(sc, {"view"}, "view: not options of zbuf render: " + extras, left.empty() ? "" : left.front());
-  } catch (const CLI::ParseError& e) {
-    failInCase(sc, {"view"}, std::string("view: ") + e.what());
+    return parseRenderArguments(args);
+  } catch (const RenderArgumentError& e) {
+    // renderArguments() is SCENE [--cam CAMERA] VIEW...: the argument's place in the file.
+    const std::size_t first = sc.camera.empty() ? 1 : 3;
+    std::string pointer = "/view";
+    if (e.argument == 0) pointer = "/scene";
+    else if (e.argument < first) pointer = "/camera";
+    else if (e.argument - first < sc.view.size()) pointer += "/" + std::to_string(e.argument - first);
+    std::string place = sc.file;
+    try {
+      const SourceText src = readText(sc.file);
+      place = JsonPlaces(sc.file, src.text).at(pointer);
+    } catch (const std::exception&) {
+      // a case made in memory, or a file gone since: the message names the file only
+    }
+    throw SuiteError(place + ": view: " + e.what());
   }
-  return options;
 }
 
 ConformanceCase makeCase(const SuiteCase& sc) {
   registerConformancePatterns();
-  const cli::ViewOptions options = viewOptions(sc);
+  const RenderOptions options = renderOptions(sc);
   ViewingState state;
   try {
-    state = cli::makeViewingState(options);
-  } catch (const cli::UsageError& e) {
+    state = makeViewingState(options);
+  } catch (const UsageError& e) {
     failInCase(sc, {"view"}, std::string("view: ") + e.what());
   } catch (const ViewError& e) {
     failInCase(sc, {"view"}, std::string("view: ") + e.what());

@@ -14,9 +14,9 @@
 #include <string_view>
 #include <vector>
 
-#include "cli/view_options.h"
 #include "harness/compare.h"
 #include "harness/conformance_cases.h"
+#include "renderer/session/render_options.h"
 
 namespace zbuf {
 
@@ -66,7 +66,7 @@ Suite loadSuite(const std::string& path);
 // and the view is possible.
 std::vector<std::string> checkSuite(const std::string& path);
 
-// The bundled suite: suites/bundled in the data folder (cli/data_dir.h).
+// The bundled suite: suites/bundled in the data folder (renderer/io/data_dir.h).
 std::string bundledSuitePath(const std::string& dataDir);
 
 // `args` without the named options and their values (both "--x V" and "--x=V"), e.g. a
@@ -74,9 +74,9 @@ std::string bundledSuitePath(const std::string& dataDir);
 std::vector<std::string> withoutOptions(const std::vector<std::string>& args,
                                         std::initializer_list<std::string_view> options);
 
-// The case's command line (renderArguments) parsed as `zbuf render` parses it; throws
-// SuiteError at the case file's "view" for an unknown option.
-cli::ViewOptions viewOptions(const SuiteCase& c);
+// The case's command line (renderArguments) read as `zbuf render` reads it; throws SuiteError
+// placed at the argument in the case file's "view" that is unknown or wrong.
+RenderOptions renderOptions(const SuiteCase& c);
 
 // Loads the case's scene and camera and applies its view (throws SceneError, ViewError or
 // SuiteError naming the case file for what cannot be drawn).

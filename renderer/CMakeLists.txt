@@ -33,6 +33,7 @@ add_library(zbuf_core STATIC
   framebuffer/sample_accumulator.cpp
   render/render_job.cpp
   io/module_loader.cpp
+  io/data_dir.cpp
 )
 add_library(zbuf::core ALIAS zbuf_core)
 # The teapot's patches compiled in from examples/teapot.bpt (the one copy of the data).
@@ -43,8 +44,10 @@ target_include_directories(zbuf_core PUBLIC "${PROJECT_SOURCE_DIR}")
 target_link_libraries(zbuf_core PUBLIC glm::glm ${CMAKE_DL_LIBS})
 # Position-independent: the reference module links it.
 set_target_properties(zbuf_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# The source tree: where a binary run from its build folder finds its data (io/data_dir.h).
 target_compile_definitions(zbuf_core PRIVATE ZBUF_MODULE_BUILD_DIR="${ZBUF_MODULE_BUILD_DIR}"
-                                             ZBUF_MODULE_INSTALL_SUBDIR="${ZBUF_MODULE_INSTALL_SUBDIR}")
+                                             ZBUF_MODULE_INSTALL_SUBDIR="${ZBUF_MODULE_INSTALL_SUBDIR}"
+                                             ZBUF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 zbuf_set_target_options(zbuf_core)
 
 # The pass kernel is compiled once per CPU level (render/pass_kernel.h): a portable build,
@@ -130,11 +133,19 @@ add_dependencies(zbuf_assimp zbuf-import)
 zbuf_set_target_options(zbuf_assimp)
 
 # zbuf::session: the viewing state every front end drives (session/viewing_state.h): the
-# loaded scene and camera, the sliders, the modes, render requests and the command line.
-add_library(zbuf_session STATIC session/viewing_state.cpp session/hierarchy_editor.cpp session/mesh_editing.cpp)
+# loaded scene and camera, the sliders, the modes, render requests and the command line, and
+# `zbuf render`'s view options read into it (session/render_options.h).
+add_library(zbuf_session STATIC session/viewing_state.cpp session/render_options.cpp session/hierarchy_editor.cpp
+                                session/mesh_editing.cpp)
 add_library(zbuf::session ALIAS zbuf_session)
 target_link_libraries(zbuf_session PUBLIC zbuf::core zbuf::animation PRIVATE zbuf::assimp)
 zbuf_set_target_options(zbuf_session)
+
+# zbuf::command_line: the view options' table given to CLI11, for the zbuf command and zbuf-view.
+add_library(zbuf_command_line STATIC session/render_options_cli11.cpp)
+add_library(zbuf::command_line ALIAS zbuf_command_line)
+target_link_libraries(zbuf_command_line PUBLIC zbuf::session CLI11::CLI11)
+zbuf_set_target_options(zbuf_command_line)
 
 # zbuf::animation: keyframed motion (animation/keyframes.h) and where a scene's triangles are
 # at a time (animation/scene_animation.h), for motion blur and `zbuf animate`.

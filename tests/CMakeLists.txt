@@ -66,7 +66,7 @@ endif()
 # Suites against the OpenGL reference: reported skipped, never passed, where OSMesa is absent.
 zbuf_add_suite(test_compare harness/test_compare.cpp LIBS zbuf::compare zbuf::renderer)
 
-zbuf_add_suite(test_suite harness/test_suite.cpp LIBS zbuf::conformance zbuf::renderer CLI11::CLI11)
+zbuf_add_suite(test_suite harness/test_suite.cpp LIBS zbuf::conformance zbuf::renderer zbuf::command_line)
 target_compile_definitions(test_suite PRIVATE ZBUF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 zbuf_add_suite(test_golden golden/test_golden.cpp LIBS zbuf::compare zbuf::renderer zbuf::imageio)
@@ -100,6 +100,8 @@ if(ZBUF_HAVE_VIEWER)
                              ZBUF_EXE="$<TARGET_FILE:zbuf>" ZBUF_VIEW_EXE="$<TARGET_FILE:zbuf-view>")
   add_dependencies(test_viewer zbuf zbuf-view)
   zbuf_set_target_options(test_viewer)
+  # One CTest test per test function, found in the source: a new function re-runs the configure.
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/viewer/test_viewer.cpp")
   file(STRINGS viewer/test_viewer.cpp viewer_test_lines REGEX "^  void [A-Za-z]+\\(\\) {")
   foreach(line IN LISTS viewer_test_lines)
     string(REGEX REPLACE "^  void ([A-Za-z]+)\\(\\) {.*" "\\1" fn "${line}")
@@ -122,10 +124,11 @@ else()
   set_tests_properties("test_viewer: skipped (Qt 6 not found)" PROPERTIES SKIP_REGULAR_EXPRESSION "skipped:")
 endif()
 
-zbuf_add_suite(test_session session/test_viewing_state.cpp session/test_hierarchy_editor.cpp session/test_mesh_editing.cpp
-               LIBS zbuf::session zbuf::view_options zbuf::renderer)
+zbuf_add_suite(test_session session/test_viewing_state.cpp session/test_render_options.cpp
+               session/test_hierarchy_editor.cpp session/test_mesh_editing.cpp
+               LIBS zbuf::session zbuf::command_line zbuf::renderer)
 zbuf_add_suite(test_animation animation/test_keyframes.cpp animation/test_blur.cpp
-               LIBS zbuf::session zbuf::view_options zbuf::renderer)
+               LIBS zbuf::session zbuf::renderer)
 target_compile_definitions(test_animation PRIVATE ZBUF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 zbuf_add_suite(test_extreme_views render/test_extreme_views.cpp LIBS zbuf::session zbuf::renderer)
 target_compile_definitions(test_session PRIVATE ZBUF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -134,3 +137,8 @@ target_compile_definitions(test_session PRIVATE ZBUF_SOURCE_DIR="${PROJECT_SOURC
 add_test(NAME "install: an installed zbuf runs its conformance suite from its prefix"
          COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/install/test_install.sh" "${PROJECT_BINARY_DIR}")
 set_tests_properties("install: an installed zbuf runs its conformance suite from its prefix" PROPERTIES LABELS install TIMEOUT 900)
+
+# The layers point one way by folder (tests/layers/check_layers.cmake lists the rules): no file
+# outside cli/ includes a cli/ header, the reference never includes the software rasterizer, ...
+add_test(NAME "layers: no file includes a header from a floor above its own"
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/layers/check_layers.cmake)

@@ -29,6 +29,6 @@ target_link_libraries(zbuf_viewer PUBLIC Qt6::Widgets Qt6::Concurrent zbuf::sess
 zbuf_set_target_options(zbuf_viewer)
 
 add_executable(zbuf-view main.cpp)
-target_link_libraries(zbuf-view PRIVATE zbuf_viewer zbuf::view_options)
+target_link_libraries(zbuf-view PRIVATE zbuf_viewer zbuf::command_line)
 
 zbuf_set_target_options(zbuf-view)

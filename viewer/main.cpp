@@ -11,16 +11,17 @@
 
 #include <CLI/CLI.hpp>
 
-#include "cli/data_dir.h"
-#include "cli/view_options.h"
 #include "harness/conformance_patterns.h"
+#include "renderer/io/data_dir.h"
+#include "renderer/session/render_options_cli11.h"
 #include "viewer/main_window.h"
 
 namespace {
 
 struct ViewerArgs {
-  zbuf::cli::ViewOptions view;
+  zbuf::RenderOptions view;
   std::string screenshot;
+  std::string saveImage;  // with --screenshot: the canvas's picture too, as Save image writes it
   bool compare = false, autoRedraw = false, progressive = false;
   std::string driver = "llvmpipe";
   int threads = 0;
@@ -37,8 +38,11 @@ int main(int argc, char** argv) {
   zbuf::registerConformancePatterns();  // "pattern:NAME" scenes, as zbuf render draws them
   CLI::App app{"zbuf-view: the interactive Z-buffer renderer, with OpenGL beside it"};
   ViewerArgs a;
-  a.view.addTo(app, false);
+  zbuf::addRenderOptions(app, a.view, false);
   app.add_option("--screenshot", a.screenshot, "Render, save the whole window into FILE (PNG) and exit");
+  app.add_option("--save-image", a.saveImage,
+                 "With --screenshot: also write the colour canvas to FILE, as Save image does (what zbuf render's -o "
+                 "writes for the window's command line)");
   app.add_flag("--compare", a.compare, "Turn on \"Compare with OpenGL\"");
   app.add_option("--driver", a.driver, "OSMesa driver for the comparison: llvmpipe or softpipe (once per process)")
       ->check(CLI::IsMember({"llvmpipe", "softpipe"}))
@@ -64,66 +68,47 @@ int main(int argc, char** argv) {
   app.add_option("--timeout", a.timeout, "With --screenshot: give up after this many seconds")->capture_default_str();
   try {
     app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
+    // The rules between options, and what moves (a keyframe file read now): mistakes before a window.
+    a.view.check();
+    (void)a.view.animation();
+  } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::fprintf(stderr, "zbuf-view: %s (see zbuf-view --help)\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "zbuf-view: %s\n", e.what());
+    return 2;
   }
 
   QApplication qapp(argc, argv);
   QApplication::setOrganizationName("zbuf");
   QApplication::setApplicationName("zbuf-view");
 
-  // The options that do not need the scene are checked now, the rest once it is loaded.
+  // Without a scene, the bundled example with its camera.
   std::string scene = a.view.scene, camera = a.view.camFile;
   if (scene.empty()) {
-    const std::filesystem::path examples = std::filesystem::path(zbuf::cli::dataDirectory()) / "examples";
-    scene = (examples / "table.sc").string();
-    if (camera.empty()) camera = (examples / "table.cam").string();
-  }
-  zbuf::cli::ViewOptions check = a.view;
-  check.scene = "grid:1x1";  // validates every option but the files, without loading them
-  check.camFile.clear();
-  // What moves names the scene's objects: read now, bound to the scene once it is loaded.
-  check.motion.clear(), check.keys.clear(), check.frame = 0, check.shutter.reset();
-  zbuf::ViewingState initial;
-  std::shared_ptr<const zbuf::Animation> animation;
-  std::vector<std::string> animationArguments;
-  try {
-    initial = zbuf::cli::makeViewingState(check);
-    if (!a.view.motion.empty() && !a.view.keys.empty())
-      throw zbuf::cli::UsageError("--motion and --keys: give one or the other");
-    if (!a.view.motion.empty()) {
-      animation = std::make_shared<const zbuf::Animation>(zbuf::parseMotionOptions(a.view.motion));
-      for (const std::string& m : a.view.motion) animationArguments.insert(animationArguments.end(), {"--motion", m});
-    } else if (!a.view.keys.empty()) {
-      animation = std::make_shared<const zbuf::Animation>(zbuf::readKeyframeFile(a.view.keys));
-      animationArguments = {"--keys", a.view.keys};
-    } else if (a.view.shutter || a.view.frame != 0) {
-      throw zbuf::cli::UsageError(std::string(a.view.shutter ? "--shutter" : "--frame") +
-                                  ": needs something that moves (--motion or --keys)");
+    try {
+      const std::filesystem::path examples = std::filesystem::path(zbuf::dataDirectory()) / "examples";
+      scene = (examples / "table.sc").string();
+      if (camera.empty()) camera = (examples / "table.cam").string();
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "zbuf-view: %s\n", e.what());
+      return 2;
     }
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "zbuf-view: %s\n", e.what());
-    return 2;
   }
 
   zbuf::viewer::ViewerOptions options;
-  options.loadSettings = initial.scene()->settings;  // as the options were parsed and checked
+  options.loadSettings = a.view.loadSettings();
   options.threads = a.threads;
   options.compare = a.compare;
   options.driver = a.driver;
   options.autoRedraw = a.autoRedraw;
   options.progressive = a.progressive;
   zbuf::viewer::MainWindow window(options);
-  zbuf::ViewingState& state = window.state();
-  state.setCanvasSize(initial.view().width, initial.view().height);
-  state.setSamples(initial.samples());
-  state.setColorMode(initial.colorMode());
-  state.setDepthFormat(initial.depthFormat());
-  state.setFrustumMode(initial.frustumMode());
-  state.setProjection(initial.view().projection);
   window.setCompare(a.compare);
 
-  // The sliders given on the command line apply once, after the first load.
+  // The view options apply once, after the first load, as `zbuf render` applies them.
   bool first = true;
   int exitCode = 0;
   QObject::connect(&window, &zbuf::viewer::MainWindow::loadFinished, &window, [&](bool ok) {
@@ -137,9 +122,14 @@ int main(int argc, char** argv) {
       }
       return;
     }
-    zbuf::ViewParams v = state.view();
-    a.view.applySliders(v);
-    window.applyView(v);
+    if (!window.applyOptions(a.view)) {
+      std::fprintf(stderr, "zbuf-view: %s\n", window.errorText().toStdString().c_str());
+      if (!a.screenshot.empty()) {
+        exitCode = 2;
+        qapp.quit();
+        return;
+      }
+    }
     if (!a.tool.empty()) {
       const char* tools[] = {"select", "move", "rotate", "trackball", "vertex", "paint"};
       for (int t = 0; t < 6; ++t)
@@ -165,20 +155,6 @@ int main(int argc, char** argv) {
       window.setEditViews(true, *zbuf::parseEditView(a.editViews.substr(0, comma)),
                           *zbuf::parseEditView(a.editViews.substr(comma + 1)));
     }
-    if (initial.depthOfField().enabled()) state.setDepthOfField(initial.depthOfField());
-    if (animation) {
-      if (!window.setAnimation(animation, animationArguments)) {
-        std::fprintf(stderr, "zbuf-view: %s\n", window.errorText().toStdString().c_str());
-        if (!a.screenshot.empty()) {
-          exitCode = 2;
-          qapp.quit();
-          return;
-        }
-      } else {
-        state.setShutter(a.view.shutter.value_or(a.view.motion.empty() ? 0.0 : 1.0));
-        window.setFrame(a.view.frame);
-      }
-    }
     window.redraw();
   });
   if (!a.screenshot.empty()) {
@@ -203,6 +179,11 @@ int main(int argc, char** argv) {
           for (const char* name : {"time", "counts", "compareCounts", "pixelInfo"})
             if (auto* label = window.findChild<QLabel*>(name); label && !label->text().isEmpty())
               std::printf("%s\n", label->text().toStdString().c_str());
+        }
+        // After the grab and the labels: saving says so in the time line.
+        if (!a.saveImage.empty() && !window.saveImage(QString::fromStdString(a.saveImage))) {
+          std::fprintf(stderr, "zbuf-view: %s: %s\n", a.saveImage.c_str(), window.errorText().toStdString().c_str());
+          exitCode = 2;
         }
         qapp.quit();
       });

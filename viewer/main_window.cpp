@@ -915,6 +915,21 @@ void MainWindow::applyView(const ViewParams& view) {
   syncWidgets(false);
 }
 
+bool MainWindow::applyOptions(const RenderOptions& options) {
+  bool ok = true;
+  try {
+    options.applyTo(state_);
+    keysFile_.clear();
+    showError({});
+  } catch (const std::exception& e) {
+    showError("Options not applied: " + q(e.what()));
+    ok = false;
+  }
+  syncWidgets(false);
+  changed();
+  return ok;
+}
+
 void MainWindow::setProjection(const ProjectionParams& projection) {
   try {
     state_.setProjection(projection);

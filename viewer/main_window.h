@@ -27,8 +27,9 @@
 #include <QSpinBox>
 #include <QTimer>
 
-#include "renderer/session/viewing_state.h"
 #include "renderer/session/hierarchy_editor.h"
+#include "renderer/session/render_options.h"
+#include "renderer/session/viewing_state.h"
 #include "viewer/canvas.h"
 #include "viewer/edit_tools.h"
 #include "viewer/hierarchy_tools.h"
@@ -89,6 +90,10 @@ class MainWindow : public QMainWindow {
   bool addToSuite(const QString& path, const QString& note = {});
   // Makes the state the main view, as --d1 etc. on the command line would.
   void applyView(const ViewParams& view);
+  // The loaded scene drawn as `zbuf render` with these options draws it (the canvas, modes,
+  // sliders, light, lens, what moves and the time). On an error the window says so and
+  // returns false, and the options are applied up to the one at fault.
+  bool applyOptions(const RenderOptions& options);
   void setCompare(bool on);
   // Perspective or a parallel projection, as the projection controls set it.
   void setProjection(const ProjectionParams& projection);

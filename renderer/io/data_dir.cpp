@@ -1,12 +1,12 @@
-// See data_dir.h.
-#include "cli/data_dir.h"
+// Stage: io. See data_dir.h.
+#include "renderer/io/data_dir.h"
 
 #include <cstdlib>
 #include <filesystem>
 #include <stdexcept>
 #include <system_error>
 
-namespace zbuf::cli {
+namespace zbuf {
 
 std::string dataDirectory() {
   namespace fs = std::filesystem;
@@ -27,4 +27,4 @@ std::string dataDirectory() {
                            ", " + std::string(ZBUF_SOURCE_DIR) + ": reinstall zbuf or set ZBUF_DATA_DIR");
 }
 
-}  // namespace zbuf::cli
+}  // namespace zbuf

@@ -1,4 +1,4 @@
-// Where zbuf's data lives (examples/, golden/): the folder that `zbuf conform`, `zbuf golden`
+// Stage: io. Where zbuf's data lives (examples/, golden/): the folder that `zbuf conform`, `zbuf golden`
 // and zbuf-view read the bundled scenes and golden images from. In order:
 //   1. $ZBUF_DATA_DIR, when set;
 //   2. PREFIX/share/zbuf beside an installed binary (PREFIX/bin/zbuf), when it holds the data;
@@ -8,8 +8,8 @@
 
 #include <string>
 
-namespace zbuf::cli {
+namespace zbuf {
 
 std::string dataDirectory();
 
-}  // namespace zbuf::cli
+}  // namespace zbuf

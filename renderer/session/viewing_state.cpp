@@ -162,11 +162,13 @@ void ViewingState::clearCameraFile() {
   resetView();
 }
 
-void ViewingState::resetView() {
-  ViewParams base;  // the canvas and the projection are kept; the sliders reset
-  base.width = view_.width;
-  base.height = view_.height;
-  base.projection = view_.projection;
+void ViewingState::resetView() { resetView(view_.width, view_.height, view_.projection); }
+
+void ViewingState::resetView(int width, int height, const ProjectionParams& projection) {
+  ViewParams base;  // the sliders reset
+  base.width = width;
+  base.height = height;
+  base.projection = projection;
   const std::optional<Camera> cam = camera();
   view_ = cam ? viewForCamera(*cam, scene_->soup.bounds, base) : base;
   if (animation_) view_ = animation_->viewAt(view_, frame_);

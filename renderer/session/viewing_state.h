@@ -117,6 +117,9 @@ class ViewingState {
   void clearCameraFile();
   // The sliders as a loaded camera (or the defaults) sets them, keeping the canvas size.
   void resetView();
+  // The same for another canvas and projection: the view a load with them set would give.
+  // Unchecked, as a load is: the view is checked when it is next set or drawn.
+  void resetView(int width, int height, const ProjectionParams& projection);
 
   // Throws ViewError (and keeps the old values) for a view the contract calls impossible.
   void setView(const ViewParams& view);

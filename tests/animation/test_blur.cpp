@@ -7,10 +7,10 @@
 
 #include <catch2/catch.hpp>
 
-#include "cli/view_options.h"
 #include "renderer/animation/scene_animation.h"
 #include "renderer/math/transform.h"
 #include "renderer/render/software_renderer.h"
+#include "renderer/session/render_options.h"
 #include "renderer/session/viewing_state.h"
 #include "renderer/view/sample_offsets.h"
 
@@ -20,14 +20,7 @@ namespace {
 
 const std::string kExamples = std::string(ZBUF_SOURCE_DIR) + "/examples/";
 
-ViewingState stateFor(std::vector<std::string> args) {
-  CLI::App app;
-  cli::ViewOptions options;
-  options.addTo(app);
-  std::reverse(args.begin(), args.end());
-  app.parse(args);
-  return cli::makeViewingState(options);
-}
+ViewingState stateFor(const std::vector<std::string>& args) { return makeViewingState(parseRenderArguments(args)); }
 
 std::vector<std::uint8_t> picture(ViewingState state) {
   const RenderRequest r = state.request();

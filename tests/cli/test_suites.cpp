@@ -103,7 +103,7 @@ TEST_CASE("zbuf suite check names the file and place of every mistake and exits 
   const zbuf::test::Run r = runZbuf("suite check " + quoted(dir));
   CHECK(r.status == 2);
   CAPTURE(r.err);
-  CHECK(r.err.find((dir / "fam" / "a.json").string() + ":3:11: view: not options of zbuf render: --fovv 3\n") !=
+  CHECK(r.err.find((dir / "fam" / "a.json").string() + ":3:11: view: not an option of zbuf render: '--fovv'\n") !=
         std::string::npos);
   CHECK(r.err.find((dir / "fam" / "b.json").string() + ":2:2: ") != std::string::npos);
   CHECK(r.err.find("2 mistakes") != std::string::npos);

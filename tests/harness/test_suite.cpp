@@ -10,7 +10,7 @@
 
 #include <CLI/CLI.hpp>
 
-#include "cli/view_options.h"
+#include "renderer/session/render_options_cli11.h"
 #include "harness/conformance_patterns.h"
 #include "harness/suite.h"
 #include "renderer/render/software_renderer.h"
@@ -88,8 +88,8 @@ TEST_CASE("a case file that is wrong gets one message naming the file, line and 
       {"a view that is not a list", "{\"zbuf-case\": 1,\n \"scene\": \"random:10\",\n \"view\": \"--size 10x10\"}\n", "3:2",
        "expected a list of strings"},
       {"an unknown view option", "{\"zbuf-case\": 1,\n \"scene\": \"random:10\",\n \"view\": [\"--sizee\", \"10x10\"]}\n",
-       "3:11", "view: not options of zbuf render: --sizee 10x10"},
-      {"a bad view value", "{\"zbuf-case\": 1,\n \"scene\": \"random:10\",\n \"view\": [\"--size\", \"ten\"]}\n", "3:2",
+       "3:11", "view: not an option of zbuf render: '--sizee'"},
+      {"a bad view value", "{\"zbuf-case\": 1,\n \"scene\": \"random:10\",\n \"view\": [\"--size\", \"ten\"]}\n", "3:21",
        "--size: expected WIDTHxHEIGHT"},
       {"an impossible view", "{\"zbuf-case\": 1,\n \"scene\": \"random:10\",\n \"view\": [\"--d1\", \"1\", \"--d2\", \"3\"]}\n",
        "3:2", "d2 must be less than 2*d1"},
@@ -185,14 +185,15 @@ TEST_CASE("a case written by writeCaseFile draws what the same zbuf render comma
   CHECK(s.cases[0].name == "family/turned");
   const ConformanceCase c = makeCase(s.cases[0]);
 
-  cli::ViewOptions options;
+  // The case against the same arguments read as the zbuf command reads them, through CLI11.
+  RenderOptions options;
   CLI::App app;
-  options.addTo(app);
+  addRenderOptions(app, options);
   std::vector<std::string> args{scene, "--cam", cam};
   args.insert(args.end(), view.begin(), view.end());
-  std::reverse(args.begin(), args.end());
+  std::reverse(args.begin(), args.end());  // CLI11 takes a vector last argument first
   app.parse(args);
-  const RenderRequest r = cli::prepare(options);
+  const RenderRequest r = prepare(options);
   CHECK(c.soup.positions == r.soup().positions);
   CHECK(c.job.eyeFromWorld == r.job.eyeFromWorld);
   CHECK(c.job.clipFromEye == r.job.clipFromEye);

@@ -4,7 +4,7 @@
 
 #include <catch2/catch.hpp>
 
-#include "cli/view_options.h"
+#include "renderer/session/render_options.h"
 #include "renderer/scene/generators.h"
 #include "renderer/session/viewing_state.h"
 #include "renderer/view/sample_offsets.h"
@@ -15,14 +15,7 @@ namespace {
 
 const std::string kExamples = std::string(ZBUF_SOURCE_DIR) + "/examples/";
 
-RenderRequest parseAndPrepare(const std::vector<std::string>& args) {
-  CLI::App app;
-  cli::ViewOptions options;
-  options.addTo(app);
-  std::vector<std::string> reversed(args.rbegin(), args.rend());
-  app.parse(reversed);
-  return cli::prepare(options);
-}
+RenderRequest parseAndPrepare(const std::vector<std::string>& args) { return prepare(parseRenderArguments(args)); }
 
 }  // namespace
 

@@ -5,6 +5,7 @@
 // command line the window copies.
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <optional>
@@ -1178,6 +1179,66 @@ class TestViewer : public QObject {
     answer(QMessageBox::Discard, &asked);
     QVERIFY(w.close());
     QVERIFY(asked);
+  }
+
+  // D3 of the viewer issue: every view option on zbuf-view's command line is in force, read
+  // by the one table zbuf render reads (session/render_options.h), not copied over one by one.
+  void everyViewOptionOnTheCommandLineDrawsTheCanvasZbufRenderDraws() {
+    const QString scene = kScene, cam = kCamera, keys = kExamples + "/table-animation.json";
+    const QList<QStringList> optionSets = {
+        {scene, "--cam", cam, "--size", "160x120", "--d1", "6", "--d2", "5", "--fov", "35", "--rx", "10", "--ry",
+         "20", "--rz", "5", "--tx", "0.1", "--ty", "-0.1", "--tz", "0.2"},
+        {scene, "--cam", cam, "--size", "160x120", "--colors", "shaded", "--shading", "smooth", "--light", "1,0,0"},
+        {scene, "--cam", cam, "--size", "160x120", "--colors", "material", "--depth-format", "f32", "--samples", "4"},
+        {scene, "--cam", cam, "--size", "160x120", "--projection", "axonometric", "--axonometric", "dimetric:20,30"},
+        {scene, "--cam", cam, "--size", "160x120", "--projection", "oblique", "--oblique", "cabinet", "--face", "zy"},
+        {scene, "--cam", cam, "--size", "160x120", "--frustum", "clip", "--d1", "3", "--d2", "2"},
+        {scene, "--cam", cam, "--size", "160x120", "--dof", "0.2,8", "--samples", "8"},
+        {scene, "--cam", cam, "--size", "160x120", "--motion", "egg:move=0.5,0,0", "--motion", "cube:spin=30",
+         "--samples", "4", "--shutter", "0.5"},
+        {scene, "--cam", cam, "--size", "160x120", "--keys", keys, "--frame", "12"},
+        {"sphere:10x6", "--size", "120x120", "--sphere-res", "12x7", "--binary-layout", "le64", "--max-triangles",
+         "5000", "--max-file-mb", "4"},
+        {"pattern:clip-space-planes", "--projection", "clip-space", "--size", "64x64", "--colors", "id"},
+    };
+    QTemporaryDir dir;
+    for (const QStringList& options : optionSets) {
+      const QString shot = dir.filePath("shot.png"), canvas = dir.filePath("canvas.png"), ours = dir.filePath("r.png");
+      QFile::remove(canvas);
+      QProcess view;
+      view.start(ZBUF_VIEW_EXE, QStringList{"--screenshot", shot, "--save-image", canvas} + options);
+      QVERIFY(view.waitForFinished(120000));
+      const QString err = view.readAllStandardError();
+      QVERIFY2(view.exitCode() == 0, qPrintable(options.join(' ') + ": " + err));
+      QProcess render;
+      render.start(ZBUF_EXE, QStringList{"render"} + options + QStringList{"-o", ours, "-q"});
+      QVERIFY(render.waitForFinished(120000));
+      QVERIFY2(render.exitCode() == 0, qPrintable(options.join(' ') + ": " + render.readAllStandardError()));
+      const QImage a = QImage(canvas).convertToFormat(QImage::Format_RGB888);
+      const QImage b = QImage(ours).convertToFormat(QImage::Format_RGB888);
+      QVERIFY2(!a.isNull() && a.size() == b.size(), qPrintable(options.join(' ')));
+      int differ = 0;
+      for (int y = 0; y < a.height(); ++y) differ += std::memcmp(a.constScanLine(y), b.constScanLine(y), 3 * a.width()) != 0;
+      QVERIFY2(differ == 0, qPrintable(QString("%1: %2 rows differ from zbuf render's").arg(options.join(' ')).arg(differ)));
+    }
+  }
+
+  void badViewOptionsExitWithStatusTwoAndTheirMessage() {
+    const QList<QPair<QStringList, QString>> bad = {
+        {{"--colors", "blue"}, "--colors: expected random, id, material or shaded, found 'blue'"},
+        {{"--projection", "fisheye"}, "clip-space"},
+        {{"--d1", "far"}, "--d1: expected a number, found 'far'"},
+        {{"--motion", "*:move=1,0,0", "--keys", "k.json"}, "--motion and --keys: give one or the other"},
+        {{"--no-such-option"}, "--no-such-option"},
+    };
+    for (const auto& [args, message] : bad) {
+      QProcess p;
+      p.start(ZBUF_VIEW_EXE, args + QStringList{"--screenshot", "never.png"});
+      QVERIFY(p.waitForFinished(60000));
+      const QString err = p.readAllStandardError();
+      QVERIFY2(p.exitCode() == 2, qPrintable(args.join(' ') + QString(": exit %1: ").arg(p.exitCode()) + err));
+      QVERIFY2(err.contains(message), qPrintable(args.join(' ') + ": " + err));
+    }
   }
 
   void screenshotWritesTheWholeWindowAndABadFileExitsWithItsMessage() {
