@@ -32,9 +32,8 @@ namespace {
 
 #ifdef ZBUF_HAVE_REFERENCE
 ReferenceDriver parseDriver(const std::string& name) {
-  if (name == "llvmpipe") return ReferenceDriver::Llvmpipe;
-  if (name == "softpipe") return ReferenceDriver::Softpipe;
-  throw UsageError("--driver: expected llvmpipe or softpipe, found '" + name + "'");
+  if (const auto d = kReferenceDriverNames.parse(name)) return *d;
+  throw UsageError(kReferenceDriverNames.expected("--driver", name));
 }
 
 struct ReferenceOptions {

@@ -40,7 +40,7 @@ std::vector<std::string> givenViewArguments(const CLI::App& cmd) {
 int add(const AddOptions& o, const CLI::App& cmd) {
   const std::vector<std::string> viewArgs = givenViewArguments(cmd);
   for (const std::string& d : o.drivers)
-    if (d != "llvmpipe" && d != "softpipe") throw UsageError("--driver: expected llvmpipe or softpipe, found '" + d + "'");
+    if (!kReferenceDriverNames.parse(d)) throw UsageError(kReferenceDriverNames.expected("--driver", d));
   (void)makeViewingState(o.view);  // loads the scene and camera and checks the view: mistakes now, not at the run
   NewCase c;
   c.scene = o.view.scene;

@@ -133,8 +133,13 @@ std::vector<std::string> checkedList(const SourceText& src, const json& doc, con
   return out;
 }
 
-const std::set<std::string> kDrivers{"llvmpipe", "softpipe"};
-const std::set<std::string> kFormats{"z24", "f32"};
+template <class Table>
+std::set<std::string> nameSet(const Table& table) {
+  const std::vector<std::string> names = table.names();
+  return {names.begin(), names.end()};
+}
+const std::set<std::string> kDrivers = nameSet(kReferenceDriverNames);
+const std::set<std::string> kFormats = nameSet(kDepthFormatNames);
 
 // One bar: {"edge": N|"any", "tie": N|"any", "real": N, "depth": Z, "edge_subpixels": S, "color": C,
 // "why": TEXT};

@@ -34,9 +34,8 @@ struct ReferenceError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-enum class ReferenceDriver { Llvmpipe, Softpipe };
-
-inline const char* driverName(ReferenceDriver d) { return d == ReferenceDriver::Llvmpipe ? "llvmpipe" : "softpipe"; }
+// The table's names are string literals, so each view is NUL-terminated.
+inline const char* driverName(ReferenceDriver d) { return kReferenceDriverNames.name(d).data(); }
 
 class ReferenceBackend {
  public:

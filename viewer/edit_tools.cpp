@@ -1,5 +1,6 @@
 // The viewer's geometry-editing panel. See edit_tools.h.
 #include "viewer/edit_tools.h"
+#include "viewer/name_list.h"
 
 #include <algorithm>
 #include <cmath>
@@ -23,7 +24,7 @@ EditPanel::EditPanel(QWidget* parent) : QGroupBox("Editing and painting (docs/ed
   for (int i = 0; i < 2; ++i) {
     view_[i] = new QComboBox(this);
     view_[i]->setObjectName(QString("editView%1").arg(i + 1));
-    view_[i]->addItems({"front", "side", "top"});
+    view_[i]->addItems(namesOf(kEditViewNames));
     view_[i]->setToolTip("front looks along -z, side along -x, top down -y");
     viewsRow->addWidget(view_[i]);
     connect(view_[i], &QComboBox::currentIndexChanged, this, [this] { emit viewsChanged(); });

@@ -1,5 +1,6 @@
 // The viewer's hierarchy tools. See hierarchy_tools.h.
 #include "viewer/hierarchy_tools.h"
+#include "viewer/name_list.h"
 
 #include <cmath>
 #include <numbers>
@@ -142,7 +143,7 @@ HierarchyPanel::HierarchyPanel(QWidget* parent) : QGroupBox("Hierarchy (docs/hie
   auto* tools = new QHBoxLayout;
   tool_ = new QComboBox(this);
   tool_->setObjectName("tool");
-  tool_->addItems({"select", "move", "rotate", "trackball", "vertex", "paint"});
+  tool_->addItems(namesOf(kToolNames));
   tool_->setToolTip("What a drag on the colour canvas does to the selected node: move it along an arrow, turn it "
                     "about a ring's axis, or turn it freely with the trackball (keys X, Y, Z keep a trackball drag "
                     "to that axis, N frees it). A click that misses the widget selects the node under the mouse. "

@@ -20,6 +20,7 @@
 
 #include <glm/vec3.hpp>
 
+#include "renderer/math/name_table.h"
 #include "renderer/render/render_job.h"
 #include "renderer/session/hierarchy_editor.h"
 
@@ -27,6 +28,12 @@ namespace zbuf::viewer {
 
 // Vertex and Paint edit the geometry (viewer/edit_tools.h), on the colour canvas and the edit views.
 enum class Tool { Select, Move, Rotate, Trackball, Vertex, Paint };
+inline constexpr NameTable<Tool, 6> kToolNames{{{{"select", Tool::Select},
+                                                 {"move", Tool::Move},
+                                                 {"rotate", Tool::Rotate},
+                                                 {"trackball", Tool::Trackball},
+                                                 {"vertex", Tool::Vertex},
+                                                 {"paint", Tool::Paint}}}};
 
 // Where a world point lands on a canvas drawn by `job` (x right, y down, in pixels), or
 // nullopt when it is behind the eye.

@@ -45,14 +45,14 @@ int main(int argc, char** argv) {
                  "writes for the window's command line)");
   app.add_flag("--compare", a.compare, "Turn on \"Compare with OpenGL\"");
   app.add_option("--driver", a.driver, "OSMesa driver for the comparison: llvmpipe or softpipe (once per process)")
-      ->check(CLI::IsMember({"llvmpipe", "softpipe"}))
+      ->check(CLI::IsMember(zbuf::kReferenceDriverNames.names()))
       ->capture_default_str();
   app.add_flag("--auto-redraw", a.autoRedraw, "Redraw on every slider move");
   app.add_flag("--progressive", a.progressive, "Show each supersampling pass");
   app.add_option("--threads", a.threads, "Render threads (0, the default: one per core, but a single pass under 2,000 triangles and 1 Mpx is drawn by one)")->capture_default_str();
   app.add_option("--select", a.select, "Select this hierarchy node (its name or index) after loading");
   app.add_option("--tool", a.tool, "The tool: select, move, rotate, trackball, vertex or paint")
-      ->check(CLI::IsMember({"select", "move", "rotate", "trackball", "vertex", "paint"}));
+      ->check(CLI::IsMember(zbuf::viewer::kToolNames.names()));
   app.add_option("--edit-views", a.editViews, "A,B: show two orthographic edit views (front, side or top), e.g. front,side")
       ->check([](const std::string& text) -> std::string {
         const auto comma = text.find(',');
@@ -130,11 +130,7 @@ int main(int argc, char** argv) {
         return;
       }
     }
-    if (!a.tool.empty()) {
-      const char* tools[] = {"select", "move", "rotate", "trackball", "vertex", "paint"};
-      for (int t = 0; t < 6; ++t)
-        if (a.tool == tools[t]) window.hierarchyPanel()->setTool(zbuf::viewer::Tool(t));
-    }
+    if (const auto tool = zbuf::viewer::kToolNames.parse(a.tool)) window.hierarchyPanel()->setTool(*tool);
     if (!a.select.empty()) {
       const auto& nodes = window.hierarchy().graph().nodes;
       int found = -1;

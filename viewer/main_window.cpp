@@ -1,5 +1,6 @@
 // The viewer's window. See main_window.h.
 #include "viewer/main_window.h"
+#include "viewer/name_list.h"
 
 #include <algorithm>
 #include <cmath>
@@ -327,7 +328,7 @@ void MainWindow::buildUi() {
   auto* projectionRow = new QHBoxLayout;
   projection_ = new QComboBox(projectionBox);
   projection_->setObjectName("projection");
-  projection_->addItems({"perspective", "orthographic", "axonometric", "oblique", "clip-space"});
+  projection_->addItems(namesOf(kProjectionNames));
   projectionPreset_ = new QComboBox(projectionBox);
   projectionPreset_->setObjectName("projectionPreset");
   projectionPreset_->addItems({"preset...", "front", "side", "top", "isometric", "cavalier", "cabinet"});
@@ -335,7 +336,7 @@ void MainWindow::buildUi() {
                                 "and xz faces; isometric; cavalier and cabinet: oblique on the xy face");
   face_ = new QComboBox(projectionBox);
   face_->setObjectName("face");
-  face_->addItems({"xy", "zy", "xz"});
+  face_->addItems(namesOf(kObliqueFaceNames));
   face_->setToolTip("Oblique: the model's face parallel to the picture plane");
   projectionRow->addWidget(projection_, 1);
   projectionRow->addWidget(projectionPreset_, 1);
@@ -384,17 +385,17 @@ void MainWindow::buildUi() {
   form->addRow("Progressive", progressive_);
   colorMode_ = new QComboBox(switches);
   colorMode_->setObjectName("colorMode");
-  colorMode_->addItems({"random", "id", "material", "shaded"});
+  colorMode_->addItems(namesOf(kColorModeNames));
   form->addRow("Colours", colorMode_);
   shading_ = new QComboBox(switches);
   shading_->setObjectName("shading");
-  shading_->addItems({"flat", "smooth"});
+  shading_->addItems(namesOf(kShadingNames));
   shading_->setToolTip("--shading: flat, one colour per triangle (the contract's), or smooth, the vertices' colours "
                        "interpolated as GL_SMOOTH (material and shaded colours; docs/shading.md)");
   form->addRow("Shading", shading_);
   depthFormat_ = new QComboBox(switches);
   depthFormat_->setObjectName("depthFormat");
-  depthFormat_->addItems({"z24", "f32"});
+  depthFormat_->addItems(namesOf(kDepthFormatNames));
   form->addRow("Depth format", depthFormat_);
   clip_ = new QCheckBox("clip as OpenGL does (else discard)", switches);
   clip_->setObjectName("clip");
@@ -411,7 +412,7 @@ void MainWindow::buildUi() {
   if (!RenderWorker::referenceAvailable()) compare_->setToolTip("built without OSMesa");
   driver_ = new QComboBox(switches);
   driver_->setObjectName("driver");
-  driver_->addItems({"llvmpipe", "softpipe"});
+  driver_->addItems(namesOf(kReferenceDriverNames));
   driver_->setCurrentText(q(options_.driver));
   driver_->setToolTip("OSMesa picks its driver once per process: to change it, restart with --driver");
   auto* compareRow = new QHBoxLayout;

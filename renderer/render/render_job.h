@@ -31,6 +31,13 @@ inline constexpr NameTable<FrustumMode, 2> kFrustumModeNames{
 constexpr std::optional<FrustumMode> parseFrustumMode(std::string_view name) { return kFrustumModeNames.parse(name); }
 constexpr std::string_view toString(FrustumMode mode) { return kFrustumModeNames.name(mode); }
 
+// The OpenGL reference's Mesa drivers (reference/osmesa_reference.h draws with them); named
+// here, below the reference, so that the suites, the CLI and the viewer read their names
+// where OSMesa is not built.
+enum class ReferenceDriver { Llvmpipe, Softpipe };
+inline constexpr NameTable<ReferenceDriver, 2> kReferenceDriverNames{
+    {{{"llvmpipe", ReferenceDriver::Llvmpipe}, {"softpipe", ReferenceDriver::Softpipe}}}};
+
 // The triangles of a redraw where they are at a time, for the passes of a redraw during which
 // they move (motion blur, an animation: animation/scene_animation.h implements it): index for
 // index and colour for colour the redraw's own triangles. A pass asks for its triangles when it

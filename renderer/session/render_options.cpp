@@ -38,7 +38,7 @@ auto named(const Table& table, const std::string& option, const std::string& tex
 }
 
 glm::vec3 direction(const std::string& text) {
-  glm::vec3 l;
+  glm::vec3 l(0.0f);
   const char* p = text.c_str();
   bool ok = true;
   for (int a = 0; a < 3 && ok; ++a) {
@@ -84,22 +84,32 @@ void setSliderAt(RenderOptions& o, const std::string& v) {
   o.*(kSliders[I].option) = number(kSliders[I].name, v);
 }
 
+using Setter = void (*)(RenderOptions&, const std::string&);
+
 std::vector<RenderOptionSpec> makeSpecs() {
   const std::string binaryLayouts = "be32, le32, be64 or le64";
   std::vector<RenderOptionSpec> s;
-  s.push_back({"SCENE",
+  auto add = [&s](std::string name, std::string help, Setter set, std::string defaultText = {}) -> RenderOptionSpec& {
+    RenderOptionSpec spec;
+    spec.name = std::move(name);
+    spec.help = std::move(help);
+    spec.set = set;
+    spec.defaultText = std::move(defaultText);
+    return s.emplace_back(std::move(spec));
+  };
+  add("SCENE",
                "Scene: a file (.sc, .bpt patches, or a mesh Assimp reads), or a generator: "
                "random:N[:seed=S][:size=X], sphere:SLICESxSTACKS, grid:NxM, torus:R,r,SxT, ellipsoid:A,B,C,SxT, "
                "cylinder:R,H,SxT, cone:R,H,SxT, paraboloid:R,H,SxT, teapot:N, teapot:flat=T, bezier:N:FILE, "
                "terrain:seed=S,depth=D,roughness=R, mountain:... (docs/primitives.md)",
-               [](RenderOptions& o, const std::string& v) { o.scene = v; }});
-  s.push_back({"--cam", "Camera file (.cam); its camera wins over the scene's",
-               [](RenderOptions& o, const std::string& v) { o.camFile = v; }});
-  s.push_back({"--size", "Canvas WIDTHxHEIGHT in pixels",
+               [](RenderOptions& o, const std::string& v) { o.scene = v; });
+  add("--cam", "Camera file (.cam); its camera wins over the scene's",
+               [](RenderOptions& o, const std::string& v) { o.camFile = v; });
+  add("--size", "Canvas WIDTHxHEIGHT in pixels",
                [](RenderOptions& o, const std::string& v) {
                  std::tie(o.width, o.height) = parseDims(v, "--size: expected WIDTHxHEIGHT such as 400x300");
                },
-               "400x300"});
+               "400x300");
   const char* sliderHelp[] = {
       "Observer to frustum centre (default 5, or the camera's focal distance)",
       "Near plane to far plane, less than 2*d1 (default 4, or fitted to the scene)",
@@ -113,22 +123,22 @@ std::vector<RenderOptionSpec> makeSpecs() {
   void (*const sliderSetters[])(RenderOptions&, const std::string&) = {
       setSliderAt<0>, setSliderAt<1>, setSliderAt<2>, setSliderAt<3>, setSliderAt<4>,
       setSliderAt<5>, setSliderAt<6>, setSliderAt<7>, setSliderAt<8>};
-  for (std::size_t i = 0; i < std::size(kSliders); ++i) s.push_back({kSliders[i].name, sliderHelp[i], sliderSetters[i]});
-  s.push_back({"--colors",
+  for (std::size_t i = 0; i < std::size(kSliders); ++i) add(kSliders[i].name, sliderHelp[i], sliderSetters[i]);
+  add("--colors",
                "Triangle colours: " + kColorModeNames.list() +
                    " (shaded: the material lit by one directional light, flat per triangle)",
                [](RenderOptions& o, const std::string& v) { o.colorMode = named(kColorModeNames, "--colors", v); },
-               "random"});
-  s.push_back({"--light",
+               "random");
+  add("--light",
                "X,Y,Z: the direction the light of --colors shaded shines (default: the scene's first "
                "directional light, else 0.4,-0.5,-0.77)",
-               [](RenderOptions& o, const std::string& v) { o.light = direction(v); }});
-  s.push_back({"--depth-format", "Depth buffer: " + kDepthFormatNames.list() + " (z24: 24-bit integers; f32: float)",
+               [](RenderOptions& o, const std::string& v) { o.light = direction(v); });
+  add("--depth-format", "Depth buffer: " + kDepthFormatNames.list() + " (z24: 24-bit integers; f32: float)",
                [](RenderOptions& o, const std::string& v) {
                  o.depthFormat = named(kDepthFormatNames, "--depth-format", v);
                },
-               "z24"});
-  s.push_back({"--samples",
+               "z24");
+  add("--samples",
                "Samples per pixel, 1 to " + std::to_string(kMaxSamples) +
                    ": shifted passes, box-filtered (Red Book jitter tables for 2, 3, 4, 8, 15, 24, 66)",
                [](RenderOptions& o, const std::string& v) {
@@ -137,16 +147,16 @@ std::vector<RenderOptionSpec> makeSpecs() {
                  if (n < 1 || n > kMaxSamples) throw UsageError("--samples: expected " + expected + ", found " + v);
                  o.samples = n;
                },
-               "1"});
-  s.push_back({"--projection",
+               "1");
+  add("--projection",
                kProjectionNames.list() +
                    " (parallel volumes: the frustum's cross-section at the centre plane; clip-space: the scene's "
                    "coordinates are clip coordinates, as the conformance patterns use)",
                [](RenderOptions& o, const std::string& v) {
                  o.projection.kind = named(kProjectionNames, "--projection", v);
                },
-               "perspective"});
-  s.push_back({"--axonometric",
+               "perspective");
+  add("--axonometric",
                "With --projection axonometric: isometric, dimetric:ALPHA,BETA or trimetric:ALPHA,BETA "
                "(Q = Rx(ALPHA) Ry(BETA), degrees)",
                [](RenderOptions& o, const std::string& v) {
@@ -154,69 +164,71 @@ std::vector<RenderOptionSpec> makeSpecs() {
                    throw UsageError("--axonometric: expected isometric, dimetric:ALPHA,BETA or trimetric:ALPHA,BETA, found " +
                                     quoted(v));
                },
-               "isometric"});
-  s.push_back({"--oblique",
+               "isometric");
+  add("--oblique",
                "With --projection oblique: cavalier, cabinet or L[,PHI] (foreshortening, angle in degrees)",
                [](RenderOptions& o, const std::string& v) {
                  if (!parseOblique(v, o.projection))
                    throw UsageError("--oblique: expected cavalier, cabinet or L[,PHI], found " + quoted(v));
                },
-               "cavalier"});
-  s.push_back({"--face",
+               "cavalier");
+  add("--face",
                "With --projection oblique: the face parallel to the picture plane, " + kObliqueFaceNames.list(),
                [](RenderOptions& o, const std::string& v) { o.projection.face = named(kObliqueFaceNames, "--face", v); },
-               "xy"});
-  s.push_back({"--frustum",
+               "xy");
+  add("--frustum",
                kFrustumModeNames.list() +
                    " (discard: drop a triangle with a vertex on or outside the frustum, the handout's rule; "
                    "clip: clip it as OpenGL does, contract 4.3)",
                [](RenderOptions& o, const std::string& v) { o.frustumMode = named(kFrustumModeNames, "--frustum", v); },
-               "discard"});
-  s.push_back({"--shading",
+               "discard");
+  add("--shading",
                kShadingNames.list() +
                    " (flat: one colour per triangle, the contract's; smooth: the vertices' colours interpolated "
                    "perspective-correct as GL_SMOOTH, per-vertex materials and normals; docs/shading.md)",
                [](RenderOptions& o, const std::string& v) { o.shading = named(kShadingNames, "--shading", v); },
-               "flat"});
-  s.push_back({"--dof",
+               "flat");
+  add("--dof",
                "Depth of field APERTURE,FOCUS: the eye moves across a lens of radius APERTURE (world units), "
                "the plane at distance FOCUS stays sharp; one lens point per --samples pass (docs/blur.md)",
-               [](RenderOptions& o, const std::string& v) { o.dof = lens(v); }});
-  s.push_back({"--motion",
+               [](RenderOptions& o, const std::string& v) { o.dof = lens(v); });
+  add("--motion",
                "Motion blur: TARGET[:move=X,Y,Z][:spin=DEG[,AX,AY,AZ]][:about=X,Y,Z], TARGET an object's name, "
                "#N or *; over the shutter the object moves and turns; one time per --samples pass (repeatable)",
-               [](RenderOptions& o, const std::string& v) { o.motion.push_back(v); }, "", true});
-  s.push_back({"--keys", "A keyframe file (docs/animation.md): objects, triangles, vertices and sliders over time",
-               [](RenderOptions& o, const std::string& v) { o.keys = v; }});
-  s.push_back({"--frame", "With --keys: the frame drawn (default 0)",
-               [](RenderOptions& o, const std::string& v) { o.frame = number("--frame", v); }});
-  s.push_back({"--shutter",
+               [](RenderOptions& o, const std::string& v) { o.motion.push_back(v); })
+      .repeatable = true;
+  add("--keys", "A keyframe file (docs/animation.md): objects, triangles, vertices and sliders over time",
+               [](RenderOptions& o, const std::string& v) { o.keys = v; });
+  add("--frame", "With --keys: the frame drawn (default 0)",
+               [](RenderOptions& o, const std::string& v) { o.frame = number("--frame", v); });
+  add("--shutter",
                "How long the shutter stays open, in frames from --frame (default 1 with --motion, else 0: no blur)",
-               [](RenderOptions& o, const std::string& v) { o.shutter = number("--shutter", v); }});
-  s.push_back({"--sphere-res", "Sphere tessellation SLICESxSTACKS",
+               [](RenderOptions& o, const std::string& v) { o.shutter = number("--shutter", v); });
+  add("--sphere-res", "Sphere tessellation SLICESxSTACKS",
                [](RenderOptions& o, const std::string& v) {
                  const auto [slices, stacks] = parseDims(v, "--sphere-res: expected SLICESxSTACKS such as 32x16");
                  if (slices < 3 || stacks < 2) throw UsageError("--sphere-res: expected at least 3 slices and 2 stacks");
                  o.sphereSlices = slices, o.sphereStacks = stacks;
                },
-               "32x16"});
-  s.push_back({"--binary-layout",
+               "32x16");
+  add("--binary-layout",
                "Byte order and long size of binary Composer files older than 2.1 (" + binaryLayouts + ")",
                [](RenderOptions& o, const std::string& v) {
                  if (!BinaryLayout::parse(v))
                    throw UsageError("--binary-layout: expected be32, le32, be64 or le64, found " + quoted(v));
                  o.binaryLayout = v;
                },
-               "be32"});
-  s.push_back({"--max-triangles",
+               "be32");
+  add("--max-triangles",
                "The most triangles a scene may become (generators, spheres, polygons), checked before they are made",
                [](RenderOptions& o, const std::string& v) {
                  const auto n = whole<std::uint64_t>("--max-triangles", v, "a positive whole number");
                  if (n == 0) throw UsageError("--max-triangles: expected a positive whole number, found " + v);
                  o.limits.maxTriangles = n;
                },
-               std::to_string(kDefaultMaxTriangles), false, true});
-  s.push_back({"--max-file-mb", "The largest scene or camera file read, in MiB",
+               std::to_string(kDefaultMaxTriangles))
+      .limit = true;
+  add("--max-file-mb", "The largest scene or camera file read, in MiB",
                [](RenderOptions& o, const std::string& v) {
                  const std::string expected = "1 to " + std::to_string(std::uint64_t(1) << 24);
                  const auto n = whole<std::uint64_t>("--max-file-mb", v, expected);
@@ -224,7 +236,8 @@ std::vector<RenderOptionSpec> makeSpecs() {
                    throw UsageError("--max-file-mb: expected " + expected + ", found " + v);
                  o.limits.maxFileMb = n;
                },
-               std::to_string(kDefaultMaxFileBytes >> 20), false, true});
+               std::to_string(kDefaultMaxFileBytes >> 20))
+      .limit = true;
   const std::pair<const char*, const char*> valueNames[] = {
       {"SCENE", "SCENE"},       {"--cam", "FILE"},         {"--size", "WxH"},          {"--colors", "NAME"},
       {"--light", "X,Y,Z"},     {"--depth-format", "NAME"}, {"--samples", "N"},         {"--projection", "NAME"},
