@@ -11,6 +11,7 @@
 #include <unistd.h>
 
 #include "renderer/io/data_dir.h"
+#include "renderer/io/subprocess.h"
 #include "cli/json_result.h"
 #include "cli/command_options.h"
 #include "renderer/session/render_options_cli11.h"
@@ -223,6 +224,7 @@ int conform(ConformOptionsCli o) {
     opts.candidates = candidatesOf(o);
     if (!(o.timeout > 0)) throw UsageError("--timeout: expected a positive number of seconds");
     opts.candidateTimeout = o.timeout;
+    opts.workerProgram = currentExecutable();
     opts.drivers.clear();
     if (o.drivers.empty()) opts.drivers.push_back(ReferenceDriver::Llvmpipe);
     if (o.drivers.empty() && opts.candidates.empty()) opts.drivers.push_back(ReferenceDriver::Softpipe);
@@ -321,6 +323,14 @@ void addConformCommand(CLI::App& app, int& exitCode) {
                   "Where examples/ is (default: $ZBUF_DATA_DIR, PREFIX/share/zbuf when installed, else the source tree)");
   cmd->add_flag("--list", o->list, "List the cases (of --suite, matching --filter) and exit");
   cmd->callback([o, &exitCode] { exitCode = conform(*o); });
+
+  // The reference side of a run, one process per driver, started by conform itself (not in
+  // the help: harness/conformance_run.h's runReferenceWorker).
+  auto order = std::make_shared<std::string>();
+  CLI::App* worker = app.add_subcommand("reference-worker", "Draw a conformance run's reference pictures");
+  worker->group("");
+  worker->add_option("ORDER", *order, "The run's order for this driver (JSON)")->required();
+  worker->callback([order, &exitCode] { exitCode = runReferenceWorker(*order); });
 }
 
 #endif  // ZBUF_HAVE_REFERENCE

@@ -60,7 +60,7 @@ int main(int argc, char** argv) {
   std::string names;
   bool known = false;
   for (const CLI::App* sub : app.get_subcommands({})) {
-    names += (names.empty() ? "" : ", ") + sub->get_name();
+    if (!sub->get_group().empty()) names += (names.empty() ? "" : ", ") + sub->get_name();
     known = known || (argc > 1 && sub->get_name() == argv[1]);
   }
   if (argc > 1 && argv[1][0] != '-' && !known) {

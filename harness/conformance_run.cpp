@@ -11,9 +11,8 @@
 #include <map>
 #include <stdexcept>
 
-#include <fcntl.h>
-#include <signal.h>
-#include <sys/wait.h>
+#include <future>
+
 #include <unistd.h>
 
 #include <nlohmann/json.hpp>
@@ -25,6 +24,8 @@
 #include "renderer/framebuffer/depth_visualization.h"
 #include "harness/neighbourhood.h"
 #include "renderer/io/image_io.h"
+#include "renderer/io/subprocess.h"
+#include "renderer/scene/printable.h"
 #include "renderer/render/software_renderer.h"
 
 namespace fs = std::filesystem;
@@ -123,6 +124,25 @@ int renderReferenceCases(ReferenceDriver driver, const std::vector<SuiteCase>& c
     }
   }
   return 0;
+}
+
+// What a reference worker draws: the driver, the output folder, whether candidates are judged
+// (they are drawn in id colours) and the cases as selected and narrowed.
+void writeReferenceOrder(const std::string& file, ReferenceDriver driver, const std::vector<SuiteCase>& cases,
+                         const ConformOptions& o) {
+  nlohmann::json list = nlohmann::json::array();
+  for (const SuiteCase& c : cases)
+    list.push_back({{"name", c.name},       {"file", c.file},       {"scene", c.scene},
+                    {"camera", c.camera},   {"view", c.view},       {"drivers", c.drivers},
+                    {"depth_formats", c.depthFormats}});
+  const nlohmann::json order{{"zbuf-reference-order", 1},
+                             {"driver", driverName(driver)},
+                             {"out", o.outDir},
+                             {"candidates", !o.candidates.empty()},
+                             {"cases", list}};
+  std::ofstream out(file, std::ios::binary);
+  out << order.dump(1);
+  if (!out) throw std::runtime_error(file + ": cannot be written");
 }
 
 // One pass's pictures, or one sample's: base + ".png" and base + "-z24.exr".
@@ -274,52 +294,30 @@ struct CommandRun {
   double seconds = 0;
 };
 
+// A candidate's log: what it prints for one case, kept up to this many bytes (the rest is
+// counted and dropped, so that a candidate that prints without end fills no disk).
+constexpr std::size_t kCandidateLogCap = std::size_t(1) << 20;
+
 // `command` run by /bin/sh with `args` appended as "$@" (so that no argument is re-split),
 // in a process group of its own so that a time-out stops everything it started; stdout and
 // stderr into `log`.
 CommandRun runCommand(const std::string& command, const std::vector<std::string>& args, double timeout,
                       const std::string& log) {
-  // Everything the child needs is built before the fork: between fork and exec a child of a
-  // threaded process may only make async-signal-safe calls (no allocation).
-  const std::string script = command + " \"$@\"";
-  std::vector<char*> argv{const_cast<char*>("sh"), const_cast<char*>("-c"), const_cast<char*>(script.c_str()),
-                          const_cast<char*>("sh")};
-  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-  argv.push_back(nullptr);
-  std::fflush(nullptr);
-  const auto t0 = std::chrono::steady_clock::now();
-  const pid_t pid = ::fork();
-  if (pid < 0) throw std::runtime_error("could not start a process for the candidate");
-  if (pid == 0) {
-    ::setpgid(0, 0);
-    const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    if (fd >= 0) ::dup2(fd, 1), ::dup2(fd, 2);
-    const int devnull = ::open("/dev/null", O_RDONLY);
-    if (devnull >= 0) ::dup2(devnull, 0);
-    ::execv("/bin/sh", argv.data());
-    ::_exit(127);
-  }
-  ::setpgid(pid, pid);  // also here: whichever runs first
+  SpawnOptions spawn;
+  spawn.argv = {"/bin/sh", "-c", command + " \"$@\"", "sh"};
+  spawn.argv.insert(spawn.argv.end(), args.begin(), args.end());
+  spawn.timeoutSeconds = timeout;
+  spawn.logFile = log;
+  spawn.outputCap = kCandidateLogCap;
+  const SpawnResult r = runProcess(spawn);
+  if (r.end == SpawnResult::End::NotStarted)
+    throw std::runtime_error("could not start a process for the candidate (" + r.startError + ")");
   CommandRun run;
-  int status = 0;
-  for (;;) {
-    const pid_t r = ::waitpid(pid, &status, WNOHANG);
-    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    if (r == pid) {
-      run.seconds = elapsed;
-      run.exitStatus = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-      ::kill(-pid, SIGKILL);  // what it left running in its group
-      return run;
-    }
-    if (elapsed > timeout) {
-      ::kill(-pid, SIGKILL);
-      ::waitpid(pid, &status, 0);
-      run.seconds = elapsed;
-      run.exitStatus = -1;
-      return run;
-    }
-    ::usleep(elapsed < 1 ? 2000 : 20000);
-  }
+  run.seconds = r.seconds;
+  run.exitStatus = r.end == SpawnResult::End::Exited ? r.exitCode
+                   : r.end == SpawnResult::End::Signalled ? 128 + r.signal
+                                                          : -1;
+  return run;
 }
 
 // The scene a candidate reads: a Composer file as it is; a generator, pattern or foreign
@@ -406,6 +404,35 @@ Judged runCandidate(const Candidate& cand, const SuiteCase& sc, const Conformanc
 
 }  // namespace
 
+int runReferenceWorker(const std::string& orderFile) {
+  nlohmann::json order;
+  try {
+    std::ifstream in(orderFile, std::ios::binary);
+    order = nlohmann::json::parse(in);
+    const auto driver = kReferenceDriverNames.parse(order.at("driver").get<std::string>());
+    if (!driver || order.at("zbuf-reference-order").get<int>() != 1) throw std::runtime_error("not a reference order");
+    ConformOptions o;
+    o.outDir = order.at("out").get<std::string>();
+    if (order.at("candidates").get<bool>()) o.candidates.push_back({"order", "order"});
+    std::vector<SuiteCase> cases;
+    for (const nlohmann::json& c : order.at("cases")) {
+      SuiteCase sc;
+      sc.name = c.at("name").get<std::string>();
+      sc.file = c.at("file").get<std::string>();
+      sc.scene = c.at("scene").get<std::string>();
+      sc.camera = c.at("camera").get<std::string>();
+      sc.view = c.at("view").get<std::vector<std::string>>();
+      sc.drivers = c.at("drivers").get<std::vector<std::string>>();
+      sc.depthFormats = c.at("depth_formats").get<std::vector<std::string>>();
+      cases.push_back(std::move(sc));
+    }
+    return renderReferenceCases(*driver, cases, o);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "zbuf reference-worker: %s: %s\n", orderFile.c_str(), e.what());
+    return 2;
+  }
+}
+
 ConformResult runConformance(const ConformOptions& options) {
   ConformOptions o = options;
   if (o.outDir.empty()) {
@@ -431,16 +458,26 @@ ConformResult runConformance(const ConformOptions& options) {
     else if (o.candidates.empty()) c.depthFormats.clear();
   }
   // One child per driver, both at once (the machine's two cores); this process renders
-  // the software side (or runs the candidates) meanwhile.
-  std::vector<std::pair<ReferenceDriver, pid_t>> children;
+  // the software side (or runs the candidates) meanwhile. Each child is zbuf run again
+  // (`zbuf reference-worker ORDER`), never a fork of this threaded process: OSMesa picks its
+  // driver once per process, and a forked child hung in OpenEXR's thread pool.
+  std::vector<std::pair<ReferenceDriver, std::future<SpawnResult>>> children;
   std::fflush(nullptr);
   for (ReferenceDriver d : o.drivers) {
     if (std::none_of(cases.begin(), cases.end(), [&](const SuiteCase& c) { return caseUses(c, driverName(d)); }))
       continue;
-    const pid_t pid = ::fork();
-    if (pid == 0) ::_exit(renderReferenceCases(d, cases, o));
-    if (pid < 0) result.errors.push_back(std::string("could not start the ") + driverName(d) + " process");
-    else children.emplace_back(d, pid);
+    if (o.workerProgram.empty()) {
+      result.errors.push_back(std::string("no program to draw the ") + driverName(d) +
+                              " side with (ConformOptions::workerProgram)");
+      continue;
+    }
+    const std::string order = (fs::path(o.outDir) / (std::string("reference-") + driverName(d) + ".json")).string();
+    writeReferenceOrder(order, d, cases, o);
+    SpawnOptions spawn;
+    spawn.argv = {o.workerProgram, "reference-worker", order};
+    spawn.outputCap = std::size_t(1) << 20;
+    spawn.ownGroup = false;  // a Ctrl+C stops it with the run
+    children.emplace_back(d, std::async(std::launch::async, runProcess, spawn));
   }
   std::vector<Entry> entries;
   std::size_t done = 0;
@@ -497,13 +534,15 @@ ConformResult runConformance(const ConformOptions& options) {
     }
     entries.push_back(std::move(entry));
   }
-  for (const auto& [driver, pid] : children) {
+  for (auto& [driver, child] : children) {
     if (o.progress) o.progress(done, total, std::string("waiting for ") + driverName(driver));
-    int status = 0;
-    ::waitpid(pid, &status, 0);
-    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-      result.errors.push_back(std::string("the ") + driverName(driver) + " process failed" +
-                              (WIFSIGNALED(status) ? " (signal " + std::to_string(WTERMSIG(status)) + ")" : ""));
+    const SpawnResult run = child.get();
+    // The worker's messages (a case it could not draw) as it wrote them, made printable:
+    // they quote case names and files.
+    if (!run.errors.empty()) std::fprintf(stderr, "%s", printable(run.errors).c_str());
+    if (!run.output.empty()) std::fprintf(stdout, "%s", printable(run.output).c_str());
+    if (!run.succeeded()) {
+      result.errors.push_back(std::string("the ") + driverName(driver) + " process failed (" + run.describe() + ")");
       continue;
     }
     for (const Entry& entry : entries) {

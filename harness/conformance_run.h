@@ -56,6 +56,9 @@ struct ConformOptions {
   CaseContext context;               // the data folder (the bundled suite, examples/)
   std::vector<Candidate> candidates;  // judge these instead of zbuf
   double candidateTimeout = 300;      // seconds a candidate may take for one case
+  // The program that draws the reference side, one process per driver: a zbuf binary, run as
+  // `PROGRAM reference-worker ORDER.json` (the zbuf command gives its own path).
+  std::string workerProgram;
   std::function<void(std::size_t done, std::size_t total, const std::string& what)> progress;
 };
 
@@ -75,6 +78,11 @@ std::vector<SuiteCase> selectCases(const std::vector<Suite>& suites, const std::
 // Throws SuiteError, before anything runs, for a suite or case file that does not read; a
 // case that reads but cannot be drawn is one of the result's errors.
 ConformResult runConformance(const ConformOptions& options);
+
+// `zbuf reference-worker ORDER.json`: draws the order's cases with its driver into its output
+// folder (a case it cannot draw is a message on stderr, and the run finds no pictures for it).
+// Returns the exit status.
+int runReferenceWorker(const std::string& orderFile);
 
 // The close-ups of a comparison's worst pixels (harness/neighbourhood.h), in the case's
 // folder: at most kCloseUps per comparison.

@@ -34,6 +34,7 @@ add_library(zbuf_core STATIC
   render/render_job.cpp
   io/module_loader.cpp
   io/data_dir.cpp
+  io/subprocess.cpp
 )
 add_library(zbuf::core ALIAS zbuf_core)
 # The teapot's patches compiled in from examples/teapot.bpt (the one copy of the data).

@@ -20,6 +20,7 @@ function(zbuf_add_suite name)
 endfunction()
 
 zbuf_add_suite(test_math math/test_transform.cpp math/test_trackball.cpp LIBS zbuf::core)
+zbuf_add_suite(test_io io/test_subprocess.cpp LIBS zbuf::core)
 zbuf_add_suite(test_view view/test_view.cpp view/test_sample_offsets.cpp LIBS zbuf::renderer)
 zbuf_add_suite(test_scene scene/test_colors.cpp scene/test_triangulate.cpp scene/test_composer.cpp scene/test_limits.cpp scene/test_primitives.cpp LIBS zbuf::core)
 target_compile_definitions(test_scene PRIVATE ZBUF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -79,7 +80,10 @@ endif()
 if(ZBUF_HAVE_REFERENCE)
   zbuf_add_suite(test_reference reference/test_llvmpipe_agreement.cpp LIBS zbuf::renderer zbuf::reference)
   zbuf_add_suite(test_conformance harness/test_conformance.cpp LIBS zbuf::harness zbuf::reference)
-  target_compile_definitions(test_conformance PRIVATE ZBUF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  # The reference side runs in `zbuf reference-worker` processes.
+  target_compile_definitions(test_conformance PRIVATE ZBUF_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                                      ZBUF_EXE="$<TARGET_FILE:zbuf>")
+  add_dependencies(test_conformance zbuf)
 else()
   add_test(NAME "test_reference: skipped (OSMesa not found)"
            COMMAND ${CMAKE_COMMAND} -E echo "skipped: zbuf was configured without OSMesa")

@@ -10,16 +10,12 @@
 #include <string_view>
 
 #include <fcntl.h>
-#include <poll.h>
-#include <spawn.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include "renderer/io/module_loader.h"
+#include "renderer/io/subprocess.h"
 #include "renderer/scene/assimp_import.h"
 #include "renderer/scene/load_scene.h"
-
-extern char** environ;
 
 namespace zbuf {
 namespace {
@@ -33,23 +29,6 @@ void writeAll(int fd, std::string_view bytes) {
     if (n <= 0) return;
     bytes.remove_prefix(std::size_t(n));
   }
-}
-
-// The helper with its write end of the pipe as its standard output and nothing to read;
-// -1 when it could not be started.
-pid_t spawnHelper(const std::string& helper, const std::string& path, int writeFd, std::uint64_t allowance,
-                  unsigned cpuSeconds) {
-  posix_spawn_file_actions_t actions;
-  if (::posix_spawn_file_actions_init(&actions) != 0) return -1;
-  ::posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
-  ::posix_spawn_file_actions_adddup2(&actions, writeFd, 1);
-  std::string allowanceText = std::to_string(allowance), secondsText = std::to_string(cpuSeconds);
-  std::string helperText = helper, pathText = path;
-  char* argv[] = {helperText.data(), allowanceText.data(), secondsText.data(), pathText.data(), nullptr};
-  pid_t pid = -1;
-  const int rc = ::posix_spawn(&pid, helper.c_str(), &actions, nullptr, argv, environ);
-  ::posix_spawn_file_actions_destroy(&actions);
-  return rc == 0 ? pid : -1;
 }
 
 // The last resort when there is no helper: a forked child imports. Safe only as far as no
@@ -104,71 +83,57 @@ std::string importInSandbox(const std::string& path) {
   // FIFO named as a scene, a stuck file system): three times the processor time and more.
   const auto wallLimit = std::chrono::seconds(3 * cpuSeconds + 30);
 
-  int fds[2];
-  if (::pipe2(fds, O_CLOEXEC) != 0)
-    throw SceneError(path + ": cannot start the importer (" + std::strerror(errno) + ")");
   const std::string helper = importHelperPath();
-  pid_t pid = helper.empty() ? -1 : spawnHelper(helper, path, fds[1], allowance, cpuSeconds);
+  SpawnOptions spawn;
+  spawn.ownGroup = false;  // a Ctrl+C stops the import with the program
+  spawn.timeoutSeconds = std::chrono::duration<double>(wallLimit).count();
+  spawn.outputCap = std::size_t(allowance);  // the report is held in the helper's memory too
   // Resident memory the importer may reach before it is stopped: under AddressSanitizer the
   // address-space cap is off and this is the only one. A new helper starts small; a forked
   // child starts with all of this process.
   std::uint64_t residentCap = allowance + (std::uint64_t(256) << 20);
-  if (pid < 0) {
+  bool overMemory = false;
+  spawn.keepGoing = [&](pid_t pid) {
+    overMemory = memoryUse(int(pid)).residentBytes > residentCap;
+    return !overMemory;
+  };
+  SpawnResult run;
+  if (!helper.empty()) {
+    spawn.argv = {helper, std::to_string(allowance), std::to_string(cpuSeconds), path};
+    run = runProcess(spawn);
+  }
+  if (helper.empty() || run.end == SpawnResult::End::NotStarted) {
+    int fds[2];
+    if (::pipe2(fds, O_CLOEXEC) != 0)
+      throw SceneError(path + ": cannot start the importer (" + std::strerror(errno) + ")");
     residentCap = allowance + memoryUse(int(::getpid())).residentBytes;
-    pid = forkImporter(path, fds[0], fds[1], allowance, cpuSeconds);
-  }
-  ::close(fds[1]);
-  if (pid < 0) {
-    ::close(fds[0]);
-    throw SceneError(path + ": cannot start the importer (" + std::strerror(errno) + ")");
-  }
-
-  std::string report;
-  char buf[1 << 16];
-  bool overMemory = false, overTime = false;
-  const auto deadline = std::chrono::steady_clock::now() + wallLimit;
-  for (;;) {
-    pollfd p{fds[0], POLLIN, 0};
-    const int ready = ::poll(&p, 1, 100);
-    if (ready < 0 && errno == EINTR) continue;
-    if (ready == 0) {
-      if (memoryUse(int(pid)).residentBytes > residentCap) {
-        overMemory = true;
-        ::kill(pid, SIGKILL);
-        break;
-      }
-      if (std::chrono::steady_clock::now() > deadline) {
-        overTime = true;
-        ::kill(pid, SIGKILL);
-        break;
-      }
-      continue;
+    const pid_t pid = forkImporter(path, fds[0], fds[1], allowance, cpuSeconds);
+    ::close(fds[1]);
+    if (pid < 0) {
+      ::close(fds[0]);
+      throw SceneError(path + ": cannot start the importer (" + std::strerror(errno) + ")");
     }
-    const ssize_t n = ::read(fds[0], buf, sizeof buf);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) break;
-    report.append(buf, std::size_t(n));
+    run = watchProcess(pid, fds[0], spawn);
   }
-  ::close(fds[0]);
-  int status = 0;
-  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-  }
+  const bool overTime = run.end == SpawnResult::End::TimedOut;
+  std::string& report = run.output;
+  if (run.truncated) throw SceneError(path + ": the importer's result is larger than the memory it may use");
   if (overMemory)
     throw SceneError(path + ": the file needs more memory than the importer may use (is it corrupt?)");
   if (overTime)
     throw SceneError(path + ": the importer did not finish within " +
                      std::to_string(std::chrono::duration_cast<std::chrono::seconds>(wallLimit).count()) +
                      " s (is the file a pipe or on a stuck file system?)");
-  if (WIFSIGNALED(status)) {
+  if (run.end == SpawnResult::End::Signalled) {
     // SIGXCPU at the soft limit; SIGKILL from the kernel at the hard one a second later.
-    if (WTERMSIG(status) == SIGXCPU || WTERMSIG(status) == SIGKILL)
+    if (run.signal == SIGXCPU || run.signal == SIGKILL)
       throw SceneError(path + ": the importer used more than " + std::to_string(cpuSeconds) +
                        " s of processor time (does the file make Assimp loop?)");
-    throw SceneError(path + ": the importer crashed on this file (signal " + std::to_string(WTERMSIG(status)) + ")");
+    throw SceneError(path + ": the importer crashed on this file (signal " + std::to_string(run.signal) + ")");
   }
   if (report.empty())
     throw SceneError(path + ": the importer ended without a result (exit status " +
-                     std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) + ")");
+                     std::to_string(run.end == SpawnResult::End::Exited ? run.exitCode : -1) + ")");
   if (report[0] == 'E') throw SceneError(report.substr(1));
   return report.substr(1);
 }

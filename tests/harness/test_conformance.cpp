@@ -5,7 +5,13 @@
 // every pass, and against llvmpipe their averages must be equal too. Each test prints its counts.
 #include <catch2/catch.hpp>
 
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
+#include <memory>
+#include <thread>
 
 #include "harness/conformance_report.h"
 #include "harness/conformance_run.h"
@@ -19,6 +25,7 @@ void runFamily(const std::string& family, ReferenceDriver driver) {
   o.filter = family + "/*";
   o.drivers = {driver};
   o.context.sourceDir = ZBUF_SOURCE_DIR;
+  o.workerProgram = ZBUF_EXE;
   o.outDir = (std::filesystem::temp_directory_path() / ("zbuf-conformance-test-" + family + "-" + driverName(driver))).string();
   const ConformResult r = runConformance(o);
   INFO(summaryTable(r));
@@ -61,6 +68,7 @@ TEST_CASE("smooth-shaded cases have no real error against softpipe", "[conforman
 TEST_CASE("a filter and shards select disjoint slices that cover the cases", "[conformance]") {
   ConformOptions o;
   o.context.sourceDir = ZBUF_SOURCE_DIR;
+  o.workerProgram = ZBUF_EXE;
   const std::vector<Suite> suites = loadSuites(o);
   const auto all = selectCases(suites, "*", 1, 1);
   std::size_t total = 0;
@@ -70,4 +78,32 @@ TEST_CASE("a filter and shards select disjoint slices that cover the cases", "[c
   CHECK(selectCases(suites, "nothing*", 1, 1).empty());
   CHECK(globMatch("de*/e?ge-on", "degenerate/edge-on"));
   CHECK_FALSE(globMatch("fill/*", "depth/near-far"));
+}
+
+// A reference child is a new program, not a fork of this one: after a first run this process
+// holds OpenEXR's and OpenImageIO's worker threads (it read the children's EXR files), and a
+// forked child that wrote EXR waited for ever on a pool whose threads it did not have.
+TEST_CASE("a second conformance run in one process finishes: its reference children start clean",
+          "[conformance][process]") {
+  ConformOptions o;
+  o.filter = "depth/*";
+  o.drivers = {ReferenceDriver::Llvmpipe};
+  o.context.sourceDir = ZBUF_SOURCE_DIR;
+  o.workerProgram = ZBUF_EXE;
+  o.outDir = (std::filesystem::temp_directory_path() / "zbuf-conformance-test-twice").string();
+  auto done = std::make_shared<std::atomic<int>>(0);
+  // A hang fails the test in minutes, named, instead of at CTest's time limit.
+  std::thread([done] {
+    for (int s = 0; s < 240 && *done < 2; ++s) std::this_thread::sleep_for(std::chrono::seconds(1));
+    if (*done < 2) {
+      std::fprintf(stderr, "FAILED: conformance run %d of 2 did not finish in 240 s\n", done->load() + 1);
+      std::_Exit(1);
+    }
+  }).detach();
+  for (int run = 0; run < 2; ++run) {
+    const ConformResult r = runConformance(o);
+    CHECK(r.errors.empty());
+    CHECK(r.passed());
+    ++*done;
+  }
 }
