@@ -99,7 +99,7 @@ std::vector<glm::dvec2> lensOffsets(int n) {
   std::vector<glm::dvec2> out;
   for (int k = 0; k < n; ++k) {
     // Concentric map of the square [-1, 1]^2 onto the disc: the larger coordinate is the radius.
-    const double a = 2 * radicalInverse(unsigned(k + 1), 3) - 1, b = 2 * radicalInverse(unsigned(k + 1), 5) - 1;
+    const double a = 2 * radicalInverse(unsigned(k + 1), 5) - 1, b = 2 * radicalInverse(unsigned(k + 1), 7) - 1;
     if (a == 0 && b == 0) {
       out.push_back({0, 0});
       continue;

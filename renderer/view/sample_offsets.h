@@ -30,10 +30,13 @@ std::vector<glm::dvec2> sampleOffsets(int n);
 bool isJitterTableSize(int n);
 
 // Depth of field: pass k's point on the unit disc, by which the eye moves (times the
-// aperture radius). The Halton point (phi_3(k + 1), phi_5(k + 1)), phi_b the base-b radical
+// aperture radius). The Halton point (phi_5(k + 1), phi_7(k + 1)), phi_b the base-b radical
 // inverse, mapped to the disc by Shirley and Chiu's concentric map (equal areas stay equal):
-// low-discrepancy over the lens and independent of the sub-pixel offsets, whose generator
-// is base 2. N = 1 gives the centre (0, 0): one pass is the pinhole picture.
+// low-discrepancy over the lens, and in bases of its own: the sub-pixel offsets' generator is
+// base 2 and the shutter's order base 3, so that with --dof and --motion together a pass's
+// time does not follow its place on the lens (bases 3 and 5 shared phi_3 with the shutter:
+// time and the lens's x correlated at 0.99). N = 1 gives the centre (0, 0): one pass is the
+// pinhole picture.
 std::vector<glm::dvec2> lensOffsets(int n);
 
 // Motion blur: pass k's time in [0, 1) as a fraction of the shutter interval. The N strata

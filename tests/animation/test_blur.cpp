@@ -42,7 +42,9 @@ TEST_CASE("lens points fill the unit disc, low-discrepancy and apart from the su
       CHECK(glm::length(p) <= 1 + 1e-12);
       mean += p / double(n);
     }
-    if (n >= 24) CHECK(glm::length(mean) < 0.1);  // no side of the lens favoured
+    // No side of the lens favoured: the mean of 24 uniform random points on the disc is
+    // sqrt(1/48) = 0.14 from the centre on average; bases 5 and 7 give 0.11 at 24, 0.06 at 66.
+    if (n >= 24) CHECK(glm::length(mean) < 0.12);
     std::set<std::pair<double, double>> distinct;
     for (const glm::dvec2& p : lens) distinct.insert({p.x, p.y});
     CHECK(distinct.size() == std::size_t(n));
@@ -52,6 +54,37 @@ TEST_CASE("lens points fill the unit disc, low-discrepancy and apart from the su
   const auto inner = std::count_if(many.begin(), many.end(), [](const glm::dvec2& p) { return glm::length(p) < 0.5; });
   CHECK(inner >= 54);
   CHECK(inner <= 74);
+}
+
+namespace {
+
+double correlation(const std::vector<double>& a, const std::vector<double>& b) {
+  const double n = double(a.size());
+  double ma = 0, mb = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) ma += a[i] / n, mb += b[i] / n;
+  double sab = 0, saa = 0, sbb = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    sab += (a[i] - ma) * (b[i] - mb);
+    saa += (a[i] - ma) * (a[i] - ma);
+    sbb += (b[i] - mb) * (b[i] - mb);
+  }
+  return sab / std::sqrt(saa * sbb);
+}
+
+}  // namespace
+
+// With --dof and --motion together pass k has a time and a lens point; were the two drawn from
+// one sequence (both phi_3, as once), the lens would sweep across with time: 0.99 correlated.
+TEST_CASE("a pass's shutter time and its lens point are independent", "[blur][dof][motion][samples]") {
+  for (int n : {8, 15, 24, 66, 100, 256}) {
+    CAPTURE(n);
+    const std::vector<double> t = shutterTimes(n);
+    const std::vector<glm::dvec2> lens = lensOffsets(n);
+    std::vector<double> x, y;
+    for (const glm::dvec2& p : lens) x.push_back(p.x), y.push_back(p.y);
+    CHECK(std::abs(correlation(t, x)) < 0.35);
+    CHECK(std::abs(correlation(t, y)) < 0.35);
+  }
 }
 
 TEST_CASE("shutter times are the strata midpoints, each used once, not in pass order", "[blur][motion][samples]") {
