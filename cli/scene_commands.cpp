@@ -1,6 +1,7 @@
 // `zbuf info` and `zbuf convert`. See scene_commands.h.
 #include "cli/scene_commands.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -99,6 +100,20 @@ int info(const InfoOptions& o) {
   } else {
     std::printf("bounds: %g %g %g .. %g %g %g\n", soup.bounds.lo.x, soup.bounds.lo.y, soup.bounds.lo.z,
                 soup.bounds.hi.x, soup.bounds.hi.y, soup.bounds.hi.z);
+  }
+  // A file or generator with a node tree (glTF and the other Assimp formats, arm:): what the
+  // objects above were flattened from, and where to see it.
+  const bool hasTree = source.kind == SceneSourceKind::ForeignMesh || o.file.starts_with("arm:");
+  if (hasTree) {
+    const SceneGraph g = isGeneratorSpec(o.file) ? generateGraph(o.file, o.limits.maxTriangles) : loadHierarchy(o.file);
+    std::vector<int> depth(g.nodes.size(), 0);
+    int deepest = 0;
+    for (std::size_t i = 0; i < g.nodes.size(); ++i) {
+      if (g.nodes[i].parent >= 0) depth[i] = depth[std::size_t(g.nodes[i].parent)] + 1;
+      deepest = std::max(deepest, depth[i]);
+    }
+    std::printf("hierarchy: %zu node%s, %d level%s below the root (zbuf tree %s prints it)\n", g.nodes.size(),
+                g.nodes.size() == 1 ? "" : "s", deepest, deepest == 1 ? "" : "s", printable(shellCommand({o.file})).c_str());
   }
   return 0;
 }

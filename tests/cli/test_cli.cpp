@@ -113,6 +113,28 @@ TEST_CASE("bad options and values exit with status 2 and one line naming the pro
   }
 }
 
+TEST_CASE("zbuf info on a file with a node tree says how many nodes and points at zbuf tree", "[cli][hierarchy]") {
+  const std::string examples = std::string(ZBUF_SOURCE_DIR) + "/examples/";
+  const std::filesystem::path out = outDir() / ("info-" + std::to_string(::getpid()) + ".txt");
+  const std::string lines[][2] = {
+      {examples + "arm.gltf", "hierarchy: 8 nodes, 6 levels below the root (zbuf tree " + examples + "arm.gltf prints it)\n"},
+      {"arm:", "hierarchy: 8 nodes, 6 levels below the root (zbuf tree arm: prints it)\n"},
+  };
+  for (const auto& [source, line] : lines) {
+    CAPTURE(source);
+    REQUIRE(runZbuf("info " + source, out.string()).status == 0);
+    std::ifstream in(out);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    CHECK(text.find(line) != std::string::npos);
+  }
+  // A flat Composer file has no tree to point at.
+  REQUIRE(runZbuf("info " + examples + "table.sc", out.string()).status == 0);
+  std::ifstream in(out);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  CHECK(text.find("hierarchy:") == std::string::npos);
+  std::filesystem::remove(out);
+}
+
 TEST_CASE("zbuf generate writes a primitive as a Composer file that renders as the same picture", "[cli][primitives]") {
   const fs::path dir = outDir();
   const std::string sc = (dir / "torus.sc").string(), a = (dir / "gen-a.png").string(),
