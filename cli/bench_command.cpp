@@ -153,7 +153,7 @@ Timing measure(const std::string& scene, int width, int height, int samples, boo
     for (int i = 0; i < o.frames; ++i) {
       timeOurs();
       // zbuf's threads asleep before llvmpipe's frame, as llvmpipe's are before zbuf's: a
-      // worker spinning on after its redraw took a core from llvmpipe's first 0.2 ms.
+      // worker spinning on after its redraw would take a core from llvmpipe's frame.
       renderer.rest();
       const auto t0 = std::chrono::steady_clock::now();
       gl.redrawPrepared(rgb);

@@ -54,7 +54,7 @@ zbuf_set_target_options(zbuf_core)
 # The pass kernel is compiled once per CPU level (render/pass_kernel.h): a portable build,
 # and on x86-64 one for x86-64-v3 (AVX2, FMA) and one for x86-64-v4 (AVX-512), chosen at run
 # time. The v4 build is the v3 source compiled for AVX-512: the compiler's masked moves and
-# compares made W1 12% faster on a Zen 5 (docs/performance.md), with the same bits.
+# compares pay on AVX-512 machines (docs/performance-history.md), with the same bits.
 #
 # zbuf_add_kernel(TARGET NAMESPACE [ABI] [compile options...]): one build of the pass kernel.
 function(zbuf_add_kernel target namespace)
@@ -93,7 +93,7 @@ endif()
 zbuf_set_target_options(zbuf_renderer)
 
 # OpenImageIO in a module (libzbuf-imageio.so) that zbuf::imageio opens at the first image
-# read or write: its 261 shared objects cost 0.4 s of start-up (docs/performance.md).
+# read or write: its hundreds of shared objects would cost every start (scripts/startup-time).
 if(ZBUF_LINK_MODULES)
   add_library(zbuf_imageio STATIC io/image_io.cpp io/image_io_oiio.cpp)
   target_link_libraries(zbuf_imageio PUBLIC zbuf::core PRIVATE PkgConfig::OpenImageIO)

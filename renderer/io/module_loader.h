@@ -1,8 +1,9 @@
 // Stage: io. zbuf's optional heavy parts, loaded when first used: the OpenImageIO side
 // (libzbuf-imageio.so) and the OpenGL reference (libzbuf-reference.so). Linking them into
-// the programs made every start pay for loading their libraries (0.4 s of OpenImageIO's 261
-// shared objects and Mesa's LLVM before `zbuf --help` printed a line; docs/performance.md),
-// so the programs link small forwarders and open a module with dlopen at the first call.
+// the programs made every start pay for loading their libraries (OpenImageIO's hundreds of
+// shared objects and Mesa's LLVM, mapped before `zbuf --help` printed a line;
+// `scripts/startup-time` measures it), so the programs link small forwarders and open a module
+// with dlopen at the first call.
 //
 // In: a module's file name and the name of its entry point; out: the entry point, or an
 // error that names the module, where it was looked for and why it did not load.

@@ -11,6 +11,6 @@
 
 // For the raster's and setup's inner lambdas: gcc 12 inlines them by a budget that the rest
 // of the translation unit shares, and once the shared-corner setup grew the pass kernel it
-// stopped inlining the v3 kernel's span lambda (W1's raster on one thread 0.155 -> 0.405 ms,
-// the call and its spilled vectors per span).
+// stopped inlining the v3 kernel's span lambda: a call and its spilled vectors per span, which
+// more than doubled the small-triangle raster's time.
 #define ZBUF_ALWAYS_INLINE __attribute__((always_inline))

@@ -99,9 +99,8 @@ inline const bool kHasPrefetchW = [] {
 
 // The line at `address`, fetched for writing. Why not a read prefetch: a bin's line was last
 // read by the thread that drew its stripe, often on the other core; fetched for reading it
-// came shared, and the store then asked that core for it a second time (PREFETCHW took W1
-// from 0.543 to 0.440 ms and W2 from 0.336 to 0.280 on two threads, interleaved rounds). The
-// address is an integer: four records ahead may lie past the bin's end (a prefetch never
+// came shared, and the store then asked that core for it a second time (measured on two
+// threads: docs/performance-history.md). The address is an integer: four records ahead may lie past the bin's end (a prefetch never
 // faults), and no pointer is formed there.
 inline void prefetchForWrite(std::uintptr_t address) {
   if (kHasPrefetchW) asm volatile("prefetchw (%0)" : : "r"(address));

@@ -47,8 +47,8 @@ struct Z24Depth {
 
 // Triangles whose box is under kSmallBox pixels on a side (nearly all of them in a big
 // scene): the row loop steps three int32 edge functions from the record's corner values.
-// (A branch-free 8-wide version that shaded every pixel of the box measured 2x slower on
-// random:10000: most of a small triangle's box is not covered.)
+// (A branch-free 8-wide version that shaded every pixel of the box was slower: most of a
+// small triangle's box is not covered.)
 template <typename Depth>
 void rasterizeSmall(const RasterTriangle& t, int width, std::uint32_t* colors, Depth depth, Counts& counts) {
   const int w = t.width(), h = t.height();
@@ -161,8 +161,8 @@ inline __mmask8 testAndWriteMasked(__mmask8 hit, __m256 z, Stored* stored, std::
 // nearest even), so the bits are the same. The edge functions start at the box's corner and
 // step by whole pixels in int32 (a box under 64 pixels keeps them far inside its range).
 //
-// Measured on W1 (docs/performance.md): a span of eight pixels is shaded whether or not it
-// covers any (skipping empty spans cost a branch that mispredicts; 0.44 to 0.31 ms), the
+// As measured on W1 (docs/performance-history.md): a span of eight pixels is shaded whether or
+// not it covers any (skipping empty spans costs a branch that mispredicts), the
 // counts are summed per lane, and eight pixels that lie left of `limitX` (the canvas's
 // right edge) are read and written whole, the lanes off the triangle keeping their values;
 // nearer that edge masked moves touch nothing beyond it, so that no span runs into the

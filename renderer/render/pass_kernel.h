@@ -1,9 +1,10 @@
 // Stage: render. The pass kernel: one sample pass of contract section 4, from the world-space
 // vertices to the filled framebuffer (transform, frustum rule, viewport and snap, setup,
-// rasterization and depth test). It is compiled twice, once for any x86-64 and once for
-// x86-64-v3 (AVX2, FMA), and picked at run time by what the CPU supports: the fused
-// multiply-adds and roundings that the contract fixes are single instructions on v3 and
-// library calls on the portable build. Both give the same bits (a test checks it).
+// rasterization and depth test). It is compiled three times, for any x86-64 (portable), for
+// x86-64-v3 (AVX2, FMA) and for x86-64-v4 (AVX-512), and picked at run time by what the CPU
+// supports (ZBUF_KERNEL overrides): the fused multiply-adds and roundings that the contract
+// fixes are single instructions on v3 and v4 and library calls on the portable build. All
+// three give the same bits (a test checks it).
 //
 // With several threads the pass runs in phases, each split among them: clear the planes by
 // stripe of rows; set up the triangles in runs of consecutive chunks (in mode discard each
@@ -89,9 +90,9 @@ struct PassScratch {
   // threads, no shared form) and a block's outcodes (outsideInAnyPass). Why not thread_local:
   // those were the worker's own allocations, made and first touched in its first redraw, and
   // a worker woken too late to take a share of prepare's redraw made them in the user's first
-  // one. W1's first redraw in `zbuf render` took 0.43-0.90 ms in 10 of 20 runs, against a
-  // 0.14-0.15 ms median: on this VM a thread's first 36 KB took 90-380 us, a fresh page's first
-  // touch 10-15 us. The caller sizes these, so they are made and touched before prepare returns.
+  // one, and a thread's first allocation (a new arena) and a page's first touch cost several
+  // times a small redraw. The caller sizes these, so they are made and touched before prepare
+  // returns.
   std::vector<VertexRasterArrays> threadVertices;
   std::vector<std::vector<std::uint8_t>> threadCodes;
   RasterBatch batch;                  // one thread: a batch of triangles to rasterize, in order

@@ -41,14 +41,14 @@ void SoftwareRenderer::prepare(const TriangleSoup& soup, std::span<const std::ui
     scratch_.pClip.resize(soup.positions.size());
   scratch_.records.resize(soup.sharedPositions.size());
   // Passes drawn side by side leave the last lane's framebuffer in fb_ and take fb_'s in
-  // exchange: sized and touched now, it is not a fresh allocation at the first redraw (W5's
-  // first redraw after preparing took 3.0 ms against its 1.3 median, 1.7 of them in "clear").
+  // exchange: sized and touched now, it is not a fresh allocation, cleared page by page for
+  // the first time, in the first redraw.
   fb_.resize(passes[0].width, passes[0].height, passes[0].depthFormat);
   if (pool_ || moving || soup.size() <= kChunkTriangles) {
     // The first redraw comes when the user asks for it, and finds the workers asleep: spinning
     // on after load would only let a redraw right after prepare (`zbuf render`'s first) find
-    // them awake, which no Redraw button's press does (W2's first redraw in `zbuf bench
-    // --reference` was drawn by two threads so, 0.16 ms against the cold single thread's 0.10).
+    // them awake, which no Redraw button's press does (and two threads then drew a small
+    // first redraw slower than the cold rule's one thread).
     // For the cold rule (software_renderer.h) prepare's redraw is not one that came just before.
     const auto redrawThenRest = [&] {
       redraw(soup, colors, passes);
@@ -57,8 +57,8 @@ void SoftwareRenderer::prepare(const TriangleSoup& soup, std::span<const std::ui
     };
     redrawThenRest();
     // By that rule a small pass's first redraw is drawn by one thread, whose scratch (its
-    // batch, its vertex arrays) the shared redraw above left untouched: draw it so too (W2's
-    // first redraw took 0.34 ms against a 0.10 median without).
+    // batch, its vertex arrays) the shared redraw above left untouched: draw it so too, or
+    // the first redraw pays for them.
     if (pool_ && passes.size() == 1 && !sharesPass(soup, passes[0])) redrawThenRest();
     return;
   }

@@ -29,18 +29,16 @@ class SoftwareRenderer {
   // With several passes (and no PassObserver) the threads draw whole passes side by side;
   // with one, they share it in stripes of rows (pass_kernel.h). 0 chooses: one per hardware
   // thread, but a single pass of a scene under kShareTriangles triangles on a canvas under
-  // kSharePixels is drawn by one: there a second thread gave nothing back on 2 cores (500
-  // random triangles at 300 x 300: 0.049 ms either way; 2,000: 0.102 against 0.095; W1
-  // 0.44 against 0.32; docs/performance.md), and `--threads 0` must never be slower than
-  // one thread. One is the default.
+  // kSharePixels is drawn by one: there a second thread's wake-up and its share of the
+  // setup cost as much as it draws (the measurements: docs/performance-history.md), and
+  // `--threads 0` must never be slower than one thread. One is the default.
   //
   // And a pass that is small by its last redraw's fragments (under kColdShareFragments, with
   // under kColdShareTriangles triangles and kSharePixels pixels) is drawn by one thread when
   // the pool's workers are asleep and no redraw came just before (as at a Redraw button's
-  // press, or between llvmpipe's frames in `zbuf bench --reference`): on the 2-core VM a
-  // worker that slept did its first work slowly enough (W2 two threads 0.186 ms against one
-  // thread's 0.120 in `zbuf bench --reference`, 0.214 against 0.118 after 2 ms of rest with no
-  // llvmpipe at all) that sharing a small pass lost. W1 (110,000 fragments) still shares.
+  // press, or between llvmpipe's frames in `zbuf bench --reference`): a worker that slept
+  // does its first work slowly (its caches and its core's frequency are cold), slowly enough
+  // that sharing a small pass loses to one warm thread. W1 (110,000 fragments) still shares.
   explicit SoftwareRenderer(int threads = 1);
   int threads() const { return pool_ ? pool_->threads() : 1; }
   bool choosesThreads() const { return choose_; }
@@ -61,8 +59,8 @@ class SoftwareRenderer {
                        std::span<const RenderJob> passes, const PassObserver& observer = {});
 
   // What the first redraw of a scene at a size would pay for besides its work, done now, at
-  // load or resize time: the first touch of the planes and the scratch (page faults, 14 ms
-  // of a cold 14.5 ms W1 redraw on the 2-core VM) and the kernel's code paged in, by a
+  // load or resize time: the first touch of the planes and the scratch (page faults, most of
+  // a cold redraw's time) and the kernel's code paged in, by a
   // redraw of the scene's first triangles (all of them with several threads or a moving
   // scene). Leaves that redraw's result behind; the next redraw replaces it.
   void prepare(const TriangleSoup& soup, std::span<const std::uint32_t> colors, std::span<const RenderJob> passes);

@@ -3,18 +3,18 @@
 // done. What runs in parallel is chosen so that the result never depends on which thread
 // took which index (render/pass_kernel.cpp), so the picture is the same with any count.
 //
-// Why the waiting spins before it sleeps: a redraw runs three parallel phases of a tenth of a
-// millisecond or so, and a worker woken through a condition variable on this VM came too late
-// to take its share (two threads drew W1 slower than one). A worker spins for kSpin after its
-// last index, the caller for as long while the others finish, then each blocks.
+// Why the waiting spins before it sleeps: a small redraw's parallel phases are shorter than a
+// wake-up through a condition variable, so a worker woken that way can arrive after the
+// caller has done its share alone, and two threads then draw slower than one. A worker spins
+// for kSpin after its last index, the caller for as long while the others finish, then each
+// blocks.
 //
-// Why a worker moves off the caller's core: this VM's kernel wakes a thread on the core of
-// the thread that woke it where it can (its vCPUs are packed), so a worker woken by the
-// caller ran on the caller's core, took it over, then spun there while the caller waited to
-// run again: a wake-up cost the caller 100 us on average in `zbuf bench --reference`, where
-// llvmpipe's frames put the worker to sleep before every redraw. A worker that finds itself
-// on the caller's core leaves it (its affinity then excludes that core, and no more), and
-// does not spin there.
+// Why a worker moves off the caller's core: a kernel may wake a thread on the core of the
+// thread that woke it (virtual machines whose vCPUs are packed do), so a worker woken by the
+// caller runs on the caller's core, takes it over and spins there while the caller waits to
+// run again. A worker that finds itself on the caller's core leaves it (its affinity then
+// excludes that core, and no more), and does not spin there. docs/performance-history.md has
+// the measurements behind both.
 #pragma once
 
 #include <atomic>
