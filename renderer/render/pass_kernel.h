@@ -114,7 +114,7 @@ struct PassScratch {
 // second-level cache), in at least kMinStripeRows rows, and each thread has at least
 // kStripesPerThread of them to draw (two, since each thread keeps its own part of the
 // stripes and helps with the others' when done: fewer triangles straddle two stripes. One
-// balanced worse; docs/performance.md).
+// balanced worse; docs/performance-history.md).
 constexpr std::size_t kStripeBytes = 256 * 1024;
 constexpr int kMinStripeRows = 16, kStripesPerThread = 2;
 // Several threads: the stripe bins' memory budget (pass_kernel.cpp).
