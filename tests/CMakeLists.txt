@@ -146,3 +146,41 @@ set_tests_properties("install: an installed zbuf runs its conformance suite from
 # outside cli/ includes a cli/ header, the reference never includes the software rasterizer, ...
 add_test(NAME "layers: no file includes a header from a floor above its own"
          COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/layers/check_layers.cmake)
+
+# The docs' commands as tests: every ```sh block of README.md and docs/*.md runs as written, in
+# order, in a scratch checkout, its key output checked (tests/docs/run-doc-examples says how a
+# block is marked). A sanitizer build skips the slow blocks; a build without the viewer or the
+# reference skips the blocks that need them.
+set(doc_flags)
+if(ZBUF_SANITIZE)
+  list(APPEND doc_flags --quick)
+endif()
+if(NOT ZBUF_HAVE_VIEWER)
+  list(APPEND doc_flags --without zbuf-view)
+endif()
+if(NOT ZBUF_HAVE_REFERENCE)
+  list(APPEND doc_flags --without conform --without reference)
+endif()
+file(GLOB doc_pages RELATIVE "${PROJECT_SOURCE_DIR}" "${PROJECT_SOURCE_DIR}/README.md" "${PROJECT_SOURCE_DIR}/docs/*.md")
+foreach(page IN LISTS doc_pages)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/${page}")
+  file(STRINGS "${PROJECT_SOURCE_DIR}/${page}" sh_blocks REGEX "^```sh")
+  if(NOT sh_blocks)
+    continue()
+  endif()
+  set(name "docs: every shell example in ${page} runs as written")
+  add_test(NAME "${name}" COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/docs/run-doc-examples" "${PROJECT_SOURCE_DIR}"
+                                  "${PROJECT_BINARY_DIR}" "${page}" ${doc_flags})
+  set_tests_properties("${name}" PROPERTIES TIMEOUT 1800 LABELS docs FAIL_REGULAR_EXPRESSION "FAILED: ")
+endforeach()
+if(ZBUF_SANITIZE)
+  add_test(NAME "docs: the pictures in docs/images are what scripts/doc-images draws: skipped (the normal build checks them)"
+           COMMAND ${CMAKE_COMMAND} -E echo "skipped: a sanitizer build draws the same bits, many times slower")
+  set_tests_properties("docs: the pictures in docs/images are what scripts/doc-images draws: skipped (the normal build checks them)"
+                       PROPERTIES SKIP_REGULAR_EXPRESSION "skipped:")
+else()
+  add_test(NAME "docs: the pictures in docs/images are what scripts/doc-images draws"
+           COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/docs/check-doc-images" "${PROJECT_SOURCE_DIR}" "${PROJECT_BINARY_DIR}")
+  set_tests_properties("docs: the pictures in docs/images are what scripts/doc-images draws"
+                       PROPERTIES TIMEOUT 900 LABELS docs)
+endif()
