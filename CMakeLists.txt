@@ -2,13 +2,30 @@ cmake_minimum_required(VERSION 3.25)
 project(zbuf VERSION 0.1.0 LANGUAGES CXX)
 
 # Options and the language standard are set per target (see zbuf_set_target_options),
-# never globally, so that an embedding project keeps its own.
-option(ZBUF_BUILD_TESTS "Build the Catch2 test suites" ON)
-option(ZBUF_BUILD_REFERENCE "Build the OSMesa reference renderer (needs libosmesa6-dev)" ON)
-option(ZBUF_BUILD_VIEWER "Build zbuf-view, the Qt 6 viewer, when Qt 6 is found" ON)
+# never globally, so that an embedding project keeps its own: built inside another project
+# (add_subdirectory, FetchContent), zbuf builds no tests and leaves the build type alone.
+option(ZBUF_BUILD_TESTS "Build the Catch2 test suites" ${PROJECT_IS_TOP_LEVEL})
 option(ZBUF_WARNINGS_AS_ERRORS "Treat warnings in zbuf's own code as errors" OFF)
+# The optional parts: AUTO builds each when its packages are found and says what it left out;
+# ON requires them (configuring fails without); OFF leaves them out. ZBUF_BUILD_REFERENCE and
+# ZBUF_BUILD_VIEWER, their old names, still turn them off.
+set(ZBUF_REFERENCE AUTO CACHE STRING "The OSMesa reference renderer (libosmesa6-dev): AUTO, ON or OFF")
+set(ZBUF_VIEWER AUTO CACHE STRING "zbuf-view, the Qt 6 viewer (qt6-base-dev): AUTO, ON or OFF")
+set_property(CACHE ZBUF_REFERENCE PROPERTY STRINGS AUTO ON OFF)
+set_property(CACHE ZBUF_VIEWER PROPERTY STRINGS AUTO ON OFF)
+if(DEFINED ZBUF_BUILD_REFERENCE AND NOT ZBUF_BUILD_REFERENCE)
+  set(ZBUF_REFERENCE OFF)
+endif()
+if(DEFINED ZBUF_BUILD_VIEWER AND NOT ZBUF_BUILD_VIEWER)
+  set(ZBUF_VIEWER OFF)
+endif()
+foreach(part ZBUF_REFERENCE ZBUF_VIEWER)
+  if(NOT ${part} MATCHES "^(AUTO|ON|OFF)$")
+    message(FATAL_ERROR "zbuf: ${part} is '${${part}}': expected AUTO, ON or OFF")
+  endif()
+endforeach()
 
-if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+if(PROJECT_IS_TOP_LEVEL AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
@@ -42,17 +59,21 @@ set(ZBUF_HAVE_REFERENCE OFF)
 add_subdirectory(reference)
 add_subdirectory(harness)
 add_subdirectory(cli)
-# zbuf-view is built whenever Qt 6 is found (its imported targets found here, so that the
-# viewer and its tests both see them).
+# zbuf-view (ZBUF_VIEWER; its imported targets found here, so that the viewer and its tests
+# both see them).
 set(ZBUF_HAVE_VIEWER OFF)
-if(ZBUF_BUILD_VIEWER)
+if(NOT ZBUF_VIEWER STREQUAL "OFF")
   find_package(Qt6 6.2 COMPONENTS Widgets Concurrent Test QUIET)
   if(Qt6_FOUND)
     set(ZBUF_HAVE_VIEWER ON)
     add_subdirectory(viewer)
+  elseif(ZBUF_VIEWER STREQUAL "ON")
+    message(FATAL_ERROR "zbuf: ZBUF_VIEWER is ON but Qt 6 (qt6-base-dev: Widgets, Concurrent, Test) was not found")
   else()
-    message(STATUS "zbuf: Qt 6 (qt6-base-dev) not found; zbuf-view and its tests are skipped")
+    message(STATUS "zbuf: Qt 6 (qt6-base-dev) not found: zbuf-view and its tests are left out (ZBUF_VIEWER=AUTO)")
   endif()
+else()
+  message(STATUS "zbuf: zbuf-view left out (ZBUF_VIEWER=OFF)")
 endif()
 
 if(ZBUF_BUILD_TESTS)
@@ -63,7 +84,6 @@ endif()
 # Installed layout: PREFIX/bin/zbuf (and zbuf-view), PREFIX/lib/<arch>/zbuf/*.so and zbuf-import, PREFIX/share/zbuf/{examples,golden,suites}
 # (where an installed zbuf finds them, renderer/io/data_dir.h), PREFIX/share/doc/zbuf. `cpack -G DEB`
 # in the build folder (scripts/package) makes the Debian package.
-include(GNUInstallDirs)
 install(TARGETS zbuf RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 if(ZBUF_HAVE_VIEWER)
   install(TARGETS zbuf-view RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

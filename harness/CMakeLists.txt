@@ -1,19 +1,20 @@
 # The harness: the one place that drives both renderers. The cases and the comparison need
 # no OpenGL; the run (zbuf::harness) needs the reference.
 
-# zbuf::conformance: suites of cases as data (suite.cpp), read through the options
-# `zbuf render` takes, and the hand-built scenes they name ("pattern:NAME").
-add_library(zbuf_conformance STATIC conformance_cases.cpp conformance_patterns.cpp suite.cpp)
-add_library(zbuf::conformance ALIAS zbuf_conformance)
-target_link_libraries(zbuf_conformance PUBLIC zbuf::core zbuf::session
-                      PRIVATE zbuf::assimp nlohmann_json::nlohmann_json)
-zbuf_set_target_options(zbuf_conformance)
-
-# zbuf::compare: the per-pixel, triangle-aware comparison and the golden images.
-add_library(zbuf_compare STATIC compare.cpp golden.cpp)
+# zbuf::compare: the per-pixel, triangle-aware comparison of two renders (no suites, no files).
+add_library(zbuf_compare STATIC compare.cpp)
 add_library(zbuf::compare ALIAS zbuf_compare)
-target_link_libraries(zbuf_compare PUBLIC zbuf::core zbuf::conformance PRIVATE zbuf::imageio nlohmann_json::nlohmann_json)
+target_link_libraries(zbuf_compare PUBLIC zbuf::core)
 zbuf_set_target_options(zbuf_compare)
+
+# zbuf::conformance: suites of cases as data (suite.cpp), read through the options
+# `zbuf render` takes, the hand-built scenes they name ("pattern:NAME"), and the golden images
+# of those cases (golden.cpp).
+add_library(zbuf_conformance STATIC conformance_cases.cpp conformance_patterns.cpp suite.cpp golden.cpp)
+add_library(zbuf::conformance ALIAS zbuf_conformance)
+target_link_libraries(zbuf_conformance PUBLIC zbuf::core zbuf::session zbuf::compare
+                      PRIVATE zbuf::assimp zbuf::imageio nlohmann_json::nlohmann_json)
+zbuf_set_target_options(zbuf_conformance)
 
 # zbuf::harness: the conformance run, the software renderer against the reference.
 if(ZBUF_HAVE_REFERENCE)

@@ -5,11 +5,17 @@
 #   libzbuf-reference.so    the same as a module, opened at the first reference call
 #   zbuf::reference         the functions of osmesa_reference.h that open that module
 # A program links zbuf::reference or zbuf::reference_osmesa, never both (osmesa_reference.h).
-if(ZBUF_BUILD_REFERENCE)
+if(NOT ZBUF_REFERENCE STREQUAL "OFF")
   pkg_check_modules(OSMesa IMPORTED_TARGET osmesa glu)
 endif()
 if(NOT OSMesa_FOUND)
-  message(STATUS "zbuf: OSMesa not found or not wanted; the reference and its tests are skipped")
+  if(ZBUF_REFERENCE STREQUAL "ON")
+    message(FATAL_ERROR "zbuf: ZBUF_REFERENCE is ON but OSMesa and GLU (libosmesa6-dev, libglu1-mesa-dev) were not found")
+  elseif(ZBUF_REFERENCE STREQUAL "OFF")
+    message(STATUS "zbuf: the OSMesa reference left out (ZBUF_REFERENCE=OFF); its tests are skipped")
+  else()
+    message(STATUS "zbuf: OSMesa not found: the reference is left out and its tests are skipped (ZBUF_REFERENCE=AUTO)")
+  endif()
   set(ZBUF_HAVE_REFERENCE OFF PARENT_SCOPE)
   return()
 endif()

@@ -70,7 +70,7 @@ zbuf_add_suite(test_compare harness/test_compare.cpp LIBS zbuf::compare zbuf::re
 zbuf_add_suite(test_suite harness/test_suite.cpp LIBS zbuf::conformance zbuf::renderer zbuf::command_line)
 target_compile_definitions(test_suite PRIVATE ZBUF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-zbuf_add_suite(test_golden golden/test_golden.cpp LIBS zbuf::compare zbuf::renderer zbuf::imageio)
+zbuf_add_suite(test_golden golden/test_golden.cpp LIBS zbuf::conformance zbuf::renderer zbuf::imageio)
 target_compile_definitions(test_golden PRIVATE ZBUF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 if(ZBUF_HAVE_REFERENCE)
   target_link_libraries(test_golden PRIVATE zbuf::reference)
@@ -184,3 +184,9 @@ else()
   set_tests_properties("docs: the pictures in docs/images are what scripts/doc-images draws"
                        PROPERTIES TIMEOUT 900 LABELS docs)
 endif()
+
+# zbuf embedded in another project, and its optional parts switched off or misnamed.
+add_test(NAME "cmake: embedded zbuf builds no tests, and an optional part off or misnamed says so"
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/configure-check
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/check_configure.cmake)
+set_tests_properties("cmake: embedded zbuf builds no tests, and an optional part off or misnamed says so" PROPERTIES TIMEOUT 600)
