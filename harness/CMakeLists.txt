@@ -9,8 +9,8 @@ zbuf_set_target_options(zbuf_compare)
 
 # zbuf::conformance: suites of cases as data (suite.cpp), read through the options
 # `zbuf render` takes, the hand-built scenes they name ("pattern:NAME"), and the golden images
-# of those cases (golden.cpp).
-add_library(zbuf_conformance STATIC conformance_cases.cpp conformance_patterns.cpp suite.cpp golden.cpp)
+# of those cases (golden.cpp), and the verdict a case's comparison gets (judgement.h).
+add_library(zbuf_conformance STATIC conformance_cases.cpp conformance_patterns.cpp suite.cpp golden.cpp judgement.cpp)
 add_library(zbuf::conformance ALIAS zbuf_conformance)
 target_link_libraries(zbuf_conformance PUBLIC zbuf::core zbuf::session zbuf::compare
                       PRIVATE zbuf::assimp zbuf::imageio nlohmann_json::nlohmann_json)

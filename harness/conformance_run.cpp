@@ -22,6 +22,7 @@
 #include "renderer/scene/load_scene.h"
 
 #include "renderer/framebuffer/depth_visualization.h"
+#include "harness/judgement.h"
 #include "harness/neighbourhood.h"
 #include "renderer/io/image_io.h"
 #include "renderer/io/subprocess.h"
@@ -175,46 +176,6 @@ RenderResult loadReference(const fs::path& dir, ReferenceDriver driver, int samp
   counts.fragmentsWritten = doc["counts"]["fragments_written"];
   matrixDifference = doc.value("matrix_difference", -1.0);
   return r;
-}
-
-// Mesa's matrix stack is float32 and glFrustum subtracts far - near in float, so its
-// matrix carries a relative error of about 6e-8 (f + n) / (f - n): 2.3e-5 for d2 = 0.01 at
-// d1 = 5 (measured, depth/tiny-d2). The contract's 1e-6 is scaled by that condition number.
-double matrixTolerance(const ConformanceCase& c) {
-  if (!c.view) return 1e-6;
-  const double n = c.view->d1 - c.view->d2 / 2, f = c.view->d1 + c.view->d2 / 2;
-  return 1e-6 * std::max(1.0, (f + n) / (f - n));
-}
-
-// Class counts summed over the sample passes; the worst pixels of the passes, real errors
-// first; passed only if every pass passed.
-Comparison aggregate(const std::vector<Comparison>& passes) {
-  Comparison sum = passes.front();
-  sum.worst.clear();
-  sum.pixels = sum.covered = sum.matching = sum.edge = sum.tie = sum.missing = sum.extra = sum.wrong = sum.depth = 0;
-  sum.failingPixels = 0;
-  double meanSum = 0;
-  for (std::size_t k = 0; k < passes.size(); ++k) {
-    const Comparison& c = passes[k];
-    sum.pixels += c.pixels, sum.covered += c.covered, sum.matching += c.matching, sum.edge += c.edge;
-    sum.tie += c.tie, sum.missing += c.missing, sum.extra += c.extra, sum.wrong += c.wrong, sum.depth += c.depth;
-    sum.failingPixels += c.failingPixels;
-    sum.maxDepthError = std::max(sum.maxDepthError, c.maxDepthError);
-    sum.maxChannelDifference = std::max(sum.maxChannelDifference, c.maxChannelDifference);
-    sum.psnr = std::min(sum.psnr, c.psnr);
-    meanSum += c.meanDepthError;
-    for (const PixelReport& p : c.worst)
-      if (sum.worst.size() < 20 && (isRealError(p.kind) || k == 0)) sum.worst.push_back(p);
-    if (!c.passed && sum.passed) {
-      sum.passed = false;
-      sum.verdict = "pass " + std::to_string(k + 1) + ": " + c.verdict;
-    }
-  }
-  sum.meanDepthError = meanSum / double(passes.size());
-  if (sum.passed)
-    sum.verdict = "pass: " + std::to_string(sum.realErrors()) + " real errors, " + std::to_string(sum.edge) +
-                  " edge, " + std::to_string(sum.tie) + " tie over " + std::to_string(passes.size()) + " passes";
-  return sum;
 }
 
 }  // namespace
@@ -576,73 +537,23 @@ ConformResult runConformance(const ConformOptions& options) {
         out.depthFormat = isCandidate ? std::string("-") : std::string(toString(j.format));
         const Tolerances& bar = isCandidate ? candidateBar(entry.sc, out.driver).tolerances
                                             : entry.sc.bar(out.driver, out.depthFormat).tolerances;
+        RenderResult refId;
+        if (entry.c.job.shading == Shading::Smooth && !isCandidate && j.failure.empty() && entry.c.samples == 1)
+          refId = loadPictures((dir / driverName(driver)).string() + "-id");
+        JudgementInput in;
+        in.c = &entry.c, in.driver = driver, in.format = j.format, in.candidate = isCandidate, in.bar = bar;
+        in.failure = j.failure;
+        in.ours = &j.final, in.oursPasses = &j.passes, in.oursId = &j.id;
+        in.ref = &ref, in.refPasses = &refPasses, in.refId = &refId;
+        in.refCounts = refCounts, in.matrixDifference = matrixDifference;
+        out.comparison = judge(in);
         if (!j.failure.empty()) {
-          out.comparison.width = entry.c.job.width, out.comparison.height = entry.c.job.height;
-          out.comparison.passed = false;
-          out.comparison.verdict = j.failure;
           result.outcomes.push_back(std::move(out));
           continue;
-        }
-        if (entry.c.samples > 1 && !isCandidate) {
-          // Each pass against the same pass, classified under its own shifted projection;
-          // then the averages, which against llvmpipe in z24 must be equal to the bit.
-          std::vector<Comparison> perPass;
-          for (int p = 0; p < entry.c.samples; ++p) {
-            const CompareGeometry g{&entry.c.soup, entry.c.colorMode, entry.c.passes[p]};
-            perPass.push_back(compare(j.passes[p], refPasses[p], bar, &g));
-          }
-          out.comparison = aggregate(perPass);
-          Tolerances exact;
-          exact.depthTolerance = bar.depthTolerance;
-          const Comparison averages = compare(j.final, ref, exact);
-          out.comparison.mask = averages.mask;
-          if (out.comparison.passed && bar.maxEdge == 0 && bar.depthTolerance == 0 && averages.matching != averages.pixels) {
-            out.comparison.passed = false;
-            out.comparison.verdict = "the averaged pictures differ in " + std::to_string(averages.pixels - averages.matching) + " pixels";
-          } else if (out.comparison.passed) {
-            out.comparison.verdict += "; averages differ in " + std::to_string(averages.pixels - averages.matching) + " pixels";
-          }
-        } else if (entry.c.samples > 1) {
-          // A candidate gives only the average, whose blended colours name no triangle: the
-          // pixels that differ are bounded by the bar's edge and tie allowances together.
-          Tolerances averaged;
-          averaged.depthTolerance = bar.depthTolerance;
-          const std::uint64_t pixels = std::uint64_t(ref.width) * std::uint64_t(ref.height);
-          averaged.allowedFailures = std::min(pixels, bar.allowedFailures + std::min(bar.maxEdge, pixels) +
-                                                          std::min(bar.maxTie, pixels));
-          out.comparison = compare(j.final, ref, averaged);
-        } else if (entry.c.job.shading == Shading::Smooth && !isCandidate) {
-          const RenderResult refId = loadPictures((dir / driverName(driver)).string() + "-id");
-          const CompareGeometry idGeometry{&entry.c.soup, ColorMode::Id, j.id.width ? flatJob(entry.c.job) : entry.c.job};
-          out.comparison = compareSmooth(j.final, ref, j.id, refId, bar, idGeometry).comparison;
-        } else {
-          out.comparison = compare(j.final, ref, bar, &geometry);
         }
         out.countsOurs = j.final.counts;
         out.countsReference = refCounts;
         out.matrixDifference = isCandidate ? -1 : matrixDifference;
-        // Counts the reference can see must agree too; with llvmpipe in z24 every depth-test
-        // pass happens in both, so the occlusion query counts the same fragments.
-        // In mode clip OpenGL decides what is outside on its own and reports nothing of it.
-        // A candidate reports no counts and no matrices: only its pictures are judged.
-        const bool cpuRule = entry.c.job.frustumMode == FrustumMode::Discard;
-        if (isCandidate) {
-          // pictures only (above)
-        } else if ((cpuRule && refCounts.outside != out.countsOurs.outside) || refCounts.input != out.countsOurs.input) {
-          out.comparison.passed = false;
-          out.comparison.verdict = "counts differ: outside " + std::to_string(out.countsOurs.outside) + " vs " +
-                                   std::to_string(refCounts.outside);
-        } else if (matrixDifference > matrixTolerance(entry.c)) {
-          out.comparison.passed = false;
-          out.comparison.verdict = "the matrix package differs from OpenGL's matrix stacks by " +
-                                   std::to_string(matrixDifference) + " (relative; allowed " +
-                                   std::to_string(matrixTolerance(entry.c)) + ")";
-        } else if (driver == ReferenceDriver::Llvmpipe && j.format == DepthFormat::Z24 &&
-                   refCounts.fragmentsWritten != out.countsOurs.fragmentsWritten) {
-          out.comparison.passed = false;
-          out.comparison.verdict = "fragments written differ: " + std::to_string(out.countsOurs.fragmentsWritten) +
-                                   " vs the occlusion query's " + std::to_string(refCounts.fragmentsWritten);
-        }
         writeRgb8((dir / ("mask-" + out.driver + "-" + out.variant + ".png")).string(), ref.width, ref.height,
                   out.comparison.mask);
         // Close-ups of the worst pixels (single-pass cases: the pictures compared are these).

@@ -66,6 +66,7 @@ endif()
 
 # Suites against the OpenGL reference: reported skipped, never passed, where OSMesa is absent.
 zbuf_add_suite(test_compare harness/test_compare.cpp LIBS zbuf::compare zbuf::renderer)
+zbuf_add_suite(test_judgement harness/test_judgement.cpp LIBS zbuf::conformance zbuf::renderer)
 
 zbuf_add_suite(test_suite harness/test_suite.cpp LIBS zbuf::conformance zbuf::renderer zbuf::command_line)
 target_compile_definitions(test_suite PRIVATE ZBUF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
