@@ -4,6 +4,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
+#include <limits>
 
 #include "renderer/view/sample_offsets.h"
 
@@ -12,22 +13,24 @@ namespace {
 
 std::string quoted(const std::string& s) { return "'" + s + "'"; }
 
-// A whole string as one number, as CLI11 reads a double: anything left over is a mistake.
-double number(const std::string& option, const std::string& text) {
-  double v = 0;
-  const char* end = text.data() + text.size();
-  const auto [p, ec] = std::from_chars(text.data(), end, v);
-  if (ec != std::errc() || p != end) throw UsageError(option + ": expected a number, found " + quoted(text));
-  return v;
-}
-
-template <class Int>
-Int whole(const std::string& option, const std::string& text, const std::string& expected) {
-  Int v = 0;
+// The whole string as one value of type T (anything left over is a mistake).
+template <class T>
+T whole(const std::string& option, const std::string& text, const std::string& expected) {
+  T v = 0;
   const char* end = text.data() + text.size();
   const auto [p, ec] = std::from_chars(text.data(), end, v);
   if (ec != std::errc() || p != end) throw UsageError(option + ": expected " + expected + ", found " + quoted(text));
   return v;
+}
+
+double number(const std::string& option, const std::string& text) { return whole<double>(option, text, "a number"); }
+
+// A whole number in [lo, hi]; `expected` says so in the message ("1 to 256").
+template <class Int>
+Int wholeIn(const std::string& option, const std::string& text, Int lo, Int hi, const std::string& expected) {
+  const Int n = whole<Int>(option, text, expected);
+  if (n < lo || n > hi) throw UsageError(option + ": expected " + expected + ", found " + text);
+  return n;
 }
 
 template <class Table>
@@ -89,23 +92,26 @@ using Setter = void (*)(RenderOptions&, const std::string&);
 std::vector<RenderOptionSpec> makeSpecs() {
   const std::string binaryLayouts = "be32, le32, be64 or le64";
   std::vector<RenderOptionSpec> s;
-  auto add = [&s](std::string name, std::string help, Setter set, std::string defaultText = {}) -> RenderOptionSpec& {
+  // name, what its value is called in the help, the help, the setter, the default shown.
+  auto add = [&s](std::string name, std::string valueName, std::string help, Setter set,
+                  std::string defaultText = {}) -> RenderOptionSpec& {
     RenderOptionSpec spec;
     spec.name = std::move(name);
+    spec.valueName = std::move(valueName);
     spec.help = std::move(help);
     spec.set = set;
     spec.defaultText = std::move(defaultText);
     return s.emplace_back(std::move(spec));
   };
-  add("SCENE",
+  add("SCENE", "SCENE",
                "Scene: a file (.sc, .bpt patches, or a mesh Assimp reads), or a generator: "
                "random:N[:seed=S][:size=X], sphere:SLICESxSTACKS, grid:NxM, torus:R,r,SxT, ellipsoid:A,B,C,SxT, "
                "cylinder:R,H,SxT, cone:R,H,SxT, paraboloid:R,H,SxT, teapot:N, teapot:flat=T, bezier:N:FILE, "
                "terrain:seed=S,depth=D,roughness=R, mountain:... (docs/primitives.md)",
                [](RenderOptions& o, const std::string& v) { o.scene = v; });
-  add("--cam", "Camera file (.cam); its camera wins over the scene's",
+  add("--cam", "FILE", "Camera file (.cam); its camera wins over the scene's",
                [](RenderOptions& o, const std::string& v) { o.camFile = v; });
-  add("--size", "Canvas WIDTHxHEIGHT in pixels",
+  add("--size", "WxH", "Canvas WIDTHxHEIGHT in pixels",
                [](RenderOptions& o, const std::string& v) {
                  std::tie(o.width, o.height) = parseDims(v, "--size: expected WIDTHxHEIGHT such as 400x300");
                },
@@ -123,32 +129,29 @@ std::vector<RenderOptionSpec> makeSpecs() {
   void (*const sliderSetters[])(RenderOptions&, const std::string&) = {
       setSliderAt<0>, setSliderAt<1>, setSliderAt<2>, setSliderAt<3>, setSliderAt<4>,
       setSliderAt<5>, setSliderAt<6>, setSliderAt<7>, setSliderAt<8>};
-  for (std::size_t i = 0; i < std::size(kSliders); ++i) add(kSliders[i].name, sliderHelp[i], sliderSetters[i]);
-  add("--colors",
+  for (std::size_t i = 0; i < std::size(kSliders); ++i) add(kSliders[i].name, "NUMBER", sliderHelp[i], sliderSetters[i]);
+  add("--colors", "NAME",
                "Triangle colours: " + kColorModeNames.list() +
                    " (shaded: the material lit by one directional light, flat per triangle)",
                [](RenderOptions& o, const std::string& v) { o.colorMode = named(kColorModeNames, "--colors", v); },
                "random");
-  add("--light",
+  add("--light", "X,Y,Z",
                "X,Y,Z: the direction the light of --colors shaded shines (default: the scene's first "
                "directional light, else 0.4,-0.5,-0.77)",
                [](RenderOptions& o, const std::string& v) { o.light = direction(v); });
-  add("--depth-format", "Depth buffer: " + kDepthFormatNames.list() + " (z24: 24-bit integers; f32: float)",
+  add("--depth-format", "NAME", "Depth buffer: " + kDepthFormatNames.list() + " (z24: 24-bit integers; f32: float)",
                [](RenderOptions& o, const std::string& v) {
                  o.depthFormat = named(kDepthFormatNames, "--depth-format", v);
                },
                "z24");
-  add("--samples",
+  add("--samples", "N",
                "Samples per pixel, 1 to " + std::to_string(kMaxSamples) +
                    ": shifted passes, box-filtered (Red Book jitter tables for 2, 3, 4, 8, 15, 24, 66)",
                [](RenderOptions& o, const std::string& v) {
-                 const std::string expected = "1 to " + std::to_string(kMaxSamples);
-                 const int n = whole<int>("--samples", v, expected);
-                 if (n < 1 || n > kMaxSamples) throw UsageError("--samples: expected " + expected + ", found " + v);
-                 o.samples = n;
+                 o.samples = wholeIn<int>("--samples", v, 1, kMaxSamples, "1 to " + std::to_string(kMaxSamples));
                },
                "1");
-  add("--projection",
+  add("--projection", "NAME",
                kProjectionNames.list() +
                    " (parallel volumes: the frustum's cross-section at the centre plane; clip-space: the scene's "
                    "coordinates are clip coordinates, as the conformance patterns use)",
@@ -156,7 +159,7 @@ std::vector<RenderOptionSpec> makeSpecs() {
                  o.projection.kind = named(kProjectionNames, "--projection", v);
                },
                "perspective");
-  add("--axonometric",
+  add("--axonometric", "SPEC",
                "With --projection axonometric: isometric, dimetric:ALPHA,BETA or trimetric:ALPHA,BETA "
                "(Q = Rx(ALPHA) Ry(BETA), degrees)",
                [](RenderOptions& o, const std::string& v) {
@@ -165,53 +168,53 @@ std::vector<RenderOptionSpec> makeSpecs() {
                                     quoted(v));
                },
                "isometric");
-  add("--oblique",
+  add("--oblique", "SPEC",
                "With --projection oblique: cavalier, cabinet or L[,PHI] (foreshortening, angle in degrees)",
                [](RenderOptions& o, const std::string& v) {
                  if (!parseOblique(v, o.projection))
                    throw UsageError("--oblique: expected cavalier, cabinet or L[,PHI], found " + quoted(v));
                },
                "cavalier");
-  add("--face",
+  add("--face", "NAME",
                "With --projection oblique: the face parallel to the picture plane, " + kObliqueFaceNames.list(),
                [](RenderOptions& o, const std::string& v) { o.projection.face = named(kObliqueFaceNames, "--face", v); },
                "xy");
-  add("--frustum",
+  add("--frustum", "NAME",
                kFrustumModeNames.list() +
                    " (discard: drop a triangle with a vertex on or outside the frustum, the handout's rule; "
                    "clip: clip it as OpenGL does, contract 4.3)",
                [](RenderOptions& o, const std::string& v) { o.frustumMode = named(kFrustumModeNames, "--frustum", v); },
                "discard");
-  add("--shading",
+  add("--shading", "NAME",
                kShadingNames.list() +
                    " (flat: one colour per triangle, the contract's; smooth: the vertices' colours interpolated "
                    "perspective-correct as GL_SMOOTH, per-vertex materials and normals; docs/shading.md)",
                [](RenderOptions& o, const std::string& v) { o.shading = named(kShadingNames, "--shading", v); },
                "flat");
-  add("--dof",
+  add("--dof", "APERTURE,FOCUS",
                "Depth of field APERTURE,FOCUS: the eye moves across a lens of radius APERTURE (world units), "
                "the plane at distance FOCUS stays sharp; one lens point per --samples pass (docs/blur.md)",
                [](RenderOptions& o, const std::string& v) { o.dof = lens(v); });
-  add("--motion",
+  add("--motion", "SPEC",
                "Motion blur: TARGET[:move=X,Y,Z][:spin=DEG[,AX,AY,AZ]][:about=X,Y,Z], TARGET an object's name, "
                "#N or *; over the shutter the object moves and turns; one time per --samples pass (repeatable)",
                [](RenderOptions& o, const std::string& v) { o.motion.push_back(v); })
       .repeatable = true;
-  add("--keys", "A keyframe file (docs/animation.md): objects, triangles, vertices and sliders over time",
+  add("--keys", "FILE", "A keyframe file (docs/animation.md): objects, triangles, vertices and sliders over time",
                [](RenderOptions& o, const std::string& v) { o.keys = v; });
-  add("--frame", "With --keys: the frame drawn (default 0)",
+  add("--frame", "FRAME", "With --keys: the frame drawn (default 0)",
                [](RenderOptions& o, const std::string& v) { o.frame = number("--frame", v); });
-  add("--shutter",
+  add("--shutter", "FRAMES",
                "How long the shutter stays open, in frames from --frame (default 1 with --motion, else 0: no blur)",
                [](RenderOptions& o, const std::string& v) { o.shutter = number("--shutter", v); });
-  add("--sphere-res", "Sphere tessellation SLICESxSTACKS",
+  add("--sphere-res", "SxT", "Sphere tessellation SLICESxSTACKS",
                [](RenderOptions& o, const std::string& v) {
                  const auto [slices, stacks] = parseDims(v, "--sphere-res: expected SLICESxSTACKS such as 32x16");
                  if (slices < 3 || stacks < 2) throw UsageError("--sphere-res: expected at least 3 slices and 2 stacks");
                  o.sphereSlices = slices, o.sphereStacks = stacks;
                },
                "32x16");
-  add("--binary-layout",
+  add("--binary-layout", "NAME",
                "Byte order and long size of binary Composer files older than 2.1 (" + binaryLayouts + ")",
                [](RenderOptions& o, const std::string& v) {
                  if (!BinaryLayout::parse(v))
@@ -219,37 +222,21 @@ std::vector<RenderOptionSpec> makeSpecs() {
                  o.binaryLayout = v;
                },
                "be32");
-  add("--max-triangles",
+  add("--max-triangles", "N",
                "The most triangles a scene may become (generators, spheres, polygons), checked before they are made",
                [](RenderOptions& o, const std::string& v) {
-                 const auto n = whole<std::uint64_t>("--max-triangles", v, "a positive whole number");
-                 if (n == 0) throw UsageError("--max-triangles: expected a positive whole number, found " + v);
-                 o.limits.maxTriangles = n;
+                 o.limits.maxTriangles = wholeIn<std::uint64_t>("--max-triangles", v, 1, std::numeric_limits<std::uint64_t>::max(),
+                                                                "a positive whole number");
                },
                std::to_string(kDefaultMaxTriangles))
       .limit = true;
-  add("--max-file-mb", "The largest scene or camera file read, in MiB",
+  add("--max-file-mb", "MIB", "The largest scene or camera file read, in MiB",
                [](RenderOptions& o, const std::string& v) {
-                 const std::string expected = "1 to " + std::to_string(std::uint64_t(1) << 24);
-                 const auto n = whole<std::uint64_t>("--max-file-mb", v, expected);
-                 if (n < 1 || n > (std::uint64_t(1) << 24))
-                   throw UsageError("--max-file-mb: expected " + expected + ", found " + v);
-                 o.limits.maxFileMb = n;
+                 constexpr std::uint64_t most = std::uint64_t(1) << 24;
+                 o.limits.maxFileMb = wholeIn<std::uint64_t>("--max-file-mb", v, 1, most, "1 to " + std::to_string(most));
                },
                std::to_string(kDefaultMaxFileBytes >> 20))
       .limit = true;
-  const std::pair<const char*, const char*> valueNames[] = {
-      {"SCENE", "SCENE"},       {"--cam", "FILE"},         {"--size", "WxH"},          {"--colors", "NAME"},
-      {"--light", "X,Y,Z"},     {"--depth-format", "NAME"}, {"--samples", "N"},         {"--projection", "NAME"},
-      {"--axonometric", "SPEC"}, {"--oblique", "SPEC"},     {"--face", "NAME"},         {"--frustum", "NAME"},
-      {"--shading", "NAME"},    {"--dof", "APERTURE,FOCUS"}, {"--motion", "SPEC"},      {"--keys", "FILE"},
-      {"--frame", "FRAME"},     {"--shutter", "FRAMES"},   {"--sphere-res", "SxT"},    {"--binary-layout", "NAME"},
-      {"--max-triangles", "N"}, {"--max-file-mb", "MIB"}};
-  for (RenderOptionSpec& spec : s) {
-    spec.valueName = "NUMBER";  // the sliders
-    for (const auto& [name, value] : valueNames)
-      if (spec.name == name) spec.valueName = value;
-  }
   return s;
 }
 

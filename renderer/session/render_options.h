@@ -91,7 +91,7 @@ struct RenderOptionSpec {
   std::string defaultText;  // empty: no default shown
   bool repeatable = false;  // --motion: each value adds one
   bool limit = false;       // --max-triangles, --max-file-mb: also on commands that only load
-  std::string valueName = "TEXT";  // what the help shows for the value: NUMBER, WxH, FILE, ...
+  std::string valueName;  // what the help shows for the value: NUMBER, WxH, FILE, ...
 };
 
 // Every view option, in the order the help lists them, SCENE first.
