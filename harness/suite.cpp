@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -24,111 +25,95 @@ namespace {
 
 constexpr auto kUnbounded = std::numeric_limits<std::uint64_t>::max();
 
-// A JSON file's text, for placing messages: the line and column of a key (the first
-// occurrence of "key": after the previous key of the path), found in the text because the
-// parser keeps no positions.
-struct SourceText {
+// A suite or case file as read: its text (for the parser's own errors), its document, and
+// where each key and value of it starts, so that a message names the file, line and column.
+struct JsonFile {
   std::string file, text;
+  json doc;
+  std::optional<JsonPlaces> places;  // none for a case made in memory
 
-  std::string at(std::size_t offset) const {
-    std::size_t line = 1, col = 1;
-    for (std::size_t i = 0; i < std::min(offset, text.size()); ++i) {
-      if (text[i] == '\n') ++line, col = 1;
-      else ++col;
-    }
-    return file + ":" + std::to_string(line) + ":" + std::to_string(col);
-  }
-  // The place of the last key of `path` (each key searched after the one before it), or of
-  // a string value `value` after it when given.
-  std::string place(const std::vector<std::string>& path, const std::string& value = "") const {
-    std::size_t from = 0, found = std::string::npos;
-    for (const std::string& key : path) {
-      const std::size_t k = text.find(json(key).dump(), from);
-      if (k == std::string::npos) break;
-      found = k, from = k + 1;
-    }
-    if (!value.empty() && found != std::string::npos) {
-      const std::size_t v = text.find(json(value).dump(), from);
-      if (v != std::string::npos) found = v;
-    }
-    return found == std::string::npos ? file : at(found);
-  }
-  [[noreturn]] void fail(const std::vector<std::string>& path, const std::string& message,
-                         const std::string& value = "") const {
-    throw SuiteError(place(path, value) + ": " + message);
+  // The key of the member `pointer` names, or the element it names in a list.
+  std::string place(const std::string& pointer) const { return places ? places->keyAt(pointer) : file; }
+  [[noreturn]] void fail(const std::string& pointer, const std::string& message) const {
+    throw SuiteError(place(pointer) + ": " + message);
   }
 };
 
-SourceText readText(const std::string& path) {
+std::string member(const std::string& pointer, const std::string& key) { return pointer + "/" + jsonPointerToken(key); }
+std::string element(const std::string& pointer, std::size_t index) { return pointer + "/" + std::to_string(index); }
+
+JsonFile readJsonFile(const std::string& path) {
+  JsonFile src{path, "", {}, {}};
   std::ifstream in(path, std::ios::binary);
   if (!in) throw SuiteError(path + ": cannot be read");
   std::ostringstream s;
   s << in.rdbuf();
   if (s.str().size() > (std::size_t(16) << 20)) throw SuiteError(path + ": larger than 16 MiB: not a suite file");
-  return {path, s.str()};
-}
-
-json parseJson(const SourceText& src) {
+  src.text = s.str();
   try {
-    return json::parse(src.text);
+    src.doc = json::parse(src.text);
   } catch (const json::parse_error& e) {
     std::string what = e.what();
     // "[json.exception.parse_error.101] parse error at line 3, column 5: syntax error while
     // parsing object - unexpected string literal; expected '}'": the parser stops at the end
     // of the token it could not take, so the place is that token's start.
-    std::size_t start = std::min<std::size_t>(e.byte > 0 ? e.byte - 1 : 0, src.text.size());
-    if (start < src.text.size() && src.text[start] == '"' && start > 0) {
+    const std::string& text = src.text;
+    std::size_t start = std::min<std::size_t>(e.byte > 0 ? e.byte - 1 : 0, text.size());
+    if (start < text.size() && text[start] == '"' && start > 0) {
       std::size_t q = start - 1;
-      while (q > 0 && !(src.text[q] == '"' && src.text[q - 1] != '\\')) --q;
+      while (q > 0 && !(text[q] == '"' && text[q - 1] != '\\')) --q;
       start = q;
     } else {
-      while (start > 0 && !std::isspace(static_cast<unsigned char>(src.text[start - 1])) &&
-             std::string_view("{}[],:\"").find(src.text[start - 1]) == std::string_view::npos)
+      while (start > 0 && !std::isspace(static_cast<unsigned char>(text[start - 1])) &&
+             std::string_view("{}[],:\"").find(text[start - 1]) == std::string_view::npos)
         --start;
     }
     const std::size_t colon = what.find(": ");
     if (colon != std::string::npos) what = what.substr(colon + 2);
-    throw SuiteError(src.at(start) + ": not valid JSON: " + what);
+    throw SuiteError(textPlace(path, text, start) + ": not valid JSON: " + what);
   }
+  src.places.emplace(path, src.text);
+  return src;
 }
 
-void knownFields(const SourceText& src, const json& doc, const std::set<std::string>& known,
-                 std::vector<std::string> parent = {}) {
-  for (const auto& item : doc.items()) {
+void knownFields(const JsonFile& src, const json& object, const std::string& pointer, const std::set<std::string>& known) {
+  for (const auto& item : object.items()) {
     if (known.count(item.key())) continue;
     std::string list;
     for (const std::string& k : known) list += (list.empty() ? "" : ", ") + k;
-    parent.push_back(item.key());
-    src.fail(parent, "unknown field '" + item.key() + "' (known: " + list + ")");
+    src.fail(member(pointer, item.key()), "unknown field '" + item.key() + "' (known: " + list + ")");
   }
 }
 
-std::string getString(const SourceText& src, const json& doc, const std::string& key) {
-  const json& v = doc.at(key);
-  if (!v.is_string()) src.fail({key}, key + ": expected a string, found " + v.dump());
+std::string getString(const JsonFile& src, const json& object, const std::string& pointer, const std::string& key) {
+  const json& v = object.at(key);
+  if (!v.is_string()) src.fail(member(pointer, key), key + ": expected a string, found " + v.dump());
   return v.get<std::string>();
 }
 
-std::vector<std::string> getStrings(const SourceText& src, const json& doc, const std::string& key) {
-  const json& v = doc.at(key);
-  if (!v.is_array()) src.fail({key}, key + ": expected a list of strings, found " + v.dump());
+std::vector<std::string> getStrings(const JsonFile& src, const json& object, const std::string& pointer,
+                                    const std::string& key) {
+  const json& v = object.at(key);
+  const std::string at = member(pointer, key);
+  if (!v.is_array()) src.fail(at, key + ": expected a list of strings, found " + v.dump());
   std::vector<std::string> out;
   for (const json& e : v) {
-    if (!e.is_string()) src.fail({key}, key + ": expected a list of strings, found " + e.dump() + " in it");
+    if (!e.is_string())
+      src.fail(element(at, out.size()), key + ": expected a list of strings, found " + e.dump() + " in it");
     out.push_back(e.get<std::string>());
   }
   return out;
 }
 
-std::vector<std::string> checkedList(const SourceText& src, const json& doc, const std::string& key,
-                                     const std::set<std::string>& allowed) {
-  std::vector<std::string> out = getStrings(src, doc, key);
-  if (out.empty()) src.fail({key}, key + ": expected at least one");
-  for (const std::string& s : out)
-    if (!allowed.count(s)) {
+std::vector<std::string> checkedList(const JsonFile& src, const json& object, const std::string& pointer,
+                                     const std::string& key, const std::set<std::string>& allowed) {
+  std::vector<std::string> out = getStrings(src, object, pointer, key);
+  if (out.empty()) src.fail(member(pointer, key), key + ": expected at least one");
+  for (std::size_t i = 0; i < out.size(); ++i)
+    if (!allowed.count(out[i])) {
       std::string list;
       for (const std::string& a : allowed) list += (list.empty() ? "" : " or ") + a;
-      src.fail({key}, key + ": expected " + list + ", found '" + s + "'", s);
+      src.fail(element(member(pointer, key), i), key + ": expected " + list + ", found '" + out[i] + "'");
     }
   return out;
 }
@@ -141,18 +126,17 @@ std::set<std::string> nameSet(const Table& table) {
 const std::set<std::string> kDrivers = nameSet(kReferenceDriverNames);
 const std::set<std::string> kFormats = nameSet(kDepthFormatNames);
 
-// One bar: {"edge": N|"any", "tie": N|"any", "real": N, "depth": Z, "edge_subpixels": S, "color": C,
-// "why": TEXT};
-// fields left out keep `base`'s values.
-BarSpec readBar(const SourceText& src, const json& j, const std::string& key, BarSpec base) {
-  if (!j.is_object()) src.fail({"bars", key}, "bars: " + key + ": expected an object, found " + j.dump());
-  knownFields(src, j, {"edge", "tie", "real", "depth", "edge_subpixels", "color", "why"}, {"bars", key});
+// One bar, at `pointer` (".../bars/KEY"): {"edge": N|"any", "tie": N|"any", "real": N, "depth": Z,
+// "edge_subpixels": S, "color": C, "why": TEXT}; fields left out keep `base`'s values.
+BarSpec readBar(const JsonFile& src, const json& j, const std::string& pointer, const std::string& key, BarSpec base) {
+  if (!j.is_object()) src.fail(pointer, "bars: " + key + ": expected an object, found " + j.dump());
+  knownFields(src, j, pointer, {"edge", "tie", "real", "depth", "edge_subpixels", "color", "why"});
   auto count = [&](const char* field, std::uint64_t& out) {
     if (!j.contains(field)) return;
     const json& v = j.at(field);
     if (v == "any") out = kUnbounded;
     else if (v.is_number_unsigned()) out = v.get<std::uint64_t>();
-    else src.fail({"bars", key, field}, std::string("bars: ") + key + ": " + field +
+    else src.fail(member(pointer, field), std::string("bars: ") + key + ": " + field +
                   ": expected a pixel count of 0 or more, or \"any\", found " + v.dump());
   };
   auto number = [&](const char* field, double& out) {
@@ -163,7 +147,7 @@ BarSpec readBar(const SourceText& src, const json& j, const std::string& key, Ba
       return;
     }
     if (!v.is_number() || !(v.get<double>() >= 0))
-      src.fail({"bars", key, field}, std::string("bars: ") + key + ": " + field +
+      src.fail(member(pointer, field), std::string("bars: ") + key + ": " + field +
                ": expected a number of 0 or more" + (std::string(field) == "depth" ? ", or \"none\"" : "") +
                ", found " + v.dump());
     out = v.get<double>();
@@ -175,22 +159,25 @@ BarSpec readBar(const SourceText& src, const json& j, const std::string& key, Ba
   number("depth", t.depthTolerance);
   number("edge_subpixels", t.edgeSubpixels);
   number("color", t.colorTolerance);
-  if (j.contains("why")) base.rationale = getString(src, j, "why");
+  if (j.contains("why")) base.rationale = getString(src, j, pointer, "why");
   return base;
 }
 
-std::map<std::string, BarSpec> readBars(const SourceText& src, const json& doc, std::map<std::string, BarSpec> base) {
-  const json& bars = doc.at("bars");
-  if (!bars.is_object()) src.fail({"bars"}, "bars: expected an object of \"driver/format\": bar");
+// The "bars" member of the object at `pointer` (a case, or suite.json's defaults).
+std::map<std::string, BarSpec> readBars(const JsonFile& src, const json& object, const std::string& pointer,
+                                        std::map<std::string, BarSpec> base) {
+  const json& bars = object.at("bars");
+  const std::string at = member(pointer, "bars");
+  if (!bars.is_object()) src.fail(at, "bars: expected an object of \"driver/format\": bar");
   for (const auto& [key, value] : bars.items()) {
     const std::size_t slash = key.find('/');
     const bool pair = slash != std::string::npos && kDrivers.count(key.substr(0, slash)) &&
                       kFormats.count(key.substr(slash + 1));
     if (!pair && key != "candidate")
-      src.fail({"bars", key}, "bars: expected a key driver/format such as llvmpipe/z24, or candidate, found '" + key + "'");
+      src.fail(member(at, key), "bars: expected a key driver/format such as llvmpipe/z24, or candidate, found '" + key + "'");
     // A candidate's bar starts from llvmpipe/z24's, the bar zbuf itself meets.
     const std::string from = base.count(key) ? key : key == "candidate" ? "llvmpipe/z24" : key;
-    base[key] = readBar(src, value, key, base.count(from) ? base[from] : BarSpec{});
+    base[key] = readBar(src, value, member(at, key), key, base.count(from) ? base[from] : BarSpec{});
   }
   return base;
 }
@@ -219,44 +206,44 @@ bool isKeyframeFile(const fs::path& file) {
 }
 
 SuiteCase readCase(const std::string& file, const std::string& defaultName, const Defaults& d) {
-  const SourceText src = readText(file);
-  const json doc = parseJson(src);
-  if (!doc.is_object()) throw SuiteError(src.at(0) + ": expected a case: an object with \"zbuf-case\": 1");
-  knownFields(src, doc, {"zbuf-case", "name", "note", "tags", "scene", "camera", "view", "drivers", "depth_formats", "bars"});
-  if (!doc.contains("zbuf-case")) throw SuiteError(src.at(0) + ": not a zbuf case: \"zbuf-case\": 1 is missing");
+  const JsonFile src = readJsonFile(file);
+  const json& doc = src.doc;
+  if (!doc.is_object()) src.fail("", "expected a case: an object with \"zbuf-case\": 1");
+  knownFields(src, doc, "", {"zbuf-case", "name", "note", "tags", "scene", "camera", "view", "drivers", "depth_formats", "bars"});
+  if (!doc.contains("zbuf-case")) src.fail("", "not a zbuf case: \"zbuf-case\": 1 is missing");
   if (doc["zbuf-case"] != kCaseFormatVersion)
-    src.fail({"zbuf-case"}, "zbuf-case: this zbuf reads version " + std::to_string(kCaseFormatVersion) + ", found " +
+    src.fail("/zbuf-case", "zbuf-case: this zbuf reads version " + std::to_string(kCaseFormatVersion) + ", found " +
              doc["zbuf-case"].dump());
-  if (!doc.contains("scene")) throw SuiteError(src.at(0) + ": the case names no \"scene\"");
+  if (!doc.contains("scene")) src.fail("", "the case names no \"scene\"");
   SuiteCase c;
   c.file = file;
-  c.name = doc.contains("name") ? getString(src, doc, "name") : defaultName;
-  if (c.name.empty()) src.fail({"name"}, "name: expected a name such as family/case");
-  if (doc.contains("note")) c.note = getString(src, doc, "note");
-  if (doc.contains("tags")) c.tags = getStrings(src, doc, "tags");
+  c.name = doc.contains("name") ? getString(src, doc, "", "name") : defaultName;
+  if (c.name.empty()) src.fail("/name", "name: expected a name such as family/case");
+  if (doc.contains("note")) c.note = getString(src, doc, "", "note");
+  if (doc.contains("tags")) c.tags = getStrings(src, doc, "", "tags");
   const fs::path folder = fs::path(file).parent_path();
-  c.scene = resolve(getString(src, doc, "scene"), folder);
-  if (c.scene.empty()) src.fail({"scene"}, "scene: expected a file or a generator spec");
-  if (doc.contains("camera")) c.camera = resolve(getString(src, doc, "camera"), folder);
-  if (doc.contains("view")) c.view = getStrings(src, doc, "view");
+  c.scene = resolve(getString(src, doc, "", "scene"), folder);
+  if (c.scene.empty()) src.fail("/scene", "scene: expected a file or a generator spec");
+  if (doc.contains("camera")) c.camera = resolve(getString(src, doc, "", "camera"), folder);
+  if (doc.contains("view")) c.view = getStrings(src, doc, "", "view");
   // A keyframe file is named like the scene: from the case's folder.
   for (std::size_t i = 0; i < c.view.size(); ++i) {
     if (c.view[i] == "--keys" && i + 1 < c.view.size()) c.view[i + 1] = resolve(c.view[i + 1], folder);
     else if (c.view[i].starts_with("--keys=")) c.view[i] = "--keys=" + resolve(c.view[i].substr(7), folder);
   }
-  for (const std::string& a : c.view) {
+  for (std::size_t i = 0; i < c.view.size(); ++i) {
+    const std::string& a = c.view[i];
     if (a == "--depth-format" || a.starts_with("--depth-format="))
-      src.fail({"view"}, "view: --depth-format is not a view option here: depth_formats says which formats are compared",
-               a);
-    if (a == "--cam" || a.starts_with("--cam=")) src.fail({"view"}, "view: the camera goes in \"camera\", not --cam", a);
+      src.fail(element("/view", i), "view: --depth-format is not a view option here: depth_formats says which formats are compared");
+    if (a == "--cam" || a.starts_with("--cam=")) src.fail(element("/view", i), "view: the camera goes in \"camera\", not --cam");
   }
-  c.drivers = doc.contains("drivers") ? checkedList(src, doc, "drivers", kDrivers) : d.drivers;
-  c.depthFormats = doc.contains("depth_formats") ? checkedList(src, doc, "depth_formats", kFormats) : d.depthFormats;
-  c.bars = doc.contains("bars") ? readBars(src, doc, d.bars) : d.bars;
+  c.drivers = doc.contains("drivers") ? checkedList(src, doc, "", "drivers", kDrivers) : d.drivers;
+  c.depthFormats = doc.contains("depth_formats") ? checkedList(src, doc, "", "depth_formats", kFormats) : d.depthFormats;
+  c.bars = doc.contains("bars") ? readBars(src, doc, "", d.bars) : d.bars;
   for (const std::string& drv : c.drivers)
     for (const std::string& f : c.depthFormats)
       if (!c.bars.count(drv + "/" + f))
-        throw SuiteError(src.at(0) + ": no bar for " + drv + "/" + f + " (give it in \"bars\" here or in suite.json)");
+        src.fail("", "no bar for " + drv + "/" + f + " (give it in \"bars\" here or in suite.json)");
   return c;
 }
 
@@ -317,27 +304,28 @@ Suite loadSuite(const std::string& path) {
   Defaults defaults;
   std::vector<std::pair<fs::path, std::string>> files;  // case file, its default name
   if (fs::is_regular_file(manifestFile, ec)) {
-    const SourceText src = readText(manifestFile.string());
-    const json doc = parseJson(src);
-    if (!doc.is_object() || !doc.contains("zbuf-suite"))
-      throw SuiteError(src.at(0) + ": not a zbuf suite: \"zbuf-suite\": 1 is missing");
-    knownFields(src, doc, {"zbuf-suite", "name", "note", "defaults", "cases"});
+    const JsonFile src = readJsonFile(manifestFile.string());
+    const json& doc = src.doc;
+    if (!doc.is_object() || !doc.contains("zbuf-suite")) src.fail("", "not a zbuf suite: \"zbuf-suite\": 1 is missing");
+    knownFields(src, doc, "", {"zbuf-suite", "name", "note", "defaults", "cases"});
     if (doc["zbuf-suite"] != kSuiteFormatVersion)
-      src.fail({"zbuf-suite"}, "zbuf-suite: this zbuf reads version " + std::to_string(kSuiteFormatVersion) +
+      src.fail("/zbuf-suite", "zbuf-suite: this zbuf reads version " + std::to_string(kSuiteFormatVersion) +
                ", found " + doc["zbuf-suite"].dump());
-    if (doc.contains("name")) suite.name = getString(src, doc, "name");
+    if (doc.contains("name")) suite.name = getString(src, doc, "", "name");
     if (doc.contains("defaults")) {
       const json& d = doc["defaults"];
-      if (!d.is_object()) src.fail({"defaults"}, "defaults: expected an object");
-      knownFields(src, d, {"drivers", "depth_formats", "bars"}, {"defaults"});
-      if (d.contains("drivers")) defaults.drivers = checkedList(src, d, "drivers", kDrivers);
-      if (d.contains("depth_formats")) defaults.depthFormats = checkedList(src, d, "depth_formats", kFormats);
-      if (d.contains("bars")) defaults.bars = readBars(src, d, defaults.bars);
+      if (!d.is_object()) src.fail("/defaults", "defaults: expected an object");
+      knownFields(src, d, "/defaults", {"drivers", "depth_formats", "bars"});
+      if (d.contains("drivers")) defaults.drivers = checkedList(src, d, "/defaults", "drivers", kDrivers);
+      if (d.contains("depth_formats")) defaults.depthFormats = checkedList(src, d, "/defaults", "depth_formats", kFormats);
+      if (d.contains("bars")) defaults.bars = readBars(src, d, "/defaults", defaults.bars);
     }
     if (doc.contains("cases")) {
-      for (const std::string& f : getStrings(src, doc, "cases")) {
+      const std::vector<std::string> listed = getStrings(src, doc, "", "cases");
+      for (std::size_t i = 0; i < listed.size(); ++i) {
+        const std::string& f = listed[i];
         const fs::path p = (root / f).lexically_normal();
-        if (!fs::is_regular_file(p, ec)) src.fail({"cases"}, "cases: " + f + ": no such case file", f);
+        if (!fs::is_regular_file(p, ec)) src.fail(element("/cases", i), "cases: " + f + ": no such case file");
         files.emplace_back(p, caseNameOf(p, root));
       }
     }
@@ -366,15 +354,18 @@ Suite loadSuite(const std::string& path) {
 
 namespace {
 
-// Places a message in the case file, read again only now that there is one to place.
-[[noreturn]] void failInCase(const SuiteCase& sc, const std::vector<std::string>& path, const std::string& message,
-                             const std::string& value = "") {
-  SourceText src{sc.file, ""};  // a case made in memory: messages name the file only
+// The place of `pointer` in the case's file, read again only now that there is a message to
+// place; the file alone for a case made in memory, or a file gone since.
+std::string placeInCase(const SuiteCase& sc, const std::string& pointer) {
   try {
-    src = readText(sc.file);
+    return readJsonFile(sc.file).place(pointer);
   } catch (const SuiteError&) {
+    return sc.file;
   }
-  src.fail(path, message, value);
+}
+
+[[noreturn]] void failInCase(const SuiteCase& sc, const std::string& pointer, const std::string& message) {
+  throw SuiteError(placeInCase(sc, pointer) + ": " + message);
 }
 
 }  // namespace
@@ -405,14 +396,7 @@ RenderOptions renderOptions(const SuiteCase& sc) {
     if (e.argument == 0) pointer = "/scene";
     else if (e.argument < first) pointer = "/camera";
     else if (e.argument - first < sc.view.size()) pointer += "/" + std::to_string(e.argument - first);
-    std::string place = sc.file;
-    try {
-      const SourceText src = readText(sc.file);
-      place = JsonPlaces(sc.file, src.text).at(pointer);
-    } catch (const std::exception&) {
-      // a case made in memory, or a file gone since: the message names the file only
-    }
-    throw SuiteError(place + ": view: " + e.what());
+    failInCase(sc, pointer, std::string("view: ") + e.what());
   }
 }
 
@@ -423,16 +407,16 @@ ConformanceCase makeCase(const SuiteCase& sc) {
   try {
     state = makeViewingState(options);
   } catch (const UsageError& e) {
-    failInCase(sc, {"view"}, std::string("view: ") + e.what());
+    failInCase(sc, "/view", std::string("view: ") + e.what());
   } catch (const ViewError& e) {
-    failInCase(sc, {"view"}, std::string("view: ") + e.what());
+    failInCase(sc, "/view", std::string("view: ") + e.what());
   } catch (const AnimationError& e) {
-    failInCase(sc, {"view"}, std::string("view: ") + e.what());
+    failInCase(sc, "/view", std::string("view: ") + e.what());
   } catch (const SceneError& e) {
     const bool camera = !sc.camera.empty() && std::string(e.what()).starts_with(sc.camera);
-    failInCase(sc, {camera ? "camera" : "scene"}, e.what());
+    failInCase(sc, camera ? "/camera" : "/scene", e.what());
   } catch (const GeneratorError& e) {
-    failInCase(sc, {"scene"}, e.what());
+    failInCase(sc, "/scene", e.what());
   }
   const RenderRequest r = state.request();
   ConformanceCase c;

@@ -1,6 +1,8 @@
 // Stage: io. See json_places.h.
 #include "renderer/io/json_places.h"
 
+#include <algorithm>
+
 #include <nlohmann/json.hpp>
 
 namespace zbuf {
@@ -13,6 +15,15 @@ std::string jsonPointerToken(const std::string& key) {
     else out += c;
   }
   return out;
+}
+
+std::string textPlace(const std::string& file, const std::string& text, std::size_t offset) {
+  std::size_t line = 1, col = 1;
+  for (std::size_t i = 0; i < std::min(offset, text.size()); ++i) {
+    if (text[i] == '\n') ++line, col = 1;
+    else ++col;
+  }
+  return file + ":" + std::to_string(line) + ":" + std::to_string(col);
 }
 
 JsonPlaces::JsonPlaces(std::string file, std::string text) : file_(std::move(file)), text_(std::move(text)) {
@@ -42,16 +53,17 @@ std::size_t JsonPlaces::scanValue(std::size_t i, const std::string& pointer) {
     std::size_t index = 0;
     i = skipSpace(i + 1);
     while (i < text_.size() && text_[i] != close) {
-      std::string token;
+      std::string member;
       if (c == '{') {
         const std::size_t end = skipString(i);
         // The key as the parser reads it (escapes resolved), so pointers match its keys.
-        token = jsonPointerToken(nlohmann::json::parse(text_.substr(i, end - i)).get<std::string>());
+        member = pointer + "/" + jsonPointerToken(nlohmann::json::parse(text_.substr(i, end - i)).get<std::string>());
+        keyOffsets_.emplace(member, i);
         i = skipSpace(end) + 1;  // past the colon
       } else {
-        token = std::to_string(index++);
+        member = pointer + "/" + std::to_string(index++);
       }
-      i = skipSpace(scanValue(i, pointer + "/" + token));
+      i = skipSpace(scanValue(i, member));
       if (i < text_.size() && text_[i] == ',') i = skipSpace(i + 1);
     }
     return i + 1;
@@ -65,17 +77,15 @@ std::string JsonPlaces::at(const std::string& pointer) const {
   std::string p = pointer;
   for (;;) {
     const auto it = offsets_.find(p);
-    if (it != offsets_.end()) {
-      std::size_t line = 1, col = 1;
-      for (std::size_t i = 0; i < it->second; ++i) {
-        if (text_[i] == '\n') ++line, col = 1;
-        else ++col;
-      }
-      return file_ + ":" + std::to_string(line) + ":" + std::to_string(col);
-    }
+    if (it != offsets_.end()) return placeOf(it->second);
     if (p.empty()) return file_;
     p.erase(p.rfind('/'));
   }
+}
+
+std::string JsonPlaces::keyAt(const std::string& pointer) const {
+  const auto it = keyOffsets_.find(pointer);
+  return it != keyOffsets_.end() ? placeOf(it->second) : at(pointer);
 }
 
 }  // namespace zbuf

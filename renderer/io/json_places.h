@@ -10,6 +10,9 @@
 
 namespace zbuf {
 
+// "FILE:LINE:COL" of a byte offset in a file's text (columns count bytes, from 1).
+std::string textPlace(const std::string& file, const std::string& text, std::size_t offset);
+
 class JsonPlaces {
  public:
   // `text` must be valid JSON (parse it first); the file name prefixes every place.
@@ -18,6 +21,9 @@ class JsonPlaces {
   // "FILE:LINE:COL" of the value at `pointer`, or of its nearest enclosing value that was
   // found; "FILE" alone when none was.
   std::string at(const std::string& pointer) const;
+  // The same, but of the key when `pointer` names an object's member: where a reader points
+  // at a field that should not be there, or whose value is of the wrong kind.
+  std::string keyAt(const std::string& pointer) const;
   const std::string& file() const { return file_; }
 
  private:
@@ -25,8 +31,10 @@ class JsonPlaces {
   std::size_t skipSpace(std::size_t i) const;
   std::size_t skipString(std::size_t i) const;  // i at the opening quote; returns past the closing one
 
+  std::string placeOf(std::size_t offset) const { return textPlace(file_, text_, offset); }
+
   std::string file_, text_;
-  std::map<std::string, std::size_t> offsets_;
+  std::map<std::string, std::size_t> offsets_, keyOffsets_;
 };
 
 // A JSON pointer's reference token: "~" as "~0", "/" as "~1".

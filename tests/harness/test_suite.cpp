@@ -106,6 +106,14 @@ TEST_CASE("a case file that is wrong gets one message naming the file, line and 
        "none.cam"},
       {"an unknown pattern", "{\"zbuf-case\": 1,\n \"scene\": \"pattern:nope\"}\n", "2:2", "no such pattern"},
       {"a scene file with a mistake", "{\"zbuf-case\": 1,\n \"scene\": \"bad.sc\"}\n", "2:2", "bad.sc:2:"},
+      // A key's name written before it as a value does not move the place: the key is found
+      // in the document, not by searching its text.
+      {"a key whose name is also an earlier value", "{\"zbuf-case\": 1, \"note\": \"scene\",\n \"scene\": \"no-such.sc\"}\n",
+       "2:2", "no-such.sc"},
+      {"a list element that is not a string", "{\"zbuf-case\": 1,\n \"scene\": \"random:10\",\n \"tags\": [\"a\",\n  7]}\n",
+       "4:3", "expected a list of strings, found 7 in it"},
+      {"a second bad driver", "{\"zbuf-case\": 1,\n \"scene\": \"random:10\",\n \"drivers\": [\"llvmpipe\", \"llvmpipe2\"]}\n",
+       "3:26", "found 'llvmpipe2'"},
   };
   for (const Bad& b : bads) {
     CAPTURE(b.what);
@@ -123,6 +131,19 @@ TEST_CASE("a case file that is wrong gets one message naming the file, line and 
     REQUIRE(errors.size() == 1);
     CHECK(errors.front() == e);
   }
+}
+
+TEST_CASE("a mistake in suite.json is placed at its key in defaults, not at a key of the same name elsewhere", "[suite][errors]") {
+  const fs::path dir = freshDir("badmanifest");
+  write(dir / "a.json", R"({"zbuf-case": 1, "scene": "random:20"})");
+  // "bars" and "edge" appear before the defaults' own, as a note and a bar of a case list.
+  write(dir / "suite.json", "{\"zbuf-suite\": 1, \"note\": \"bars\",\n"
+                            " \"defaults\": {\"bars\": {\"llvmpipe/z24\": {\"why\": \"edge\",\n"
+                            "   \"edge\": \"some\"}}},\n"
+                            " \"cases\": [\"a.json\", \"b.json\"]}\n");
+  CHECK(loadError(dir).starts_with((dir / "suite.json").string() + ":3:4: bars: llvmpipe/z24: edge: expected a pixel count"));
+  write(dir / "suite.json", "{\"zbuf-suite\": 1,\n \"cases\": [\"a.json\",\n  \"b.json\"]}\n");
+  CHECK(loadError(dir) == (dir / "suite.json").string() + ":3:3: cases: b.json: no such case file");
 }
 
 TEST_CASE("suite.json's defaults apply, a case overrides them, and a manifest keeps its order", "[suite]") {
