@@ -4,7 +4,7 @@
 # zbuf::compare: the per-pixel, triangle-aware comparison of two renders (no suites, no files).
 add_library(zbuf_compare STATIC compare.cpp)
 add_library(zbuf::compare ALIAS zbuf_compare)
-target_link_libraries(zbuf_compare PUBLIC zbuf::core)
+target_link_libraries(zbuf_compare PUBLIC zbuf::pipeline)
 zbuf_set_target_options(zbuf_compare)
 
 # zbuf::conformance: suites of cases as data (suite.cpp), read through the options

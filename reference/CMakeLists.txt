@@ -1,6 +1,7 @@
-# The OSMesa oracle, alone. It renders from the render-job types of zbuf::core and never
-# reaches the software renderer. Optional: without libosmesa6-dev it is not built and its
-# tests report themselves skipped.
+# The OSMesa oracle, alone. It renders from the render-job types of zbuf::render_job, with the
+# vertex transform and frustum rule of zbuf::pipeline, and never reaches the software
+# renderer. Optional: without libosmesa6-dev it is not built and its tests report themselves
+# skipped.
 #   zbuf::reference_osmesa  the backend, linked against OSMesa (the viewer links this one)
 #   libzbuf-reference.so    the same as a module, opened at the first reference call
 #   zbuf::reference         the functions of osmesa_reference.h that open that module
@@ -22,7 +23,7 @@ endif()
 add_library(zbuf_reference_osmesa STATIC osmesa_reference.cpp)
 add_library(zbuf::reference_osmesa ALIAS zbuf_reference_osmesa)
 set_target_properties(zbuf_reference_osmesa PROPERTIES POSITION_INDEPENDENT_CODE ON)
-target_link_libraries(zbuf_reference_osmesa PUBLIC zbuf::core PRIVATE PkgConfig::OSMesa)
+target_link_libraries(zbuf_reference_osmesa PUBLIC zbuf::pipeline PRIVATE PkgConfig::OSMesa)
 zbuf_set_target_options(zbuf_reference_osmesa)
 
 if(ZBUF_LINK_MODULES)
@@ -34,7 +35,7 @@ else()
 
   add_library(zbuf_reference STATIC reference_loader.cpp)
   add_library(zbuf::reference ALIAS zbuf_reference)
-  target_link_libraries(zbuf_reference PUBLIC zbuf::core)
+  target_link_libraries(zbuf_reference PUBLIC zbuf::render_job)
   add_dependencies(zbuf_reference zbuf_reference_module)
   zbuf_set_target_options(zbuf_reference)
 endif()

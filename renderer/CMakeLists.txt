@@ -1,7 +1,11 @@
-# zbuf::core   math, view, scene, framebuffer, the render job types, and the contract's
-#              float32 vertex transform and frustum rule: what the software renderer and
-#              the OpenGL reference share. Needs GLM only.
-# zbuf::renderer  the software pipeline (pipeline/, raster/, render/) on top of core.
+# One target per folder, each linking only what is below it:
+# zbuf::core        math/, view/, scene/, framebuffer/, io/: the ground floor. Needs GLM (and
+#                   nlohmann's JSON, header-only, inside io/json_places.cpp).
+# zbuf::render_job  render/render_job.*: what a render takes and gives back, the hand-off from
+#                   a front end to the software renderer or to the OpenGL reference.
+# zbuf::pipeline    pipeline/: the contract's float32 vertex transform and frustum rule, which
+#                   the software renderer and the reference share so that they agree bit for bit.
+# zbuf::renderer    the software renderer (render/, with raster/'s headers) on top of them.
 # zbuf::imageio   image files through OpenImageIO (loaded as a module when first used).
 add_library(zbuf_core STATIC
   math/transform.cpp
@@ -28,13 +32,11 @@ add_library(zbuf_core STATIC
   scene/composer_binary_reader.cpp
   framebuffer/framebuffer.cpp
   framebuffer/depth_visualization.cpp
-  pipeline/vertex_transform.cpp
-  pipeline/frustum_rule.cpp
   framebuffer/sample_accumulator.cpp
-  render/render_job.cpp
   io/module_loader.cpp
   io/data_dir.cpp
   io/subprocess.cpp
+  io/json_places.cpp
 )
 add_library(zbuf::core ALIAS zbuf_core)
 # The teapot's patches compiled in from examples/teapot.bpt (the one copy of the data).
@@ -42,7 +44,8 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${PROJECT_SOURCE
 file(READ "${PROJECT_SOURCE_DIR}/examples/teapot.bpt" ZBUF_TEAPOT_TEXT)
 configure_file(scene/teapot_data.cpp.in "${CMAKE_CURRENT_BINARY_DIR}/teapot_data.cpp" @ONLY)
 target_include_directories(zbuf_core PUBLIC "${PROJECT_SOURCE_DIR}")
-target_link_libraries(zbuf_core PUBLIC glm::glm ${CMAKE_DL_LIBS})
+# nlohmann's JSON is header-only, and only io/json_places.cpp reads it: no header of core's shows it.
+target_link_libraries(zbuf_core PUBLIC glm::glm ${CMAKE_DL_LIBS} PRIVATE nlohmann_json::nlohmann_json)
 # Position-independent: the reference module links it.
 set_target_properties(zbuf_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # The source tree: where a binary run from its build folder finds its data (io/data_dir.h).
@@ -50,6 +53,17 @@ target_compile_definitions(zbuf_core PRIVATE ZBUF_MODULE_BUILD_DIR="${ZBUF_MODUL
                                              ZBUF_MODULE_INSTALL_SUBDIR="${ZBUF_MODULE_INSTALL_SUBDIR}"
                                              ZBUF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 zbuf_set_target_options(zbuf_core)
+
+add_library(zbuf_render_job STATIC render/render_job.cpp)
+add_library(zbuf::render_job ALIAS zbuf_render_job)
+target_link_libraries(zbuf_render_job PUBLIC zbuf::core)
+add_library(zbuf_pipeline STATIC pipeline/vertex_transform.cpp pipeline/frustum_rule.cpp)
+add_library(zbuf::pipeline ALIAS zbuf_pipeline)
+target_link_libraries(zbuf_pipeline PUBLIC zbuf::render_job)
+foreach(target zbuf_render_job zbuf_pipeline)
+  set_target_properties(${target} PROPERTIES POSITION_INDEPENDENT_CODE ON)  # as core: the reference module links them
+  zbuf_set_target_options(${target})
+endforeach()
 
 # The pass kernel is compiled once per CPU level (render/pass_kernel.h): a portable build,
 # and on x86-64 one for x86-64-v3 (AVX2, FMA) and one for x86-64-v4 (AVX-512), chosen at run
@@ -66,7 +80,7 @@ function(zbuf_add_kernel target namespace)
     target_compile_definitions(${target} PRIVATE ZBUF_KERNEL_ABI=${abi})
     target_compile_options(${target} PRIVATE ${options})
   endif()
-  target_link_libraries(${target} PUBLIC zbuf::core)
+  target_link_libraries(${target} PUBLIC zbuf::pipeline)
   zbuf_set_target_options(${target})
   set(zbuf_kernels ${zbuf_kernels} $<TARGET_OBJECTS:${target}> PARENT_SCOPE)
 endfunction()
@@ -86,7 +100,7 @@ add_library(zbuf_renderer STATIC
   ${zbuf_kernels}
 )
 add_library(zbuf::renderer ALIAS zbuf_renderer)
-target_link_libraries(zbuf_renderer PUBLIC zbuf::core Threads::Threads)
+target_link_libraries(zbuf_renderer PUBLIC zbuf::pipeline Threads::Threads)
 if(zbuf_have_v3)
   target_compile_definitions(zbuf_renderer PRIVATE ZBUF_HAVE_X86_64_V3 ZBUF_HAVE_X86_64_V4)
 endif()
@@ -139,7 +153,7 @@ zbuf_set_target_options(zbuf_assimp)
 add_library(zbuf_session STATIC session/viewing_state.cpp session/render_options.cpp session/hierarchy_editor.cpp
                                 session/mesh_editing.cpp)
 add_library(zbuf::session ALIAS zbuf_session)
-target_link_libraries(zbuf_session PUBLIC zbuf::core zbuf::animation PRIVATE zbuf::assimp)
+target_link_libraries(zbuf_session PUBLIC zbuf::render_job zbuf::animation PRIVATE zbuf::assimp)
 zbuf_set_target_options(zbuf_session)
 
 # zbuf::command_line: the view options' table given to CLI11, for the zbuf command and zbuf-view.
@@ -150,7 +164,7 @@ zbuf_set_target_options(zbuf_command_line)
 
 # zbuf::animation: keyframed motion (animation/keyframes.h) and where a scene's triangles are
 # at a time (animation/scene_animation.h), for motion blur and `zbuf animate`.
-add_library(zbuf_animation STATIC animation/keyframes.cpp animation/scene_animation.cpp io/json_places.cpp)
+add_library(zbuf_animation STATIC animation/keyframes.cpp animation/scene_animation.cpp)
 add_library(zbuf::animation ALIAS zbuf_animation)
 target_link_libraries(zbuf_animation PUBLIC zbuf::core PRIVATE nlohmann_json::nlohmann_json)
 zbuf_set_target_options(zbuf_animation)

@@ -148,6 +148,32 @@ set_tests_properties("install: an installed zbuf runs its conformance suite from
 add_test(NAME "layers: no file includes a header from a floor above its own"
          COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/layers/check_layers.cmake)
 
+# Targets match folders (tests/layers/check_targets.cmake): every source of the libraries below,
+# as the configure sees them, is checked against the folders its target is named for.
+set(zbuf_checked_targets zbuf_core zbuf_render_job zbuf_pipeline zbuf_kernel_portable zbuf_renderer zbuf_imageio
+    zbuf_assimp_import zbuf_assimp zbuf_session zbuf_command_line zbuf_animation zbuf_compare zbuf_conformance)
+set(target_sources "")
+foreach(target IN LISTS zbuf_checked_targets)
+  get_target_property(sources ${target} SOURCES)
+  get_target_property(folder ${target} SOURCE_DIR)
+  foreach(source IN LISTS sources)
+    if(source MATCHES "^\\$<")
+      continue()  # the kernels' objects, checked as their own targets
+    endif()
+    cmake_path(ABSOLUTE_PATH source BASE_DIRECTORY "${folder}" NORMALIZE OUTPUT_VARIABLE path)
+    cmake_path(IS_PREFIX PROJECT_BINARY_DIR "${path}" NORMALIZE generated)
+    cmake_path(IS_PREFIX PROJECT_SOURCE_DIR "${path}" NORMALIZE inside)
+    if(inside AND NOT generated)
+      cmake_path(RELATIVE_PATH path BASE_DIRECTORY "${PROJECT_SOURCE_DIR}")
+    endif()
+    string(APPEND target_sources "${target}|${path}\n")
+  endforeach()
+endforeach()
+file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/target_sources.txt" "${target_sources}")
+add_test(NAME "layers: each library compiles only sources from the folders it is named for"
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DTARGETS_FILE=${CMAKE_CURRENT_BINARY_DIR}/target_sources.txt
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/layers/check_targets.cmake)
+
 # The docs' commands as tests: every ```sh block of README.md and docs/*.md runs as written, in
 # order, in a scratch checkout, its key output checked (tests/docs/run-doc-examples says how a
 # block is marked). A sanitizer build skips the slow blocks; a build without the viewer or the
