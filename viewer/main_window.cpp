@@ -961,7 +961,7 @@ void MainWindow::resetView() {
 
 QString MainWindow::commandLine() const {
   std::vector<std::string> args{options_.zbufCommand, "render"};
-  for (std::string& a : state_.renderArguments()) args.push_back(std::move(a));
+  for (std::string& a : renderArguments(state_)) args.push_back(std::move(a));
   return q(shellCommand(args));
 }
 
@@ -974,7 +974,7 @@ void MainWindow::copyCommandLine() {
 bool MainWindow::addToSuite(const QString& path, const QString& note) {
   // The command line "Copy command line" gives, as a case: the scene and camera, and every
   // view option but the depth format, which the suite's depth_formats choose.
-  const std::vector<std::string> args = state_.renderArguments();
+  const std::vector<std::string> args = renderArguments(state_);
   if (!state_.scene() || state_.scene()->source.empty()) {
     showError("Add to suite: load a scene first");
     return false;

@@ -6,6 +6,8 @@
 #include <cstdlib>
 #include <limits>
 
+#include "renderer/math/decimal.h"
+#include "renderer/view/projection.h"
 #include "renderer/view/sample_offsets.h"
 
 namespace zbuf {
@@ -368,6 +370,42 @@ ViewingState makeViewingState(const RenderOptions& o) {
   state.setScene(std::move(scene));
   o.applyTo(state);
   return state;
+}
+
+std::vector<std::string> renderArguments(const ViewingState& state) {
+  std::vector<std::string> a{!state.scene() || state.scene()->source.empty() ? std::string("(no scene)") : state.scene()->source};
+  if (!state.cameraFile().empty()) a.insert(a.end(), {"--cam", state.cameraFile()});
+  const ViewParams& v = state.view();
+  a.insert(a.end(), {"--size", std::to_string(v.width) + "x" + std::to_string(v.height)});
+  const std::pair<const char*, double> sliders[] = {{"--d1", v.d1}, {"--d2", v.d2}, {"--fov", v.fov},
+                                                    {"--rx", v.rx}, {"--ry", v.ry}, {"--rz", v.rz},
+                                                    {"--tx", v.tx}, {"--ty", v.ty}, {"--tz", v.tz}};
+  for (const auto& [name, value] : sliders) a.insert(a.end(), {name, roundTripDecimal(value)});
+  const ProjectionParams& q = v.projection;
+  if (q.parallel()) a.insert(a.end(), {"--projection", std::string(toString(q.kind))});
+  if (q.kind == Projection::Axonometric) a.insert(a.end(), {"--axonometric", axonometricArgument(q)});
+  if (q.kind == Projection::Oblique)
+    a.insert(a.end(), {"--oblique", obliqueArgument(q), "--face", std::string(toString(q.face))});
+  a.insert(a.end(), {"--colors", std::string(toString(state.colorMode()))});
+  if (const std::optional<glm::vec3>& light = state.lightDirection())
+    a.insert(a.end(), {"--light", roundTripDecimal(light->x) + "," + roundTripDecimal(light->y) + "," +
+                                      roundTripDecimal(light->z)});
+  a.insert(a.end(), {"--depth-format", std::string(toString(state.depthFormat()))});
+  a.insert(a.end(), {"--samples", std::to_string(state.samples())});
+  if (state.frustumMode() == FrustumMode::Clip) a.insert(a.end(), {"--frustum", "clip"});
+  if (state.shading() == Shading::Smooth) a.insert(a.end(), {"--shading", "smooth"});
+  if (const DepthOfField& dof = state.depthOfField(); dof.enabled())
+    a.insert(a.end(), {"--dof", roundTripDecimal(dof.aperture) + "," + roundTripDecimal(dof.focus)});
+  if (state.animation()) {
+    a.insert(a.end(), state.animationArguments().begin(), state.animationArguments().end());
+    a.insert(a.end(), {"--frame", roundTripDecimal(state.frame()), "--shutter", roundTripDecimal(state.shutter())});
+  }
+  const SceneLoadSettings s = state.scene() ? state.scene()->settings : SceneLoadSettings{};
+  const SceneLoadSettings defaults;
+  if (s.sphereSlices != defaults.sphereSlices || s.sphereStacks != defaults.sphereStacks)
+    a.insert(a.end(), {"--sphere-res", std::to_string(s.sphereSlices) + "x" + std::to_string(s.sphereStacks)});
+  if (s.binaryLayout != defaults.binaryLayout) a.insert(a.end(), {"--binary-layout", s.binaryLayout});
+  return a;
 }
 
 RenderRequest prepare(const RenderOptions& o) { return makeViewingState(o).request(); }

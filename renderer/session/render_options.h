@@ -2,7 +2,7 @@
 // (a command line's arguments, a suite case's "view", the viewer's command line), checked
 // values out, applied to a ViewingState. Every front end reads them through this one table,
 // so an option means the same in `zbuf render`, in a suite case and in zbuf-view, and a
-// picture's command line (ViewingState::renderArguments) reads back to the same picture.
+// picture's command line (renderArguments, below) reads back to the same picture.
 // The binding to CLI11 is session/render_options_cli11.h; this file needs no CLI library.
 #pragma once
 
@@ -105,6 +105,11 @@ RenderOptions parseRenderArguments(const std::vector<std::string>& arguments);
 // The scene and camera loaded and the options applied: the one state every front end drives.
 // Throws UsageError for a bad option value, SceneError for a bad scene, ViewError for a bad view.
 ViewingState makeViewingState(const RenderOptions& options);
+
+// The `zbuf render` arguments (without "zbuf render") that reproduce state.request()'s picture
+// exactly, every slider as its shortest round-trip decimal: what parseRenderArguments reads
+// back to the same state, and the viewer's "Copy command line".
+std::vector<std::string> renderArguments(const ViewingState& state);
 
 // makeViewingState(options).request(): everything a render needs.
 RenderRequest prepare(const RenderOptions& options);

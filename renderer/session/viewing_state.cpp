@@ -263,41 +263,6 @@ RenderRequest ViewingState::request() {
   return r;
 }
 
-std::vector<std::string> ViewingState::renderArguments() const {
-  std::vector<std::string> a{scene_->source.empty() ? std::string("(no scene)") : scene_->source};
-  if (!cameraFile_.empty()) a.insert(a.end(), {"--cam", cameraFile_});
-  const ViewParams& v = view_;
-  a.insert(a.end(), {"--size", std::to_string(v.width) + "x" + std::to_string(v.height)});
-  const std::pair<const char*, double> sliders[] = {{"--d1", v.d1}, {"--d2", v.d2}, {"--fov", v.fov},
-                                                    {"--rx", v.rx}, {"--ry", v.ry}, {"--rz", v.rz},
-                                                    {"--tx", v.tx}, {"--ty", v.ty}, {"--tz", v.tz}};
-  for (const auto& [name, value] : sliders) a.insert(a.end(), {name, roundTripDecimal(value)});
-  const ProjectionParams& q = v.projection;
-  if (q.parallel()) a.insert(a.end(), {"--projection", std::string(toString(q.kind))});
-  if (q.kind == Projection::Axonometric) a.insert(a.end(), {"--axonometric", axonometricArgument(q)});
-  if (q.kind == Projection::Oblique)
-    a.insert(a.end(), {"--oblique", obliqueArgument(q), "--face", std::string(toString(q.face))});
-  a.insert(a.end(), {"--colors", std::string(toString(colorMode_))});
-  if (light_)
-    a.insert(a.end(), {"--light", roundTripDecimal(light_->x) + "," + roundTripDecimal(light_->y) + "," +
-                                      roundTripDecimal(light_->z)});
-  a.insert(a.end(), {"--depth-format", std::string(toString(depthFormat_))});
-  a.insert(a.end(), {"--samples", std::to_string(samples_)});
-  if (frustumMode_ == FrustumMode::Clip) a.insert(a.end(), {"--frustum", "clip"});
-  if (shading_ == Shading::Smooth) a.insert(a.end(), {"--shading", "smooth"});
-  if (dof_.enabled()) a.insert(a.end(), {"--dof", roundTripDecimal(dof_.aperture) + "," + roundTripDecimal(dof_.focus)});
-  if (animation_) {
-    a.insert(a.end(), animationArguments_.begin(), animationArguments_.end());
-    a.insert(a.end(), {"--frame", roundTripDecimal(frame_), "--shutter", roundTripDecimal(shutter_)});
-  }
-  const SceneLoadSettings& s = scene_->settings;
-  const SceneLoadSettings defaults;
-  if (s.sphereSlices != defaults.sphereSlices || s.sphereStacks != defaults.sphereStacks)
-    a.insert(a.end(), {"--sphere-res", std::to_string(s.sphereSlices) + "x" + std::to_string(s.sphereStacks)});
-  if (s.binaryLayout != defaults.binaryLayout) a.insert(a.end(), {"--binary-layout", s.binaryLayout});
-  return a;
-}
-
 Camera ViewingState::currentCamera() const {
   const ViewMatrices m = makeViewMatrices(view_, camera());
   // The eye frame in world space: V is rigid, so its inverse carries the eye's origin and

@@ -164,16 +164,14 @@ class ViewingState {
   Shading shading() const { return shading_; }
   const DepthOfField& depthOfField() const { return dof_; }
   const std::shared_ptr<const Animation>& animation() const { return animation_; }
+  // The --motion and --keys arguments the animation was made from, for a command line.
+  const std::vector<std::string>& animationArguments() const { return animationArguments_; }
   double frame() const { return frame_; }
   double shutter() const { return shutter_; }
 
   // Everything a render needs. Pass k draws at time frame + shutter * shutterTimes(N)[k]
   // (view/sample_offsets.h): the keyed sliders and the moving triangles as they are then.; throws ViewError if the view is impossible.
   RenderRequest request();
-
-  // The `zbuf render` arguments (without "zbuf render") that reproduce request()'s picture
-  // exactly: every slider as its shortest round-trip decimal.
-  std::vector<std::string> renderArguments() const;
 
   // A Composer camera that gives the current view with no slider moved: the eye, the view
   // direction, the up vector and the focal distance d1 (for "Save camera").

@@ -231,7 +231,7 @@ TEST_CASE("each pass of a motion-blurred redraw draws at its own time within the
     CHECK(passSoup(r.passes[k], r.soup())->size() == r.soup().size());
   }
   // The command line gives the same request back.
-  std::vector<std::string> args = state.renderArguments();
+  std::vector<std::string> args = renderArguments(state);
   const RenderRequest again = stateFor(args).request();
   for (std::size_t k = 0; k < 8; ++k) {
     CHECK(again.passes[k].time == r.passes[k].time);

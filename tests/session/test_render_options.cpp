@@ -182,5 +182,5 @@ TEST_CASE("options applied to a loaded state draw what makeViewingState draws fr
   CHECK(applied.colors() == direct.colors());
   CHECK(applied.shading == Shading::Smooth);
   CHECK(applied.passes.size() == 3);
-  CHECK(state.renderArguments() == makeViewingState(options).renderArguments());
+  CHECK(renderArguments(state) == renderArguments(makeViewingState(options)));
 }

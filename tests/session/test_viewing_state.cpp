@@ -51,7 +51,7 @@ TEST_CASE("A state's command line, parsed back by zbuf render's options, gives t
   state.setColorMode(seed % 3 ? ColorMode::Random : ColorMode::Material);
   state.setDepthFormat(seed % 2 ? DepthFormat::Z24 : DepthFormat::F32);
   const RenderRequest ours = state.request();
-  const RenderRequest parsed = parseAndPrepare(state.renderArguments());
+  const RenderRequest parsed = parseAndPrepare(renderArguments(state));
   CHECK(parsed.view.d1 == ours.view.d1);
   CHECK(parsed.view.rz == ours.view.rz);
   CHECK(parsed.view.projection.kind == ours.view.projection.kind);
