@@ -8,8 +8,11 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <string>
+#include <vector>
 
 #include <fcntl.h>
+#include <sys/prctl.h>
 #include <poll.h>
 #include <spawn.h>
 #include <sys/wait.h>
@@ -38,31 +41,60 @@ struct Pipe {
   }
 };
 
-// Where one stream's bytes go: memory, or the log file, up to the cap; the rest is counted.
+// Where one stream's bytes go: memory, or the log file, up to the cap; the rest is counted
+// (and, with keepHeadAndTail, its last bytes held until the end).
 struct Sink {
   std::string* memory = nullptr;
   int file = -1;
   std::uint64_t* total = nullptr;
   std::size_t kept = 0;
+  std::string tail;
 };
 
-void take(Sink& sink, const char* data, std::size_t n, std::size_t cap, bool& truncated) {
-  *sink.total += n;
-  const std::size_t room = cap > sink.kept ? cap - sink.kept : 0;
-  const std::size_t keep = std::min(room, n);
-  if (keep < n) truncated = true;
-  if (keep == 0) return;
+void put(Sink& sink, const char* data, std::size_t n) {
   if (sink.memory) {
-    sink.memory->append(data, keep);
-  } else {
-    for (std::size_t done = 0; done < keep;) {
-      const ssize_t w = ::write(sink.file, data + done, keep - done);
-      if (w < 0 && errno == EINTR) continue;
-      if (w <= 0) break;  // a full disk: the child goes on, its log stops
-      done += std::size_t(w);
-    }
+    sink.memory->append(data, n);
+    return;
   }
+  for (std::size_t done = 0; done < n;) {
+    const ssize_t w = ::write(sink.file, data + done, n - done);
+    if (w < 0 && errno == EINTR) continue;
+    if (w <= 0) break;  // a full disk: the child goes on, its log stops
+    done += std::size_t(w);
+  }
+}
+
+std::size_t tailCap(const SpawnOptions& o) { return o.keepHeadAndTail ? o.outputCap / 4 : 0; }
+
+void take(Sink& sink, const char* data, std::size_t n, const SpawnOptions& o, bool& truncated) {
+  *sink.total += n;
+  const std::size_t headCap = o.outputCap - tailCap(o);
+  const std::size_t room = headCap > sink.kept ? headCap - sink.kept : 0;
+  const std::size_t keep = std::min(room, n);
+  if (keep > 0) put(sink, data, keep);
   sink.kept += keep;
+  if (keep == n || tailCap(o) == 0) {
+    if (keep < n) truncated = true;
+    return;
+  }
+  sink.tail.append(data + keep, n - keep);
+  if (sink.tail.size() > 2 * tailCap(o)) sink.tail.erase(0, sink.tail.size() - tailCap(o));
+}
+
+// The tail held back, after a line that says how much of the middle was cut.
+void finish(Sink& sink, const SpawnOptions& o, bool& truncated) {
+  if (sink.tail.size() > tailCap(o)) sink.tail.erase(0, sink.tail.size() - tailCap(o));
+  if (sink.tail.empty()) return;
+  const std::uint64_t cut = *sink.total - sink.kept - sink.tail.size();
+  if (cut > 0) {
+    truncated = true;
+    const std::string line = "\n[zbuf: " + std::to_string(cut) + " bytes cut here; " + std::to_string(*sink.total) +
+                             " written in all]\n";
+    put(sink, line.data(), line.size());
+  }
+  put(sink, sink.tail.data(), sink.tail.size());
+  sink.kept += sink.tail.size();
+  sink.tail.clear();
 }
 
 }  // namespace
@@ -88,8 +120,8 @@ SpawnResult watch(pid_t pid, int outFd, int errFd, int logFd, const SpawnOptions
                   std::chrono::steady_clock::time_point t0, SpawnResult r) {
   Pipe out{outFd, -1}, err{errFd, -1};
   const bool twoPipes = logFd < 0;
-  Sink outSink{twoPipes ? &r.output : nullptr, logFd, &r.outputBytes};
-  Sink errSink{&r.errors, -1, &r.errorBytes};
+  Sink outSink{twoPipes ? &r.output : nullptr, logFd, &r.outputBytes, 0, {}};
+  Sink errSink{&r.errors, -1, &r.errorBytes, 0, {}};
   Sink& logSink = outSink;  // with a log, both streams share it and its cap
   auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
   int status = 0;
@@ -119,7 +151,7 @@ SpawnResult watch(pid_t pid, int outFd, int errFd, int logFd, const SpawnOptions
         continue;
       }
       Sink& sink = &p == &out ? logSink : (twoPipes ? errSink : logSink);
-      take(sink, buf, std::size_t(got), o.outputCap, r.truncated);
+      take(sink, buf, std::size_t(got), o, r.truncated);
     }
     const double t = elapsed();
     if (!exited && ::waitpid(pid, &status, WNOHANG) == pid) {
@@ -137,6 +169,8 @@ SpawnResult watch(pid_t pid, int outFd, int errFd, int logFd, const SpawnOptions
     }
   }
   out.closeRead(), err.closeRead();
+  finish(logSink, o, r.truncated);
+  if (twoPipes) finish(errSink, o, r.truncated);
   if (logFd >= 0) ::close(logFd);
   if (!exited) {
     // Its output is closed but it runs on: wait for its end within the limit.
@@ -195,6 +229,7 @@ SpawnResult runProcess(const SpawnOptions& o) {
   ::posix_spawn_file_actions_init(&actions);
   ::posix_spawnattr_init(&attr);
   ::posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
+  if (!o.workingDirectory.empty()) ::posix_spawn_file_actions_addchdir_np(&actions, o.workingDirectory.c_str());
   ::posix_spawn_file_actions_adddup2(&actions, out.write, 1);
   ::posix_spawn_file_actions_adddup2(&actions, twoPipes ? err.write : out.write, 2);
   // Every signal at its default and none blocked, whatever this process ignores or blocks;
@@ -229,6 +264,58 @@ SpawnResult watchProcess(pid_t pid, int outputFd, const SpawnOptions& options) {
   SpawnOptions o = options;
   o.logFile.clear();
   return watch(pid, outputFd, -1, -1, o, std::chrono::steady_clock::now(), SpawnResult{});
+}
+
+bool becomeSubreaper() { return ::prctl(PR_SET_CHILD_SUBREAPER, 1) == 0; }
+
+namespace {
+
+// Every process descended from `root`, by the parent links of /proc/PID/stat.
+std::vector<pid_t> descendantsOf(pid_t root) {
+  std::vector<std::pair<pid_t, pid_t>> links;  // (pid, its parent)
+  std::error_code ec;
+  for (const auto& entry : std::filesystem::directory_iterator("/proc", ec)) {
+    const std::string name = entry.path().filename().string();
+    if (name.empty() || name.find_first_not_of("0123456789") != std::string::npos) continue;
+    std::FILE* f = std::fopen((entry.path() / "stat").c_str(), "r");
+    if (!f) continue;  // gone since
+    char line[1024];
+    const bool read = std::fgets(line, sizeof line, f) != nullptr;
+    std::fclose(f);
+    if (!read) continue;
+    // "PID (COMM) STATE PPID ...": COMM may hold spaces and parentheses, so from the last ')'.
+    const char* close = std::strrchr(line, ')');
+    char state = 0;
+    int parent = 0;
+    if (close && std::sscanf(close + 1, " %c %d", &state, &parent) == 2 && state != 'Z')
+      links.emplace_back(pid_t(std::stoi(name)), pid_t(parent));
+  }
+  std::vector<pid_t> found{root};
+  for (std::size_t i = 0; i < found.size(); ++i)
+    for (const auto& [pid, parent] : links)
+      if (parent == found[i]) found.push_back(pid);
+  found.erase(found.begin());
+  return found;
+}
+
+}  // namespace
+
+std::size_t killDescendants() {
+  std::size_t killed = 0;
+  // Stopped first, then killed, so that none forks while the others are killed; again until
+  // none is left (a kill reparents its children to this process, found on the next round).
+  for (int round = 0; round < 100; ++round) {
+    const std::vector<pid_t> alive = descendantsOf(::getpid());
+    if (alive.empty()) break;
+    for (pid_t pid : alive) ::kill(pid, SIGSTOP);
+    for (pid_t pid : alive) killed += ::kill(pid, SIGKILL) == 0;
+    for (int status = 0; ::waitpid(-1, &status, WNOHANG) > 0;) {
+    }
+    ::usleep(1000);
+  }
+  for (int status = 0; ::waitpid(-1, &status, WNOHANG) > 0;) {
+  }
+  return killed;
 }
 
 std::string currentExecutable() {

@@ -29,8 +29,14 @@ struct SpawnOptions {
   // errors) unless a log file is named, which then receives both, in the order written.
   std::string logFile;
   std::size_t outputCap = std::size_t(1) << 20;  // bytes kept of each stream (or of the log)
+  // Past the cap, keep the stream's last quarter of the cap too, after a line that says how
+  // many bytes were cut there: for a log a person reads, whose end says why the child failed.
+  // Off: the first outputCap bytes only (a result read as data).
+  bool keepHeadAndTail = false;
   // Called about ten times a second while the child runs; false stops it (a memory cap).
   std::function<bool(pid_t)> keepGoing;
+  // The child's working folder; empty: this process's.
+  std::string workingDirectory;
   // A process group of its own, so that the time limit stops what it started too and what it
   // left running is stopped when it exits (a candidate). Off: it stays in this process's
   // group, and a Ctrl+C at the terminal reaches it as it reaches this process (a helper).
@@ -61,6 +67,18 @@ SpawnResult runProcess(const SpawnOptions& options);
 // The same watch over a child started otherwise (the Assimp sandbox's forked last resort):
 // `outputFd` (closed here) is read into the result's output, the limits apply, and it is reaped.
 SpawnResult watchProcess(pid_t pid, int outputFd, const SpawnOptions& options);
+
+// Makes this process the reaper of its descendants' orphans (PR_SET_CHILD_SUBREAPER): a
+// grandchild whose parent exits, even one that left the process group in a session of its
+// own (setsid), becomes this process's child instead of init's, where killDescendants finds it.
+// Returns false where the kernel has no such thing.
+bool becomeSubreaper();
+
+// Kills every process descended from this one (its children, theirs, and the orphans it
+// adopted as a subreaper) and reaps its children; returns how many it killed. Only for a
+// caller that knows none of them should be running: after an untrusted child has exited, with
+// no other child of this process at work (the conformance run between two candidates).
+std::size_t killDescendants();
 
 // This program's own path (/proc/self/exe), for a program that runs itself in a worker mode.
 std::string currentExecutable();

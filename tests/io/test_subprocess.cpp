@@ -115,3 +115,46 @@ TEST_CASE("a program that cannot start is reported, not thrown", "[io][subproces
   o.argv = {"sh", "-c", "exit 0"};  // a bare name is looked up on PATH
   CHECK(runProcess(o).succeeded());
 }
+
+TEST_CASE("a log kept head and tail says how much of its middle was cut", "[io][subprocess]") {
+  const std::string log = (std::filesystem::temp_directory_path() / ("zbuf-subprocess-ht-" + std::to_string(::getpid()))).string();
+  // 3 MB of 'a', then the line that says why it failed.
+  SpawnOptions o = sh("head -c 3000000 /dev/zero | tr '\\0' a; echo; echo 'the reason' >&2; exit 4");
+  o.logFile = log;
+  o.outputCap = 100000;
+  o.keepHeadAndTail = true;
+  const SpawnResult r = runProcess(o);
+  CHECK(r.exitCode == 4);
+  CHECK(r.truncated);
+  std::ifstream in(log, std::ios::binary);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::filesystem::remove(log);
+  const std::string cut = "\n[zbuf: " + std::to_string(3000012 - 100000) + " bytes cut here; 3000012 written in all]\n";
+  CHECK(text.size() == 100000 + cut.size());
+  CHECK(text.substr(0, 75000) == std::string(75000, 'a'));
+  CHECK(text.find(cut) == 75000);
+  CHECK(text.ends_with("a\nthe reason\n"));
+  // Under the cap nothing is cut, and nothing says so.
+  o.outputCap = 1 << 23;
+  runProcess(o);
+  CHECK(std::filesystem::file_size(log) == 3000012);
+  std::filesystem::remove(log);
+}
+
+TEST_CASE("a grandchild that left in a session of its own is found and killed by killDescendants", "[io][subprocess]") {
+  REQUIRE(becomeSubreaper());
+  const std::string pidFile =
+      (std::filesystem::temp_directory_path() / ("zbuf-subprocess-setsid-" + std::to_string(::getpid()))).string();
+  // The child starts a daemon in a new session (out of its group) and exits at once.
+  SpawnOptions o = sh("setsid sh -c 'echo $$ > " + pidFile + "; exec sleep 60' </dev/null >/dev/null 2>&1 & sleep 0.3");
+  CHECK(runProcess(o).succeeded());
+  pid_t daemon = 0;
+  for (int i = 0; i < 100 && daemon == 0; ++i, ::usleep(10000)) std::ifstream(pidFile) >> daemon;
+  std::filesystem::remove(pidFile);
+  REQUIRE(daemon > 0);
+  CHECK(alive(daemon));  // the group kill at the child's exit did not reach it
+  CHECK(killDescendants() >= 1);
+  for (int i = 0; i < 100 && alive(daemon); ++i) ::usleep(10000);
+  CHECK_FALSE(alive(daemon));
+  CHECK(killDescendants() == 0);
+}
