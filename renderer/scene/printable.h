@@ -8,8 +8,10 @@
 
 namespace zbuf {
 
-// Every byte below 0x20 and 0x7f as an escape (\t, \n, \r, or \xHH); everything else as is,
-// UTF-8 included.
+// Every byte below 0x20 and 0x7f as an escape (\t, \n, \r, or \xHH), and so every byte that
+// is not part of well-formed UTF-8, and the C1 controls U+0080..U+009F; everything else, UTF-8
+// included, as is. The result is valid UTF-8 with no control character: safe for a terminal,
+// and for JSON and XML once their own characters are escaped.
 std::string printable(std::string_view bytes);
 
 // Appends `\xHH` (two lower-case hex digits) for the byte: the one escape of printable() and

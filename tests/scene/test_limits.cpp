@@ -271,6 +271,10 @@ TEST_CASE("an object name with any byte value reads back the same after an ASCII
 
 TEST_CASE("control bytes from a file are escaped in messages", "[scene][limits][messages]") {
   CHECK(printable("a\x1b[31mb\x07\t\n\x7f\xc3\xa9") == "a\\x1b[31mb\\x07\\t\\n\\x7f\xc3\xa9");
+  // Bytes that are not UTF-8 (a lone continuation, a truncated sequence, an overlong '/', a
+  // surrogate) and the C1 control CSI are escaped; well-formed UTF-8 stays.
+  CHECK(printable("\x80|\xe2\x82|\xc0\xaf|\xed\xa0\x80|\xc2\x9b|\xe2\x82\xac\xf0\x9f\x98\x80") ==
+        "\\x80|\\xe2\\x82|\\xc0\\xaf|\\xed\\xa0\\x80|\\xc2\\x9b|\xe2\x82\xac\xf0\x9f\x98\x80");
   const std::string bad = kAsciiHeader + "camera \x1b]0;pwned\x07 {\n";
   try {
     parseComposer(bad, "ctl.sc");
