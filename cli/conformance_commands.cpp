@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <tuple>
 
@@ -25,6 +26,7 @@
 #endif
 #include "renderer/framebuffer/depth_visualization.h"
 #include "renderer/io/image_io.h"
+#include "renderer/scene/printable.h"
 
 namespace fs = std::filesystem;
 
@@ -231,7 +233,8 @@ int conform(ConformOptionsCli o) {
     for (const std::string& d : o.drivers) opts.drivers.push_back(parseDriver(d));
     std::tie(opts.shardIndex, opts.shardCount) = parseShard(o.shard);
     const bool tty = ::isatty(STDERR_FILENO);
-    opts.progress = [tty](std::size_t done, std::size_t total, const std::string& what) {
+    opts.progress = [tty](std::size_t done, std::size_t total, const std::string& text) {
+      const std::string what = printable(text);  // case names are a suite's bytes
       if (tty) {
         const int width = 30, filled = total ? int(width * done / total) : width;
         std::fprintf(stderr, "\r[%s%s] %3zu/%zu %-50.50s", std::string(filled, '#').c_str(),
@@ -243,10 +246,21 @@ int conform(ConformOptionsCli o) {
     };
     result = runConformance(opts);
   }
-  writeResultsJson(result, o.out);
-  writeHtmlReport(result, o.out);
-  if (!o.junit.empty()) writeJunit(result, o.junit);
+  // Each output is written even when another cannot be (a full disk, a folder not writable).
+  bool written = true;
+  auto write = [&](const std::function<void()>& step) {
+    try {
+      step();
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "zbuf: %s\n", printable(e.what()).c_str());
+      written = false;
+    }
+  };
+  write([&] { writeResultsJson(result, o.out); });
+  write([&] { writeHtmlReport(result, o.out); });
+  if (!o.junit.empty()) write([&] { writeJunit(result, o.junit); });
   std::printf("%s", summaryTable(result).c_str());
+  if (!written) return 1;
   std::printf("report: %s\n", (fs::path(o.out) / "index.html").string().c_str());
   return result.passed() ? 0 : 1;
 }

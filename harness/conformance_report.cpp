@@ -11,12 +11,17 @@
 
 #include <nlohmann/json.hpp>
 
+#include "renderer/scene/printable.h"
+
 namespace fs = std::filesystem;
 
 namespace zbuf {
 namespace {
 
-std::string escape(const std::string& s) {
+// For HTML and XML: the text made printable first (renderer/scene/printable.h), since a control
+// byte is not allowed in XML 1.0 even as a character reference, and invalid UTF-8 breaks both.
+std::string escape(const std::string& text) {
+  const std::string s = printable(text);
   std::string out;
   for (char c : s) {
     switch (c) {
@@ -85,8 +90,9 @@ void writeResultsJson(const ConformResult& r, const std::string& outDir) {
     nlohmann::json worst = nlohmann::json::array();
     for (const PixelReport& p : c.worst) worst.push_back(pixelJson(p));
     doc["outcomes"].push_back({{"case", o.caseName}, {"family", o.family}, {"driver", o.driver},
-                               {"renderer", o.renderer}, {"picture", o.picture}, {"variant", o.variant},
-                               {"exit_status", o.exitStatus}, {"seconds", o.seconds}, {"command", o.command},
+                               {"renderer", o.renderer}, {"candidate", o.candidate}, {"picture", o.picture},
+                               {"variant", o.variant}, {"exit_status", o.exitStatus}, {"signal", o.signal},
+                               {"timed_out", o.timedOut}, {"seconds", o.seconds}, {"command", o.command},
                                {"depth_format", o.depthFormat}, {"reference_renderer", o.referenceRenderer},
                                {"folder", o.folder}, {"width", c.width}, {"height", c.height},
                                {"pixels", c.pixels}, {"covered", c.covered}, {"matching", c.matching},
@@ -100,7 +106,10 @@ void writeResultsJson(const ConformResult& r, const std::string& outDir) {
                                {"reference_fragments_written", o.countsReference.fragmentsWritten},
                                {"matrix_difference", o.matrixDifference}});
   }
-  writeFile((fs::path(outDir) / "results.json").string(), doc.dump(1) + "\n");
+  // Every string from a candidate is made printable where it is made; `replace` is the last
+  // guard, so that no byte can keep the results from being written.
+  writeFile((fs::path(outDir) / "results.json").string(),
+            doc.dump(1, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
 }
 
 ConformResult readResultsJson(const std::string& runDir, const std::string& outDir) {
@@ -119,6 +128,10 @@ ConformResult readResultsJson(const std::string& runDir, const std::string& outD
     o.caseName = j["case"], o.family = j["family"], o.driver = j["driver"], o.depthFormat = j["depth_format"];
     o.referenceRenderer = j["reference_renderer"];
     o.renderer = j.value("renderer", std::string("zbuf"));
+    // Before "candidate" was written, a renderer other than "zbuf" was a candidate.
+    o.candidate = j.value("candidate", o.renderer != "zbuf");
+    o.signal = j.value("signal", 0);
+    o.timedOut = j.value("timed_out", false);
     o.variant = j.value("variant", o.depthFormat);
     o.picture = j.value("picture", "zbuf-" + o.depthFormat + ".png");
     o.exitStatus = j.value("exit_status", 0);
@@ -146,7 +159,7 @@ ConformResult readResultsJson(const std::string& runDir, const std::string& outD
 std::vector<CandidateSummary> candidateSummaries(const ConformResult& r) {
   std::vector<CandidateSummary> out;
   for (const CaseOutcome& o : r.outcomes) {
-    if (o.renderer == "zbuf" && o.seconds < 0) continue;
+    if (!o.candidate) continue;
     auto it = std::find_if(out.begin(), out.end(), [&](const CandidateSummary& c) { return c.label == o.renderer; });
     if (it == out.end()) it = out.insert(out.end(), CandidateSummary{o.renderer, 0, 0, 0, 0, {}});
     ++it->comparisons;
@@ -170,16 +183,18 @@ std::string summaryTable(const ConformResult& r) {
   s << line;
   for (const CaseOutcome& o : r.outcomes) {
     const Comparison& c = o.comparison;
-    std::snprintf(line, sizeof line, "%-40s %-12s %-9s %-4s %8llu %6llu %6llu %6llu %10.3g  %s\n", o.caseName.c_str(),
-                  o.renderer.c_str(), o.driver.c_str(), o.depthFormat.c_str(), (unsigned long long)c.pixels,
-                  (unsigned long long)c.edge, (unsigned long long)c.tie, (unsigned long long)c.realErrors(),
-                  c.maxDepthError, c.passed ? "PASS" : ("FAIL: " + c.verdict).c_str());
+    // Names and verdicts carry a suite's and a candidate's bytes: made printable for the terminal.
+    std::snprintf(line, sizeof line, "%-40s %-12s %-9s %-4s %8llu %6llu %6llu %6llu %10.3g  %s\n",
+                  printable(o.caseName).c_str(), printable(o.renderer).c_str(), o.driver.c_str(), o.depthFormat.c_str(),
+                  (unsigned long long)c.pixels, (unsigned long long)c.edge, (unsigned long long)c.tie,
+                  (unsigned long long)c.realErrors(), c.maxDepthError,
+                  c.passed ? "PASS" : ("FAIL: " + printable(c.verdict)).c_str());
     s << line;
   }
-  for (const std::string& e : r.errors) s << "ERROR: " << e << "\n";
+  for (const std::string& e : r.errors) s << "ERROR: " << printable(e) << "\n";
   for (const CandidateSummary& c : candidateSummaries(r)) {
     std::snprintf(line, sizeof line, "candidate %s: %zu of %zu passed (%.0f%%); %.2f s in all, %.3f s median per case\n",
-                  c.label.c_str(), c.passed, c.comparisons, c.comparisons ? 100.0 * double(c.passed) / double(c.comparisons) : 0.0,
+                  printable(c.label).c_str(), c.passed, c.comparisons, c.comparisons ? 100.0 * double(c.passed) / double(c.comparisons) : 0.0,
                   c.totalSeconds, c.medianSeconds);
     s << line;
   }
@@ -204,7 +219,7 @@ void writeJunit(const ConformResult& r, const std::string& path) {
     for (const CaseOutcome* o : outcomes) {
       const Comparison& c = o->comparison;
       x << "    <testcase classname=\"conform." << escape(family) << "\" name=\"" << escape(o->caseName) << " ["
-        << escape(o->renderer == "zbuf" ? o->driver + ", " + o->depthFormat : o->renderer + " vs " + o->driver)
+        << escape(!o->candidate ? o->driver + ", " + o->depthFormat : o->renderer + " vs " + o->driver)
         << "]\">\n";
       x << "      <system-out>" << c.pixels << " pixels, " << c.edge << " edge, " << c.tie << " tie, " << c.realErrors()
         << " real, max depth error " << c.maxDepthError << "</system-out>\n";
@@ -254,10 +269,11 @@ void writeHtmlReport(const ConformResult& r, const std::string& outDir) {
       h << "<tr><td class=\"l\"><a href=\"#case-" << escape(name) << "\">" << escape(name) << "</a></td>";
       for (const CandidateSummary& c : candidates) {
         const auto it = std::find_if(r.outcomes.begin(), r.outcomes.end(),
-                                     [&](const CaseOutcome& o) { return o.caseName == name && o.renderer == c.label; });
+                                     [&](const CaseOutcome& o) { return o.caseName == name && o.candidate && o.renderer == c.label; });
         if (it == r.outcomes.end()) h << "<td>-</td>";
-        else h << "<td class=\"l " << (it->comparison.passed ? "pass\">PASS" : "fail\">FAIL") << " ("
-               << fmt(it->seconds, "%.2f") << " s)</td>";
+        else if (it->comparison.passed) h << "<td class=\"l pass\">PASS (" << fmt(it->seconds, "%.2f") << " s)</td>";
+        else h << "<td class=\"l fail\">FAIL: " << escape(it->comparison.verdict) << " (" << fmt(it->seconds, "%.2f")
+               << " s)</td>";
       }
       h << "</tr>\n";
     }
@@ -298,7 +314,7 @@ void writeHtmlReport(const ConformResult& r, const std::string& outDir) {
     for (const CaseOutcome* o : outs)
       if (!o->picture.empty() && std::find(pictures.begin(), pictures.end(), o->picture) == pictures.end()) {
         pictures.push_back(o->picture);
-        fig(o->picture, o->renderer == "zbuf" ? "zbuf, " + o->depthFormat : o->renderer);
+        fig(o->picture, !o->candidate ? "zbuf, " + o->depthFormat : o->renderer);
       }
     std::vector<std::string> drivers;
     for (const CaseOutcome* o : outs)
@@ -312,15 +328,19 @@ void writeHtmlReport(const ConformResult& r, const std::string& outDir) {
     h << "</div>\n";
     for (const CaseOutcome* o : outs) {
       const Comparison& c = o->comparison;
-      const std::string who = o->renderer == "zbuf" ? "zbuf in " + o->depthFormat : o->renderer;
+      const std::string who = !o->candidate ? "zbuf in " + o->depthFormat : o->renderer;
       h << "<h3>" << escape(who) << " vs " << o->driver << ": <span class=\"" << (c.passed ? "pass" : "fail")
         << "\">" << escape(c.verdict) << "</span></h3>\n";
       if (!o->command.empty())
-        h << "<p>Ran <code>" << escape(o->command) << "</code>: exit status " << o->exitStatus << " in "
+        h << "<p>Ran <code>" << escape(o->command) << "</code>: "
+          << (o->timedOut ? std::string("stopped at the time limit")
+              : o->signal ? "killed by signal " + std::to_string(o->signal)
+                          : "exit status " + std::to_string(o->exitStatus))
+          << " after "
           << fmt(o->seconds, "%.3f") << " s (its output: " << escape(o->folder + "/" + o->variant + ".log") << ").</p>\n";
       h << "<p>" << c.covered << " covered pixels; " << c.edge << " edge, " << c.tie << " tie, " << c.missing
         << " missing, " << c.extra << " extra, " << c.wrong << " wrong, " << c.depth << " depth";
-      if (o->renderer == "zbuf")  // what only zbuf reports: counts and matrices
+      if (!o->candidate)  // what only zbuf reports: counts and matrices
         h << "; mean depth error " << fmt(c.meanDepthError) << "; fragments written: zbuf "
           << o->countsOurs.fragmentsWritten << ", " << o->driver << " (occlusion query) "
           << o->countsReference.fragmentsWritten

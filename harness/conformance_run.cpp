@@ -17,6 +17,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "renderer/math/decimal.h"
 #include "renderer/scene/composer.h"
 #include "renderer/scene/generators.h"
 #include "renderer/scene/load_scene.h"
@@ -222,11 +223,13 @@ namespace {
 // What was judged for one case: zbuf's picture in one depth format, or a candidate's.
 struct Judged {
   std::string renderer = "zbuf", variant, picture;
+  bool candidate = false;
   DepthFormat format = DepthFormat::Z24;
   RenderResult final;
   RenderResult id;                   // smooth shading: the same job flat in Id colours
   std::vector<RenderResult> passes;  // zbuf's sample passes, when several
-  int exitStatus = 0;
+  int exitStatus = 0, signal = 0;    // a candidate's exit status, or the signal that ended it
+  bool timedOut = false;
   double seconds = -1;
   std::string command, failure;      // failure: why a candidate gave nothing to compare
 };
@@ -250,35 +253,59 @@ const BarSpec& candidateBar(const SuiteCase& sc, const std::string& driver) {
   return it != sc.bars.end() ? it->second : sc.bar(driver, sc.depthFormats.front());
 }
 
-struct CommandRun {
-  int exitStatus = 0;  // -1: killed at the time limit; 128 + N: killed by signal N
-  double seconds = 0;
-};
-
-// A candidate's log: what it prints for one case, kept up to this many bytes (the rest is
-// counted and dropped, so that a candidate that prints without end fills no disk).
+// A candidate's log: what it prints for one case, kept up to this many bytes, its head and its
+// tail (the middle is counted and dropped, so that a candidate that prints without end fills
+// no disk, and the last lines, which say why it failed, are kept).
 constexpr std::size_t kCandidateLogCap = std::size_t(1) << 20;
 
-// `command` run by /bin/sh with `args` appended as "$@" (so that no argument is re-split),
-// in a process group of its own so that a time-out stops everything it started; stdout and
-// stderr into `log`.
-CommandRun runCommand(const std::string& command, const std::vector<std::string>& args, double timeout,
-                      const std::string& log) {
+// `command` run by /bin/sh with `args` appended as "$@" (so that no argument is re-split), in
+// `work`, in a process group of its own so that a time-out stops everything it started;
+// stdout and stderr into `log`. What it left running, even in a session of its own, is killed
+// when it ends (the run is the subreaper of its descendants, and no other child runs meanwhile).
+SpawnResult runCommand(const std::string& command, const std::vector<std::string>& args, double timeout,
+                       const fs::path& work, const std::string& log) {
   SpawnOptions spawn;
-  spawn.argv = {"/bin/sh", "-c", command + " \"$@\"", "sh"};
+  // A simple command replaces the shell (exec), so that a signal that ends it is seen as one;
+  // of a compound one (;, &&, |, ...) the shell reports a signal as the status 128 + N.
+  const bool simple = command.find_first_of(";&|<>()`$\n{}") == std::string::npos;
+  spawn.argv = {"/bin/sh", "-c", (simple ? "exec " : "") + command + " \"$@\"", "sh"};
   spawn.argv.insert(spawn.argv.end(), args.begin(), args.end());
   spawn.timeoutSeconds = timeout;
+  spawn.workingDirectory = work.string();
   spawn.logFile = log;
   spawn.outputCap = kCandidateLogCap;
+  spawn.keepHeadAndTail = true;
   const SpawnResult r = runProcess(spawn);
+  killDescendants();
   if (r.end == SpawnResult::End::NotStarted)
     throw std::runtime_error("could not start a process for the candidate (" + r.startError + ")");
-  CommandRun run;
-  run.seconds = r.seconds;
-  run.exitStatus = r.end == SpawnResult::End::Exited ? r.exitCode
-                   : r.end == SpawnResult::End::Signalled ? 128 + r.signal
-                                                          : -1;
-  return run;
+  return r;
+}
+
+// A folder of its own for one candidate's run of one case, outside the run's output folder,
+// which the candidate is never given: it holds the case's inputs, then the candidate's outputs.
+struct WorkFolder {
+  fs::path path;
+  WorkFolder() {
+    std::string name = (fs::temp_directory_path() / "zbuf-candidate-XXXXXX").string();
+    if (!::mkdtemp(name.data())) throw std::runtime_error("no scratch folder for the candidate: " + name);
+    path = name;
+  }
+  ~WorkFolder() {
+    std::error_code ec;
+    fs::remove_all(path, ec);
+  }
+  WorkFolder(const WorkFolder&) = delete;
+  WorkFolder& operator=(const WorkFolder&) = delete;
+};
+
+// A file the candidate wrote, into the case's folder: only a regular file (not a link the
+// candidate planted to something else), copied since the scratch folder may be on another disk.
+void keepOutput(const fs::path& from, const fs::path& to) {
+  std::error_code ec;
+  fs::remove(to, ec);
+  if (!fs::is_regular_file(fs::symlink_status(from, ec))) return;
+  fs::copy_file(from, to, fs::copy_options::overwrite_existing, ec);
 }
 
 // The scene a candidate reads: a Composer file as it is; a generator, pattern or foreign
@@ -300,45 +327,97 @@ std::string candidateScene(const SuiteCase& sc, const fs::path& dir) {
   return fs::absolute(out).string();
 }
 
+// A candidate runs in a scratch folder of its own, so a program its command names by a relative
+// path (./my-renderer, student/run.sh) is named from the folder the run started in.
+std::string fromHere(const std::string& command) {
+  const std::size_t start = command.find_first_not_of(" \t");
+  if (start == std::string::npos) return command;
+  const std::size_t end = command.find_first_of(" \t", start);
+  const std::string first = command.substr(start, end == std::string::npos ? std::string::npos : end - start);
+  const bool relativePath = first.find('/') != std::string::npos && first[0] != '/' &&
+                            first.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789"
+                                                    "-_./+,@%") == std::string::npos;
+  if (!relativePath) return command;
+  return command.substr(0, start) + shellCommand({fs::absolute(first).lexically_normal().string()}) +
+         (end == std::string::npos ? std::string() : command.substr(end));
+}
+
 Judged runCandidate(const Candidate& cand, const SuiteCase& sc, const ConformanceCase& c, const fs::path& dir,
                     const ConformOptions& o, bool checkDepth) {
   Judged j;
-  j.renderer = cand.label;
+  j.renderer = cand.label, j.candidate = true;
   j.variant = "cand-" + safeLabel(cand.label);
   j.picture = j.variant + ".png";
-  const std::string png = fs::absolute(dir / j.picture).string(), exr = fs::absolute(dir / (j.variant + "-depth.exr")).string();
-  fs::remove(png), fs::remove(exr);
-  std::vector<std::string> args{candidateScene(sc, dir)};
-  if (!sc.camera.empty()) args.insert(args.end(), {"--cam", fs::absolute(sc.camera).string()});
+  const fs::path png = dir / j.picture, exr = dir / (j.variant + "-depth.exr"), log = dir / (j.variant + ".log");
+  for (const fs::path& p : {png, exr, log}) fs::remove(p);
+  // The candidate is given copies of the case's inputs in its own folder, and writes there;
+  // `shown` is the same command line with the case folder's files, for a grader to run again.
+  const WorkFolder work;
+  std::vector<std::string> args, shown;
+  auto input = [&](const std::string& file, const std::string& name) {
+    fs::copy_file(file, work.path / name, fs::copy_options::overwrite_existing);
+    args.push_back((work.path / name).string());
+    shown.push_back(fs::absolute(file).string());
+  };
+  auto both = [&](std::initializer_list<std::string> a) {
+    args.insert(args.end(), a), shown.insert(shown.end(), a);
+  };
+  const std::string scene = candidateScene(sc, dir);
+  input(scene, "scene" + fs::path(scene).extension().string());
+  if (!sc.camera.empty()) both({"--cam"}), input(sc.camera, "camera.cam");
   // The candidate draws triangle ids, whatever colours the case shows.
   const std::vector<std::string> view = withoutOptions(sc.view, {"--colors"});
-  args.insert(args.end(), view.begin(), view.end());
-  args.insert(args.end(), {"--colors", "id", "-o", png});
-  if (checkDepth) args.insert(args.end(), {"--depth", exr});
-  j.command = cand.command + " " + shellCommand(args);
-  const CommandRun run = runCommand(cand.command, args, o.candidateTimeout, (dir / (j.variant + ".log")).string());
-  j.exitStatus = run.exitStatus, j.seconds = run.seconds;
+  for (std::size_t i = 0; i < view.size(); ++i) {
+    if (view[i] == "--keys" && i + 1 < view.size()) both({"--keys"}), input(view[++i], "keys.json");
+    else if (view[i].starts_with("--keys=")) both({"--keys"}), input(view[i].substr(7), "keys.json");
+    else both({view[i]});
+  }
+  both({"--colors", "id", "-o"});
+  args.push_back((work.path / "out.png").string()), shown.push_back(fs::absolute(png).string());
+  if (checkDepth) {
+    both({"--depth"});
+    args.push_back((work.path / "depth.exr").string()), shown.push_back(fs::absolute(exr).string());
+  }
+  j.command = printable(cand.command + " " + shellCommand(shown));
+  const SpawnResult run = runCommand(cand.command, args, o.candidateTimeout, work.path, (work.path / "log").string());
+  keepOutput(work.path / "out.png", png);
+  keepOutput(work.path / "depth.exr", exr);
+  keepOutput(work.path / "log", log);
+  j.seconds = run.seconds;
+  j.exitStatus = run.end == SpawnResult::End::Exited ? run.exitCode : -1;
+  j.signal = run.end == SpawnResult::End::Signalled ? run.signal : 0;
+  j.timedOut = run.end == SpawnResult::End::TimedOut;
+  // The last line it printed, as text that is safe anywhere (it is the candidate's bytes).
   auto logTail = [&] {
-    std::ifstream in(dir / (j.variant + ".log"));
-    std::string line, last;
-    while (std::getline(in, line))
-      if (!line.empty()) last = line;
-    return last.empty() ? std::string() : ": " + last.substr(0, 200);
+    std::ifstream in(log, std::ios::binary);
+    in.seekg(0, std::ios::end);
+    const std::streamoff size = in.tellg();
+    in.seekg(std::max<std::streamoff>(0, size - 4096));
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    while (!text.empty() && (text.back() == '\n' || text.back() == '\r')) text.pop_back();
+    const std::size_t nl = text.find_last_of('\n');
+    if (nl != std::string::npos) text.erase(0, nl + 1);
+    return text.empty() ? std::string() : ": " + printable(text.substr(0, 200));
   };
-  if (run.exitStatus == -1) {
-    j.failure = "stopped after the time limit of " + std::to_string(int(o.candidateTimeout)) + " s";
+  if (j.timedOut) {
+    j.failure = "stopped after the time limit of " + roundTripDecimal(o.candidateTimeout) + " s";
     return j;
   }
-  if (run.exitStatus != 0) {
-    j.failure = "exited with status " + std::to_string(run.exitStatus) + logTail();
+  if (run.end != SpawnResult::End::Exited) {
+    j.failure = run.describe() + logTail();
+    return j;
+  }
+  if (run.exitCode != 0) {
+    j.failure = "exited with status " + std::to_string(run.exitCode) + logTail();
     return j;
   }
   if (!fs::exists(png)) {
-    j.failure = "wrote no image (-o " + png + ")";
+    j.failure = fs::exists(fs::symlink_status(work.path / "out.png")) ? "wrote its image as a link, not a file (-o)"
+                                                                       : "wrote no image (-o)";
     return j;
   }
   try {
-    j.final.rgb = readRgb8(png, j.final.width, j.final.height);
+    j.final.rgb = readRgb8(png.string(), j.final.width, j.final.height);
     if (j.final.width != c.job.width || j.final.height != c.job.height) {
       j.failure = "wrote a " + std::to_string(j.final.width) + "x" + std::to_string(j.final.height) + " image, expected " +
                   std::to_string(c.job.width) + "x" + std::to_string(c.job.height);
@@ -346,11 +425,11 @@ Judged runCandidate(const Candidate& cand, const SuiteCase& sc, const Conformanc
     }
     if (checkDepth) {
       if (!fs::exists(exr)) {
-        j.failure = "wrote no depth image (--depth " + exr + ")";
+        j.failure = "wrote no depth image (--depth)";
         return j;
       }
       int w = 0, h = 0;
-      j.final.depth = readDepth(exr, w, h);
+      j.final.depth = readDepth(exr.string(), w, h);
       if (w != c.job.width || h != c.job.height) {
         j.failure = "wrote a " + std::to_string(w) + "x" + std::to_string(h) + " depth image, expected " +
                     std::to_string(c.job.width) + "x" + std::to_string(c.job.height);
@@ -358,7 +437,7 @@ Judged runCandidate(const Candidate& cand, const SuiteCase& sc, const Conformanc
       }
     }
   } catch (const std::exception& e) {
-    j.failure = std::string("wrote an image that cannot be read: ") + e.what();
+    j.failure = "wrote an image that cannot be read: " + printable(e.what());
   }
   return j;
 }
@@ -418,31 +497,46 @@ ConformResult runConformance(const ConformOptions& options) {
     if (!formats.empty()) c.depthFormats = formats;
     else if (o.candidates.empty()) c.depthFormats.clear();
   }
-  // One child per driver, both at once (the machine's two cores); this process renders
-  // the software side (or runs the candidates) meanwhile. Each child is zbuf run again
-  // (`zbuf reference-worker ORDER`), never a fork of this threaded process: OSMesa picks its
-  // driver once per process, and a forked child hung in OpenEXR's thread pool.
+  // One child per driver, both at once (the machine's two cores). Each child is zbuf run
+  // again (`zbuf reference-worker ORDER`), never a fork of this threaded process: OSMesa picks
+  // its driver once per process, and a forked child hung in OpenEXR's thread pool.
+  std::vector<ReferenceDriver> workerDrivers;
+  for (ReferenceDriver d : o.drivers)
+    if (std::any_of(cases.begin(), cases.end(), [&](const SuiteCase& c) { return caseUses(c, driverName(d)); }))
+      workerDrivers.push_back(d);
   std::vector<std::pair<ReferenceDriver, std::future<SpawnResult>>> children;
-  std::fflush(nullptr);
-  for (ReferenceDriver d : o.drivers) {
-    if (std::none_of(cases.begin(), cases.end(), [&](const SuiteCase& c) { return caseUses(c, driverName(d)); }))
-      continue;
-    if (o.workerProgram.empty()) {
-      result.errors.push_back(std::string("no program to draw the ") + driverName(d) +
-                              " side with (ConformOptions::workerProgram)");
-      continue;
+  auto startReference = [&] {
+    std::fflush(nullptr);
+    for (ReferenceDriver d : workerDrivers) {
+      if (o.workerProgram.empty()) {
+        result.errors.push_back(std::string("no program to draw the ") + driverName(d) +
+                                " side with (ConformOptions::workerProgram)");
+        continue;
+      }
+      const std::string order = (fs::path(o.outDir) / (std::string("reference-") + driverName(d) + ".json")).string();
+      writeReferenceOrder(order, d, cases, o);
+      SpawnOptions spawn;
+      spawn.argv = {o.workerProgram, "reference-worker", order};
+      spawn.outputCap = std::size_t(1) << 20;
+      spawn.ownGroup = false;  // a Ctrl+C stops it with the run
+      children.emplace_back(d, std::async(std::launch::async, runProcess, spawn));
     }
-    const std::string order = (fs::path(o.outDir) / (std::string("reference-") + driverName(d) + ".json")).string();
-    writeReferenceOrder(order, d, cases, o);
-    SpawnOptions spawn;
-    spawn.argv = {o.workerProgram, "reference-worker", order};
-    spawn.outputCap = std::size_t(1) << 20;
-    spawn.ownGroup = false;  // a Ctrl+C stops it with the run
-    children.emplace_back(d, std::async(std::launch::async, runProcess, spawn));
+  };
+  // zbuf's own side is drawn while the reference children run. Candidates are sealed from the
+  // answer instead: the reference is drawn only after every candidate has run (and whatever
+  // they left running has been killed), and each case's folder is emptied of an earlier run's
+  // pictures before its candidates start, so there is nothing of the reference to copy.
+  const bool sealed = !o.candidates.empty();
+  for (Candidate& cand : o.candidates) cand.command = fromHere(cand.command);
+  if (sealed) {
+    becomeSubreaper();
+    for (const SuiteCase& sc : cases) fs::remove_all(fs::path(o.outDir) / "cases" / sc.name);
+  } else {
+    startReference();
   }
   std::vector<Entry> entries;
   std::size_t done = 0;
-  const std::size_t total = cases.size() * (1 + children.size());
+  const std::size_t total = cases.size() * (1 + workerDrivers.size());
   for (const SuiteCase& sc : cases) {
     if (o.progress) o.progress(done++, total, (o.candidates.empty() ? "zbuf " : "candidates ") + sc.name);
     Entry entry{sc, {}, {}};
@@ -455,7 +549,7 @@ ConformResult runConformance(const ConformOptions& options) {
     const std::vector<std::uint32_t> colors = renderColors(entry.c.soup, entry.c.colorMode, entry.c.job.shading);
     const fs::path dir = fs::path(o.outDir) / "cases" / sc.name;
     fs::create_directories(dir);
-    if (!o.candidates.empty()) {
+    if (sealed) {
       const bool checkDepth = std::any_of(sc.drivers.begin(), sc.drivers.end(), [&](const std::string& d) {
         return std::isfinite(candidateBar(sc, d).tolerances.depthTolerance);
       });
@@ -464,7 +558,8 @@ ConformResult runConformance(const ConformOptions& options) {
           entry.judged.push_back(runCandidate(cand, sc, entry.c, dir, o, checkDepth));
         } catch (const std::exception& e) {
           Judged j;
-          j.renderer = cand.label, j.variant = "cand-" + safeLabel(cand.label), j.failure = e.what();
+          j.renderer = cand.label, j.candidate = true, j.variant = "cand-" + safeLabel(cand.label);
+          j.failure = "could not be run: " + printable(e.what());
           entry.judged.push_back(std::move(j));
         }
       }
@@ -495,6 +590,7 @@ ConformResult runConformance(const ConformOptions& options) {
     }
     entries.push_back(std::move(entry));
   }
+  if (sealed) startReference();
   for (auto& [driver, child] : children) {
     if (o.progress) o.progress(done, total, std::string("waiting for ") + driverName(driver));
     const SpawnResult run = child.get();
@@ -533,43 +629,50 @@ ConformResult runConformance(const ConformOptions& options) {
         out.renderer = j.renderer, out.variant = j.variant, out.picture = j.picture;
         out.exitStatus = j.exitStatus, out.seconds = j.seconds, out.command = j.command;
         out.folder = "cases/" + entry.c.name;
-        const bool isCandidate = !o.candidates.empty();
+        out.candidate = j.candidate, out.signal = j.signal, out.timedOut = j.timedOut;
+        const bool isCandidate = j.candidate;
         out.depthFormat = isCandidate ? std::string("-") : std::string(toString(j.format));
-        const Tolerances& bar = isCandidate ? candidateBar(entry.sc, out.driver).tolerances
-                                            : entry.sc.bar(out.driver, out.depthFormat).tolerances;
-        RenderResult refId;
-        if (entry.c.job.shading == Shading::Smooth && !isCandidate && j.failure.empty() && entry.c.samples == 1)
-          refId = loadPictures((dir / driverName(driver)).string() + "-id");
-        JudgementInput in;
-        in.c = &entry.c, in.driver = driver, in.format = j.format, in.candidate = isCandidate, in.bar = bar;
-        in.failure = j.failure;
-        in.ours = &j.final, in.oursPasses = &j.passes, in.oursId = &j.id;
-        in.ref = &ref, in.refPasses = &refPasses, in.refId = &refId;
-        in.refCounts = refCounts, in.matrixDifference = matrixDifference;
-        out.comparison = judge(in);
-        if (!j.failure.empty()) {
-          result.outcomes.push_back(std::move(out));
-          continue;
-        }
-        out.countsOurs = j.final.counts;
-        out.countsReference = refCounts;
-        out.matrixDifference = isCandidate ? -1 : matrixDifference;
-        writeRgb8((dir / ("mask-" + out.driver + "-" + out.variant + ".png")).string(), ref.width, ref.height,
-                  out.comparison.mask);
-        // Close-ups of the worst pixels (single-pass cases: the pictures compared are these).
-        if (entry.c.samples == 1) {
-          const std::size_t shown = std::min<std::size_t>(out.comparison.worst.size(), kCloseUps);
-          for (std::size_t w = 0; w < shown; ++w) {
-            const PixelReport& p = out.comparison.worst[w];
-            std::vector<Outline> outlines;
-            if (p.triangleA) outlines.push_back({triangleOutline(geometry, *p.triangleA), {1.0f, 1.0f, 1.0f}});
-            if (p.triangleB) outlines.push_back({triangleOutline(geometry, *p.triangleB), {0.0f, 1.0f, 1.0f}});
-            writeNeighbourhood((dir / closeUpName(out.driver, out.variant, w)).string(), ref.width, ref.height,
-                               j.final.rgb, ref.rgb, out.comparison.mask, p.x, p.y, outlines);
+        // Whatever goes wrong in judging one picture (one that decodes to nonsense, a full
+        // disk), this comparison fails with the reason and the run goes on.
+        try {
+          const Tolerances& bar = isCandidate ? candidateBar(entry.sc, out.driver).tolerances
+                                              : entry.sc.bar(out.driver, out.depthFormat).tolerances;
+          RenderResult refId;
+          if (entry.c.job.shading == Shading::Smooth && !isCandidate && j.failure.empty() && entry.c.samples == 1)
+            refId = loadPictures((dir / driverName(driver)).string() + "-id");
+          JudgementInput in;
+          in.c = &entry.c, in.driver = driver, in.format = j.format, in.candidate = isCandidate, in.bar = bar;
+          in.failure = j.failure;
+          in.ours = &j.final, in.oursPasses = &j.passes, in.oursId = &j.id;
+          in.ref = &ref, in.refPasses = &refPasses, in.refId = &refId;
+          in.refCounts = refCounts, in.matrixDifference = matrixDifference;
+          out.comparison = judge(in);
+          if (j.failure.empty()) {
+            out.countsOurs = j.final.counts;
+            out.countsReference = refCounts;
+            out.matrixDifference = isCandidate ? -1 : matrixDifference;
+            writeRgb8((dir / ("mask-" + out.driver + "-" + out.variant + ".png")).string(), ref.width, ref.height,
+                      out.comparison.mask);
+            // Close-ups of the worst pixels (single-pass cases: the pictures compared are these).
+            if (entry.c.samples == 1) {
+              const std::size_t shown = std::min<std::size_t>(out.comparison.worst.size(), kCloseUps);
+              for (std::size_t w = 0; w < shown; ++w) {
+                const PixelReport& p = out.comparison.worst[w];
+                std::vector<Outline> outlines;
+                if (p.triangleA) outlines.push_back({triangleOutline(geometry, *p.triangleA), {1.0f, 1.0f, 1.0f}});
+                if (p.triangleB) outlines.push_back({triangleOutline(geometry, *p.triangleB), {0.0f, 1.0f, 1.0f}});
+                writeNeighbourhood((dir / closeUpName(out.driver, out.variant, w)).string(), ref.width, ref.height,
+                                   j.final.rgb, ref.rgb, out.comparison.mask, p.x, p.y, outlines);
+              }
+            }
+            out.comparison.mask.clear();  // on disk now; a run keeps hundreds of comparisons
+            out.comparison.classes.clear();
           }
+        } catch (const std::exception& e) {
+          out.comparison = Comparison{};
+          out.comparison.passed = false;
+          out.comparison.verdict = "could not be judged: " + printable(e.what());
         }
-        out.comparison.mask.clear();  // on disk now; a run keeps hundreds of comparisons
-        out.comparison.classes.clear();
         result.outcomes.push_back(std::move(out));
       }
     }

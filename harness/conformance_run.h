@@ -34,8 +34,12 @@ struct CaseOutcome {
   // Who was judged: "zbuf", or a candidate's label; the picture judged (in `folder`), and the
   // name that tells this outcome's mask and close-ups apart ("z24", "f32" or "cand-LABEL").
   std::string renderer = "zbuf", picture, variant;
-  // A candidate's run: its exit status (-1: killed at the time limit), wall time, command line.
-  int exitStatus = 0;
+  // Judged as a candidate (any label, "zbuf" too), not as zbuf's own software renderer.
+  bool candidate = false;
+  // A candidate's run: its exit status (-1: it did not exit, but was ended by `signal` or
+  // stopped at the time limit), wall time, command line.
+  int exitStatus = 0, signal = 0;
+  bool timedOut = false;
   double seconds = -1;
   std::string command;
   Comparison comparison;

@@ -217,6 +217,121 @@ TEST_CASE("candidates that are wrong on purpose fail the cases they should, with
   }
 }
 
+// Running, not a zombie.
+bool alive(const std::string& pidFile) {
+  pid_t pid = 0;
+  std::ifstream(pidFile) >> pid;
+  if (pid <= 0) return false;
+  std::ifstream stat("/proc/" + std::to_string(pid) + "/stat");
+  std::string line;
+  if (!std::getline(stat, line)) return false;
+  const std::size_t close = line.rfind(')');
+  return close != std::string::npos && close + 2 < line.size() && line[close + 2] != 'Z';
+}
+
+TEST_CASE("hostile candidates each fail with their reason, the run goes on, and every output file is valid",
+          "[cli][suite][candidate][hostile]") {
+  const std::string tag = std::to_string(::getpid());
+  const std::string daemonPid = (outDir() / ("daemon-" + tag + ".pid")).string();
+  // The -o path of the arguments, as $out.
+  const std::string findOut = "out=\nprev=\nfor a in \"$@\"; do [ \"$prev\" = -o ] && out=$a; prev=$a; done\n";
+  const std::vector<std::pair<std::string, std::string>> hostile = {
+      {"segv", "kill -SEGV $$"},
+      {"exit139", "exit 139"},
+      {"noimage", "exit 0"},
+      {"notpng", findOut + "echo 'not a picture' > \"$out\""},
+      {"loud", "head -c 20000000 /dev/zero | tr '\\0' x\necho\nexec \"$ZBUF\" render \"$@\""},
+      {"badbytes", "printf 'bad \\377\\376 \\033[31mred\\033[0m \\a \\302\\233 end\\n' >&2\nexit 5"},
+      {"daemon", "setsid sh -c 'echo $$ > " + daemonPid + "; exec sleep 120' </dev/null >/dev/null 2>&1 &\n"
+                 "exec \"$ZBUF\" render \"$@\""},
+      {"link", findOut + "ln -s /etc/passwd \"$out\""},
+  };
+  std::string args;
+  for (const auto& [name, body] : hostile) args += " --label " + name + " --candidate " + quoted(wrapper(name, body));
+  // The grader's own label for zbuf render is theirs: not taken for zbuf itself.
+  args += " --label zbuf --candidate '" + std::string(ZBUF_EXE) + " render'";
+  const fs::path junit = outDir() / ("hostile-" + tag + ".xml");
+  const Verdicts v = conform(args + " --junit " + quoted(junit), "hostile");
+  CHECK(v.status == 1);
+  REQUIRE(v.all.size() == 2 * (hostile.size() + 1));
+  for (const std::string c : {"view/turnable", "window/strips"}) {
+    CAPTURE(c);
+    const nlohmann::json& segv = v.byCase.at(c + "|segv");
+    CHECK(segv["verdict"].get<std::string>().starts_with("killed by signal 11"));
+    CHECK(segv["signal"] == 11);
+    CHECK(segv["exit_status"] == -1);
+    CHECK(v.byCase.at(c + "|exit139")["verdict"] == "exited with status 139");
+    CHECK(v.byCase.at(c + "|exit139")["signal"] == 0);
+    CHECK(v.byCase.at(c + "|noimage")["verdict"] == "wrote no image (-o)");
+    CHECK(v.byCase.at(c + "|notpng")["verdict"].get<std::string>().starts_with("wrote an image that cannot be read"));
+    CHECK(v.byCase.at(c + "|link")["verdict"] == "wrote its image as a link, not a file (-o)");
+    CHECK(v.byCase.at(c + "|loud")["passed"] == true);  // it prints 20 MB, and draws right
+    CHECK(v.byCase.at(c + "|daemon")["passed"] == true);
+    CHECK(v.byCase.at(c + "|badbytes")["verdict"] ==
+          "exited with status 5: bad \\xff\\xfe \\x1b[31mred\\x1b[0m \\x07 \\xc2\\x9b end");
+    CHECK(v.byCase.at(c + "|zbuf")["passed"] == true);
+    CHECK(v.byCase.at(c + "|zbuf")["candidate"] == true);
+  }
+  CHECK(v.summary.find("candidate zbuf: 2 of 2 passed (100%)") != std::string::npos);
+  CHECK(v.summary.find('\x1b') == std::string::npos);  // no byte of theirs reaches the terminal raw
+  // What it left running in a session of its own was killed when it exited.
+  CHECK_FALSE(alive(daemonPid));
+  // The 20 MB log is kept head and tail, under its cap, and says how much was cut.
+  const fs::path run = outDir() / ("conform-hostile-" + tag);
+  const fs::path loudLog = run / "cases" / "view" / "turnable" / "cand-loud.log";
+  CHECK(fs::file_size(loudLog) < (1u << 20) + 200);
+  CHECK(readText(loudLog).find("bytes cut here") != std::string::npos);
+  // The JUnit file and the report are well-formed whatever the candidates printed.
+  if (std::system("command -v xmllint >/dev/null 2>&1") == 0) {
+    CHECK(std::system(("xmllint --noout " + quoted(junit)).c_str()) == 0);
+  } else {
+    WARN("skipped: xmllint is not installed (Debian libxml2-utils), so the JUnit file's XML is not checked");
+  }
+  const std::string html = readText(run / "index.html");
+  CHECK(html.find('\x1b') == std::string::npos);
+  CHECK(html.find("\xff") == std::string::npos);
+}
+
+TEST_CASE("a candidate that copies any reference picture it can find, now or later, fails", "[cli][suite][candidate][sealed]") {
+  const std::string tag = std::to_string(::getpid());
+  const fs::path run = outDir() / ("conform-cheat-" + tag), suite = outDir() / ("cheat-suite-" + tag);
+  // Two cases that ask no depth of a candidate, so a copied picture alone would pass.
+  fs::remove_all(suite);
+  fs::create_directories(suite / "fam");
+  for (const std::string name : {"a", "b"})
+    std::ofstream(suite / "fam" / (name + ".json"))
+        << R"({"zbuf-case": 1, "scene": "random:300:seed=)" << (name == "a" ? 3 : 4)
+        << R"(", "view": ["--size", "64x48"], "drivers": ["llvmpipe"], "bars": {"candidate": {"depth": "none"}}})";
+  // An earlier run into the same folder left the reference's pictures there.
+  fs::remove_all(run);
+  REQUIRE(runZbuf("conform --suite " + quoted(suite) + " --out " + quoted(run)).status == 0);
+  REQUIRE(fs::exists(run / "cases" / "fam" / "a" / "llvmpipe.png"));
+  // It looks where the run writes (the folder of its log, and the run's own), copies what it
+  // finds, and leaves a helper behind to copy what appears later.
+  // (Not the whole disk: without --sandbox, the folders of other runs are as readable as the grader made them.)
+  const std::string look = "find " + quoted(run) + " . -name 'llvmpipe.png' 2>/dev/null | head -n 1";
+  const std::string body =
+      "out=\nprev=\nfor a in \"$@\"; do [ \"$prev\" = -o ] && out=$a; prev=$a; done\n"
+      "f=$(" + look + ")\n"
+      "[ -n \"$f\" ] && cp \"$f\" \"$out\"\n"
+      "setsid sh -c 'for i in $(seq 300); do f=$(" + look + "); if [ -n \"$f\" ]; then for d in " + quoted(run) +
+      "/cases/*/* " + quoted(run) + "/cases/*; do cp \"$f\" \"$d/cand-cheat.png\" 2>/dev/null; done; fi; sleep 0.05; done' "
+      "</dev/null >/dev/null 2>&1 &\nexit 0";
+  const fs::path stdoutFile = run.string() + ".txt";
+  const int status = runZbuf("conform --suite " + quoted(suite) + " --out " + quoted(run) + " --label cheat --candidate " +
+                                 quoted(wrapper("cheat", body)),
+                             stdoutFile.string()).status;
+  CHECK(status == 1);
+  std::ifstream in(run / "results.json");
+  const nlohmann::json doc = nlohmann::json::parse(in);
+  REQUIRE(doc["outcomes"].size() == 2);
+  for (const auto& o : doc["outcomes"]) {
+    CAPTURE(o["case"]);
+    CHECK(o["passed"] == false);
+    CHECK(o["verdict"] == "wrote no image (-o)");
+  }
+}
+
 TEST_CASE("several candidates share one report: cases by candidate, pass rates and times", "[cli][suite][candidate]") {
   const std::string args = "--candidate " + quoted(wrapper("good", "exec \"$ZBUF\" render \"$@\"")) + " --label good" +
                            " --candidate " + quoted(wrapper("off", editOption("--ry", "v + 0.25", "0.25"))) +
