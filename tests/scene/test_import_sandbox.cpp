@@ -86,10 +86,14 @@ TEST_CASE("a file that makes Assimp loop is stopped by the helper's processor-ti
   });
   // While it runs, the importing process is the helper: a fresh program, not a fork of this
   // one (which would carry this test's executable name).
+  // Between posix_spawn's clone and its exec the child still shows this executable, so a child
+  // seen as this test is looked at again until it has exec'ed or the import ends; a bare fork
+  // would stay this test's executable throughout.
+  const std::string self = fs::read_symlink("/proc/self/exe").filename().string();
   std::vector<std::string> children;
   for (int i = 0; i < 100 && !done; ++i) {
     children = childExecutables();
-    if (!children.empty()) break;
+    if (!children.empty() && children != std::vector<std::string>{self}) break;
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
   importer.join();
