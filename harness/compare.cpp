@@ -21,7 +21,18 @@ struct TriangleGeometry {
   bool drawable = false;  // passed the frustum rule (or clipping left something)
   int n = 3;
   glm::dvec3 p[kMaxClippedVertices];  // raster space: x right, y down, z window depth
+  double slope = 0;       // max(|dz/dx|, |dz/dy|) of its plane, window z per pixel
 };
+
+// glPolygonOffset's m of the triangle's plane (a clipped polygon lies in it: any three of its
+// vertices give it); 0 for a triangle of no area, which covers no pixel centre.
+double depthSlope(const TriangleGeometry& t) {
+  const glm::dvec3 a = t.p[1] - t.p[0], b = t.p[2] - t.p[0];
+  const double area = a.x * b.y - a.y * b.x;
+  if (area == 0 || !std::isfinite(area)) return 0;
+  const double dzdx = (a.z * b.y - b.z * a.y) / area, dzdy = (a.x * b.z - b.x * a.z) / area;
+  return std::max(std::abs(dzdx), std::abs(dzdy));
+}
 
 // Mode clip: the polygon Mesa's clipper leaves, from the contract's own arithmetic.
 void clipGeometry(const TriangleSoup& soup, const glm::mat4& clipFromWorld, const RasterFromNdc& viewport,
@@ -77,7 +88,10 @@ class GeometryIndex {
     const RasterFromNdc viewport = RasterFromNdc::forCanvas(g.job.width, g.job.height);
     const std::shared_ptr<const TriangleSoup> drawn = passSoup(g.job, *g.soup);
     tris_.resize(g.soup->size());
-    for (std::size_t t = 0; t < g.soup->size(); ++t) tris_[t] = geometryOf(g, *drawn, clipFromWorld, viewport, t);
+    for (std::size_t t = 0; t < g.soup->size(); ++t) {
+      tris_[t] = geometryOf(g, *drawn, clipFromWorld, viewport, t);
+      tris_[t].slope = depthSlope(tris_[t]);
+    }
   }
 
   // The geometry of the triangle a colour names, or null for the background or a colour
@@ -151,6 +165,15 @@ bool neighbourHas(const RenderResult& r, int x, int y, std::uint32_t colour) {
 
 }  // namespace
 
+std::string depthAllowanceText(const Tolerances& t) {
+  std::ostringstream s;
+  const double steps = t.depthTolerance * double(kZ24Max) + t.depthSteps;
+  if (!std::isfinite(steps)) return "any depth";
+  s << std::llround(steps) << " steps";
+  if (t.depthSlope > 0) s << " + " << t.depthSlope << " x slope";
+  return s.str();
+}
+
 const char* toString(PixelClass c) {
   switch (c) {
     case PixelClass::Match: return "match";
@@ -210,7 +233,11 @@ Comparison compare(const RenderResult& a, const RenderResult& b, const Tolerance
   std::optional<GeometryIndex> index;
   if (geometry && geometry->soup) index.emplace(*geometry);
   c.classified = index.has_value();
-  const double tieTolerance = std::max(tol.depthTolerance, 2.0 / double(kZ24Max));
+  const double flatTolerance = tol.depthTolerance + tol.depthSteps / double(kZ24Max);
+  // The depth allowed under a triangle (flatTolerance without geometry).
+  auto depthAllowed = [&](const TriangleGeometry* t) {
+    return flatTolerance + (t && tol.depthSlope > 0 ? tol.depthSlope * t->slope : 0.0);
+  };
   double squaredError = 0, depthErrorSum = 0;
   std::uint64_t depthSamples = 0;
   std::vector<PixelReport> reports;
@@ -235,7 +262,11 @@ Comparison compare(const RenderResult& a, const RenderResult& b, const Tolerance
         c.maxDepthError = std::max(c.maxDepthError, e);
         depthErrorSum += e;
         ++depthSamples;
-        if (e > tol.depthTolerance) r.kind = PixelClass::Depth;
+        const TriangleGeometry* t = index && tol.depthSlope > 0 ? index->lookup(ca, r.triangleA) : nullptr;
+        if (e > depthAllowed(t)) {
+          r.kind = PixelClass::Depth;
+          c.depthOffSteps = std::max(c.depthOffSteps, e * double(kZ24Max));
+        }
       }
     } else if (index) {
       const glm::dvec2 q(x + 0.5, y + 0.5);
@@ -251,7 +282,9 @@ Comparison compare(const RenderResult& a, const RenderResult& b, const Tolerance
       } else if (r.edgeDistance <= tol.edgeSubpixels) {
         r.kind = PixelClass::Edge;
       } else if (ta && tb && covers(*ta, q) && covers(*tb, q) &&
-                 std::abs(depthAt(*ta, q) - depthAt(*tb, q)) <= tieTolerance) {
+                 std::abs(depthAt(*ta, q) - depthAt(*tb, q)) <=
+                     std::max(2.0 / double(kZ24Max), std::max(depthAllowed(ta), depthAllowed(tb)))) {
+        // Depths that close may come out in either order under the bar's depth allowance.
         r.kind = PixelClass::Tie;
       } else {
         r.kind = ca == 0 ? PixelClass::Missing : cb == 0 ? PixelClass::Extra : PixelClass::Wrong;
@@ -290,11 +323,15 @@ Comparison compare(const RenderResult& a, const RenderResult& b, const Tolerance
   reports.resize(std::min<std::size_t>(reports.size(), 20));
   c.worst = std::move(reports);
 
-  const std::uint64_t failures = c.classified ? c.realErrors() : c.failingPixels + c.depth;
+  const std::uint64_t failures = c.classified ? c.realErrors() : c.failingPixels;
   const double allowed = std::max(double(tol.allowedFailures), tol.failPercent / 100.0 * double(n));
   std::ostringstream why;
   if (double(failures) > allowed) {
     why << failures << (c.classified ? " real errors" : " failing pixels") << " (allowed " << allowed << ")";
+  } else if (double(failures + c.depth) > allowed) {
+    // The allowance is shared, as before depth was a class of its own.
+    why << "depth off by up to " << std::llround(c.depthOffSteps) << " z24 steps at " << c.depth << " pixels (allowed "
+        << depthAllowanceText(tol) << ")";
   } else if (c.maxChannelDifference > tol.hardFail) {
     why << "a channel differs by " << c.maxChannelDifference << " (hard fail " << tol.hardFail << ")";
   } else if (c.edge > tol.maxEdge) {
@@ -303,7 +340,10 @@ Comparison compare(const RenderResult& a, const RenderResult& b, const Tolerance
     why << c.tie << " depth-tie pixels differ (allowed " << tol.maxTie << ")";
   }
   c.passed = why.str().empty();
-  if (c.passed) why << "pass: " << c.realErrors() << " real errors, " << c.edge << " edge, " << c.tie << " tie";
+  if (c.passed) {
+    why << "pass: " << c.realErrors() << " real errors, " << c.edge << " edge, " << c.tie << " tie";
+    if (c.depth) why << ", " << c.depth << " depth";
+  }
   c.verdict = why.str();
   return c;
 }

@@ -24,7 +24,14 @@ struct Tolerances {
   double failPercent = 0;       // the comparison fails when more than this % of pixels fail
   double hardFail = std::numeric_limits<double>::infinity();  // ... or any channel differs by more
   std::uint64_t allowedFailures = 0;  // ... or more than this many pixels fail
-  double depthTolerance = 0;    // window z; a larger difference under the same triangle fails
+  // The depth two pictures may differ by under the same triangle, at a pixel: depthTolerance
+  // (window z) + depthSteps z24 steps (1 / (2^24 - 1) each) + depthSlope times the triangle's
+  // depth slope m = max(|dz/dx|, |dz/dy|) in window z per pixel: glPolygonOffset's units and
+  // factor (docs/suites.md, "Bars for candidates", says why these). A larger difference is a
+  // pixel of class Depth.
+  double depthTolerance = 0;
+  double depthSteps = 0;
+  double depthSlope = 0;
   // Triangle-aware bars (with geometry): how many pixels of each ambiguous class may differ.
   std::uint64_t maxEdge = std::numeric_limits<std::uint64_t>::max();
   std::uint64_t maxTie = std::numeric_limits<std::uint64_t>::max();
@@ -41,10 +48,12 @@ enum class PixelClass : std::uint8_t {
   Missing,     // B drew a triangle, A drew background: a real error
   Extra,       // A drew a triangle, B drew background: a real error
   Wrong,       // both drew, different triangles (a wrong winner or a wrong colour): a real error
-  Depth,       // same triangle, depth differs beyond the tolerance: a real error
+  Depth,       // same triangle, depth differs beyond the tolerance: counted on its own
 };
 
 const char* toString(PixelClass c);
+// "3 steps + 0.00390625 x slope": a bar's depth allowance, in z24 steps.
+std::string depthAllowanceText(const Tolerances& t);
 bool isRealError(PixelClass c);
 
 struct PixelReport {
@@ -63,6 +72,7 @@ struct Comparison {
   std::uint64_t failingPixels = 0;   // idiff's count: channel difference above failThreshold
   double maxChannelDifference = 0;
   double maxDepthError = 0, meanDepthError = 0;  // over pixels where both drew the same triangle
+  double depthOffSteps = 0;          // the largest difference at a pixel of class Depth, in z24 steps
   double psnr = std::numeric_limits<double>::infinity();
   bool classified = false;           // geometry was given
   std::vector<PixelReport> worst;    // the real errors first, then the others, at most 20
@@ -71,7 +81,8 @@ struct Comparison {
   bool passed = false;
   std::string verdict;               // one line: why it passed or failed
 
-  std::uint64_t realErrors() const { return missing + extra + wrong + depth; }
+  // A triangle missing, extra or the wrong one. Depth is its own class, never a real error.
+  std::uint64_t realErrors() const { return missing + extra + wrong; }
 };
 
 // The mask's colour of a class: match grey (covered) or black (background), edge blue,

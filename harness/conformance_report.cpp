@@ -98,6 +98,7 @@ void writeResultsJson(const ConformResult& r, const std::string& outDir) {
                                {"pixels", c.pixels}, {"covered", c.covered}, {"matching", c.matching},
                                {"edge", c.edge}, {"tie", c.tie}, {"missing", c.missing}, {"extra", c.extra},
                                {"wrong", c.wrong}, {"depth", c.depth}, {"max_depth_error", c.maxDepthError},
+                               {"depth_off_steps", c.depthOffSteps},
                                {"mean_depth_error", c.meanDepthError},
                                {"psnr", std::isfinite(c.psnr) ? c.psnr : -1.0}, {"passed", c.passed},
                                {"verdict", c.verdict}, {"worst", worst},
@@ -143,6 +144,7 @@ ConformResult readResultsJson(const std::string& runDir, const std::string& outD
     c.matching = j["matching"], c.edge = j["edge"], c.tie = j["tie"], c.missing = j["missing"];
     c.extra = j["extra"], c.wrong = j["wrong"], c.depth = j["depth"];
     c.maxDepthError = j["max_depth_error"], c.meanDepthError = j["mean_depth_error"];
+    c.depthOffSteps = j.value("depth_off_steps", 0.0);
     c.psnr = j["psnr"].get<double>() < 0 ? INFINITY : j["psnr"].get<double>();
     c.passed = j["passed"], c.verdict = j["verdict"], c.classified = true;
     for (const auto& p : j["worst"]) c.worst.push_back(pixelFromJson(p));
@@ -178,16 +180,16 @@ std::vector<CandidateSummary> candidateSummaries(const ConformResult& r) {
 std::string summaryTable(const ConformResult& r) {
   std::ostringstream s;
   char line[512];
-  std::snprintf(line, sizeof line, "%-40s %-12s %-9s %-4s %8s %6s %6s %6s %10s  %s\n", "case", "renderer", "driver", "z",
-                "pixels", "edge", "tie", "real", "max dz", "verdict");
+  std::snprintf(line, sizeof line, "%-40s %-12s %-9s %-4s %8s %6s %6s %6s %6s %10s  %s\n", "case", "renderer", "driver",
+                "z", "pixels", "edge", "tie", "real", "depth", "max dz", "verdict");
   s << line;
   for (const CaseOutcome& o : r.outcomes) {
     const Comparison& c = o.comparison;
     // Names and verdicts carry a suite's and a candidate's bytes: made printable for the terminal.
-    std::snprintf(line, sizeof line, "%-40s %-12s %-9s %-4s %8llu %6llu %6llu %6llu %10.3g  %s\n",
+    std::snprintf(line, sizeof line, "%-40s %-12s %-9s %-4s %8llu %6llu %6llu %6llu %6llu %10.3g  %s\n",
                   printable(o.caseName).c_str(), printable(o.renderer).c_str(), o.driver.c_str(), o.depthFormat.c_str(),
                   (unsigned long long)c.pixels, (unsigned long long)c.edge, (unsigned long long)c.tie,
-                  (unsigned long long)c.realErrors(), c.maxDepthError,
+                  (unsigned long long)c.realErrors(), (unsigned long long)c.depth, c.maxDepthError,
                   c.passed ? "PASS" : ("FAIL: " + printable(c.verdict)).c_str());
     s << line;
   }
@@ -222,7 +224,7 @@ void writeJunit(const ConformResult& r, const std::string& path) {
         << escape(!o->candidate ? o->driver + ", " + o->depthFormat : o->renderer + " vs " + o->driver)
         << "]\">\n";
       x << "      <system-out>" << c.pixels << " pixels, " << c.edge << " edge, " << c.tie << " tie, " << c.realErrors()
-        << " real, max depth error " << c.maxDepthError << "</system-out>\n";
+        << " real, " << c.depth << " depth, max depth error " << c.maxDepthError << "</system-out>\n";
       if (!c.passed) x << "      <failure message=\"" << escape(c.verdict) << "\"/>\n";
       x << "    </testcase>\n";
     }
@@ -286,13 +288,13 @@ void writeHtmlReport(const ConformResult& r, const std::string& outDir) {
     h << "</tr></table>\n<h2>Comparisons</h2>\n";
   }
   h << "<table><tr><th>case</th><th>renderer</th><th>driver</th><th>z</th><th>pixels</th><th>edge</th><th>tie</th><th>real</th>"
-       "<th>max depth error</th><th>PSNR</th><th>verdict</th></tr>\n";
+       "<th>depth</th><th>max depth error</th><th>PSNR</th><th>verdict</th></tr>\n";
   for (std::size_t i = 0; i < r.outcomes.size(); ++i) {
     const CaseOutcome& o = r.outcomes[i];
     const Comparison& c = o.comparison;
     h << "<tr><td class=\"l\"><a href=\"#case-" << escape(o.caseName) << "\">" << escape(o.caseName) << "</a></td><td>"
       << escape(o.renderer) << "</td><td>" << o.driver << "</td><td>" << o.depthFormat << "</td><td>" << c.pixels << "</td><td>" << c.edge << "</td><td>"
-      << c.tie << "</td><td>" << c.realErrors() << "</td><td>" << fmt(c.maxDepthError) << "</td><td>" << fmt(c.psnr, "%.1f")
+      << c.tie << "</td><td>" << c.realErrors() << "</td><td>" << c.depth << "</td><td>" << fmt(c.maxDepthError) << "</td><td>" << fmt(c.psnr, "%.1f")
       << "</td><td class=\"l " << (c.passed ? "pass\">PASS" : "fail\">FAIL: " + escape(c.verdict)) << "</td></tr>\n";
   }
   h << "</table>\n";

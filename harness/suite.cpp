@@ -127,10 +127,11 @@ const std::set<std::string> kDrivers = nameSet(kReferenceDriverNames);
 const std::set<std::string> kFormats = nameSet(kDepthFormatNames);
 
 // One bar, at `pointer` (".../bars/KEY"): {"edge": N|"any", "tie": N|"any", "real": N, "depth": Z,
-// "edge_subpixels": S, "color": C, "why": TEXT}; fields left out keep `base`'s values.
+// "depth_steps": K, "depth_slope": F, "edge_subpixels": S, "color": C, "why": TEXT}; fields left
+// out keep `base`'s values.
 BarSpec readBar(const JsonFile& src, const json& j, const std::string& pointer, const std::string& key, BarSpec base) {
   if (!j.is_object()) src.fail(pointer, "bars: " + key + ": expected an object, found " + j.dump());
-  knownFields(src, j, pointer, {"edge", "tie", "real", "depth", "edge_subpixels", "color", "why"});
+  knownFields(src, j, pointer, {"edge", "tie", "real", "depth", "depth_steps", "depth_slope", "edge_subpixels", "color", "why"});
   auto count = [&](const char* field, std::uint64_t& out) {
     if (!j.contains(field)) return;
     const json& v = j.at(field);
@@ -157,6 +158,8 @@ BarSpec readBar(const JsonFile& src, const json& j, const std::string& pointer, 
   count("tie", t.maxTie);
   count("real", t.allowedFailures);
   number("depth", t.depthTolerance);
+  number("depth_steps", t.depthSteps);
+  number("depth_slope", t.depthSlope);
   number("edge_subpixels", t.edgeSubpixels);
   number("color", t.colorTolerance);
   if (j.contains("why")) base.rationale = getString(src, j, pointer, "why");
@@ -175,9 +178,7 @@ std::map<std::string, BarSpec> readBars(const JsonFile& src, const json& object,
                       kFormats.count(key.substr(slash + 1));
     if (!pair && key != "candidate")
       src.fail(member(at, key), "bars: expected a key driver/format such as llvmpipe/z24, or candidate, found '" + key + "'");
-    // A candidate's bar starts from llvmpipe/z24's, the bar zbuf itself meets.
-    const std::string from = base.count(key) ? key : key == "candidate" ? "llvmpipe/z24" : key;
-    base[key] = readBar(src, value, member(at, key), key, base.count(from) ? base[from] : BarSpec{});
+    base[key] = readBar(src, value, member(at, key), key, base.count(key) ? base[key] : BarSpec{});
   }
   return base;
 }
@@ -272,6 +273,17 @@ std::map<std::string, BarSpec> defaultBars() {
                    "triangle allowed";
   bars["softpipe/z24"] = soft;
   bars["softpipe/f32"] = soft;
+  // Another renderer, judged as another conformant OpenGL is (docs/suites.md, "Bars for
+  // candidates", has the measurements): OpenGL leaves the sub-pixel grid and the plane's
+  // arithmetic to the implementation, so the pixels those decide are counted, not failed.
+  BarSpec candidate;
+  candidate.tolerances.edgeSubpixels = 2;
+  candidate.tolerances.depthSteps = 4;
+  candidate.tolerances.depthSlope = 1.0 / 256;
+  candidate.rationale = "another renderer: pixel centres within 2/256 px of an edge and depths that close may differ "
+                        "(counted); depth within 4 z24 steps + 1/256 x the depth slope; no missing, extra or wrong "
+                        "triangle allowed";
+  bars["candidate"] = candidate;
   return bars;
 }
 

@@ -359,6 +359,32 @@ TEST_CASE("several candidates share one report: cases by candidate, pass rates a
   CHECK(readText(mergedOut).find("candidate off: 1 of 2 passed (50%)") != std::string::npos);
 }
 
+TEST_CASE("Mesa's softpipe, another conformant OpenGL, passes every bundled case under the default candidate bar",
+          "[cli][suite][candidate][softpipe]") {
+  const fs::path out = outDir() / ("softpipe-" + std::to_string(::getpid()));
+  fs::remove_all(out);
+  const fs::path stdoutFile = out.string() + ".txt";
+  const int status = runZbuf("conform --out " + quoted(out) + " --label softpipe --candidate '" + std::string(ZBUF_EXE) +
+                                 " reference --driver softpipe'",
+                             stdoutFile.string()).status;
+  const std::string summary = readText(stdoutFile);
+  CAPTURE(summary);
+  CHECK(status == 0);
+  CHECK(summary.find("candidate softpipe: 77 of 77 passed (100%)") != std::string::npos);
+  // It differs from llvmpipe, as a real renderer does: edge pixels and depths, all within the bar.
+  std::ifstream in(out / "results.json");
+  const nlohmann::json doc = nlohmann::json::parse(in);
+  std::uint64_t edge = 0;
+  double maxDepth = 0;
+  for (const auto& o : doc["outcomes"]) {
+    edge += o["edge"].get<std::uint64_t>();
+    maxDepth = std::max(maxDepth, o["max_depth_error"].get<double>());
+    CHECK(o["passed"] == true);  // so no real error in a single-sample case
+  }
+  CHECK(edge > 1000);
+  CHECK(maxDepth > 0);
+}
+
 TEST_CASE("zbuf render as a candidate gets the verdicts of the default run on the bundled suite",
           "[cli][suite][candidate]") {
   // One case of each kind of scene: a pattern in clip space, a generator, a Composer file with

@@ -114,6 +114,37 @@ TEST_CASE("a depth difference under the same triangle fails beyond the tolerance
   CHECK(c.maxDepthError == Approx(1e-5).epsilon(0.1));
 }
 
+TEST_CASE("depth may differ by z24 steps plus a share of the triangle's slope, as glPolygonOffset's units and factor",
+          "[compare][depth]") {
+  // Left: a triangle facing the viewer (slope 0); right: a steep one, window z from 0.6 to 0.9
+  // over 12 pixels (slope 0.025 per pixel, so 1/256 of it is about 1640 z24 steps).
+  Pair p;
+  p.scene.add({1, 2}, {14, 2}, {1, 30}, 0.5f, 0.5f, 0.5f);
+  p.scene.add({17, 2}, {29, 2}, {17, 30}, 0.2f, 0.8f, 0.2f);
+  const RenderResult a = p.scene.render(ColorMode::Random, DepthFormat::F32);
+  RenderResult b = a;
+  const double step = 1.0 / double(kZ24Max);
+  for (float& z : b.depth)
+    if (z < 1) z = float(double(z) + 100 * step);
+  const CompareGeometry g = p.geometry();
+  Tolerances tol;
+  tol.depthSteps = 4;
+  tol.depthSlope = 1.0 / 256;
+  const Comparison c = compare(a, b, tol, &g);
+  CHECK_FALSE(c.passed);
+  CHECK(c.realErrors() == 0);  // depth is its own class
+  std::size_t flatPixels = 0;
+  for (std::size_t i = 0; i < a.depth.size(); ++i) flatPixels += a.depth[i] < 1 && int(i % 32) < 16;
+  CHECK(c.depth == flatPixels);  // the flat triangle's pixels, and none of the steep one's
+  CHECK(c.verdict == "depth off by up to 100 z24 steps at " + std::to_string(flatPixels) +
+                         " pixels (allowed 4 steps + 0.00390625 x slope)");
+  tol.depthSteps = 101;  // 100 steps, plus float rounding
+  CHECK(compare(a, b, tol, &g).passed);
+  // Without geometry there is no slope to scale: only the steps count.
+  tol.depthSteps = 4;
+  CHECK(compare(a, b, tol).depth > flatPixels);
+}
+
 TEST_CASE("without geometry, idiff's threshold, percent and allowed count decide", "[compare]") {
   Pair p;
   p.scene.add({2, 2}, {30, 2}, {2, 30});

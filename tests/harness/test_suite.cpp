@@ -69,7 +69,10 @@ TEST_CASE("the bundled suite holds 77 cases, each with a note, tags and a bar fo
     CHECK(bar.tolerances.maxTie == defaults.at(key).tolerances.maxTie);
     CHECK(bar.tolerances.depthTolerance == defaults.at(key).tolerances.depthTolerance);
     CHECK(bar.tolerances.edgeSubpixels == defaults.at(key).tolerances.edgeSubpixels);
+    CHECK(bar.tolerances.depthSteps == defaults.at(key).tolerances.depthSteps);
+    CHECK(bar.tolerances.depthSlope == defaults.at(key).tolerances.depthSlope);
   }
+  CHECK(s.cases.front().bars.count("candidate"));
 }
 
 TEST_CASE("a case file that is wrong gets one message naming the file, line and column", "[suite][errors]") {
@@ -171,7 +174,9 @@ TEST_CASE("suite.json's defaults apply, a case overrides them, and a manifest ke
   // A candidate's own bar: any edge pixel, and no depth asked for.
   REQUIRE(s.cases[1].bars.count("candidate"));
   CHECK(std::isinf(s.cases[1].bars.at("candidate").tolerances.depthTolerance));
-  CHECK(s.cases[1].bars.at("candidate").tolerances.maxTie == 0);  // the fields not given: a default bar's
+  // The fields not given: the default candidate bar's.
+  CHECK(s.cases[1].bars.at("candidate").tolerances.maxTie == defaultBars().at("candidate").tolerances.maxTie);
+  CHECK(s.cases[1].bars.at("candidate").tolerances.depthSlope == 1.0 / 256);
   // Without the list, the folder's cases (in name order), and the broken file is named.
   write(dir / "suite.json", R"({"zbuf-suite": 1})");
   CHECK(loadError(dir).starts_with((dir / "ignored.json").string() + ":1:"));
