@@ -4,7 +4,9 @@
 #include "harness/compare.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <map>
 #include <sstream>
 
 #include "renderer/pipeline/clip_triangle.h"
@@ -81,6 +83,30 @@ TriangleGeometry geometryOf(const CompareGeometry& g, const TriangleSoup& drawn,
   return out;
 }
 
+double segmentDistance(glm::dvec2 q, glm::dvec2 a, glm::dvec2 b);
+double cross(glm::dvec2 o, glm::dvec2 a, glm::dvec2 b);
+bool covers(const TriangleGeometry& t, glm::dvec2 q);
+
+// Twice the signed area of the outline: its sign is the way it faces.
+double signedArea(const TriangleGeometry& t) {
+  double a = 0;
+  for (int i = 0; i < t.n; ++i) a += cross(glm::dvec2(0), glm::dvec2(t.p[i]), glm::dvec2(t.p[(i + 1) % t.n]));
+  return a;
+}
+
+glm::dvec2 centroid(const TriangleGeometry& t) {
+  glm::dvec2 c(0);
+  for (int i = 0; i < t.n; ++i) c += glm::dvec2(t.p[i]);
+  return c / double(t.n);
+}
+
+// An undirected edge by its two raster end points, exactly as computed.
+using EdgeKey = std::array<double, 4>;
+EdgeKey edgeKey(const glm::dvec3& a, const glm::dvec3& b) {
+  const bool first = a.x < b.x || (a.x == b.x && a.y < b.y);
+  return first ? EdgeKey{a.x, a.y, b.x, b.y} : EdgeKey{b.x, b.y, a.x, a.y};
+}
+
 class GeometryIndex {
  public:
   explicit GeometryIndex(const CompareGeometry& g) : g_(g) {
@@ -91,7 +117,32 @@ class GeometryIndex {
     for (std::size_t t = 0; t < g.soup->size(); ++t) {
       tris_[t] = geometryOf(g, *drawn, clipFromWorld, viewport, t);
       tris_[t].slope = depthSlope(tris_[t]);
+      const TriangleGeometry& tri = tris_[t];
+      if (!tri.drawable) continue;
+      for (int i = 0; i < tri.n; ++i) edges_[edgeKey(tri.p[i], tri.p[(i + 1) % tri.n])].push_back(std::uint32_t(t));
     }
+  }
+
+  // The triangle that shares with `t` an edge passing within `zone` pixels of q, when q is
+  // inside the two: every edge of either that passes that near is shared with a triangle on its
+  // other side facing the same way (so not culled where `t` is drawn), and q is in one of
+  // them. OpenGL then draws q with exactly one of them. Null where q is near an outline, where
+  // the fill rule may leave it to no one (a top edge, a vertex on one).
+  const TriangleGeometry* sharedNeighbour(const TriangleGeometry& t, glm::dvec2 q, double zone) const {
+    const TriangleGeometry* neighbour = nullptr;
+    // False when an outline (an edge with nothing across it) passes near q.
+    auto nearEdgesShared = [&](const TriangleGeometry& tri) {
+      for (int i = 0; i < tri.n; ++i) {
+        const glm::dvec3 &a = tri.p[i], &b = tri.p[(i + 1) % tri.n];
+        if (segmentDistance(q, glm::dvec2(a), glm::dvec2(b)) > zone) continue;
+        const TriangleGeometry* across = acrossEdge(tri, a, b);
+        if (!across) return false;
+        if (!neighbour) neighbour = across;
+      }
+      return true;
+    };
+    if (!nearEdgesShared(t) || !neighbour || !nearEdgesShared(*neighbour)) return nullptr;
+    return covers(t, q) || covers(*neighbour, q) ? neighbour : nullptr;
   }
 
   // The geometry of the triangle a colour names, or null for the background or a colour
@@ -106,9 +157,36 @@ class GeometryIndex {
   }
 
  private:
+  // The triangle on the other side of `t`'s edge a-b, facing the same way, or null.
+  const TriangleGeometry* acrossEdge(const TriangleGeometry& t, const glm::dvec3& a, const glm::dvec3& b) const {
+    const auto it = edges_.find(edgeKey(a, b));
+    if (it == edges_.end()) return nullptr;
+    const bool front = signedArea(t) > 0;
+    const double side = cross(glm::dvec2(a), glm::dvec2(b), centroid(t));
+    for (std::uint32_t u : it->second) {
+      const TriangleGeometry& other = tris_[u];
+      if (&other == &t || (signedArea(other) > 0) != front) continue;
+      if (side * cross(glm::dvec2(a), glm::dvec2(b), centroid(other)) < 0) return &other;
+    }
+    return nullptr;
+  }
+
   const CompareGeometry& g_;
   std::vector<TriangleGeometry> tris_;
+  std::map<EdgeKey, std::vector<std::uint32_t>> edges_;  // the drawable outlines' edges
 };
+
+// The same three (or n) window vertices, in any order: one plane, decided by the depth
+// function (GL_LESS keeps the first drawn), never a tie.
+bool sameVertices(const TriangleGeometry& a, const TriangleGeometry& b) {
+  if (a.n != b.n) return false;
+  for (int i = 0; i < a.n; ++i) {
+    bool found = false;
+    for (int j = 0; j < b.n && !found; ++j) found = a.p[i] == b.p[j];
+    if (!found) return false;
+  }
+  return true;
+}
 
 double segmentDistance(glm::dvec2 q, glm::dvec2 a, glm::dvec2 b) {
   const glm::dvec2 ab = b - a;
@@ -183,12 +261,14 @@ const char* toString(PixelClass c) {
     case PixelClass::Extra: return "extra";
     case PixelClass::Wrong: return "wrong";
     case PixelClass::Depth: return "depth";
+    case PixelClass::Gap: return "gap";
   }
   return "?";
 }
 
 bool isRealError(PixelClass c) {
-  return c == PixelClass::Missing || c == PixelClass::Extra || c == PixelClass::Wrong || c == PixelClass::Depth;
+  return c == PixelClass::Missing || c == PixelClass::Extra || c == PixelClass::Wrong || c == PixelClass::Depth ||
+         c == PixelClass::Gap;
 }
 
 std::uint32_t maskColor(PixelClass c, bool covered) {
@@ -200,6 +280,7 @@ std::uint32_t maskColor(PixelClass c, bool covered) {
     case PixelClass::Extra: return 0xFF20FF;
     case PixelClass::Wrong: return 0xFF9000;
     case PixelClass::Depth: return 0xFFFF00;
+    case PixelClass::Gap: return 0xFFFFFF;
   }
   return 0;
 }
@@ -277,10 +358,21 @@ Comparison compare(const RenderResult& a, const RenderResult& b, const Tolerance
       if (tb) dist = std::min(dist, edgeDistance(*tb, q));
       r.edgeDistance = dist * kSubpixelOne;
       const bool unknownColour = (ca != 0 && !ta) || (cb != 0 && !tb);
+      // Near an edge that the reference's triangle shares with a neighbour, the centre is
+      // inside the two: the one to draw it is either of them (an edge pixel), but background
+      // or a third triangle whose own edges are not near is a gap, a real error.
+      const double zone = tol.edgeSubpixels / kSubpixelOne;
+      const TriangleGeometry* neighbour =
+          tb && r.edgeDistance <= tol.edgeSubpixels ? index->sharedNeighbour(*tb, q, zone) : nullptr;
+      const bool gap = neighbour && ta != neighbour && (!ta || edgeDistance(*ta, q) > zone);
       if (unknownColour) {
         r.kind = PixelClass::Wrong;
+      } else if (gap) {
+        r.kind = PixelClass::Gap;
       } else if (r.edgeDistance <= tol.edgeSubpixels) {
         r.kind = PixelClass::Edge;
+      } else if (ta && tb && sameVertices(*ta, *tb)) {
+        r.kind = PixelClass::Wrong;
       } else if (ta && tb && covers(*ta, q) && covers(*tb, q) &&
                  std::abs(depthAt(*ta, q) - depthAt(*tb, q)) <=
                      std::max(2.0 / double(kZ24Max), std::max(depthAllowed(ta), depthAllowed(tb)))) {
@@ -304,6 +396,7 @@ Comparison compare(const RenderResult& a, const RenderResult& b, const Tolerance
       case PixelClass::Extra: ++c.extra; break;
       case PixelClass::Wrong: ++c.wrong; break;
       case PixelClass::Depth: ++c.depth; break;
+      case PixelClass::Gap: ++c.gap; break;
     }
     c.classes[i] = r.kind;
     const std::uint32_t m = maskColor(r.kind, covered);
@@ -334,6 +427,9 @@ Comparison compare(const RenderResult& a, const RenderResult& b, const Tolerance
         << depthAllowanceText(tol) << ")";
   } else if (c.maxChannelDifference > tol.hardFail) {
     why << "a channel differs by " << c.maxChannelDifference << " (hard fail " << tol.hardFail << ")";
+  } else if (c.gap > tol.maxGap) {
+    why << c.gap << " gap pixels: centres inside two triangles that share an edge, drawn by neither (allowed "
+        << tol.maxGap << ")";
   } else if (c.edge > tol.maxEdge) {
     why << c.edge << " edge pixels differ (allowed " << tol.maxEdge << ")";
   } else if (c.tie > tol.maxTie) {
@@ -343,6 +439,7 @@ Comparison compare(const RenderResult& a, const RenderResult& b, const Tolerance
   if (c.passed) {
     why << "pass: " << c.realErrors() << " real errors, " << c.edge << " edge, " << c.tie << " tie";
     if (c.depth) why << ", " << c.depth << " depth";
+    if (c.gap) why << ", " << c.gap << " gap";
   }
   c.verdict = why.str();
   return c;

@@ -39,6 +39,9 @@ struct Tolerances {
   // Smooth shading (compareSmooth): the channel difference allowed where both pictures show
   // the same triangle.
   double colorTolerance = 0;
+  // Gap pixels allowed (a float rasterizer's edge functions are not exactly antisymmetric, so
+  // a centre within about 1e-6 pixel of a shared edge may be left to neither).
+  std::uint64_t maxGap = 0;
 };
 
 enum class PixelClass : std::uint8_t {
@@ -49,11 +52,17 @@ enum class PixelClass : std::uint8_t {
   Extra,       // A drew a triangle, B drew background: a real error
   Wrong,       // both drew, different triangles (a wrong winner or a wrong colour): a real error
   Depth,       // same triangle, depth differs beyond the tolerance: counted on its own
+  // The centre is inside two triangles that share an edge near it, and neither drew it
+  // (background, or a third triangle showing through): OpenGL draws it with exactly one.
+  // Counted on its own, against the bar's gap allowance.
+  Gap,
 };
 
 const char* toString(PixelClass c);
 // "3 steps + 0.00390625 x slope": a bar's depth allowance, in z24 steps.
 std::string depthAllowanceText(const Tolerances& t);
+// A class that can fail a comparison (missing, extra, wrong, depth, gap): the worst pixels
+// list these first.
 bool isRealError(PixelClass c);
 
 struct PixelReport {
@@ -68,7 +77,7 @@ struct PixelReport {
 struct Comparison {
   int width = 0, height = 0;
   std::uint64_t pixels = 0, covered = 0, matching = 0;
-  std::uint64_t edge = 0, tie = 0, missing = 0, extra = 0, wrong = 0, depth = 0;
+  std::uint64_t edge = 0, tie = 0, missing = 0, extra = 0, wrong = 0, depth = 0, gap = 0;
   std::uint64_t failingPixels = 0;   // idiff's count: channel difference above failThreshold
   double maxChannelDifference = 0;
   double maxDepthError = 0, meanDepthError = 0;  // over pixels where both drew the same triangle
@@ -86,7 +95,7 @@ struct Comparison {
 };
 
 // The mask's colour of a class: match grey (covered) or black (background), edge blue,
-// tie green, missing red, extra magenta, wrong orange, depth yellow.
+// tie green, missing red, extra magenta, wrong orange, depth yellow, gap white.
 std::uint32_t maskColor(PixelClass c, bool covered);
 
 // The geometry that classification needs: the scene's triangles, their colour mode and the

@@ -64,7 +64,7 @@ PixelReport pixelFromJson(const nlohmann::json& j) {
   p.x = j["x"], p.y = j["y"];
   const std::string k = j["class"];
   for (PixelClass c : {PixelClass::Match, PixelClass::Edge, PixelClass::Tie, PixelClass::Missing, PixelClass::Extra,
-                       PixelClass::Wrong, PixelClass::Depth})
+                       PixelClass::Wrong, PixelClass::Depth, PixelClass::Gap})
     if (k == toString(c)) p.kind = c;
   p.colorA = j["color_a"], p.colorB = j["color_b"], p.depthA = j["depth_a"], p.depthB = j["depth_b"];
   p.edgeDistance = j["edge_subpixels"];
@@ -97,7 +97,7 @@ void writeResultsJson(const ConformResult& r, const std::string& outDir) {
                                {"folder", o.folder}, {"width", c.width}, {"height", c.height},
                                {"pixels", c.pixels}, {"covered", c.covered}, {"matching", c.matching},
                                {"edge", c.edge}, {"tie", c.tie}, {"missing", c.missing}, {"extra", c.extra},
-                               {"wrong", c.wrong}, {"depth", c.depth}, {"max_depth_error", c.maxDepthError},
+                               {"wrong", c.wrong}, {"depth", c.depth}, {"gap", c.gap}, {"max_depth_error", c.maxDepthError},
                                {"depth_off_steps", c.depthOffSteps},
                                {"mean_depth_error", c.meanDepthError},
                                {"psnr", std::isfinite(c.psnr) ? c.psnr : -1.0}, {"passed", c.passed},
@@ -143,6 +143,7 @@ ConformResult readResultsJson(const std::string& runDir, const std::string& outD
     c.width = j["width"], c.height = j["height"], c.pixels = j["pixels"], c.covered = j["covered"];
     c.matching = j["matching"], c.edge = j["edge"], c.tie = j["tie"], c.missing = j["missing"];
     c.extra = j["extra"], c.wrong = j["wrong"], c.depth = j["depth"];
+    c.gap = j.value("gap", std::uint64_t(0));
     c.maxDepthError = j["max_depth_error"], c.meanDepthError = j["mean_depth_error"];
     c.depthOffSteps = j.value("depth_off_steps", 0.0);
     c.psnr = j["psnr"].get<double>() < 0 ? INFINITY : j["psnr"].get<double>();
@@ -257,7 +258,8 @@ void writeHtmlReport(const ConformResult& r, const std::string& outDir) {
   h << "<p class=\"legend\">Mask:<span style=\"background:#404040\"></span>match"
        "<span style=\"background:#3070FF\"></span>edge (ambiguous)<span style=\"background:#20C040\"></span>depth tie"
        "<span style=\"background:#FF2020\"></span>missing<span style=\"background:#FF20FF\"></span>extra"
-       "<span style=\"background:#FF9000\"></span>wrong triangle<span style=\"background:#FFFF00\"></span>depth error</p>\n";
+       "<span style=\"background:#FF9000\"></span>wrong triangle<span style=\"background:#FFFF00\"></span>depth error"
+       "<span style=\"background:#FFFFFF;border:1px solid #999\"></span>gap (shared edge drawn by neither)</p>\n";
   const std::vector<CandidateSummary> candidates = candidateSummaries(r);
   if (!candidates.empty()) {
     // Cases by candidate, then each candidate's pass rate and times.
@@ -341,7 +343,7 @@ void writeHtmlReport(const ConformResult& r, const std::string& outDir) {
           << " after "
           << fmt(o->seconds, "%.3f") << " s (its output: " << escape(o->folder + "/" + o->variant + ".log") << ").</p>\n";
       h << "<p>" << c.covered << " covered pixels; " << c.edge << " edge, " << c.tie << " tie, " << c.missing
-        << " missing, " << c.extra << " extra, " << c.wrong << " wrong, " << c.depth << " depth";
+        << " missing, " << c.extra << " extra, " << c.wrong << " wrong, " << c.depth << " depth, " << c.gap << " gap";
       if (!o->candidate)  // what only zbuf reports: counts and matrices
         h << "; mean depth error " << fmt(c.meanDepthError) << "; fragments written: zbuf "
           << o->countsOurs.fragmentsWritten << ", " << o->driver << " (occlusion query) "

@@ -21,12 +21,14 @@ Comparison aggregate(const std::vector<Comparison>& passes) {
   Comparison sum = passes.front();
   sum.worst.clear();
   sum.pixels = sum.covered = sum.matching = sum.edge = sum.tie = sum.missing = sum.extra = sum.wrong = sum.depth = 0;
+  sum.gap = 0;
   sum.failingPixels = 0;
   double meanSum = 0;
   for (std::size_t k = 0; k < passes.size(); ++k) {
     const Comparison& c = passes[k];
     sum.pixels += c.pixels, sum.covered += c.covered, sum.matching += c.matching, sum.edge += c.edge;
     sum.tie += c.tie, sum.missing += c.missing, sum.extra += c.extra, sum.wrong += c.wrong, sum.depth += c.depth;
+    sum.gap += c.gap;
     sum.failingPixels += c.failingPixels;
     sum.maxDepthError = std::max(sum.maxDepthError, c.maxDepthError);
     sum.maxChannelDifference = std::max(sum.maxChannelDifference, c.maxChannelDifference);

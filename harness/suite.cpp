@@ -127,11 +127,12 @@ const std::set<std::string> kDrivers = nameSet(kReferenceDriverNames);
 const std::set<std::string> kFormats = nameSet(kDepthFormatNames);
 
 // One bar, at `pointer` (".../bars/KEY"): {"edge": N|"any", "tie": N|"any", "real": N, "depth": Z,
-// "depth_steps": K, "depth_slope": F, "edge_subpixels": S, "color": C, "why": TEXT}; fields left
+// "gap": N, "depth_steps": K, "depth_slope": F, "edge_subpixels": S, "color": C, "why": TEXT}; fields left
 // out keep `base`'s values.
 BarSpec readBar(const JsonFile& src, const json& j, const std::string& pointer, const std::string& key, BarSpec base) {
   if (!j.is_object()) src.fail(pointer, "bars: " + key + ": expected an object, found " + j.dump());
-  knownFields(src, j, pointer, {"edge", "tie", "real", "depth", "depth_steps", "depth_slope", "edge_subpixels", "color", "why"});
+  knownFields(src, j, pointer,
+              {"edge", "tie", "real", "gap", "depth", "depth_steps", "depth_slope", "edge_subpixels", "color", "why"});
   auto count = [&](const char* field, std::uint64_t& out) {
     if (!j.contains(field)) return;
     const json& v = j.at(field);
@@ -157,6 +158,7 @@ BarSpec readBar(const JsonFile& src, const json& j, const std::string& pointer, 
   count("edge", t.maxEdge);
   count("tie", t.maxTie);
   count("real", t.allowedFailures);
+  count("gap", t.maxGap);
   number("depth", t.depthTolerance);
   number("depth_steps", t.depthSteps);
   number("depth_slope", t.depthSlope);
@@ -280,9 +282,10 @@ std::map<std::string, BarSpec> defaultBars() {
   candidate.tolerances.edgeSubpixels = 2;
   candidate.tolerances.depthSteps = 4;
   candidate.tolerances.depthSlope = 1.0 / 256;
+  candidate.tolerances.maxGap = 8;
   candidate.rationale = "another renderer: pixel centres within 2/256 px of an edge and depths that close may differ "
-                        "(counted); depth within 4 z24 steps + 1/256 x the depth slope; no missing, extra or wrong "
-                        "triangle allowed";
+                        "(counted); depth within 4 z24 steps + 1/256 x the depth slope; at most 8 gap pixels; no "
+                        "missing, extra or wrong triangle allowed";
   bars["candidate"] = candidate;
   return bars;
 }

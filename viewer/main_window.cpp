@@ -67,7 +67,8 @@ const char* explainClass(PixelClass c) {
     case PixelClass::Missing: return "missing: OpenGL drew a triangle, zbuf drew background (a real error)";
     case PixelClass::Extra: return "extra: zbuf drew a triangle, OpenGL drew background (a real error)";
     case PixelClass::Wrong: return "wrong: the two drew different triangles (a real error)";
-    case PixelClass::Depth: return "depth: the same triangle at depths beyond the tolerance (a real error)";
+    case PixelClass::Depth: return "depth: the same triangle at depths beyond the tolerance";
+    case PixelClass::Gap: return "gap: inside two triangles that share an edge, and drawn by neither";
   }
   return "";
 }

@@ -64,11 +64,13 @@ TEST_CASE("a missing triangle is a real error, and a pixel on the edge of one is
 TEST_CASE("swapped winners of two coplanar triangles are depth ties, of separated ones real errors", "[compare]") {
   Pair p;
   p.scene.add({2, 2}, {30, 2}, {2, 30}, 0.5f, 0.5f, 0.5f);
-  p.scene.add({2, 2}, {30, 2}, {2, 30}, 0.5f, 0.5f, 0.5f);  // the same plane
+  p.scene.add({3, 4}, {29, 3}, {4, 28}, 0.5f, 0.5f, 0.5f);  // the same plane, other vertices
   const RenderResult ab = p.scene.render(ColorMode::Random);
   WindowScene swapped(32, 32);
   swapped.soup = p.scene.soup;
-  std::swap(swapped.soup.index[0], swapped.soup.index[1]);  // the other drawn first
+  // The other drawn first: its vertices and its id moved to the front.
+  for (int v = 0; v < 3; ++v) std::swap(swapped.soup.positions[std::size_t(v)], swapped.soup.positions[std::size_t(3 + v)]);
+  std::swap(swapped.soup.index[0], swapped.soup.index[1]);
   const RenderResult ba = swapped.render(ColorMode::Random);
   const CompareGeometry g = p.geometry();
   const Comparison ties = compare(ab, ba, Tolerances{}, &g);
@@ -95,6 +97,64 @@ TEST_CASE("swapped winners of two coplanar triangles are depth ties, of separate
   const Comparison c = compare(right, wrong, Tolerances{}, &gq);
   CHECK(c.wrong > 100);
   CHECK(c.tie == 0);
+}
+
+TEST_CASE("a pixel centre on an edge two triangles share is drawn by one of them: either passes, neither is a gap",
+          "[compare][shared-edge]") {
+  // A square split along x = 10.5, through pixel centres; the left edge x = 2.5 is an outline.
+  Pair p;
+  p.scene.add({2.5f, 2}, {10.5f, 2}, {10.5f, 30});
+  p.scene.add({2.5f, 2}, {10.5f, 30}, {2.5f, 30});
+  p.scene.add({10.5f, 2}, {20, 2}, {10.5f, 30});
+  const RenderResult ref = p.scene.render(ColorMode::Random);
+  const CompareGeometry g = p.geometry();
+  Tolerances bar;  // edges counted, not bounded
+  bar.edgeSubpixels = 2;
+  auto column = [&](RenderResult r, int x, std::uint32_t colour) {
+    for (int row = 0; row < 32; ++row) {
+      const std::size_t i = std::size_t(row) * 32 + std::size_t(x);
+      if (!(ref.rgb[3 * i] | ref.rgb[3 * i + 1] | ref.rgb[3 * i + 2])) continue;
+      for (int k = 0; k < 3; ++k) r.rgb[3 * i + k] = std::uint8_t(colour >> (16 - 8 * k));
+    }
+    return r;
+  };
+  const std::uint32_t left = triangleColor(ColorMode::Random, 0, 0), right = triangleColor(ColorMode::Random, 2, 0);
+  // The shared edge's pixels given to the other side, as a renderer owning right edges does.
+  const Comparison other = compare(column(ref, 10, ref.colorAt(10, 10) == left ? right : left), ref, bar, &g);
+  CHECK(other.passed);
+  CHECK(other.edge > 20);
+  CHECK(other.realErrors() == 0);
+  // Drawn by neither: a gap.
+  const Comparison gap = compare(column(ref, 10, 0), ref, bar, &g);
+  CHECK_FALSE(gap.passed);
+  CHECK(gap.gap > 20);
+  CHECK(gap.verdict.find("gap pixels") != std::string::npos);
+  bar.maxGap = 100;  // a bar may allow some, as the candidate bar allows a float rasterizer's few
+  CHECK(compare(column(ref, 10, 0), ref, bar, &g).passed);
+  // An outline's pixels are ambiguous whichever way they go.
+  const Comparison outline = compare(column(ref, 2, 0), ref, bar, &g);
+  CHECK(outline.passed);
+  CHECK(outline.edge > 20);
+}
+
+TEST_CASE("two triangles with the same vertices are decided by the depth function, not called a tie",
+          "[compare][depth-function]") {
+  Pair p;
+  p.scene.add({2, 2}, {30, 2}, {2, 30}, 0.4f, 0.5f, 0.6f);
+  p.scene.add({2, 2}, {30, 2}, {2, 30}, 0.4f, 0.5f, 0.6f);
+  const RenderResult less = p.scene.render(ColorMode::Random);  // GL_LESS: the first drawn stays
+  RenderResult lequal = less;                                     // GL_LEQUAL: the second wins
+  const std::uint32_t second = triangleColor(ColorMode::Random, 1, 0);
+  for (std::size_t i = 0; i < less.depth.size(); ++i)
+    if (less.rgb[3 * i] | less.rgb[3 * i + 1] | less.rgb[3 * i + 2])
+      for (int k = 0; k < 3; ++k) lequal.rgb[3 * i + k] = std::uint8_t(second >> (16 - 8 * k));
+  const CompareGeometry g = p.geometry();
+  Tolerances bar;
+  bar.edgeSubpixels = 2;
+  const Comparison c = compare(lequal, less, bar, &g);
+  CHECK_FALSE(c.passed);
+  CHECK(c.tie == 0);
+  CHECK(c.wrong > 100);
 }
 
 TEST_CASE("a depth difference under the same triangle fails beyond the tolerance only", "[compare]") {

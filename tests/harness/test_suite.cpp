@@ -71,6 +71,7 @@ TEST_CASE("the bundled suite holds 77 cases, each with a note, tags and a bar fo
     CHECK(bar.tolerances.edgeSubpixels == defaults.at(key).tolerances.edgeSubpixels);
     CHECK(bar.tolerances.depthSteps == defaults.at(key).tolerances.depthSteps);
     CHECK(bar.tolerances.depthSlope == defaults.at(key).tolerances.depthSlope);
+    CHECK(bar.tolerances.maxGap == defaults.at(key).tolerances.maxGap);
   }
   CHECK(s.cases.front().bars.count("candidate"));
 }
