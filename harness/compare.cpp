@@ -24,6 +24,8 @@ struct TriangleGeometry {
   int n = 3;
   glm::dvec3 p[kMaxClippedVertices];  // raster space: x right, y down, z window depth
   double slope = 0;       // max(|dz/dx|, |dz/dy|) of its plane, window z per pixel
+  bool front = false;     // the way it faces: positive signed area in raster space
+  glm::dvec2 centre{0};   // its centroid, to tell which side of an edge it lies on
 };
 
 // glPolygonOffset's m of the triangle's plane (a clipped polygon lies in it: any three of its
@@ -116,8 +118,10 @@ class GeometryIndex {
     tris_.resize(g.soup->size());
     for (std::size_t t = 0; t < g.soup->size(); ++t) {
       tris_[t] = geometryOf(g, *drawn, clipFromWorld, viewport, t);
-      tris_[t].slope = depthSlope(tris_[t]);
-      const TriangleGeometry& tri = tris_[t];
+      TriangleGeometry& tri = tris_[t];
+      tri.slope = depthSlope(tri);
+      tri.front = signedArea(tri) > 0;
+      tri.centre = centroid(tri);
       if (!tri.drawable) continue;
       for (int i = 0; i < tri.n; ++i) edges_[edgeKey(tri.p[i], tri.p[(i + 1) % tri.n])].push_back(std::uint32_t(t));
     }
@@ -161,12 +165,11 @@ class GeometryIndex {
   const TriangleGeometry* acrossEdge(const TriangleGeometry& t, const glm::dvec3& a, const glm::dvec3& b) const {
     const auto it = edges_.find(edgeKey(a, b));
     if (it == edges_.end()) return nullptr;
-    const bool front = signedArea(t) > 0;
-    const double side = cross(glm::dvec2(a), glm::dvec2(b), centroid(t));
+    const double side = cross(glm::dvec2(a), glm::dvec2(b), t.centre);
     for (std::uint32_t u : it->second) {
       const TriangleGeometry& other = tris_[u];
-      if (&other == &t || (signedArea(other) > 0) != front) continue;
-      if (side * cross(glm::dvec2(a), glm::dvec2(b), centroid(other)) < 0) return &other;
+      if (&other == &t || other.front != t.front) continue;
+      if (side * cross(glm::dvec2(a), glm::dvec2(b), other.centre) < 0) return &other;
     }
     return nullptr;
   }

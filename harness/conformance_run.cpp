@@ -334,9 +334,8 @@ std::string fromHere(const std::string& command) {
   if (start == std::string::npos) return command;
   const std::size_t end = command.find_first_of(" \t", start);
   const std::string first = command.substr(start, end == std::string::npos ? std::string::npos : end - start);
-  const bool relativePath = first.find('/') != std::string::npos && first[0] != '/' &&
-                            first.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789"
-                                                    "-_./+,@%") == std::string::npos;
+  // A plain word (one shellCommand leaves unquoted) naming a relative path.
+  const bool relativePath = first.find('/') != std::string::npos && first[0] != '/' && shellCommand({first}) == first;
   if (!relativePath) return command;
   return command.substr(0, start) + shellCommand({fs::absolute(first).lexically_normal().string()}) +
          (end == std::string::npos ? std::string() : command.substr(end));
