@@ -120,8 +120,13 @@ Scene jitteredGrid(int width, int height, int n, unsigned seed) {
   for (int j = 0; j <= n; ++j)
     for (int i = 0; i <= n; ++i) {
       glm::dvec2 p(x0 + i * sx, y0 + j * sy);
-      if (i > 0 && i < n && j > 0 && j < n)
-        p = glm::round(p * 2.0) / 2.0 + glm::dvec2(int(rng() % 3) - 1, int(rng() % 3) - 1) * 0.5;
+      if (i > 0 && i < n && j > 0 && j < n) {
+        // Two draws in one argument list would be made in an order C++ leaves open (gcc and
+        // clang differ), so each build would jitter a different grid; y is drawn first.
+        const int dy = int(rng() % 3) - 1;
+        const int dx = int(rng() % 3) - 1;
+        p = glm::round(p * 2.0) / 2.0 + glm::dvec2(dx, dy) * 0.5;
+      }
       v[j * (n + 1) + i] = p;
     }
   for (int j = 0; j < n; ++j)

@@ -42,7 +42,9 @@ TEST_CASE("A thousand random trackball drags compose to a rotation that stays or
   glm::dquat q(1, 0, 0, 0);
   const glm::dquat parent = glm::normalize(glm::dquat(0.3, 0.5, -0.2, 0.7));
   for (int i = 0; i < 1000; ++i) {
-    const glm::dquat delta = arcballRotation({u(rng), u(rng)}, {u(rng), u(rng)});
+    const glm::dvec2 from{u(rng), u(rng)};  // drawn in order: a seed makes the same drags in every build
+    const glm::dvec2 to{u(rng), u(rng)};
+    const glm::dquat delta = arcballRotation(from, to);
     q = applyWorldRotation(q, parent, delta);
   }
   const glm::dmat3 m = glm::mat3_cast(q);

@@ -97,7 +97,9 @@ TEST_CASE("a closed grid of small jittered triangles covers its region with no h
     for (int i = 0; i <= n; ++i) {
       glm::vec2 p(lo + i * step, lo + j * step);
       if (i > 0 && i < n && j > 0 && j < n) {
-        p = glm::round(p * 2.0f) / 2.0f + glm::vec2(int(rng() % 3) - 1, int(rng() % 3) - 1) * 0.5f;
+        const int dy = int(rng() % 3) - 1;  // drawn one by one: a seed makes the same grid in every build
+        const int dx = int(rng() % 3) - 1;
+        p = glm::round(p * 2.0f) / 2.0f + glm::vec2(dx, dy) * 0.5f;
       }
       v[j * (n + 1) + i] = p;
     }
