@@ -17,14 +17,17 @@ namespace {
 
 struct AddOptions {
   std::string target, note;
-  std::vector<std::string> tags, drivers;
+  std::vector<std::string> tags, drivers, bar;
+  double weight = 1;
+  std::string visibility;
   bool force = false;
   RenderOptions view;
 };
 
 // The view options given on the command line, in the order CLI11 keeps them, as arguments.
 std::vector<std::string> givenViewArguments(const CLI::App& cmd) {
-  static const std::set<std::string> notView{"--cam", "--note", "--tag", "--driver", "--force", "--help"};
+  static const std::set<std::string> notView{"--cam",    "--note",       "--tag",  "--driver",
+                                             "--force",  "--bar",        "--weight", "--visibility", "--help"};
   std::vector<std::string> out;
   for (const CLI::Option* opt : cmd.get_options()) {
     const std::string name = opt->get_name();
@@ -49,6 +52,9 @@ int add(const AddOptions& o, const CLI::App& cmd) {
   c.view = viewArgs;
   c.drivers = o.drivers;
   c.tags = o.tags;
+  c.bar = o.bar;
+  if (cmd.get_option("--weight")->count()) c.weight = o.weight;
+  c.visibility = o.visibility;
   const fs::path target(o.target);
   if (c.tags.empty() && target.has_parent_path()) c.tags.push_back(target.parent_path().filename().string());
   writeCaseFile(o.target, c, o.force);
@@ -87,6 +93,13 @@ void addSuiteCommand(CLI::App& app, int& exitCode) {
   addCmd->add_option("--note", o->note, "What the case tests (shown in the report)");
   addCmd->add_option("--tag", o->tags, "A tag (repeat the option); default: the case's folder");
   addCmd->add_option("--driver", o->drivers, "Compare only against this driver (llvmpipe or softpipe; repeat)");
+  addCmd->add_option("--bar", o->bar,
+                     "The candidate bar, KEY=VALUE (repeat): edge, tie, real, gap (pixels, or any), depth (z24 steps, "
+                     "or any), depth_slope, edge_subpixels, why; keys left out keep the suite's candidate bar");
+  addCmd->add_option("--weight", o->weight, "Points the case is worth when a candidate passes it (default 1)");
+  addCmd->add_option("--visibility", o->visibility,
+                     "Who sees the case's result on an autograder: visible (default), hidden, after_due_date, "
+                     "after_published");
   addCmd->add_flag("--force", o->force, "Replace the case file if it exists");
   addCmd->callback([o, addCmd, &exitCode] { exitCode = add(*o, *addCmd); });
 

@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <cctype>
+#include <charconv>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -188,7 +190,28 @@ std::map<std::string, BarSpec> readBars(const JsonFile& src, const json& object,
 struct Defaults {
   std::vector<std::string> drivers{"llvmpipe", "softpipe"}, depthFormats{"z24", "f32"};
   std::map<std::string, BarSpec> bars = defaultBars();
+  double weight = 1;
+  std::string visibility = "visible";
 };
+
+// "weight" and "visibility" of a case or of suite.json's defaults, at `pointer`.
+void readGrading(const JsonFile& src, const json& object, const std::string& pointer, double& weight,
+                 std::string& visibility) {
+  if (object.contains("weight")) {
+    const json& v = object.at("weight");
+    if (!v.is_number() || !std::isfinite(v.get<double>()) || v.get<double>() < 0)
+      src.fail(member(pointer, "weight"), "weight: expected the points the case is worth, a number of 0 or more, found " + v.dump());
+    weight = v.get<double>();
+  }
+  if (object.contains("visibility")) {
+    visibility = getString(src, object, pointer, "visibility");
+    if (std::find(kVisibilities.begin(), kVisibilities.end(), visibility) == kVisibilities.end()) {
+      std::string list;
+      for (const std::string& k : kVisibilities) list += (list.empty() ? "" : ", ") + k;
+      src.fail(member(pointer, "visibility"), "visibility: expected one of " + list + ", found '" + visibility + "'");
+    }
+  }
+}
 
 // A scene or camera named in a case: generator specs as written, files from the case's folder.
 std::string resolve(const std::string& name, const fs::path& folder) {
@@ -212,7 +235,8 @@ SuiteCase readCase(const std::string& file, const std::string& defaultName, cons
   const JsonFile src = readJsonFile(file);
   const json& doc = src.doc;
   if (!doc.is_object()) src.fail("", "expected a case: an object with \"zbuf-case\": 1");
-  knownFields(src, doc, "", {"zbuf-case", "name", "note", "tags", "scene", "camera", "view", "drivers", "depth_formats", "bars"});
+  knownFields(src, doc, "", {"zbuf-case", "name", "note", "tags", "scene", "camera", "view", "drivers", "depth_formats",
+                             "bars", "weight", "visibility"});
   if (!doc.contains("zbuf-case")) src.fail("", "not a zbuf case: \"zbuf-case\": 1 is missing");
   if (doc["zbuf-case"] != kCaseFormatVersion)
     src.fail("/zbuf-case", "zbuf-case: this zbuf reads version " + std::to_string(kCaseFormatVersion) + ", found " +
@@ -243,6 +267,8 @@ SuiteCase readCase(const std::string& file, const std::string& defaultName, cons
   c.drivers = doc.contains("drivers") ? checkedList(src, doc, "", "drivers", kDrivers) : d.drivers;
   c.depthFormats = doc.contains("depth_formats") ? checkedList(src, doc, "", "depth_formats", kFormats) : d.depthFormats;
   c.bars = doc.contains("bars") ? readBars(src, doc, "", d.bars) : d.bars;
+  c.weight = d.weight, c.visibility = d.visibility;
+  readGrading(src, doc, "", c.weight, c.visibility);
   for (const std::string& drv : c.drivers)
     for (const std::string& f : c.depthFormats)
       if (!c.bars.count(drv + "/" + f))
@@ -254,7 +280,52 @@ std::string caseNameOf(const fs::path& file, const fs::path& root) {
   return file.lexically_relative(root).replace_extension().generic_string();
 }
 
+// `zbuf suite add --bar KEY=VALUE...` as the JSON of a candidate bar (depth in z24 steps).
+nlohmann::ordered_json barFromArguments(const std::vector<std::string>& given) {
+  nlohmann::ordered_json bar = nlohmann::ordered_json::object();
+  auto isOneOf = [](const std::string& k, std::initializer_list<const char*> names) {
+    return std::any_of(names.begin(), names.end(), [&](const char* n) { return k == n; });
+  };
+  for (const std::string& a : given) {
+    const std::size_t eq = a.find('=');
+    const std::string key = a.substr(0, eq), value = eq == std::string::npos ? "" : a.substr(eq + 1);
+    auto fail = [&](const std::string& message) { throw SuiteError("--bar " + a + ": " + message); };
+    if (eq == std::string::npos || key.empty()) fail("expected KEY=VALUE, such as edge=0 or depth=4");
+    auto number = [&](const char* what) {
+      double x = 0;
+      const auto [end, ec] = std::from_chars(value.data(), value.data() + value.size(), x);
+      if (value.empty() || ec != std::errc() || end != value.data() + value.size() || !std::isfinite(x) || x < 0)
+        fail(key + ": expected " + what + ", found '" + value + "'");
+      return x;
+    };
+    const std::string field = key == "depth" && value != "any" ? "depth_steps" : key;
+    if (bar.contains(field) || (key == "depth" && (bar.contains("depth") || bar.contains("depth_steps"))))
+      fail(key + " is given twice");
+    if (isOneOf(key, {"edge", "tie", "real", "gap"})) {
+      const bool digits = !value.empty() && value.size() <= 18 &&
+                          std::all_of(value.begin(), value.end(), [](char ch) { return ch >= '0' && ch <= '9'; });
+      if (value == "any") bar[key] = "any";
+      else if (digits) bar[key] = std::stoull(value);
+      else fail(key + ": expected a pixel count (0 or more) or any, found '" + value + "'");
+    } else if (key == "depth") {
+      if (value == "any") bar["depth"] = "none";  // any depth: none is compared (and --depth is not asked)
+      else if (const double steps = number("z24 steps (a number of 0 or more) or any"); steps == std::floor(steps) && steps < 1e15)
+        bar["depth_steps"] = std::uint64_t(steps);  // written as given: 4, not 4.0
+      else bar["depth_steps"] = steps;
+    } else if (isOneOf(key, {"depth_slope", "edge_subpixels"})) {
+      bar[key] = number("a number of 0 or more");
+    } else if (key == "why") {
+      bar["why"] = value;
+    } else {
+      fail("unknown key '" + key + "' (known: edge, tie, real, gap, depth, depth_slope, edge_subpixels, why)");
+    }
+  }
+  return bar;
+}
+
 }  // namespace
+
+const std::vector<std::string> kVisibilities{"visible", "hidden", "after_due_date", "after_published"};
 
 std::map<std::string, BarSpec> defaultBars() {
   std::map<std::string, BarSpec> bars;
@@ -330,10 +401,11 @@ Suite loadSuite(const std::string& path) {
     if (doc.contains("defaults")) {
       const json& d = doc["defaults"];
       if (!d.is_object()) src.fail("/defaults", "defaults: expected an object");
-      knownFields(src, d, "/defaults", {"drivers", "depth_formats", "bars"});
+      knownFields(src, d, "/defaults", {"drivers", "depth_formats", "bars", "weight", "visibility"});
       if (d.contains("drivers")) defaults.drivers = checkedList(src, d, "/defaults", "drivers", kDrivers);
       if (d.contains("depth_formats")) defaults.depthFormats = checkedList(src, d, "/defaults", "depth_formats", kFormats);
       if (d.contains("bars")) defaults.bars = readBars(src, d, "/defaults", defaults.bars);
+      readGrading(src, d, "/defaults", defaults.weight, defaults.visibility);
     }
     if (doc.contains("cases")) {
       const std::vector<std::string> listed = getStrings(src, doc, "", "cases");
@@ -510,6 +582,18 @@ void writeCaseFile(const std::string& path, const NewCase& c, bool overwrite) {
   }
   doc["view"] = view;
   if (!c.drivers.empty()) doc["drivers"] = c.drivers;
+  if (!c.bar.empty()) doc["bars"] = {{"candidate", barFromArguments(c.bar)}};
+  if (c.weight) {
+    if (!std::isfinite(*c.weight) || *c.weight < 0)
+      throw SuiteError("--weight: expected the points the case is worth, a number of 0 or more");
+    doc["weight"] = *c.weight;
+  }
+  if (!c.visibility.empty()) {
+    if (std::find(kVisibilities.begin(), kVisibilities.end(), c.visibility) == kVisibilities.end())
+      throw SuiteError("--visibility: expected visible, hidden, after_due_date or after_published, found '" +
+                       c.visibility + "'");
+    doc["visibility"] = c.visibility;
+  }
   const std::string tmp = file.string() + ".tmp";
   {
     std::ofstream out(tmp);

@@ -45,6 +45,10 @@ struct SuiteCase {
   std::vector<std::string> drivers;       // llvmpipe, softpipe
   std::vector<std::string> depthFormats;  // the software renderer's formats compared: z24, f32
   std::map<std::string, BarSpec> bars;    // "llvmpipe/z24" -> bar, for every driver x format
+  // What a candidate earns for passing the case (points; grading, docs/grading.md), and who
+  // sees its result on a course's autograder: visible, hidden, after_due_date, after_published.
+  double weight = 1;
+  std::string visibility = "visible";
 
   // The `zbuf render` arguments that draw this case: SCENE [--cam FILE] VIEW...
   std::vector<std::string> renderArguments() const;
@@ -93,11 +97,18 @@ ConformanceCase makeBundledCase(const std::string& name, const CaseContext& cont
 // relative to the working folder are written relative to the case's folder, so that a suite
 // folder can move as a whole; absolute ones stay absolute. Throws
 // SuiteError when the file exists and `overwrite` is false.
+// `bar` is `zbuf suite add --bar` as given, KEY=VALUE each (the candidate bar's fields, with
+// depth in z24 steps); a mistake in it throws SuiteError naming the argument.
 struct NewCase {
   std::string scene, camera, note;
-  std::vector<std::string> view, tags, drivers;
+  std::vector<std::string> view, tags, drivers, bar;
+  std::optional<double> weight;
+  std::string visibility;  // empty: not written (the suite's default)
 };
 void writeCaseFile(const std::string& path, const NewCase& c, bool overwrite = false);
+
+// The visibilities a case may have (Gradescope's names).
+extern const std::vector<std::string> kVisibilities;
 
 // The bars of the bundled suite's suite.json, by "driver/format" (docs/conformance.md says why).
 std::map<std::string, BarSpec> defaultBars();

@@ -113,7 +113,8 @@ TEST_CASE("zbuf suite check names the file and place of every mistake and exits 
   const zbuf::test::Run refused = runZbuf("conform --suite " + quoted(dir) + " --out " + quoted(dir / "out"));
   CHECK(refused.status == 2);
   CHECK(refused.err == "zbuf: " + (dir / "fam" / "d.json").string() + ":3:2: unknown field 'veiw' (known: bars, camera, "
-                                   "depth_formats, drivers, name, note, scene, tags, view, zbuf-case)\n");
+                                   "depth_formats, drivers, name, note, scene, tags, view, visibility, weight, "
+                                   "zbuf-case)\n");
   fs::remove(dir / "fam" / "d.json");
 #endif
   fs::remove(dir / "fam" / "a.json"), fs::remove(dir / "fam" / "b.json");

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <cmath>
+#include <limits>
 
 #include <CLI/CLI.hpp>
 
@@ -181,6 +182,75 @@ TEST_CASE("suite.json's defaults apply, a case overrides them, and a manifest ke
   // Without the list, the folder's cases (in name order), and the broken file is named.
   write(dir / "suite.json", R"({"zbuf-suite": 1})");
   CHECK(loadError(dir).starts_with((dir / "ignored.json").string() + ":1:"));
+}
+
+TEST_CASE("a case's weight and visibility come from it or from suite.json's defaults, and a bad one is placed",
+          "[suite][grading]") {
+  const fs::path dir = freshDir("grading");
+  write(dir / "suite.json", R"({"zbuf-suite": 1,
+  "defaults": {"weight": 2, "visibility": "after_due_date"}})");
+  write(dir / "a.json", R"({"zbuf-case": 1, "scene": "random:20"})");
+  write(dir / "b.json", R"({"zbuf-case": 1, "scene": "random:20", "weight": 0.5, "visibility": "hidden"})");
+  const Suite s = loadSuite(dir.string());
+  REQUIRE(s.cases.size() == 2);
+  CHECK(s.cases[0].weight == 2);
+  CHECK(s.cases[0].visibility == "after_due_date");
+  CHECK(s.cases[1].weight == 0.5);
+  CHECK(s.cases[1].visibility == "hidden");
+  // Without suite.json: one point, visible.
+  fs::remove(dir / "suite.json");
+  CHECK(loadSuite(dir.string()).cases[0].weight == 1);
+  CHECK(loadSuite(dir.string()).cases[0].visibility == "visible");
+  write(dir / "b.json", "{\"zbuf-case\": 1, \"scene\": \"random:20\",\n \"weight\": -1}");
+  CHECK(loadError(dir) == (dir / "b.json").string() +
+                              ":2:2: weight: expected the points the case is worth, a number of 0 or more, found -1");
+  write(dir / "b.json", "{\"zbuf-case\": 1, \"scene\": \"random:20\",\n \"visibility\": \"secret\"}");
+  CHECK(loadError(dir) == (dir / "b.json").string() + ":2:2: visibility: expected one of visible, hidden, "
+                                                        "after_due_date, after_published, found 'secret'");
+}
+
+TEST_CASE("suite add's --bar, --weight and --visibility are written as the case's candidate bar and grading",
+          "[suite][grading]") {
+  const fs::path dir = freshDir("bar-arguments");
+  NewCase nc;
+  nc.scene = "random:20";
+  nc.bar = {"edge=0", "tie=any", "depth=2", "depth_slope=0.5", "why=the course's fill rule"};
+  nc.weight = 3;
+  nc.visibility = "hidden";
+  writeCaseFile((dir / "a").string(), nc);
+  const Suite s = loadSuite(dir.string());
+  REQUIRE(s.cases.size() == 1);
+  const Tolerances& t = s.cases[0].bars.at("candidate").tolerances;
+  CHECK(t.maxEdge == 0);
+  CHECK(t.maxTie == std::numeric_limits<std::uint64_t>::max());
+  CHECK(t.depthSteps == 2);
+  CHECK(t.depthSlope == 0.5);
+  CHECK(t.maxGap == defaultBars().at("candidate").tolerances.maxGap);  // not given: the suite's candidate bar
+  CHECK(s.cases[0].bars.at("candidate").rationale == "the course's fill rule");
+  CHECK(s.cases[0].weight == 3);
+  CHECK(s.cases[0].visibility == "hidden");
+  // depth=any: depth is not compared at all.
+  nc.bar = {"depth=any"};
+  writeCaseFile((dir / "a").string(), nc, true);
+  CHECK(std::isinf(loadSuite(dir.string()).cases[0].bars.at("candidate").tolerances.depthTolerance));
+  // Each mistake names the argument, and no file is written.
+  const std::vector<std::pair<std::string, std::string>> wrong{
+      {"edge=x", "--bar edge=x: edge: expected a pixel count (0 or more) or any, found 'x'"},
+      {"real=-1", "--bar real=-1: real: expected a pixel count (0 or more) or any, found '-1'"},
+      {"depth=nan", "--bar depth=nan: depth: expected z24 steps (a number of 0 or more) or any, found 'nan'"},
+      {"edge", "--bar edge: expected KEY=VALUE, such as edge=0 or depth=4"},
+      {"dpth=1", "--bar dpth=1: unknown key 'dpth' (known: edge, tie, real, gap, depth, depth_slope, edge_subpixels, why)"}};
+  for (const auto& [argument, message] : wrong) {
+    nc.bar = {argument};
+    CHECK_THROWS_WITH(writeCaseFile((dir / "b").string(), nc), message);
+    CHECK_FALSE(fs::exists(dir / "b.json"));
+  }
+  nc.bar = {"depth=1", "depth=2"};
+  CHECK_THROWS_WITH(writeCaseFile((dir / "b").string(), nc), "--bar depth=2: depth is given twice");
+  nc.bar.clear();
+  nc.visibility = "secret";
+  CHECK_THROWS_WITH(writeCaseFile((dir / "b").string(), nc), Catch::Contains("--visibility: expected visible"));
+  CHECK_FALSE(fs::exists(dir / "b.json"));
 }
 
 TEST_CASE("a case written by writeCaseFile draws what the same zbuf render command line draws", "[suite]") {
