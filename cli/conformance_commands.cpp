@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <functional>
 #include <memory>
 #include <tuple>
@@ -22,6 +23,8 @@
 #ifdef ZBUF_HAVE_REFERENCE
 #include "harness/conformance_report.h"
 #include "harness/conformance_run.h"
+#include "harness/grading.h"
+#include "harness/roster.h"
 #include "reference/osmesa_reference.h"
 #endif
 #include "renderer/framebuffer/depth_visualization.h"
@@ -167,7 +170,8 @@ int golden(GoldenOptions o) {
 
 #ifdef ZBUF_HAVE_REFERENCE
 struct ConformOptionsCli {
-  std::string filter = "*", out = "out/conform", junit, shard = "1/1", dataDir;  // empty: dataDirectory()
+  std::string filter = "*", out = "out/conform", junit, shard = "1/1", shardBy = "cases", dataDir;  // empty: dataDirectory()
+  std::string roster, gradescope, scores;
   std::vector<std::string> drivers;  // empty: llvmpipe and softpipe, or llvmpipe for candidates
   std::vector<std::string> merge, suites, candidates, labels;
   double timeout = 300;
@@ -176,11 +180,14 @@ struct ConformOptionsCli {
 
 // --candidate CMD with --label NAME in the same order; a label defaults to the command's
 // first word, numbered when two are alike.
+// The roster's candidates (--candidates) come after them, with their own labels.
 std::vector<Candidate> candidatesOf(const ConformOptionsCli& o) {
   if (o.labels.size() > o.candidates.size())
     throw UsageError("--label: " + std::to_string(o.labels.size()) + " labels for " +
                      std::to_string(o.candidates.size()) + " candidates");
   std::vector<Candidate> out;
+  std::vector<Candidate> roster;
+  if (!o.roster.empty()) roster = readRoster(o.roster);
   for (std::size_t i = 0; i < o.candidates.size(); ++i) {
     const std::string& cmd = o.candidates[i];
     if (cmd.find_first_not_of(" \t") == std::string::npos) throw UsageError("--candidate: expected a command, found ''");
@@ -194,9 +201,46 @@ std::vector<Candidate> candidatesOf(const ConformOptionsCli& o) {
     std::string unique = label;
     for (int k = 2; std::any_of(out.begin(), out.end(), [&](const Candidate& c) { return c.label == unique; }); ++k)
       unique = label + "#" + std::to_string(k);
-    out.push_back({unique, cmd});
+    out.push_back({unique, cmd, {}});
+  }
+  for (const Candidate& c : roster) {
+    if (std::any_of(out.begin(), out.end(), [&](const Candidate& d) { return d.label == c.label; }))
+      throw UsageError("--candidates " + printable(o.roster) + ": the label '" + printable(c.label) +
+                       "' is a --candidate's too");
+    out.push_back(c);
   }
   return out;
+}
+
+// --gradescope and --scores: what a course takes the candidates' scores in.
+bool writeScores(const ConformOptionsCli& o, const ConformResult& result) {
+  if (o.gradescope.empty() && o.scores.empty()) return true;
+  const std::vector<CandidateScore> scores = scoreCandidates(result);
+  if (scores.empty()) {
+    std::fprintf(stderr, "zbuf: %s: the run judged no candidate, so there is nothing to score\n",
+                 o.gradescope.empty() ? "--scores" : "--gradescope");
+    return false;
+  }
+  bool ok = true;
+  auto save = [&](const std::string& path, const std::string& text) {
+    try {
+      if (fs::path(path).has_parent_path()) fs::create_directories(fs::path(path).parent_path());
+      std::ofstream out(path, std::ios::binary);
+      out << text;
+      if (!out) throw std::runtime_error(path + ": cannot be written");
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "zbuf: %s\n", printable(e.what()).c_str());
+      ok = false;
+    }
+  };
+  if (!o.gradescope.empty()) {
+    std::vector<std::string> labels;
+    for (const CandidateScore& c : scores) labels.push_back(c.label);
+    const std::vector<std::string> paths = gradescopePaths(o.gradescope, labels);
+    for (std::size_t i = 0; i < scores.size(); ++i) save(paths[i], gradescopeJson(scores[i]));
+  }
+  if (!o.scores.empty()) save(o.scores, scoresCsv(scores));
+  return ok;
 }
 
 int conform(ConformOptionsCli o) {
@@ -214,6 +258,10 @@ int conform(ConformOptionsCli o) {
   if (!o.merge.empty()) {
     for (const std::string& dir : o.merge) {
       ConformResult part = readResultsJson(dir, o.out);
+      // Shards of a roster each ran every case: a case is listed once.
+      for (const CaseInfo& c : part.cases)
+        if (std::none_of(result.cases.begin(), result.cases.end(), [&](const CaseInfo& d) { return d.name == c.name; }))
+          result.cases.push_back(c);
       result.outcomes.insert(result.outcomes.end(), part.outcomes.begin(), part.outcomes.end());
       result.errors.insert(result.errors.end(), part.errors.begin(), part.errors.end());
     }
@@ -225,6 +273,9 @@ int conform(ConformOptionsCli o) {
     opts.suites = o.suites;
     opts.candidates = candidatesOf(o);
     if (!(o.timeout > 0)) throw UsageError("--timeout: expected a positive number of seconds");
+    if ((!o.gradescope.empty() || !o.scores.empty()) && opts.candidates.empty())
+      throw UsageError(std::string(o.gradescope.empty() ? "--scores" : "--gradescope") +
+                       ": scores are a candidate's: give --candidate or --candidates");
     opts.candidateTimeout = o.timeout;
     opts.workerProgram = currentExecutable();
     opts.drivers.clear();
@@ -232,6 +283,26 @@ int conform(ConformOptionsCli o) {
     if (o.drivers.empty() && opts.candidates.empty()) opts.drivers.push_back(ReferenceDriver::Softpipe);
     for (const std::string& d : o.drivers) opts.drivers.push_back(parseDriver(d));
     std::tie(opts.shardIndex, opts.shardCount) = parseShard(o.shard);
+    if (o.shardBy != "cases" && o.shardBy != "candidates")
+      throw UsageError("--shard-by: expected cases or candidates, found '" + printable(o.shardBy) + "'");
+    if (o.shardBy == "candidates") {
+      if (opts.candidates.empty()) throw UsageError("--shard-by candidates: give --candidate or --candidates");
+      opts.candidates = shardCandidates(opts.candidates, opts.shardIndex, opts.shardCount);
+      opts.shardIndex = opts.shardCount = 1;
+      if (opts.candidates.empty()) {
+        std::printf("shard %s holds no candidate of the %zu: nothing to run\n", o.shard.c_str(), candidatesOf(o).size());
+        return 0;
+      }
+    }
+    if (!o.gradescope.empty()) {  // a path that cannot name every candidate's file is found now, not after the run
+      std::vector<std::string> labels;
+      for (const Candidate& c : opts.candidates) labels.push_back(c.label);
+      try {
+        (void)gradescopePaths(o.gradescope, labels);
+      } catch (const std::invalid_argument& e) {
+        throw UsageError(e.what());
+      }
+    }
     const bool tty = ::isatty(STDERR_FILENO);
     opts.progress = [tty](std::size_t done, std::size_t total, const std::string& text) {
       const std::string what = printable(text);  // case names are a suite's bytes
@@ -259,6 +330,9 @@ int conform(ConformOptionsCli o) {
   write([&] { writeResultsJson(result, o.out); });
   write([&] { writeHtmlReport(result, o.out); });
   if (!o.junit.empty()) write([&] { writeJunit(result, o.junit); });
+  write([&] {
+    if (!writeScores(o, result)) throw std::runtime_error("the scores were not all written");
+  });
   std::printf("%s", summaryTable(result).c_str());
   if (!written) return 1;
   std::printf("report: %s\n", (fs::path(o.out) / "index.html").string().c_str());
@@ -327,11 +401,20 @@ void addConformCommand(CLI::App& app, int& exitCode) {
                   "Judge this command instead of zbuf: it is run (by /bin/sh) with each case's zbuf render arguments, "
                   "--colors id, -o OUT.png and --depth OUT.exr appended (repeat for several)");
   cmd->add_option("--label", o->labels, "A name for each --candidate, in the same order");
+  cmd->add_option("--candidates", o->roster,
+                  "A roster of candidates: a file with one a line, LABEL COMMAND ('#' starts a comment)");
+  cmd->add_option("--gradescope", o->gradescope,
+                  "Write Gradescope's autograder results.json: this file for one candidate; with several, a path "
+                  "with {label} in it, e.g. gradescope/{label}.json");
+  cmd->add_option("--scores", o->scores, "Write the scores as CSV: a row per candidate, a column per case");
   cmd->add_option("--timeout", o->timeout, "Seconds a candidate may take for one case before it is stopped")
       ->capture_default_str();
   cmd->add_option("--out", o->out, "Folder for the pictures, results.json and index.html")->capture_default_str();
   cmd->add_option("--junit", o->junit, "JUnit XML file to write");
-  cmd->add_option("--shard", o->shard, "Run the K-th of N slices of the cases, K/N")->capture_default_str();
+  cmd->add_option("--shard", o->shard, "Run the K-th of N slices of the cases (or of the candidates), K/N")
+      ->capture_default_str();
+  cmd->add_option("--shard-by", o->shardBy, "What --shard slices: cases, or candidates (each shard runs every case)")
+      ->capture_default_str();
   cmd->add_option("--merge", o->merge, "Join the results of earlier --out folders into one report instead of running");
   cmd->add_option("--data-dir", o->dataDir,
                   "Where examples/ is (default: $ZBUF_DATA_DIR, PREFIX/share/zbuf when installed, else the source tree)");

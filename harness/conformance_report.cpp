@@ -11,6 +11,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "harness/grading.h"
+#include "renderer/math/decimal.h"
 #include "renderer/scene/printable.h"
 
 namespace fs = std::filesystem;
@@ -84,6 +86,9 @@ void writeFile(const std::string& path, const std::string& text) {
 void writeResultsJson(const ConformResult& r, const std::string& outDir) {
   nlohmann::json doc;
   doc["errors"] = r.errors;
+  doc["cases"] = nlohmann::json::array();
+  for (const CaseInfo& c : r.cases)
+    doc["cases"].push_back({{"name", c.name}, {"note", c.note}, {"weight", c.weight}, {"visibility", c.visibility}});
   doc["outcomes"] = nlohmann::json::array();
   for (const CaseOutcome& o : r.outcomes) {
     const Comparison& c = o.comparison;
@@ -124,6 +129,10 @@ ConformResult readResultsJson(const std::string& runDir, const std::string& outD
   }
   ConformResult r;
   for (const auto& e : doc["errors"]) r.errors.push_back(runDir + ": " + e.get<std::string>());
+  if (doc.contains("cases"))
+    for (const auto& c : doc["cases"])
+      r.cases.push_back({c.at("name"), c.value("note", std::string()), c.value("weight", 1.0),
+                         c.value("visibility", std::string("visible"))});
   for (const auto& j : doc["outcomes"]) {
     CaseOutcome o;
     o.caseName = j["case"], o.family = j["family"], o.driver = j["driver"], o.depthFormat = j["depth_format"];
@@ -195,10 +204,15 @@ std::string summaryTable(const ConformResult& r) {
     s << line;
   }
   for (const std::string& e : r.errors) s << "ERROR: " << printable(e) << "\n";
+  const std::vector<CandidateScore> scores = scoreCandidates(r);
   for (const CandidateSummary& c : candidateSummaries(r)) {
-    std::snprintf(line, sizeof line, "candidate %s: %zu of %zu passed (%.0f%%); %.2f s in all, %.3f s median per case\n",
-                  printable(c.label).c_str(), c.passed, c.comparisons, c.comparisons ? 100.0 * double(c.passed) / double(c.comparisons) : 0.0,
-                  c.totalSeconds, c.medianSeconds);
+    const auto score = std::find_if(scores.begin(), scores.end(), [&](const CandidateScore& x) { return x.label == c.label; });
+    std::snprintf(line, sizeof line,
+                  "candidate %s: %zu of %zu passed (%.0f%%); score %s of %s; %.2f s in all, %.3f s median per case\n",
+                  printable(c.label).c_str(), c.passed, c.comparisons,
+                  c.comparisons ? 100.0 * double(c.passed) / double(c.comparisons) : 0.0,
+                  roundTripDecimal(score->score).c_str(), roundTripDecimal(score->maxScore).c_str(), c.totalSeconds,
+                  c.medianSeconds);
     s << line;
   }
   std::size_t passed = 0;
@@ -246,7 +260,8 @@ void writeHtmlReport(const ConformResult& r, const std::string& outDir) {
        "body{font-family:sans-serif;margin:1.5em;background:#fafafa}table{border-collapse:collapse}"
        "td,th{border:1px solid #ccc;padding:2px 6px;text-align:right;font-size:13px}th{background:#eee}"
        "td.l{text-align:left}.pass{color:#070}.fail{color:#b00;font-weight:bold}"
-       "figure{display:inline-block;margin:4px;text-align:center;font-size:12px}"
+       "figure{display:inline-block;margin:4px;text-align:center;font-size:12px;vertical-align:top}"
+       ".none{display:inline-block;width:240px;padding:1em;border:1px dashed #b00;color:#b00;text-align:left}"
        "img{image-rendering:pixelated;border:1px solid #999;max-width:320px}"
        ".legend span{display:inline-block;width:12px;height:12px;margin:0 4px 0 12px;vertical-align:middle}"
        ".closeups img{max-width:none}section{border-top:2px solid #ddd;margin-top:1.5em}</style></head><body>\n";
@@ -269,19 +284,33 @@ void writeHtmlReport(const ConformResult& r, const std::string& outDir) {
     std::vector<std::string> caseOrder;
     for (const CaseOutcome& o : r.outcomes)
       if (std::find(caseOrder.begin(), caseOrder.end(), o.caseName) == caseOrder.end()) caseOrder.push_back(o.caseName);
+    const std::vector<CandidateScore> scores = scoreCandidates(r);
     for (const std::string& name : caseOrder) {
       h << "<tr><td class=\"l\"><a href=\"#case-" << escape(name) << "\">" << escape(name) << "</a></td>";
       for (const CandidateSummary& c : candidates) {
-        const auto it = std::find_if(r.outcomes.begin(), r.outcomes.end(),
-                                     [&](const CaseOutcome& o) { return o.caseName == name && o.candidate && o.renderer == c.label; });
-        if (it == r.outcomes.end()) h << "<td>-</td>";
-        else if (it->comparison.passed) h << "<td class=\"l pass\">PASS (" << fmt(it->seconds, "%.2f") << " s)</td>";
-        else h << "<td class=\"l fail\">FAIL: " << escape(it->comparison.verdict) << " (" << fmt(it->seconds, "%.2f")
-               << " s)</td>";
+        // Each comparison of the case (one per driver), linked to its verdict and pictures.
+        std::string cell;
+        bool allPassed = true, any = false;
+        for (std::size_t i = 0; i < r.outcomes.size(); ++i) {
+          const CaseOutcome& o = r.outcomes[i];
+          if (o.caseName != name || !o.candidate || o.renderer != c.label) continue;
+          any = true, allPassed = allPassed && o.comparison.passed;
+          cell += std::string(cell.empty() ? "" : "<br>") + "<a href=\"#cmp-" + std::to_string(i) + "\">" +
+                  (o.comparison.passed ? "PASS" : "FAIL: " + escape(o.comparison.verdict)) + "</a> (" +
+                  fmt(o.seconds, "%.2f") + " s)";
+        }
+        if (!any) h << "<td>-</td>";
+        else h << "<td class=\"l " << (allPassed ? "pass" : "fail") << "\">" << cell << "</td>";
       }
       h << "</tr>\n";
     }
-    h << "<tr><th>passed</th>";
+    h << "<tr><th>score</th>";
+    for (const CandidateSummary& c : candidates) {
+      const auto it = std::find_if(scores.begin(), scores.end(), [&](const CandidateScore& x) { return x.label == c.label; });
+      h << "<td><b>" << roundTripDecimal(it->score) << " / " << roundTripDecimal(it->maxScore) << "</b> (" << it->passed
+        << " of " << it->cases.size() << " cases)</td>";
+    }
+    h << "</tr><tr><th>comparisons passed</th>";
     for (const CandidateSummary& c : candidates) h << "<td>" << c.passed << " / " << c.comparisons << "</td>";
     h << "</tr><tr><th>time in all</th>";
     for (const CandidateSummary& c : candidates) h << "<td>" << fmt(c.totalSeconds, "%.2f") << " s</td>";
@@ -310,30 +339,43 @@ void writeHtmlReport(const ConformResult& r, const std::string& outDir) {
     const std::vector<const CaseOutcome*>& outs = byCase[name];
     const std::string folder = outs.front()->folder;
     h << "<section id=\"case-" << escape(name) << "\"><h2>" << escape(name) << "</h2>\n<div>";
-    auto fig = [&](const std::string& file, const std::string& caption) {
-      h << "<figure><a href=\"" << escape(folder + "/" + file) << "\"><img src=\"" << escape(folder + "/" + file)
-        << "\"></a><figcaption>" << escape(caption) << "</figcaption></figure>";
+    // A picture in triangle-id colours is shown by its bright copy (the run wrote it beside it);
+    // one that is not there, or that the run could not read, by the reason instead.
+    auto fig = [&](const std::string& file, const std::string& caption, const std::string& missing = "") {
+      const bool shown = fs::exists(fs::path(outDir) / folder / shownPictureName(file));
+      const std::string src = folder + "/" + (shown ? shownPictureName(file) : file);
+      if (!missing.empty() || !fs::exists(fs::path(outDir) / folder / file)) {
+        h << "<figure><div class=\"none\">no picture: " << escape(missing.empty() ? "not written" : missing)
+          << "</div><figcaption>" << escape(caption) << "</figcaption></figure>";
+        return;
+      }
+      h << "<figure><a href=\"" << escape(src) << "\"><img src=\"" << escape(src) << "\" alt=\"" << escape(caption)
+        << "\"></a><figcaption>" << escape(caption) << (shown ? " (a colour per triangle)" : "")
+        << "</figcaption></figure>";
     };
     std::vector<std::string> pictures;
     for (const CaseOutcome* o : outs)
       if (!o->picture.empty() && std::find(pictures.begin(), pictures.end(), o->picture) == pictures.end()) {
         pictures.push_back(o->picture);
-        fig(o->picture, !o->candidate ? "zbuf, " + o->depthFormat : o->renderer);
+        // A candidate's picture that could not be judged (none, unreadable, the wrong size) shows why.
+        const bool unread = o->candidate && o->comparison.pixels == 0;
+        fig(o->picture, !o->candidate ? "zbuf, " + o->depthFormat : o->renderer, unread ? o->comparison.verdict : "");
       }
     std::vector<std::string> drivers;
     for (const CaseOutcome* o : outs)
       if (std::find(drivers.begin(), drivers.end(), o->driver) == drivers.end()) drivers.push_back(o->driver);
     for (const std::string& d : drivers) fig(d + ".png", d);
     for (const CaseOutcome* o : outs)
-      if (!o->picture.empty() && o->comparison.width)
+      if (!o->picture.empty() && o->comparison.width && fs::exists(fs::path(outDir) / folder / ("mask-" + o->driver + "-" + o->variant + ".png")))
         fig("mask-" + o->driver + "-" + o->variant + ".png", "mask: " + o->renderer + " vs " + o->driver);
     if (fs::exists(fs::path(outDir) / folder / "zbuf-z24-depth.png")) fig("zbuf-z24-depth.png", "zbuf depth");
-    for (const std::string& d : drivers) fig(d + "-depth.png", d + " depth");
+    for (const std::string& d : drivers)
+      if (fs::exists(fs::path(outDir) / folder / (d + "-depth.png"))) fig(d + "-depth.png", d + " depth");
     h << "</div>\n";
     for (const CaseOutcome* o : outs) {
       const Comparison& c = o->comparison;
       const std::string who = !o->candidate ? "zbuf in " + o->depthFormat : o->renderer;
-      h << "<h3>" << escape(who) << " vs " << o->driver << ": <span class=\"" << (c.passed ? "pass" : "fail")
+      h << "<h3 id=\"cmp-" << (o - r.outcomes.data()) << "\">" << escape(who) << " vs " << o->driver << ": <span class=\"" << (c.passed ? "pass" : "fail")
         << "\">" << escape(c.verdict) << "</span></h3>\n";
       if (!o->command.empty())
         h << "<p>Ran <code>" << escape(o->command) << "</code>: "

@@ -28,6 +28,7 @@
 #include "renderer/io/image_io.h"
 #include "renderer/io/subprocess.h"
 #include "renderer/scene/printable.h"
+#include "renderer/scene/triangle_colors.h"
 #include "renderer/render/software_renderer.h"
 
 namespace fs = std::filesystem;
@@ -181,6 +182,11 @@ RenderResult loadReference(const fs::path& dir, ReferenceDriver driver, int samp
 
 }  // namespace
 
+std::string shownPictureName(const std::string& picture) {
+  const fs::path p(picture);
+  return p.stem().string() + "-shown" + p.extension().string();
+}
+
 std::string closeUpName(const std::string& driver, const std::string& variant, std::size_t k) {
   return "closeup-" + driver + "-" + variant + "-" + std::to_string(k + 1) + ".png";
 }
@@ -201,6 +207,21 @@ std::vector<Suite> loadSuites(const ConformOptions& o) {
   if (o.suites.empty()) suites.push_back(loadSuite(bundledSuitePath(o.context.sourceDir)));
   for (const std::string& path : o.suites) suites.push_back(loadSuite(path));
   return suites;
+}
+
+std::vector<std::string> labelFileNames(const std::vector<std::string>& labels) {
+  std::vector<std::string> out;
+  for (const std::string& label : labels) {
+    std::string name;
+    for (char ch : label.substr(0, 64))
+      name += std::isalnum(static_cast<unsigned char>(ch)) || ch == '-' || ch == '.' || ch == '_' ? ch : '_';
+    if (name.empty()) name = "candidate";
+    if (name[0] == '.') name[0] = '_';  // never "." or "..", nor a hidden file
+    std::string unique = name;
+    for (int k = 2; std::find(out.begin(), out.end(), unique) != out.end(); ++k) unique = name + "-" + std::to_string(k);
+    out.push_back(unique);
+  }
+  return out;
 }
 
 std::vector<SuiteCase> selectCases(const std::vector<Suite>& suites, const std::string& filter, int shardIndex,
@@ -239,12 +260,6 @@ struct Entry {
   ConformanceCase c;
   std::vector<Judged> judged;
 };
-
-std::string safeLabel(const std::string& label) {
-  std::string out;
-  for (char ch : label) out += std::isalnum(static_cast<unsigned char>(ch)) || ch == '-' || ch == '.' || ch == '_' ? ch : '_';
-  return out.empty() ? "candidate" : out;
-}
 
 // The bar a candidate is held to: the case's "candidate" bar, else its bar for the driver
 // and its first depth format.
@@ -341,11 +356,25 @@ std::string fromHere(const std::string& command) {
          (end == std::string::npos ? std::string() : command.substr(end));
 }
 
+// Id colours (a triangle's index + 1 as RGB) are near black to a person: the report shows each
+// triangle in the colour Random mode gives it instead, the background as it is. Only for
+// single-sample pictures, whose every colour names a triangle.
+std::vector<std::uint8_t> forPeople(const std::vector<std::uint8_t>& rgb) {
+  std::vector<std::uint8_t> out(rgb.size());
+  for (std::size_t i = 0; i + 2 < rgb.size(); i += 3) {
+    const std::uint32_t c = std::uint32_t(rgb[i]) << 16 | std::uint32_t(rgb[i + 1]) << 8 | rgb[i + 2];
+    const std::optional<std::uint32_t> t = triangleOfColor(ColorMode::Id, c);
+    const std::uint32_t shown = t ? triangleColor(ColorMode::Random, *t, 0) : c;
+    out[i] = std::uint8_t(shown >> 16), out[i + 1] = std::uint8_t(shown >> 8), out[i + 2] = std::uint8_t(shown);
+  }
+  return out;
+}
+
 Judged runCandidate(const Candidate& cand, const SuiteCase& sc, const ConformanceCase& c, const fs::path& dir,
                     const ConformOptions& o, bool checkDepth) {
   Judged j;
   j.renderer = cand.label, j.candidate = true;
-  j.variant = "cand-" + safeLabel(cand.label);
+  j.variant = "cand-" + cand.fileName;
   j.picture = j.variant + ".png";
   const fs::path png = dir / j.picture, exr = dir / (j.variant + "-depth.exr"), log = dir / (j.variant + ".log");
   for (const fs::path& p : {png, exr, log}) fs::remove(p);
@@ -452,7 +481,7 @@ int runReferenceWorker(const std::string& orderFile) {
     if (!driver || order.at("zbuf-reference-order").get<int>() != 1) throw std::runtime_error("not a reference order");
     ConformOptions o;
     o.outDir = order.at("out").get<std::string>();
-    if (order.at("candidates").get<bool>()) o.candidates.push_back({"order", "order"});
+    if (order.at("candidates").get<bool>()) o.candidates.push_back({"order", "order", {}});
     std::vector<SuiteCase> cases;
     for (const nlohmann::json& c : order.at("cases")) {
       SuiteCase sc;
@@ -480,6 +509,7 @@ ConformResult runConformance(const ConformOptions& options) {
   fs::create_directories(o.outDir);
   ConformResult result;
   std::vector<SuiteCase> cases = selectCases(loadSuites(o), o.filter, o.shardIndex, o.shardCount);
+  for (const SuiteCase& c : cases) result.cases.push_back({c.name, c.note, c.weight, c.visibility});
   if (cases.empty()) {
     result.errors.push_back("no case matches '" + o.filter + "'");
     return result;
@@ -527,6 +557,12 @@ ConformResult runConformance(const ConformOptions& options) {
   // pictures before its candidates start, so there is nothing of the reference to copy.
   const bool sealed = !o.candidates.empty();
   for (Candidate& cand : o.candidates) cand.command = fromHere(cand.command);
+  {
+    std::vector<std::string> labels;
+    for (const Candidate& cand : o.candidates) labels.push_back(cand.label);
+    const std::vector<std::string> names = labelFileNames(labels);
+    for (std::size_t i = 0; i < names.size(); ++i) o.candidates[i].fileName = names[i];
+  }
   if (sealed) {
     becomeSubreaper();
     for (const SuiteCase& sc : cases) fs::remove_all(fs::path(o.outDir) / "cases" / sc.name);
@@ -557,7 +593,7 @@ ConformResult runConformance(const ConformOptions& options) {
           entry.judged.push_back(runCandidate(cand, sc, entry.c, dir, o, checkDepth));
         } catch (const std::exception& e) {
           Judged j;
-          j.renderer = cand.label, j.candidate = true, j.variant = "cand-" + safeLabel(cand.label);
+          j.renderer = cand.label, j.candidate = true, j.variant = "cand-" + cand.fileName;
           j.failure = "could not be run: " + printable(e.what());
           entry.judged.push_back(std::move(j));
         }
@@ -619,6 +655,12 @@ ConformResult runConformance(const ConformOptions& options) {
         continue;
       }
       const CompareGeometry geometry{&entry.c.soup, entry.c.colorMode, entry.c.job};
+      const bool idColours = entry.c.colorMode == ColorMode::Id && entry.c.samples == 1;
+      std::vector<std::uint8_t> refShown;
+      if (idColours) {
+        refShown = forPeople(ref.rgb);
+        writeRgb8((dir / shownPictureName(std::string(driverName(driver)) + ".png")).string(), ref.width, ref.height, refShown);
+      }
       for (const Judged& j : entry.judged) {
         CaseOutcome out;
         out.caseName = entry.c.name;
@@ -652,6 +694,11 @@ ConformResult runConformance(const ConformOptions& options) {
             out.matrixDifference = isCandidate ? -1 : matrixDifference;
             writeRgb8((dir / ("mask-" + out.driver + "-" + out.variant + ".png")).string(), ref.width, ref.height,
                       out.comparison.mask);
+            std::vector<std::uint8_t> oursShown;
+            if (idColours && !j.picture.empty()) {
+              oursShown = forPeople(j.final.rgb);
+              writeRgb8((dir / shownPictureName(j.picture)).string(), j.final.width, j.final.height, oursShown);
+            }
             // Close-ups of the worst pixels (single-pass cases: the pictures compared are these).
             if (entry.c.samples == 1) {
               const std::size_t shown = std::min<std::size_t>(out.comparison.worst.size(), kCloseUps);
@@ -661,7 +708,8 @@ ConformResult runConformance(const ConformOptions& options) {
                 if (p.triangleA) outlines.push_back({triangleOutline(geometry, *p.triangleA), {1.0f, 1.0f, 1.0f}});
                 if (p.triangleB) outlines.push_back({triangleOutline(geometry, *p.triangleB), {0.0f, 1.0f, 1.0f}});
                 writeNeighbourhood((dir / closeUpName(out.driver, out.variant, w)).string(), ref.width, ref.height,
-                                   j.final.rgb, ref.rgb, out.comparison.mask, p.x, p.y, outlines);
+                                   idColours ? oursShown : j.final.rgb, idColours ? refShown : ref.rgb,
+                                   out.comparison.mask, p.x, p.y, outlines);
               }
             }
             out.comparison.mask.clear();  // on disk now; a run keeps hundreds of comparisons

@@ -27,7 +27,12 @@ BarSpec barFor(ReferenceDriver driver, DepthFormat softwareFormat);
 // appended (quoted), plus --colors id, -o PNG and, when the case checks depth, --depth EXR.
 struct Candidate {
   std::string label, command;
+  std::string fileName;  // set by the run: the label made safe and unique for file names
 };
+
+// Labels (a grader's, any bytes) as file names: letters, digits, '-', '.' and '_' kept, the rest
+// '_', at most 64 of them, never starting with '.'; one made alike by that is numbered (-2, -3).
+std::vector<std::string> labelFileNames(const std::vector<std::string>& labels);
 
 struct CaseOutcome {
   std::string caseName, family, driver, depthFormat, referenceRenderer;
@@ -66,7 +71,16 @@ struct ConformOptions {
   std::function<void(std::size_t done, std::size_t total, const std::string& what)> progress;
 };
 
+// A case the run selected, with what grading needs of it (harness/grading.h): kept even when
+// the case could not be drawn, so that every candidate is scored out of the same points.
+struct CaseInfo {
+  std::string name, note;
+  double weight = 1;
+  std::string visibility = "visible";
+};
+
 struct ConformResult {
+  std::vector<CaseInfo> cases;  // in suite order
   std::vector<CaseOutcome> outcomes;
   std::vector<std::string> errors;  // a case or driver that could not run at all
   bool passed() const;
@@ -92,5 +106,9 @@ int runReferenceWorker(const std::string& orderFile);
 // folder: at most kCloseUps per comparison.
 constexpr std::size_t kCloseUps = 6;
 std::string closeUpName(const std::string& driver, const std::string& variant, std::size_t k);
+
+// A picture in triangle-id colours is near black; the run writes beside it, under this name
+// ("llvmpipe-shown.png" for "llvmpipe.png"), the same picture with a bright colour per triangle.
+std::string shownPictureName(const std::string& picture);
 
 }  // namespace zbuf

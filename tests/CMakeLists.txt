@@ -81,6 +81,7 @@ endif()
 if(ZBUF_HAVE_REFERENCE)
   zbuf_add_suite(test_reference reference/test_llvmpipe_agreement.cpp LIBS zbuf::renderer zbuf::reference)
   zbuf_add_suite(test_conformance harness/test_conformance.cpp LIBS zbuf::harness zbuf::reference)
+  zbuf_add_suite(test_grading harness/test_grading.cpp LIBS zbuf::harness zbuf::reference nlohmann_json::nlohmann_json)
   # The reference side runs in `zbuf reference-worker` processes.
   target_compile_definitions(test_conformance PRIVATE ZBUF_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                       ZBUF_EXE="$<TARGET_FILE:zbuf>")

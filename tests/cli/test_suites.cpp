@@ -360,6 +360,60 @@ TEST_CASE("several candidates share one report: cases by candidate, pass rates a
   CHECK(readText(mergedOut).find("candidate off: 1 of 2 passed (50%)") != std::string::npos);
 }
 
+TEST_CASE("a roster of a class, run in shards by candidate and merged, gets a score each that adds up",
+          "[cli][suite][candidate][grading]") {
+  const std::string tag = std::to_string(::getpid());
+  const fs::path dir = outDir() / ("class-" + tag);
+  fs::remove_all(dir);
+  const fs::path suite = dir / "suite";
+  REQUIRE(runZbuf("suite add " + quoted(suite / "view" / "turnable") +
+                  " random:2000:seed=4:size=0.15 --size 160x120 --rx 5 --weight 2").status == 0);
+  REQUIRE(runZbuf("suite add " + quoted(suite / "window" / "strips") +
+                  " pattern:strips --projection clip-space --size 256x192 --weight 3 --visibility hidden"
+                  " --bar edge=0 --bar 'why=the course fill rule'").status == 0);
+  const fs::path roster = dir / "roster.txt";
+  std::ofstream(roster) << "# label command\n"
+                        << "good " << wrapper("good", "exec \"$ZBUF\" render \"$@\"").string() << "\n"
+                        << "off " << wrapper("off", editOption("--ry", "v + 0.25", "0.25")).string() << "\n"
+                        << "crash " << wrapper("crash", "kill -SEGV $$").string() << "\n";
+  const std::string common = "conform --suite " + quoted(suite) + " --candidates " + quoted(roster);
+  for (const char* k : {"1", "2"})
+    CHECK(runZbuf(common + " --shard-by candidates --shard " + k + "/2 --out " + quoted(dir / ("part-" + std::string(k))))
+              .status == 1);
+  // Each shard ran every case for its candidates: good and crash in the first, off in the second.
+  CHECK(readText(dir / "part-1" / "results.json").find("\"renderer\": \"off\"") == std::string::npos);
+  CHECK(readText(dir / "part-2" / "results.json").find("\"renderer\": \"off\"") != std::string::npos);
+  const zbuf::test::Run merged = runZbuf("conform --merge " + quoted(dir / "part-1") + " --merge " +
+                                         quoted(dir / "part-2") + " --out " + quoted(dir / "merged") + " --scores " +
+                                         quoted(dir / "scores.csv") + " --gradescope " + quoted(dir / "gs" / "{label}.json"));
+  CHECK(merged.status == 1);
+  CHECK(readText(dir / "scores.csv") == "\"label\",\"view/turnable\",\"window/strips\",\"total\",\"max\"\r\n"
+                                        "\"good\",2,3,5,5\r\n\"crash\",0,0,0,5\r\n\"off\",0,3,3,5\r\n");
+  const nlohmann::json off = nlohmann::json::parse(readText(dir / "gs" / "off.json"));
+  CHECK(off["score"] == 3);
+  REQUIRE(off["tests"].size() == 2);
+  CHECK(off["tests"][0]["status"] == "failed");
+  CHECK(off["tests"][0]["max_score"] == 2);
+  CHECK(off["tests"][1]["visibility"] == "hidden");
+  const nlohmann::json crash = nlohmann::json::parse(readText(dir / "gs" / "crash.json"));
+  CHECK(crash["tests"][0]["output"] == "FAIL against llvmpipe: killed by signal 11 (Segmentation fault)");
+  // The report gives each candidate's score, and the crashed one's reason where its picture would be.
+  const std::string html = readText(dir / "merged" / "index.html");
+  CHECK(html.find("<td><b>5 / 5</b> (2 of 2 cases)</td>") != std::string::npos);
+  CHECK(html.find("<div class=\"none\">no picture: killed by signal 11 (Segmentation fault)</div>") != std::string::npos);
+  CHECK(html.find("cand-good-shown.png") != std::string::npos);  // id colours shown brightly
+  CHECK(fs::exists(dir / "merged" / ".." / "part-1" / "cases" / "window" / "strips" / "llvmpipe-shown.png"));
+  // One run of the whole roster scores the same.
+  CHECK(runZbuf(common + " --out " + quoted(dir / "whole") + " --scores " + quoted(dir / "whole.csv")).status == 1);
+  CHECK(readText(dir / "whole.csv") == "\"label\",\"view/turnable\",\"window/strips\",\"total\",\"max\"\r\n"
+                                       "\"good\",2,3,5,5\r\n\"off\",0,3,3,5\r\n\"crash\",0,0,0,5\r\n");
+  // Several candidates need {label} in --gradescope, said before anything runs.
+  const zbuf::test::Run refused = runZbuf(common + " --out " + quoted(dir / "x") + " --gradescope " + quoted(dir / "gs.json"));
+  CHECK(refused.status == 2);
+  CHECK(refused.err.find("put {label} in the path") != std::string::npos);
+  CHECK_FALSE(fs::exists(dir / "x" / "results.json"));
+}
+
 TEST_CASE("Mesa's softpipe, another conformant OpenGL, passes every bundled case under the default candidate bar",
           "[cli][suite][candidate][softpipe]") {
   const fs::path out = outDir() / ("softpipe-" + std::to_string(::getpid()));
