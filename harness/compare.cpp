@@ -160,6 +160,13 @@ class GeometryIndex {
     return t.drawable ? &t : nullptr;
   }
 
+  // The colour names a triangle of the scene, drawable or not (one the contract drops: outside
+  // under the handout's rule, back-facing, degenerate).
+  bool inScene(std::uint32_t colour) const {
+    const std::optional<std::uint32_t> index = triangleOfColor(g_.colorMode, colour);
+    return index && std::binary_search(g_.soup->index.begin(), g_.soup->index.end(), *index);
+  }
+
  private:
   // The triangle on the other side of `t`'s edge a-b, facing the same way, or null.
   const TriangleGeometry* acrossEdge(const TriangleGeometry& t, const glm::dvec3& a, const glm::dvec3& b) const {
@@ -369,7 +376,9 @@ Comparison compare(const RenderResult& a, const RenderResult& b, const Tolerance
           tb && r.edgeDistance <= tol.edgeSubpixels ? index->sharedNeighbour(*tb, q, zone) : nullptr;
       const bool gap = neighbour && ta != neighbour && (!ta || edgeDistance(*ta, q) > zone);
       if (unknownColour) {
-        r.kind = PixelClass::Wrong;
+        // A triangle the contract drops, drawn on the background, is an extra one; over another
+        // triangle, or a colour that names no triangle at all, it is a wrong one.
+        r.kind = ca != 0 && cb == 0 && !ta && index->inScene(ca) ? PixelClass::Extra : PixelClass::Wrong;
       } else if (gap) {
         r.kind = PixelClass::Gap;
       } else if (r.edgeDistance <= tol.edgeSubpixels) {

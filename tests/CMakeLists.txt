@@ -57,8 +57,16 @@ zbuf_add_suite(test_animate cli/test_animate.cpp LIBS zbuf::imageio)
 target_compile_definitions(test_animate PRIVATE ZBUF_EXE="$<TARGET_FILE:zbuf>" ZBUF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(test_animate zbuf)
 
+# A second renderer written from the contract alone, with a switch for each classic bug, that
+# the candidate tests judge (tests/candidates/scalar_renderer.cpp): it includes nothing of zbuf.
+add_executable(scalar-renderer candidates/scalar_renderer.cpp)
+target_link_libraries(scalar-renderer PRIVATE glm::glm PkgConfig::OpenImageIO)
+zbuf_set_target_options(scalar-renderer)
+
 zbuf_add_suite(test_suites cli/test_suites.cpp LIBS nlohmann_json::nlohmann_json)
-target_compile_definitions(test_suites PRIVATE ZBUF_EXE="$<TARGET_FILE:zbuf>" ZBUF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(test_suites scalar-renderer)
+target_compile_definitions(test_suites PRIVATE ZBUF_EXE="$<TARGET_FILE:zbuf>" ZBUF_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                               SCALAR_RENDERER="$<TARGET_FILE:scalar-renderer>")
 add_dependencies(test_suites zbuf)
 if(ZBUF_HAVE_REFERENCE)
   target_compile_definitions(test_suites PRIVATE ZBUF_HAVE_REFERENCE)

@@ -414,6 +414,106 @@ TEST_CASE("a roster of a class, run in shards by candidate and merged, gets a sc
   CHECK_FALSE(fs::exists(dir / "x" / "results.json"));
 }
 
+TEST_CASE("an independent renderer written from the contract passes every bundled case it draws under the default "
+          "candidate bar", "[cli][suite][candidate][independent]") {
+  // tests/candidates/scalar_renderer.cpp: no code of zbuf's; it does not draw depth of field,
+  // motion blur or keyframes (the blur family), and says so.
+  const fs::path out = outDir() / ("independent-" + std::to_string(::getpid()));
+  fs::remove_all(out);
+  const zbuf::test::Run r = runZbuf("conform --candidate " + quoted(SCALAR_RENDERER) + " --label scalar --timeout 120 --out " +
+                                    quoted(out));
+  const nlohmann::json doc = nlohmann::json::parse(readText(out / "results.json"));
+  REQUIRE(doc["outcomes"].size() == 77);
+  std::size_t passed = 0;
+  for (const nlohmann::json& o : doc["outcomes"]) {
+    const std::string name = o["case"];
+    CAPTURE(name, o["verdict"]);
+    if (name.starts_with("blur/")) {
+      CHECK(o["passed"] == false);
+      CHECK(o["verdict"].get<std::string>().find("scalar-renderer: unsupported: --") != std::string::npos);
+    } else {
+      CHECK(o["passed"] == true);
+      passed += o["passed"].get<bool>();
+    }
+  }
+  CHECK(passed == 68);
+  CHECK(r.status == 1);
+}
+
+TEST_CASE("copies of the independent renderer with one classic bug each fail the cases they should, with the class "
+          "they should, and lose points for it", "[cli][suite][candidate][independent][grading]") {
+  const std::string tag = std::to_string(::getpid());
+  const fs::path dir = outDir() / ("bugs-" + tag);
+  fs::remove_all(dir);
+  const fs::path suite = dir / "suite";
+  const std::vector<std::string> cases{
+      "strips pattern:strips --projection clip-space --size 256x192",
+      "jittered-grid pattern:jittered-grid --projection clip-space --size 320x240",
+      "coplanar-ties pattern:coplanar-ties --projection clip-space --size 200x200",
+      "clip-space-planes pattern:clip-space-planes --projection clip-space --size 256x256",
+      "perspective-planes pattern:perspective-planes --size 500x375 --d1 6 --d2 6 --fov 50",
+      "random random:2000:seed=4:size=0.15 --size 160x120 --rx 5",
+      // What the course prescribes and OpenGL does not: the top-left rule on the 1/256 grid.
+      "course/strips pattern:strips --projection clip-space --size 200x150 --bar edge=0 --bar tie=0",
+      "course/tiny-edge-pairs pattern:tiny-edge-pairs --projection clip-space --size 200x150 --bar edge=0 --bar tie=0",
+      "course/vertex-fans pattern:vertex-fans --projection clip-space --size 200x150 --bar edge=0 --bar tie=0"};
+  for (const std::string& c : cases) REQUIRE(runZbuf("suite add " + quoted(suite) + "/" + c).status == 0);
+  const fs::path roster = dir / "roster.txt";
+  {
+    std::ofstream r(roster);
+    r << "correct " << quoted(SCALAR_RENDERER) << "\n";
+    for (const char* bug : {"gaps", "lequal", "shifted-id", "no-culling", "keep-on-plane", "other-fill-rule", "no-snapping"})
+      r << bug << " " << quoted(SCALAR_RENDERER) << " --bug " << bug << "\n";
+  }
+  CHECK(runZbuf("conform --suite " + quoted(suite) + " --candidates " + quoted(roster) + " --out " + quoted(dir / "out") +
+                " --scores " + quoted(dir / "scores.csv")).status == 1);
+  const nlohmann::json doc = nlohmann::json::parse(readText(dir / "out" / "results.json"));
+  std::map<std::string, std::map<std::string, nlohmann::json>> byLabel;  // label -> case -> outcome
+  for (const nlohmann::json& o : doc["outcomes"]) byLabel[o["renderer"]][o["case"]] = o;
+  for (const auto& [name, o] : byLabel["correct"]) {
+    CAPTURE(name, o["verdict"]);
+    CHECK(o["passed"] == true);
+  }
+  // Each bug: the cases it must fail, and the class that must name it there.
+  const std::map<std::string, std::pair<std::vector<std::string>, std::string>> expected{
+      {"gaps", {{"strips", "jittered-grid", "course/strips", "course/tiny-edge-pairs", "course/vertex-fans"}, "gap"}},
+      {"lequal", {{"coplanar-ties"}, "wrong"}},
+      {"shifted-id", {{"strips", "random", "perspective-planes"}, "wrong"}},
+      {"no-culling", {{"random", "clip-space-planes"}, "extra"}},
+      {"keep-on-plane", {{"clip-space-planes", "perspective-planes"}, "extra"}},
+      {"other-fill-rule", {{"course/strips", "course/tiny-edge-pairs", "course/vertex-fans"}, "edge"}},
+      {"no-snapping", {{"course/tiny-edge-pairs"}, "edge"}}};
+  for (const auto& [bug, what] : expected) {
+    const auto& [failing, kind] = what;
+    for (const std::string& name : failing) {
+      CAPTURE(bug, name);
+      const nlohmann::json& o = byLabel[bug][name];
+      CHECK(o["passed"] == false);
+      CHECK(o[kind].get<std::uint64_t>() > 0);
+    }
+  }
+  // OpenGL leaves the fill rule and the snapping to the implementation: under the default bar
+  // those two copies pass every case that does not ask for the course's rule.
+  for (const char* bug : {"other-fill-rule", "no-snapping"})
+    for (const auto& [name, o] : byLabel[bug]) {
+      CAPTURE(bug, name);
+      if (!name.starts_with("course/")) CHECK(o["passed"] == true);
+    }
+  // The scores: the correct renderer earns all 9 points, each bug loses some.
+  const std::string csv = readText(dir / "scores.csv");
+  CHECK(csv.find("\"correct\",1,1,1,1,1,1,1,1,1,9,9\r\n") != std::string::npos);
+  for (const auto& [bug, what] : expected) {
+    const std::size_t row = csv.find("\"" + bug + "\",");
+    REQUIRE(row != std::string::npos);
+    const std::string line = csv.substr(row, csv.find("\r\n", row) - row);
+    std::size_t failed = 0;
+    for (const auto& [name, o] : byLabel[bug]) failed += !o["passed"].get<bool>();
+    CAPTURE(line);
+    CHECK(failed >= what.first.size());
+    CHECK(line.ends_with("," + std::to_string(9 - failed) + ",9"));
+  }
+}
+
 TEST_CASE("Mesa's softpipe, another conformant OpenGL, passes every bundled case under the default candidate bar",
           "[cli][suite][candidate][softpipe]") {
   const fs::path out = outDir() / ("softpipe-" + std::to_string(::getpid()));
