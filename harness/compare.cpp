@@ -308,6 +308,37 @@ std::vector<glm::dvec2> triangleOutline(const CompareGeometry& g, std::uint32_t 
   return out;
 }
 
+// The verdict from the classes' counts and the bar.
+static void decide(Comparison& c, const Tolerances& tol) {
+  const std::size_t n = c.pixels;
+  const std::uint64_t failures = c.classified ? c.realErrors() : c.failingPixels;
+  const double allowed = std::max(double(tol.allowedFailures), tol.failPercent / 100.0 * double(n));
+  std::ostringstream why;
+  if (double(failures) > allowed) {
+    why << failures << (c.classified ? " real errors" : " failing pixels") << " (allowed " << allowed << ")";
+  } else if (double(failures + c.depth) > allowed) {
+    // The allowance is shared, as before depth was a class of its own.
+    why << "depth off by up to " << std::llround(c.depthOffSteps) << " z24 steps at " << c.depth << " pixels (allowed "
+        << depthAllowanceText(tol) << ")";
+  } else if (c.maxChannelDifference > tol.hardFail) {
+    why << "a channel differs by " << c.maxChannelDifference << " (hard fail " << tol.hardFail << ")";
+  } else if (c.gap > tol.maxGap) {
+    why << c.gap << " gap pixels: centres inside two triangles that share an edge, drawn by neither (allowed "
+        << tol.maxGap << ")";
+  } else if (c.edge > tol.maxEdge) {
+    why << c.edge << " edge pixels differ (allowed " << tol.maxEdge << ")";
+  } else if (c.tie > tol.maxTie) {
+    why << c.tie << " depth-tie pixels differ (allowed " << tol.maxTie << ")";
+  }
+  c.passed = why.str().empty();
+  if (c.passed) {
+    why << "pass: " << c.realErrors() << " real errors, " << c.edge << " edge, " << c.tie << " tie";
+    if (c.depth) why << ", " << c.depth << " depth";
+    if (c.gap) why << ", " << c.gap << " gap";
+  }
+  c.verdict = why.str();
+}
+
 Comparison compare(const RenderResult& a, const RenderResult& b, const Tolerances& tol, const CompareGeometry* geometry) {
   Comparison c;
   c.width = a.width;
@@ -428,32 +459,7 @@ Comparison compare(const RenderResult& a, const RenderResult& b, const Tolerance
   reports.resize(std::min<std::size_t>(reports.size(), 20));
   c.worst = std::move(reports);
 
-  const std::uint64_t failures = c.classified ? c.realErrors() : c.failingPixels;
-  const double allowed = std::max(double(tol.allowedFailures), tol.failPercent / 100.0 * double(n));
-  std::ostringstream why;
-  if (double(failures) > allowed) {
-    why << failures << (c.classified ? " real errors" : " failing pixels") << " (allowed " << allowed << ")";
-  } else if (double(failures + c.depth) > allowed) {
-    // The allowance is shared, as before depth was a class of its own.
-    why << "depth off by up to " << std::llround(c.depthOffSteps) << " z24 steps at " << c.depth << " pixels (allowed "
-        << depthAllowanceText(tol) << ")";
-  } else if (c.maxChannelDifference > tol.hardFail) {
-    why << "a channel differs by " << c.maxChannelDifference << " (hard fail " << tol.hardFail << ")";
-  } else if (c.gap > tol.maxGap) {
-    why << c.gap << " gap pixels: centres inside two triangles that share an edge, drawn by neither (allowed "
-        << tol.maxGap << ")";
-  } else if (c.edge > tol.maxEdge) {
-    why << c.edge << " edge pixels differ (allowed " << tol.maxEdge << ")";
-  } else if (c.tie > tol.maxTie) {
-    why << c.tie << " depth-tie pixels differ (allowed " << tol.maxTie << ")";
-  }
-  c.passed = why.str().empty();
-  if (c.passed) {
-    why << "pass: " << c.realErrors() << " real errors, " << c.edge << " edge, " << c.tie << " tie";
-    if (c.depth) why << ", " << c.depth << " depth";
-    if (c.gap) why << ", " << c.gap << " gap";
-  }
-  c.verdict = why.str();
+  decide(c, tol);
   return c;
 }
 
@@ -499,6 +505,72 @@ SmoothComparison compareSmooth(const RenderResult& smoothA, const RenderResult& 
   }
   c.verdict += why.str();
   return s;
+}
+
+Comparison compareAverages(const RenderResult& a, const RenderResult& b, const Tolerances& tol,
+                           const CompareGeometry& geometry) {
+  // Another sample pattern moves a pass's sample by up to a pixel and the mean of the passes'
+  // depths by a fraction of one: half a pixel of depth slope more.
+  Tolerances averaged = tol;
+  averaged.depthSlope += 0.5;
+  Comparison c = compare(a, b, averaged, &geometry);
+  if (c.pixels == 0) return c;
+  const int w = b.width, h = b.height;
+  auto uniformIn = [&](const RenderResult& r, int x, int y) {  // the 3 x 3 neighbourhood holds one colour
+    const std::uint32_t centre = rgbAt(r, std::size_t(y) * std::size_t(w) + std::size_t(x));
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) {
+        const int nx = x + dx, ny = y + dy;
+        if (nx < 0 || ny < 0 || nx >= w || ny >= h) continue;
+        if (rgbAt(r, std::size_t(ny) * std::size_t(w) + std::size_t(nx)) != centre) return false;
+      }
+    return true;
+  };
+  auto uniform = [&](int x, int y) { return uniformIn(a, x, y) && uniformIn(b, x, y); };
+  c.edge = c.tie = c.missing = c.extra = c.wrong = c.gap = 0;
+  c.matching = 0;
+  std::uint64_t depth = 0;
+  for (std::size_t i = 0; i < c.classes.size(); ++i) {
+    PixelClass& k = c.classes[i];
+    const int x = int(i % std::size_t(w)), y = int(i / std::size_t(w));
+    // Where either picture's samples did not all land on one triangle (or all miss), a blend of
+    // colours, and of depths, depends on where the samples were: an edge pixel, whatever the
+    // two show (two blends can even name the same triangle: ids 41 and 43 average to 42). A
+    // triangle smaller than a pixel is such a blend in one of them.
+    if (k != PixelClass::Match && !uniform(x, y)) k = PixelClass::Edge;
+    switch (k) {
+      case PixelClass::Match: ++c.matching; break;
+      case PixelClass::Edge: ++c.edge; break;
+      case PixelClass::Tie: ++c.tie; break;
+      case PixelClass::Missing: ++c.missing; break;
+      case PixelClass::Extra: ++c.extra; break;
+      case PixelClass::Wrong: ++c.wrong; break;
+      case PixelClass::Depth: ++depth; break;
+      case PixelClass::Gap: ++c.gap; break;
+    }
+    const bool covered = rgbAt(a, i) != 0 || rgbAt(b, i) != 0;
+    const std::uint32_t m = maskColor(k, covered);
+    c.mask[3 * i] = std::uint8_t(m >> 16), c.mask[3 * i + 1] = std::uint8_t(m >> 8), c.mask[3 * i + 2] = std::uint8_t(m);
+  }
+  c.depth = depth;
+  // The worst pixels again, from the classes as they are now: real errors, then depth.
+  c.worst.clear();
+  for (std::size_t i = 0; i < c.classes.size() && c.worst.size() < 4096; ++i) {
+    const PixelClass k = c.classes[i];
+    if (k == PixelClass::Match || k == PixelClass::Edge) continue;
+    PixelReport r{int(i % std::size_t(w)), int(i / std::size_t(w)), k, rgbAt(a, i), rgbAt(b, i), {}, {},
+                  a.depth.empty() ? 1.0f : a.depth[i], b.depth.empty() ? 1.0f : b.depth[i], -1};
+    r.triangleA = triangleOfColor(geometry.colorMode, r.colorA);
+    r.triangleB = triangleOfColor(geometry.colorMode, r.colorB);
+    c.worst.push_back(r);
+  }
+  std::stable_sort(c.worst.begin(), c.worst.end(), [](const PixelReport& p, const PixelReport& q) {
+    if (isRealError(p.kind) != isRealError(q.kind)) return isRealError(p.kind);
+    return std::abs(double(p.depthA) - p.depthB) > std::abs(double(q.depthA) - q.depthB);
+  });
+  c.worst.resize(std::min<std::size_t>(c.worst.size(), 20));
+  decide(c, tol);
+  return c;
 }
 
 }  // namespace zbuf

@@ -114,6 +114,14 @@ std::vector<glm::dvec2> triangleOutline(const CompareGeometry& geometry, std::ui
 Comparison compare(const RenderResult& a, const RenderResult& b, const Tolerances& tolerances,
                    const CompareGeometry* geometry = nullptr);
 
+// Two averages of sample passes drawn with sample patterns of their own (a candidate's and the
+// reference's), in colours that name triangles: a pixel whose 3 x 3 neighbourhood holds one
+// colour in each picture (all its samples on one triangle, or all on the background) is judged
+// as compare judges it, with half a pixel more of depth slope allowed; any other pixel that
+// differs is an edge pixel, since a blend depends on where the samples fell.
+Comparison compareAverages(const RenderResult& a, const RenderResult& b, const Tolerances& tolerances,
+                           const CompareGeometry& geometry);
+
 // Smooth shading, whose colours name no triangle: the coverage and depth are judged on the
 // same job drawn flat in Id colours by both (idA, idB: compare with geometry in Id mode, the
 // bar's edges, ties and real errors); then, on every pixel where both Id pictures show the same

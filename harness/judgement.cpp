@@ -80,14 +80,11 @@ Comparison judge(const JudgementInput& in) {
       result.verdict += "; averages differ in " + std::to_string(averages.pixels - averages.matching) + " pixels";
     }
   } else if (c.samples > 1) {
-    // A candidate gives only the average, whose blended colours name no triangle: the pixels
-    // that differ are bounded by the bar's edge and tie allowances together.
-    Tolerances averaged;
-    averaged.depthTolerance = bar.depthTolerance;
-    const std::uint64_t pixels = std::uint64_t(ref.width) * std::uint64_t(ref.height);
-    averaged.allowedFailures =
-        std::min(pixels, bar.allowedFailures + std::min(bar.maxEdge, pixels) + std::min(bar.maxTie, pixels));
-    result = compare(ours, ref, averaged);
+    // A candidate gives only the average, drawn with a sample pattern of its own: where all of
+    // a pixel's samples fall on one triangle its colour names it and is judged as one sample
+    // is; a blend near an edge is an edge pixel (compareAverages).
+    const CompareGeometry geometry{&c.soup, c.colorMode, c.job};
+    result = compareAverages(ours, ref, bar, geometry);
   } else if (c.job.shading == Shading::Smooth && !in.candidate) {
     RenderJob flat = c.job;
     flat.shading = Shading::Flat;
