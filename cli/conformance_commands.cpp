@@ -174,8 +174,8 @@ struct ConformOptionsCli {
   std::string roster, gradescope, scores;
   std::vector<std::string> drivers;  // empty: llvmpipe and softpipe, or llvmpipe for candidates
   std::vector<std::string> merge, suites, candidates, labels;
-  double timeout = 300;
-  bool list = false;
+  double timeout = 300, memoryLimitMb = 4096;
+  bool list = false, sandbox = false;
 };
 
 // --candidate CMD with --label NAME in the same order; a label defaults to the command's
@@ -264,6 +264,8 @@ int conform(ConformOptionsCli o) {
           result.cases.push_back(c);
       result.outcomes.insert(result.outcomes.end(), part.outcomes.begin(), part.outcomes.end());
       result.errors.insert(result.errors.end(), part.errors.begin(), part.errors.end());
+      for (const std::string& n : part.notes)
+        if (std::find(result.notes.begin(), result.notes.end(), n) == result.notes.end()) result.notes.push_back(n);
     }
   } else {
     ConformOptions opts;
@@ -277,6 +279,10 @@ int conform(ConformOptionsCli o) {
       throw UsageError(std::string(o.gradescope.empty() ? "--scores" : "--gradescope") +
                        ": scores are a candidate's: give --candidate or --candidates");
     opts.candidateTimeout = o.timeout;
+    if (!(o.memoryLimitMb >= 16)) throw UsageError("--memory-limit: expected at least 16 (MiB)");
+    if (o.sandbox && opts.candidates.empty()) throw UsageError("--sandbox: it sandboxes candidates: give --candidate or --candidates");
+    opts.sandbox = o.sandbox;
+    opts.candidateMemoryBytes = std::uint64_t(o.memoryLimitMb) << 20;
     opts.workerProgram = currentExecutable();
     opts.drivers.clear();
     if (o.drivers.empty()) opts.drivers.push_back(ReferenceDriver::Llvmpipe);
@@ -408,6 +414,11 @@ void addConformCommand(CLI::App& app, int& exitCode) {
                   "with {label} in it, e.g. gradescope/{label}.json");
   cmd->add_option("--scores", o->scores, "Write the scores as CSV: a row per candidate, a column per case");
   cmd->add_option("--timeout", o->timeout, "Seconds a candidate may take for one case before it is stopped")
+      ->capture_default_str();
+  cmd->add_flag("--sandbox", o->sandbox,
+                "Run each candidate in bubblewrap (read-only system, private /tmp, no network, the run's outputs "
+                "hidden) with memory and processor limits; the run says what this machine cannot give");
+  cmd->add_option("--memory-limit", o->memoryLimitMb, "With --sandbox: MiB of address space per candidate process")
       ->capture_default_str();
   cmd->add_option("--out", o->out, "Folder for the pictures, results.json and index.html")->capture_default_str();
   cmd->add_option("--junit", o->junit, "JUnit XML file to write");

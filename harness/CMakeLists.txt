@@ -19,7 +19,8 @@ zbuf_set_target_options(zbuf_conformance)
 # zbuf::harness: the conformance run, the software renderer (or candidates) against the
 # reference; its outputs, and the grading of candidates (grading.cpp, roster.cpp).
 if(ZBUF_HAVE_REFERENCE)
-  add_library(zbuf_harness STATIC conformance_run.cpp conformance_report.cpp neighbourhood.cpp grading.cpp roster.cpp)
+  add_library(zbuf_harness STATIC conformance_run.cpp conformance_report.cpp neighbourhood.cpp grading.cpp roster.cpp
+              candidate_sandbox.cpp)
   add_library(zbuf::harness ALIAS zbuf_harness)
   # The reference's functions come from the program's choice of zbuf::reference or
   # zbuf::reference_osmesa (reference/osmesa_reference.h), linked after the harness.

@@ -86,6 +86,7 @@ void writeFile(const std::string& path, const std::string& text) {
 void writeResultsJson(const ConformResult& r, const std::string& outDir) {
   nlohmann::json doc;
   doc["errors"] = r.errors;
+  doc["notes"] = r.notes;
   doc["cases"] = nlohmann::json::array();
   for (const CaseInfo& c : r.cases)
     doc["cases"].push_back({{"name", c.name}, {"note", c.note}, {"weight", c.weight}, {"visibility", c.visibility}});
@@ -129,6 +130,8 @@ ConformResult readResultsJson(const std::string& runDir, const std::string& outD
   }
   ConformResult r;
   for (const auto& e : doc["errors"]) r.errors.push_back(runDir + ": " + e.get<std::string>());
+  if (doc.contains("notes"))
+    for (const auto& n : doc["notes"]) r.notes.push_back(n.get<std::string>());
   if (doc.contains("cases"))
     for (const auto& c : doc["cases"])
       r.cases.push_back({c.at("name"), c.value("note", std::string()), c.value("weight", 1.0),
@@ -204,6 +207,7 @@ std::string summaryTable(const ConformResult& r) {
     s << line;
   }
   for (const std::string& e : r.errors) s << "ERROR: " << printable(e) << "\n";
+  for (const std::string& n : r.notes) s << "note: " << printable(n) << "\n";
   const std::vector<CandidateScore> scores = scoreCandidates(r);
   for (const CandidateSummary& c : candidateSummaries(r)) {
     const auto score = std::find_if(scores.begin(), scores.end(), [&](const CandidateScore& x) { return x.label == c.label; });
@@ -270,6 +274,7 @@ void writeHtmlReport(const ConformResult& r, const std::string& outDir) {
   if (!r.outcomes.empty()) h << " &mdash; reference: " << escape(r.outcomes.front().referenceRenderer);
   h << "</p>\n";
   for (const std::string& e : r.errors) h << "<p class=\"fail\">ERROR: " << escape(e) << "</p>\n";
+  for (const std::string& n : r.notes) h << "<p>Note: " << escape(n) << "</p>\n";
   h << "<p class=\"legend\">Mask:<span style=\"background:#404040\"></span>match"
        "<span style=\"background:#3070FF\"></span>edge (ambiguous)<span style=\"background:#20C040\"></span>depth tie"
        "<span style=\"background:#FF2020\"></span>missing<span style=\"background:#FF20FF\"></span>extra"

@@ -23,6 +23,7 @@
 #include "renderer/scene/load_scene.h"
 
 #include "renderer/framebuffer/depth_visualization.h"
+#include "harness/candidate_sandbox.h"
 #include "harness/judgement.h"
 #include "harness/neighbourhood.h"
 #include "renderer/io/image_io.h"
@@ -278,22 +279,35 @@ constexpr std::size_t kCandidateLogCap = std::size_t(1) << 20;
 // stdout and stderr into `log`. What it left running, even in a session of its own, is killed
 // when it ends (the run is the subreaper of its descendants, and no other child runs meanwhile).
 SpawnResult runCommand(const std::string& command, const std::vector<std::string>& args, double timeout,
-                       const fs::path& work, const std::string& log) {
+                       const fs::path& work, const std::string& log, const Sandbox* sandbox) {
   SpawnOptions spawn;
   // A simple command replaces the shell (exec), so that a signal that ends it is seen as one;
   // of a compound one (;, &&, |, ...) the shell reports a signal as the status 128 + N.
   const bool simple = command.find_first_of(";&|<>()`$\n{}") == std::string::npos;
   spawn.argv = {"/bin/sh", "-c", (simple ? "exec " : "") + command + " \"$@\"", "sh"};
   spawn.argv.insert(spawn.argv.end(), args.begin(), args.end());
+  if (sandbox) {
+    // The folder of the program the command names by its path (fromHere made it absolute).
+    const std::size_t start = command.find_first_not_of(" \t");
+    const std::string first = start == std::string::npos ? "" : command.substr(start, command.find_first_of(" \t", start) - start);
+    std::error_code ec;
+    const bool path = !first.empty() && first[0] == '/' && shellCommand({first}) == first && fs::exists(first, ec);
+    spawn.argv = sandbox->wrap(spawn.argv, work.string(), path ? fs::path(first).parent_path().string() : "");
+  }
   spawn.timeoutSeconds = timeout;
   spawn.workingDirectory = work.string();
   spawn.logFile = log;
   spawn.outputCap = kCandidateLogCap;
   spawn.keepHeadAndTail = true;
-  const SpawnResult r = runProcess(spawn);
+  SpawnResult r = runProcess(spawn);
   killDescendants();
   if (r.end == SpawnResult::End::NotStarted)
     throw std::runtime_error("could not start a process for the candidate (" + r.startError + ")");
+  if (sandbox && sandbox->reportsSignalsAsStatus() && r.end == SpawnResult::End::Exited && r.exitCode > 128 &&
+      r.exitCode <= 128 + 64) {
+    r.end = SpawnResult::End::Signalled;  // bubblewrap's 128 + N for a child that signal N ended
+    r.signal = r.exitCode - 128;
+  }
   return r;
 }
 
@@ -371,7 +385,7 @@ std::vector<std::uint8_t> forPeople(const std::vector<std::uint8_t>& rgb) {
 }
 
 Judged runCandidate(const Candidate& cand, const SuiteCase& sc, const ConformanceCase& c, const fs::path& dir,
-                    const ConformOptions& o, bool checkDepth) {
+                    const ConformOptions& o, bool checkDepth, const Sandbox* sandbox) {
   Judged j;
   j.renderer = cand.label, j.candidate = true;
   j.variant = "cand-" + cand.fileName;
@@ -407,7 +421,8 @@ Judged runCandidate(const Candidate& cand, const SuiteCase& sc, const Conformanc
     args.push_back((work.path / "depth.exr").string()), shown.push_back(fs::absolute(exr).string());
   }
   j.command = printable(cand.command + " " + shellCommand(shown));
-  const SpawnResult run = runCommand(cand.command, args, o.candidateTimeout, work.path, (work.path / "log").string());
+  const SpawnResult run =
+      runCommand(cand.command, args, o.candidateTimeout, work.path, (work.path / "log").string(), sandbox);
   keepOutput(work.path / "out.png", png);
   keepOutput(work.path / "depth.exr", exr);
   keepOutput(work.path / "log", log);
@@ -563,6 +578,23 @@ ConformResult runConformance(const ConformOptions& options) {
     const std::vector<std::string> names = labelFileNames(labels);
     for (std::size_t i = 0; i < names.size(); ++i) o.candidates[i].fileName = names[i];
   }
+  std::optional<Sandbox> sandbox;
+  if (sealed && o.sandbox) {
+    SandboxRequest request;
+    request.memoryBytes = o.candidateMemoryBytes;
+    request.cpuSeconds = o.candidateTimeout;
+    // What a candidate could copy an answer from: the run's outputs, the golden images.
+    request.hidden = {fs::absolute(o.outDir).lexically_normal().string()};
+    if (!o.context.sourceDir.empty() && fs::is_directory(fs::path(o.context.sourceDir) / "golden"))
+      request.hidden.push_back(fs::absolute(fs::path(o.context.sourceDir) / "golden").lexically_normal().string());
+    sandbox = makeSandbox(request);
+    result.notes.insert(result.notes.end(), sandbox->gives.begin(), sandbox->gives.end());
+    result.notes.insert(result.notes.end(), sandbox->lacks.begin(), sandbox->lacks.end());
+  } else if (sealed) {
+    result.notes.push_back("no sandbox (--sandbox not given): candidates run as the grader's user, see what that user "
+                           "sees and reach the network; the reference is sealed from them and what they leave "
+                           "running is killed");
+  }
   if (sealed) {
     becomeSubreaper();
     for (const SuiteCase& sc : cases) fs::remove_all(fs::path(o.outDir) / "cases" / sc.name);
@@ -590,7 +622,7 @@ ConformResult runConformance(const ConformOptions& options) {
       });
       for (const Candidate& cand : o.candidates) {
         try {
-          entry.judged.push_back(runCandidate(cand, sc, entry.c, dir, o, checkDepth));
+          entry.judged.push_back(runCandidate(cand, sc, entry.c, dir, o, checkDepth, sandbox ? &*sandbox : nullptr));
         } catch (const std::exception& e) {
           Judged j;
           j.renderer = cand.label, j.candidate = true, j.variant = "cand-" + cand.fileName;

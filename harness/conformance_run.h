@@ -65,6 +65,10 @@ struct ConformOptions {
   CaseContext context;               // the data folder (the bundled suite, examples/)
   std::vector<Candidate> candidates;  // judge these instead of zbuf
   double candidateTimeout = 300;      // seconds a candidate may take for one case
+  // --sandbox: each candidate in bubblewrap with memory and processor limits, as far as this
+  // machine gives them (harness/candidate_sandbox.h; the result's notes say what it lacks).
+  bool sandbox = false;
+  std::uint64_t candidateMemoryBytes = std::uint64_t(4) << 30;
   // The program that draws the reference side, one process per driver: a zbuf binary, run as
   // `PROGRAM reference-worker ORDER.json` (the zbuf command gives its own path).
   std::string workerProgram;
@@ -83,6 +87,7 @@ struct ConformResult {
   std::vector<CaseInfo> cases;  // in suite order
   std::vector<CaseOutcome> outcomes;
   std::vector<std::string> errors;  // a case or driver that could not run at all
+  std::vector<std::string> notes;   // how candidates were run: the sandbox given, what it lacks
   bool passed() const;
 };
 

@@ -293,6 +293,51 @@ TEST_CASE("hostile candidates each fail with their reason, the run goes on, and 
   CHECK(html.find("\xff") == std::string::npos);
 }
 
+TEST_CASE("with --sandbox a candidate sees a read-only system, an empty /tmp and run folder, no network, and "
+          "its memory is limited; or the run says what it lacks", "[cli][suite][candidate][sandbox]") {
+  const std::string tag = std::to_string(::getpid());
+  const fs::path secret = fs::temp_directory_path() / ("zbuf-secret-" + tag);
+  std::ofstream(secret) << "the answer\n";
+  const fs::path out = outDir() / ("conform-sandbox-" + tag);
+  const std::string probe =
+      "echo \"secret: $(cat " + quoted(secret) + " 2>/dev/null || echo unseen)\"\n"
+      "echo \"run folder: $(ls " + quoted(out) + " 2>/dev/null | wc -l)\"\n"
+      "touch /var/tmp/zbuf-probe-" + tag + " 2>/dev/null && echo 'system: writable' || echo 'system: read-only'\n"
+      "echo \"network: $(tail -n +3 /proc/net/dev | cut -d: -f1 | tr -d ' ' | tr '\\n' ' ')\"\n"
+      "exit 0";
+  // A shell string of 300 MB, past a 256 MiB address space.
+  const std::string hog = "x=$(head -c 300000000 /dev/zero | tr '\\0' a)\necho \"${#x} bytes held\"";
+  const std::string args = "--sandbox --memory-limit 256 --filter window/strips --candidate " +
+                           quoted(wrapper("probe", probe)) + " --label probe --candidate " +
+                           quoted(wrapper("hog", hog)) + " --label hog --candidate " +
+                           quoted(wrapper("segv-sandboxed", "kill -SEGV $$")) + " --label segv";
+  const Verdicts v = conform(args, "sandbox");
+  fs::remove(secret);
+  std::error_code ec;
+  const bool wrote = fs::remove(fs::path("/var/tmp") / ("zbuf-probe-" + tag), ec);
+  CAPTURE(v.summary);
+  if (std::system("bwrap --ro-bind / / --dev /dev --proc /proc --unshare-all --die-with-parent -- /bin/true "
+                  ">/dev/null 2>&1") != 0) {
+    // No sandbox here: the run says so, and what it cannot give.
+    CHECK(v.summary.find("note: no sandbox: bubblewrap") != std::string::npos);
+    WARN("skipped: bubblewrap cannot run here, so the sandbox itself is not tested (the run's notes are)");
+    return;
+  }
+  CHECK(v.summary.find("note: bubblewrap: a read-only view of the system") != std::string::npos);
+  CHECK(v.summary.find("note: limits: 256 MiB of address space") != std::string::npos);
+  const std::string log = readText(out / "cases" / "window" / "strips" / "cand-probe.log");
+  CHECK(log.find("secret: unseen") != std::string::npos);
+  CHECK(log.find("run folder: 0") != std::string::npos);
+  CHECK(log.find("system: read-only") != std::string::npos);
+  CHECK_FALSE(wrote);
+  CHECK(log.find("network: lo \n") != std::string::npos);
+  // The hog ends without its 300 MB; a signal inside bubblewrap is still reported as one.
+  CHECK(v.byCase.at("window/strips|hog")["passed"] == false);
+  CHECK(readText(out / "cases" / "window" / "strips" / "cand-hog.log").find("300000000 bytes held") == std::string::npos);
+  CHECK(v.byCase.at("window/strips|segv")["verdict"].get<std::string>().starts_with("killed by signal 11"));
+  CHECK(v.byCase.at("window/strips|segv")["signal"] == 11);
+}
+
 TEST_CASE("a candidate that copies any reference picture it can find, now or later, fails", "[cli][suite][candidate][sealed]") {
   const std::string tag = std::to_string(::getpid());
   const fs::path run = outDir() / ("conform-cheat-" + tag), suite = outDir() / ("cheat-suite-" + tag);
