@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <limits>
 
 namespace zbuf {
 
@@ -83,8 +84,16 @@ Comparison judge(const JudgementInput& in) {
     // A candidate gives only the average, drawn with a sample pattern of its own: where all of
     // a pixel's samples fall on one triangle its colour names it and is judged as one sample
     // is; a blend near an edge is an edge pixel (compareAverages).
+    // With a lens or moving triangles a pass's depth at a pixel is another point's, as far off as
+    // the blur is wide: the averages' depths then depend on the lens points and times chosen,
+    // and only their colours are judged.
+    const bool blurred = std::any_of(c.passes.begin(), c.passes.end(), [&](const RenderJob& p) {
+      return p.motion || p.eyeFromWorld != c.passes.front().eyeFromWorld;
+    });
+    Tolerances averagedBar = bar;
+    if (blurred) averagedBar.depthTolerance = std::numeric_limits<double>::infinity();
     const CompareGeometry geometry{&c.soup, c.colorMode, c.job};
-    result = compareAverages(ours, ref, bar, geometry);
+    result = compareAverages(ours, ref, averagedBar, geometry);
   } else if (c.job.shading == Shading::Smooth && !in.candidate) {
     RenderJob flat = c.job;
     flat.shading = Shading::Flat;

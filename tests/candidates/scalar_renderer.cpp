@@ -7,8 +7,10 @@
 // leaves the choice (the depth plane, the sample offsets, the sphere), float32 where it says
 // float32 (clip coordinates, the clipper, the divide and viewport).
 //
-// Not drawn: depth of field, motion blur and keyframe animation (--dof, --motion, --keys,
-// --frame, --shutter) exit 3, "unsupported", so those cases fail with that reason.
+// Depth of field and --motion are drawn as docs/blur.md says, with lens points and pass times
+// of its own (the judge asks a candidate's average only where it does not depend on them).
+// Not drawn: keyframe files (--keys, --frame) exit 3, "unsupported", so those cases fail with
+// that reason.
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -44,6 +46,8 @@ struct Options {
   std::string projection = "perspective", frustum = "discard", axonometric = "isometric", oblique = "cavalier",
               face = "xy";
   int sphereSlices = 32, sphereStacks = 16;
+  double aperture = 0, focus = 1, shutter = 1;  // --dof APERTURE,FOCUS; --shutter
+  std::vector<std::string> motion;              // --motion TARGET[:move=..][:spin=..][:about=..]
   Bug bug = Bug::None;
 };
 
@@ -92,7 +96,14 @@ Options parseArguments(int argc, char** argv) {
       if (value() != "id") throw Unsupported("--colors: only id");
     } else if (a == "--shading" || a == "--light") {
       (void)value();  // id colours are the same on every vertex: flat and unlit whatever these say
-    } else if (a == "--dof" || a == "--motion" || a == "--keys" || a == "--frame" || a == "--shutter") {
+    } else if (a == "--dof") {
+      const std::string d = value();
+      if (std::sscanf(d.c_str(), "%lf,%lf", &o.aperture, &o.focus) != 2 || !(o.focus > 0)) throw std::runtime_error("--dof " + d);
+    } else if (a == "--motion") {
+      o.motion.push_back(value());
+    } else if (a == "--shutter") {
+      o.shutter = std::stod(value());
+    } else if (a == "--keys" || a == "--frame") {
       throw Unsupported(a);
     } else if (!a.empty() && a[0] == '-') {
       throw std::runtime_error("unknown option " + a);
@@ -113,6 +124,8 @@ struct Camera {
 
 struct Scene {
   std::vector<std::vector<glm::dvec3>> triangles;  // by index; dropped ones stay in place
+  std::vector<std::size_t> objectOf;               // each triangle's object, in file order
+  std::vector<std::string> objectNames;
   std::optional<Camera> camera;
 };
 
@@ -131,10 +144,16 @@ std::vector<std::string> tokens(const std::string& file) {
       ++i;
     } else if (c == '{' || c == '}') {
       out.emplace_back(1, c), ++i;
-    } else if (c == '"') {  // a name: skipped whole, braces and all
+    } else if (c == '"') {  // a name, its escapes read (\", \\, \xHH)
+      std::string name = "\"";
       std::size_t j = i + 1;
-      while (j < text.size() && text[j] != '"') j += text[j] == '\\' ? 2 : 1;
-      out.emplace_back("\"name\""), i = j + 1;
+      for (; j < text.size() && text[j] != '"'; ++j) {
+        if (text[j] == '\\' && j + 1 < text.size() && (text[j + 1] == '"' || text[j + 1] == '\\')) name += text[++j];
+        else if (text[j] == '\\' && j + 3 < text.size() && text[j + 1] == 'x')
+          name += char(std::stoi(text.substr(j + 2, 2), nullptr, 16)), j += 3;
+        else name += text[j];
+      }
+      out.push_back(name), i = j + 1;
     } else {
       std::size_t j = i;
       while (j < text.size() && !std::isspace(static_cast<unsigned char>(text[j])) && text[j] != '{' && text[j] != '}')
@@ -229,14 +248,17 @@ Scene loadScene(const std::string& file, const Options& o, bool cameraOnly = fal
       blocks.push_back(k > 0 ? t[k - 1] : "");
       if (blocks.back() == "poly") polygon.clear();
       if (blocks.size() == 1) fields.clear();
+      if (blocks.size() == 1 && (blocks.back() == "poly_set" || blocks.back() == "sphere")) scene.objectNames.emplace_back();
     } else if (t[k] == "}") {
       if (blocks.empty()) throw std::runtime_error(file + ": unbalanced braces");
       const std::string b = blocks.back();
       blocks.pop_back();
       if (b == "poly" && !cameraOnly) {
         if (polygon.size() >= 3) addPolygon(scene, polygon);
+        scene.objectOf.resize(scene.triangles.size(), scene.objectNames.size() - 1);
       } else if (b == "sphere" && !cameraOnly) {
         addSphere(scene, fields, o.sphereSlices, o.sphereStacks);
+        scene.objectOf.resize(scene.triangles.size(), scene.objectNames.size() - 1);
       } else if (b == "camera") {
         Camera c;
         auto v3 = [&](const char* key) { return glm::dvec3(fields.at(key)[0], fields.at(key)[1], fields.at(key)[2]); };
@@ -247,6 +269,9 @@ Scene loadScene(const std::string& file, const Options& o, bool cameraOnly = fal
     } else if (!blocks.empty() && blocks.back() == "poly" && t[k] == "pos") {
       polygon.emplace_back(number(k + 1), number(k + 2), number(k + 3));
       k += 3;
+    } else if (blocks.size() == 1 && (blocks.back() == "poly_set" || blocks.back() == "sphere") && t[k] == "name" &&
+               k + 1 < t.size() && t[k + 1].starts_with("\"")) {
+      scene.objectNames.back() = t[++k].substr(1);
     } else if (!blocks.empty() && blocks.size() == 1 && std::isalpha(static_cast<unsigned char>(t[k][0]))) {
       std::vector<double>& v = fields[t[k]];
       v.clear();
@@ -327,12 +352,13 @@ View makeView(const Options& o, const Scene& scene) {
   return v;
 }
 
-// The projection of the pass shifted by (dx, dy) pixels.
-glm::dmat4 clipFromEye(const Options& o, const View& v, double pixdx, double pixdy) {
+// The projection of the pass shifted by (pixdx, pixdy) pixels, seen from the lens point
+// (ex, ey) (the Red Book's accPerspective: the focal plane stays put).
+glm::dmat4 clipFromEye(const Options& o, const View& v, double pixdx, double pixdy, double ex = 0, double ey = 0) {
   const double aspect = double(o.width) / o.height, n = v.d1 - v.d2 / 2, f = v.d1 + v.d2 / 2;
   if (o.projection == "perspective") {
     const double t = n * std::tan(glm::radians(v.fov) / 2), r = t * aspect;
-    const double dx = -pixdx * 2 * r / o.width, dy = -pixdy * 2 * t / o.height;
+    const double dx = -(pixdx * 2 * r / o.width + ex * n / o.focus), dy = -(pixdy * 2 * t / o.height + ey * n / o.focus);
     return frustumMatrix(-r + dx, r + dx, -t + dy, t + dy, n, f);
   }
   const double h = v.d1 * std::tan(glm::radians(v.fov) / 2), w = h * aspect;
@@ -351,7 +377,72 @@ glm::dmat4 clipFromEye(const Options& o, const View& v, double pixdx, double pix
   } else if (o.projection != "orthographic" && o.projection != "axonometric") {
     throw std::runtime_error("--projection " + o.projection);
   }
+  if (o.aperture > 0) throw std::runtime_error("--dof needs the perspective projection");
   return p;
+}
+
+// Lens points for depth of field: pass k at radius sqrt((k + 0.5) / N) of the aperture, at an
+// angle of the golden ratio's turns (an even spread over the disc; N = 1: the centre).
+glm::dvec2 lensPoint(int k, int n) {
+  if (n == 1) return {0, 0};
+  const double r = std::sqrt((k + 0.5) / n), a = 2 * std::acos(-1.0) * std::fmod(k * 0.6180339887498949, 1.0);
+  return {r * std::cos(a), r * std::sin(a)};
+}
+
+// --motion TARGET[:move=X,Y,Z][:spin=DEG[,AX,AY,AZ]][:about=X,Y,Z] at time t (0 to 1 over the
+// shutter): M = T(t move) T(about) R(axis, t spin) T(-about), about by default the centre of
+// the target's bounding box at rest.
+struct Motion {
+  std::string target;
+  glm::dvec3 move{0}, axis{0, 0, 1};
+  double spin = 0;
+  std::optional<glm::dvec3> about;
+};
+
+Motion parseMotion(const std::string& spec) {
+  Motion m;
+  std::size_t colon = spec.find(':');
+  m.target = spec.substr(0, colon);
+  while (colon != std::string::npos) {
+    const std::size_t next = spec.find(':', colon + 1);
+    const std::string part = spec.substr(colon + 1, next == std::string::npos ? std::string::npos : next - colon - 1);
+    double a = 0, b = 0, c = 0, d = 0;
+    if (part.starts_with("move=") && std::sscanf(part.c_str() + 5, "%lf,%lf,%lf", &a, &b, &c) == 3) m.move = {a, b, c};
+    else if (part.starts_with("about=") && std::sscanf(part.c_str() + 6, "%lf,%lf,%lf", &a, &b, &c) == 3) m.about = glm::dvec3(a, b, c);
+    else if (part.starts_with("spin=")) {
+      const int got = std::sscanf(part.c_str() + 5, "%lf,%lf,%lf,%lf", &a, &b, &c, &d);
+      m.spin = a;
+      if (got == 4) m.axis = {b, c, d};
+      else if (got != 1) throw std::runtime_error("--motion " + spec);
+    } else throw std::runtime_error("--motion " + spec);
+    colon = next;
+  }
+  return m;
+}
+
+// The scene's triangles where they are at time t.
+std::vector<std::vector<glm::dvec3>> movedAt(const Scene& scene, const std::vector<Motion>& motions, double t) {
+  std::vector<std::vector<glm::dvec3>> out = scene.triangles;
+  for (const Motion& m : motions) {
+    auto moves = [&](std::size_t tri) {
+      const std::size_t obj = scene.objectOf[tri];
+      if (m.target == "*") return true;
+      if (m.target.starts_with("#")) return std::to_string(obj) == m.target.substr(1);
+      return scene.objectNames[obj] == m.target;
+    };
+    glm::dvec3 lo(INFINITY), hi(-INFINITY);
+    for (std::size_t i = 0; i < scene.triangles.size(); ++i)
+      if (moves(i))
+        for (const glm::dvec3& p : scene.triangles[i]) lo = glm::min(lo, p), hi = glm::max(hi, p);
+    if (!(lo.x <= hi.x)) throw std::runtime_error("--motion: no object " + m.target);
+    const glm::dvec3 pivot = m.about ? *m.about : (lo + hi) / 2.0;
+    const glm::dmat4 matrix = glm::translate(glm::dmat4(1), t * m.move) * glm::translate(glm::dmat4(1), pivot) *
+                              rotation(t * m.spin, m.axis) * glm::translate(glm::dmat4(1), -pivot);
+    for (std::size_t i = 0; i < out.size(); ++i)
+      if (moves(i))
+        for (glm::dvec3& p : out[i]) p = glm::dvec3(glm::vec3(glm::dvec3(matrix * glm::dvec4(p, 1))));
+  }
+  return out;
 }
 
 // Sample offsets: a Hammersley set for every N (the contract lets a renderer choose; an
@@ -525,27 +616,37 @@ int run(const Options& o) {
   const Scene scene = loadScene(o.scene, o);
   const View view = makeView(o, scene);
   const std::vector<glm::dvec2> offsets = sampleOffsets(o.samples);
+  std::vector<Motion> motions;
+  for (const std::string& m : o.motion) motions.push_back(parseMotion(m));
   std::vector<Pass> passes;
-  for (const glm::dvec2& s : offsets)
+  std::vector<std::vector<std::vector<glm::dvec3>>> positions;  // each pass's triangles
+  for (std::size_t k = 0; k < offsets.size(); ++k) {
+    const glm::dvec2 s = offsets[k], lens = o.aperture * lensPoint(int(k), int(offsets.size()));
+    const glm::dmat4 eye = glm::translate(glm::dmat4(1), {-lens.x, -lens.y, 0}) * view.eyeFromWorld;
     passes.push_back(o.projection == "clip-space" ? Pass{glm::mat4(1), glm::mat4(1)}
-                                                  : Pass{glm::mat4(clipFromEye(o, view, s.x, s.y)), glm::mat4(view.eyeFromWorld)});
+                                                  : Pass{glm::mat4(clipFromEye(o, view, s.x, s.y, lens.x, lens.y)), glm::mat4(eye)});
+    // Pass k at the middle of its stratum of the shutter (N = 1: the middle of the shutter).
+    const double t = o.shutter * (double(k) + 0.5) / double(offsets.size());
+    positions.push_back(motions.empty() ? scene.triangles : movedAt(scene, motions, t));
+  }
   // The handout's rule holds under every pass: a triangle is dropped if any pass drops it.
   std::vector<bool> drop(scene.triangles.size(), false);
   for (std::size_t t = 0; t < scene.triangles.size(); ++t) {
     drop[t] = degenerate3d(scene.triangles[t]);
     if (o.frustum == "discard")
-      for (const Pass& m : passes)
-        for (const ClipVertex& v : toClip(scene.triangles[t], m)) drop[t] = drop[t] || discarded(v, o.bug);
+      for (std::size_t k = 0; k < passes.size(); ++k)
+        for (const ClipVertex& v : toClip(positions[k][t], passes[k])) drop[t] = drop[t] || discarded(v, o.bug);
   }
   const std::size_t pixels = std::size_t(o.width) * std::size_t(o.height);
   std::vector<std::uint64_t> sum(pixels * 3, 0);
   std::vector<double> depthSum(pixels, 0);
-  for (const Pass& m : passes) {
+  for (std::size_t k = 0; k < passes.size(); ++k) {
+    const Pass& m = passes[k];
     Target target{o.width, o.height, std::vector<std::uint32_t>(pixels, 0), std::vector<std::uint32_t>(pixels, kZ24Max)};
     for (std::size_t t = 0; t < scene.triangles.size(); ++t) {
       if (drop[t]) continue;
       const std::uint32_t colour = (std::uint32_t(t) + (o.bug == Bug::ShiftedId ? 2 : 1)) & 0xFFFFFF;
-      std::vector<ClipVertex> poly = toClip(scene.triangles[t], m);
+      std::vector<ClipVertex> poly = toClip(positions[k][t], m);
       if (o.frustum == "clip") {
         bool outside = false;
         for (int k = 0; k < 6; ++k)

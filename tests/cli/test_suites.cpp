@@ -461,8 +461,8 @@ TEST_CASE("a roster of a class, run in shards by candidate and merged, gets a sc
 
 TEST_CASE("an independent renderer written from the contract passes every bundled case it draws under the default "
           "candidate bar", "[cli][suite][candidate][independent]") {
-  // tests/candidates/scalar_renderer.cpp: no code of zbuf's; it does not draw depth of field,
-  // motion blur or keyframes (the blur family), and says so.
+  // tests/candidates/scalar_renderer.cpp: no code of zbuf's; it does not read keyframe files
+  // (two blur cases), and says so.
   const fs::path out = outDir() / ("independent-" + std::to_string(::getpid()));
   fs::remove_all(out);
   const zbuf::test::Run r = runZbuf("conform --candidate " + quoted(SCALAR_RENDERER) + " --label scalar --timeout 120 --out " +
@@ -473,15 +473,15 @@ TEST_CASE("an independent renderer written from the contract passes every bundle
   for (const nlohmann::json& o : doc["outcomes"]) {
     const std::string name = o["case"];
     CAPTURE(name, o["verdict"]);
-    if (name.starts_with("blur/")) {
+    if (name.starts_with("blur/animation-")) {
       CHECK(o["passed"] == false);
-      CHECK(o["verdict"].get<std::string>().find("scalar-renderer: unsupported: --") != std::string::npos);
+      CHECK(o["verdict"].get<std::string>().find("scalar-renderer: unsupported: --keys") != std::string::npos);
     } else {
       CHECK(o["passed"] == true);
       passed += o["passed"].get<bool>();
     }
   }
-  CHECK(passed == 68);
+  CHECK(passed == 75);
   CHECK(r.status == 1);
 }
 
