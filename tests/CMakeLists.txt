@@ -60,7 +60,7 @@ add_dependencies(test_animate zbuf)
 # A second renderer written from the contract alone, with a switch for each classic bug, that
 # the candidate tests judge (tests/candidates/scalar_renderer.cpp): it includes nothing of zbuf.
 add_executable(scalar-renderer candidates/scalar_renderer.cpp)
-target_link_libraries(scalar-renderer PRIVATE glm::glm PkgConfig::OpenImageIO)
+target_link_libraries(scalar-renderer PRIVATE glm::glm PkgConfig::OpenImageIO nlohmann_json::nlohmann_json)
 zbuf_set_target_options(scalar-renderer)
 
 zbuf_add_suite(test_suites cli/test_suites.cpp LIBS nlohmann_json::nlohmann_json)

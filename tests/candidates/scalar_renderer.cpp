@@ -1,5 +1,6 @@
 // A second, independent renderer, written from the contract (../shared/contract.md, the
-// README's defaults, docs/triangle-order.md) and not from zbuf's code, to judge the judge:
+// README's defaults, docs/triangle-order.md, docs/blur.md, docs/animation.md) and not from
+// zbuf's code, to judge the judge:
 // `zbuf conform --candidate scalar-renderer` must pass it, and each `--bug NAME` (a classic
 // student bug) must fail the cases it should. In: zbuf render's command line (a Composer
 // ASCII scene, a .cam, the view options, --colors id, -o PNG, --depth EXR); out: the PNG of
@@ -7,15 +8,16 @@
 // leaves the choice (the depth plane, the sample offsets, the sphere), float32 where it says
 // float32 (clip coordinates, the clipper, the divide and viewport).
 //
-// Depth of field and --motion are drawn as docs/blur.md says, with lens points and pass times
-// of its own (the judge asks a candidate's average only where it does not depend on them).
-// Not drawn: keyframe files (--keys, --frame) exit 3, "unsupported", so those cases fail with
-// that reason.
+// Depth of field, --motion and keyframe files (--keys, --frame, --shutter) are drawn as
+// docs/blur.md and docs/animation.md say, with lens points and pass times of its own (the
+// judge asks a candidate's average only where it does not depend on them).
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <memory>
 #include <optional>
@@ -28,6 +30,7 @@
 #include <OpenImageIO/imageio.h>
 #include <glm/glm.hpp>
 #include <glm/gtc/matrix_transform.hpp>
+#include <nlohmann/json.hpp>
 
 namespace {
 
@@ -46,7 +49,9 @@ struct Options {
   std::string projection = "perspective", frustum = "discard", axonometric = "isometric", oblique = "cavalier",
               face = "xy";
   int sphereSlices = 32, sphereStacks = 16;
-  double aperture = 0, focus = 1, shutter = 1;  // --dof APERTURE,FOCUS; --shutter
+  double aperture = 0, focus = 1, frame = 0;  // --dof APERTURE,FOCUS; --frame
+  std::optional<double> shutter;               // --shutter (default 1 with --motion, else 0)
+  std::string keys;                            // --keys FILE
   std::vector<std::string> motion;              // --motion TARGET[:move=..][:spin=..][:about=..]
   Bug bug = Bug::None;
 };
@@ -103,8 +108,10 @@ Options parseArguments(int argc, char** argv) {
       o.motion.push_back(value());
     } else if (a == "--shutter") {
       o.shutter = std::stod(value());
-    } else if (a == "--keys" || a == "--frame") {
-      throw Unsupported(a);
+    } else if (a == "--keys") {
+      o.keys = value();
+    } else if (a == "--frame") {
+      o.frame = std::stod(value());
     } else if (!a.empty() && a[0] == '-') {
       throw std::runtime_error("unknown option " + a);
     } else {
@@ -125,7 +132,10 @@ struct Camera {
 struct Scene {
   std::vector<std::vector<glm::dvec3>> triangles;  // by index; dropped ones stay in place
   std::vector<std::size_t> objectOf;               // each triangle's object, in file order
+  std::vector<long> polygonOf;                     // its polygon within the object (-1: a sphere's)
+  std::vector<std::array<int, 3>> cornerOf;        // each corner's vertex within that polygon
   std::vector<std::string> objectNames;
+  long polygonsInObject = 0;                       // while reading
   std::optional<Camera> camera;
 };
 
@@ -191,6 +201,12 @@ void addSphere(Scene& scene, const std::map<std::string, std::vector<double>>& f
 // ears, each time the first vertex whose corner turns left and holds no other vertex.
 void addPolygon(Scene& scene, const std::vector<glm::dvec3>& p) {
   const std::size_t n = p.size();
+  const long polygon = scene.polygonsInObject;
+  auto emit = [&](std::size_t a, std::size_t b, std::size_t c) {
+    scene.triangles.push_back({p[a], p[b], p[c]});
+    scene.polygonOf.push_back(polygon);
+    scene.cornerOf.push_back({int(a), int(b), int(c)});
+  };
   glm::dvec3 normal(0);
   for (std::size_t i = 0; i < n; ++i) {
     const glm::dvec3 &a = p[i], &b = p[(i + 1) % n];
@@ -207,7 +223,7 @@ void addPolygon(Scene& scene, const std::vector<glm::dvec3>& p) {
   bool convex = true;
   for (std::size_t i = 0; i < n; ++i) convex = convex && turn((i + n - 1) % n, i, (i + 1) % n) >= 0;
   if (convex) {
-    for (std::size_t j = 1; j + 1 < n; ++j) scene.triangles.push_back({p[0], p[j], p[j + 1]});
+    for (std::size_t j = 1; j + 1 < n; ++j) emit(0, j, j + 1);
     return;
   }
   std::vector<std::size_t> left(n);
@@ -223,16 +239,16 @@ void addPolygon(Scene& scene, const std::vector<glm::dvec3>& p) {
         empty = empty && !(turn(a, b, o) >= 0 && turn(b, c, o) >= 0 && turn(c, a, o) >= 0);
       }
       if (!empty) continue;
-      scene.triangles.push_back({p[a], p[b], p[c]});
+      emit(a, b, c);
       left.erase(left.begin() + std::ptrdiff_t(k));
       cut = true;
     }
     if (!cut) {  // no ear (the outline crosses itself): a fan of what is left
-      for (std::size_t j = 1; j + 1 < left.size(); ++j) scene.triangles.push_back({p[left[0]], p[left[j]], p[left[j + 1]]});
+      for (std::size_t j = 1; j + 1 < left.size(); ++j) emit(left[0], left[j], left[j + 1]);
       return;
     }
   }
-  scene.triangles.push_back({p[left[0]], p[left[1]], p[left[2]]});
+  emit(left[0], left[1], left[2]);
 }
 
 // Every block's numeric fields by name (a poly's "pos" fields in order); polygons become fans.
@@ -248,17 +264,21 @@ Scene loadScene(const std::string& file, const Options& o, bool cameraOnly = fal
       blocks.push_back(k > 0 ? t[k - 1] : "");
       if (blocks.back() == "poly") polygon.clear();
       if (blocks.size() == 1) fields.clear();
-      if (blocks.size() == 1 && (blocks.back() == "poly_set" || blocks.back() == "sphere")) scene.objectNames.emplace_back();
+      if (blocks.size() == 1 && (blocks.back() == "poly_set" || blocks.back() == "sphere"))
+        scene.objectNames.emplace_back(), scene.polygonsInObject = 0;
     } else if (t[k] == "}") {
       if (blocks.empty()) throw std::runtime_error(file + ": unbalanced braces");
       const std::string b = blocks.back();
       blocks.pop_back();
       if (b == "poly" && !cameraOnly) {
         if (polygon.size() >= 3) addPolygon(scene, polygon);
+        ++scene.polygonsInObject;
         scene.objectOf.resize(scene.triangles.size(), scene.objectNames.size() - 1);
       } else if (b == "sphere" && !cameraOnly) {
         addSphere(scene, fields, o.sphereSlices, o.sphereStacks);
         scene.objectOf.resize(scene.triangles.size(), scene.objectNames.size() - 1);
+        scene.polygonOf.resize(scene.triangles.size(), -1);
+        scene.cornerOf.resize(scene.triangles.size(), {-1, -1, -1});
       } else if (b == "camera") {
         Camera c;
         auto v3 = [&](const char* key) { return glm::dvec3(fields.at(key)[0], fields.at(key)[1], fields.at(key)[2]); };
@@ -418,6 +438,156 @@ Motion parseMotion(const std::string& spec) {
     colon = next;
   }
   return m;
+}
+
+// ---- Keyframes: docs/animation.md --------------------------------------------------------
+
+struct Key {
+  double frame;
+  std::vector<double> value;
+  bool ease;
+};
+using Channel = std::vector<Key>;
+
+Channel readChannel(const nlohmann::json& keys) {
+  Channel c;
+  for (const nlohmann::json& k : keys) {
+    std::vector<double> v = k.at("value").is_array() ? k.at("value").get<std::vector<double>>()
+                                                     : std::vector<double>{k.at("value").get<double>()};
+    c.push_back({k.at("frame").get<double>(), v, k.value("interpolation", std::string("linear")) == "ease"});
+  }
+  return c;
+}
+
+// A channel's value at time t: held before the first key and after the last, linear or
+// smoothstep between, each component clamped to its two keys.
+std::vector<double> valueAt(const Channel& c, double t, std::vector<double> rest) {
+  if (c.empty()) return rest;
+  if (t <= c.front().frame) return c.front().value;
+  if (t >= c.back().frame) return c.back().value;
+  std::size_t k = 0;
+  while (!(t < c[k + 1].frame)) ++k;
+  double s = (t - c[k].frame) / (c[k + 1].frame - c[k].frame);
+  if (c[k].ease) s = s * s * (3 - 2 * s);
+  std::vector<double> v(c[k].value.size());
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    const double a = c[k].value[i], b = c[k + 1].value[i];
+    v[i] = std::clamp(a + s * (b - a), std::min(a, b), std::max(a, b));
+  }
+  return v;
+}
+
+struct Track {
+  std::string object;  // a name, "*", or "#N"; empty for a triangle track
+  long triangle = -1;
+  std::optional<glm::dvec3> pivot;
+  glm::dvec3 axis{0, 0, 1};
+  Channel translate, rotate, spin, scale;
+};
+
+struct VertexTrack {
+  std::string object;
+  long polygon = 0;
+  int vertex = 0;
+  Channel translate;
+};
+
+struct Keys {
+  std::map<std::string, Channel> view;
+  std::vector<Track> objects, triangles;
+  std::vector<VertexTrack> vertices;
+};
+
+std::string objectSpec(const nlohmann::json& j) {
+  if (!j.is_number()) return j.get<std::string>();
+  std::string spec(1, '#');  // appended, not "#" + ...: gcc 12's -Wrestrict misreads that
+  spec += std::to_string(j.get<long>());
+  return spec;
+}
+
+Keys readKeys(const std::string& file) {
+  std::ifstream in(file);
+  if (!in) throw std::runtime_error(file + ": cannot be read");
+  const nlohmann::json doc = nlohmann::json::parse(in);
+  Keys k;
+  if (doc.contains("view"))
+    for (const auto& [slider, keys] : doc["view"].items()) k.view[slider] = readChannel(keys);
+  auto track = [](const nlohmann::json& j) {
+    Track t;
+    if (j.contains("pivot")) t.pivot = glm::dvec3(j["pivot"][0], j["pivot"][1], j["pivot"][2]);
+    if (j.contains("axis")) t.axis = glm::dvec3(j["axis"][0], j["axis"][1], j["axis"][2]);
+    for (auto [name, channel] : {std::pair{"translate", &t.translate}, std::pair{"rotate", &t.rotate},
+                                 std::pair{"spin", &t.spin}, std::pair{"scale", &t.scale}})
+      if (j.contains(name)) *channel = readChannel(j[name]);
+    return t;
+  };
+  for (const nlohmann::json& j : doc.value("objects", nlohmann::json::array())) {
+    Track t = track(j);
+    t.object = objectSpec(j.at("object"));
+    k.objects.push_back(t);
+  }
+  for (const nlohmann::json& j : doc.value("triangles", nlohmann::json::array())) {
+    Track t = track(j);
+    t.triangle = j.at("triangle").get<long>();
+    k.triangles.push_back(t);
+  }
+  for (const nlohmann::json& j : doc.value("vertices", nlohmann::json::array()))
+    k.vertices.push_back({objectSpec(j.at("object")), j.at("polygon").get<long>(), j.at("vertex").get<int>(),
+                          readChannel(j.at("translate"))});
+  return k;
+}
+
+bool isObject(const Scene& scene, std::size_t object, const std::string& spec) {
+  if (spec == "*") return true;
+  if (spec.starts_with("#")) return std::to_string(object) == spec.substr(1);
+  return scene.objectNames[object] == spec;
+}
+
+glm::dvec3 boxCentre(const Scene& scene, const std::function<bool(std::size_t)>& chosen) {
+  glm::dvec3 lo(INFINITY), hi(-INFINITY);
+  for (std::size_t i = 0; i < scene.triangles.size(); ++i)
+    if (chosen(i))
+      for (const glm::dvec3& p : scene.triangles[i]) lo = glm::min(lo, p), hi = glm::max(hi, p);
+  if (!(lo.x <= hi.x)) throw std::runtime_error("a track names nothing in the scene");
+  return (lo + hi) / 2.0;
+}
+
+// M(t) = T(translate) T(pivot) R(axis, spin) Rz Ry Rx S(scale) T(-pivot).
+glm::dmat4 trackMatrix(const Track& t, double time, const glm::dvec3& pivot) {
+  const std::vector<double> tr = valueAt(t.translate, time, {0, 0, 0}), r = valueAt(t.rotate, time, {0, 0, 0}),
+                            sc = valueAt(t.scale, time, {1, 1, 1}), spin = valueAt(t.spin, time, {0});
+  return glm::translate(glm::dmat4(1), {tr[0], tr[1], tr[2]}) * glm::translate(glm::dmat4(1), pivot) *
+         rotation(spin[0], t.axis) * rotation(r[2], {0, 0, 1}) * rotation(r[1], {0, 1, 0}) * rotation(r[0], {1, 0, 0}) *
+         glm::scale(glm::dmat4(1), {sc[0], sc[1], sc[2]}) * glm::translate(glm::dmat4(1), -pivot);
+}
+
+// The scene's triangles at time t: each corner moved by its vertex tracks' offsets, then by its
+// triangle's tracks, then by its object's tracks in file order, in double, rounded to float once.
+std::vector<std::vector<glm::dvec3>> keyedAt(const Scene& scene, const Keys& keys, double t) {
+  std::vector<glm::dvec3> objectPivots, trianglePivots;
+  for (const Track& k : keys.objects)
+    objectPivots.push_back(k.pivot ? *k.pivot : boxCentre(scene, [&](std::size_t i) { return isObject(scene, scene.objectOf[i], k.object); }));
+  for (const Track& k : keys.triangles)
+    trianglePivots.push_back(k.pivot ? *k.pivot : boxCentre(scene, [&](std::size_t i) { return long(i) == k.triangle; }));
+  std::vector<std::vector<glm::dvec3>> out = scene.triangles;
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    glm::dmat4 m(1);
+    for (std::size_t k = 0; k < keys.triangles.size(); ++k)
+      if (keys.triangles[k].triangle == long(i)) m = trackMatrix(keys.triangles[k], t, trianglePivots[k]) * m;
+    for (std::size_t k = 0; k < keys.objects.size(); ++k)
+      if (isObject(scene, scene.objectOf[i], keys.objects[k].object)) m = trackMatrix(keys.objects[k], t, objectPivots[k]) * m;
+    for (int c = 0; c < 3; ++c) {
+      glm::dvec3 p = out[i][std::size_t(c)];
+      for (const VertexTrack& v : keys.vertices)
+        if (isObject(scene, scene.objectOf[i], v.object) && v.polygon == scene.polygonOf[i] &&
+            v.vertex == scene.cornerOf[i][std::size_t(c)]) {
+          const std::vector<double> d = valueAt(v.translate, t, {0, 0, 0});
+          p += glm::dvec3(d[0], d[1], d[2]);
+        }
+      out[i][std::size_t(c)] = glm::dvec3(glm::vec3(glm::dvec3(m * glm::dvec4(p, 1))));
+    }
+  }
+  return out;
 }
 
 // The scene's triangles where they are at time t.
@@ -614,20 +784,36 @@ bool degenerate3d(const std::vector<glm::dvec3>& t) {
 
 int run(const Options& o) {
   const Scene scene = loadScene(o.scene, o);
-  const View view = makeView(o, scene);
+  const std::optional<Keys> keys = o.keys.empty() ? std::nullopt : std::optional<Keys>(readKeys(o.keys));
   const std::vector<glm::dvec2> offsets = sampleOffsets(o.samples);
   std::vector<Motion> motions;
   for (const std::string& m : o.motion) motions.push_back(parseMotion(m));
   std::vector<Pass> passes;
   std::vector<std::vector<std::vector<glm::dvec3>>> positions;  // each pass's triangles
+  const double shutter = o.shutter ? *o.shutter : o.motion.empty() ? 0.0 : 1.0;
   for (std::size_t k = 0; k < offsets.size(); ++k) {
+    // Pass k at the middle of its stratum of the shutter (N = 1: the middle of the shutter).
+    const double t = o.frame + shutter * (double(k) + 0.5) / double(offsets.size());
+    Options at = o;  // the keyed sliders at the pass's time
+    if (keys)
+      for (const auto& [slider, channel] : keys->view) {
+        const double v = valueAt(channel, t, {0})[0];
+        if (slider == "d1") at.d1 = v;
+        else if (slider == "d2") at.d2 = v;
+        else if (slider == "fov") at.fov = v;
+        else if (slider == "rx") at.rx = v;
+        else if (slider == "ry") at.ry = v;
+        else if (slider == "rz") at.rz = v;
+        else if (slider == "tx") at.tx = v;
+        else if (slider == "ty") at.ty = v;
+        else if (slider == "tz") at.tz = v;
+      }
+    const View view = makeView(at, scene);
     const glm::dvec2 s = offsets[k], lens = o.aperture * lensPoint(int(k), int(offsets.size()));
     const glm::dmat4 eye = glm::translate(glm::dmat4(1), {-lens.x, -lens.y, 0}) * view.eyeFromWorld;
     passes.push_back(o.projection == "clip-space" ? Pass{glm::mat4(1), glm::mat4(1)}
-                                                  : Pass{glm::mat4(clipFromEye(o, view, s.x, s.y, lens.x, lens.y)), glm::mat4(eye)});
-    // Pass k at the middle of its stratum of the shutter (N = 1: the middle of the shutter).
-    const double t = o.shutter * (double(k) + 0.5) / double(offsets.size());
-    positions.push_back(motions.empty() ? scene.triangles : movedAt(scene, motions, t));
+                                                  : Pass{glm::mat4(clipFromEye(at, view, s.x, s.y, lens.x, lens.y)), glm::mat4(eye)});
+    positions.push_back(keys ? keyedAt(scene, *keys, t) : motions.empty() ? scene.triangles : movedAt(scene, motions, t));
   }
   // The handout's rule holds under every pass: a triangle is dropped if any pass drops it.
   std::vector<bool> drop(scene.triangles.size(), false);

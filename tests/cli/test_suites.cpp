@@ -459,30 +459,20 @@ TEST_CASE("a roster of a class, run in shards by candidate and merged, gets a sc
   CHECK_FALSE(fs::exists(dir / "x" / "results.json"));
 }
 
-TEST_CASE("an independent renderer written from the contract passes every bundled case it draws under the default "
+TEST_CASE("an independent renderer written from the contract passes every bundled case under the default "
           "candidate bar", "[cli][suite][candidate][independent]") {
-  // tests/candidates/scalar_renderer.cpp: no code of zbuf's; it does not read keyframe files
-  // (two blur cases), and says so.
+  // tests/candidates/scalar_renderer.cpp: no code of zbuf's, written from the contract and the docs.
   const fs::path out = outDir() / ("independent-" + std::to_string(::getpid()));
   fs::remove_all(out);
   const zbuf::test::Run r = runZbuf("conform --candidate " + quoted(SCALAR_RENDERER) + " --label scalar --timeout 120 --out " +
                                     quoted(out));
   const nlohmann::json doc = nlohmann::json::parse(readText(out / "results.json"));
   REQUIRE(doc["outcomes"].size() == 77);
-  std::size_t passed = 0;
   for (const nlohmann::json& o : doc["outcomes"]) {
-    const std::string name = o["case"];
-    CAPTURE(name, o["verdict"]);
-    if (name.starts_with("blur/animation-")) {
-      CHECK(o["passed"] == false);
-      CHECK(o["verdict"].get<std::string>().find("scalar-renderer: unsupported: --keys") != std::string::npos);
-    } else {
-      CHECK(o["passed"] == true);
-      passed += o["passed"].get<bool>();
-    }
+    CAPTURE(o["case"], o["verdict"]);
+    CHECK(o["passed"] == true);
   }
-  CHECK(passed == 75);
-  CHECK(r.status == 1);
+  CHECK(r.status == 0);
 }
 
 TEST_CASE("copies of the independent renderer with one classic bug each fail the cases they should, with the class "
