@@ -26,6 +26,8 @@ std::pair<int, int> parseShard(const std::string& text) {
   } catch (const std::exception&) {
     throw UsageError("--shard: expected K/N such as 2/4, found '" + text + "'");
   }
+  if (k == 0 && n >= 1)
+    throw UsageError("--shard: shards count from 1 to N, found '" + text + "' (a Slurm array is submitted as --array=1-N)");
   if (n < 1 || k < 1 || k > n) throw UsageError("--shard: expected 1 <= K <= N, found '" + text + "'");
   return {k, n};
 }

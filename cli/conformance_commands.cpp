@@ -295,10 +295,6 @@ int conform(ConformOptionsCli o) {
       if (opts.candidates.empty()) throw UsageError("--shard-by candidates: give --candidate or --candidates");
       opts.candidates = shardCandidates(opts.candidates, opts.shardIndex, opts.shardCount);
       opts.shardIndex = opts.shardCount = 1;
-      if (opts.candidates.empty()) {
-        std::printf("shard %s holds no candidate of the %zu: nothing to run\n", o.shard.c_str(), candidatesOf(o).size());
-        return 0;
-      }
     }
     if (!o.gradescope.empty()) {  // a path that cannot name every candidate's file is found now, not after the run
       std::vector<std::string> labels;
@@ -321,7 +317,13 @@ int conform(ConformOptionsCli o) {
         std::fprintf(stderr, "[%zu/%zu] %s\n", done + 1, total, what.c_str());
       }
     };
-    result = runConformance(opts);
+    if (o.shardBy == "candidates" && opts.candidates.empty()) {
+      // A valid shard with nothing to do: its (empty) results are written, so a merge finds them.
+      result.notes.push_back("shard " + o.shard + " holds none of the " + std::to_string(candidatesOf(o).size()) +
+                             " candidates: nothing to run");
+    } else {
+      result = runConformance(opts);
+    }
   }
   // Each output is written even when another cannot be (a full disk, a folder not writable).
   bool written = true;

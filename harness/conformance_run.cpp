@@ -197,7 +197,8 @@ BarSpec barFor(ReferenceDriver driver, DepthFormat format) {
 }
 
 bool ConformResult::passed() const {
-  if (!errors.empty() || outcomes.empty()) return false;
+  if (!errors.empty()) return false;
+  if (outcomes.empty()) return cases.empty();  // a shard that holds no case (nothing that failed to run)
   for (const CaseOutcome& o : outcomes)
     if (!o.comparison.passed) return false;
   return true;
@@ -523,10 +524,16 @@ ConformResult runConformance(const ConformOptions& options) {
   }
   fs::create_directories(o.outDir);
   ConformResult result;
-  std::vector<SuiteCase> cases = selectCases(loadSuites(o), o.filter, o.shardIndex, o.shardCount);
+  const std::vector<Suite> suites = loadSuites(o);
+  std::vector<SuiteCase> cases = selectCases(suites, o.filter, o.shardIndex, o.shardCount);
   for (const SuiteCase& c : cases) result.cases.push_back({c.name, c.note, c.weight, c.visibility});
   if (cases.empty()) {
-    result.errors.push_back("no case matches '" + o.filter + "'");
+    // A filter that matches nothing is a mistake; a shard that the filter's cases do not reach
+    // (--shard 4/4 of three cases) is a valid shard with nothing to do.
+    const std::size_t matching = selectCases(suites, o.filter, 1, 1).size();
+    if (matching == 0) result.errors.push_back("no case matches '" + o.filter + "'");
+    else result.notes.push_back("shard " + std::to_string(o.shardIndex) + "/" + std::to_string(o.shardCount) +
+                                " holds none of the " + std::to_string(matching) + " cases that match: nothing to run");
     return result;
   }
   // A case names its drivers and formats; the options may only narrow them.

@@ -87,7 +87,9 @@ struct ConformResult {
   std::vector<CaseInfo> cases;  // in suite order
   std::vector<CaseOutcome> outcomes;
   std::vector<std::string> errors;  // a case or driver that could not run at all
-  std::vector<std::string> notes;   // how candidates were run: the sandbox given, what it lacks
+  std::vector<std::string> notes;   // how the run went: the sandbox given or lacking, an empty shard
+  // No error, every comparison passed, and at least one made, unless no case was selected
+  // (an empty shard).
   bool passed() const;
 };
 

@@ -363,6 +363,29 @@ TEST_CASE("zbuf conform runs a filtered shard, writes the report and JUnit, and 
   CHECK(x.str().find("failures=\"0\"") != std::string::npos);
   const Run none = runZbuf("conform --filter 'no-such/*' --out '" + (dir / "none").string() + "'");
   CHECK(none.status == 1);
+  // Shards count from 1; a shard the filter's three cases do not reach is valid and empty, and
+  // the four merge into all three cases.
+  std::string parts;
+  for (int k = 1; k <= 4; ++k) {
+    std::string name(1, 'q');  // appended: gcc 12's -Wrestrict misreads "q" + std::to_string(k)
+    name += std::to_string(k);
+    const std::string part = (dir / name).string(), log = part + ".txt";
+    const Run r = runZbuf("conform --filter 'degenerate/*' --shard " + std::to_string(k) + "/4 --out '" + part + "'", log);
+    CHECK(r.status == 0);
+    parts += " '" + part + "'";
+    if (k == 4) {
+      std::ifstream in(log);
+      std::stringstream t;
+      t << in.rdbuf();
+      CHECK(t.str().find("note: shard 4/4 holds none of the 3 cases that match: nothing to run") != std::string::npos);
+    }
+  }
+  const std::string quarters = (dir / "quarters").string(), quartersLog = quarters + ".txt";
+  CHECK(runZbuf("conform --merge" + parts + " --out '" + quarters + "'", quartersLog).status == 0);
+  std::ifstream q(quartersLog);
+  std::stringstream qt;
+  qt << q.rdbuf();
+  CHECK(qt.str().find("12 passed, 0 failed") != std::string::npos);  // 3 cases x 2 drivers x 2 depth formats
 }
 #endif
 

@@ -424,6 +424,9 @@ TEST_CASE("a roster of a class, run in shards by candidate and merged, gets a sc
   for (const char* k : {"1", "2"})
     CHECK(runZbuf(common + " --shard-by candidates --shard " + k + "/2 --out " + quoted(dir / ("part-" + std::string(k))))
               .status == 1);
+  // A slice of the roster with no candidate is a valid, empty shard whose results a merge finds.
+  CHECK(runZbuf(common + " --shard-by candidates --shard 4/4 --out " + quoted(dir / "part-none")).status == 0);
+  CHECK(nlohmann::json::parse(readText(dir / "part-none" / "results.json"))["outcomes"].empty());
   // Each shard ran every case for its candidates: good and crash in the first, off in the second.
   CHECK(readText(dir / "part-1" / "results.json").find("\"renderer\": \"off\"") == std::string::npos);
   CHECK(readText(dir / "part-2" / "results.json").find("\"renderer\": \"off\"") != std::string::npos);
