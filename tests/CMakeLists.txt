@@ -15,8 +15,11 @@ function(zbuf_add_suite name)
   zbuf_set_target_options(${name})
   # A test case that cannot run here (no x86-64-v3 kernel, no test models) says "skipped:"
   # and CTest reports it skipped, not passed. A case that hangs (a thread pool's deadlock)
-  # fails after 10 minutes, named, rather than running until CI's own limit.
-  catch_discover_tests(${name} TEST_PREFIX "${name}: " PROPERTIES SKIP_REGULAR_EXPRESSION "skipped:" TIMEOUT 600)
+  # fails after 10 minutes, named, rather than running until CI's own limit. A name that CTest
+  # cannot hand back to Catch2 whole (a ';' splits a CMake list) would run nothing and pass:
+  # "No test cases matched" fails it instead.
+  catch_discover_tests(${name} TEST_PREFIX "${name}: " PROPERTIES SKIP_REGULAR_EXPRESSION "skipped:"
+                       FAIL_REGULAR_EXPRESSION "No test cases matched" TIMEOUT 600)
 endfunction()
 
 zbuf_add_suite(test_math math/test_transform.cpp math/test_trackball.cpp LIBS zbuf::core)

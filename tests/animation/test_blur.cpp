@@ -171,7 +171,7 @@ TEST_CASE("a moving object's triangles move, index for index, and the others sta
   CHECK(movedCorners == 3 * 960);
 }
 
-TEST_CASE("keyed triangles and vertices move alone; a vertex moves in every triangle of its polygon that uses it",
+TEST_CASE("keyed triangles and vertices move alone, and a vertex moves in every triangle of its polygon that uses it",
           "[blur][animation][scene]") {
   const auto scene = loadSceneSource(kExamples + "table.sc", {});
   // The floor is a quad mesh: polygon 3 is a quad (two triangles, fan v0 v1 v2 and v0 v2 v3).

@@ -294,7 +294,7 @@ TEST_CASE("hostile candidates each fail with their reason, the run goes on, and 
 }
 
 TEST_CASE("with --sandbox a candidate sees a read-only system, an empty /tmp and run folder, no network, and "
-          "its memory is limited; or the run says what it lacks", "[cli][suite][candidate][sandbox]") {
+          "its memory is limited, or the run says what it lacks", "[cli][suite][candidate][sandbox]") {
   const std::string tag = std::to_string(::getpid());
   const fs::path secret = fs::temp_directory_path() / ("zbuf-secret-" + tag);
   std::ofstream(secret) << "the answer\n";

@@ -35,7 +35,7 @@ bool insideAll(const glm::vec4& c) {
 
 }  // namespace
 
-TEST_CASE("A vertex on a plane is inside; beyond it, only that plane's bit is set", "[clip]") {
+TEST_CASE("A vertex on a plane is inside, and beyond it only that plane's bit is set", "[clip]") {
   CHECK(clipMask({1, 0, 0, 1}) == 0);
   CHECK(clipMask({1.5f, 0, 0, 1}) == (1 << 0));
   CHECK(clipMask({-1.5f, 0, 0, 1}) == (1 << 1));

@@ -16,7 +16,7 @@
 
 using namespace zbuf;
 
-TEST_CASE("one sample is the pixel centre; the Red Book's tables give 2, 3, 4, 8, 15, 24 and 66", "[view][samples]") {
+TEST_CASE("one sample is the pixel centre, and the Red Book's tables give 2, 3, 4, 8, 15, 24 and 66", "[view][samples]") {
   CHECK(sampleOffsets(1) == std::vector<glm::dvec2>{{0, 0}});
   for (int n : {2, 3, 4, 8, 15, 24, 66}) {
     CAPTURE(n);
