@@ -308,6 +308,22 @@ std::vector<glm::dvec2> triangleOutline(const CompareGeometry& g, std::uint32_t 
   return out;
 }
 
+// Pixel i counted in its class, and painted in the mask.
+static void record(Comparison& c, std::size_t i, PixelClass k, bool covered) {
+  switch (k) {
+    case PixelClass::Match: ++c.matching; break;
+    case PixelClass::Edge: ++c.edge; break;
+    case PixelClass::Tie: ++c.tie; break;
+    case PixelClass::Missing: ++c.missing; break;
+    case PixelClass::Extra: ++c.extra; break;
+    case PixelClass::Wrong: ++c.wrong; break;
+    case PixelClass::Depth: ++c.depth; break;
+    case PixelClass::Gap: ++c.gap; break;
+  }
+  const std::uint32_t m = maskColor(k, covered);
+  c.mask[3 * i] = std::uint8_t(m >> 16), c.mask[3 * i + 1] = std::uint8_t(m >> 8), c.mask[3 * i + 2] = std::uint8_t(m);
+}
+
 // The verdict from the classes' counts and the bar.
 static void decide(Comparison& c, const Tolerances& tol) {
   const std::size_t n = c.pixels;
@@ -431,19 +447,8 @@ Comparison compare(const RenderResult& a, const RenderResult& b, const Tolerance
       else
         r.kind = ca == 0 ? PixelClass::Missing : cb == 0 ? PixelClass::Extra : PixelClass::Wrong;
     }
-    switch (r.kind) {
-      case PixelClass::Match: ++c.matching; break;
-      case PixelClass::Edge: ++c.edge; break;
-      case PixelClass::Tie: ++c.tie; break;
-      case PixelClass::Missing: ++c.missing; break;
-      case PixelClass::Extra: ++c.extra; break;
-      case PixelClass::Wrong: ++c.wrong; break;
-      case PixelClass::Depth: ++c.depth; break;
-      case PixelClass::Gap: ++c.gap; break;
-    }
     c.classes[i] = r.kind;
-    const std::uint32_t m = maskColor(r.kind, covered);
-    c.mask[3 * i] = std::uint8_t(m >> 16), c.mask[3 * i + 1] = std::uint8_t(m >> 8), c.mask[3 * i + 2] = std::uint8_t(m);
+    record(c, i, r.kind, covered);
     if (r.kind != PixelClass::Match && reports.size() < 4096) reports.push_back(r);
   }
   c.meanDepthError = depthSamples ? depthErrorSum / double(depthSamples) : 0;
@@ -527,9 +532,7 @@ Comparison compareAverages(const RenderResult& a, const RenderResult& b, const T
     return true;
   };
   auto uniform = [&](int x, int y) { return uniformIn(a, x, y) && uniformIn(b, x, y); };
-  c.edge = c.tie = c.missing = c.extra = c.wrong = c.gap = 0;
-  c.matching = 0;
-  std::uint64_t depth = 0;
+  c.matching = c.edge = c.tie = c.missing = c.extra = c.wrong = c.depth = c.gap = 0;
   for (std::size_t i = 0; i < c.classes.size(); ++i) {
     PixelClass& k = c.classes[i];
     const int x = int(i % std::size_t(w)), y = int(i / std::size_t(w));
@@ -538,21 +541,8 @@ Comparison compareAverages(const RenderResult& a, const RenderResult& b, const T
     // two show (two blends can even name the same triangle: ids 41 and 43 average to 42). A
     // triangle smaller than a pixel is such a blend in one of them.
     if (k != PixelClass::Match && !uniform(x, y)) k = PixelClass::Edge;
-    switch (k) {
-      case PixelClass::Match: ++c.matching; break;
-      case PixelClass::Edge: ++c.edge; break;
-      case PixelClass::Tie: ++c.tie; break;
-      case PixelClass::Missing: ++c.missing; break;
-      case PixelClass::Extra: ++c.extra; break;
-      case PixelClass::Wrong: ++c.wrong; break;
-      case PixelClass::Depth: ++depth; break;
-      case PixelClass::Gap: ++c.gap; break;
-    }
-    const bool covered = rgbAt(a, i) != 0 || rgbAt(b, i) != 0;
-    const std::uint32_t m = maskColor(k, covered);
-    c.mask[3 * i] = std::uint8_t(m >> 16), c.mask[3 * i + 1] = std::uint8_t(m >> 8), c.mask[3 * i + 2] = std::uint8_t(m);
+    record(c, i, k, rgbAt(a, i) != 0 || rgbAt(b, i) != 0);
   }
-  c.depth = depth;
   // The worst pixels again, from the classes as they are now: real errors, then depth.
   c.worst.clear();
   for (std::size_t i = 0; i < c.classes.size() && c.worst.size() < 4096; ++i) {
