@@ -7,6 +7,7 @@
 #                   the software renderer and the reference share so that they agree bit for bit.
 # zbuf::renderer    the software renderer (render/, with raster/'s headers) on top of them.
 # zbuf::imageio   image files through OpenImageIO (loaded as a module when first used).
+# zbuf::build_info the version and git commit built from (io/build_info.h).
 add_library(zbuf_core STATIC
   math/transform.cpp
   math/trackball.cpp
@@ -53,6 +54,19 @@ target_compile_definitions(zbuf_core PRIVATE ZBUF_MODULE_BUILD_DIR="${ZBUF_MODUL
                                              ZBUF_MODULE_INSTALL_SUBDIR="${ZBUF_MODULE_INSTALL_SUBDIR}"
                                              ZBUF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 zbuf_set_target_options(zbuf_core)
+
+# zbuf::build_info: the version and commit (io/build_info.h), regenerated at every build.
+add_custom_target(zbuf_build_info_stamp
+  COMMAND "${CMAKE_COMMAND}" "-DSOURCE_DIR=${PROJECT_SOURCE_DIR}" "-DOUT=${CMAKE_CURRENT_BINARY_DIR}/build_info.cpp"
+          "-DVERSION=${PROJECT_VERSION}" -P "${PROJECT_SOURCE_DIR}/cmake/ZbufBuildInfo.cmake"
+  BYPRODUCTS "${CMAKE_CURRENT_BINARY_DIR}/build_info.cpp"
+  VERBATIM)
+add_library(zbuf_build_info STATIC "${CMAKE_CURRENT_BINARY_DIR}/build_info.cpp")
+add_library(zbuf::build_info ALIAS zbuf_build_info)
+add_dependencies(zbuf_build_info zbuf_build_info_stamp)
+target_include_directories(zbuf_build_info PUBLIC "${PROJECT_SOURCE_DIR}")
+set_target_properties(zbuf_build_info PROPERTIES POSITION_INDEPENDENT_CODE ON)
+zbuf_set_target_options(zbuf_build_info)
 
 add_library(zbuf_render_job STATIC render/render_job.cpp)
 add_library(zbuf::render_job ALIAS zbuf_render_job)
