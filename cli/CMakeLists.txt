@@ -11,7 +11,8 @@ add_executable(zbuf
   command_options.cpp
 )
 target_include_directories(zbuf PRIVATE "${PROJECT_SOURCE_DIR}")
-target_link_libraries(zbuf PRIVATE zbuf::command_line zbuf::renderer zbuf::imageio zbuf::assimp CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(zbuf PRIVATE zbuf::command_line zbuf::renderer zbuf::imageio zbuf::assimp zbuf::build_info CLI11::CLI11
+                      nlohmann_json::nlohmann_json)
 zbuf_set_target_options(zbuf)
 target_compile_definitions(zbuf PRIVATE ZBUF_VERSION="${PROJECT_VERSION}")
 if(ZBUF_LINK_MODULES)

@@ -25,7 +25,10 @@
 #include "harness/conformance_run.h"
 #include "harness/grading.h"
 #include "harness/roster.h"
+#include "harness/run_manifest.h"
+#include "harness/shard_merge.h"
 #include "reference/osmesa_reference.h"
+#include "renderer/io/build_info.h"
 #endif
 #include "renderer/framebuffer/depth_visualization.h"
 #include "renderer/io/image_io.h"
@@ -175,7 +178,7 @@ struct ConformOptionsCli {
   std::vector<std::string> drivers;  // empty: llvmpipe and softpipe, or llvmpipe for candidates
   std::vector<std::string> merge, suites, candidates, labels;
   double timeout = 300, memoryLimitMb = 4096;
-  bool list = false, sandbox = false;
+  bool list = false, sandbox = false, force = false;
 };
 
 // --candidate CMD with --label NAME in the same order; a label defaults to the command's
@@ -243,30 +246,66 @@ bool writeScores(const ConformOptionsCli& o, const ConformResult& result) {
   return ok;
 }
 
+// A refusal of --out or --merge: each problem on a line of its own, exit 2.
+int refuse(const ManifestError& e) {
+  const std::string text = e.what();
+  for (std::size_t start = 0; start < text.size();) {
+    const std::size_t end = std::min(text.find('\n', start), text.size());
+    std::fprintf(stderr, "zbuf: %s\n", printable(text.substr(start, end - start)).c_str());
+    start = end + 1;
+  }
+  return 2;
+}
+
+// What this run is asked, for its manifest (harness/run_manifest.h): the suites by content,
+// the filter, the shard, the drivers and the whole roster (before --shard-by candidates).
+RunManifest requestManifest(const ConformOptions& opts, const std::string& shardBy) {
+  RunManifest m;
+  const std::vector<Suite> suites = loadSuites(opts);
+  for (const Suite& s : suites) m.suites.push_back(fingerprintSuite(s));
+  m.filter = opts.filter;
+  m.matching = selectCases(suites, opts.filter, 1, 1).size();
+  m.shardIndex = opts.shardIndex, m.shardCount = opts.shardCount, m.shardBy = shardBy;
+  for (ReferenceDriver d : opts.drivers) m.drivers.emplace_back(driverName(d));
+  nlohmann::json roster = nlohmann::json::array();
+  for (const Candidate& c : opts.candidates) {
+    m.candidates.push_back(c.label);
+    roster.push_back({c.label, c.command});
+  }
+  m.candidatesHash = fingerprintBytes(roster.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace));
+  m.version = buildVersion(), m.commit = buildCommit();
+  m.host = hostName(), m.started = utcNow(), m.pid = ::getpid();
+  return m;
+}
+
 int conform(ConformOptionsCli o) {
   if (o.dataDir.empty()) o.dataDir = dataDirectory();
   if (o.list) {
     ConformOptions lo;
     lo.suites = o.suites;
     lo.context.sourceDir = o.dataDir;
-    for (const SuiteCase& c : selectCases(loadSuites(lo), o.filter, 1, 1))
-      std::printf("%-40s %s\n", c.name.c_str(), c.note.c_str());
+    // --shard lists the cases that shard runs (all of them when it slices candidates).
+    const auto [k, n] = o.shardBy == "candidates" ? std::pair{1, 1} : parseShard(o.shard);
+    for (const SuiteCase& c : selectCases(loadSuites(lo), o.filter, k, n))
+      std::printf("%-40s %s\n", printable(c.name).c_str(), printable(c.note).c_str());
     return 0;
   }
   ConformResult result;
-  fs::create_directories(o.out);
+  RunManifest manifest;
+  OutFolderLock lock;
+  std::string replaced;  // a note when --out held an earlier run's results
   if (!o.merge.empty()) {
-    for (const std::string& dir : o.merge) {
-      ConformResult part = readResultsJson(dir, o.out);
-      // Shards of a roster each ran every case: a case is listed once.
-      for (const CaseInfo& c : part.cases)
-        if (std::none_of(result.cases.begin(), result.cases.end(), [&](const CaseInfo& d) { return d.name == c.name; }))
-          result.cases.push_back(c);
-      result.outcomes.insert(result.outcomes.end(), part.outcomes.begin(), part.outcomes.end());
-      result.errors.insert(result.errors.end(), part.errors.begin(), part.errors.end());
-      for (const std::string& n : part.notes)
-        if (std::find(result.notes.begin(), result.notes.end(), n) == result.notes.end()) result.notes.push_back(n);
+    MergedShards shards;
+    try {
+      shards = readShards(o.merge, o.out);
+      manifest = shards.manifest;
+      replaced = claimOutFolder(o.out, manifest, o.force, lock);
+    } catch (const ManifestError& e) {
+      return refuse(e);
     }
+    // The pictures are copied, so the merged report opens after the shards' folders are gone.
+    copyShardPictures(shards, o.out);
+    result = std::move(shards.result);
   } else {
     ConformOptions opts;
     opts.filter = o.filter;
@@ -291,9 +330,19 @@ int conform(ConformOptionsCli o) {
     std::tie(opts.shardIndex, opts.shardCount) = parseShard(o.shard);
     if (o.shardBy != "cases" && o.shardBy != "candidates")
       throw UsageError("--shard-by: expected cases or candidates, found '" + printable(o.shardBy) + "'");
+    // Named from the whole roster, so that shards by candidate merged into one folder never
+    // share a file name.
+    {
+      std::vector<std::string> labels;
+      for (const Candidate& c : opts.candidates) labels.push_back(c.label);
+      const std::vector<std::string> names = labelFileNames(labels);
+      for (std::size_t i = 0; i < names.size(); ++i) opts.candidates[i].fileName = names[i];
+    }
+    manifest = requestManifest(opts, o.shardBy);
     if (o.shardBy == "candidates") {
       if (opts.candidates.empty()) throw UsageError("--shard-by candidates: give --candidate or --candidates");
       opts.candidates = shardCandidates(opts.candidates, opts.shardIndex, opts.shardCount);
+      for (const Candidate& c : opts.candidates) manifest.shardCandidates.push_back(c.label);
       opts.shardIndex = opts.shardCount = 1;
     }
     if (!o.gradescope.empty()) {  // a path that cannot name every candidate's file is found now, not after the run
@@ -304,6 +353,11 @@ int conform(ConformOptionsCli o) {
       } catch (const std::invalid_argument& e) {
         throw UsageError(e.what());
       }
+    }
+    try {
+      replaced = claimOutFolder(o.out, manifest, o.force, lock);
+    } catch (const ManifestError& e) {
+      return refuse(e);
     }
     const bool tty = ::isatty(STDERR_FILENO);
     opts.progress = [tty](std::size_t done, std::size_t total, const std::string& text) {
@@ -335,15 +389,22 @@ int conform(ConformOptionsCli o) {
       written = false;
     }
   };
-  write([&] { writeResultsJson(result, o.out); });
+  if (!replaced.empty()) result.notes.push_back(replaced);
+  bool resultsWritten = false;
+  write([&] {
+    writeResultsJson(result, o.out);
+    resultsWritten = true;
+  });
   write([&] { writeHtmlReport(result, o.out); });
   if (!o.junit.empty()) write([&] { writeJunit(result, o.junit); });
   write([&] {
     if (!writeScores(o, result)) throw std::runtime_error("the scores were not all written");
   });
+  // Finished only with its results on disk: a merge refuses a shard that is not.
+  if (resultsWritten) write([&] { finishManifest(manifest, o.out); });
   std::printf("%s", summaryTable(result).c_str());
   if (!written) return 1;
-  std::printf("report: %s\n", (fs::path(o.out) / "index.html").string().c_str());
+  std::printf("report: %s\n", printable((fs::path(o.out) / "index.html").string()).c_str());
   return result.passed() ? 0 : 1;
 }
 
@@ -428,10 +489,15 @@ void addConformCommand(CLI::App& app, int& exitCode) {
       ->capture_default_str();
   cmd->add_option("--shard-by", o->shardBy, "What --shard slices: cases, or candidates (each shard runs every case)")
       ->capture_default_str();
-  cmd->add_option("--merge", o->merge, "Join the results of earlier --out folders into one report instead of running");
+  cmd->add_option("--merge", o->merge,
+                  "Join the shards' --out folders into one report instead of running (refused unless they are "
+                  "every shard of one run, each finished)");
+  cmd->add_flag("--force", o->force,
+                "Replace the results in --out even when they are another run's (another shard, suite, filter, "
+                "roster or a merge)");
   cmd->add_option("--data-dir", o->dataDir,
                   "Where examples/ is (default: $ZBUF_DATA_DIR, PREFIX/share/zbuf when installed, else the source tree)");
-  cmd->add_flag("--list", o->list, "List the cases (of --suite, matching --filter) and exit");
+  cmd->add_flag("--list", o->list, "List the cases (of --suite, matching --filter, in --shard) and exit");
   cmd->callback([o, &exitCode] { exitCode = conform(*o); });
 
   // The reference side of a run, one process per driver, started by conform itself (not in

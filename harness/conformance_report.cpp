@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "harness/grading.h"
+#include "harness/untrusted_files.h"
 #include "renderer/math/decimal.h"
 #include "renderer/scene/printable.h"
 
@@ -19,6 +20,9 @@ namespace fs = std::filesystem;
 
 namespace zbuf {
 namespace {
+
+// results.json of the bundled suite is under a megabyte; a shard's far larger one is not ours.
+constexpr std::size_t kResultsMaxBytes = std::size_t(256) << 20;
 
 // For HTML and XML: the text made printable first (renderer/scene/printable.h), since a control
 // byte is not allowed in XML 1.0 even as a character reference, and invalid UTF-8 breaks both.
@@ -61,17 +65,24 @@ nlohmann::json pixelJson(const PixelReport& p) {
   return j;
 }
 
+// A number as written; JSON has no NaN or infinity, which nlohmann writes as null.
+double number(const nlohmann::json& j, const char* key) {
+  const nlohmann::json& v = j.at(key);
+  return v.is_null() ? NAN : v.get<double>();
+}
+
 PixelReport pixelFromJson(const nlohmann::json& j) {
   PixelReport p;
-  p.x = j["x"], p.y = j["y"];
-  const std::string k = j["class"];
+  p.x = j.at("x").get<int>(), p.y = j.at("y").get<int>();
+  const std::string k = j.at("class").get<std::string>();
   for (PixelClass c : {PixelClass::Match, PixelClass::Edge, PixelClass::Tie, PixelClass::Missing, PixelClass::Extra,
                        PixelClass::Wrong, PixelClass::Depth, PixelClass::Gap})
     if (k == toString(c)) p.kind = c;
-  p.colorA = j["color_a"], p.colorB = j["color_b"], p.depthA = j["depth_a"], p.depthB = j["depth_b"];
-  p.edgeDistance = j["edge_subpixels"];
-  if (j.contains("triangle_a")) p.triangleA = j["triangle_a"].get<std::uint32_t>();
-  if (j.contains("triangle_b")) p.triangleB = j["triangle_b"].get<std::uint32_t>();
+  p.colorA = j.at("color_a").get<std::uint32_t>(), p.colorB = j.at("color_b").get<std::uint32_t>();
+  p.depthA = float(number(j, "depth_a")), p.depthB = float(number(j, "depth_b"));
+  p.edgeDistance = number(j, "edge_subpixels");
+  if (j.contains("triangle_a")) p.triangleA = j.at("triangle_a").get<std::uint32_t>();
+  if (j.contains("triangle_b")) p.triangleB = j.at("triangle_b").get<std::uint32_t>();
   return p;
 }
 
@@ -89,7 +100,8 @@ void writeResultsJson(const ConformResult& r, const std::string& outDir) {
   doc["notes"] = r.notes;
   doc["cases"] = nlohmann::json::array();
   for (const CaseInfo& c : r.cases)
-    doc["cases"].push_back({{"name", c.name}, {"note", c.note}, {"weight", c.weight}, {"visibility", c.visibility}});
+    doc["cases"].push_back(
+        {{"name", c.name}, {"note", c.note}, {"weight", c.weight}, {"visibility", c.visibility}, {"index", c.index}});
   doc["outcomes"] = nlohmann::json::array();
   for (const CaseOutcome& o : r.outcomes) {
     const Comparison& c = o.comparison;
@@ -119,54 +131,78 @@ void writeResultsJson(const ConformResult& r, const std::string& outDir) {
             doc.dump(1, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
 }
 
-ConformResult readResultsJson(const std::string& runDir, const std::string& outDir) {
-  std::ifstream in(fs::path(runDir) / "results.json");
-  if (!in) throw std::runtime_error(runDir + ": no results.json (is it a zbuf conform --out folder?)");
-  nlohmann::json doc;
+ConformResult readResultsJson(const std::string& runDir) {
+  return readResultsFile((fs::path(runDir) / "results.json").string());
+}
+
+ConformResult readResultsFile(const std::string& path) {
+  // A shard's or a baseline's folder is untrusted: the file is read only if it is a regular
+  // file of a sane size, every field is read for its type (a wrong one is an error naming the
+  // file, never a crash), and the names that become paths stay inside the folder.
+  std::string text;
   try {
-    doc = nlohmann::json::parse(in);
-  } catch (const std::exception& e) {
-    throw std::runtime_error(runDir + "/results.json: " + e.what());
+    text = readUntrustedFile(path, kResultsMaxBytes);
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error(printable(e.what()) + " (is it a zbuf conform --out folder?)");
   }
   ConformResult r;
-  for (const auto& e : doc["errors"]) r.errors.push_back(runDir + ": " + e.get<std::string>());
-  if (doc.contains("notes"))
-    for (const auto& n : doc["notes"]) r.notes.push_back(n.get<std::string>());
-  if (doc.contains("cases"))
-    for (const auto& c : doc["cases"])
-      r.cases.push_back({c.at("name"), c.value("note", std::string()), c.value("weight", 1.0),
-                         c.value("visibility", std::string("visible"))});
-  for (const auto& j : doc["outcomes"]) {
-    CaseOutcome o;
-    o.caseName = j["case"], o.family = j["family"], o.driver = j["driver"], o.depthFormat = j["depth_format"];
-    o.referenceRenderer = j["reference_renderer"];
-    o.renderer = j.value("renderer", std::string("zbuf"));
-    // Before "candidate" was written, a renderer other than "zbuf" was a candidate.
-    o.candidate = j.value("candidate", o.renderer != "zbuf");
-    o.signal = j.value("signal", 0);
-    o.timedOut = j.value("timed_out", false);
-    o.variant = j.value("variant", o.depthFormat);
-    o.picture = j.value("picture", "zbuf-" + o.depthFormat + ".png");
-    o.exitStatus = j.value("exit_status", 0);
-    o.seconds = j.value("seconds", -1.0);
-    o.command = j.value("command", std::string());
-    o.folder = fs::relative(fs::absolute(fs::path(runDir) / j["folder"].get<std::string>()), fs::absolute(outDir)).string();
-    Comparison& c = o.comparison;
-    c.width = j["width"], c.height = j["height"], c.pixels = j["pixels"], c.covered = j["covered"];
-    c.matching = j["matching"], c.edge = j["edge"], c.tie = j["tie"], c.missing = j["missing"];
-    c.extra = j["extra"], c.wrong = j["wrong"], c.depth = j["depth"];
-    c.gap = j.value("gap", std::uint64_t(0));
-    c.maxDepthError = j["max_depth_error"], c.meanDepthError = j["mean_depth_error"];
-    c.depthOffSteps = j.value("depth_off_steps", 0.0);
-    c.psnr = j["psnr"].get<double>() < 0 ? INFINITY : j["psnr"].get<double>();
-    c.passed = j["passed"], c.verdict = j["verdict"], c.classified = true;
-    for (const auto& p : j["worst"]) c.worst.push_back(pixelFromJson(p));
-    o.countsOurs.fragmentsWritten = j["fragments_written"];
-    o.countsOurs.clipped = j.value("clipped", std::uint64_t(0));
-    o.countsOurs.pieces = j.value("pieces", std::uint64_t(0));
-    o.countsReference.fragmentsWritten = j["reference_fragments_written"];
-    o.matrixDifference = j.value("matrix_difference", -1.0);
-    r.outcomes.push_back(std::move(o));
+  try {
+    const nlohmann::json doc = nlohmann::json::parse(text);
+    for (const auto& e : doc.at("errors")) r.errors.push_back(e.get<std::string>());
+    if (doc.contains("notes"))
+      for (const auto& n : doc.at("notes")) r.notes.push_back(n.get<std::string>());
+    if (doc.contains("cases"))
+      for (const auto& c : doc.at("cases"))
+        r.cases.push_back({c.at("name").get<std::string>(), c.value("note", std::string()), c.value("weight", 1.0),
+                           c.value("visibility", std::string("visible")), c.value("index", r.cases.size())});
+    for (const auto& j : doc.at("outcomes")) {
+      CaseOutcome o;
+      o.caseName = j.at("case").get<std::string>(), o.family = j.at("family").get<std::string>();
+      o.driver = j.at("driver").get<std::string>(), o.depthFormat = j.at("depth_format").get<std::string>();
+      o.referenceRenderer = j.at("reference_renderer").get<std::string>();
+      o.renderer = j.value("renderer", std::string("zbuf"));
+      // Before "candidate" was written, a renderer other than "zbuf" was a candidate.
+      o.candidate = j.value("candidate", o.renderer != "zbuf");
+      o.signal = j.value("signal", 0);
+      o.timedOut = j.value("timed_out", false);
+      o.variant = j.value("variant", o.depthFormat);
+      o.picture = j.value("picture", "zbuf-" + o.depthFormat + ".png");
+      o.exitStatus = j.value("exit_status", 0);
+      o.seconds = j.value("seconds", -1.0);
+      o.command = j.value("command", std::string());
+      o.folder = j.at("folder").get<std::string>();
+      // These name files in the case's folder (masks, close-ups, logs): a name that could
+      // point anywhere else is refused.
+      const auto fileName = [](const std::string& n) { return n.empty() || (isPlainRelativePath(n) && n.find('/') == std::string::npos); };
+      if (!isPlainRelativePath(o.folder) || !fileName(o.picture) || !fileName(o.variant) || !fileName(o.driver) ||
+          o.driver.empty() || o.variant.empty())
+        throw std::runtime_error("outcome " + std::to_string(r.outcomes.size() + 1) + " (" + printable(o.caseName) +
+                                 ") names a folder or file outside its case's folder");
+      Comparison& c = o.comparison;
+      c.width = j.at("width").get<int>(), c.height = j.at("height").get<int>();
+      c.pixels = j.at("pixels").get<std::uint64_t>(), c.covered = j.at("covered").get<std::uint64_t>();
+      c.matching = j.at("matching").get<std::uint64_t>(), c.edge = j.at("edge").get<std::uint64_t>();
+      c.tie = j.at("tie").get<std::uint64_t>(), c.missing = j.at("missing").get<std::uint64_t>();
+      c.extra = j.at("extra").get<std::uint64_t>(), c.wrong = j.at("wrong").get<std::uint64_t>();
+      c.depth = j.at("depth").get<std::uint64_t>();
+      c.gap = j.value("gap", std::uint64_t(0));
+      c.maxDepthError = number(j, "max_depth_error"), c.meanDepthError = number(j, "mean_depth_error");
+      c.depthOffSteps = j.value("depth_off_steps", 0.0);
+      const double psnr = number(j, "psnr");
+      c.psnr = psnr < 0 ? INFINITY : psnr;
+      c.passed = j.at("passed").get<bool>(), c.verdict = j.at("verdict").get<std::string>(), c.classified = true;
+      for (const auto& p : j.at("worst")) c.worst.push_back(pixelFromJson(p));
+      o.countsOurs.fragmentsWritten = j.at("fragments_written").get<std::uint64_t>();
+      o.countsOurs.clipped = j.value("clipped", std::uint64_t(0));
+      o.countsOurs.pieces = j.value("pieces", std::uint64_t(0));
+      o.countsReference.fragmentsWritten = j.at("reference_fragments_written").get<std::uint64_t>();
+      o.matrixDifference = j.value("matrix_difference", -1.0);
+      r.outcomes.push_back(std::move(o));
+    }
+  } catch (const nlohmann::json::exception& e) {
+    throw std::runtime_error(path + ": " + e.what());
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error(path + ": " + e.what());
   }
   return r;
 }

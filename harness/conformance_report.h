@@ -19,8 +19,13 @@ struct CandidateSummary {
 std::vector<CandidateSummary> candidateSummaries(const ConformResult& result);
 
 void writeResultsJson(const ConformResult& result, const std::string& outDir);
-// Reads a run's results.json; the outcomes' folders become relative to `outDir`.
-ConformResult readResultsJson(const std::string& runDir, const std::string& outDir);
+// Reads a run's results.json, which may come from anywhere (a shard, a baseline): throws
+// std::runtime_error naming the file for one that is not a regular file, too large, or not
+// results (a field missing or of the wrong type, a folder or picture outside the case's folder).
+// The outcomes' folders are relative to `runDir`, as written.
+ConformResult readResultsJson(const std::string& runDir);
+// The same for a results file of any name (a CI artifact).
+ConformResult readResultsFile(const std::string& path);
 
 void writeHtmlReport(const ConformResult& result, const std::string& outDir);
 void writeJunit(const ConformResult& result, const std::string& path);

@@ -236,7 +236,11 @@ std::vector<SuiteCase> selectCases(const std::vector<Suite>& suites, const std::
       if (!globMatch(filter, c.name)) continue;
       if (const auto [it, fresh] = seen.emplace(c.name, c.file); !fresh)
         throw SuiteError(c.file + ": a case named '" + c.name + "' is in " + it->second + " too");
-      if (int(k++ % std::size_t(shardCount)) == shardIndex - 1) out.push_back(c);
+      if (int(k % std::size_t(shardCount)) == shardIndex - 1) {
+        out.push_back(c);
+        out.back().index = k;
+      }
+      ++k;
     }
   return out;
 }
@@ -526,7 +530,7 @@ ConformResult runConformance(const ConformOptions& options) {
   ConformResult result;
   const std::vector<Suite> suites = loadSuites(o);
   std::vector<SuiteCase> cases = selectCases(suites, o.filter, o.shardIndex, o.shardCount);
-  for (const SuiteCase& c : cases) result.cases.push_back({c.name, c.note, c.weight, c.visibility});
+  for (const SuiteCase& c : cases) result.cases.push_back({c.name, c.note, c.weight, c.visibility, c.index});
   if (cases.empty()) {
     // A filter that matches nothing is a mistake; a shard that the filter's cases do not reach
     // (--shard 4/4 of three cases) is a valid shard with nothing to do.
@@ -579,7 +583,9 @@ ConformResult runConformance(const ConformOptions& options) {
   // pictures before its candidates start, so there is nothing of the reference to copy.
   const bool sealed = !o.candidates.empty();
   for (Candidate& cand : o.candidates) cand.command = fromHere(cand.command);
-  {
+  // File names come from the whole roster (the CLI names them before --shard-by candidates
+  // slices it, so shards merged into one folder never share one); here only when unnamed.
+  if (std::any_of(o.candidates.begin(), o.candidates.end(), [](const Candidate& c) { return c.fileName.empty(); })) {
     std::vector<std::string> labels;
     for (const Candidate& cand : o.candidates) labels.push_back(cand.label);
     const std::vector<std::string> names = labelFileNames(labels);

@@ -81,6 +81,9 @@ struct CaseInfo {
   std::string name, note;
   double weight = 1;
   std::string visibility = "visible";
+  // Its place among the cases the filter matched, before sharding: the order a merge of
+  // shards puts their cases back in.
+  std::size_t index = 0;
 };
 
 struct ConformResult {
@@ -95,7 +98,7 @@ struct ConformResult {
 
 // The suites the options name (the bundled one when none), loaded; throws SuiteError.
 std::vector<Suite> loadSuites(const ConformOptions& options);
-// The cases a filter and shard select, in suite order; throws SuiteError when two suites
+// The cases a filter and shard select, in suite order, each with its SuiteCase::index; throws SuiteError when two suites
 // hold cases of the same name.
 std::vector<SuiteCase> selectCases(const std::vector<Suite>& suites, const std::string& filter, int shardIndex,
                                    int shardCount);

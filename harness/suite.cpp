@@ -424,6 +424,12 @@ Suite loadSuite(const std::string& path) {
          it != fs::recursive_directory_iterator(); it.increment(ec)) {
       if (ec) break;
       const fs::path p = it->path();
+      // A conformance run's --out folder inside the suite (its run.json, results.json and
+      // the reference's orders) holds no case.
+      if (it->is_directory(ec) && (fs::exists(p / "run.json", ec) || fs::exists(p / "results.json", ec))) {
+        it.disable_recursion_pending();
+        continue;
+      }
       if (it->is_regular_file(ec) && p.extension() == ".json" && p.filename() != "suite.json" && !isKeyframeFile(p))
         files.emplace_back(p, caseNameOf(p, root));
     }

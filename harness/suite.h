@@ -49,6 +49,9 @@ struct SuiteCase {
   // sees its result on a course's autograder: visible, hidden, after_due_date, after_published.
   double weight = 1;
   std::string visibility = "visible";
+  // Set by a run's selectCases (harness/conformance_run.h): the case's place among those the
+  // filter matched, so that shards can be merged back into suite order.
+  std::size_t index = 0;
 
   // The `zbuf render` arguments that draw this case: SCENE [--cam FILE] VIEW...
   std::vector<std::string> renderArguments() const;

@@ -56,6 +56,14 @@ if(ZBUF_HAVE_REFERENCE)
   target_compile_definitions(test_cli PRIVATE ZBUF_HAVE_REFERENCE)
 endif()
 
+# zbuf conform as a CI job runs it: shards and their merge.
+zbuf_add_suite(test_ci cli/test_shards.cpp LIBS nlohmann_json::nlohmann_json)
+target_compile_definitions(test_ci PRIVATE ZBUF_EXE="$<TARGET_FILE:zbuf>" ZBUF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(test_ci zbuf)
+if(ZBUF_HAVE_REFERENCE)
+  target_compile_definitions(test_ci PRIVATE ZBUF_HAVE_REFERENCE)
+endif()
+
 zbuf_add_suite(test_animate cli/test_animate.cpp LIBS zbuf::imageio)
 target_compile_definitions(test_animate PRIVATE ZBUF_EXE="$<TARGET_FILE:zbuf>" ZBUF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(test_animate zbuf)

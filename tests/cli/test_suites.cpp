@@ -363,7 +363,8 @@ TEST_CASE("a candidate that copies any reference picture it can find, now or lat
       "/cases/*/* " + quoted(run) + "/cases/*; do cp \"$f\" \"$d/cand-cheat.png\" 2>/dev/null; done; fi; sleep 0.05; done' "
       "</dev/null >/dev/null 2>&1 &\nexit 0";
   const fs::path stdoutFile = run.string() + ".txt";
-  const int status = runZbuf("conform --suite " + quoted(suite) + " --out " + quoted(run) + " --label cheat --candidate " +
+  // --force: the folder holds that earlier run's results, which a grading run would not replace.
+  const int status = runZbuf("conform --suite " + quoted(suite) + " --out " + quoted(run) + " --force --label cheat --candidate " +
                                  quoted(wrapper("cheat", body)),
                              stdoutFile.string()).status;
   CHECK(status == 1);
@@ -434,8 +435,9 @@ TEST_CASE("a roster of a class, run in shards by candidate and merged, gets a sc
                                          quoted(dir / "part-2") + " --out " + quoted(dir / "merged") + " --scores " +
                                          quoted(dir / "scores.csv") + " --gradescope " + quoted(dir / "gs" / "{label}.json"));
   CHECK(merged.status == 1);
+  // In roster order, as one run of the whole roster lists them, whatever the shards' order.
   CHECK(readText(dir / "scores.csv") == "\"label\",\"view/turnable\",\"window/strips\",\"total\",\"max\"\r\n"
-                                        "\"good\",2,3,5,5\r\n\"crash\",0,0,0,5\r\n\"off\",0,3,3,5\r\n");
+                                        "\"good\",2,3,5,5\r\n\"off\",0,3,3,5\r\n\"crash\",0,0,0,5\r\n");
   const nlohmann::json off = nlohmann::json::parse(readText(dir / "gs" / "off.json"));
   CHECK(off["score"] == 3);
   REQUIRE(off["tests"].size() == 2);

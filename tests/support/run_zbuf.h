@@ -42,4 +42,20 @@ inline Run runZbuf(const std::string& args, const std::string& out = "/dev/null"
   return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, ss.str()};
 }
 
+// A file's text ("" when it cannot be read).
+inline std::string readText(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// A path as one shell word (for runZbuf's arguments).
+inline std::string quoted(const std::filesystem::path& p) {
+  std::string s(1, '\'');  // built in steps: gcc 12's -Wrestrict misreads "'" + s + "'"
+  s += p.string();
+  s += '\'';
+  return s;
+}
+
 }  // namespace zbuf::test
