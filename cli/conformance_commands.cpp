@@ -8,6 +8,8 @@
 #include <fstream>
 #include <functional>
 #include <memory>
+#include <optional>
+#include <set>
 #include <tuple>
 
 #include <unistd.h>
@@ -21,6 +23,7 @@
 #include "harness/golden.h"
 #include "renderer/render/software_renderer.h"
 #ifdef ZBUF_HAVE_REFERENCE
+#include "harness/baseline.h"
 #include "harness/conformance_report.h"
 #include "harness/conformance_run.h"
 #include "harness/grading.h"
@@ -174,11 +177,11 @@ int golden(GoldenOptions o) {
 #ifdef ZBUF_HAVE_REFERENCE
 struct ConformOptionsCli {
   std::string filter = "*", out = "out/conform", junit, shard = "1/1", shardBy = "cases", dataDir;  // empty: dataDirectory()
-  std::string roster, gradescope, scores;
+  std::string roster, gradescope, scores, baseline;
   std::vector<std::string> drivers;  // empty: llvmpipe and softpipe, or llvmpipe for candidates
   std::vector<std::string> merge, suites, candidates, labels;
   double timeout = 300, memoryLimitMb = 4096;
-  bool list = false, sandbox = false, force = false;
+  bool list = false, sandbox = false, force = false, strict = false;
 };
 
 // --candidate CMD with --label NAME in the same order; a label defaults to the command's
@@ -290,6 +293,17 @@ int conform(ConformOptionsCli o) {
       std::printf("%-40s %s\n", printable(c.name).c_str(), printable(c.note).c_str());
     return 0;
   }
+  // The baseline is read before anything runs: a wrong path costs no run.
+  if (o.strict && o.baseline.empty()) throw UsageError("--strict: it says what --baseline exits on: give --baseline");
+  ConformResult baseline;
+  std::string baselineText;
+  if (!o.baseline.empty()) {
+    try {
+      baseline = readBaseline(o.baseline, baselineText);
+    } catch (const std::exception& e) {
+      throw UsageError(std::string("--baseline: ") + e.what());
+    }
+  }
   ConformResult result;
   RunManifest manifest;
   OutFolderLock lock;
@@ -390,21 +404,39 @@ int conform(ConformOptionsCli o) {
     }
   };
   if (!replaced.empty()) result.notes.push_back(replaced);
+  std::optional<BaselineDiff> diff;
+  if (!o.baseline.empty()) {
+    // A case the baseline has and this run did not ask for (another filter, another shard)
+    // is not gone.
+    std::set<std::string> ran;
+    for (const CaseInfo& c : result.cases) ran.insert(c.name);
+    const bool whole = manifest.kind == "merge" || manifest.shardCount == 1 || manifest.shardBy == "candidates";
+    const std::string filter = manifest.filter;
+    diff = compareRuns(baseline, result, [&](const std::string& name) {
+      return whole ? globMatch(filter, name) : ran.count(name) > 0;
+    });
+    diff->source = o.baseline;
+    diff->description = baselineText;
+  }
   bool resultsWritten = false;
   write([&] {
     writeResultsJson(result, o.out);
     resultsWritten = true;
   });
-  write([&] { writeHtmlReport(result, o.out); });
+  write([&] { writeHtmlReport(result, o.out, diff ? &*diff : nullptr); });
   if (!o.junit.empty()) write([&] { writeJunit(result, o.junit); });
   write([&] {
     if (!writeScores(o, result)) throw std::runtime_error("the scores were not all written");
   });
   // Finished only with its results on disk: a merge refuses a shard that is not.
   if (resultsWritten) write([&] { finishManifest(manifest, o.out); });
+  if (diff) std::printf("%s", baselineSummary(*diff).c_str());
   std::printf("%s", summaryTable(result).c_str());
   if (!written) return 1;
   std::printf("report: %s\n", printable((fs::path(o.out) / "index.html").string()).c_str());
+  // With a baseline, what fails the job is what got worse (or, with --strict, any failure).
+  if (diff && !o.strict) return diff->count(Change::Regressed) > 0 ? 1 : 0;
+  if (diff) return diff->count(Change::Regressed) > 0 || !result.passed() ? 1 : 0;
   return result.passed() ? 0 : 1;
 }
 
@@ -492,6 +524,10 @@ void addConformCommand(CLI::App& app, int& exitCode) {
   cmd->add_option("--merge", o->merge,
                   "Join the shards' --out folders into one report instead of running (refused unless they are "
                   "every shard of one run, each finished)");
+  cmd->add_option("--baseline", o->baseline,
+                  "Compare with an earlier run (its --out folder, or its results.json): each case still passing, "
+                  "still failing, regressed, fixed, new or gone; exit 1 only on regressions");
+  cmd->add_flag("--strict", o->strict, "With --baseline, exit 1 on any failure too, not only on regressions");
   cmd->add_flag("--force", o->force,
                 "Replace the results in --out even when they are another run's (another shard, suite, filter, "
                 "roster or a merge)");

@@ -292,7 +292,7 @@ void writeJunit(const ConformResult& r, const std::string& path) {
   writeFile(path, x.str());
 }
 
-void writeHtmlReport(const ConformResult& r, const std::string& outDir) {
+void writeHtmlReport(const ConformResult& r, const std::string& outDir, const BaselineDiff* baseline) {
   std::ostringstream h;
   std::size_t passed = 0;
   for (const CaseOutcome& o : r.outcomes) passed += o.comparison.passed;
@@ -309,6 +309,27 @@ void writeHtmlReport(const ConformResult& r, const std::string& outDir) {
     << " failed</b>";
   if (!r.outcomes.empty()) h << " &mdash; reference: " << escape(r.outcomes.front().referenceRenderer);
   h << "</p>\n";
+  if (baseline) {
+    // What changed leads: the regressions first, each linked to its case.
+    h << "<section id=\"baseline\"><h2>Since the baseline</h2>\n<p>" << escape(baseline->description) << "</p>\n<p><b>"
+      << escape(baseline->counts()) << "</b></p>\n";
+    bool listed = false;
+    for (const CaseChange& c : baseline->changes) {
+      if (c.change == Change::StillPassing || c.change == Change::StillFailing) continue;
+      if (!listed) h << "<table><tr><th>change</th><th>case</th><th>was</th><th>now</th></tr>\n";
+      listed = true;
+      const bool bad = c.change == Change::Regressed || (c.change == Change::New && c.now != "PASS");
+      std::string who = c.caseName;
+      if (c.renderer != "zbuf") who += " [" + c.renderer + "]";
+      h << "<tr><td class=\"l " << (bad ? "fail" : "pass") << "\">" << toString(c.change) << "</td><td class=\"l\">"
+        << (c.change == Change::Gone ? escape(who)
+                                     : "<a href=\"#case-" + escape(c.caseName) + "\">" + escape(who) + "</a>")
+        << "</td><td class=\"l\">" << escape(c.was.empty() ? "-" : c.was) << "</td><td class=\"l\">"
+        << escape(c.now.empty() ? "-" : c.now) << "</td></tr>\n";
+    }
+    if (listed) h << "</table>\n";
+    h << "</section>\n";
+  }
   for (const std::string& e : r.errors) h << "<p class=\"fail\">ERROR: " << escape(e) << "</p>\n";
   for (const std::string& n : r.notes) h << "<p>Note: " << escape(n) << "</p>\n";
   h << "<p class=\"legend\">Mask:<span style=\"background:#404040\"></span>match"

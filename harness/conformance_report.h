@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "harness/baseline.h"
 #include "harness/conformance_run.h"
 
 namespace zbuf {
@@ -27,7 +28,8 @@ ConformResult readResultsJson(const std::string& runDir);
 // The same for a results file of any name (a CI artifact).
 ConformResult readResultsFile(const std::string& path);
 
-void writeHtmlReport(const ConformResult& result, const std::string& outDir);
+// With a baseline (harness/baseline.h), the report opens with what changed since it.
+void writeHtmlReport(const ConformResult& result, const std::string& outDir, const BaselineDiff* baseline = nullptr);
 void writeJunit(const ConformResult& result, const std::string& path);
 std::string summaryTable(const ConformResult& result);
 

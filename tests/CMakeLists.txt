@@ -56,8 +56,8 @@ if(ZBUF_HAVE_REFERENCE)
   target_compile_definitions(test_cli PRIVATE ZBUF_HAVE_REFERENCE)
 endif()
 
-# zbuf conform as a CI job runs it: shards and their merge.
-zbuf_add_suite(test_ci cli/test_shards.cpp LIBS nlohmann_json::nlohmann_json)
+# zbuf conform as a CI job runs it: shards and their merge, a baseline.
+zbuf_add_suite(test_ci cli/test_shards.cpp cli/test_baseline.cpp LIBS nlohmann_json::nlohmann_json)
 target_compile_definitions(test_ci PRIVATE ZBUF_EXE="$<TARGET_FILE:zbuf>" ZBUF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(test_ci zbuf)
 if(ZBUF_HAVE_REFERENCE)
