@@ -53,6 +53,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(OpenImageIO REQUIRED IMPORTED_TARGET OpenImageIO)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(SQLite3 REQUIRED)  # libsqlite3-dev: the history of runs (harness/history.h)
 
 add_subdirectory(renderer)
 set(ZBUF_HAVE_REFERENCE OFF)

@@ -28,7 +28,10 @@
 #include "renderer/scene/generators.h"
 #include "renderer/scene/triangle_colors.h"
 #include "renderer/scene/triangulate.h"
+#include "renderer/io/machine_info.h"
+#include "renderer/scene/printable.h"
 #ifdef ZBUF_HAVE_REFERENCE
+#include "harness/history.h"
 #include "reference/osmesa_reference.h"
 #endif
 
@@ -61,7 +64,7 @@ struct BenchOptions {
   std::string size = "512x512";
   int frames = 30, warmup = 3, threads = 0;
   bool reference = false;
-  std::string jsonPath;
+  std::string jsonPath, history;
   // --sweep
   bool sweep = false;
   std::string sweepTriangles = "1000,10000,100000,1000000,10000000", sweepCanvas = "100,300,1024,2048,4096";
@@ -174,6 +177,7 @@ Timing measure(const std::string& scene, int width, int height, int samples, boo
 }
 
 void printReferenceLine(const BenchOptions& o, const std::string& renderer, int threads) {
+  std::printf("machine: %s\n", thisMachine().describe().c_str());
   if (o.threads == 0)
     std::printf("zbuf: the %s kernel, --threads 0, one per core (%d here) for passes of 2,000 triangles or 1 Mpx and "
                 "more, else one\n",
@@ -243,6 +247,15 @@ int bench(const BenchOptions& o) {
   }
   printReferenceLine(o, rows.front().second.refRenderer, SoftwareRenderer(o.threads).threads());
   if (!o.jsonPath.empty()) writeJson(o.jsonPath, doc);
+  if (!o.history.empty()) {
+#ifdef ZBUF_HAVE_REFERENCE
+    std::vector<BenchTiming> timings;
+    for (const auto& [w, r] : rows) timings.push_back({w->name, r.oursMedian, r.oursMin, o.reference ? r.refMedian : -1});
+    recordBench(o.history, stampNow(), timings);
+    std::printf("history: %s, %zu workload%s appended\n", printable(o.history).c_str(), timings.size(),
+                timings.size() == 1 ? "" : "s");
+#endif
+  }
   return 0;
 }
 
@@ -333,6 +346,9 @@ void addBenchCommand(CLI::App& app, int& exitCode) {
   cmd->add_option("--threads", o->threads, "Renderer threads (0, the default: one per core, but a single pass under 2,000 triangles and 1 Mpx is drawn by one; the thr column says how many drew each workload)")->capture_default_str();
   cmd->add_flag("--reference", o->reference, "Also time OSMesa llvmpipe, interleaved, and print the ratio");
   cmd->add_option("--json", o->jsonPath, "Write the table as JSON");
+  cmd->add_option("--history", o->history,
+                  "Append the timings (per workload median, minimum, llvmpipe's median) to this SQLite file, with "
+                  "the commit and machine (zbuf history FILE draws the trend)");
   cmd->add_flag("--sweep", o->sweep,
                 "Instead of W1-W6: time random scenes over triangle counts (at a 512x512 canvas) and canvas sizes "
                 "(at 10,000 triangles), for scripts/plot-sweep");
@@ -341,6 +357,10 @@ void addBenchCommand(CLI::App& app, int& exitCode) {
   cmd->add_option("--csv", o->csvPath, "--sweep: also write the table as CSV");
   cmd->callback([o, &exitCode] {
     if (!o->sweep && !o->csvPath.empty()) throw UsageError("--csv: only with --sweep");
+    if (o->sweep && !o->history.empty()) throw UsageError("--history: not with --sweep");
+#ifndef ZBUF_HAVE_REFERENCE
+    if (!o->history.empty()) throw UsageError("--history: this zbuf was built without OSMesa, and so without its harness");
+#endif
     exitCode = o->sweep ? sweep(*o) : bench(*o);
   });
 }

@@ -27,6 +27,7 @@
 #include "harness/conformance_report.h"
 #include "harness/conformance_run.h"
 #include "harness/grading.h"
+#include "harness/history.h"
 #include "harness/roster.h"
 #include "harness/run_manifest.h"
 #include "harness/shard_merge.h"
@@ -177,7 +178,7 @@ int golden(GoldenOptions o) {
 #ifdef ZBUF_HAVE_REFERENCE
 struct ConformOptionsCli {
   std::string filter = "*", out = "out/conform", junit, shard = "1/1", shardBy = "cases", dataDir;  // empty: dataDirectory()
-  std::string roster, gradescope, scores, baseline;
+  std::string roster, gradescope, scores, baseline, history;
   std::vector<std::string> drivers;  // empty: llvmpipe and softpipe, or llvmpipe for candidates
   std::vector<std::string> merge, suites, candidates, labels;
   double timeout = 300, memoryLimitMb = 4096;
@@ -430,6 +431,7 @@ int conform(ConformOptionsCli o) {
   });
   // Finished only with its results on disk: a merge refuses a shard that is not.
   if (resultsWritten) write([&] { finishManifest(manifest, o.out); });
+  if (!o.history.empty()) write([&] { recordConformance(o.history, stampNow(), manifest, result); });
   if (diff) std::printf("%s", baselineSummary(*diff).c_str());
   std::printf("%s", summaryTable(result).c_str());
   if (!written) return 1;
@@ -440,11 +442,35 @@ int conform(ConformOptionsCli o) {
   return result.passed() ? 0 : 1;
 }
 
+struct HistoryOptions {
+  std::string file, html;
+};
+
+int history(const HistoryOptions& o) {
+  const HistoryTrend trend = readTrend(o.file);
+  std::printf("%s", trendSummary(trend).c_str());
+  if (!o.html.empty()) {
+    writeTrendPage(trend, o.html);
+    std::printf("trend page: %s\n", printable((fs::path(o.html) / "index.html").string()).c_str());
+  }
+  return 0;
+}
+
 #endif  // ZBUF_HAVE_REFERENCE
 
 }  // namespace
 
 #ifdef ZBUF_HAVE_REFERENCE
+void addHistoryCommand(CLI::App& app, int& exitCode) {
+  auto o = std::make_shared<HistoryOptions>();
+  CLI::App* cmd = app.add_subcommand("history", "Show what a history file (conform --history, bench --history) "
+                                                "holds: the runs, the changes beyond the noise, and a trend page");
+  cmd->add_option("FILE", o->file, "The SQLite file")->required();
+  cmd->add_option("--html", o->html, "Write the trend page (DIR/index.html): conformance per family and each "
+                                     "workload's time over commits");
+  cmd->callback([o, &exitCode] { exitCode = history(*o); });
+}
+
 void addReferenceCommand(CLI::App& app, int& exitCode) {
   auto o = std::make_shared<ReferenceOptions>();
   CLI::App* cmd = app.add_subcommand("reference", "Render a scene with OpenGL (OSMesa) exactly as the contract says");
@@ -527,6 +553,9 @@ void addConformCommand(CLI::App& app, int& exitCode) {
   cmd->add_option("--baseline", o->baseline,
                   "Compare with an earlier run (its --out folder, or its results.json): each case still passing, "
                   "still failing, regressed, fixed, new or gone; exit 1 only on regressions");
+  cmd->add_option("--history", o->history,
+                  "Append the run (commit, machine, each case's verdict and class counts) to this SQLite file "
+                  "(zbuf history FILE draws the trend)");
   cmd->add_flag("--strict", o->strict, "With --baseline, exit 1 on any failure too, not only on regressions");
   cmd->add_flag("--force", o->force,
                 "Replace the results in --out even when they are another run's (another shard, suite, filter, "

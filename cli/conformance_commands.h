@@ -9,6 +9,7 @@ namespace zbuf::cli {
 void addReferenceCommand(CLI::App& app, int& exitCode);
 void addCompareCommand(CLI::App& app, int& exitCode);
 void addConformCommand(CLI::App& app, int& exitCode);
+void addHistoryCommand(CLI::App& app, int& exitCode);  // zbuf history FILE [--html DIR]
 void addGoldenCommand(CLI::App& app, int& exitCode);
 
 }  // namespace zbuf::cli

@@ -52,6 +52,7 @@ int main(int argc, char** argv) {
 #ifdef ZBUF_HAVE_REFERENCE
   zbuf::cli::addReferenceCommand(app, exitCode);
   zbuf::cli::addConformCommand(app, exitCode);
+  zbuf::cli::addHistoryCommand(app, exitCode);
 #endif
   zbuf::cli::addCompareCommand(app, exitCode);
   zbuf::cli::addGoldenCommand(app, exitCode);

@@ -19,14 +19,15 @@ zbuf_set_target_options(zbuf_conformance)
 # zbuf::harness: the conformance run, the software renderer (or candidates) against the
 # reference; its outputs, and the grading of candidates (grading.cpp, roster.cpp); its manifest
 # and the merge of shards (run_manifest.cpp, shard_merge.cpp); the comparison with a baseline
-# run (baseline.cpp).
+# run (baseline.cpp); the history of runs in SQLite (history.cpp).
 if(ZBUF_HAVE_REFERENCE)
   add_library(zbuf_harness STATIC conformance_run.cpp conformance_report.cpp neighbourhood.cpp grading.cpp roster.cpp
-              candidate_sandbox.cpp run_manifest.cpp shard_merge.cpp untrusted_files.cpp baseline.cpp)
+              candidate_sandbox.cpp run_manifest.cpp shard_merge.cpp untrusted_files.cpp baseline.cpp history.cpp)
   add_library(zbuf::harness ALIAS zbuf_harness)
   # The reference's functions come from the program's choice of zbuf::reference or
   # zbuf::reference_osmesa (reference/osmesa_reference.h), linked after the harness.
   target_link_libraries(zbuf_harness PUBLIC zbuf::compare zbuf::conformance
-                        PRIVATE zbuf::renderer zbuf::imageio nlohmann_json::nlohmann_json)
+                        PRIVATE zbuf::renderer zbuf::imageio zbuf::build_info nlohmann_json::nlohmann_json
+                                SQLite::SQLite3)
   zbuf_set_target_options(zbuf_harness)
 endif()

@@ -15,21 +15,30 @@ namespace fs = std::filesystem;
 namespace zbuf {
 namespace {
 
-struct Verdict {
-  bool passed = true;
-  std::string text = "PASS";
-};
-
 using CaseKey = std::pair<std::string, std::string>;  // (case, renderer)
 
-// Each (case, renderer) a run judged. A case that could not be drawn (an error naming it)
-// fails for every renderer; one with neither comparisons nor an error (its drivers were all
-// left out) was not judged and is not listed.
-std::map<CaseKey, Verdict> verdicts(const ConformResult& r) {
-  std::map<CaseKey, Verdict> out;
+std::map<CaseKey, CaseVerdict> byKey(const ConformResult& r) {
+  std::map<CaseKey, CaseVerdict> out;
+  for (const CaseVerdict& v : caseVerdicts(r)) out[{v.caseName, v.renderer}] = v;
+  return out;
+}
+
+int rank(Change c) { return int(c); }
+
+}  // namespace
+
+std::vector<CaseVerdict> caseVerdicts(const ConformResult& r) {
+  std::vector<CaseVerdict> out;
+  std::map<CaseKey, std::size_t> at;
+  auto entry = [&](const std::string& caseName, const std::string& renderer) -> CaseVerdict& {
+    const auto [it, fresh] = at.emplace(CaseKey{caseName, renderer}, out.size());
+    if (fresh) out.push_back({caseName, renderer, true, "PASS", 0});
+    return out[it->second];
+  };
   for (const CaseOutcome& o : r.outcomes) {
-    Verdict& v = out[{o.caseName, o.renderer}];
-    if (!o.comparison.passed && v.passed) v = {false, o.comparison.verdict};
+    CaseVerdict& v = entry(o.caseName, o.renderer);
+    ++v.comparisons;
+    if (!o.comparison.passed && v.passed) v.passed = false, v.text = o.comparison.verdict;
   }
   std::set<std::string> names;
   for (const CaseInfo& c : r.cases) names.insert(c.name);
@@ -43,19 +52,18 @@ std::map<CaseKey, Verdict> verdicts(const ConformResult& r) {
         caseName = n;
     if (caseName.empty()) continue;
     bool any = false;
-    for (auto& [key, v] : out)
-      if (key.first == caseName) {
-        if (v.passed) v = {false, e};
+    for (CaseVerdict& v : out)
+      if (v.caseName == caseName) {
+        if (v.passed) v.passed = false, v.text = e;
         any = true;
       }
-    if (!any) out[{caseName, "zbuf"}] = {false, e};
+    if (!any) {
+      CaseVerdict& v = entry(caseName, "zbuf");
+      v.passed = false, v.text = e;
+    }
   }
   return out;
 }
-
-int rank(Change c) { return int(c); }
-
-}  // namespace
 
 const char* toString(Change c) {
   switch (c) {
@@ -84,7 +92,7 @@ std::string BaselineDiff::counts() const {
 BaselineDiff compareRuns(const ConformResult& baseline, const ConformResult& now,
                          const std::function<bool(const std::string&)>& inScope) {
   BaselineDiff d;
-  const std::map<CaseKey, Verdict> before = verdicts(baseline), after = verdicts(now);
+  const std::map<CaseKey, CaseVerdict> before = byKey(baseline), after = byKey(now);
   // In this run's order (suite order), then the baseline's cases that are gone.
   std::vector<CaseKey> order;
   std::set<CaseKey> seen;

@@ -34,6 +34,17 @@ struct BaselineDiff {
   std::string counts() const;
 };
 
+// Each (case, renderer) a run judged, in the run's order: passed when it was drawn and every
+// comparison passed; failed, with the first failing verdict or the error, when not. A case with
+// neither comparisons nor an error (all its drivers left out) is not listed.
+struct CaseVerdict {
+  std::string caseName, renderer;
+  bool passed = true;
+  std::string text = "PASS";
+  std::size_t comparisons = 0;
+};
+std::vector<CaseVerdict> caseVerdicts(const ConformResult& result);
+
 // `inScope(name)`: whether this run would have run a case of that name (its filter matches it and
 // it is in the run's shard): a baseline case out of scope is not "gone", only not compared.
 BaselineDiff compareRuns(const ConformResult& baseline, const ConformResult& now,

@@ -56,8 +56,8 @@ if(ZBUF_HAVE_REFERENCE)
   target_compile_definitions(test_cli PRIVATE ZBUF_HAVE_REFERENCE)
 endif()
 
-# zbuf conform as a CI job runs it: shards and their merge, a baseline.
-zbuf_add_suite(test_ci cli/test_shards.cpp cli/test_baseline.cpp LIBS nlohmann_json::nlohmann_json)
+# zbuf conform as a CI job runs it: shards and their merge, a baseline, the history.
+zbuf_add_suite(test_ci cli/test_shards.cpp cli/test_baseline.cpp LIBS nlohmann_json::nlohmann_json SQLite::SQLite3)
 target_compile_definitions(test_ci PRIVATE ZBUF_EXE="$<TARGET_FILE:zbuf>" ZBUF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(test_ci zbuf)
 if(ZBUF_HAVE_REFERENCE)
@@ -101,6 +101,7 @@ if(ZBUF_HAVE_REFERENCE)
   zbuf_add_suite(test_reference reference/test_llvmpipe_agreement.cpp LIBS zbuf::renderer zbuf::reference)
   zbuf_add_suite(test_conformance harness/test_conformance.cpp LIBS zbuf::harness zbuf::reference)
   zbuf_add_suite(test_grading harness/test_grading.cpp LIBS zbuf::harness zbuf::reference nlohmann_json::nlohmann_json)
+  zbuf_add_suite(test_history harness/test_history.cpp LIBS zbuf::harness zbuf::reference)
   # The reference side runs in `zbuf reference-worker` processes.
   target_compile_definitions(test_conformance PRIVATE ZBUF_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                       ZBUF_EXE="$<TARGET_FILE:zbuf>")

@@ -1,12 +1,15 @@
 // `zbuf conform --baseline` as a CI job uses it: this run against the last good one, each case
 // still passing, still failing, regressed, fixed, new or gone, the job failing only on what got
-// worse (or on any failure with --strict), and the report opening with the regressions.
+// worse (or on any failure with --strict), and the report opening with the regressions; and
+// --history, which keeps every run in an SQLite file for the trend page.
 #include <catch2/catch.hpp>
 
 #include <filesystem>
 #include <fstream>
 
 #include <unistd.h>
+
+#include <sqlite3.h>
 
 #include "tests/support/run_zbuf.h"
 
@@ -110,5 +113,53 @@ TEST_CASE("a baseline that is not there or not results is refused before the run
   CHECK(wrong.status == 2);
   CHECK(wrong.err.find("zbuf: --baseline: " + (dir / "notes.json").string() + ": [json.exception.type_error") == 0);
   CHECK(runZbuf("conform --filter 'degenerate/*' --strict").status == 2);
+}
+#endif
+
+#ifdef ZBUF_HAVE_REFERENCE
+TEST_CASE("two conform runs and a bench run kept with --history give a row per case per run and a trend page",
+          "[cli][history]") {
+  const fs::path dir = outDir() / ("history-" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const fs::path file = dir / "history.sqlite";
+  for (int k = 0; k < 2; ++k)
+    REQUIRE(runZbuf("conform --filter 'degenerate/*' --driver llvmpipe --out " + quoted(dir / "out") + " --history " +
+                    quoted(file)).status == 0);
+  REQUIRE(runZbuf("bench --workload W1 --frames 2 --warmup 0 --reference --history " + quoted(file)).status == 0);
+  // Read with SQLite itself, not with zbuf's reader.
+  sqlite3* db = nullptr;
+  REQUIRE(sqlite3_open_v2(file.c_str(), &db, SQLITE_OPEN_READONLY, nullptr) == SQLITE_OK);
+  auto count = [&](const std::string& sql) {
+    sqlite3_stmt* s = nullptr;
+    REQUIRE(sqlite3_prepare_v2(db, sql.c_str(), -1, &s, nullptr) == SQLITE_OK);
+    REQUIRE(sqlite3_step(s) == SQLITE_ROW);
+    const long long n = sqlite3_column_int64(s, 0);
+    sqlite3_finalize(s);
+    return n;
+  };
+  CHECK(count("SELECT COUNT(*) FROM runs") == 3);
+  for (const char* name : {"degenerate/edge-on", "degenerate/subpixel", "degenerate/zero-area-3d"}) {
+    INFO(name);
+    CHECK(count(std::string("SELECT COUNT(*) FROM cases WHERE name = '") + name + "'") == 2);
+    CHECK(count(std::string("SELECT COUNT(*) FROM cases WHERE passed = 1 AND name = '") + name + "'") == 2);
+  }
+  CHECK(count("SELECT COUNT(*) FROM comparisons") == 2 * 3 * 2);  // two runs, three cases, two depth formats
+  CHECK(count("SELECT COUNT(*) FROM timings WHERE workload = 'W1' AND reference_median_ms > 0") == 1);
+  CHECK(count("SELECT COUNT(*) FROM runs WHERE commit_id = '' OR kernel = '' OR cpu = ''") == 0);
+  sqlite3_close(db);
+  const fs::path log = dir / "history.txt";
+  REQUIRE(runZbuf("history " + quoted(file) + " --html " + quoted(dir / "trend"), log.string()).status == 0);
+  CHECK(readText(log).find("3 runs (2 conformance, 1 bench)") == 0);
+  const std::string page = readText(dir / "trend" / "index.html");
+  CHECK(page.find("<td class=\"l\">degenerate</td><td class=\"all\">3/3</td><td class=\"all\">3/3</td>") !=
+        std::string::npos);
+  CHECK(page.find("<h3>W1</h3>") != std::string::npos);
+  // Not a history: refused with the file's name, and left alone.
+  std::ofstream(dir / "notes.txt") << "notes\n";
+  const Run bad = runZbuf("history " + quoted(dir / "notes.txt"));
+  CHECK(bad.status == 2);
+  CHECK(bad.err.find("zbuf: " + (dir / "notes.txt").string() + ": ") == 0);
+  CHECK(readText(dir / "notes.txt") == "notes\n");
 }
 #endif
