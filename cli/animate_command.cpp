@@ -27,7 +27,7 @@ struct AnimateOptions {
   std::string keysFile, frames, output = "frames/frame-%04d.png", gif, shard = "1/1";
   double fps = 0;  // 0: the file's
   int threads = 0;
-  bool quiet = false;
+  bool quiet = false, gifFromFrames = false;
 };
 
 std::pair<int, int> parseRange(const std::string& text) {
@@ -63,7 +63,9 @@ int run(AnimateOptions o) {
   checkPattern(o.output);
   const auto [shardK, shardN] = parseShard(o.shard);
   if (!o.gif.empty() && shardN > 1)
-    throw UsageError("--gif: a GIF needs every frame; make it from one unsharded run (or from the frames afterwards)");
+    throw UsageError("--gif: a GIF needs every frame; make it from one unsharded run (or from the frames afterwards, "
+                     "with --gif-from-frames)");
+  if (o.gifFromFrames && o.gif.empty()) throw UsageError("--gif-from-frames: give --gif OUT.gif to write");
   if (o.fps < 0 || !std::isfinite(o.fps)) throw UsageError("--fps: expected a positive number");
 
   ViewingState state = makeViewingState(o.view);
@@ -82,6 +84,28 @@ int run(AnimateOptions o) {
   const int first = int(range.first + count * (shardK - 1) / shardN);
   const int last = int(range.first + count * shardK / shardN - 1);
   const double fps = o.fps > 0 ? o.fps : animation.fps;
+
+  if (o.gifFromFrames) {
+    // The frames a sharded run drew (every shard's -o), read back in order: a frame that is
+    // not there is a shard that did not finish, named by its file.
+    const int width = state.view().width, height = state.view().height;
+    std::vector<std::vector<std::uint8_t>> frames;
+    for (int f = range.first; f <= range.second; ++f) {
+      const std::string name = frameName(o.output, f);
+      if (!std::filesystem::is_regular_file(name))
+        throw std::runtime_error(name + ": not there: frame " + std::to_string(f) + " of " +
+                                 std::to_string(range.first) + ".." + std::to_string(range.second) +
+                                 " was not drawn (a shard that did not finish?)");
+      int w = 0, h = 0;
+      frames.push_back(readRgb8(name, w, h));
+      if (w != width || h != height)
+        throw std::runtime_error(name + ": " + std::to_string(w) + "x" + std::to_string(h) + ", but the view is " +
+                                 std::to_string(width) + "x" + std::to_string(height));
+    }
+    writeAnimation(o.gif, width, height, frames, fps);
+    if (!o.quiet) std::printf("%s: %zu frames at %g frames/s, from %s\n", o.gif.c_str(), frames.size(), fps, o.output.c_str());
+    return 0;
+  }
 
   SoftwareRenderer renderer(o.threads);
   const bool tty = !o.quiet && ::isatty(STDERR_FILENO);
@@ -137,6 +161,9 @@ void addAnimateCommand(CLI::App& app, int& exitCode) {
   cmd->add_option("-o,--output", o->output, "Frame images, with one %d conversion for the frame number")
       ->capture_default_str();
   cmd->add_option("--gif", o->gif, "Also write the frames as an animated GIF");
+  cmd->add_flag("--gif-from-frames", o->gifFromFrames,
+                "Draw nothing: write --gif from the frames already on disk (-o, over --frames), as the shards of a "
+                "sharded run left them");
   cmd->add_option("--fps", o->fps, "Frames per second of the GIF (default: the file's fps, else 24)");
   cmd->add_option("--shard", o->shard, "Render only the K-th of N slices of the frames, K/N")->capture_default_str();
   cmd->add_option("--threads", o->threads, "Render threads (0, the default: one per core, but a single pass under 2,000 triangles and 1 Mpx is drawn by one); the pictures are the same for any")

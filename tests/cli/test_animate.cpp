@@ -92,6 +92,26 @@ TEST_CASE("zbuf animate --gif writes one animated GIF of every frame", "[cli][an
   CHECK(readText(info).find("(10 subimages)") != std::string::npos);
 }
 
+TEST_CASE("the frames of a sharded run make with --gif-from-frames the GIF one run makes, and a missing frame is named",
+          "[cli][animate][gif][shard]") {
+  const fs::path dir = freshDir("animate-gif-shards");
+  const std::string common = "animate '" + kTable + "' '" + kKeys + "' --size 64x48 --frames 0..9 --fps 12 -q";
+  REQUIRE(runZbuf(common + " -o '" + (dir / "one-%d.png").string() + "' --gif '" + (dir / "one.gif").string() + "'")
+              .status == 0);
+  for (const char* shard : {"1/3", "2/3", "3/3"})
+    REQUIRE(runZbuf(common + " --shard " + shard + " -o '" + (dir / "part-%d.png").string() + "'").status == 0);
+  const std::string assemble = common + " -o '" + (dir / "part-%d.png").string() + "' --gif-from-frames --gif '" +
+                               (dir / "parts.gif").string() + "'";
+  REQUIRE(runZbuf(assemble).status == 0);
+  CHECK(bytes(dir / "parts.gif") == bytes(dir / "one.gif"));
+  // A shard that did not finish left frames out: the GIF is refused, naming the first missing.
+  fs::remove(dir / "part-7.png");
+  const auto missing = runZbuf(assemble);
+  CHECK(missing.status == 2);
+  CHECK(missing.err == "zbuf: " + (dir / "part-7.png").string() +
+                           ": not there: frame 7 of 0..9 was not drawn (a shard that did not finish?)\n");
+}
+
 TEST_CASE("zbuf animate refuses what it cannot do before rendering anything", "[cli][animate][errors]") {
   const std::string base = "animate '" + kTable + "' '" + kKeys + "' --size 32x24 -o '" + (outDir() / "x-%d.png").string() + "'";
   auto err = [&](const std::string& extra) {
@@ -103,7 +123,8 @@ TEST_CASE("zbuf animate refuses what it cannot do before rendering anything", "[
   CHECK(err("--frames 9..2") == "zbuf: --frames: the first frame 9 comes after the last 2\n");
   CHECK(err("--shard 4/3") == "zbuf: --shard: expected 1 <= K <= N, found '4/3'\n");
   CHECK(err("--shard 1/2 --gif x.gif") ==
-        "zbuf: --gif: a GIF needs every frame; make it from one unsharded run (or from the frames afterwards)\n");
+        "zbuf: --gif: a GIF needs every frame; make it from one unsharded run (or from the frames afterwards, with "
+        "--gif-from-frames)\n");
   CHECK(err("--frame 3") == "zbuf: --frame: zbuf animate renders --frames A..B\n");
   const auto noNumber = runZbuf("animate '" + kTable + "' '" + kKeys + "' -o '" + (outDir() / "x.png").string() + "'");
   CHECK(noNumber.status == 2);
