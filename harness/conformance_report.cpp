@@ -24,22 +24,7 @@ namespace {
 // results.json of the bundled suite is under a megabyte; a shard's far larger one is not ours.
 constexpr std::size_t kResultsMaxBytes = std::size_t(256) << 20;
 
-// For HTML and XML: the text made printable first (renderer/scene/printable.h), since a control
-// byte is not allowed in XML 1.0 even as a character reference, and invalid UTF-8 breaks both.
-std::string escape(const std::string& text) {
-  const std::string s = printable(text);
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
+std::string escape(const std::string& text) { return escapeMarkup(text); }
 
 std::string hex(std::uint32_t c) {
   char buf[8];
@@ -129,6 +114,23 @@ void writeResultsJson(const ConformResult& r, const std::string& outDir) {
   // guard, so that no byte can keep the results from being written.
   writeFile((fs::path(outDir) / "results.json").string(),
             doc.dump(1, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
+}
+
+// For HTML and XML: the text made printable first (renderer/scene/printable.h), since a control
+// byte is not allowed in XML 1.0 even as a character reference, and invalid UTF-8 breaks both.
+std::string escapeMarkup(const std::string& text) {
+  const std::string s = printable(text);
+  std::string out;
+  for (char c : s) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      default: out += c;
+    }
+  }
+  return out;
 }
 
 ConformResult readResultsJson(const std::string& runDir) {

@@ -19,6 +19,9 @@ struct CandidateSummary {
 };
 std::vector<CandidateSummary> candidateSummaries(const ConformResult& result);
 
+// Text for HTML and XML: made printable (renderer/scene/printable.h), then & < > " escaped.
+std::string escapeMarkup(const std::string& text);
+
 void writeResultsJson(const ConformResult& result, const std::string& outDir);
 // Reads a run's results.json, which may come from anywhere (a shard, a baseline): throws
 // std::runtime_error naming the file for one that is not a regular file, too large, or not

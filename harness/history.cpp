@@ -13,6 +13,7 @@
 #include <sqlite3.h>
 
 #include "harness/baseline.h"
+#include "harness/conformance_report.h"
 #include "renderer/io/build_info.h"
 #include "renderer/scene/printable.h"
 
@@ -149,19 +150,7 @@ std::string shortCommit(const std::string& c) {
   return c.substr(0, std::min<std::size_t>(10, dirty)) + (dirty == std::string::npos ? "" : "-dirty");
 }
 
-std::string escape(const std::string& text) {
-  std::string out;
-  for (char c : printable(text)) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
+std::string escape(const std::string& text) { return escapeMarkup(text); }
 
 std::string number(double v, const char* format = "%.3g") {
   char text[32];
