@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <memory>
 #include <set>
 #include <sstream>
 
@@ -48,7 +49,10 @@ class Db {
   Db(const std::string& file, bool create) : file_(file) {
     if (!create && !fs::exists(file)) throw HistoryError(file + ": not there");
     const int flags = create ? SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE : SQLITE_OPEN_READONLY;
-    if (sqlite3_open_v2(file.c_str(), &db_, flags, nullptr) != SQLITE_OK) fail("cannot be opened");
+    // The handle is closed however the constructor ends: a throw below skips ~Db.
+    const int opened = sqlite3_open_v2(file.c_str(), &db_, flags, nullptr);
+    handle_.reset(db_);
+    if (opened != SQLITE_OK) fail("cannot be opened");
     // Runs that finish at once (shards on one machine) take turns instead of failing.
     sqlite3_busy_timeout(db_, 30000);
     if (create) {
@@ -59,7 +63,7 @@ class Db {
     if (!format.step() || format.text(0) != std::to_string(kHistoryFormat))
       throw HistoryError(file + ": not a zbuf history of format " + std::to_string(kHistoryFormat));
   }
-  ~Db() { sqlite3_close(db_); }
+  ~Db() = default;
   Db(const Db&) = delete;
   Db& operator=(const Db&) = delete;
 
@@ -120,8 +124,12 @@ class Db {
   };
 
  private:
+  struct Close {
+    void operator()(sqlite3* db) const { sqlite3_close(db); }
+  };
   std::string file_;
   sqlite3* db_ = nullptr;
+  std::unique_ptr<sqlite3, Close> handle_;  // owns db_
 };
 
 long long insertRun(Db& db, const std::string& kind, const RunStamp& s, const std::string& request) {

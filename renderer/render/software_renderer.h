@@ -70,6 +70,9 @@ class SoftwareRenderer {
   void rest() {
     if (pool_) pool_->rest();
   }
+  // True while the render threads are all blocked (after rest(), or kSpin after a redraw once
+  // each has been scheduled): the next redraw may then be drawn cold, by one thread.
+  bool workersAsleep() const { return !pool_ || pool_->asleep(); }
 
   // Called after every pass of a redraw with (passes done, passes in all); cheap, unlike a
   // PassObserver, which gets each pass's planes. For a front end's progress display.

@@ -334,6 +334,12 @@ TEST_CASE("with threads 0 a pass small by its last redraw's fragments is drawn b
     CHECK(chooser.threadsUsed() == 2);  // the first redraw: nothing known yet, 10,000 triangles share
     CHECK((chooser.counts().fragmentsTested < SoftwareRenderer::kColdShareFragments) == s.small);
     chooser.rest();  // as after a while with nothing to draw
+    // rest() asks the workers to sleep; on a loaded machine one may take a while to be
+    // scheduled and block, so wait until they all have (a fixed sleep was flaky under
+    // sanitizers with other tests on both cores).
+    for (int wait = 0; wait < 5000 && !chooser.workersAsleep(); ++wait)
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    REQUIRE(chooser.workersAsleep());
     std::this_thread::sleep_for(WorkerPool::kSpin * 3);
     s.redraw(chooser);
     CHECK(chooser.threadsUsed() == (s.small ? 1 : 2));
