@@ -347,12 +347,7 @@ int conform(ConformOptionsCli o) {
       throw UsageError("--shard-by: expected cases or candidates, found '" + printable(o.shardBy) + "'");
     // Named from the whole roster, so that shards by candidate merged into one folder never
     // share a file name.
-    {
-      std::vector<std::string> labels;
-      for (const Candidate& c : opts.candidates) labels.push_back(c.label);
-      const std::vector<std::string> names = labelFileNames(labels);
-      for (std::size_t i = 0; i < names.size(); ++i) opts.candidates[i].fileName = names[i];
-    }
+    nameCandidateFiles(opts.candidates);
     manifest = requestManifest(opts, o.shardBy);
     if (o.shardBy == "candidates") {
       if (opts.candidates.empty()) throw UsageError("--shard-by candidates: give --candidate or --candidates");
@@ -437,8 +432,7 @@ int conform(ConformOptionsCli o) {
   if (!written) return 1;
   std::printf("report: %s\n", printable((fs::path(o.out) / "index.html").string()).c_str());
   // With a baseline, what fails the job is what got worse (or, with --strict, any failure).
-  if (diff && !o.strict) return diff->count(Change::Regressed) > 0 ? 1 : 0;
-  if (diff) return diff->count(Change::Regressed) > 0 || !result.passed() ? 1 : 0;
+  if (diff) return diff->count(Change::Regressed) > 0 || (o.strict && !result.passed()) ? 1 : 0;
   return result.passed() ? 0 : 1;
 }
 

@@ -126,7 +126,7 @@ BaselineDiff compareRuns(const ConformResult& baseline, const ConformResult& now
 
 ConformResult readBaseline(const std::string& path, std::string& description) {
   std::error_code ec;
-  const bool folder = fs::is_directory(fs::symlink_status(path, ec)) || fs::is_directory(path, ec);
+  const bool folder = fs::is_directory(path, ec);
   ConformResult r = folder ? readResultsJson(path) : readResultsFile(path);
   const std::string dir = folder ? path : fs::path(path).parent_path().string();
   description = path;

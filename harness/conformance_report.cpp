@@ -21,9 +21,6 @@ namespace fs = std::filesystem;
 namespace zbuf {
 namespace {
 
-// results.json of the bundled suite is under a megabyte; a shard's far larger one is not ours.
-constexpr std::size_t kResultsMaxBytes = std::size_t(256) << 20;
-
 std::string escape(const std::string& text) { return escapeMarkup(text); }
 
 std::string hex(std::uint32_t c) {
@@ -137,16 +134,21 @@ ConformResult readResultsJson(const std::string& runDir) {
   return readResultsFile((fs::path(runDir) / "results.json").string());
 }
 
-ConformResult readResultsFile(const std::string& path) {
+ConformResult readResultsFile(const std::string& path) { return parseResults(readResultsText(path), path); }
+
+std::string readResultsText(const std::string& path) {
   // A shard's or a baseline's folder is untrusted: the file is read only if it is a regular
-  // file of a sane size, every field is read for its type (a wrong one is an error naming the
-  // file, never a crash), and the names that become paths stay inside the folder.
-  std::string text;
+  // file of a sane size.
   try {
-    text = readUntrustedFile(path, kResultsMaxBytes);
+    return readUntrustedFile(path, kResultsMaxBytes);
   } catch (const std::runtime_error& e) {
     throw std::runtime_error(printable(e.what()) + " (is it a zbuf conform --out folder?)");
   }
+}
+
+ConformResult parseResults(const std::string& text, const std::string& path) {
+  // Every field is read for its type (a wrong one is an error naming the file, never a
+  // crash), and the names that become paths stay inside the folder.
   ConformResult r;
   try {
     const nlohmann::json doc = nlohmann::json::parse(text);

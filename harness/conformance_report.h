@@ -30,6 +30,13 @@ void writeResultsJson(const ConformResult& result, const std::string& outDir);
 ConformResult readResultsJson(const std::string& runDir);
 // The same for a results file of any name (a CI artifact).
 ConformResult readResultsFile(const std::string& path);
+// Its two steps, for a caller that needs the bytes too (a merge checks their fingerprint):
+// the bytes, read only from a regular file of at most kResultsMaxBytes (throws naming it),
+// and the results they hold (throws naming `path`).
+// results.json of the bundled suite is under a megabyte; a far larger one is not ours.
+constexpr std::size_t kResultsMaxBytes = std::size_t(256) << 20;
+std::string readResultsText(const std::string& path);
+ConformResult parseResults(const std::string& text, const std::string& path);
 
 // With a baseline (harness/baseline.h), the report opens with what changed since it.
 void writeHtmlReport(const ConformResult& result, const std::string& outDir, const BaselineDiff* baseline = nullptr);

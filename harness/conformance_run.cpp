@@ -226,6 +226,13 @@ std::vector<std::string> labelFileNames(const std::vector<std::string>& labels) 
   return out;
 }
 
+void nameCandidateFiles(std::vector<Candidate>& candidates) {
+  std::vector<std::string> labels;
+  for (const Candidate& c : candidates) labels.push_back(c.label);
+  const std::vector<std::string> names = labelFileNames(labels);
+  for (std::size_t i = 0; i < names.size(); ++i) candidates[i].fileName = names[i];
+}
+
 std::vector<SuiteCase> selectCases(const std::vector<Suite>& suites, const std::string& filter, int shardIndex,
                                    int shardCount) {
   std::vector<SuiteCase> out;
@@ -585,12 +592,8 @@ ConformResult runConformance(const ConformOptions& options) {
   for (Candidate& cand : o.candidates) cand.command = fromHere(cand.command);
   // File names come from the whole roster (the CLI names them before --shard-by candidates
   // slices it, so shards merged into one folder never share one); here only when unnamed.
-  if (std::any_of(o.candidates.begin(), o.candidates.end(), [](const Candidate& c) { return c.fileName.empty(); })) {
-    std::vector<std::string> labels;
-    for (const Candidate& cand : o.candidates) labels.push_back(cand.label);
-    const std::vector<std::string> names = labelFileNames(labels);
-    for (std::size_t i = 0; i < names.size(); ++i) o.candidates[i].fileName = names[i];
-  }
+  if (std::any_of(o.candidates.begin(), o.candidates.end(), [](const Candidate& c) { return c.fileName.empty(); }))
+    nameCandidateFiles(o.candidates);
   std::optional<Sandbox> sandbox;
   if (sealed && o.sandbox) {
     SandboxRequest request;

@@ -33,6 +33,8 @@ struct Candidate {
 // Labels (a grader's, any bytes) as file names: letters, digits, '-', '.' and '_' kept, the rest
 // '_', at most 64 of them, never starting with '.'; one made alike by that is numbered (-2, -3).
 std::vector<std::string> labelFileNames(const std::vector<std::string>& labels);
+// Sets each candidate's fileName from labelFileNames of all their labels.
+void nameCandidateFiles(std::vector<Candidate>& candidates);
 
 struct CaseOutcome {
   std::string caseName, family, driver, depthFormat, referenceRenderer;

@@ -79,6 +79,22 @@ class Db {
     }
   }
   long long lastId() const { return sqlite3_last_insert_rowid(db_); }
+  // `body` as one transaction, taken at once (IMMEDIATE: a run waiting for another's append
+  // waits here, not half-way), rolled back when it throws.
+  template <class Body>
+  void transaction(Body&& body) {
+    exec("BEGIN IMMEDIATE");
+    try {
+      body();
+      exec("COMMIT");
+    } catch (...) {
+      try {
+        exec("ROLLBACK");
+      } catch (const HistoryError&) {
+      }
+      throw;
+    }
+  }
 
   class Statement {
    public:
@@ -221,8 +237,7 @@ RunStamp stampNow() { return {buildCommit(), buildVersion(), utcNow(), thisMachi
 void recordConformance(const std::string& file, const RunStamp& stamp, const RunManifest& manifest,
                        const ConformResult& result) {
   Db db(file, true);
-  db.exec("BEGIN IMMEDIATE");
-  try {
+  db.transaction([&] {
     const long long run = insertRun(db, "conform", stamp, manifest.describe());
     Db::Statement c(db, "INSERT INTO cases VALUES(?, ?, ?, ?, ?, ?, ?)");
     for (const CaseVerdict& v : caseVerdicts(result)) {
@@ -239,20 +254,12 @@ void recordConformance(const std::string& file, const RunStamp& stamp, const Run
       o.bind(13, (long long)k.depth).bind(14, (long long)k.gap).bind(15, k.maxDepthError).bind(16, k.verdict);
       o.run();
     }
-    db.exec("COMMIT");
-  } catch (...) {
-    try {
-      db.exec("ROLLBACK");
-    } catch (const HistoryError&) {
-    }
-    throw;
-  }
+  });
 }
 
 void recordBench(const std::string& file, const RunStamp& stamp, const std::vector<BenchTiming>& timings) {
   Db db(file, true);
-  db.exec("BEGIN IMMEDIATE");
-  try {
+  db.transaction([&] {
     const long long run = insertRun(db, "bench", stamp, "");
     Db::Statement t(db, "INSERT INTO timings VALUES(?, ?, ?, ?, ?)");
     for (const BenchTiming& b : timings) {
@@ -260,14 +267,7 @@ void recordBench(const std::string& file, const RunStamp& stamp, const std::vect
       t.bind(5, b.referenceMedianMs > 0 ? b.referenceMedianMs : NAN);
       t.run();
     }
-    db.exec("COMMIT");
-  } catch (...) {
-    try {
-      db.exec("ROLLBACK");
-    } catch (const HistoryError&) {
-    }
-    throw;
-  }
+  });
 }
 
 std::size_t historyCaseRows(const std::string& file, const std::string& caseName) {
@@ -368,7 +368,8 @@ void writeTrendPage(const HistoryTrend& t, const std::string& dir) {
        "td,th{border:1px solid #ccc;padding:2px 6px;font-size:12px;text-align:right}th{background:#eee}"
        "td.l,th.l{text-align:left}.worse{color:#b00;font-weight:bold}.better{color:#070}.all{background:#e6f4e6}"
        ".some{background:#fbe3e3}section{border-top:2px solid #ddd;margin-top:1.5em}</style></head><body>\n";
-  h << "<h1>zbuf over time</h1>\n<p>" << escape(trendSummary(t).substr(0, trendSummary(t).find('\n'))) << "</p>\n";
+  const std::string summary = trendSummary(t);
+  h << "<h1>zbuf over time</h1>\n<p>" << escape(summary.substr(0, summary.find('\n'))) << "</p>\n";
   std::set<std::string> machines;
   for (const HistoryRun& r : t.runs) machines.insert(r.stamp.machine.describe());
   for (const std::string& m : machines) h << "<p>Machine: " << escape(m) << "</p>\n";

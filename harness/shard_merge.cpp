@@ -16,7 +16,6 @@ namespace fs = std::filesystem;
 namespace zbuf {
 namespace {
 
-constexpr std::size_t kResultsMaxBytes = std::size_t(256) << 20;
 constexpr std::size_t kPictureMaxBytes = std::size_t(256) << 20;
 
 struct Shard {
@@ -90,13 +89,15 @@ MergedShards readShards(const std::vector<std::string>& dirs, const std::string&
       continue;
     }
     try {
-      const std::string bytes = readUntrustedFile((fs::path(dir) / "results.json").string(), kResultsMaxBytes);
+      // Read once: the bytes whose fingerprint is checked are the bytes parsed.
+      const std::string path = (fs::path(dir) / "results.json").string();
+      const std::string bytes = readResultsText(path);
       if (fingerprintBytes(bytes) != m.resultsHash) {
         problems.push_back(dir + ": its results.json is not the one its run wrote (it changed after shard " +
                            shardText(m.shardIndex, m.shardCount) + " finished)");
         continue;
       }
-      s.result = readResultsJson(dir);
+      s.result = parseResults(bytes, path);
     } catch (const std::exception& e) {
       problems.push_back(e.what());  // names the file
       continue;
