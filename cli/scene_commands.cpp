@@ -9,6 +9,7 @@
 
 #include "cli/command_options.h"
 #include "renderer/session/render_options_cli11.h"
+#include "renderer/io/atomic_file.h"
 #include "renderer/scene/composer.h"
 #include "renderer/scene/generators.h"
 #include "renderer/scene/gltf_hierarchy.h"
@@ -144,25 +145,7 @@ int convert(const ConvertOptions& o) {
   } catch (const SceneError& e) {
     throw SceneError(o.out + ": " + e.what());
   }
-  // Written beside the target and renamed over it, so a failure never leaves half a file
-  // (nor destroys the input when OUT is IN).
-  const std::string tmp = o.out + ".zbuf-tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-    out.close();
-    if (!out) {
-      std::error_code ec;
-      std::filesystem::remove(tmp, ec);
-      throw std::runtime_error(o.out + ": cannot write");
-    }
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, o.out, ec);
-  if (ec) {
-    std::filesystem::remove(tmp, ec);
-    throw std::runtime_error(o.out + ": cannot write (" + ec.message() + ")");
-  }
+  writeFileAtomically(o.out, bytes);  // a failure never destroys the input when OUT is IN
   return 0;
 }
 

@@ -39,6 +39,7 @@ add_library(zbuf_core STATIC
   io/subprocess.cpp
   io/json_places.cpp
   io/machine_info.cpp
+  io/atomic_file.cpp
 )
 add_library(zbuf::core ALIAS zbuf_core)
 # The teapot's patches compiled in from examples/teapot.bpt (the one copy of the data).

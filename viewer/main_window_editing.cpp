@@ -10,6 +10,7 @@
 #include <QPainter>
 #include <QPen>
 
+#include "renderer/io/atomic_file.h"
 #include "renderer/scene/composer.h"
 #include "renderer/scene/gltf_hierarchy.h"
 #include "renderer/scene/load_scene.h"
@@ -276,26 +277,7 @@ bool MainWindow::saveScene(const QString& path, bool binary) {
     } else {
       const Scene scene = sceneForSaving(editor_.graph());
       const std::string bytes = binary ? writeComposerBinary(scene) : writeComposerAscii(scene);
-      // Beside the target, then renamed over it: a failed save leaves the old file alone.
-      namespace fs = std::filesystem;
-      const fs::path target(file);
-      const fs::path staged = target.parent_path() / (".zbuf-save-" + target.filename().string());
-      {
-        std::ofstream out(staged, std::ios::binary | std::ios::trunc);
-        out.write(bytes.data(), std::streamsize(bytes.size()));
-        out.close();
-        if (!out) {
-          std::error_code ec;
-          fs::remove(staged, ec);
-          throw SceneError(file + ": cannot write");
-        }
-      }
-      std::error_code ec;
-      fs::rename(staged, target, ec);
-      if (ec) {
-        fs::remove(staged, ec);
-        throw SceneError(file + ": cannot write (" + ec.message() + ")");
-      }
+      writeFileAtomically(file, bytes);  // a failed save leaves the old file alone
     }
   } catch (const std::exception& e) {
     showError("Not saved: " + q(e.what()));

@@ -2,6 +2,9 @@
 #include "renderer/scene/gltf_hierarchy.h"
 
 #include <algorithm>
+#include <bit>
+#include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <memory>
 #include <system_error>
@@ -10,6 +13,7 @@
 #include <assimp/material.h>
 #include <assimp/scene.h>
 
+#include "renderer/io/atomic_file.h"
 #include "renderer/scene/assimp_sandbox.h"
 #include "renderer/scene/load_scene.h"
 #include "renderer/scene/scene_file.h"
@@ -18,30 +22,40 @@
 namespace zbuf {
 namespace {
 
-// One Assimp mesh for one object, its polygons cut into triangles by the contract's rule
-// first, so that the file holds the very triangles zbuf draws, in its order.
-// With materials per vertex (painted ones), every vertex also carries its material's diffuse
-// colour as vertex colour 0 (glTF's COLOR_0, PLY's red, green, blue).
-aiMesh* meshFromObject(const Object& o, unsigned material, int slices, int stacks) {
-  std::vector<glm::vec3> tris, colours;
+// One object's triangles as zbuf draws them (its polygons cut by the contract's rule, spheres
+// tessellated at slices x stacks), in its order. With materials per vertex (painted ones),
+// each vertex's diffuse colour too; otherwise `colours` is empty.
+struct ExportTriangles {
+  std::vector<glm::vec3> positions, colours;
+};
+
+ExportTriangles exportTriangles(const Object& o, int slices, int stacks) {
+  ExportTriangles out;
   if (const auto* sphere = std::get_if<Sphere>(&o.shape)) {
-    tris = tessellateSphere(*sphere, slices, stacks);
-  } else {
-    const PolySet& ps = std::get<PolySet>(o.shape);
-    const bool perVertex = ps.materialBinding == MaterialBinding::PerVertex && !o.materials.empty() &&
-                           ps.materialIndices.size() == ps.positions.size();
-    std::vector<glm::vec3> polygon;
-    for (std::size_t p = 0; p < ps.polygonCount(); ++p) {
-      const std::uint32_t first = ps.polygonStart[p];
-      polygon.assign(ps.positions.begin() + first, ps.positions.begin() + ps.polygonStart[p + 1]);
-      if (polygon.size() < 3) continue;
-      for (std::uint32_t i : triangulatePolygon(polygon)) {
-        tris.push_back(polygon[i]);
-        if (!perVertex) continue;
-        colours.push_back(o.material(ps.materialIndices[first + i]).diffColor);
-      }
+    out.positions = tessellateSphere(*sphere, slices, stacks);
+    return out;
+  }
+  const PolySet& ps = std::get<PolySet>(o.shape);
+  const bool perVertex = ps.materialBinding == MaterialBinding::PerVertex && !o.materials.empty() &&
+                         ps.materialIndices.size() == ps.positions.size();
+  std::vector<glm::vec3> polygon;
+  for (std::size_t p = 0; p < ps.polygonCount(); ++p) {
+    const std::uint32_t first = ps.polygonStart[p];
+    polygon.assign(ps.positions.begin() + first, ps.positions.begin() + ps.polygonStart[p + 1]);
+    if (polygon.size() < 3) continue;
+    for (std::uint32_t i : triangulatePolygon(polygon)) {
+      out.positions.push_back(polygon[i]);
+      if (perVertex) out.colours.push_back(o.material(ps.materialIndices[first + i]).diffColor);
     }
   }
+  return out;
+}
+
+// One Assimp mesh for one object; painted vertices carry their colour as vertex colour 0
+// (glTF's COLOR_0).
+aiMesh* meshFromObject(const Object& o, unsigned material, int slices, int stacks) {
+  const ExportTriangles t = exportTriangles(o, slices, stacks);
+  const std::vector<glm::vec3>& tris = t.positions;
   auto* mesh = new aiMesh;
   mesh->mName = aiString(o.name.value_or(""));
   mesh->mMaterialIndex = material;
@@ -49,10 +63,10 @@ aiMesh* meshFromObject(const Object& o, unsigned material, int slices, int stack
   mesh->mNumVertices = unsigned(tris.size());
   mesh->mVertices = new aiVector3D[std::max<std::size_t>(1, tris.size())];
   for (std::size_t i = 0; i < tris.size(); ++i) mesh->mVertices[i] = aiVector3D(tris[i].x, tris[i].y, tris[i].z);
-  if (!colours.empty()) {
-    mesh->mColors[0] = new aiColor4D[colours.size()];
-    for (std::size_t i = 0; i < colours.size(); ++i)
-      mesh->mColors[0][i] = aiColor4D(colours[i].r, colours[i].g, colours[i].b, 1.0f);
+  if (!t.colours.empty()) {
+    mesh->mColors[0] = new aiColor4D[t.colours.size()];
+    for (std::size_t i = 0; i < t.colours.size(); ++i)
+      mesh->mColors[0][i] = aiColor4D(t.colours[i].r, t.colours[i].g, t.colours[i].b, 1.0f);
   }
   mesh->mNumFaces = unsigned(tris.size() / 3);
   mesh->mFaces = new aiFace[std::max<std::size_t>(1, tris.size() / 3)];
@@ -186,11 +200,79 @@ void saveGltf(const SceneGraph& graph, const std::string& path, int sphereSlices
   exportGraph(graph, path, hasExtension(path, ".glb") ? "glb2" : "gltf2", "glTF", sphereSlices, sphereStacks);
 }
 
+namespace {
+
+std::uint8_t channel(float c) { return std::uint8_t(std::lround(std::clamp(double(c), 0.0, 1.0) * 255)); }
+
+}  // namespace
+
+// Written here, not by Assimp's exporter: the one in Debian 12 (5.2) writes binary colours as
+// four floats under a header that declares four uchars (assimp issue 3827), so its binary
+// files cannot be read; and a PLY has one vertex element, so when any object is painted every
+// vertex needs a colour (an unpainted object's is its material's).
 void savePly(const SceneGraph& graph, const std::string& path, bool binary, int sphereSlices, int sphereStacks) {
   if (!hasExtension(path, ".ply")) throw SceneError(path + ": expected a .ply file name");
   graph.validate();
+  namespace fs = std::filesystem;
+  const fs::path target(path);
+  const fs::path folder = target.has_parent_path() ? target.parent_path() : fs::path(".");
+  std::error_code ec;
+  if (!fs::is_directory(folder, ec)) throw SceneError(path + ": the folder " + folder.string() + " does not exist");
+
   // PLY has no hierarchy: the geometry goes in world space.
-  exportGraph(graphFromScene(flatten(graph).scene), path, binary ? "plyb" : "ply", "PLY", sphereSlices, sphereStacks);
+  const Scene world = flatten(graph).scene;
+  std::vector<ExportTriangles> meshes;
+  bool coloured = false;
+  for (const Object& o : world.objects) {
+    meshes.push_back(exportTriangles(o, sphereSlices, sphereStacks));
+    if (!meshes.back().colours.empty()) coloured = true;
+    else if (!meshes.back().positions.empty()) meshes.back().colours.assign(meshes.back().positions.size(), o.material(0).diffColor);
+  }
+  std::size_t vertices = 0;
+  for (const ExportTriangles& m : meshes) vertices += m.positions.size();
+
+  std::string out = "ply\nformat ";
+  out += binary ? "binary_little_endian" : "ascii";
+  out += " 1.0\ncomment written by zbuf\nelement vertex ";
+  out += std::to_string(vertices);
+  out += "\nproperty float x\nproperty float y\nproperty float z\n";
+  if (coloured) out += "property uchar red\nproperty uchar green\nproperty uchar blue\n";
+  out += "element face ";
+  out += std::to_string(vertices / 3);
+  out += "\nproperty list uchar int vertex_indices\nend_header\n";
+  auto put = [&out](const auto& value) {
+    static_assert(std::endian::native == std::endian::little, "binary PLY is written little-endian");
+    out.append(reinterpret_cast<const char*>(&value), sizeof value);
+  };
+  char line[128];
+  for (const ExportTriangles& m : meshes)
+    for (std::size_t i = 0; i < m.positions.size(); ++i) {
+      const glm::vec3& p = m.positions[i];
+      if (binary) {
+        put(p.x), put(p.y), put(p.z);
+        if (coloured) put(channel(m.colours[i].r)), put(channel(m.colours[i].g)), put(channel(m.colours[i].b));
+        continue;
+      }
+      // %.9g: a float's shortest exact decimal is at most nine digits.
+      int n = std::snprintf(line, sizeof line, "%.9g %.9g %.9g", double(p.x), double(p.y), double(p.z));
+      if (coloured)
+        n += std::snprintf(line + n, sizeof line - std::size_t(n), " %d %d %d", channel(m.colours[i].r),
+                           channel(m.colours[i].g), channel(m.colours[i].b));
+      out.append(line, std::size_t(n));
+      out += '\n';
+    }
+  for (std::int32_t f = 0; std::size_t(f) < vertices / 3; ++f) {
+    if (binary) {
+      put(std::uint8_t(3)), put(3 * f), put(3 * f + 1), put(3 * f + 2);
+    } else {
+      out += "3 " + std::to_string(3 * f) + ' ' + std::to_string(3 * f + 1) + ' ' + std::to_string(3 * f + 2) + '\n';
+    }
+  }
+  try {
+    writeFileAtomically(path, out);
+  } catch (const std::runtime_error& e) {
+    throw SceneError(e.what());
+  }
 }
 
 }  // namespace zbuf

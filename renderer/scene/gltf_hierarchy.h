@@ -32,9 +32,10 @@ bool isGltfName(const std::string& path);
 // save leaves the old file as it was.
 void saveGltf(const SceneGraph& graph, const std::string& path, int sphereSlices = 32, int sphereStacks = 16);
 
-// The same for a .ply file (ASCII, or binary little-endian), written by Assimp's exporter: every
-// object's triangles in world space, with each vertex's colour where the object has materials
-// per vertex (painted ones: docs/editing.md). Throws SceneError naming the file.
+// The same for a .ply file (ASCII, or binary little-endian): every object's triangles in world
+// space; when any object has materials per vertex (painted ones: docs/editing.md), every
+// vertex with its colour in 8 bits per channel (an unpainted object's: its material's).
+// Throws SceneError naming the file.
 void savePly(const SceneGraph& graph, const std::string& path, bool binary = false, int sphereSlices = 32,
              int sphereStacks = 16);
 

@@ -248,9 +248,9 @@ TEST_CASE("Per-vertex colours saved as PLY and glTF read back as per-vertex mate
   }
   const TriangleSoup want = triangulate(flatten(g).scene);
   REQUIRE(want.size() == 18);
-  for (const char* name : {"painted.ply", "painted.gltf"}) {
+  for (const char* name : {"painted.ply", "painted-binary.ply", "painted.gltf", "painted.glb"}) {
     const std::string path = tempPath(name);
-    if (std::string(name).ends_with(".ply")) savePly(g, path);
+    if (std::string(name).ends_with(".ply")) savePly(g, path, std::string(name).find("binary") != std::string::npos);
     else saveGltf(g, path);
     const Scene back = flatten(loadHierarchy(path)).scene;
     const TriangleSoup got = triangulate(back);
@@ -273,4 +273,46 @@ TEST_CASE("Per-vertex colours saved as PLY and glTF read back as per-vertex mate
     }
   }
   CHECK_THROWS_WITH(savePly(g, tempPath("painted.obj")), Catch::Contains("expected a .ply file name"));
+}
+
+TEST_CASE("A PLY of a painted and an unpainted object gives every vertex a colour, in ASCII and binary alike",
+          "[scene][hierarchy][ply]") {
+  // One vertex element for the whole file: the unpainted object's vertices carry its
+  // material's colour, so the header and every row agree.
+  SceneGraph g = generateGraph("grid:2x2");
+  g.nodes.push_back(g.nodes[1]);
+  g.nodes.back().name = "plain";
+  g.nodes.back().transform.translation = {0, 0, -1};
+  g.nodes.back().geometry[0].materials.at(0).diffColor = {0.2f, 0.4f, 0.6f};
+  Object& o = g.nodes[1].geometry[0];
+  PolySet& ps = std::get<PolySet>(o.shape);
+  ps.materialBinding = MaterialBinding::PerVertex;
+  o.materials.assign(ps.positions.size(), o.materials.at(0));
+  for (std::size_t i = 0; i < ps.positions.size(); ++i) {
+    o.materials[i].diffColor = {1, 0, float(i) / 255.0f};
+    ps.materialIndices.push_back(std::int64_t(i));
+  }
+  for (const bool binary : {false, true}) {
+    INFO((binary ? "binary" : "ASCII"));
+    const std::string path = tempPath(binary ? "mixed-binary.ply" : "mixed.ply");
+    savePly(g, path, binary);
+    const Scene back = flatten(loadHierarchy(path)).scene;
+    std::vector<glm::vec3> colours;
+    for (const Object& b : back.objects) {
+      const PolySet& bps = std::get<PolySet>(b.shape);
+      REQUIRE(bps.materialBinding == MaterialBinding::PerVertex);
+      for (std::size_t i = 0; i < bps.positions.size(); ++i)
+        colours.push_back(b.materials.at(std::size_t(bps.materialIndices.at(i))).diffColor);
+    }
+    const TriangleSoup want = triangulate(flatten(g).scene);
+    REQUIRE(colours.size() == 3 * want.size());
+    const std::size_t painted = 3 * triangulate(Scene{{}, {}, {o}}).size();
+    int red = 0, plain = 0;
+    for (std::size_t k = 0; k < colours.size(); ++k) {
+      if (k < painted && colours[k].r == 1.0f && colours[k].g == 0.0f) ++red;
+      if (k >= painted && glm::length(colours[k] - glm::vec3(0.2f, 0.4f, 0.6f)) < 0.5f / 255) ++plain;
+    }
+    CHECK(red == int(painted));
+    CHECK(plain == int(colours.size() - painted));
+  }
 }

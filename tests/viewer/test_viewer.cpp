@@ -40,6 +40,7 @@
 #include "renderer/scene/gltf_hierarchy.h"
 #include "renderer/scene/load_scene.h"
 #include "renderer/session/mesh_editing.h"
+#include "renderer/session/render_options.h"
 #include "renderer/render/software_renderer.h"
 #include "renderer/scene/triangle_colors.h"
 #include "harness/suite.h"
@@ -90,7 +91,9 @@ QString withExe(QString command) {
 
 // Pixel-for-pixel equality of a canvas and RGB8 rows (top row first); reports the first
 // difference.
-bool sameImage(const QImage& image, int w, int h, const std::vector<std::uint8_t>& rgb, QString& why) {
+// `tolerance`: the largest difference allowed in a channel.
+bool sameImage(const QImage& image, int w, int h, const std::vector<std::uint8_t>& rgb, QString& why,
+               int tolerance = 0) {
   if (image.width() != w || image.height() != h) {
     why = QString("size %1x%2 vs %3x%4").arg(image.width()).arg(image.height()).arg(w).arg(h);
     return false;
@@ -100,7 +103,7 @@ bool sameImage(const QImage& image, int w, int h, const std::vector<std::uint8_t
     for (int x = 0; x < w; ++x) {
       const uchar* p = im.constScanLine(y) + 3 * x;
       const std::uint8_t* q = rgb.data() + 3 * (std::size_t(y) * w + x);
-      if (p[0] != q[0] || p[1] != q[1] || p[2] != q[2]) {
+      if (std::abs(p[0] - q[0]) > tolerance || std::abs(p[1] - q[1]) > tolerance || std::abs(p[2] - q[2]) > tolerance) {
         why = QString("pixel (%1, %2) from the top: %3 %4 %5 vs %6 %7 %8")
                   .arg(x).arg(y).arg(p[0]).arg(p[1]).arg(p[2]).arg(q[0]).arg(q[1]).arg(q[2]);
         return false;
@@ -1179,6 +1182,52 @@ class TestViewer : public QObject {
     answer(QMessageBox::Discard, &asked);
     QVERIFY(w.close());
     QVERIFY(asked);
+  }
+
+  // D1 of the viewer issue: a scene painted in part, saved in every format the window writes,
+  // draws in zbuf render (from the saved file, with the window's view) the picture the canvas
+  // shows: every painted and every unpainted vertex keeps its colour.
+  void aPartlyPaintedSceneSavedInEveryFormatDrawsInZbufRenderAsTheCanvasShowsIt() {
+    MainWindow w(options());
+    w.show();
+    w.loadBoth(kScene, kCamera);
+    QVERIFY(waitIdle(w));
+    w.findChild<QComboBox*>("tool")->setCurrentText("paint");
+    w.findChild<QComboBox*>("shading")->setCurrentText("smooth");
+    QVERIFY(waitIdle(w));
+    w.editPanel()->setBrushColor({1, 0, 0});
+    w.findChild<QDoubleSpinBox*>("brushSize")->setValue(60);
+    const QPointF centre(w.frame()->result.width / 2.0, w.frame()->result.height / 2.0);
+    drag(w.canvas("color"), centre - QPointF(40, 0), centre + QPointF(40, 0), 8);
+    QVERIFY(waitIdle(w));
+    int paintedObjects = 0, plainObjects = 0;
+    for (const zbuf::SceneNode& n : w.hierarchy().graph().nodes)
+      for (const zbuf::Object& o : n.geometry) {
+        const auto* ps = std::get_if<zbuf::PolySet>(&o.shape);
+        (ps && ps->materialBinding == zbuf::MaterialBinding::PerVertex ? paintedObjects : plainObjects) += 1;
+      }
+    QVERIFY2(paintedObjects > 0 && plainObjects > 0, qPrintable(QString("%1 painted, %2 not").arg(paintedObjects).arg(plainObjects)));
+    const QString command = w.commandLine();
+    const QString scene = QString::fromStdString(zbuf::renderArguments(w.state())[0]);
+    QVERIFY(command.contains(scene));
+    QTemporaryDir dir;
+    for (const auto& [name, binary] : std::vector<std::pair<QString, bool>>{
+             {"painted.ply", false}, {"painted-binary.ply", true}, {"painted.gltf", false}, {"painted.glb", false},
+             {"painted.sc", false}, {"painted-binary.sc", true}}) {
+      const QString file = dir.filePath(name);
+      QVERIFY2(w.saveScene(file, binary), qPrintable(name + ": " + w.errorText()));
+      const QString png = dir.filePath(name + ".png");
+      QString reload = command;
+      reload.replace(scene, file);
+      QVERIFY2(runShell(withExe(reload) + " -o " + png) == 0, qPrintable(name + ": zbuf render failed: " + reload));
+      int pw = 0, ph = 0;
+      const std::vector<std::uint8_t> rgb = zbuf::readRgb8(png.toStdString(), pw, ph);
+      // PLY holds colours as 8-bit channels (Assimp writes uchar red, green, blue), so a
+      // material of 0.3 comes back as 77/255: one level either way is the format's, no more.
+      const int tolerance = name.endsWith(".ply") ? 1 : 0;
+      QString why;
+      QVERIFY2(sameImage(w.canvas("color")->image(), pw, ph, rgb, why, tolerance), qPrintable(name + ": " + why));
+    }
   }
 
   // D3 of the viewer issue: every view option on zbuf-view's command line is in force, read
