@@ -8,6 +8,7 @@
 #include <QFormLayout>
 #include <QHBoxLayout>
 #include <QHeaderView>
+#include <QKeyEvent>
 #include <QVBoxLayout>
 
 #include <glm/geometric.hpp>
@@ -181,6 +182,7 @@ HierarchyPanel::HierarchyPanel(QWidget* parent) : QGroupBox("Hierarchy (docs/hie
     f->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Fixed);
     f->setMinimumWidth(60);
     fields_[i] = f;
+    f->installEventFilter(this);
     connect(f, &QDoubleSpinBox::editingFinished, this, [this, i] { fieldsEdited(i); });
   }
   auto row = [&](const QString& label, int first) {
@@ -212,6 +214,21 @@ HierarchyPanel::HierarchyPanel(QWidget* parent) : QGroupBox("Hierarchy (docs/hie
   status_->setObjectName("hierarchyStatus");
   status_->setWordWrap(true);
   column->addWidget(status_);
+}
+
+// A number field claims Ctrl+Z for its own text, so the window's Undo never fired while one
+// had focus. The field's own undo is only worth having while a number is being typed and not
+// yet entered; otherwise the keys go on to the window's Undo and Redo (not claimed: the
+// shortcut runs).
+bool HierarchyPanel::eventFilter(QObject* watched, QEvent* event) {
+  auto* box = qobject_cast<QDoubleSpinBox*>(watched);
+  if (box && event->type() == QEvent::ShortcutOverride) {
+    auto* key = static_cast<QKeyEvent*>(event);
+    const bool undoKey = key->matches(QKeySequence::Undo) || key->matches(QKeySequence::Redo);
+    const bool typing = box->cleanText() != box->textFromValue(box->value());
+    if (undoKey && !typing) return true;
+  }
+  return QGroupBox::eventFilter(watched, event);
 }
 
 Tool HierarchyPanel::tool() const { return Tool(tool_->currentIndex()); }

@@ -82,6 +82,9 @@ class HierarchyPanel : public QGroupBox {
   void saveRequested();
   void toolChanged();
 
+ protected:
+  bool eventFilter(QObject* watched, QEvent* event) override;
+
  private:
   void fieldsEdited(int field);
 

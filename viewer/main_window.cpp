@@ -591,6 +591,7 @@ void MainWindow::buildMenus() {
 }
 
 QString MainWindow::pickFile(const QString& title, const QString& filter, bool save) {
+  if (filePicker_) return filePicker_(title, filter, save);
   QSettings settings;
   const QString folder = settings.value("lastFolder").toString();
   const QString path = save ? QFileDialog::getSaveFileName(this, title, folder, filter)
@@ -757,8 +758,7 @@ void MainWindow::syncWidgets(bool recentre) {
   text += state_.cameraFile().empty() ? (state_.camera() ? QString(", its own camera") : QString(", no camera"))
                                       : ", camera " + q(state_.cameraFile());
   sceneLabel_->setText(text);
-  command_->setText(commandLine());
-  command_->setCursorPosition(0);
+  showCommandLine();
 }
 
 void MainWindow::viewEdited(const QString& name, double value) {
@@ -946,8 +946,7 @@ void MainWindow::setProjection(const ProjectionParams& projection) {
 void MainWindow::setCompare(bool on) { compare_->setChecked(on); }
 
 void MainWindow::changed() {
-  command_->setText(commandLine());
-  command_->setCursorPosition(0);
+  showCommandLine();
   if (autoRedraw_->isChecked()) redraw();
 }
 
@@ -966,10 +965,48 @@ QString MainWindow::commandLine() const {
   return q(shellCommand(args));
 }
 
-void MainWindow::copyCommandLine() {
-  QApplication::clipboard()->setText(commandLine());
+bool MainWindow::editsUnsaved() const {
+  return !editor_.empty() && editor_.canUndo() && editor_.revision() != savedRevision_;
+}
+
+void MainWindow::showCommandLine() {
   command_->setText(commandLine());
-  time_->setText("Copied: " + commandLine());
+  command_->setCursorPosition(0);
+  // The command names the scene's file, which edits not saved are not in: it would draw
+  // another picture, so the box says so rather than look like the truth.
+  const bool stale = editsUnsaved();
+  command_->setStyleSheet(stale ? "QLineEdit { background: #fff3c4 }" : "");
+  command_->setToolTip(stale ? "The edits are not in any file: this command draws the scene as it was loaded or last "
+                               "saved. Save the scene (Copy command line offers to) for a command that draws the canvas."
+                             : "The zbuf render command that reproduces the current picture");
+}
+
+bool MainWindow::copyCommandLine() {
+  QString note;
+  if (editsUnsaved()) {
+    QMessageBox box(QMessageBox::Warning, "Edits not in any file",
+                    "The scene has edits that are not in any file, so the command line would draw " +
+                        q(state_.scene()->source) + " as it was loaded or last saved, not the canvas.\n\n"
+                        "Save the edited scene first, and copy a command line that names the saved file?",
+                    QMessageBox::NoButton, this);
+    box.setObjectName("copyCommandQuestion");
+    QPushButton* save = box.addButton("Save, then copy", QMessageBox::AcceptRole);
+    QPushButton* anyway = box.addButton("Copy without the edits", QMessageBox::DestructiveRole);
+    box.addButton(QMessageBox::Cancel);
+    box.setDefaultButton(save);
+    box.exec();
+    if (box.clickedButton() == save) {
+      if (!saveSceneAs()) return false;
+    } else if (box.clickedButton() == anyway) {
+      note = " (without the edits, which are in no file)";
+    } else {
+      return false;
+    }
+  }
+  QApplication::clipboard()->setText(commandLine());
+  showCommandLine();
+  time_->setText("Copied" + note + ": " + commandLine());
+  return true;
 }
 
 bool MainWindow::addToSuite(const QString& path, const QString& note) {
@@ -1231,7 +1268,7 @@ void MainWindow::rebuildRecentMenu() {
 
 void MainWindow::closeEvent(QCloseEvent* event) {
   // Edits not saved since the scene was loaded (or last saved): ask before they are lost.
-  if (!editor_.empty() && editor_.canUndo() && editor_.revision() != savedRevision_) {
+  if (editsUnsaved()) {
     const auto answer = QMessageBox::question(
         this, "Unsaved edits", "The scene has edits that are not saved. Save them before closing?",
         QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
@@ -1312,6 +1349,7 @@ void MainWindow::hierarchyEdited() {
   }
   hierarchy_->showState(editor_);
   showEditStatus({});
+  showCommandLine();
   redraw();
 }
 

@@ -61,6 +61,10 @@ class MainWindow : public QMainWindow {
   QString pixelInfo() const { return pixelInfo_->text(); }
   QString commandLine() const;  // "zbuf render ..." for the current state
   bool idle() const;            // nothing loading, and the last request's frame is shown
+  // What asks the user for a file name (title, filter, save or open; empty: cancelled). The
+  // default is QFileDialog's; a test answers in its place.
+  using FilePicker = std::function<QString(const QString& title, const QString& filter, bool save)>;
+  void setFilePicker(FilePicker picker) { filePicker_ = std::move(picker); }
   Canvas* canvas(const QString& name) const;
   // The hierarchy being edited (docs/hierarchy.md); empty when the scene has none to edit.
   const HierarchyEditor& hierarchy() const { return editor_; }
@@ -81,7 +85,9 @@ class MainWindow : public QMainWindow {
   void loadBoth(const QString& scenePath, const QString& cameraPath);
   void redraw();
   void resetView();
-  void copyCommandLine();
+  // Copies commandLine(). With edits not in any file, asks first: save them (the command then
+  // names the saved file), copy the command without them, or cancel (false: nothing copied).
+  bool copyCommandLine();
   bool saveImage(const QString& path);
   bool saveDepth(const QString& path);
   bool saveCamera(const QString& path);
@@ -149,6 +155,8 @@ class MainWindow : public QMainWindow {
   void viewEdited(const QString& slider, double value);
   void changed();  // the state changed: redraw if auto-redraw is on
   void showError(const QString& text);
+  void showCommandLine();     // the command box, marked when edits are in no file
+  bool editsUnsaved() const;  // edits since the scene was loaded or last saved
   void onFrame(std::shared_ptr<const Frame> frame);
   void showPixel(int x, int y);
   void addRecent(const QString& path);
@@ -181,6 +189,7 @@ class MainWindow : public QMainWindow {
                  const std::function<void(const Frame&, const std::string&)>& write);
 
   ViewerOptions options_;
+  FilePicker filePicker_;
   ViewingState state_;
   std::unique_ptr<RenderWorker> worker_;
   std::shared_ptr<const Frame> shown_;

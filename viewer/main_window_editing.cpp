@@ -284,8 +284,14 @@ bool MainWindow::saveScene(const QString& path, bool binary) {
     return false;
   }
   savedRevision_ = editor_.revision();
+  // The saved file is now the scene's source: the command line and Add to suite name it, and
+  // draw what the canvas shows.
+  auto named = std::make_shared<LoadedScene>(*state_.scene());
+  named->source = file;
+  state_.replaceScene(std::move(named));
   showError({});
   showEditStatus("Saved " + path);
+  showCommandLine();
   return true;
 }
 

@@ -18,6 +18,8 @@
 #include <QClipboard>
 #include <QComboBox>
 #include <QElapsedTimer>
+#include <QFileDialog>
+#include <QLineEdit>
 #include <QMessageBox>
 #include <QMimeData>
 #include <QMouseEvent>
@@ -1228,6 +1230,92 @@ class TestViewer : public QObject {
       QString why;
       QVERIFY2(sameImage(w.canvas("color")->image(), pw, ph, rgb, why, tolerance), qPrintable(name + ": " + why));
     }
+  }
+
+  // D2 of the viewer issue: after an edit, Copy command line says that the edits are in no
+  // file and offers to save them; saved, the copied command draws the canvas.
+  void copyCommandLineAfterAnEditOffersToSaveAndTheCopiedCommandDrawsTheCanvas() {
+    MainWindow w(options());
+    w.show();
+    w.loadBoth(kScene, kCamera);
+    QVERIFY(waitIdle(w));
+    w.selectNode(1);
+    zbuf::NodeTransform t = w.hierarchy().graph().nodes[1].transform;
+    t.translation.x += 0.5;
+    auto* tx = w.findChild<QDoubleSpinBox*>("node-tx");
+    tx->setFocus();
+    tx->selectAll();
+    QTest::keyClicks(tx, QString::number(t.translation.x, 'g', 17));
+    QTest::keyClick(tx, Qt::Key_Return);
+    QVERIFY(waitIdle(w));
+    QCOMPARE(w.hierarchy().graph().nodes[1].transform.translation.x, t.translation.x);
+    QVERIFY2(w.findChild<QLineEdit*>("command")->toolTip().contains("not in any file"),
+             qPrintable(w.findChild<QLineEdit*>("command")->toolTip()));
+    QString why;
+    QVERIFY(!canvasMatchesItsCommandLine(w, why));  // the unedited file draws another picture
+
+    // Cancel: nothing is copied.
+    QApplication::clipboard()->setText("before");
+    auto answer = [](const QString& button, QString* asked) {
+      QTimer::singleShot(100, [button, asked] {
+        auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget());
+        if (!box) return;
+        *asked = box->text();
+        for (QAbstractButton* b : box->buttons())
+          if (b->text() == button) b->click();
+      });
+    };
+    QString asked;
+    answer("Cancel", &asked);
+    QVERIFY(!w.copyCommandLine());
+    QVERIFY2(asked.contains("not in any file"), qPrintable(asked));
+    QCOMPARE(QApplication::clipboard()->text(), QString("before"));
+
+    // Save, then copy: the file dialog names the file, and the command names it too.
+    QTemporaryDir dir;
+    const QString saved = dir.filePath("edited.sc");
+    answer("Save, then copy", &asked);
+    // The file dialog, answered as a user names the file.
+    w.setFilePicker([saved](const QString&, const QString&, bool save) { return save ? saved : QString(); });
+    QVERIFY(w.copyCommandLine());
+    QVERIFY(QFileInfo::exists(saved));
+    const QString copied = QApplication::clipboard()->text();
+    QVERIFY2(copied.contains(saved), qPrintable(copied));
+    QVERIFY2(!w.findChild<QLineEdit*>("command")->toolTip().contains("not in any file"), "still marked");
+    QVERIFY(waitIdle(w));
+    QVERIFY2(canvasMatchesItsCommandLine(w, why), qPrintable(why));
+  }
+
+  // D4 of the viewer issue: Ctrl+Z with the focus in a hierarchy number field undoes the edit
+  // (and Ctrl+Shift+Z redoes it); while a number is being typed it undoes the typing.
+  void ctrlZInAHierarchyNumberFieldUndoesTheEdit() {
+    MainWindow w(options());
+    w.show();
+    QApplication::setActiveWindow(&w);
+    w.loadBoth(kScene, kCamera);
+    QVERIFY(waitIdle(w));
+    w.selectNode(1);
+    const double before = w.hierarchy().graph().nodes[1].transform.translation.y;
+    auto* ty = w.findChild<QDoubleSpinBox*>("node-ty");
+    ty->setFocus();
+    ty->selectAll();
+    QTest::keyClicks(ty, "1.25");
+    QTest::keyClick(ty, Qt::Key_Return);
+    QVERIFY(waitIdle(w));
+    QCOMPARE(w.hierarchy().graph().nodes[1].transform.translation.y, 1.25);
+    QVERIFY(ty->hasFocus());
+    QTest::keySequence(ty, QKeySequence::Undo);
+    QVERIFY(waitIdle(w));
+    QCOMPARE(w.hierarchy().graph().nodes[1].transform.translation.y, before);
+    QTest::keySequence(ty, QKeySequence::Redo);
+    QVERIFY(waitIdle(w));
+    QCOMPARE(w.hierarchy().graph().nodes[1].transform.translation.y, 1.25);
+    // Typing, not yet entered: the field's own undo, and the scene keeps its edit.
+    ty->selectAll();
+    QTest::keyClicks(ty, "7");
+    QTest::keySequence(ty, QKeySequence::Undo);
+    QVERIFY(waitIdle(w));
+    QCOMPARE(w.hierarchy().graph().nodes[1].transform.translation.y, 1.25);
   }
 
   // D3 of the viewer issue: every view option on zbuf-view's command line is in force, read
