@@ -10,6 +10,7 @@ add_library(zbuf_viewer STATIC
   hierarchy_tools.cpp hierarchy_tools.h
   edit_tools.cpp edit_tools.h
   main_window_editing.cpp
+  main_window_canvas.cpp
   slider_mapping.h
 )
 set_target_properties(zbuf_viewer PROPERTIES AUTOMOC ON)

@@ -1,14 +1,21 @@
 // A canvas of the viewer. See canvas.h.
 #include "viewer/canvas.h"
 
+#include <cmath>
 #include <cstring>
 
 #include <QKeyEvent>
 #include <QMouseEvent>
 #include <QPainter>
 #include <QPen>
+#include <QWheelEvent>
 
 namespace zbuf::viewer {
+
+namespace {
+constexpr int kMagnified = 8;       // screen pixels per picture pixel in the magnifier
+constexpr int kMagnifierPixels = 21;  // picture pixels across it (odd: the mouse's is the middle one)
+}  // namespace
 
 Canvas::Canvas(const QString& name, const QString& title, QWidget* parent) : QWidget(parent), title_(title) {
   setObjectName("canvas-" + name);
@@ -19,11 +26,24 @@ Canvas::Canvas(const QString& name, const QString& title, QWidget* parent) : QWi
 
 void Canvas::setImage(QImage image) {
   image_ = std::move(image);
-  setFixedSize(image_.isNull() ? QSize(100, 100) : image_.size());
+  resizeToPicture();
   update();
 }
 
-QSize Canvas::sizeHint() const { return image_.isNull() ? QSize(100, 100) : image_.size(); }
+void Canvas::setZoom(double scale) {
+  if (!(scale > 0) || scale == zoom_) return;
+  zoom_ = scale;
+  resizeToPicture();
+  update();
+}
+
+void Canvas::resizeToPicture() {
+  setFixedSize(image_.isNull() ? QSize(100, 100)
+                               : QSize(std::max(1, int(std::lround(image_.width() * zoom_))),
+                                       std::max(1, int(std::lround(image_.height() * zoom_)))));
+}
+
+QSize Canvas::sizeHint() const { return size(); }
 
 void Canvas::paintEvent(QPaintEvent*) {
   QPainter painter(this);
@@ -31,18 +51,45 @@ void Canvas::paintEvent(QPaintEvent*) {
     painter.fillRect(rect(), Qt::black);
     return;
   }
+  painter.save();
+  painter.scale(zoom_, zoom_);  // without SmoothPixmapTransform: nearest-neighbour pixels
   painter.drawImage(0, 0, image_);
   if (overlay_) {
     painter.setRenderHint(QPainter::Antialiasing);
     overlay_(painter);
   }
+  if (marker_) {
+    painter.setBrush(Qt::NoBrush);
+    painter.setPen(QPen(Qt::black, 0));  // cosmetic: one screen pixel at any zoom
+    painter.drawRect(QRectF(marker_->x() - 1.5, marker_->y() - 1.5, 4, 4));
+    painter.setPen(QPen(Qt::white, 0));
+    painter.drawRect(QRectF(marker_->x() - 0.5, marker_->y() - 0.5, 2, 2));
+  }
+  painter.restore();
   if (brushRadius_ > 0 && mouse_) {
     painter.setRenderHint(QPainter::Antialiasing);
     painter.setBrush(Qt::NoBrush);
     painter.setPen(QPen(QColor(0, 0, 0, 160), 3));
-    painter.drawEllipse(*mouse_, brushRadius_, brushRadius_);
+    painter.drawEllipse(*mouse_, brushRadius_ * zoom_, brushRadius_ * zoom_);
     painter.setPen(QPen(Qt::white, 1));
-    painter.drawEllipse(*mouse_, brushRadius_, brushRadius_);
+    painter.drawEllipse(*mouse_, brushRadius_ * zoom_, brushRadius_ * zoom_);
+  }
+  int x = 0, y = 0;
+  if (magnifier_ && mouse_ && pixelAt(*mouse_, x, y)) {
+    // Beside the mouse, on the side with room, never under it.
+    const int side = kMagnified * kMagnifierPixels;
+    QPoint at = mouse_->toPoint() + QPoint(24, 24);
+    if (at.x() + side > width()) at.setX(int(mouse_->x()) - 24 - side);
+    if (at.y() + side > height()) at.setY(int(mouse_->y()) - 24 - side);
+    const QRect box(at, QSize(side, side));
+    const QRect source(x - kMagnifierPixels / 2, y - kMagnifierPixels / 2, kMagnifierPixels, kMagnifierPixels);
+    painter.fillRect(box, Qt::black);
+    painter.drawImage(box, image_, source);  // scaled without smoothing: blocks of 8x8
+    painter.setPen(QPen(Qt::white, 1));
+    painter.drawRect(box.adjusted(0, 0, -1, -1));
+    painter.setPen(QPen(Qt::yellow, 1));
+    painter.drawRect(QRect(at + QPoint(kMagnifierPixels / 2 * kMagnified, kMagnifierPixels / 2 * kMagnified),
+                           QSize(kMagnified - 1, kMagnified - 1)));
   }
 }
 
@@ -51,9 +98,19 @@ void Canvas::setBrushRadius(double radius) {
   update();
 }
 
+void Canvas::setMagnifier(bool on) {
+  magnifier_ = on;
+  update();
+}
+
+void Canvas::setMarker(std::optional<QPoint> pixel) {
+  marker_ = pixel;
+  update();
+}
+
 void Canvas::leaveEvent(QEvent* event) {
   mouse_.reset();
-  if (brushRadius_ > 0) update();
+  if (brushRadius_ > 0 || magnifier_) update();
   QWidget::leaveEvent(event);
 }
 
@@ -63,23 +120,26 @@ void Canvas::setOverlay(std::function<void(QPainter&)> paint) {
 }
 
 bool Canvas::pixelAt(const QPointF& position, int& x, int& y) const {
-  x = int(position.x());
-  y = int(position.y());
+  const QPointF p = toPicture(position);
+  x = int(std::floor(p.x()));
+  y = int(std::floor(p.y()));
   return !image_.isNull() && x >= 0 && y >= 0 && x < image_.width() && y < image_.height();
 }
 
 void Canvas::mouseMoveEvent(QMouseEvent* event) {
   mouse_ = event->position();
-  if (brushRadius_ > 0) update();
+  if (brushRadius_ > 0 || magnifier_) update();
   int x, y;
   if (pixelAt(event->position(), x, y)) emit hovered(x, y);
-  if (dragging_ && (event->buttons() & Qt::LeftButton)) emit dragged(event->position(), event->modifiers());
+  if (event->buttons() != Qt::NoButton) emit buttonMoved(event->buttons(), event->position(), event->modifiers());
+  if (dragging_ && (event->buttons() & Qt::LeftButton)) emit dragged(toPicture(event->position()), event->modifiers());
 }
 
 void Canvas::mousePressEvent(QMouseEvent* event) {
+  emit buttonPressed(event->button(), event->position(), event->modifiers());
   if (event->button() != Qt::LeftButton) return;
   dragging_ = true;
-  emit pressed(event->position(), event->modifiers());
+  emit pressed(toPicture(event->position()), event->modifiers());
   int x, y;
   if (pixelAt(event->position(), x, y)) emit clicked(x, y);
 }
@@ -90,9 +150,20 @@ void Canvas::keyPressEvent(QKeyEvent* event) {
 }
 
 void Canvas::mouseReleaseEvent(QMouseEvent* event) {
+  emit buttonReleased(event->button(), event->position());
   if (event->button() != Qt::LeftButton || !dragging_) return;
   dragging_ = false;
-  emit released(event->position());
+  emit released(toPicture(event->position()));
+}
+
+void Canvas::wheelEvent(QWheelEvent* event) {
+  const double notches = event->angleDelta().y() / 120.0;
+  if (notches == 0) {
+    event->ignore();
+    return;
+  }
+  emit wheelTurned(notches, event->modifiers());
+  event->accept();  // the pane does not scroll as well
 }
 
 QImage toQImage(int width, int height, const std::vector<std::uint8_t>& rgb) {

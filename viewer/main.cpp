@@ -130,6 +130,8 @@ int main(int argc, char** argv) {
         return;
       }
     }
+    // A scene with no camera opens fitted into the view, unless the command line gave the view.
+    if (!a.view.givesSliders() && !window.state().camera()) window.fitView();
     if (const auto tool = zbuf::viewer::kToolNames.parse(a.tool)) window.hierarchyPanel()->setTool(*tool);
     if (!a.select.empty()) {
       const auto& nodes = window.hierarchy().graph().nodes;

@@ -27,7 +27,10 @@
 #include <QMimeData>
 #include <QSettings>
 #include <QSignalBlocker>
+#include <QScrollBar>
 #include <QSplitter>
+#include <QStatusBar>
+#include <QTabWidget>
 #include <QTimer>
 #include <QVBoxLayout>
 #include <QtConcurrent/QtConcurrentRun>
@@ -47,7 +50,10 @@ namespace zbuf::viewer {
 namespace {
 
 constexpr int kRecentMax = 8;
+// Nothing is cut off down to this size (tests/viewer: theWindowAtItsMinimumSize...).
+constexpr int kMinimumWidth = 960, kMinimumHeight = 600;
 constexpr int kMedianOf = 10;
+constexpr double kCheapRedrawMs = 50;  // auto-redraw redraws on every change below this
 
 QString q(const std::string& s) { return QString::fromStdString(s); }
 
@@ -94,6 +100,17 @@ MainWindow::MainWindow(ViewerOptions options, QWidget* parent)
   if (auto* splitter = findChild<QSplitter*>("splitter")) splitter->restoreState(settings.value("window/splitter").toByteArray());
   rebuildRecentMenu();
   syncWidgets(true);
+  updateNavigationHint();
+}
+
+void MainWindow::updateNavigationHint() {
+  const Tool tool = hierarchy_->tool();
+  const std::string_view name = kToolNames.name(tool);
+  const QString left = tool == Tool::Select
+                           ? QString("Left drag: turn the view (a click selects)")
+                           : "Right drag: turn the view (the left button is the " +
+                                 QString::fromUtf8(name.data(), qsizetype(name.size())) + " tool's)";
+  navigationHint_->setText(left + " - middle drag: move it - wheel: d1 - F: fit view - Ctrl+wheel: zoom the canvases");
 }
 
 MainWindow::~MainWindow() {
@@ -121,12 +138,31 @@ void MainWindow::buildUi() {
   splitter->setObjectName("splitter");
   setCentralWidget(splitter);
 
-  // The control panel.
-  auto* panelArea = new QScrollArea(splitter);
-  panelArea->setWidgetResizable(true);
-  auto* panel = new QWidget(panelArea);
-  panelArea->setWidget(panel);
-  auto* column = new QVBoxLayout(panel);
+  // The control panel: what the scene is, Redraw and its time, then the controls in tabs,
+  // each tab scrolling on its own when the window is short.
+  auto* panelArea = new QWidget(splitter);
+  panelArea->setObjectName("panel");
+  auto* panel = panelArea;
+  auto* column = new QVBoxLayout(panelArea);
+  column->setContentsMargins(4, 4, 4, 0);
+  auto* tabs = new QTabWidget(panelArea);
+  tabs->setObjectName("tabs");
+  auto addTab = [&](const QString& name, const QString& title) {
+    auto* area = new QScrollArea(tabs);
+    area->setObjectName("tab-" + name);
+    area->setWidgetResizable(true);
+    area->setFrameShape(QFrame::NoFrame);
+    auto* page = new QWidget(area);
+    area->setWidget(page);
+    tabs->addTab(area, title);
+    return new QVBoxLayout(page);
+  };
+  QVBoxLayout* viewTab = addTab("view", "View");
+  QVBoxLayout* renderTab = addTab("render", "Render");
+  QVBoxLayout* animationTab = addTab("animation", "Animation");
+  QVBoxLayout* hierarchyTab = addTab("hierarchy", "Hierarchy");
+  QVBoxLayout* editingTab = addTab("editing", "Editing");
+  QVBoxLayout* filesTab = addTab("files", "Files");
 
   sceneLabel_ = new QLabel(panel);
   sceneLabel_->setObjectName("scene");
@@ -137,11 +173,19 @@ void MainWindow::buildUi() {
   error_->setWordWrap(true);
   error_->setStyleSheet("color: #b00000; font-weight: bold");
   error_->setTextInteractionFlags(Qt::TextSelectableByMouse);
-  column->addWidget(error_);
-  progress_ = new QProgressBar(panel);
+  // In the status bar: one line that never moves the layout; the whole text is its tooltip.
+  error_->setWordWrap(false);
+  error_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
+  statusBar()->addWidget(error_, 1);
+  stale_ = new QLabel(this);
+  stale_->setObjectName("stale");
+  stale_->setStyleSheet("color: #8a5a00; font-weight: bold");
+  statusBar()->addPermanentWidget(stale_);
+  progress_ = new QProgressBar(this);
   progress_->setObjectName("progress");
   progress_->setVisible(false);
-  column->addWidget(progress_);
+  progress_->setMaximumWidth(260);
+  statusBar()->addPermanentWidget(progress_);
 
   auto* redrawButton = new QPushButton("Redraw", panel);
   redrawButton->setObjectName("redraw");
@@ -222,7 +266,7 @@ void MainWindow::buildUi() {
   command_->setReadOnly(true);
   command_->setToolTip("The zbuf render command that reproduces the current picture");
   filesGrid->addWidget(command_, k / 2 + 1, 0, 1, 2);
-  column->addWidget(files);
+  filesTab->addWidget(files);
 
   auto* view = new QGroupBox("View (contract section 2)", panel);
   auto* viewColumn = new QVBoxLayout(view);
@@ -236,7 +280,13 @@ void MainWindow::buildUi() {
       {"tx", "translate x", "Translation along x, after the rotations"},
       {"ty", "translate y", "Translation along y"},
       {"tz", "translate z", "Translation along z"}});
-  column->addWidget(view);
+  viewTab->addWidget(view);
+  auto* fitButton = new QPushButton("Fit view (F)", view);
+  fitButton->setObjectName("fitView");
+  fitButton->setToolTip("d1, d2 and the translation chosen so that the whole scene is inside the view volume; "
+                        "the rotations stay");
+  connect(fitButton, &QPushButton::clicked, this, [this] { fitView(); });
+  viewColumn->addWidget(fitButton);
 
   auto* canvasBox = new QGroupBox("Canvas and samples", panel);
   auto* canvasColumn = new QVBoxLayout(canvasBox);
@@ -267,7 +317,7 @@ void MainWindow::buildUi() {
     changed();
   });
   canvasColumn->addWidget(sizePreset_);
-  column->addWidget(canvasBox);
+  renderTab->addWidget(canvasBox);
 
   // Depth of field, motion blur and the timeline (docs/blur.md, docs/animation.md).
   auto* blurBox = new QGroupBox("Depth of field, motion blur, animation", panel);
@@ -305,7 +355,7 @@ void MainWindow::buildUi() {
   frameLabel_->setObjectName("frame");
   frameLabel_->setWordWrap(true);
   blurColumn->addWidget(frameLabel_);
-  column->addWidget(blurBox);
+  animationTab->addWidget(blurBox);
   connect(prevFrame_, &QPushButton::clicked, this, [this] { stepFrame(-1); });
   connect(nextFrame_, &QPushButton::clicked, this, [this] { stepFrame(1); });
   connect(play_, &QPushButton::toggled, this, &MainWindow::setPlaying);
@@ -349,7 +399,7 @@ void MainWindow::buildUi() {
            {"beta", "axo. beta", "Axonometric: the turn about y, degrees"},
            {"length", "oblique L", "Oblique: the foreshortening of receding lines (cavalier 1, cabinet 1/2)"},
            {"phi", "oblique phi", "Oblique: the angle of receding lines, degrees"}});
-  column->addWidget(projectionBox);
+  viewTab->addWidget(projectionBox);
   connect(projection_, &QComboBox::currentTextChanged, this, [this](const QString& t) {
     ProjectionParams q = state_.view().projection;
     if (auto kind = parseProjection(t.toStdString())) q.kind = *kind;
@@ -376,9 +426,12 @@ void MainWindow::buildUi() {
 
   auto* switches = new QGroupBox("Switches", panel);
   auto* form = new QFormLayout(switches);
-  autoRedraw_ = new QCheckBox("redraw on every slider move", switches);
+  autoRedraw_ = new QCheckBox("redraw on every change while a redraw takes under 50 ms", switches);
+  autoRedraw_->setToolTip("Off, or a redraw slower than 50 ms: a change marks the picture out of date (in the status "
+                          "bar) until Redraw. The mouse's navigation always redraws. --auto-redraw: on every change, "
+                          "however slow");
   autoRedraw_->setObjectName("autoRedraw");
-  autoRedraw_->setChecked(options_.autoRedraw);
+  autoRedraw_->setChecked(options_.autoRedraw || options_.redrawWhenCheap);
   form->addRow("Auto-redraw", autoRedraw_);
   progressive_ = new QCheckBox("show each supersampling pass", switches);
   progressive_->setObjectName("progressive");
@@ -420,7 +473,7 @@ void MainWindow::buildUi() {
   compareRow->addWidget(compare_);
   compareRow->addWidget(driver_);
   form->addRow("OpenGL", compareRow);
-  column->addWidget(switches);
+  renderTab->addWidget(switches);
   connect(colorMode_, &QComboBox::currentTextChanged, this, [this](const QString& t) {
     if (auto m = parseColorMode(t.toStdString())) state_.setColorMode(*m);
     changed();
@@ -456,7 +509,7 @@ void MainWindow::buildUi() {
   addAction(compareAction);
 
   hierarchy_ = new HierarchyPanel(panel);
-  column->addWidget(hierarchy_);
+  hierarchyTab->addWidget(hierarchy_);
   connect(hierarchy_, &HierarchyPanel::nodeSelected, this, &MainWindow::selectNode);
   connect(hierarchy_, &HierarchyPanel::transformEdited, this, [this](int node, NodeTransform t) {
     if (editor_.setTransform(node, t)) hierarchyEdited();
@@ -478,7 +531,7 @@ void MainWindow::buildUi() {
   }
 
   edit_ = new EditPanel(panel);
-  column->addWidget(edit_);
+  editingTab->addWidget(edit_);
   connect(edit_, &EditPanel::viewsChanged, this, [this] {
     setupEditViews(true);
     redraw();
@@ -486,20 +539,72 @@ void MainWindow::buildUi() {
   connect(edit_, &EditPanel::brushChanged, this, &MainWindow::showBrush);
   connect(edit_, &EditPanel::saveRequested, this, &MainWindow::saveSceneAs);
 
-  column->addStretch(1);
+  for (QVBoxLayout* tab : {viewTab, renderTab, animationTab, hierarchyTab, editingTab, filesTab}) tab->addStretch(1);
+  column->addWidget(tabs, 1);
 
   // The canvases, and under them what the last frame counted and the pixel under the mouse.
   auto* right = new QWidget(splitter);
   auto* rightColumn = new QVBoxLayout(right);
   rightColumn->setContentsMargins(0, 0, 0, 0);
+  // Above the canvases: the zoom they share, the magnifier, the differences, the mouse's keys.
+  auto* bar = new QHBoxLayout;
+  rightColumn->addLayout(bar);
+  zoom_ = new QComboBox(right);
+  zoom_->setObjectName("zoom");
+  zoom_->addItems({"fit", "1:1", "2x", "4x", "8x"});
+  zoom_->setToolTip("Every canvas's zoom, pixels drawn as blocks (Ctrl+wheel steps through these)");
+  connect(zoom_, &QComboBox::currentIndexChanged, this, [this](int i) {
+    static constexpr double kScales[] = {0, 1, 2, 4, 8};
+    setCanvasZoom(kScales[std::clamp(i, 0, 4)]);
+  });
+  zoomLabel_ = new QLabel(right);
+  zoomLabel_->setObjectName("zoomScale");
+  zoomLabel_->setMinimumWidth(44);
+  magnifier_ = new QCheckBox("magnifier", right);
+  magnifier_->setObjectName("magnifier");
+  magnifier_->setToolTip("21 x 21 pixels around the mouse at 8x, beside it");
+  connect(magnifier_, &QCheckBox::toggled, this, [this](bool on) {
+    for (const auto& [name, c] : canvases_) c->setMagnifier(on);
+  });
+  nextDifference_ = new QPushButton("Next difference", right);
+  nextDifference_->setObjectName("nextDifference");
+  nextDifference_->setToolTip("The next pixel of this class in the comparison: marked, centred, inspected (F6)");
+  connect(nextDifference_, &QPushButton::clicked, this, [this] { nextDifference(); });
+  differenceClass_ = new QComboBox(right);
+  differenceClass_->setObjectName("differenceClass");
+  differenceClass_->addItems(differenceChoices());
+  connect(differenceClass_, &QComboBox::currentIndexChanged, this, [this] { markPixel(std::nullopt); });
+  for (QWidget* w : std::initializer_list<QWidget*>{new QLabel("zoom", right), zoom_, zoomLabel_, magnifier_,
+                                                    nextDifference_, differenceClass_})
+    bar->addWidget(w);
+  differenceLabel_ = new QLabel(right);
+  differenceLabel_->setObjectName("difference");
+  differenceLabel_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
+  bar->addWidget(differenceLabel_, 1);
+  navigationHint_ = new QLabel(right);
+  navigationHint_->setObjectName("navigationHint");
+  navigationHint_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
+  navigationHint_->setStyleSheet("color: palette(mid)");
+  rightColumn->addWidget(navigationHint_);
   auto* canvasGrid = new QWidget(right);
   rightColumn->addWidget(canvasGrid, 1);
+  // Under the canvases, in a pane of fixed height: what the frame counted, the comparison and
+  // the pixel under the mouse. Their texts change with every frame and never move a canvas.
+  auto* infoArea = new QScrollArea(right);
+  infoArea->setObjectName("info");
+  infoArea->setWidgetResizable(true);
+  infoArea->setFixedHeight(150);
+  auto* info = new QWidget(infoArea);
+  infoArea->setWidget(info);
+  auto* infoColumn = new QVBoxLayout(info);
+  rightColumn->addWidget(infoArea);
   for (auto** label : {&counts_, &compareCounts_, &pixelInfo_}) {
-    *label = new QLabel(right);
+    *label = new QLabel(info);
     (*label)->setWordWrap(true);
     (*label)->setTextInteractionFlags(Qt::TextSelectableByMouse);
-    rightColumn->addWidget(*label);
+    infoColumn->addWidget(*label);
   }
+  infoColumn->addStretch(1);
   counts_->setObjectName("counts");
   compareCounts_->setObjectName("compareCounts");
   pixelInfo_->setObjectName("pixelInfo");
@@ -511,18 +616,25 @@ void MainWindow::buildUi() {
     boxLayout->setContentsMargins(0, 0, 0, 0);
     auto* label = new QLabel(title, box);
     label->setObjectName("title-" + name);
-    label->setWordWrap(true);
+    // One line, whatever the pane's width: a wrapped title would make this pane shorter than
+    // its neighbour's. The whole title is the tooltip.
+    label->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
+    label->setToolTip(title);
     boxLayout->addWidget(label);
     auto* area = new QScrollArea(box);
-    area->setAlignment(Qt::AlignLeft | Qt::AlignTop);
+    area->setAlignment(Qt::AlignCenter);
     auto* c = new Canvas(name, title, area);
     area->setWidget(c);
-    area->setMinimumSize(200, 150);
+    area->setMinimumSize(200, 120);
     boxLayout->addWidget(area, 1);
     grid->addWidget(box, row, col);
     canvases_[name] = c;
+    areas_.push_back(area);
+    for (QScrollBar* b : {area->horizontalScrollBar(), area->verticalScrollBar()})
+      connect(b, &QScrollBar::valueChanged, this, [this, area] { syncScrolling(area); });
     connect(c, &Canvas::hovered, this, &MainWindow::showPixel);
     connect(c, &Canvas::clicked, this, &MainWindow::showPixel);
+    connectNavigation(c);
     if (name == "color") colorArea_ = area;
     return box;
   };
@@ -532,7 +644,11 @@ void MainWindow::buildUi() {
     connect(c, &Canvas::pressed, this, &MainWindow::canvasPressed);
     connect(c, &Canvas::dragged, this, &MainWindow::canvasDragged);
     connect(c, &Canvas::released, this, [this] { canvasReleased(); });
-    connect(c, &Canvas::clicked, this, &MainWindow::pickNode);
+    // The select tool selects on a click that does not turn the view (connectNavigation); the
+    // widget tools select where a press misses the widget.
+    connect(c, &Canvas::clicked, this, [this](int x, int y) {
+      if (hierarchy_->tool() != Tool::Select) pickNode(x, y);
+    });
     // Keys on the canvas keep a trackball drag to an axis (X, Y, Z) or free it (N).
     connect(c, &Canvas::keyPressed, this, [this](int key) {
       if (key == Qt::Key_X) hierarchy_->setConstraint(0);
@@ -562,8 +678,45 @@ void MainWindow::buildUi() {
   splitter->addWidget(panelArea);
   splitter->addWidget(right);
   splitter->setStretchFactor(1, 1);
-  panelArea->setMinimumWidth(420);
-  resize(1500, 980);
+  panelArea->setMinimumWidth(440);
+  colorArea_->viewport()->installEventFilter(this);  // fit zoom follows the pane's size
+  // The panel's sliders, boxes and spin boxes turn with the wheel only when they have the
+  // focus; otherwise the wheel scrolls the tab.
+  for (QWidget* w : panelArea->findChildren<QWidget*>())
+    if (qobject_cast<QAbstractSlider*>(w) || qobject_cast<QComboBox*>(w) || qobject_cast<QAbstractSpinBox*>(w)) {
+      w->setFocusPolicy(Qt::StrongFocus);
+      w->installEventFilter(this);
+    }
+  for (const auto& [name, key, fn] : std::vector<std::tuple<QString, QKeySequence, std::function<void()>>>{
+           {"fitView", QKeySequence("F"), [this] { fitView(); }},
+           {"nextDifference", QKeySequence("F6"), [this] { nextDifference(); }}}) {
+    auto* action = new QAction(name == "fitView" ? "Fit view" : "Next difference", this);
+    action->setObjectName("action-" + name);
+    action->setShortcut(key);
+    connect(action, &QAction::triggered, this, fn);
+    addAction(action);
+  }
+  setMinimumSize(kMinimumWidth, kMinimumHeight);
+  resize(1280, 720);
+  {
+    const double scale = options_.zoom;
+    const int index = scale == 1 ? 1 : scale == 2 ? 2 : scale == 4 ? 3 : scale == 8 ? 4 : 0;
+    zoom_->setCurrentIndex(index);
+    zoomScale_ = index == 0 ? 0 : scale;
+  }
+}
+
+bool MainWindow::eventFilter(QObject* watched, QEvent* event) {
+  if (event->type() == QEvent::Resize && colorArea_ && watched == colorArea_->viewport()) {
+    if (!(zoomScale_ > 0)) applyZoom();
+  } else if (event->type() == QEvent::Wheel) {
+    auto* w = qobject_cast<QWidget*>(watched);
+    if (w && !w->hasFocus() && !qobject_cast<Canvas*>(w)) {
+      event->ignore();  // not handled here: it goes on to the scrolling pane
+      return true;
+    }
+  }
+  return QMainWindow::eventFilter(watched, event);
 }
 
 void MainWindow::addSliders(QLayout* layout, QWidget* parent, const std::vector<SliderSpec>& rows) {
@@ -610,6 +763,7 @@ void MainWindow::startLoad(const QString& scenePath, const QString& cameraPath) 
   const std::string scene = scenePath.toStdString(), camera = cameraPath.toStdString();
   loading_ = true;
   ++loadSerial_;
+  loadClock_.start();
   progress_->setVisible(true);
   progress_->setRange(0, 0);
   progress_->setFormat("loading");
@@ -648,6 +802,7 @@ void MainWindow::startLoad(const QString& scenePath, const QString& cameraPath) 
 void MainWindow::finishLoad() {
   const Loaded r = loadWatcher_.result();
   loading_ = false;
+  loadMs_ = double(loadClock_.nsecsElapsed()) / 1e6;
   progress_->setVisible(false);
   if (!r.error.isEmpty()) {
     showError("Not loaded: " + r.error + " (the scene, camera and sliders are as they were)");
@@ -655,6 +810,10 @@ void MainWindow::finishLoad() {
     return;
   }
   if (r.camera) state_.setCameraFile(r.cameraPath.toStdString(), *r.camera);
+  // The same file again (edited elsewhere, say) keeps the view it is seen in.
+  const bool reload = r.scene && !r.camera && state_.scene() && !state_.scene()->source.empty() &&
+                      state_.scene()->source == r.scene->source;
+  const ViewParams before = state_.view();
   QString keysDropped;
   if (r.scene) {
     try {
@@ -666,6 +825,21 @@ void MainWindow::finishLoad() {
       state_.setAnimation(nullptr, {});
       keysFile_.clear();
       state_.setScene(r.scene);
+    }
+  }
+  if (reload) {
+    try {
+      state_.setView(before);
+    } catch (const ViewError&) {
+      // The view does not suit the file as it is now: it keeps the one loading gave.
+    }
+  } else if (r.scene && !state_.camera()) {
+    // No camera to look through: the whole scene in view, not the default view's guess.
+    if (const auto fitted = fitView(state_.view(), state_.camera(), state_.scene()->soup.bounds)) {
+      try {
+        state_.setView(*fitted);
+      } catch (const ViewError&) {
+      }
     }
   }
   if (r.scene) setupHierarchy();
@@ -947,10 +1121,20 @@ void MainWindow::setCompare(bool on) { compare_->setChecked(on); }
 
 void MainWindow::changed() {
   showCommandLine();
-  if (autoRedraw_->isChecked()) redraw();
+  const bool cheap = !shown_ || !shown_->final || shown_->redrawMs + shown_->idsMs + shown_->openglMs < kCheapRedrawMs;
+  if (autoRedraw_->isChecked() && (cheap || options_.autoRedraw)) {
+    redraw();
+    return;
+  }
+  stale_->setText(autoRedraw_->isChecked()
+                      ? QString("Out of date: the last redraw took %1 ms - Redraw (F5)").arg(shown_->redrawMs, 0, 'f', 0)
+                      : QString("Out of date - Redraw (F5)"));
 }
 
-void MainWindow::showError(const QString& text) { error_->setText(text); }
+void MainWindow::showError(const QString& text) {
+  error_->setText(text);
+  error_->setToolTip(text);
+}
 
 void MainWindow::resetView() {
   state_.resetView();
@@ -1048,7 +1232,12 @@ void MainWindow::redraw() {
   task.driver = options_.driver;
   task.threads = options_.threads;
   wantedSerial_ = task.request.serial;
-  time_->setText("rendering...");
+  requested_.start();
+  stale_->clear();
+  time_->setText(task.request.samples > 1 ? QString("rendering %1 sample passes%2...")
+                                                .arg(task.request.samples)
+                                                .arg(task.compare ? ", then OpenGL's and the comparison" : "")
+                                          : QString(task.compare ? "rendering, then OpenGL's and the comparison..." : "rendering..."));
   worker_->submit(std::move(task));
   redrawEditViews();
 }
@@ -1068,9 +1257,11 @@ void MainWindow::onFrame(std::shared_ptr<const Frame> frame) {
   display.start();
   canvas("color")->setImage(toQImage(w, h, frame->result.rgb));
   canvas("depth")->setImage(toQImage(w, h, frame->depthVis));
+  applyZoom();
   if (!frame->final) {
     canvas("color")->repaint();
-    time_->setText(QString("pass %1 of %2 (progressive)").arg(frame->passesDone).arg(frame->passes));
+    time_->setText(QString("pass %1 of %2 (progressive), %3 ms so far").arg(frame->passesDone).arg(frame->passes)
+                       .arg(double(requested_.nsecsElapsed()) / 1e6, 0, 'f', 0));
     emit frameShown(false);
     return;
   }
@@ -1080,6 +1271,11 @@ void MainWindow::onFrame(std::shared_ptr<const Frame> frame) {
     canvas("gl")->setImage(toQImage(w, h, frame->comparison->theirs.rgb));
     canvas("mask")->setImage(toQImage(w, h, frame->comparison->comparison.mask));
   }
+  applyZoom();
+  nextDifference_->setEnabled(frame->comparison.has_value());
+  differenceClass_->setEnabled(frame->comparison.has_value());
+  markPixel(std::nullopt);  // the differences are this frame's now
+  differenceLabel_->clear();
   for (const auto& [name, c] : canvases_)
     if (c->isVisible()) c->repaint();
   const double displayMs = double(display.nsecsElapsed()) / 1e6;
@@ -1087,6 +1283,11 @@ void MainWindow::onFrame(std::shared_ptr<const Frame> frame) {
   updateOverlay();  // the selected node's widget, projected by this frame's matrices
   updateFrameLabel();
 
+  // The median is of redraws of one job: a new scene, size or sample count starts it anew.
+  const auto job = std::make_tuple(static_cast<const void*>(frame->request.scene.get()), w, h, frame->request.samples,
+                                   frame->comparison.has_value());
+  if (job != medianJob_) recentMs_.clear();
+  medianJob_ = job;
   recentMs_.push_back(frame->redrawMs);
   while (recentMs_.size() > kMedianOf) recentMs_.pop_front();
   std::vector<double> sorted(recentMs_.begin(), recentMs_.end());
@@ -1102,7 +1303,15 @@ void MainWindow::onFrame(std::shared_ptr<const Frame> frame) {
                      .arg(frame->request.samples)
                      .arg(frame->request.samples == 1 ? "" : "s")
                      .arg(progressive_->isChecked() && frame->request.samples > 1 ? " (progressive: averaging included)" : "")
-                     .arg(displayMs, 0, 'f', 2));
+                     .arg(displayMs, 0, 'f', 2) +
+                 // The worker's other steps, and what the user waited: a slow frame says why.
+                 QString("\nAlso: %1triangle ids %2 ms%3; %4 ms from the request to the screen%5")
+                     .arg(frame->prepareMs > 0 ? QString("preparing %1 ms, ").arg(frame->prepareMs, 0, 'f', 1) : QString())
+                     .arg(frame->idsMs, 0, 'f', 1)
+                     .arg(frame->comparison ? QString(", OpenGL and the comparison %1 ms").arg(frame->openglMs, 0, 'f', 1)
+                                            : QString())
+                     .arg(double(requested_.nsecsElapsed()) / 1e6, 0, 'f', 1)
+                     .arg(loadMs_ > 0 ? QString("; the scene loaded in %1 ms").arg(loadMs_, 0, 'f', 1) : QString()));
   const Counts& c = frame->result.counts;
   counts_->setText(QString("Triangles%1: %2 input, %3 degenerate, %4 outside, %5 back-facing, %6 edge-on, "
                            "%7 rasterized%10. Fragments: %8 tested, %9 written.")
@@ -1138,6 +1347,8 @@ void MainWindow::onFrame(std::shared_ptr<const Frame> frame) {
   } else {
     compareCounts_->clear();
   }
+  // The inspector shows the new frame's values at the pixel it showed.
+  if (inspected_) showPixel(inspected_->x(), inspected_->y());
   emit frameShown(true);
 }
 
@@ -1146,6 +1357,7 @@ void MainWindow::showPixel(int x, int y) {
   const Frame& f = *shown_;
   const int w = f.result.width, h = f.result.height;
   if (x < 0 || y < 0 || x >= w || y >= h) return;
+  inspected_ = QPoint(x, y);
   const std::size_t k = std::size_t(y) * std::size_t(w) + std::size_t(x);
   auto rgbAt = [k](const std::vector<std::uint8_t>& rgb) {
     return std::uint32_t(rgb[3 * k]) << 16 | std::uint32_t(rgb[3 * k + 1]) << 8 | rgb[3 * k + 2];
@@ -1373,8 +1585,7 @@ bool MainWindow::saveHierarchy(const QString& path) {
     showError("Not saved: " + QString::fromStdString(e.what()));
     return false;
   }
-  savedRevision_ = editor_.revision();
-  showError({});
+  adoptSavedFile(path.toStdString());
   return true;
 }
 

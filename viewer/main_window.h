@@ -7,6 +7,8 @@
 #pragma once
 
 #include <array>
+#include <tuple>
+#include <vector>
 #include <deque>
 #include <functional>
 #include <map>
@@ -15,6 +17,7 @@
 
 #include <QCheckBox>
 #include <QComboBox>
+#include <QElapsedTimer>
 #include <QFutureWatcher>
 #include <QLabel>
 #include <QLineEdit>
@@ -43,7 +46,9 @@ struct ViewerOptions {
   int threads = 1;
   bool compare = false;
   std::string driver = "llvmpipe";
-  bool autoRedraw = false;
+  bool autoRedraw = false;        // redraw on every change, however slow (--auto-redraw)
+  bool redrawWhenCheap = true;    // redraw on every change while a redraw takes under 50 ms
+  double zoom = 0;                // the canvases' zoom at start (0: fit the pane)
   bool progressive = false;
   std::string zbufCommand = "zbuf";  // how "Copy command line" names the CLI
 };
@@ -103,6 +108,18 @@ class MainWindow : public QMainWindow {
   void setCompare(bool on);
   // Perspective or a parallel projection, as the projection controls set it.
   void setProjection(const ProjectionParams& projection);
+  // The view in which the whole scene is inside the view volume (renderer/session/navigation.h),
+  // as the F key and View > Fit view give it; also on loading a scene without a camera.
+  void fitView();
+  // Every canvas's zoom: screen pixels per picture pixel, or 0 to fit the colour picture in
+  // its pane (the zoom box: fit, 1:1, 2x, 4x, 8x; Ctrl+wheel steps through them).
+  void setCanvasZoom(double scale);
+  double canvasZoom() const;
+  // Compare mode: the next pixel of the chosen class (the box beside the button: real errors,
+  // or one class) after the marked one, around at the end; it is marked on every canvas,
+  // centred in each pane and shown in the inspector. False when there is none.
+  bool nextDifference();
+  std::optional<QPoint> markedPixel() const { return marked_; }
   // As a click on pixel (x, y) of the colour canvas (column, row from the top) does.
   void inspectPixel(int x, int y) { showPixel(x, y); }
   void selectNode(int node);
@@ -135,6 +152,7 @@ class MainWindow : public QMainWindow {
   void closeEvent(QCloseEvent* event) override;
   void dragEnterEvent(QDragEnterEvent* event) override;
   void dropEvent(QDropEvent* event) override;
+  bool eventFilter(QObject* watched, QEvent* event) override;
 
  private:
   struct Loaded {
@@ -155,8 +173,19 @@ class MainWindow : public QMainWindow {
   void viewEdited(const QString& slider, double value);
   void changed();  // the state changed: redraw if auto-redraw is on
   void showError(const QString& text);
+  void navigate(const ViewParams& view);  // a mouse step: the sliders' values, then a redraw
+  static std::optional<ViewParams> fitView(const ViewParams& view, const std::optional<Camera>& camera,
+                                           const Bounds3& bounds);
+  void connectNavigation(Canvas* canvas);
+  void updateNavigationHint();  // which buttons navigate with the tool chosen
+  void applyZoom();
+  void syncScrolling(QScrollArea* from);
+  void centreOn(QPoint pixel);
+  void markPixel(std::optional<QPoint> pixel);
+  static QStringList differenceChoices();
   void showCommandLine();     // the command box, marked when edits are in no file
-  bool editsUnsaved() const;  // edits since the scene was loaded or last saved
+  bool editsUnsaved() const;
+  void adoptSavedFile(const std::string& file);  // the scene's source from now on  // edits since the scene was loaded or last saved
   void onFrame(std::shared_ptr<const Frame> frame);
   void showPixel(int x, int y);
   void addRecent(const QString& path);
@@ -233,6 +262,29 @@ class MainWindow : public QMainWindow {
     Gizmo gizmo;
   };
   WidgetDrag drag_;
+
+  // The mouse's navigation in progress (viewer/main_window_canvas.cpp).
+  struct Navigation {
+    enum Mode { None, Orbit, Pan } mode = None;
+    Qt::MouseButton button = Qt::NoButton;
+    Canvas* canvas = nullptr;
+    QPointF press, last;  // screen pixels
+    bool moved = false;   // past the click's slop: a drag, not a click
+  };
+  Navigation nav_;
+  double zoomScale_ = 0;  // 0: fit
+  std::vector<QScrollArea*> areas_;
+  bool syncingScroll_ = false;
+  std::optional<QPoint> marked_;
+  std::optional<QPoint> inspected_;  // the pixel the inspector shows, shown again for each new frame
+  QComboBox *zoom_ = nullptr, *differenceClass_ = nullptr;
+  QCheckBox* magnifier_ = nullptr;
+  QLabel *zoomLabel_ = nullptr, *differenceLabel_ = nullptr, *navigationHint_ = nullptr, *stale_ = nullptr;
+  QPushButton* nextDifference_ = nullptr;
+  // The job the median of redraw times belongs to: a new scene, size or sample count starts anew.
+  std::tuple<const void*, int, int, int, bool> medianJob_{};
+  QElapsedTimer requested_, loadClock_;  // since the newest redraw request, and the load's start
+  double loadMs_ = 0;
 
   EditPanel* edit_ = nullptr;
   QWidget* editBox_[2] = {};

@@ -144,6 +144,7 @@ void MainWindow::showBrush() {
 
 void MainWindow::toolChanged() {
   updateOverlay();
+  updateNavigationHint();
   showBrush();
   // Painted colours are materials: the random and id colours would hide them.
   if (hierarchy_->tool() == Tool::Paint &&
@@ -283,6 +284,12 @@ bool MainWindow::saveScene(const QString& path, bool binary) {
     showError("Not saved: " + q(e.what()));
     return false;
   }
+  adoptSavedFile(file);
+  showEditStatus("Saved " + path);
+  return true;
+}
+
+void MainWindow::adoptSavedFile(const std::string& file) {
   savedRevision_ = editor_.revision();
   // The saved file is now the scene's source: the command line and Add to suite name it, and
   // draw what the canvas shows.
@@ -290,9 +297,7 @@ bool MainWindow::saveScene(const QString& path, bool binary) {
   named->source = file;
   state_.replaceScene(std::move(named));
   showError({});
-  showEditStatus("Saved " + path);
   showCommandLine();
-  return true;
 }
 
 }  // namespace zbuf::viewer

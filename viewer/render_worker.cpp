@@ -85,6 +85,12 @@ void RenderWorker::run() {
   }
 }
 
+namespace {
+double msSince(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+}  // namespace
+
 void RenderWorker::render(RenderTask task) {
   const RenderRequest& req = task.request;
   auto frame = std::make_shared<Frame>();
@@ -125,7 +131,9 @@ void RenderWorker::render(RenderTask task) {
     // `zbuf render` does it, so that the time shown is what the Redraw costs.
     if (preparedScene_ != req.scene || preparedWidth_ != req.job.width || preparedHeight_ != req.job.height ||
         preparedPasses_ != req.passes.size()) {
+      const auto p0 = std::chrono::steady_clock::now();
       renderer->prepare(req.soup(), req.colors(), req.passes);
+      frame->prepareMs = msSince(p0);
       preparedScene_ = req.scene;
       preparedWidth_ = req.job.width, preparedHeight_ = req.job.height;
       preparedPasses_ = req.passes.size();
@@ -135,11 +143,12 @@ void RenderWorker::render(RenderTask task) {
     // includes that work (the window says so).
     const auto t0 = std::chrono::steady_clock::now();
     renderer->redraw(req.soup(), req.colors(), req.passes, observer);
-    frame->redrawMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    frame->redrawMs = msSince(t0);
     frame->result = renderer->result();
     frame->passesDone = int(req.passes.size());
     frame->depthVis = visualizeDepth(frame->result.depth);
 
+    const auto i0 = std::chrono::steady_clock::now();
     if (req.samples == 1 && colorsNameTriangles(req.colorMode)) {
       frame->triangleIds = idsFromColors(frame->result, req.colorMode);
     } else {
@@ -155,6 +164,7 @@ void RenderWorker::render(RenderTask task) {
       zbufIds = renderer->result();
       frame->triangleIds = idsFromColors(*zbufIds, ColorMode::Id);
     }
+    frame->idsMs = msSince(i0);
     if (superseded()) return;
 
   } catch (const Superseded&) {
@@ -166,6 +176,7 @@ void RenderWorker::render(RenderTask task) {
     return;
   }
   // OpenGL's side: a failure here leaves zbuf's picture standing, with the reason.
+  const auto g0 = std::chrono::steady_clock::now();
   try {
     if (task.compare) {
 #ifdef ZBUF_HAVE_REFERENCE
@@ -197,6 +208,7 @@ void RenderWorker::render(RenderTask task) {
   } catch (const std::exception& e) {
     frame->error = std::string("OpenGL: ") + e.what();
   }
+  if (task.compare) frame->openglMs = msSince(g0);
   emit frameReady(frame);
 }
 

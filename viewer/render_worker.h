@@ -54,6 +54,10 @@ struct Frame {
   // extra id render (not timed).
   std::vector<std::uint32_t> triangleIds;
   double redrawMs = 0;         // the renderer's, as `zbuf render --repeat` measures it
+  // The rest of the worker's time, not in redrawMs: preparing the renderer for a new scene,
+  // size or pass count (0 when it was ready), finding the triangle under each pixel (an extra
+  // id render unless the colours name triangles), and OpenGL with the comparison.
+  double prepareMs = 0, idsMs = 0, openglMs = 0;
   std::optional<ComparisonFrame> comparison;
   std::string error;           // a render that could not run (e.g. OpenGL missing)
 };

@@ -339,6 +339,12 @@ void RenderOptions::applySliders(ViewParams& v) const {
     if (const std::optional<double>& value = this->*f.option) v.*f.view = *value;
 }
 
+bool RenderOptions::givesSliders() const {
+  for (const SliderField& f : kSliders)
+    if ((this->*f.option).has_value()) return true;
+  return false;
+}
+
 void RenderOptions::applyTo(ViewingState& state) const {
   const std::shared_ptr<const Animation> moving = animation();  // checks first: nothing changed on a mistake here
   if (!moving) state.setAnimation(nullptr, {});

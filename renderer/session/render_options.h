@@ -74,6 +74,8 @@ struct RenderOptions {
   SceneLoadSettings loadSettings() const;
   // The sliders given (--d1 ... --tz) written over v; the others left as they are.
   void applySliders(ViewParams& v) const;
+  // True when any of --d1 ... --tz is given (zbuf-view fits a scene without a camera otherwise).
+  bool givesSliders() const;
 
   // Makes `state`, which holds the scene and camera to draw, draw what `zbuf render` with
   // these options draws: the canvas and modes, the sliders from the camera's view (as at a

@@ -136,8 +136,12 @@ bool canvasMatchesItsCommandLine(MainWindow& w, QString& why) {
   return sameImage(w.canvas("color")->image(), pw, ph, rgb, why);
 }
 
+// The window as the older tests drive it: canvases at 1:1 (a click at (x, y) is pixel
+// (x, y)) and a redraw only on Redraw; the tests of the zoom and of auto-redraw set their own.
 zbuf::viewer::ViewerOptions options() {
   zbuf::viewer::ViewerOptions o;
+  o.zoom = 1;
+  o.redrawWhenCheap = false;
   return o;
 }
 
@@ -214,7 +218,13 @@ class TestViewer : public QObject {
     QVERIFY(w.state().samples() > 1);
 
     // The time and the counts are shown.
-    QVERIFY(w.findChild<QLabel*>("time")->text().contains(" ms (median of the last 2"));
+    // A new size and sample count are a new job: the median starts again with it.
+    QVERIFY2(w.findChild<QLabel*>("time")->text().contains(" ms (median of the last 1:"),
+             qPrintable(w.findChild<QLabel*>("time")->text()));
+    QTest::mouseClick(w.findChild<QPushButton*>("redraw"), Qt::LeftButton);
+    QVERIFY(waitIdle(w));
+    QVERIFY2(w.findChild<QLabel*>("time")->text().contains(" ms (median of the last 2:"),
+             qPrintable(w.findChild<QLabel*>("time")->text()));
     QVERIFY(w.findChild<QLabel*>("counts")->text().contains(QString::number(w.frame()->result.counts.rasterized) + " rasterized"));
 
     // "Copy command line" gives the command; run it, and it makes the canvas's picture.
@@ -708,12 +718,10 @@ class TestViewer : public QObject {
     const zbuf::SceneGraph saved = zbuf::loadHierarchy(path.toStdString());
     QCOMPARE(saved.nodes.size(), w.hierarchy().graph().nodes.size());
     QVERIFY(std::abs(std::abs(glm::dot(saved.nodes[4].transform.rotation, t.rotation)) - 1) < 1e-6);
-    // zbuf render of the saved file draws the window's picture.
+    // The window's command line names the saved file now, and draws the window's picture.
     const QString png = dir.filePath("cli.png");
-    const zbuf::ViewParams& v = w.state().view();
-    QCOMPARE(runShell(QString("%1 render '%2' --size %3x%4 -o '%5'")
-                          .arg(ZBUF_EXE, path).arg(v.width).arg(v.height).arg(png)),
-             0);
+    QVERIFY2(w.commandLine().contains(path), qPrintable(w.commandLine()));
+    QCOMPARE(runShell(withExe(w.commandLine()) + " -o '" + png + "'"), 0);
     int iw = 0, ih = 0;
     const std::vector<std::uint8_t> cli = zbuf::readRgb8(png.toStdString(), iw, ih);
     QString why;
@@ -1334,7 +1342,8 @@ class TestViewer : public QObject {
         {scene, "--cam", cam, "--size", "160x120", "--motion", "egg:move=0.5,0,0", "--motion", "cube:spin=30",
          "--samples", "4", "--shutter", "0.5"},
         {scene, "--cam", cam, "--size", "160x120", "--keys", keys, "--frame", "12"},
-        {"sphere:10x6", "--size", "120x120", "--sphere-res", "12x7", "--binary-layout", "le64", "--max-triangles",
+        // A scene without a camera opens fitted unless a slider option is given: --d1 is.
+        {"sphere:10x6", "--d1", "5", "--size", "120x120", "--sphere-res", "12x7", "--binary-layout", "le64", "--max-triangles",
          "5000", "--max-file-mb", "4"},
         {"pattern:clip-space-planes", "--projection", "clip-space", "--size", "64x64", "--colors", "id"},
     };
