@@ -622,6 +622,7 @@ void MainWindow::buildUi() {
     label->setToolTip(title);
     boxLayout->addWidget(label);
     auto* area = new QScrollArea(box);
+    area->setObjectName("area-" + name);
     area->setAlignment(Qt::AlignCenter);
     auto* c = new Canvas(name, title, area);
     area->setWidget(c);

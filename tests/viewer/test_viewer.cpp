@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <optional>
+#include <set>
 
 #include <QApplication>
 #include <QTransform>
@@ -26,7 +27,12 @@
 #include <QProcess>
 #include <QPushButton>
 #include <QSettings>
+#include <QScrollArea>
+#include <QScrollBar>
 #include <QSplitter>
+#include <QTabBar>
+#include <QTabWidget>
+#include <QWheelEvent>
 #include <QDir>
 #include <QSignalSpy>
 #include <QSlider>
@@ -55,6 +61,7 @@
 #endif
 
 using zbuf::viewer::MainWindow;
+using zbuf::viewer::Canvas;
 using zbuf::viewer::SliderRow;
 
 namespace {
@@ -147,15 +154,37 @@ zbuf::viewer::ViewerOptions options() {
 
 // A left-button drag on a widget as the platform sends it (the offscreen platform does not
 // deliver QTest::mouseMove): press, moves in `steps`, release.
-void drag(QWidget* w, QPointF from, QPointF to, int steps = 8, Qt::KeyboardModifiers mods = Qt::NoModifier) {
-  auto send = [&](QEvent::Type type, QPointF at, Qt::MouseButton button, Qt::MouseButtons buttons) {
-    QMouseEvent e(type, at, w->mapToGlobal(at), button, buttons, mods);
+void drag(QWidget* w, QPointF from, QPointF to, int steps = 8, Qt::KeyboardModifiers mods = Qt::NoModifier,
+          Qt::MouseButton button = Qt::LeftButton) {
+  auto send = [&](QEvent::Type type, QPointF at, Qt::MouseButton b, Qt::MouseButtons buttons) {
+    QMouseEvent e(type, at, w->mapToGlobal(at), b, buttons, mods);
     QApplication::sendEvent(w, &e);
   };
-  send(QEvent::MouseButtonPress, from, Qt::LeftButton, Qt::LeftButton);
-  for (int i = 1; i <= steps; ++i) send(QEvent::MouseMove, from + (to - from) * (double(i) / steps), Qt::NoButton, Qt::LeftButton);
-  send(QEvent::MouseButtonRelease, to, Qt::LeftButton, Qt::NoButton);
+  send(QEvent::MouseButtonPress, from, button, button);
+  for (int i = 1; i <= steps; ++i) send(QEvent::MouseMove, from + (to - from) * (double(i) / steps), Qt::NoButton, button);
+  send(QEvent::MouseButtonRelease, to, button, Qt::NoButton);
 }
+
+// One turn of the wheel on a widget: `notches` of 120 (positive: away from the user).
+void wheel(QWidget* w, QPointF at, int notches, Qt::KeyboardModifiers mods = Qt::NoModifier) {
+  QWheelEvent e(at, w->mapToGlobal(at), QPoint(), QPoint(0, 120 * notches), Qt::NoButton, mods, Qt::NoScrollPhase, false);
+  QApplication::sendEvent(w, &e);
+}
+
+// Vertices of the scene outside the view volume the window's state gives.
+std::size_t verticesOutside(const MainWindow& w) {
+  const zbuf::ViewingState& s = const_cast<MainWindow&>(w).state();
+  const zbuf::ViewMatrices m = zbuf::makeViewMatrices(s.view(), s.camera());
+  std::size_t n = 0;
+  for (const glm::vec3& p : s.scene()->soup.positions) {
+    const glm::dvec4 c = m.clipFromEye * m.eyeFromWorld * glm::dvec4(glm::dvec3(p), 1);
+    if (!(c.w > 0 && std::abs(c.x) <= c.w && std::abs(c.y) <= c.w && std::abs(c.z) <= c.w)) ++n;
+  }
+  return n;
+}
+
+// A widget's rectangle in its window's coordinates.
+QRect inWindow(const QWidget* widget) { return QRect(widget->mapTo(widget->window(), QPoint(0, 0)), widget->size()); }
 
 // A pixel of the shown frame whose triangle belongs to hierarchy node `node`.
 std::optional<QPoint> pixelOfNode(const MainWindow& w, int node) {
@@ -167,7 +196,9 @@ std::optional<QPoint> pixelOfNode(const MainWindow& w, int node) {
       if (id == 0) continue;
       const auto o = f.request.scene->origins.find(id - 1);
       // Away from the edges of its part, so that the click is not ambiguous.
-      if (o && objectNode[o->object] == node && x > 2 && y > 2) return QPoint(x, y);
+      // A flat scene's node is its object's index + 1 (node 0 is the root).
+      const int n = !o ? -1 : objectNode.empty() ? int(o->object) + 1 : objectNode[o->object];
+      if (n == node && x > 2 && y > 2) return QPoint(x, y);
     }
   return std::nullopt;
 }
@@ -1324,6 +1355,256 @@ class TestViewer : public QObject {
     QTest::keySequence(ty, QKeySequence::Undo);
     QVERIFY(waitIdle(w));
     QCOMPARE(w.hierarchy().graph().nodes[1].transform.translation.y, 1.25);
+  }
+
+  // The mouse navigates as the sliders do: a left drag with the select tool turns the view
+  // (0.4 degrees a pixel), a middle drag moves it, the wheel moves d1; the picture is what the
+  // copied command line draws; a click without a drag still selects.
+  void aDragTurnsTheViewTheMiddleButtonMovesItAndTheWheelMovesD1() {
+    MainWindow w(options());
+    w.show();
+    w.loadBoth(kScene, kCamera);
+    QVERIFY(waitIdle(w));
+    Canvas* c = w.canvas("color");
+    const zbuf::ViewParams v0 = w.state().view();
+    drag(c, {100, 100}, {150, 120}, 10);
+    QVERIFY(waitIdle(w));
+    const zbuf::ViewParams v1 = w.state().view();
+    QVERIFY2(std::abs(v1.ry - (v0.ry + 20)) < 0.5 && std::abs(v1.rx - (v0.rx + 8)) < 0.5,
+             qPrintable(QString("rx %1 ry %2").arg(v1.rx).arg(v1.ry)));
+    QCOMPARE(slider(w, "ry")->value(), v1.ry);  // the sliders show it
+    QString why;
+    QVERIFY2(canvasMatchesItsCommandLine(w, why), qPrintable(why));
+
+    drag(c, {200, 150}, {230, 130}, 5, Qt::NoModifier, Qt::MiddleButton);
+    QVERIFY(waitIdle(w));
+    const zbuf::ViewParams v2 = w.state().view();
+    QVERIFY(v2.tx > v1.tx && v2.ty > v1.ty);  // right and up on the canvas
+    QCOMPARE(v2.rx, v1.rx);
+
+    wheel(c, {200, 150}, 2);
+    QVERIFY(waitIdle(w));
+    QVERIFY(std::abs(w.state().view().d1 - v2.d1 * 0.81) < 1e-9 * v2.d1);
+    wheel(c, {200, 150}, -1);
+    QVERIFY(waitIdle(w));
+    QVERIFY(std::abs(w.state().view().d1 - v2.d1 * 0.9) < 1e-9 * v2.d1);
+    QVERIFY2(canvasMatchesItsCommandLine(w, why), qPrintable(why));
+
+    // A click selects, and does not turn.
+    const zbuf::ViewParams before = w.state().view();
+    const auto at = pixelOfNode(w, 2);
+    QVERIFY(at);
+    QTest::mouseClick(c, Qt::LeftButton, Qt::NoModifier, *at);
+    QVERIFY(waitIdle(w));
+    QCOMPARE(w.hierarchy().selected(), 2);
+    QCOMPARE(w.state().view().rx, before.rx);
+
+    // With a tool that owns the left button, the right button turns.
+    w.findChild<QComboBox*>("tool")->setCurrentText("move");
+    QVERIFY(w.findChild<QLabel*>("navigationHint")->text().startsWith("Right drag"));
+    drag(c, {100, 100}, {100, 150}, 5, Qt::NoModifier, Qt::RightButton);
+    QVERIFY(waitIdle(w));
+    // (A turn about the eye's x axis after ry = 20 moves all three angles, not rx alone.)
+    const zbuf::ViewParams turned = w.state().view();
+    QVERIFY2(std::abs(turned.rx - before.rx) > 5, qPrintable(QString("rx %1 -> %2").arg(before.rx).arg(turned.rx)));
+    QVERIFY2(canvasMatchesItsCommandLine(w, why), qPrintable(why));
+  }
+
+  // Fit view (on load without a camera, and the F key after turning) puts every vertex inside
+  // the view volume, for every bundled example and generator kind; a reload keeps the view.
+  void fitViewPutsEveryVertexOfEveryExampleAndGeneratorInsideTheFrustum() {
+    MainWindow w(options());
+    w.show();
+    QApplication::setActiveWindow(&w);
+    const QStringList sources = {kExamples + "/table.sc", kExamples + "/arm.gltf", kExamples + "/teapot.bpt",
+                                 "sphere:24x12", "grid:10x10", "random:300", "arm:", "teapot:4", "torus:1,0.3,24x12",
+                                 "cone:1,2,16x4", "terrain:depth=4", "mountain:depth=4", "ellipsoid:3,1,0.2,16x8"};
+    for (const QString& source : sources) {
+      w.loadScene(source);
+      QVERIFY(waitIdle(w));
+      QVERIFY2(w.errorText().isEmpty(), qPrintable(source + ": " + w.errorText()));
+      if (!w.state().camera()) QVERIFY2(verticesOutside(w) == 0, qPrintable(source + ": not fitted on load"));
+      drag(w.canvas("color"), {50, 50}, {120, 90}, 6);
+      wheel(w.canvas("color"), {50, 50}, -8);  // far out: the fit must bring it back
+      QVERIFY(waitIdle(w));
+      w.canvas("color")->setFocus();
+      QTest::keyClick(&w, Qt::Key_F);
+      QVERIFY(waitIdle(w));
+      QVERIFY2(w.errorText().isEmpty(), qPrintable(source + ": " + w.errorText()));
+      QVERIFY2(verticesOutside(w) == 0, qPrintable(source + QString(": %1 vertices outside").arg(verticesOutside(w))));
+    }
+    // The same file again keeps its view; another file without a camera is fitted.
+    w.loadScene(kExamples + "/arm.gltf");
+    QVERIFY(waitIdle(w));
+    typeInto(w, "rx", "33");
+    QVERIFY(waitIdle(w));
+    w.loadScene(kExamples + "/arm.gltf");
+    QVERIFY(waitIdle(w));
+    QCOMPARE(w.state().view().rx, 33.0);
+  }
+
+  // The zoom: at 4x every picture pixel is a 4x4 block on every canvas, and the canvases
+  // scroll together; fit puts the whole picture in its pane.
+  void zoom4xShowsEachPixelAsA4x4BlockOnEveryCanvasAndTheyScrollTogether() {
+    MainWindow w(options());
+    w.show();
+    w.loadBoth(kScene, kCamera);
+    QVERIFY(waitIdle(w));
+    w.findChild<QComboBox*>("zoom")->setCurrentText("4x");
+    QCoreApplication::processEvents();
+    for (const char* name : {"color", "depth"}) {
+      Canvas* c = w.canvas(name);
+      QCOMPARE(c->zoom(), 4.0);
+      const QImage shown = c->grab().toImage().convertToFormat(QImage::Format_RGB888);
+      const QImage picture = c->image().convertToFormat(QImage::Format_RGB888);
+      QCOMPARE(shown.size(), picture.size() * 4);
+      int wrong = 0;
+      for (int y = 0; y < shown.height(); ++y)
+        for (int x = 0; x < shown.width(); ++x) wrong += shown.pixel(x, y) != picture.pixel(x / 4, y / 4);
+      QVERIFY2(wrong == 0, qPrintable(QString("%1: %2 screen pixels are not their block's").arg(name).arg(wrong)));
+    }
+    // A click at 4x names the picture's pixel under it.
+    QTest::mouseClick(w.canvas("color"), Qt::LeftButton, Qt::NoModifier, QPoint(4 * 37 + 2, 4 * 21 + 3));
+    QVERIFY2(w.pixelInfo().startsWith("Pixel (37, 278)"), qPrintable(w.pixelInfo()));
+    auto* colour = w.findChild<QScrollArea*>("area-color");
+    auto* depth = w.findChild<QScrollArea*>("area-depth");
+    QVERIFY(colour && depth);
+    colour->horizontalScrollBar()->setValue(123);
+    colour->verticalScrollBar()->setValue(45);
+    QCOMPARE(depth->horizontalScrollBar()->value(), 123);
+    QCOMPARE(depth->verticalScrollBar()->value(), 45);
+    w.findChild<QComboBox*>("zoom")->setCurrentText("fit");
+    QCoreApplication::processEvents();
+    const QSize shown = w.canvas("color")->size();
+    QVERIFY(shown.width() <= colour->viewport()->width() && shown.height() <= colour->viewport()->height());
+    // Ctrl+wheel steps the zoom.
+    wheel(w.canvas("color"), {10, 10}, 1, Qt::ControlModifier);
+    QCOMPARE(w.findChild<QComboBox*>("zoom")->currentText(), QString("1:1"));
+  }
+
+  // Next difference visits every pixel of the chosen class once, in raster order, marks and
+  // centres it, then starts again. softpipe draws five of the table's pixels otherwise than
+  // zbuf (edge pixels: within 2/256 pixel of an edge).
+  void nextDifferenceVisitsEveryPixelOfTheChosenClassOnceAndCentresIt() {
+#ifndef ZBUF_HAVE_REFERENCE
+    QSKIP("built without OSMesa");
+#else
+    zbuf::viewer::ViewerOptions o = options();
+    o.driver = "softpipe";
+    MainWindow w(o);
+    w.show();
+    w.loadBoth(kScene, kCamera);
+    QVERIFY(waitIdle(w));
+    w.setCompare(true);
+    QVERIFY(waitIdle(w));
+    QVERIFY(w.frame()->comparison);
+    const std::vector<zbuf::PixelClass>& classes = w.frame()->comparison->comparison.classes;
+    std::set<std::pair<int, int>> edges;
+    const int width = w.frame()->result.width;
+    for (std::size_t k = 0; k < classes.size(); ++k)
+      if (classes[k] == zbuf::PixelClass::Edge) edges.insert({int(k % std::size_t(width)), int(k / std::size_t(width))});
+    QVERIFY2(!edges.empty(), "softpipe and zbuf agree on every pixel: nothing to step through");
+    QVERIFY(!w.nextDifference());  // no real errors
+    w.findChild<QComboBox*>("differenceClass")->setCurrentText("edge");
+    w.findChild<QComboBox*>("zoom")->setCurrentText("8x");
+    std::set<std::pair<int, int>> visited;
+    std::optional<QPoint> first;
+    for (std::size_t i = 0; i < edges.size(); ++i) {
+      QTest::mouseClick(w.findChild<QPushButton*>("nextDifference"), Qt::LeftButton);
+      const auto p = w.markedPixel();
+      QVERIFY(p);
+      if (!first) first = p;
+      QVERIFY2(visited.insert({p->x(), p->y()}).second, "a pixel visited twice");
+      QVERIFY(w.pixelInfo().contains("edge"));
+      // Centred: the marked pixel's block is in the middle of the colour pane.
+      auto* area = w.findChild<QScrollArea*>("area-color");
+      const QPoint inPane = w.canvas("color")->mapTo(area->viewport(), QPoint(p->x() * 8 + 4, p->y() * 8 + 4));
+      const QSize pane = area->viewport()->size();
+      const bool edgeOfPicture = p->x() * 8 < pane.width() / 2 || p->y() * 8 < pane.height() / 2 ||
+                                 (width - p->x()) * 8 < pane.width() / 2 || (w.frame()->result.height - p->y()) * 8 < pane.height() / 2;
+      if (!edgeOfPicture)
+        QVERIFY2(std::abs(inPane.x() - pane.width() / 2) <= 8 && std::abs(inPane.y() - pane.height() / 2) <= 8,
+                 qPrintable(QString("(%1, %2) in a pane of %3x%4").arg(inPane.x()).arg(inPane.y()).arg(pane.width()).arg(pane.height())));
+    }
+    QVERIFY(visited == edges);
+    QVERIFY(w.nextDifference());
+    QCOMPARE(*w.markedPixel(), *first);  // around to the first
+#endif
+  }
+
+  // At its minimum size the window shows every canvas and panel title uncut, and a message
+  // (an error, the inspector's text) moves no canvas.
+  void theWindowAtItsMinimumSizeCutsNothingAndAMessageMovesNoCanvas() {
+    MainWindow w(options());
+    w.show();
+    w.loadBoth(kScene, kCamera);
+    QVERIFY(waitIdle(w));
+    w.setCompare(true);
+    QVERIFY(waitIdle(w));
+    w.resize(w.minimumSize());
+    QCoreApplication::processEvents();
+    QCOMPARE(w.size(), w.minimumSize());
+    const QRect window = w.rect();
+    for (const char* name : {"color", "depth", "gl", "mask"}) {
+      auto* area = w.findChild<QScrollArea*>(QString("area-") + name);
+      auto* title = w.findChild<QLabel*>(QString("title-") + name);
+      QVERIFY(area && title);
+      if (std::string(name) == "gl" || std::string(name) == "mask")
+        if (!area->isVisible()) continue;  // built without OSMesa
+      QVERIFY2(window.contains(inWindow(area)) && area->width() >= 150 && area->height() >= 100,
+               qPrintable(QString("%1: %2x%3").arg(name).arg(area->width()).arg(area->height())));
+      QVERIFY2(window.contains(inWindow(title)) && title->width() > 100, name);
+    }
+    auto* tabs = w.findChild<QTabWidget*>("tabs");
+    QVERIFY(tabs && window.contains(inWindow(tabs)));
+    for (int i = 0; i < tabs->count(); ++i)
+      QVERIFY2(tabs->tabBar()->rect().contains(tabs->tabBar()->tabRect(i)) &&
+                   tabs->tabBar()->tabRect(i).width() >= tabs->tabBar()->fontMetrics().horizontalAdvance(tabs->tabText(i)),
+               qPrintable(tabs->tabText(i)));
+    QVERIFY(window.contains(inWindow(w.findChild<QPushButton*>("redraw"))));
+
+    std::map<QString, QRect> where;
+    for (const char* name : {"color", "depth", "gl", "mask"}) where[name] = inWindow(w.findChild<QScrollArea*>(QString("area-") + name));
+    w.loadScene(QString(ZBUF_SOURCE_DIR) + "/tests/data/composer/bad/truncated.sc");
+    QVERIFY(waitIdle(w));
+    QVERIFY(!w.errorText().isEmpty());
+    w.inspectPixel(200, 150);
+    QCoreApplication::processEvents();
+    for (const auto& [name, rect] : where)
+      QVERIFY2(inWindow(w.findChild<QScrollArea*>("area-" + name)) == rect, qPrintable(name + " moved"));
+  }
+
+  // Honest state: with auto-redraw a cheap change redraws at once; without it the picture is
+  // marked out of date until Redraw; the inspector shows each new frame's values.
+  void aCheapChangeRedrawsAStaleOneIsMarkedAndTheInspectorFollowsEachFrame() {
+    zbuf::viewer::ViewerOptions o = options();
+    o.redrawWhenCheap = true;
+    MainWindow w(o);
+    w.show();
+    w.loadBoth(kScene, kCamera);
+    QVERIFY(waitIdle(w));
+    const std::uint64_t before = w.frame()->serial;
+    typeInto(w, "rx", "12");
+    QVERIFY(waitIdle(w));
+    QVERIFY(w.frame()->serial > before);
+    QCOMPARE(w.frame()->request.view.rx, 12.0);
+    QVERIFY(w.findChild<QLabel*>("stale")->text().isEmpty());
+
+    w.findChild<QCheckBox*>("autoRedraw")->setChecked(false);
+    const std::uint64_t shown = w.frame()->serial;
+    typeInto(w, "rx", "20");
+    QCoreApplication::processEvents();
+    QCOMPARE(w.frame()->serial, shown);
+    QVERIFY(w.findChild<QLabel*>("stale")->text().contains("Out of date"));
+
+    w.inspectPixel(200, 150);
+    const QString inspected = w.pixelInfo();
+    w.findChild<QComboBox*>("colorMode")->setCurrentText("id");
+    QTest::mouseClick(w.findChild<QPushButton*>("redraw"), Qt::LeftButton);
+    QVERIFY(waitIdle(w));
+    QVERIFY(w.findChild<QLabel*>("stale")->text().isEmpty());
+    QVERIFY2(w.pixelInfo() != inspected && w.pixelInfo().startsWith("Pixel (200, "), qPrintable(w.pixelInfo()));
+    QVERIFY(w.findChild<QLabel*>("time")->text().contains("from the request to the screen"));
   }
 
   // D3 of the viewer issue: every view option on zbuf-view's command line is in force, read
