@@ -11,6 +11,7 @@ add_library(zbuf_viewer STATIC
   edit_tools.cpp edit_tools.h
   main_window_editing.cpp
   main_window_canvas.cpp
+  generator_dialog.cpp generator_dialog.h
   slider_mapping.h
 )
 set_target_properties(zbuf_viewer PROPERTIES AUTOMOC ON)

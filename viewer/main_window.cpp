@@ -1,5 +1,6 @@
 // The viewer's window. See main_window.h.
 #include "viewer/main_window.h"
+#include "viewer/generator_dialog.h"
 #include "viewer/name_list.h"
 
 #include <algorithm>
@@ -201,7 +202,7 @@ void MainWindow::buildUi() {
   auto* files = new QGroupBox("Files", panel);
   auto* filesGrid = new QGridLayout(files);
   auto pickScene = [this] {
-    const QString p = pickFile("Load scene", "Scenes (*.sc *.scb *.obj *.ply *.stl *.off *.gltf *.glb *.dae *.3ds);;All files (*)", false);
+    const QString p = pickFile("Load scene", "Scenes (*.sc *.scb *.bpt *.obj *.ply *.stl *.off *.gltf *.glb *.dae *.3ds);;All files (*)", false);
     if (!p.isEmpty()) loadScene(p);
   };
   auto pickCamera = [this] {
@@ -209,7 +210,7 @@ void MainWindow::buildUi() {
     if (!p.isEmpty()) loadCamera(p);
   };
   auto pickBoth = [this] {
-    const QString s = pickFile("Load both: the scene", "Scenes (*.sc *.scb *.obj *.ply *.stl *.off *.gltf *.glb);;All files (*)", false);
+    const QString s = pickFile("Load both: the scene", "Scenes (*.sc *.scb *.bpt *.obj *.ply *.stl *.off *.gltf *.glb *.dae *.3ds);;All files (*)", false);
     if (s.isEmpty()) return;
     const QString c = pickFile("Load both: the camera", "Cameras (*.cam);;All files (*)", false);
     if (!c.isEmpty()) loadBoth(s, c);
@@ -738,6 +739,9 @@ void MainWindow::buildMenus() {
     const QString n = a->objectName();
     (n.startsWith("action-load") || n.startsWith("action-save") || n == "action-copyCommand" || n == "action-addToSuite" ? file : view)->addAction(a);
   }
+  QAction* generate = view->addAction("New from generator...", this, [this] { newFromGenerator(); });
+  generate->setObjectName("action-newFromGenerator");
+  generate->setShortcut(QKeySequence("Ctrl+N"));
   recentMenu_ = file->addMenu("Recent files");
   file->addSeparator();
   QAction* quit = file->addAction("Quit", QKeySequence::Quit, this, &QWidget::close);
@@ -755,6 +759,14 @@ QString MainWindow::pickFile(const QString& title, const QString& filter, bool s
 }
 
 void MainWindow::loadScene(const QString& path) { startLoad(path, {}); }
+
+bool MainWindow::newFromGenerator(const QString& kind) {
+  GeneratorDialog dialog(this);
+  if (!kind.isEmpty()) dialog.choose(kind);
+  if (dialog.exec() != QDialog::Accepted) return false;
+  loadScene(dialog.spec());  // a bad parameter is reported as any scene's error, the scene stays
+  return true;
+}
 void MainWindow::loadCamera(const QString& path) { startLoad({}, path); }
 void MainWindow::loadBoth(const QString& scenePath, const QString& cameraPath) { startLoad(scenePath, cameraPath); }
 

@@ -86,6 +86,8 @@ class MainWindow : public QMainWindow {
   // What the buttons call once their dialogs have named the files. Each loads off the GUI
   // thread and redraws when it is done; on an error the window says so and keeps the rest.
   void loadScene(const QString& path);
+  // View > New from generator: the dialog (opened on `kind` if given); OK loads its spec.
+  bool newFromGenerator(const QString& kind = {});
   void loadCamera(const QString& path);
   void loadBoth(const QString& scenePath, const QString& cameraPath);
   void redraw();

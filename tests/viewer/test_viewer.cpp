@@ -52,6 +52,7 @@
 #include "renderer/render/software_renderer.h"
 #include "renderer/scene/triangle_colors.h"
 #include "harness/suite.h"
+#include "viewer/generator_dialog.h"
 #include "viewer/main_window.h"
 
 #ifdef ZBUF_HAVE_REFERENCE
@@ -1605,6 +1606,47 @@ class TestViewer : public QObject {
     QVERIFY(w.findChild<QLabel*>("stale")->text().isEmpty());
     QVERIFY2(w.pixelInfo() != inspected && w.pixelInfo().startsWith("Pixel (200, "), qPrintable(w.pixelInfo()));
     QVERIFY(w.findChild<QLabel*>("time")->text().contains("from the request to the screen"));
+  }
+
+  // View > New from generator: every generator, its fields at their defaults, loads as the
+  // spec the dialog shows; a bad field is the scene loader's error and the scene stays.
+  void newFromGeneratorOffersEveryGeneratorWithItsParametersAndLoadsItsSpec() {
+    MainWindow w(options());
+    w.show();
+    w.loadBoth(kScene, kCamera);
+    QVERIFY(waitIdle(w));
+    QString spec;
+    QString field, value;
+    auto answer = [&spec, &field, &value] {
+      auto* poll = new QTimer;
+      QObject::connect(poll, &QTimer::timeout, [poll, &spec, &field, &value] {
+        for (QWidget* top : QApplication::topLevelWidgets())
+          if (auto* d = qobject_cast<zbuf::viewer::GeneratorDialog*>(top); d && d->isVisible()) {
+            if (!field.isEmpty()) d->findChild<QLineEdit*>("generator-" + field)->setText(value);
+            spec = d->spec();
+            poll->stop();
+            poll->deleteLater();
+            d->accept();
+            return;
+          }
+      });
+      poll->start(50);
+    };
+    for (const zbuf::viewer::GeneratorKind& kind : zbuf::viewer::generatorKinds()) {
+      answer();
+      QVERIFY(w.newFromGenerator(kind.name));
+      QVERIFY(waitIdle(w));
+      QVERIFY2(w.errorText().isEmpty(), qPrintable(kind.name + ": " + spec + ": " + w.errorText()));
+      QCOMPARE(QString::fromStdString(w.state().scene()->source), spec);
+      QVERIFY2(w.state().scene()->soup.size() > 0, qPrintable(spec));
+      QVERIFY2(w.commandLine().contains(spec), qPrintable(w.commandLine()));
+    }
+    field = "slices", value = "two";
+    answer();
+    QVERIFY(w.newFromGenerator("torus"));
+    QVERIFY(waitIdle(w));
+    QVERIFY2(w.errorText().contains("torus"), qPrintable(w.errorText()));
+    QCOMPARE(QString::fromStdString(w.state().scene()->source), QString("arm:turn=0,shoulder=30,elbow=-45,wrist=20,slices=16"));
   }
 
   // D3 of the viewer issue: every view option on zbuf-view's command line is in force, read
