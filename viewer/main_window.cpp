@@ -167,7 +167,8 @@ void MainWindow::buildUi() {
 
   sceneLabel_ = new QLabel(panel);
   sceneLabel_->setObjectName("scene");
-  sceneLabel_->setWordWrap(true);
+  // One line (a long path would push the tabs down); the whole text is the tooltip.
+  sceneLabel_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
   column->addWidget(sceneLabel_);
   error_ = new QLabel(panel);
   error_->setObjectName("error");
@@ -191,7 +192,7 @@ void MainWindow::buildUi() {
   auto* redrawButton = new QPushButton("Redraw", panel);
   redrawButton->setObjectName("redraw");
   redrawButton->setToolTip("Render the whole job now (F5 or Ctrl+R)");
-  redrawButton->setMinimumHeight(40);
+  redrawButton->setMinimumHeight(32);
   connect(redrawButton, &QPushButton::clicked, this, &MainWindow::redraw);
   column->addWidget(redrawButton);
   time_ = new QLabel(panel);
@@ -945,6 +946,7 @@ void MainWindow::syncWidgets(bool recentre) {
   text += state_.cameraFile().empty() ? (state_.camera() ? QString(", its own camera") : QString(", no camera"))
                                       : ", camera " + q(state_.cameraFile());
   sceneLabel_->setText(text);
+  sceneLabel_->setToolTip(text);
   showCommandLine();
 }
 
