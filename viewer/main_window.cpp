@@ -568,6 +568,10 @@ void MainWindow::buildUi() {
   connect(magnifier_, &QCheckBox::toggled, this, [this](bool on) {
     for (const auto& [name, c] : canvases_) c->setMagnifier(on);
   });
+  trackball_ = new QCheckBox("trackball", right);
+  trackball_->setObjectName("trackball");
+  trackball_->setToolTip("A drag turns the view as a ball under the mouse (Shoemake's arcball: rz too), not by rx "
+                         "and ry; either way the result is the sliders' angles");
   nextDifference_ = new QPushButton("Next difference", right);
   nextDifference_->setObjectName("nextDifference");
   nextDifference_->setToolTip("The next pixel of this class in the comparison: marked, centred, inspected (F6)");
@@ -576,7 +580,7 @@ void MainWindow::buildUi() {
   differenceClass_->setObjectName("differenceClass");
   differenceClass_->addItems(differenceChoices());
   connect(differenceClass_, &QComboBox::currentIndexChanged, this, [this] { markPixel(std::nullopt); });
-  for (QWidget* w : std::initializer_list<QWidget*>{new QLabel("zoom", right), zoom_, zoomLabel_, magnifier_,
+  for (QWidget* w : std::initializer_list<QWidget*>{new QLabel("zoom", right), zoom_, zoomLabel_, magnifier_, trackball_,
                                                     nextDifference_, differenceClass_})
     bar->addWidget(w);
   differenceLabel_ = new QLabel(right);

@@ -280,7 +280,7 @@ class MainWindow : public QMainWindow {
   std::optional<QPoint> marked_;
   std::optional<QPoint> inspected_;  // the pixel the inspector shows, shown again for each new frame
   QComboBox *zoom_ = nullptr, *differenceClass_ = nullptr;
-  QCheckBox* magnifier_ = nullptr;
+  QCheckBox *magnifier_ = nullptr, *trackball_ = nullptr;
   QLabel *zoomLabel_ = nullptr, *differenceLabel_ = nullptr, *navigationHint_ = nullptr, *stale_ = nullptr;
   QPushButton* nextDifference_ = nullptr;
   // The job the median of redraw times belongs to: a new scene, size or sample count starts anew.

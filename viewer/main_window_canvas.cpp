@@ -8,6 +8,7 @@
 
 #include <QScrollBar>
 
+#include "renderer/math/trackball.h"
 #include "renderer/session/navigation.h"
 #include "viewer/main_window.h"
 
@@ -52,8 +53,22 @@ void MainWindow::connectNavigation(Canvas* c) {
     const QPointF d = p - nav_.last;
     nav_.last = p;
     const ViewParams& v = state_.view();
-    if (nav_.mode == Navigation::Orbit) navigate(orbitView(v, d.y() * kDegreesPerPixel, d.x() * kDegreesPerPixel));
-    else navigate(panView(v, d.x() / nav_.canvas->zoom(), d.y() / nav_.canvas->zoom()));  // with the mouse at any zoom
+    if (nav_.mode == Navigation::Orbit && trackball_->isChecked()) {
+      // Shoemake's arcball about the canvas's middle, its radius nearly half the pane.
+      QScrollArea* area = nullptr;
+      for (QScrollArea* a : areas_)
+        if (a->widget() == nav_.canvas) area = a;
+      const QRectF pane = area ? QRectF(nav_.canvas->mapFrom(area->viewport(), QPoint(0, 0)), area->viewport()->size())
+                               : QRectF(nav_.canvas->rect());
+      const QPointF middle = pane.intersected(QRectF(nav_.canvas->rect())).center();
+      const double radius = 0.45 * std::min(pane.width(), pane.height());
+      auto ball = [&](QPointF q) { return glm::dvec2((q.x() - middle.x()) / radius, -(q.y() - middle.y()) / radius); };
+      navigate(turnView(v, glm::mat3_cast(arcballRotation(ball(p - d), ball(p)))));
+    } else if (nav_.mode == Navigation::Orbit) {
+      navigate(orbitView(v, d.y() * kDegreesPerPixel, d.x() * kDegreesPerPixel));
+    } else {
+      navigate(panView(v, d.x() / nav_.canvas->zoom(), d.y() / nav_.canvas->zoom()));  // with the mouse at any zoom
+    }
   });
   connect(c, &Canvas::buttonReleased, this, [this](Qt::MouseButton b, QPointF p) {
     if (b != nav_.button) return;

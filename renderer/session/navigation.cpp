@@ -24,7 +24,10 @@ double wrapDegrees(double a) {
 }  // namespace
 
 ViewParams orbitView(const ViewParams& view, double degreesX, double degreesY) {
-  const glm::dmat3 turn = glm::dmat3(glm::eulerAngleY(glm::radians(degreesY)) * glm::eulerAngleX(glm::radians(degreesX)));
+  return turnView(view, glm::dmat3(glm::eulerAngleY(glm::radians(degreesY)) * glm::eulerAngleX(glm::radians(degreesX))));
+}
+
+ViewParams turnView(const ViewParams& view, const glm::dmat3& turn) {
   const glm::dmat3 r = turn * rotationOf(view);
   // R = Rz Ry Rx: glm's ZYX decomposition of the same product gives (rz, ry, rx).
   double z = 0, y = 0, x = 0;

@@ -6,6 +6,8 @@
 
 #include <optional>
 
+#include <glm/mat3x3.hpp>
+
 #include "renderer/math/camera.h"
 #include "renderer/scene/triangle_soup.h"
 #include "renderer/view/view.h"
@@ -19,6 +21,10 @@ namespace zbuf {
 // (where the frustum centre is before R) as it was. rx, ry, rz are the Euler angles of R'
 // (contract order: Rz Ry Rx), each in [-180, 180].
 ViewParams orbitView(const ViewParams& view, double degreesX, double degreesY);
+
+// The same for any turn in eye space (x right, y up, z toward the viewer), as the view's
+// trackball gives it (renderer/math/trackball.h): R' = turn R, t' = turn t.
+ViewParams turnView(const ViewParams& view, const glm::dmat3& turn);
 
 // Moves the scene by (dxPixels, dyPixels) on the canvas (x right, y down), measured on the
 // plane of the frustum centre, where the canvas is 2 d1 tan(fov/2) high: tx, ty change.

@@ -78,6 +78,22 @@ TEST_CASE("A turn of the view keeps the point at the frustum centre there and ad
     CHECK(glm::length(w1 - w0) < 1e-9);
     CHECK(turned.rx != v.rx);
   }
+  // Any turn (the trackball's) keeps it too.
+  {
+    ViewParams v;
+    v.rx = 40, v.ry = 100, v.rz = -30, v.tx = 1, v.ty = 0.5, v.tz = -0.7;
+    const glm::dvec4 centre = glm::inverse(makeViewMatrices(v, std::nullopt).eyeFromWorld) * glm::dvec4(0, 0, -v.d1, 1);
+    const glm::dmat3 turn(glm::rotate(glm::dmat4(1), 0.7, glm::normalize(glm::dvec3(1, 2, 3))));
+    const ViewParams turned = turnView(v, turn);
+    CHECK(glm::length(windowOf(turned, std::nullopt, glm::dvec3(centre)) - windowOf(v, std::nullopt, glm::dvec3(centre))) < 1e-9);
+    // The whole view turned: the eye-space image of any point is turn times what it was
+    // about the frustum centre.
+    const glm::dvec3 p(0.3, -0.2, 0.9);
+    const glm::dvec3 e0 = glm::dvec3(makeViewMatrices(v, std::nullopt).eyeFromWorld * glm::dvec4(p, 1));
+    const glm::dvec3 e1 = glm::dvec3(makeViewMatrices(turned, std::nullopt).eyeFromWorld * glm::dvec4(p, 1));
+    const glm::dvec3 c(0, 0, -v.d1);
+    CHECK(glm::length((e1 - c) - turn * (e0 - c)) < 1e-9);
+  }
   // From no rotation, a turn about one axis is that slider alone.
   ViewParams v;
   CHECK(orbitView(v, 0, 30).ry == Approx(30));

@@ -1400,6 +1400,19 @@ class TestViewer : public QObject {
     QCOMPARE(w.hierarchy().selected(), 2);
     QCOMPARE(w.state().view().rx, before.rx);
 
+    // The trackball: a drag across the middle turns about the eye's y axis (and no other), a
+    // circle around the rim about its z axis; both are the sliders' angles.
+    w.findChild<QCheckBox*>("trackball")->setChecked(true);
+    {
+      const zbuf::ViewParams t0 = w.state().view();
+      auto* area = w.findChild<QScrollArea*>("area-color");
+      const QPointF middle = c->mapFrom(area->viewport(), area->viewport()->rect().center());
+      drag(c, middle - QPointF(20, 0), middle + QPointF(20, 0), 4);
+      QVERIFY(waitIdle(w));
+      QVERIFY2(w.state().view().ry != t0.ry, "the trackball did not turn the view");
+      QVERIFY2(canvasMatchesItsCommandLine(w, why), qPrintable(why));
+      w.findChild<QCheckBox*>("trackball")->setChecked(false);
+    }
     // With a tool that owns the left button, the right button turns.
     w.findChild<QComboBox*>("tool")->setCurrentText("move");
     QVERIFY(w.findChild<QLabel*>("navigationHint")->text().startsWith("Right drag"));
