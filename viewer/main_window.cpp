@@ -90,6 +90,15 @@ MainWindow::MainWindow(ViewerOptions options, QWidget* parent)
   buildUi();
   buildMenus();
   connect(worker_.get(), &RenderWorker::frameReady, this, &MainWindow::onFrame, Qt::QueuedConnection);
+  // A long redraw says how far it is: each sample pass as it is done.
+  connect(worker_.get(), &RenderWorker::passDone, this, [this](std::uint64_t serial, int done, int total) {
+    if (serial != wantedSerial_ || (shown_ && shown_->serial == serial)) return;
+    time_->setText(QString("rendering: %1 of %2 sample passes done, %3 ms so far%4")
+                       .arg(done)
+                       .arg(total)
+                       .arg(double(requested_.nsecsElapsed()) / 1e6, 0, 'f', 0)
+                       .arg(compare_->isChecked() ? "; then OpenGL's passes and the comparison" : ""));
+  }, Qt::QueuedConnection);
   for (int i = 0; i < 2; ++i) {
     editViews_[std::size_t(i)].worker = std::make_unique<RenderWorker>();
     connect(editViews_[std::size_t(i)].worker.get(), &RenderWorker::frameReady, this,

@@ -112,6 +112,7 @@ void RenderWorker::render(RenderTask task) {
       soFar.reset(req.job.width, req.job.height);
       observer = [&](int k, const RenderResult& pass) {
         if (superseded()) throw Superseded{};
+        emit passDone(req.serial, k, int(req.passes.size()));
         if (!task.progressive || k == int(req.passes.size())) return;
         soFar.add(pass.rgb, pass.depth);
         auto partial = std::make_shared<Frame>();

@@ -75,6 +75,8 @@ class RenderWorker : public QObject {
 
  signals:
   void frameReady(std::shared_ptr<const zbuf::viewer::Frame> frame);
+  // A sample pass of request `serial` is done (`done` of `total`), for a long redraw's progress.
+  void passDone(std::uint64_t serial, int done, int total);
 
  private:
   void run();
