@@ -3,7 +3,6 @@
 
 #include <algorithm>
 #include <bit>
-#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -115,15 +114,24 @@ bool isGltfName(const std::string& path) { return hasExtension(path, ".gltf") ||
 
 namespace {
 
-// The graph through Assimp's exporter `format` ("gltf2", "ply", ...), written as `path`.
+// The folder a save writes into; SceneError when it does not exist.
+std::filesystem::path targetFolder(const std::string& path) {
+  const std::filesystem::path target(path);
+  const std::filesystem::path folder = target.has_parent_path() ? target.parent_path() : std::filesystem::path(".");
+  std::error_code ec;
+  if (!std::filesystem::is_directory(folder, ec))
+    throw SceneError(path + ": the folder " + folder.string() + " does not exist");
+  return folder;
+}
+
+// The graph through Assimp's exporter `format` ("gltf2", "glb2"), written as `path`.
 void exportGraph(const SceneGraph& graph, const std::string& path, const char* format, const char* what,
                  int sphereSlices, int sphereStacks) {
   graph.validate();
   namespace fs = std::filesystem;
   const fs::path target(path);
-  const fs::path folder = target.has_parent_path() ? target.parent_path() : fs::path(".");
+  const fs::path folder = targetFolder(path);
   std::error_code ec;
-  if (!fs::is_directory(folder, ec)) throw SceneError(path + ": the folder " + folder.string() + " does not exist");
 
   auto scene = std::make_unique<aiScene>();
   std::vector<const Object*> objects;
@@ -200,12 +208,6 @@ void saveGltf(const SceneGraph& graph, const std::string& path, int sphereSlices
   exportGraph(graph, path, hasExtension(path, ".glb") ? "glb2" : "gltf2", "glTF", sphereSlices, sphereStacks);
 }
 
-namespace {
-
-std::uint8_t channel(float c) { return std::uint8_t(std::lround(std::clamp(double(c), 0.0, 1.0) * 255)); }
-
-}  // namespace
-
 // Written here, not by Assimp's exporter: the one in Debian 12 (5.2) writes binary colours as
 // four floats under a header that declares four uchars (assimp issue 3827), so its binary
 // files cannot be read; and a PLY has one vertex element, so when any object is painted every
@@ -213,11 +215,7 @@ std::uint8_t channel(float c) { return std::uint8_t(std::lround(std::clamp(doubl
 void savePly(const SceneGraph& graph, const std::string& path, bool binary, int sphereSlices, int sphereStacks) {
   if (!hasExtension(path, ".ply")) throw SceneError(path + ": expected a .ply file name");
   graph.validate();
-  namespace fs = std::filesystem;
-  const fs::path target(path);
-  const fs::path folder = target.has_parent_path() ? target.parent_path() : fs::path(".");
-  std::error_code ec;
-  if (!fs::is_directory(folder, ec)) throw SceneError(path + ": the folder " + folder.string() + " does not exist");
+  targetFolder(path);
 
   // PLY has no hierarchy: the geometry goes in world space.
   const Scene world = flatten(graph).scene;
@@ -248,16 +246,17 @@ void savePly(const SceneGraph& graph, const std::string& path, bool binary, int 
   for (const ExportTriangles& m : meshes)
     for (std::size_t i = 0; i < m.positions.size(); ++i) {
       const glm::vec3& p = m.positions[i];
+      // 8 bits a channel, rounded as the renderer rounds a material's colour (packRgb).
+      const std::uint32_t rgb = coloured ? packRgb(m.colours[i]) : 0;
+      const std::uint8_t r = std::uint8_t(rgb >> 16), g = std::uint8_t(rgb >> 8), b = std::uint8_t(rgb);
       if (binary) {
         put(p.x), put(p.y), put(p.z);
-        if (coloured) put(channel(m.colours[i].r)), put(channel(m.colours[i].g)), put(channel(m.colours[i].b));
+        if (coloured) put(r), put(g), put(b);
         continue;
       }
       // %.9g: a float's shortest exact decimal is at most nine digits.
       int n = std::snprintf(line, sizeof line, "%.9g %.9g %.9g", double(p.x), double(p.y), double(p.z));
-      if (coloured)
-        n += std::snprintf(line + n, sizeof line - std::size_t(n), " %d %d %d", channel(m.colours[i].r),
-                           channel(m.colours[i].g), channel(m.colours[i].b));
+      if (coloured) n += std::snprintf(line + n, sizeof line - std::size_t(n), " %d %d %d", r, g, b);
       out.append(line, std::size_t(n));
       out += '\n';
     }

@@ -59,6 +59,19 @@ std::string tempPath(const std::string& name) {
   return (dir / name).string();
 }
 
+// Every vertex's diffuse colour, object after object, from a scene read back whose objects
+// all bind materials per vertex (as vertex colours read back).
+std::vector<glm::vec3> vertexColours(const Scene& scene) {
+  std::vector<glm::vec3> colours;
+  for (const Object& b : scene.objects) {
+    const PolySet& bps = std::get<PolySet>(b.shape);
+    REQUIRE(bps.materialBinding == MaterialBinding::PerVertex);
+    for (std::size_t i = 0; i < bps.positions.size(); ++i)
+      colours.push_back(b.materials.at(std::size_t(bps.materialIndices.at(i))).diffColor);
+  }
+  return colours;
+}
+
 }  // namespace
 
 TEST_CASE("A node's transform scales, then rotates, then translates (T R S), and a child's world is its parent's "
@@ -256,13 +269,7 @@ TEST_CASE("Per-vertex colours saved as PLY and glTF read back as per-vertex mate
     const TriangleSoup got = triangulate(back);
     REQUIRE(got.size() == want.size());
     // The same triangles (in the same order) with the same colour at each vertex.
-    std::vector<glm::vec3> colours;
-    for (const Object& b : back.objects) {
-      const PolySet& bps = std::get<PolySet>(b.shape);
-      REQUIRE(bps.materialBinding == MaterialBinding::PerVertex);
-      for (std::size_t i = 0; i < bps.positions.size(); ++i)
-        colours.push_back(b.materials.at(std::size_t(bps.materialIndices.at(i))).diffColor);
-    }
+    const std::vector<glm::vec3> colours = vertexColours(back);
     REQUIRE(colours.size() == 3 * want.size());
     for (std::size_t k = 0; k < 3 * want.size(); ++k) {
       INFO(name << " vertex " << k);
@@ -297,13 +304,7 @@ TEST_CASE("A PLY of a painted and an unpainted object gives every vertex a colou
     const std::string path = tempPath(binary ? "mixed-binary.ply" : "mixed.ply");
     savePly(g, path, binary);
     const Scene back = flatten(loadHierarchy(path)).scene;
-    std::vector<glm::vec3> colours;
-    for (const Object& b : back.objects) {
-      const PolySet& bps = std::get<PolySet>(b.shape);
-      REQUIRE(bps.materialBinding == MaterialBinding::PerVertex);
-      for (std::size_t i = 0; i < bps.positions.size(); ++i)
-        colours.push_back(b.materials.at(std::size_t(bps.materialIndices.at(i))).diffColor);
-    }
+    const std::vector<glm::vec3> colours = vertexColours(back);
     const TriangleSoup want = triangulate(flatten(g).scene);
     REQUIRE(colours.size() == 3 * want.size());
     const std::size_t painted = 3 * triangulate(Scene{{}, {}, {o}}).size();

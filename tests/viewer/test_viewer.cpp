@@ -131,17 +131,19 @@ void typeInto(MainWindow& w, const char* name, const QString& text) {
   QTest::keyClick(field, Qt::Key_Return);
 }
 
-// The canvas against what the window's copied command line draws in zbuf render.
-bool canvasMatchesItsCommandLine(MainWindow& w, QString& why) {
+// The canvas against what `command` (the window's copied command line unless given) draws
+// in zbuf render, within `tolerance` per channel.
+bool canvasMatchesItsCommandLine(MainWindow& w, QString& why, QString command = {}, int tolerance = 0) {
+  if (command.isEmpty()) command = w.commandLine();
   QTemporaryDir dir;
   const QString png = dir.filePath("render.png");
-  if (runShell(withExe(w.commandLine()) + " -o " + png) != 0) {
-    why = "zbuf render failed: " + w.commandLine();
+  if (runShell(withExe(command) + " -o " + png) != 0) {
+    why = "zbuf render failed: " + command;
     return false;
   }
   int pw = 0, ph = 0;
   const std::vector<std::uint8_t> rgb = zbuf::readRgb8(png.toStdString(), pw, ph);
-  return sameImage(w.canvas("color")->image(), pw, ph, rgb, why);
+  return sameImage(w.canvas("color")->image(), pw, ph, rgb, why, tolerance);
 }
 
 // The window as the older tests drive it: canvases at 1:1 (a click at (x, y) is pixel
@@ -1258,17 +1260,14 @@ class TestViewer : public QObject {
              {"painted.sc", false}, {"painted-binary.sc", true}}) {
       const QString file = dir.filePath(name);
       QVERIFY2(w.saveScene(file, binary), qPrintable(name + ": " + w.errorText()));
-      const QString png = dir.filePath(name + ".png");
-      QString reload = command;
-      reload.replace(scene, file);
-      QVERIFY2(runShell(withExe(reload) + " -o " + png) == 0, qPrintable(name + ": zbuf render failed: " + reload));
-      int pw = 0, ph = 0;
-      const std::vector<std::uint8_t> rgb = zbuf::readRgb8(png.toStdString(), pw, ph);
-      // PLY holds colours as 8-bit channels (Assimp writes uchar red, green, blue), so a
-      // material of 0.3 comes back as 77/255: one level either way is the format's, no more.
+      // The saved file is the scene's source now: the window's own command line reloads it.
+      const QString reload = w.commandLine();
+      QVERIFY2(reload.contains(file) && !reload.contains(scene), qPrintable(reload));
+      // PLY holds colours as 8-bit channels (uchar red, green, blue), so a material of 0.3
+      // comes back as 77/255: one level either way is the format's, no more.
       const int tolerance = name.endsWith(".ply") ? 1 : 0;
       QString why;
-      QVERIFY2(sameImage(w.canvas("color")->image(), pw, ph, rgb, why, tolerance), qPrintable(name + ": " + why));
+      QVERIFY2(canvasMatchesItsCommandLine(w, why, reload, tolerance), qPrintable(name + ": " + why));
     }
   }
 
