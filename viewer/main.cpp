@@ -131,7 +131,9 @@ int main(int argc, char** argv) {
       }
     }
     // A scene with no camera opens fitted into the view, unless the command line gave the view.
-    if (!a.view.givesSliders() && !window.state().camera()) window.fitView();
+    if (!a.view.givesSliders() && !window.state().camera() &&
+        window.state().view().projection.kind != zbuf::Projection::ClipSpace)
+      window.fitView();
     if (const auto tool = zbuf::viewer::kToolNames.parse(a.tool)) window.hierarchyPanel()->setTool(*tool);
     if (!a.select.empty()) {
       const auto& nodes = window.hierarchy().graph().nodes;

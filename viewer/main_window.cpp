@@ -43,6 +43,7 @@
 #include "renderer/scene/gltf_hierarchy.h"
 #include "renderer/io/image_io.h"
 #include "renderer/scene/composer.h"
+#include "renderer/session/navigation.h"
 #include "renderer/view/sample_offsets.h"
 #include "harness/compare.h"
 #include "harness/suite.h"
@@ -55,6 +56,8 @@ constexpr int kRecentMax = 8;
 constexpr int kMinimumWidth = 960, kMinimumHeight = 600;
 constexpr int kMedianOf = 10;
 constexpr double kCheapRedrawMs = 50;  // auto-redraw redraws on every change below this
+// The zoom box's scales, in its order (0: fit the pane).
+constexpr double kZoomScales[] = {0, 1, 2, 4, 8};
 
 QString q(const std::string& s) { return QString::fromStdString(s); }
 
@@ -263,12 +266,8 @@ void MainWindow::buildUi() {
     auto* button = new QPushButton(text, files);
     button->setObjectName(name);
     button->setToolTip(text + " (" + key.toString(QKeySequence::NativeText) + ")");
-    auto* action = new QAction(text, this);
-    action->setObjectName("action-" + name);
-    action->setShortcut(key);
-    connect(action, &QAction::triggered, this, fn);
+    QAction* action = addShortcut(name, text, key, fn);
     connect(button, &QPushButton::clicked, action, &QAction::trigger);
-    addAction(action);
     filesGrid->addWidget(button, k / 2, k % 2);
     ++k;
   }
@@ -376,13 +375,8 @@ void MainWindow::buildUi() {
   for (const auto& [name, key, fn] : std::vector<std::tuple<QString, QKeySequence, std::function<void()>>>{
            {"prevFrame", QKeySequence("Ctrl+Left"), [this] { stepFrame(-1); }},
            {"nextFrame", QKeySequence("Ctrl+Right"), [this] { stepFrame(1); }},
-           {"play", QKeySequence("Ctrl+P"), [this] { play_->toggle(); }}}) {
-    auto* action = new QAction(name, this);
-    action->setObjectName("action-" + name);
-    action->setShortcut(key);
-    connect(action, &QAction::triggered, this, fn);
-    addAction(action);
-  }
+           {"play", QKeySequence("Ctrl+P"), [this] { play_->toggle(); }}})
+    addShortcut(name, name, key, fn);
 
   // The projection (contract 2b): the kind, its parameters, and presets.
   auto* projectionBox = new QGroupBox("Projection (contract section 2b)", panel);
@@ -532,14 +526,8 @@ void MainWindow::buildUi() {
     const QString p = pickFile("Save hierarchy (glTF 2.0)", "glTF (*.gltf *.glb)", true);
     if (!p.isEmpty()) saveHierarchy(p);
   });
-  for (const auto& [name, key, fn] : std::vector<std::tuple<QString, QKeySequence, void (MainWindow::*)()>>{
-           {"undo", QKeySequence::Undo, &MainWindow::undoEdit}, {"redo", QKeySequence::Redo, &MainWindow::redoEdit}}) {
-    auto* action = new QAction(name == "undo" ? "Undo edit" : "Redo edit", this);
-    action->setObjectName("action-" + name);
-    action->setShortcut(key);
-    connect(action, &QAction::triggered, this, fn);
-    addAction(action);
-  }
+  addShortcut("undo", "Undo edit", QKeySequence::Undo, [this] { undoEdit(); });
+  addShortcut("redo", "Redo edit", QKeySequence::Redo, [this] { redoEdit(); });
 
   edit_ = new EditPanel(panel);
   editingTab->addWidget(edit_);
@@ -564,10 +552,8 @@ void MainWindow::buildUi() {
   zoom_->setObjectName("zoom");
   zoom_->addItems({"fit", "1:1", "2x", "4x", "8x"});
   zoom_->setToolTip("Every canvas's zoom, pixels drawn as blocks (Ctrl+wheel steps through these)");
-  connect(zoom_, &QComboBox::currentIndexChanged, this, [this](int i) {
-    static constexpr double kScales[] = {0, 1, 2, 4, 8};
-    setCanvasZoom(kScales[std::clamp(i, 0, 4)]);
-  });
+  connect(zoom_, &QComboBox::currentIndexChanged, this,
+          [this](int i) { setCanvasZoom(kZoomScales[std::size_t(std::clamp(i, 0, int(std::size(kZoomScales)) - 1))]); });
   zoomLabel_ = new QLabel(right);
   zoomLabel_->setObjectName("zoomScale");
   zoomLabel_->setMinimumWidth(44);
@@ -703,36 +689,37 @@ void MainWindow::buildUi() {
       w->setFocusPolicy(Qt::StrongFocus);
       w->installEventFilter(this);
     }
-  for (const auto& [name, key, fn] : std::vector<std::tuple<QString, QKeySequence, std::function<void()>>>{
-           {"fitView", QKeySequence("F"), [this] { fitView(); }},
-           {"nextDifference", QKeySequence("F6"), [this] { nextDifference(); }}}) {
-    auto* action = new QAction(name == "fitView" ? "Fit view" : "Next difference", this);
-    action->setObjectName("action-" + name);
-    action->setShortcut(key);
-    connect(action, &QAction::triggered, this, fn);
-    addAction(action);
-  }
+  addShortcut("fitView", "Fit view", QKeySequence("F"), [this] { fitView(); });
+  addShortcut("nextDifference", "Next difference", QKeySequence("F6"), [this] { nextDifference(); });
   setMinimumSize(kMinimumWidth, kMinimumHeight);
   resize(1280, 720);
-  {
-    const double scale = options_.zoom;
-    const int index = scale == 1 ? 1 : scale == 2 ? 2 : scale == 4 ? 3 : scale == 8 ? 4 : 0;
-    zoom_->setCurrentIndex(index);
-    zoomScale_ = index == 0 ? 0 : scale;
-  }
+  // The zoom asked for at start, if the box has it; else fit.
+  const auto* start = std::find(std::begin(kZoomScales), std::end(kZoomScales), options_.zoom);
+  zoom_->setCurrentIndex(start == std::end(kZoomScales) ? 0 : int(start - std::begin(kZoomScales)));
+  zoomScale_ = start == std::end(kZoomScales) ? 0 : *start;
 }
 
 bool MainWindow::eventFilter(QObject* watched, QEvent* event) {
-  if (event->type() == QEvent::Resize && colorArea_ && watched == colorArea_->viewport()) {
-    if (!(zoomScale_ > 0)) applyZoom();
-  } else if (event->type() == QEvent::Wheel) {
+  if (colorArea_ && watched == colorArea_->viewport()) {
+    if (event->type() == QEvent::Resize && !(zoomScale_ > 0)) applyZoom();
+  } else if (event->type() == QEvent::Wheel) {  // a panel's slider, box or spin box
     auto* w = qobject_cast<QWidget*>(watched);
-    if (w && !w->hasFocus() && !qobject_cast<Canvas*>(w)) {
+    if (w && !w->hasFocus()) {
       event->ignore();  // not handled here: it goes on to the scrolling pane
       return true;
     }
   }
   return QMainWindow::eventFilter(watched, event);
+}
+
+QAction* MainWindow::addShortcut(const QString& name, const QString& text, const QKeySequence& key,
+                                 std::function<void()> fn) {
+  auto* action = new QAction(text, this);
+  action->setObjectName("action-" + name);
+  action->setShortcut(key);
+  connect(action, &QAction::triggered, this, std::move(fn));
+  addAction(action);
+  return action;
 }
 
 void MainWindow::addSliders(QLayout* layout, QWidget* parent, const std::vector<SliderSpec>& rows) {
@@ -862,7 +849,7 @@ void MainWindow::finishLoad() {
     }
   } else if (r.scene && !state_.camera()) {
     // No camera to look through: the whole scene in view, not the default view's guess.
-    if (const auto fitted = fitView(state_.view(), state_.camera(), state_.scene()->soup.bounds)) {
+    if (const auto fitted = zbuf::fitView(state_.view(), state_.camera(), state_.scene()->soup.bounds)) {
       try {
         state_.setView(*fitted);
       } catch (const ViewError&) {
@@ -1149,13 +1136,14 @@ void MainWindow::setCompare(bool on) { compare_->setChecked(on); }
 
 void MainWindow::changed() {
   showCommandLine();
-  const bool cheap = !shown_ || !shown_->final || shown_->redrawMs + shown_->idsMs + shown_->openglMs < kCheapRedrawMs;
-  if (autoRedraw_->isChecked() && (cheap || options_.autoRedraw)) {
+  // What the last whole frame cost the worker: the redraw, the triangle ids and OpenGL.
+  const double lastMs = shown_ && shown_->final ? shown_->redrawMs + shown_->idsMs + shown_->openglMs : 0;
+  if (autoRedraw_->isChecked() && (lastMs < kCheapRedrawMs || options_.autoRedraw)) {
     redraw();
     return;
   }
   stale_->setText(autoRedraw_->isChecked()
-                      ? QString("Out of date: the last redraw took %1 ms - Redraw (F5)").arg(shown_->redrawMs, 0, 'f', 0)
+                      ? QString("Out of date: the last frame took %1 ms - Redraw (F5)").arg(lastMs, 0, 'f', 0)
                       : QString("Out of date - Redraw (F5)"));
 }
 
@@ -1285,8 +1273,8 @@ void MainWindow::onFrame(std::shared_ptr<const Frame> frame) {
   display.start();
   canvas("color")->setImage(toQImage(w, h, frame->result.rgb));
   canvas("depth")->setImage(toQImage(w, h, frame->depthVis));
-  applyZoom();
   if (!frame->final) {
+    applyZoom();
     canvas("color")->repaint();
     time_->setText(QString("pass %1 of %2 (progressive), %3 ms so far").arg(frame->passesDone).arg(frame->passes)
                        .arg(double(requested_.nsecsElapsed()) / 1e6, 0, 'f', 0));

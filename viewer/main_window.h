@@ -169,6 +169,8 @@ class MainWindow : public QMainWindow {
     QString name, label, tip;
   };
   void addSliders(QLayout* layout, QWidget* parent, const std::vector<SliderSpec>& rows);
+  // A window-wide shortcut named action-NAME (the menus sort actions by that name).
+  QAction* addShortcut(const QString& name, const QString& text, const QKeySequence& key, std::function<void()> fn);
   void startLoad(const QString& scenePath, const QString& cameraPath);
   void finishLoad();
   void syncWidgets(bool recentre);
@@ -176,8 +178,6 @@ class MainWindow : public QMainWindow {
   void changed();  // the state changed: redraw if auto-redraw is on
   void showError(const QString& text);
   void navigate(const ViewParams& view);  // a mouse step: the sliders' values, then a redraw
-  static std::optional<ViewParams> fitView(const ViewParams& view, const std::optional<Camera>& camera,
-                                           const Bounds3& bounds);
   void connectNavigation(Canvas* canvas);
   void updateNavigationHint();  // which buttons navigate with the tool chosen
   void applyZoom();

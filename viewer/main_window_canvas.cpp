@@ -21,17 +21,23 @@ constexpr double kClickSlop = 3;          // screen pixels a click may wander an
 
 QString q(const std::string& s) { return QString::fromStdString(s); }
 
-// The difference classes "Next difference" steps through: all real errors, or one class.
+// The difference classes "Next difference" steps through, after its first choice, all real
+// errors; the box names them as the harness does (toString).
+constexpr PixelClass kDifferenceClasses[] = {PixelClass::Edge,  PixelClass::Tie,   PixelClass::Missing, PixelClass::Extra,
+                                             PixelClass::Wrong, PixelClass::Depth, PixelClass::Gap};
+
 bool wanted(PixelClass c, int choice) {
-  static constexpr PixelClass kChoices[] = {PixelClass::Edge,  PixelClass::Tie,   PixelClass::Missing, PixelClass::Extra,
-                                            PixelClass::Wrong, PixelClass::Depth, PixelClass::Gap};
   if (choice <= 0) return isRealError(c);
-  return std::size_t(choice - 1) < std::size(kChoices) && c == kChoices[choice - 1];
+  return std::size_t(choice - 1) < std::size(kDifferenceClasses) && c == kDifferenceClasses[choice - 1];
 }
 
 }  // namespace
 
-QStringList MainWindow::differenceChoices() { return {"real errors", "edge", "tie", "missing", "extra", "wrong", "depth", "gap"}; }
+QStringList MainWindow::differenceChoices() {
+  QStringList choices{"real errors"};
+  for (const PixelClass c : kDifferenceClasses) choices << toString(c);
+  return choices;
+}
 
 void MainWindow::connectNavigation(Canvas* c) {
   connect(c, &Canvas::buttonPressed, this, [this, c](Qt::MouseButton b, QPointF p, Qt::KeyboardModifiers) {
@@ -103,18 +109,14 @@ void MainWindow::navigate(const ViewParams& view) {
 }
 
 void MainWindow::fitView() {
-  const auto fitted = fitView(state_.view(), state_.camera(), state_.scene()->soup.bounds);
+  const auto fitted = zbuf::fitView(state_.view(), state_.camera(), state_.scene()->soup.bounds);
   if (!fitted) {
-    showError("Fit view: the scene has no finite vertex to fit");
+    showError(state_.view().projection.kind == Projection::ClipSpace
+                  ? "Fit view: the clip-space projection has no view to fit (its scene is clip coordinates)"
+                  : "Fit view: the scene has no finite vertex to fit");
     return;
   }
   navigate(*fitted);
-}
-
-std::optional<ViewParams> MainWindow::fitView(const ViewParams& view, const std::optional<Camera>& camera,
-                                              const Bounds3& bounds) {
-  if (view.projection.kind == Projection::ClipSpace) return std::nullopt;  // no view to fit: the scene is clip space
-  return zbuf::fitView(view, camera, bounds);
 }
 
 void MainWindow::setCanvasZoom(double scale) {
@@ -176,16 +178,14 @@ bool MainWindow::nextDifference() {
   const std::size_t n = classes.size();
   std::size_t count = 0, rank = 0;
   const std::size_t start = marked_ ? std::size_t(marked_->y()) * std::size_t(w) + std::size_t(marked_->x()) + 1 : 0;
-  std::optional<std::size_t> found;
+  std::optional<std::size_t> found, first;
   for (std::size_t i = 0; i < n; ++i) {
     if (!wanted(classes[i], choice)) continue;
     ++count;
+    if (!first) first = i;
     if (!found && i >= start) found = i, rank = count;
   }
-  if (!found && count > 0) {  // past the last: around to the first
-    for (std::size_t i = 0; i < n && !found; ++i)
-      if (wanted(classes[i], choice)) found = i, rank = 1;
-  }
+  if (!found && first) found = first, rank = 1;  // past the last: around to the first
   if (!found) {
     differenceLabel_->setText("No " + differenceClass_->currentText() + " pixels in this frame");
     markPixel(std::nullopt);

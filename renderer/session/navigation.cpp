@@ -66,7 +66,7 @@ ViewParams dollyView(const ViewParams& view, double notches) {
 }
 
 std::optional<ViewParams> fitView(const ViewParams& view, const std::optional<Camera>& camera, const Bounds3& bounds) {
-  if (bounds.empty()) return std::nullopt;
+  if (bounds.empty() || view.projection.kind == Projection::ClipSpace) return std::nullopt;  // clip space: no view to fit
   const glm::dvec3 centre = (bounds.lo + bounds.hi) / 2.0;
   double radius = glm::length(bounds.hi - bounds.lo) / 2;
   if (!std::isfinite(radius) || !std::isfinite(centre.x + centre.y + centre.z)) return std::nullopt;

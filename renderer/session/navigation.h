@@ -40,7 +40,8 @@ ViewParams dollyView(const ViewParams& view, double notches);
 // centre of the box's bounding sphere at the frustum centre (the rotations stay), d1 makes the
 // sphere fit the narrower of the two fields of view with 5 % to spare, and d2 spans the
 // sphere (2.02 radii), as loading a camera fits it. fov stays unless it is outside [5, 150]
-// degrees (then 45). Nullopt when the bounds are empty or not finite.
+// degrees (then 45). Nullopt when the bounds are empty or not finite, and for the clip-space
+// projection (its scene is already clip coordinates: no view moves it).
 std::optional<ViewParams> fitView(const ViewParams& view, const std::optional<Camera>& camera, const Bounds3& bounds);
 
 }  // namespace zbuf

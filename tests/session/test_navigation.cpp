@@ -60,6 +60,10 @@ TEST_CASE("Fit view puts every vertex of every bundled example and generator ins
   }
   ViewParams v;
   CHECK_FALSE(fitView(v, std::nullopt, Bounds3{}));
+  Bounds3 unit;
+  unit.add(glm::dvec3(-1)), unit.add(glm::dvec3(1));
+  v.projection.kind = Projection::ClipSpace;  // the scene is clip coordinates: nothing to fit
+  CHECK_FALSE(fitView(v, std::nullopt, unit));
 }
 
 TEST_CASE("A turn of the view keeps the point at the frustum centre there and adds to rx and ry",
