@@ -1,6 +1,7 @@
 // A canvas of the viewer. See canvas.h.
 #include "viewer/canvas.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
@@ -76,11 +77,13 @@ void Canvas::paintEvent(QPaintEvent*) {
   }
   int x = 0, y = 0;
   if (magnifier_ && mouse_ && pixelAt(*mouse_, x, y)) {
-    // Beside the mouse, on the side with room, never under it.
+    // Beside the mouse, on the side with room; inside the canvas always (on a canvas too small
+    // for both, over the mouse rather than cut off).
     const int side = kMagnified * kMagnifierPixels;
     QPoint at = mouse_->toPoint() + QPoint(24, 24);
     if (at.x() + side > width()) at.setX(int(mouse_->x()) - 24 - side);
     if (at.y() + side > height()) at.setY(int(mouse_->y()) - 24 - side);
+    at = QPoint(std::clamp(at.x(), 0, std::max(0, width() - side)), std::clamp(at.y(), 0, std::max(0, height() - side)));
     const QRect box(at, QSize(side, side));
     const QRect source(x - kMagnifierPixels / 2, y - kMagnifierPixels / 2, kMagnifierPixels, kMagnifierPixels);
     painter.fillRect(box, Qt::black);
