@@ -69,7 +69,7 @@ Object transformed(const Object& object, const glm::dmat4& m, bool mirrored) {
     return out;
   }
   PolySet& ps = std::get<PolySet>(out.shape);
-  for (glm::vec3& p : ps.positions) p = glm::vec3(m * glm::dvec4(glm::dvec3(p), 1.0));
+  for (glm::vec3& p : ps.positions) p = flattenedPosition(m, p);
   const glm::dmat3 normalMatrix = glm::transpose(glm::inverse(linear));
   for (glm::vec3& n : ps.normals) {
     const glm::dvec3 t = normalMatrix * glm::dvec3(n);
@@ -97,20 +97,37 @@ FlatScene flatten(const SceneGraph& graph) {
   FlatScene flat;
   flat.scene.lights = graph.lights;
   flat.scene.camera = graph.camera;
-  std::vector<glm::dmat4> world(graph.nodes.size());
+  const std::vector<NodePlacement> placements = nodePlacements(graph);
   for (std::size_t i = 0; i < graph.nodes.size(); ++i) {
-    const SceneNode& node = graph.nodes[i];
-    world[i] = node.parent < 0 ? node.transform.matrix() : world[std::size_t(node.parent)] * node.transform.matrix();
-    const bool mirrored = glm::determinant(glm::dmat3(world[i])) < 0;
-    // Identity (every node of a flat hierarchy): the objects as they are, bit for bit (a
-    // sphere's frame would otherwise be renormalized).
-    const bool identity = world[i] == glm::dmat4(1.0);
-    for (const Object& o : node.geometry) {
-      flat.scene.objects.push_back(identity ? o : transformed(o, world[i], mirrored));
+    const NodePlacement& at = placements[i];
+    for (const Object& o : graph.nodes[i].geometry) {
+      flat.scene.objects.push_back(at.identity ? o : transformed(o, at.worldFromNode, at.mirrored));
       flat.objectNode.push_back(int(i));
     }
   }
   return flat;
+}
+
+std::vector<NodePlacement> nodePlacements(const SceneGraph& graph) {
+  std::vector<NodePlacement> out(graph.nodes.size());
+  for (std::size_t i = 0; i < graph.nodes.size(); ++i) {
+    const SceneNode& node = graph.nodes[i];
+    NodePlacement& at = out[i];
+    at.worldFromNode = node.parent < 0 ? node.transform.matrix()
+                                       : out[std::size_t(node.parent)].worldFromNode * node.transform.matrix();
+    at.mirrored = glm::determinant(glm::dmat3(at.worldFromNode)) < 0;
+    at.identity = at.worldFromNode == glm::dmat4(1.0);
+  }
+  return out;
+}
+
+glm::vec3 flattenedPosition(const glm::dmat4& worldFromNode, const glm::vec3& pNode) {
+  return glm::vec3(worldFromNode * glm::dvec4(glm::dvec3(pNode), 1.0));
+}
+
+std::uint32_t flattenedVertex(const PolySet& ps, std::size_t polygon, std::uint32_t vertex, bool mirrored) {
+  if (!mirrored) return vertex;
+  return ps.polygonStart[polygon] + (ps.polygonStart[polygon + 1] - 1 - vertex);
 }
 
 SceneGraph graphFromScene(const Scene& scene) {

@@ -66,6 +66,21 @@ struct FlatScene {
 };
 FlatScene flatten(const SceneGraph& graph);
 
+// How flatten() places a node's objects: its world transform, composed from the root down
+// (worldFromNode multiplies the other way round, which may differ in the last bit); whether it
+// mirrors; whether it is exactly the identity (the objects are then copied bit for bit, -0
+// kept, where the product would make it +0). One per node.
+struct NodePlacement {
+  glm::dmat4 worldFromNode{1.0};
+  bool mirrored = false, identity = true;
+};
+std::vector<NodePlacement> nodePlacements(const SceneGraph& graph);
+// A vertex of a node that is not the identity, as flatten() places it.
+glm::vec3 flattenedPosition(const glm::dmat4& worldFromNode, const glm::vec3& pNode);
+// The index in flatten()'s copy of a poly set of its vertex `vertex`, which is in polygon
+// `polygon`: the same, or reversed within the polygon where the node mirrors.
+std::uint32_t flattenedVertex(const PolySet& ps, std::size_t polygon, std::uint32_t vertex, bool mirrored);
+
 // A scene as a flat hierarchy: a root named "scene" holding one child per object (named
 // after it, or "object N"), identity transforms; lights and camera kept.
 SceneGraph graphFromScene(const Scene& scene);

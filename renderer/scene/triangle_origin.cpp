@@ -49,4 +49,10 @@ std::optional<TriangleOrigin> TriangleOrigins::find(std::uint32_t triangle) cons
   return o;
 }
 
+std::optional<std::uint64_t> TriangleOrigins::firstTriangle(std::size_t object, std::size_t polygon) const {
+  if (object >= objects_.size() || objects_[object].sphere || polygon >= objects_[object].polygonFirst.size())
+    return std::nullopt;
+  return objects_[object].polygonFirst[polygon];
+}
+
 }  // namespace zbuf

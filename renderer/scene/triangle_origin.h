@@ -31,6 +31,10 @@ class TriangleOrigins {
   // nullopt for an index past the scene's last triangle.
   std::optional<TriangleOrigin> find(std::uint32_t triangle) const;
   std::uint64_t triangles() const { return total_; }
+  // The scene index of the first triangle of polygon `polygon` of poly set object `object`
+  // (the index its next triangle would take when it has none); nullopt for a sphere or an
+  // index the scene does not have.
+  std::optional<std::uint64_t> firstTriangle(std::size_t object, std::size_t polygon) const;
 
  private:
   struct ObjectRange {

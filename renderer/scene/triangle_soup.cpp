@@ -21,10 +21,15 @@ bool isDegenerate3d(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c) 
 
 void TriangleSoup::add(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c,
                        std::uint32_t rgb) {
+  add(a, b, c, rgb, isDegenerate3d(a, b, c));
+}
+
+void TriangleSoup::add(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c, std::uint32_t rgb,
+                       bool degenerate) {
   const std::uint64_t triangleIndex = input++;
   for (const glm::vec3* p : {&a, &b, &c})
     if (std::isfinite(p->x) && std::isfinite(p->y) && std::isfinite(p->z)) bounds.add(*p);
-  if (isDegenerate3d(a, b, c)) {
+  if (degenerate) {
     ++degenerate3d;
     return;
   }

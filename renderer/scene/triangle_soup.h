@@ -54,6 +54,8 @@ struct TriangleSoup {
 
   // Appends the scene triangle with the next index, or counts it as degenerate_3d.
   void add(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c, std::uint32_t rgb);
+  // The same with isDegenerate3d(a, b, c) known already.
+  void add(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c, std::uint32_t rgb, bool degenerate);
 };
 
 // Contract section 4, step 1: zero area (|cross| at or below 1e-12 of the longest edge

@@ -7,6 +7,7 @@
 #include <string>
 #include <numbers>
 #include <queue>
+#include <span>
 
 #include <glm/geometric.hpp>
 #include <glm/vec2.hpp>
@@ -16,7 +17,7 @@ namespace {
 
 // The polygon projected on the plane of its dominant Newell-normal axis, oriented so that
 // the polygon's own winding is counter-clockwise there when its normal points up.
-std::vector<glm::dvec2> projectPolygon(const std::vector<glm::vec3>& poly) {
+std::vector<glm::dvec2> projectPolygon(std::span<const glm::vec3> poly) {
   glm::dvec3 normal(0);
   for (std::size_t i = 0; i < poly.size(); ++i) {
     const glm::dvec3 a = poly[i], b = poly[(i + 1) % poly.size()];
@@ -129,7 +130,7 @@ std::uint32_t packRgb(const glm::vec3& c) {
   return channel(c.r) << 16 | channel(c.g) << 8 | channel(c.b);
 }
 
-std::vector<std::uint32_t> triangulatePolygon(const std::vector<glm::vec3>& polygon) {
+std::vector<std::uint32_t> triangulatePolygon(std::span<const glm::vec3> polygon) {
   std::vector<std::uint32_t> out;
   if (polygon.size() < 3) return out;
   if (polygon.size() > 3) {
@@ -197,6 +198,58 @@ std::uint64_t triangleCount(const Scene& scene, const TessellationOptions& optio
   return total;
 }
 
+namespace {
+
+// n at unit length, or `fallback` where it has none (zero or not finite).
+glm::vec3 unitOr(const glm::dvec3& n, const glm::vec3& fallback) {
+  const double l = glm::length(n);
+  return l > 0 && std::isfinite(l) ? glm::vec3(n / l) : fallback;
+}
+
+}  // namespace
+
+glm::vec3 faceNormal(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c) {
+  return glm::vec3(glm::normalize(glm::cross(glm::dvec3(b) - glm::dvec3(a), glm::dvec3(c) - glm::dvec3(a))));
+}
+
+void polygonTriangles(const Object& object, std::size_t polygon, std::vector<PolygonTriangle>& out) {
+  out.clear();
+  const PolySet& ps = std::get<PolySet>(object.shape);
+  const std::uint32_t first = ps.polygonStart[polygon], last = ps.polygonStart[polygon + 1];
+  if (last - first < 3) return;
+  const bool perVertexMaterial =
+      ps.materialBinding == MaterialBinding::PerVertex && ps.materialIndices.size() == ps.positions.size();
+  const bool perVertexNormal = ps.normType == NormalType::PerVertex && ps.normals.size() == ps.positions.size();
+  auto diffuse = [&](std::uint32_t v) { return object.material(ps.materialIndices[v]).diffColor; };
+  const std::vector<std::uint32_t> tris =
+      triangulatePolygon(std::span<const glm::vec3>(ps.positions.data() + first, last - first));
+  for (std::size_t t = 0; t + 2 < tris.size(); t += 3) {
+    PolygonTriangle out3;
+    std::uint32_t v[3];
+    for (int k = 0; k < 3; ++k) {
+      v[k] = first + tris[t + std::size_t(k)];
+      out3.corners[k] = ps.positions[v[k]];
+    }
+    out3.degenerate = isDegenerate3d(out3.corners[0], out3.corners[1], out3.corners[2]);
+    // With materials per vertex (painted ones among them), a flat triangle shows the mean of
+    // its vertices' colours, not GL_FLAT's last vertex: a painted stroke's edge then fades over
+    // one triangle instead of jumping with the triangulation's order. Both sides of a
+    // comparison take the colour from here.
+    out3.rgb = perVertexMaterial ? packRgb((diffuse(v[0]) + diffuse(v[1]) + diffuse(v[2])) / 3.0f)
+                                 : packRgb(object.material(0).diffColor);
+    out3.hasVertexRgb = perVertexMaterial;
+    out3.hasVertexNormals = perVertexNormal;
+    for (int k = 0; k < 3; ++k) {
+      if (perVertexMaterial) out3.vertexRgb[k] = packRgb(diffuse(v[k]));
+      if (perVertexNormal) out3.vertexNormals[k] = unitOr(glm::dvec3(ps.normals[v[k]]), glm::vec3(0));
+    }
+    if (perVertexNormal && !out3.degenerate)  // a zero normal in the file: the face's
+      for (glm::vec3& n : out3.vertexNormals)
+        if (n == glm::vec3(0)) n = faceNormal(out3.corners[0], out3.corners[1], out3.corners[2]);
+    out.push_back(out3);
+  }
+}
+
 TriangleSoup triangulate(const Scene& scene, const TessellationOptions& options) {
   const std::uint64_t count = triangleCount(scene, options);
   if (count > options.maxTriangles) {
@@ -224,16 +277,11 @@ TriangleSoup triangulate(const Scene& scene, const TessellationOptions& options)
       soup.lightDirection = light.direction;
       break;
     }
-  // n at unit length, or `fallback` where it has none (zero or not finite).
-  auto unitOr = [](const glm::dvec3& n, const glm::vec3& fallback) {
-    const double l = glm::length(n);
-    return l > 0 && std::isfinite(l) ? glm::vec3(n / l) : fallback;
-  };
   // The per-vertex arrays start at the first triangle that has per-vertex data; the
   // triangles before it get their own colour and face normal then.
-  auto faceNormal = [&](std::size_t t) {
+  auto faceNormalOf = [&](std::size_t t) {
     const glm::vec3* p = &soup.positions[3 * t];
-    return glm::vec3(glm::normalize(glm::cross(glm::dvec3(p[1]) - glm::dvec3(p[0]), glm::dvec3(p[2]) - glm::dvec3(p[0]))));
+    return faceNormal(p[0], p[1], p[2]);
   };
   bool vertexRgb = false, vertexNormals = false;  // the arrays have started
   auto addVertexData = [&](std::size_t before, const std::uint32_t* rgb3, const glm::vec3* normals3) {
@@ -244,7 +292,7 @@ TriangleSoup triangulate(const Scene& scene, const TessellationOptions& options)
       vertexRgb = true;
     }
     if (normals3 && !vertexNormals) {
-      for (std::size_t k = 0; k < t; ++k) soup.vertexNormals.insert(soup.vertexNormals.end(), 3, faceNormal(k));
+      for (std::size_t k = 0; k < t; ++k) soup.vertexNormals.insert(soup.vertexNormals.end(), 3, faceNormalOf(k));
       vertexNormals = true;
     }
     if (vertexRgb) {
@@ -253,10 +301,10 @@ TriangleSoup triangulate(const Scene& scene, const TessellationOptions& options)
     }
     if (vertexNormals) {
       if (normals3) soup.vertexNormals.insert(soup.vertexNormals.end(), normals3, normals3 + 3);
-      else soup.vertexNormals.insert(soup.vertexNormals.end(), 3, faceNormal(t));
+      else soup.vertexNormals.insert(soup.vertexNormals.end(), 3, faceNormalOf(t));
     }
   };
-  std::vector<glm::vec3> polygon;
+  std::vector<PolygonTriangle> triangles;
   for (const Object& object : scene.objects) {
     auto materialDiffuse = [&](std::int64_t index) { return object.material(index).diffColor; };
     auto materialRgb = [&](std::int64_t index) { return packRgb(materialDiffuse(index)); };
@@ -286,42 +334,17 @@ TriangleSoup triangulate(const Scene& scene, const TessellationOptions& options)
       continue;
     }
     const PolySet& ps = std::get<PolySet>(object.shape);
-    const bool perVertexMaterial = ps.materialBinding == MaterialBinding::PerVertex &&
-                                   ps.materialIndices.size() == ps.positions.size();
-    const bool perVertexNormal = ps.normType == NormalType::PerVertex && ps.normals.size() == ps.positions.size();
     for (std::size_t p = 0; p < ps.polygonCount(); ++p) {
-      const std::uint32_t first = ps.polygonStart[p], last = ps.polygonStart[p + 1];
-      polygon.assign(ps.positions.begin() + first, ps.positions.begin() + last);
-      if (polygon.size() < 3) {
+      if (ps.polygonStart[p + 1] - ps.polygonStart[p] < 3) {
         ++soup.degeneratePolygons;
         continue;
       }
-      const std::vector<std::uint32_t> tris = triangulatePolygon(polygon);
-      for (std::size_t t = 0; t + 2 < tris.size(); t += 3) {
-        // With materials per vertex (painted ones among them), a flat triangle shows the mean
-        // of its vertices' colours, not GL_FLAT's last vertex: a painted stroke's edge then
-        // fades over one triangle instead of jumping with the triangulation's order. Both sides
-        // of a comparison take the colour from here.
-        const std::uint32_t rgb =
-            perVertexMaterial ? packRgb((materialDiffuse(ps.materialIndices[first + tris[t]]) +
-                                         materialDiffuse(ps.materialIndices[first + tris[t + 1]]) +
-                                         materialDiffuse(ps.materialIndices[first + tris[t + 2]])) /
-                                        3.0f)
-                              : materialRgb(0);
+      polygonTriangles(object, p, triangles);
+      for (const PolygonTriangle& t : triangles) {
         const std::size_t before = soup.size();
-        soup.add(polygon[tris[t]], polygon[tris[t + 1]], polygon[tris[t + 2]], rgb);
-        if (!perVertexMaterial && !perVertexNormal && !vertexRgb && !vertexNormals) continue;
-        std::uint32_t rgb3[3];
-        glm::vec3 normals3[3];
-        for (int k = 0; k < 3; ++k) {
-          const std::size_t v = first + tris[t + std::size_t(k)];
-          if (perVertexMaterial) rgb3[k] = materialRgb(ps.materialIndices[v]);
-          if (perVertexNormal) normals3[k] = unitOr(glm::dvec3(ps.normals[v]), glm::vec3(0));
-        }
-        if (perVertexNormal && soup.size() > before)  // a zero normal in the file: the face's
-          for (glm::vec3& n : normals3)
-            if (n == glm::vec3(0)) n = faceNormal(before);
-        addVertexData(before, perVertexMaterial ? rgb3 : nullptr, perVertexNormal ? normals3 : nullptr);
+        soup.add(t.corners[0], t.corners[1], t.corners[2], t.rgb, t.degenerate);
+        if (!t.hasVertexRgb && !t.hasVertexNormals && !vertexRgb && !vertexNormals) continue;
+        addVertexData(before, t.hasVertexRgb ? t.vertexRgb : nullptr, t.hasVertexNormals ? t.vertexNormals : nullptr);
       }
     }
   }
