@@ -2,6 +2,7 @@
 #include "renderer/session/hierarchy_editor.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <utility>
 #include <variant>
@@ -13,11 +14,11 @@
 
 namespace zbuf {
 
-std::shared_ptr<const LoadedScene> sceneFromGraph(const LoadedScene& base, const SceneGraph& graph) {
+std::shared_ptr<LoadedScene> sceneFromGraph(const LoadedScene& base, std::shared_ptr<const SceneGraph> graph) {
   auto loaded = std::make_shared<LoadedScene>();
   loaded->source = base.source;
   loaded->settings = base.settings;
-  FlatScene flat = flatten(graph);
+  FlatScene flat = flatten(*graph);
   loaded->scene = std::move(flat.scene);
   loaded->objectNode = std::move(flat.objectNode);
   try {
@@ -26,11 +27,57 @@ std::shared_ptr<const LoadedScene> sceneFromGraph(const LoadedScene& base, const
     throw SceneError(base.source + ": " + e.what());
   }
   loaded->origins = TriangleOrigins(loaded->scene, base.settings.tessellation());
-  loaded->graph = std::make_shared<const SceneGraph>(graph);
+  loaded->graph = std::move(graph);
   return loaded;
 }
 
-HierarchyEditor::HierarchyEditor(SceneGraph graph) : graph_(std::move(graph)) { graph_.validate(); }
+std::shared_ptr<LoadedScene> sceneFromGraph(const LoadedScene& base, const SceneGraph& graph) {
+  return sceneFromGraph(base, std::make_shared<const SceneGraph>(graph));
+}
+
+namespace {
+
+std::uint64_t newLineage() {
+  static std::atomic<std::uint64_t> next{1};
+  return next++;
+}
+
+// The journal's reach: a drag moves a few vertices per step and a dab a few hundred, so this
+// keeps thousands of steps; a front end that fell further behind rebuilds.
+constexpr std::size_t kJournalVertices = std::size_t(1) << 20;
+constexpr std::size_t kJournalChanges = 4096;
+
+}  // namespace
+
+HierarchyEditor::HierarchyEditor() : lineage_(newLineage()) {}
+
+HierarchyEditor::HierarchyEditor(SceneGraph graph) : graph_(std::move(graph)), lineage_(newLineage()) {
+  graph_.validate();
+}
+
+void HierarchyEditor::changed(bool structural, std::vector<VertexRef> vertices) {
+  ++revision_;
+  if (structural) vertices.clear();
+  journalVertices_ += vertices.size();
+  journal_.push_back({revision_, structural, std::move(vertices)});
+  while (journal_.size() > kJournalChanges || (journalVertices_ > kJournalVertices && journal_.size() > 1)) {
+    journalFrom_ = journal_.front().revision;
+    journalVertices_ -= journal_.front().vertices.size();
+    journal_.pop_front();
+  }
+}
+
+std::optional<std::vector<VertexRef>> HierarchyEditor::verticesChangedSince(std::uint64_t since) const {
+  if (!remembersSince(since)) return std::nullopt;
+  std::vector<VertexRef> out;
+  for (auto it = journal_.rbegin(); it != journal_.rend() && it->revision > since; ++it) {
+    if (it->structural) return std::nullopt;
+    out.insert(out.end(), it->vertices.begin(), it->vertices.end());
+  }
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
 
 void HierarchyEditor::select(int node) {
   if (node >= -1 && node < int(graph_.nodes.size())) selected_ = node;
@@ -38,7 +85,7 @@ void HierarchyEditor::select(int node) {
 
 void HierarchyEditor::apply(int node, const NodeTransform& t) {
   graph_.nodes[std::size_t(node)].transform = t;
-  ++revision_;
+  changed(true);
 }
 
 bool HierarchyEditor::setTransform(int node, const NodeTransform& t) {
@@ -114,14 +161,23 @@ void HierarchyEditor::cancelDrag() {
     apply(dragNode_, dragStart_);
     dragNode_ = -1;
   } else if (!dragVertices_.empty()) {
-    for (const VertexChange& c : dragVertices_) polySetOf(graph_, c.vertex)->positions[c.vertex.vertex] = c.before;
+    std::vector<VertexRef> moved;
+    for (const VertexChange& c : dragVertices_) {
+      polySetOf(graph_, c.vertex)->positions[c.vertex.vertex] = c.before;
+      moved.push_back(c.vertex);
+    }
     dragVertices_.clear();
-    ++revision_;
+    changed(false, std::move(moved));
   } else if (stroke_) {
-    for (const auto& [v, painted] : stroke_->painted) vertexColor(v) = painted.first;
+    std::vector<VertexRef> painted;
+    for (const auto& [v, was] : stroke_->painted) {
+      vertexColor(v) = was.first;
+      painted.push_back(v);
+    }
     for (const Materials& m : stroke_->materialsBefore) setMaterials(m);
+    const bool rebound = !stroke_->materialsBefore.empty();
     stroke_.reset();
-    ++revision_;
+    changed(rebound, std::move(painted));
   }
 }
 
@@ -136,7 +192,10 @@ void HierarchyEditor::previewVertexOffset(const glm::dvec3& worldOffset) {
   if (dragVertices_.empty()) return;
   int node = -1;
   glm::dvec3 local(0);
+  std::vector<VertexRef> moved;
+  moved.reserve(dragVertices_.size());
   for (const VertexChange& c : dragVertices_) {
+    moved.push_back(c.vertex);
     if (c.vertex.node != node) {
       node = c.vertex.node;
       // The offset in the node's frame: through the inverse of its world transform's linear part
@@ -148,7 +207,7 @@ void HierarchyEditor::previewVertexOffset(const glm::dvec3& worldOffset) {
     polySetOf(graph_, c.vertex)->positions[c.vertex.vertex] = glm::vec3(glm::dvec3(c.before) + local);
   }
   lastEditSize_ = dragVertices_.size();
-  ++revision_;
+  changed(false, std::move(moved));
 }
 
 glm::vec3& HierarchyEditor::vertexColor(const VertexRef& v) {
@@ -177,7 +236,8 @@ void HierarchyEditor::beginStroke(const glm::vec3& color) {
 
 void HierarchyEditor::paint(const std::vector<PaintedVertex>& dabs) {
   if (!stroke_) return;
-  bool changed = false;
+  bool rebound = false;
+  std::vector<VertexRef> painted;
   for (const PaintedVertex& d : dabs) {
     const VertexRef& v = d.vertex;
     if (!polySetOf(graph_, v) || !(d.strength > 0)) continue;
@@ -201,6 +261,7 @@ void HierarchyEditor::paint(const std::vector<PaintedVertex>& dabs) {
       ps.materialBinding = MaterialBinding::PerVertex;
       ps.materialIndices.resize(n);
       for (std::size_t i = 0; i < n; ++i) ps.materialIndices[i] = std::int64_t(i);
+      rebound = true;
     }
     stroke_->ready.insert({v.node, v.object});
     glm::vec3& colour = vertexColor(v);
@@ -208,10 +269,10 @@ void HierarchyEditor::paint(const std::vector<PaintedVertex>& dabs) {
     if (d.strength <= it->second.second) continue;
     it->second.second = std::min(d.strength, 1.0f);
     colour = it->second.first + (stroke_->color - it->second.first) * it->second.second;
-    changed = true;
+    painted.push_back(v);
   }
   lastEditSize_ = stroke_->painted.size();
-  if (changed) ++revision_;
+  if (rebound || !painted.empty()) changed(rebound, std::move(painted));
 }
 
 void HierarchyEditor::applyStep(const Step& s, bool forward) {
@@ -219,15 +280,22 @@ void HierarchyEditor::applyStep(const Step& s, bool forward) {
     apply(s.node, forward ? s.after : s.before);
     return;
   }
-  for (const VertexChange& c : s.moves) polySetOf(graph_, c.vertex)->positions[c.vertex.vertex] = forward ? c.after : c.before;
+  std::vector<VertexRef> touched;
+  for (const VertexChange& c : s.moves) {
+    polySetOf(graph_, c.vertex)->positions[c.vertex.vertex] = forward ? c.after : c.before;
+    touched.push_back(c.vertex);
+  }
   // Materials are restored before the colours that index them going forward, after them going back.
   if (forward)
     for (const Materials& m : s.materialsAfter) setMaterials(m);
-  for (const VertexChange& c : s.colors) vertexColor(c.vertex) = forward ? c.after : c.before;
+  for (const VertexChange& c : s.colors) {
+    vertexColor(c.vertex) = forward ? c.after : c.before;
+    touched.push_back(c.vertex);
+  }
   if (!forward)
     for (const Materials& m : s.materialsBefore) setMaterials(m);
   lastEditSize_ = s.moves.size() + s.colors.size();
-  ++revision_;
+  changed(!s.materialsBefore.empty() || !s.materialsAfter.empty(), std::move(touched));
 }
 
 bool HierarchyEditor::undo() {

@@ -8,6 +8,7 @@
 #pragma once
 
 #include <cstdint>
+#include <deque>
 #include <map>
 #include <memory>
 #include <optional>
@@ -26,17 +27,28 @@ namespace zbuf {
 // A loaded scene rebuilt from an edited graph: flattened, triangulated and indexed as
 // loadSceneSource does, with the base's source name and settings. Throws SceneError for a
 // graph over the triangle budget.
-std::shared_ptr<const LoadedScene> sceneFromGraph(const LoadedScene& base, const SceneGraph& graph);
+std::shared_ptr<LoadedScene> sceneFromGraph(const LoadedScene& base, const SceneGraph& graph);
+// The same, keeping `graph` itself as the scene's hierarchy (no copy of it).
+std::shared_ptr<LoadedScene> sceneFromGraph(const LoadedScene& base, std::shared_ptr<const SceneGraph> graph);
 
 class HierarchyEditor {
  public:
-  HierarchyEditor() = default;
+  HierarchyEditor();
   explicit HierarchyEditor(SceneGraph graph);
 
   bool empty() const { return graph_.nodes.empty(); }
   const SceneGraph& graph() const { return graph_; }
   // Changes with every edit, undo and redo (a front end re-flattens when it changes).
   std::uint64_t revision() const { return revision_; }
+  // What changed since revision `since`: the vertices whose positions or colours changed
+  // (sorted, without repeats), or nullopt when something else changed as well (a node's
+  // transform, the materials an object binds) or the history kept does not reach back that
+  // far. A front end then patches only those vertices' polygons (session/edited_scene.h).
+  std::optional<std::vector<VertexRef>> verticesChangedSince(std::uint64_t since) const;
+  // Whether the history kept reaches back to revision `since`.
+  bool remembersSince(std::uint64_t since) const { return since <= revision_ && since >= journalFrom_; }
+  // Different for every editor made: revisions of one editor say nothing of another's graph.
+  std::uint64_t lineage() const { return lineage_; }
 
   int selected() const { return selected_; }  // -1: none
   void select(int node);                      // -1 or a node index; others are ignored
@@ -103,6 +115,8 @@ class HierarchyEditor {
     std::vector<Materials> materialsBefore, materialsAfter;
   };
   void apply(int node, const NodeTransform& t);
+  // The revision moves on: `vertices` changed, and with `structural` more than they did.
+  void changed(bool structural, std::vector<VertexRef> vertices = {});
   void applyStep(const Step& s, bool forward);
   void push(Step s);
   Materials materialsOf(int node, int object) const;
@@ -114,6 +128,16 @@ class HierarchyEditor {
   SceneGraph graph_;
   int selected_ = -1;
   std::uint64_t revision_ = 0;
+  std::uint64_t lineage_ = 0;
+  // What each recent revision changed, oldest first; revisions up to journalFrom_ are gone.
+  struct Change {
+    std::uint64_t revision = 0;
+    bool structural = false;
+    std::vector<VertexRef> vertices;
+  };
+  std::deque<Change> journal_;
+  std::uint64_t journalFrom_ = 0;
+  std::size_t journalVertices_ = 0;
   std::vector<Step> undo_, redo_;
   int dragNode_ = -1;
   NodeTransform dragStart_;
