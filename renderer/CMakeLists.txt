@@ -167,7 +167,7 @@ zbuf_set_target_options(zbuf_assimp)
 # loaded scene and camera, the sliders, the modes, render requests and the command line, and
 # `zbuf render`'s view options read into it (session/render_options.h).
 add_library(zbuf_session STATIC session/viewing_state.cpp session/render_options.cpp session/hierarchy_editor.cpp
-                                session/mesh_editing.cpp session/navigation.cpp)
+                                session/mesh_editing.cpp session/navigation.cpp session/edited_scene.cpp)
 add_library(zbuf::session ALIAS zbuf_session)
 target_link_libraries(zbuf_session PUBLIC zbuf::render_job zbuf::animation PRIVATE zbuf::assimp)
 zbuf_set_target_options(zbuf_session)

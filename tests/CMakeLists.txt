@@ -152,6 +152,7 @@ endif()
 
 zbuf_add_suite(test_session session/test_viewing_state.cpp session/test_render_options.cpp
                session/test_hierarchy_editor.cpp session/test_mesh_editing.cpp session/test_navigation.cpp
+               session/test_edited_scene.cpp
                LIBS zbuf::session zbuf::command_line zbuf::renderer)
 zbuf_add_suite(test_animation animation/test_keyframes.cpp animation/test_blur.cpp
                LIBS zbuf::session zbuf::renderer)

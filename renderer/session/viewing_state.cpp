@@ -1,6 +1,7 @@
 // Stage: session. See viewing_state.h.
 #include "renderer/session/viewing_state.h"
 
+#include <atomic>
 #include <cmath>
 #include <numbers>
 
@@ -85,6 +86,11 @@ void checkCamera(const Camera& c, const std::string& file) {
   if (!(glm::length(dir) > 0)) fail("viewDirection is zero: it must point where the camera looks");
   if (!(glm::length(glm::cross(glm::normalize(dir), up)) > 1e-6 * glm::length(up)) || !(glm::length(up) > 0))
     fail("orthoUp is zero or parallel to the viewDirection: it must say which way is up in the picture");
+}
+
+std::uint64_t LoadedScene::newSceneLayout() {
+  static std::atomic<std::uint64_t> next{1};
+  return next++;
 }
 
 ViewingState::ViewingState() : scene_(std::make_shared<LoadedScene>()) {}

@@ -44,6 +44,7 @@ struct SceneLoadSettings {
   std::uint64_t maxFileBytes = kDefaultMaxFileBytes;
   LoadOptions loadOptions() const;    // throws SceneError for a bad layout name
   TessellationOptions tessellation() const { return {sphereSlices, sphereStacks, maxTriangles}; }
+  bool operator==(const SceneLoadSettings&) const = default;
 };
 
 // A scene as loaded: immutable, shared by the state and every render in flight.
@@ -58,6 +59,13 @@ struct LoadedScene {
   // Composer file or a flat generator: graphFromScene(scene) is its hierarchy).
   std::shared_ptr<const SceneGraph> graph;
   std::vector<int> objectNode;
+  // The soup's layout: which triangles it holds, in which slots, with which scene indices.
+  // Every scene made takes a new one, and a copy keeps it; a scene patched from a copy
+  // (session/edited_scene.h: vertices moved or repainted, no triangle gained or lost) keeps it
+  // too. Whatever depends only on the layout (a renderer's preparation, the id colours)
+  // outlives an edit by keying on it; a pointer would pin the scene and could be reused.
+  std::uint64_t layout = newSceneLayout();
+  static std::uint64_t newSceneLayout();
 };
 
 // Reporting progress (0..1) while loading; a front end may show it. May be empty.
