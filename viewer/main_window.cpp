@@ -1543,6 +1543,7 @@ void MainWindow::setupHierarchy() {
   drag_ = {};
   meshDrag_ = {};
   savedRevision_ = 0;
+  edited_.clear();
   const LoadedScene& s = *state_.scene();
   if (s.graph) {
     editor_ = HierarchyEditor(*s.graph);
@@ -1569,7 +1570,7 @@ void MainWindow::selectNode(int node) {
 
 void MainWindow::hierarchyEdited() {
   try {
-    state_.replaceScene(sceneFromGraph(*state_.scene(), editor_.graph()));
+    state_.replaceScene(edited_.update(*state_.scene(), editor_));
     for (EditViewSlot& slot : editViews_) slot.state.replaceScene(state_.scene());
   } catch (const std::exception& e) {
     showError(QString::fromStdString(e.what()));

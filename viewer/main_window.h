@@ -30,6 +30,7 @@
 #include <QSpinBox>
 #include <QTimer>
 
+#include "renderer/session/edited_scene.h"
 #include "renderer/session/hierarchy_editor.h"
 #include "renderer/session/render_options.h"
 #include "renderer/session/viewing_state.h"
@@ -73,6 +74,8 @@ class MainWindow : public QMainWindow {
   Canvas* canvas(const QString& name) const;
   // The hierarchy being edited (docs/hierarchy.md); empty when the scene has none to edit.
   const HierarchyEditor& hierarchy() const { return editor_; }
+  // How the edits' scenes were made: patched, copied, rebuilt and why (session/edited_scene.h).
+  const EditedScene::Counts& editUpdates() const { return edited_.counts(); }
   HierarchyPanel* hierarchyPanel() const { return hierarchy_; }
   // The world point of the selected node's widget on the colour canvas, or nullopt.
   std::optional<QPointF> widgetPoint(const glm::dvec3& pWorld) const;
@@ -255,6 +258,7 @@ class MainWindow : public QMainWindow {
 
   HierarchyPanel* hierarchy_ = nullptr;
   HierarchyEditor editor_;
+  EditedScene edited_;  // editor_'s scene, patched a step at a time
   struct WidgetDrag {
     bool active = false;
     Tool tool = Tool::Select;
@@ -301,7 +305,12 @@ class MainWindow : public QMainWindow {
     bool active = false;
     Tool tool = Tool::Select;
     QPointF press, last;
-    std::shared_ptr<const Frame> frame;  // the frame the drag started on: its job, ids and depth
+    // Of the frame the drag started on: its job, and for the brush its ids and depth. Not the
+    // frame itself: it would hold its scene for the whole drag, and the edited scene could not
+    // patch that one (session/edited_scene.h).
+    RenderJob job;
+    std::vector<std::uint32_t> triangleIds;
+    std::vector<float> depth;
     glm::dvec3 pWindow{0};               // the picked vertex (or the pixel) where it started
   };
   MeshDrag meshDrag_;

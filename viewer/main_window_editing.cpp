@@ -170,7 +170,8 @@ void MainWindow::editPressed(int view, QPointF position, Qt::KeyboardModifiers m
   MeshDrag d;
   d.tool = tool;
   d.press = d.last = position;
-  d.frame = frame;
+  d.job = frame->request.job;
+  if (tool == Tool::Paint) d.triangleIds = frame->triangleIds, d.depth = frame->result.depth;
   if (tool == Tool::Vertex) {
     const bool apart = edit_->apart() || (modifiers & Qt::AltModifier);
     std::vector<VertexRef> moving;
@@ -209,7 +210,9 @@ void MainWindow::dab(QPointF position) {
   const QPointF from = meshDrag_.last;
   const double length = std::hypot(position.x() - from.x(), position.y() - from.y());
   const int steps = std::max(1, int(std::ceil(length / std::max(1.0, brush.radius / 4))));
-  const FrameBuffers buffers = buffersOf(*meshDrag_.frame);
+  // The frame's ids and depth with the scene as it is now: a stroke moves no vertex, so the
+  // triangles the ids name are where the frame drew them.
+  const FrameBuffers buffers{&meshDrag_.job, &meshDrag_.triangleIds, &meshDrag_.depth, state_.scene().get()};
   for (int k = 1; k <= steps; ++k) {
     const QPointF p = from + (position - from) * (double(k) / steps);
     editor_.paint(brushFootprint(buffers, editor_.graph(), p.x(), p.y(), brush));
@@ -224,7 +227,7 @@ void MainWindow::editDragged(int, QPointF position) {
     dab(position);
     return;
   }
-  editor_.previewVertexOffset(planeOffset(meshDrag_.frame->request.job, meshDrag_.pWindow,
+  editor_.previewVertexOffset(planeOffset(meshDrag_.job, meshDrag_.pWindow,
                                           position.x() - meshDrag_.press.x(), position.y() - meshDrag_.press.y()));
   meshDrag_.last = position;
   hierarchyEdited();

@@ -102,7 +102,7 @@ void RenderWorker::render(RenderTask task) {
     if (!renderer_ || rendererThreads_ != task.threads) {
       renderer_ = std::make_unique<SoftwareRenderer>(task.threads);
       rendererThreads_ = task.threads;
-      preparedScene_.reset();
+      preparedLayout_ = 0;
     }
     SoftwareRenderer* renderer = renderer_.get();
 
@@ -130,12 +130,12 @@ void RenderWorker::render(RenderTask task) {
     }
     // A new scene, size or pass count: the renderer's part of loading first, untimed, as
     // `zbuf render` does it, so that the time shown is what the Redraw costs.
-    if (preparedScene_ != req.scene || preparedWidth_ != req.job.width || preparedHeight_ != req.job.height ||
+    if (preparedLayout_ != req.scene->layout || preparedWidth_ != req.job.width || preparedHeight_ != req.job.height ||
         preparedPasses_ != req.passes.size()) {
       const auto p0 = std::chrono::steady_clock::now();
       renderer->prepare(req.soup(), req.colors(), req.passes);
       frame->prepareMs = msSince(p0);
-      preparedScene_ = req.scene;
+      preparedLayout_ = req.scene->layout;
       preparedWidth_ = req.job.width, preparedHeight_ = req.job.height;
       preparedPasses_ = req.passes.size();
     }
@@ -155,9 +155,9 @@ void RenderWorker::render(RenderTask task) {
     } else {
       // The unshifted pass in id colours, with the same renderer (its result is copied
       // out already); the id table is made once per scene.
-      if (idScene_ != req.scene) {
+      if (idLayout_ != req.scene->layout) {
         idColors_ = triangleColors(req.soup(), ColorMode::Id);
-        idScene_ = req.scene;
+        idLayout_ = req.scene->layout;
       }
       RenderJob idJob = req.job;
       idJob.shading = Shading::Flat;  // one Id colour per triangle

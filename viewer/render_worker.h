@@ -91,9 +91,9 @@ class RenderWorker : public QObject {
   // Used on the render thread only; remade when the thread count changes.
   std::unique_ptr<SoftwareRenderer> renderer_;
   int rendererThreads_ = -1;
-  std::shared_ptr<const LoadedScene> idScene_;  // the scene idColors_ belongs to
+  std::uint64_t idLayout_ = 0;  // the soup layout idColors_ belongs to (LoadedScene::layout)
   // What renderer_ was last prepared for (SoftwareRenderer::prepare): scene, canvas, passes.
-  std::shared_ptr<const LoadedScene> preparedScene_;
+  std::uint64_t preparedLayout_ = 0;  // 0: none
   int preparedWidth_ = 0, preparedHeight_ = 0;
   std::size_t preparedPasses_ = 0;
   std::vector<std::uint32_t> idColors_;

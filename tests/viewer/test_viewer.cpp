@@ -1049,6 +1049,11 @@ class TestViewer : public QObject {
     }
     QVERIFY(w.editFrame(1)->result.rgb != frontBefore);  // every view shows the edit
     QVERIFY(w.frame()->result.rgb != mainBefore);
+    // Eight moves: the first rebuilt the scene, the other seven patched one (after copying it
+    // when the renders still held every scene).
+    const zbuf::EditedScene::Counts& updates = w.editUpdates();
+    QCOMPARE(int(updates.rebuilt[std::size_t(zbuf::RebuildReason::FirstScene)]), 1);
+    QCOMPARE(int(updates.patched + updates.copied), 7);
     QVERIFY2(w.editPanel()->status().contains("Moved 6 vertices"), qPrintable(w.editPanel()->status()));
     keepForDocs(w, "editing.png");
 
