@@ -8,6 +8,7 @@ add_executable(zbuf
   conformance_commands.cpp
   suite_commands.cpp
   bench_command.cpp
+  bench_edit.cpp
   command_options.cpp
 )
 target_include_directories(zbuf PRIVATE "${PROJECT_SOURCE_DIR}")

@@ -20,6 +20,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cli/bench_edit.h"
 #include "cli/json_result.h"
 #include "cli/command_options.h"
 #include "renderer/session/render_options_cli11.h"
@@ -71,6 +72,7 @@ struct BenchOptions {
   int sweepFixedCanvas = 512;
   long long sweepFixedTriangles = 10000;
   std::string csvPath;
+  bool edit = false;  // --edit: editing steps instead (bench_edit.h)
 };
 
 constexpr double StageTimes::*kStageFields[] = {&StageTimes::clear,  &StageTimes::frustum, &StageTimes::vertex,
@@ -355,9 +357,19 @@ void addBenchCommand(CLI::App& app, int& exitCode) {
   cmd->add_option("--sweep-triangles", o->sweepTriangles, "--sweep: the triangle counts")->capture_default_str();
   cmd->add_option("--sweep-canvas", o->sweepCanvas, "--sweep: the canvas sides, in pixels")->capture_default_str();
   cmd->add_option("--csv", o->csvPath, "--sweep: also write the table as CSV");
+  cmd->add_flag("--edit", o->edit,
+                "Instead of W1-W6: time one editing step as zbuf-view makes it (a vertex drag's move, a brush dab) on "
+                "each --scene (default grid:707x707), beside a rebuild of the scene and its redraw (docs/editing.md)");
   cmd->callback([o, &exitCode] {
     if (!o->sweep && !o->csvPath.empty()) throw UsageError("--csv: only with --sweep");
     if (o->sweep && !o->history.empty()) throw UsageError("--history: not with --sweep");
+    if (o->edit) {
+      if (o->sweep) throw UsageError("--edit: not with --sweep");
+      if (!o->workloads.empty()) throw UsageError("--workload: not with --edit (it times --scene)");
+      if (!o->history.empty()) throw UsageError("--history: not with --edit");
+      exitCode = benchEdit({o->scenes, o->size, o->frames, o->warmup, o->threads, o->reference, o->jsonPath});
+      return;
+    }
 #ifndef ZBUF_HAVE_REFERENCE
     if (!o->history.empty()) throw UsageError("--history: this zbuf was built without OSMesa, and so without its harness");
 #endif

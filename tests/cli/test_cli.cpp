@@ -463,6 +463,38 @@ TEST_CASE("zbuf starts without OpenImageIO, Mesa or LLVM and loads them only for
 }
 #endif
 
+TEST_CASE("zbuf bench --edit times drag and dab steps that patch the scene, and a rebuild beside them",
+          "[cli][bench][editing]") {
+  const std::string json = (outDir() / "bench-edit.json").string(), table = (outDir() / "bench-edit.txt").string();
+  const Run r = runZbuf("bench --edit --scene grid:20x20 --frames 3 --warmup 1 --size 64x64 --json '" + json + "'", table);
+  REQUIRE(r.status == 0);
+  std::ifstream tableIn(table);
+  std::stringstream printed;
+  printed << tableIn.rdbuf();
+  CHECK(printed.str().find("rebuild ms") != std::string::npos);
+  CHECK(printed.str().find("machine: ") != std::string::npos);
+  std::ifstream in(json);
+  const nlohmann::json doc = nlohmann::json::parse(in);
+  REQUIRE(doc["scenes"].size() == 1);
+  const nlohmann::json& scene = doc["scenes"][0];
+  CHECK(scene["triangles"] == 800);
+  REQUIRE(scene["steps"].size() == 2);
+  CHECK(scene["steps"][0]["kind"] == "drag");
+  CHECK(scene["steps"][0]["vertices"] == 6);  // the grid's centre, a corner of six triangles
+  CHECK(scene["steps"][1]["kind"] == "dab");
+  CHECK(scene["steps"][1]["vertices"].get<double>() > 0);
+  for (const auto& step : scene["steps"]) CHECK(step["median_ms"].get<double>() > 0);
+  CHECK(scene["rebuild_ms"].get<double>() > 0);
+  // Every timed step patched: the rebuilds are the first scene and the first dab's materials.
+  CHECK(scene["patched"].get<int>() >= 6);
+  CHECK(scene["rebuilt"]["first scene"] == 1);
+  CHECK(scene["rebuilt"]["a transform or a material binding changed"] == 1);
+  CHECK(scene["rebuilt"]["a triangle became degenerate or stopped being so"] == 0);
+  const Run bad = runZbuf("bench --edit --sweep");
+  CHECK(bad.status == 2);
+  CHECK(bad.err == "zbuf: --edit: not with --sweep\n");
+}
+
 TEST_CASE("zbuf bench --sweep writes one CSV and JSON row per triangle count and canvas size", "[cli][bench]") {
   const std::string csv = (outDir() / "sweep.csv").string(), json = (outDir() / "sweep.json").string();
   REQUIRE(runZbuf("bench --sweep --sweep-triangles 100,2000 --sweep-canvas 64 --frames 1 --warmup 0 --csv '" + csv +
