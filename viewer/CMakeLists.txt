@@ -12,6 +12,13 @@ add_library(zbuf_viewer STATIC
   main_window_editing.cpp
   main_window_canvas.cpp
   generator_dialog.cpp generator_dialog.h
+  view_panel.cpp view_panel.h
+  render_panel.cpp render_panel.h
+  timeline_panel.cpp timeline_panel.h
+  files_panel.cpp files_panel.h
+  canvas_bar.cpp canvas_bar.h
+  inspector_panel.cpp inspector_panel.h
+  navigation_controller.cpp navigation_controller.h
   slider_mapping.h
 )
 set_target_properties(zbuf_viewer PROPERTIES AUTOMOC ON)

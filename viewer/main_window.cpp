@@ -100,7 +100,7 @@ MainWindow::MainWindow(ViewerOptions options, QWidget* parent)
                        .arg(done)
                        .arg(total)
                        .arg(double(requested_.nsecsElapsed()) / 1e6, 0, 'f', 0)
-                       .arg(compare_->isChecked() ? "; then OpenGL's passes and the comparison" : ""));
+                       .arg(render_->compare() ? "; then OpenGL's passes and the comparison" : ""));
   }, Qt::QueuedConnection);
   for (int i = 0; i < 2; ++i) {
     editViews_[std::size_t(i)].worker = std::make_unique<RenderWorker>();
@@ -151,43 +151,21 @@ void MainWindow::buildUi() {
   splitter->setObjectName("splitter");
   setCentralWidget(splitter);
 
-  // The control panel: what the scene is, Redraw and its time, then the controls in tabs,
-  // each tab scrolling on its own when the window is short.
+  // The control panel: what the scene is, Redraw and its time, then the panels in tabs.
   auto* panelArea = new QWidget(splitter);
   panelArea->setObjectName("panel");
-  auto* panel = panelArea;
   auto* column = new QVBoxLayout(panelArea);
   column->setContentsMargins(4, 4, 4, 0);
-  auto* tabs = new QTabWidget(panelArea);
-  tabs->setObjectName("tabs");
-  auto addTab = [&](const QString& name, const QString& title) {
-    auto* area = new QScrollArea(tabs);
-    area->setObjectName("tab-" + name);
-    area->setWidgetResizable(true);
-    area->setFrameShape(QFrame::NoFrame);
-    auto* page = new QWidget(area);
-    area->setWidget(page);
-    tabs->addTab(area, title);
-    return new QVBoxLayout(page);
-  };
-  QVBoxLayout* viewTab = addTab("view", "View");
-  QVBoxLayout* renderTab = addTab("render", "Render");
-  QVBoxLayout* animationTab = addTab("animation", "Animation");
-  QVBoxLayout* hierarchyTab = addTab("hierarchy", "Hierarchy");
-  QVBoxLayout* editingTab = addTab("editing", "Editing");
-  QVBoxLayout* filesTab = addTab("files", "Files");
-
-  sceneLabel_ = new QLabel(panel);
+  sceneLabel_ = new QLabel(panelArea);
   sceneLabel_->setObjectName("scene");
   // One line (a long path would push the tabs down); the whole text is the tooltip.
   sceneLabel_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
   column->addWidget(sceneLabel_);
-  error_ = new QLabel(panel);
+  // In the status bar: one line that never moves the layout; the whole text is its tooltip.
+  error_ = new QLabel(panelArea);
   error_->setObjectName("error");
-  error_->setWordWrap(true);
   error_->setStyleSheet("color: #b00000; font-weight: bold");
   error_->setTextInteractionFlags(Qt::TextSelectableByMouse);
-  // In the status bar: one line that never moves the layout; the whole text is its tooltip.
   error_->setWordWrap(false);
   error_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
   statusBar()->addWidget(error_, 1);
@@ -200,309 +178,99 @@ void MainWindow::buildUi() {
   progress_->setVisible(false);
   progress_->setMaximumWidth(260);
   statusBar()->addPermanentWidget(progress_);
-
-  auto* redrawButton = new QPushButton("Redraw", panel);
+  auto* redrawButton = new QPushButton("Redraw", panelArea);
   redrawButton->setObjectName("redraw");
   redrawButton->setToolTip("Render the whole job now (F5 or Ctrl+R)");
   redrawButton->setMinimumHeight(32);
   connect(redrawButton, &QPushButton::clicked, this, &MainWindow::redraw);
   column->addWidget(redrawButton);
-  time_ = new QLabel(panel);
+  time_ = new QLabel(panelArea);
   time_->setObjectName("time");
   time_->setWordWrap(true);
   time_->setTextInteractionFlags(Qt::TextSelectableByMouse);
   column->addWidget(time_);
-  auto* files = new QGroupBox("Files", panel);
-  auto* filesGrid = new QGridLayout(files);
-  auto pickScene = [this] {
-    const QString p = pickFile("Load scene", "Scenes (*.sc *.scb *.bpt *.obj *.ply *.stl *.off *.gltf *.glb *.dae *.3ds);;All files (*)", false);
-    if (!p.isEmpty()) loadScene(p);
-  };
-  auto pickCamera = [this] {
-    const QString p = pickFile("Load camera", "Cameras (*.cam);;All files (*)", false);
-    if (!p.isEmpty()) loadCamera(p);
-  };
-  auto pickBoth = [this] {
-    const QString s = pickFile("Load both: the scene", "Scenes (*.sc *.scb *.bpt *.obj *.ply *.stl *.off *.gltf *.glb *.dae *.3ds);;All files (*)", false);
-    if (s.isEmpty()) return;
-    const QString c = pickFile("Load both: the camera", "Cameras (*.cam);;All files (*)", false);
-    if (!c.isEmpty()) loadBoth(s, c);
-  };
-  auto saveImageAs = [this] {
-    const QString p = pickFile("Save image", "Images (*.png *.tif *.exr *.jpg);;All files (*)", true);
-    if (!p.isEmpty()) saveImage(p);
-  };
-  auto saveDepthAs = [this] {
-    const QString p = pickFile("Save depth (EXR/TIFF: float window z; PNG: the visualization)",
-                               "Depth (*.exr *.tif *.png);;All files (*)", true);
-    if (!p.isEmpty()) saveDepth(p);
-  };
-  auto saveCameraAs = [this] {
-    const QString p = pickFile("Save camera", "Cameras (*.cam)", true);
-    if (!p.isEmpty()) saveCamera(p);
-  };
-  auto pickKeys = [this] {
-    const QString p = pickFile("Load keyframes", "Keyframe files (*.json);;All files (*)", false);
-    if (!p.isEmpty()) loadKeys(p);
-  };
-  auto addToSuiteAs = [this] {
-    const QString p = pickFile("Add to suite: the case file (SUITE/FAMILY/NAME.json)", "Conformance cases (*.json)", true);
-    if (!p.isEmpty()) addToSuite(p);
-  };
-  const std::vector<std::tuple<QString, QString, QKeySequence, std::function<void()>>> buttons = {
-      {"loadScene", "Load scene", QKeySequence("Ctrl+O"), pickScene},
-      {"loadCamera", "Load camera", QKeySequence("Ctrl+Shift+O"), pickCamera},
-      {"loadBoth", "Load both", QKeySequence("Ctrl+B"), pickBoth},
-      {"loadKeys", "Load keyframes", QKeySequence("Ctrl+K"), pickKeys},
-      {"resetView", "Reset view", QKeySequence("Ctrl+0"), [this] { resetView(); }},
-      {"saveImage", "Save image", QKeySequence("Ctrl+S"), saveImageAs},
-      {"saveDepth", "Save depth", QKeySequence("Ctrl+D"), saveDepthAs},
-      {"saveCamera", "Save camera", QKeySequence("Ctrl+Shift+S"), saveCameraAs},
-      {"copyCommand", "Copy command line", QKeySequence("Ctrl+Shift+C"), [this] { copyCommandLine(); }},
-      {"addToSuite", "Add to suite", QKeySequence("Ctrl+Shift+A"), addToSuiteAs},
-  };
-  int k = 0;
-  for (const auto& [name, text, key, fn] : buttons) {
-    auto* button = new QPushButton(text, files);
-    button->setObjectName(name);
-    button->setToolTip(text + " (" + key.toString(QKeySequence::NativeText) + ")");
-    QAction* action = addShortcut(name, text, key, fn);
-    connect(button, &QPushButton::clicked, action, &QAction::trigger);
-    filesGrid->addWidget(button, k / 2, k % 2);
-    ++k;
-  }
-  command_ = new QLineEdit(files);
-  command_->setObjectName("command");
-  command_->setReadOnly(true);
-  command_->setToolTip("The zbuf render command that reproduces the current picture");
-  filesGrid->addWidget(command_, k / 2 + 1, 0, 1, 2);
-  filesTab->addWidget(files);
+  buildPanels(column);
 
-  auto* view = new QGroupBox("View (contract section 2)", panel);
-  auto* viewColumn = new QVBoxLayout(view);
-  addSliders(viewColumn, view, {
-      {"d1", "d1", "Observer to the frustum centre (logarithmic track)"},
-      {"d2", "d2", "Near plane to far plane, less than 2 d1 (logarithmic track)"},
-      {"fov", "fov (deg)", "Full vertical field of view, degrees"},
-      {"rx", "rotate x", "Rotation about x, degrees, about the frustum centre"},
-      {"ry", "rotate y", "Rotation about y, degrees"},
-      {"rz", "rotate z", "Rotation about z, degrees"},
-      {"tx", "translate x", "Translation along x, after the rotations"},
-      {"ty", "translate y", "Translation along y"},
-      {"tz", "translate z", "Translation along z"}});
-  viewTab->addWidget(view);
-  auto* fitButton = new QPushButton("Fit view (F)", view);
-  fitButton->setObjectName("fitView");
-  fitButton->setToolTip("d1, d2 and the translation chosen so that the whole scene is inside the view volume; "
-                        "the rotations stay");
-  connect(fitButton, &QPushButton::clicked, this, [this] { fitView(); });
-  viewColumn->addWidget(fitButton);
-
-  auto* canvasBox = new QGroupBox("Canvas and samples", panel);
-  auto* canvasColumn = new QVBoxLayout(canvasBox);
-  addSliders(canvasColumn, canvasBox, {
-           {"width", "width", "Canvas width in pixels"},
-           {"height", "height", "Canvas height in pixels"},
-           {"samples", "samples/pixel", "Samples per pixel: shifted passes, box-filtered (contract section 6)"}});
-  sizePreset_ = new QComboBox(canvasBox);
-  sizePreset_->setObjectName("sizePreset");
-  sizePreset_->addItems({"size preset...", "100 x 100", "300 x 300", "512 x 512", "1024 x 1024", "fit the window"});
-  connect(sizePreset_, &QComboBox::activated, this, [this](int index) {
-    QSize size;
-    switch (index) {
-      case 1: size = {100, 100}; break;
-      case 2: size = {300, 300}; break;
-      case 3: size = {512, 512}; break;
-      case 4: size = {1024, 1024}; break;
-      case 5: size = colorArea_->viewport()->size(); break;
-      default: return;
+  auto* right = new QWidget(splitter);
+  buildCanvases(right);
+  splitter->addWidget(panelArea);
+  splitter->addWidget(right);
+  splitter->setStretchFactor(1, 1);
+  panelArea->setMinimumWidth(440);
+  colorArea_->viewport()->installEventFilter(this);  // fit zoom follows the pane's size
+  // The panel's sliders, boxes and spin boxes turn with the wheel only when they have the
+  // focus; otherwise the wheel scrolls the tab.
+  for (QWidget* w : panelArea->findChildren<QWidget*>())
+    if (qobject_cast<QAbstractSlider*>(w) || qobject_cast<QComboBox*>(w) || qobject_cast<QAbstractSpinBox*>(w)) {
+      w->setFocusPolicy(Qt::StrongFocus);
+      w->installEventFilter(this);
     }
-    sizePreset_->setCurrentIndex(0);
-    try {
-      state_.setCanvasSize(std::max(1, size.width()), std::max(1, size.height()));
-    } catch (const ViewError& e) {
-      showError(q(e.what()));
-    }
-    syncWidgets(false);
-    changed();
-  });
-  canvasColumn->addWidget(sizePreset_);
-  renderTab->addWidget(canvasBox);
+  addShortcut("fitView", "Fit view", QKeySequence("F"), [this] { fitView(); });
+  addShortcut("nextDifference", "Next difference", QKeySequence("F6"), [this] { nextDifference(); });
+  setMinimumSize(kMinimumWidth, kMinimumHeight);
+  resize(1280, 720);
+  // The zoom asked for at start, if the box has it; else fit.
+  const auto* start = std::find(std::begin(kZoomScales), std::end(kZoomScales), options_.zoom);
+  bar_->setZoomIndex(start == std::end(kZoomScales) ? 0 : int(start - std::begin(kZoomScales)));
+  zoomScale_ = start == std::end(kZoomScales) ? 0 : *start;
+}
 
-  // Depth of field, motion blur and the timeline (docs/blur.md, docs/animation.md).
-  auto* blurBox = new QGroupBox("Depth of field, motion blur, animation", panel);
-  auto* blurColumn = new QVBoxLayout(blurBox);
-  addSliders(blurColumn, blurBox, {
-           {"aperture", "aperture", "Depth of field: the lens radius in world units (0: a pinhole, everything sharp); "
-                                    "one lens point per sample pass"},
-           {"focus", "focus", "Depth of field: the distance from the eye of the plane that stays sharp"},
-           {"shutter", "shutter", "Motion blur: how long the shutter stays open from the frame's time, in frames; "
-                                  "one time per sample pass (needs keyframes or --motion)"}});
-  auto* timelineRow = new QHBoxLayout;
-  prevFrame_ = new QPushButton("<", blurBox);
-  prevFrame_->setObjectName("prevFrame");
-  prevFrame_->setToolTip("The frame before (Ctrl+Left)");
-  play_ = new QPushButton("Play", blurBox);
-  play_->setObjectName("play");
-  play_->setCheckable(true);
-  play_->setToolTip("Play the keyframed animation, each frame drawn before the next (Ctrl+P)");
-  nextFrame_ = new QPushButton(">", blurBox);
-  nextFrame_->setObjectName("nextFrame");
-  nextFrame_->setToolTip("The frame after (Ctrl+Right)");
-  timeline_ = new QSlider(Qt::Horizontal, blurBox);
-  timeline_->setObjectName("timeline");
-  timeline_->setToolTip("The frame drawn");
-  clearKeys_ = new QPushButton("Clear keys", blurBox);
-  clearKeys_->setObjectName("clearKeys");
-  clearKeys_->setToolTip("Forget the keyframes: nothing moves");
-  timelineRow->addWidget(prevFrame_);
-  timelineRow->addWidget(play_);
-  timelineRow->addWidget(nextFrame_);
-  timelineRow->addWidget(clearKeys_);
-  blurColumn->addWidget(timeline_);
-  blurColumn->addLayout(timelineRow);
-  frameLabel_ = new QLabel(blurBox);
-  frameLabel_->setObjectName("frame");
-  frameLabel_->setWordWrap(true);
-  blurColumn->addWidget(frameLabel_);
-  animationTab->addWidget(blurBox);
-  connect(prevFrame_, &QPushButton::clicked, this, [this] { stepFrame(-1); });
-  connect(nextFrame_, &QPushButton::clicked, this, [this] { stepFrame(1); });
-  connect(play_, &QPushButton::toggled, this, &MainWindow::setPlaying);
-  connect(clearKeys_, &QPushButton::clicked, this, &MainWindow::clearKeys);
-  connect(timeline_, &QSlider::valueChanged, this, [this](int f) { setFrame(f); });
-  connect(&playTimer_, &QTimer::timeout, this, &MainWindow::playTick);
-  for (const auto& [name, key, fn] : std::vector<std::tuple<QString, QKeySequence, std::function<void()>>>{
-           {"prevFrame", QKeySequence("Ctrl+Left"), [this] { stepFrame(-1); }},
-           {"nextFrame", QKeySequence("Ctrl+Right"), [this] { stepFrame(1); }},
-           {"play", QKeySequence("Ctrl+P"), [this] { play_->toggle(); }}})
-    addShortcut(name, name, key, fn);
+template <class Panel>
+void MainWindow::connectPanel(Panel* panel) {
+  connect(panel, &Panel::edited, this, &MainWindow::panelEdited);
+  connect(panel, &Panel::refused, this, &MainWindow::panelRefused);
+  connect(panel, &Panel::notANumber, this, &MainWindow::showError);
+}
 
-  // The projection (contract 2b): the kind, its parameters, and presets.
-  auto* projectionBox = new QGroupBox("Projection (contract section 2b)", panel);
-  auto* projectionColumn = new QVBoxLayout(projectionBox);
-  auto* projectionRow = new QHBoxLayout;
-  projection_ = new QComboBox(projectionBox);
-  projection_->setObjectName("projection");
-  projection_->addItems(namesOf(kProjectionNames));
-  projectionPreset_ = new QComboBox(projectionBox);
-  projectionPreset_->setObjectName("projectionPreset");
-  projectionPreset_->addItems({"preset...", "front", "side", "top", "isometric", "cavalier", "cabinet"});
-  projectionPreset_->setToolTip("front: orthographic; side and top: axonometric (0, -90) and (90, 0), the model's zy "
-                                "and xz faces; isometric; cavalier and cabinet: oblique on the xy face");
-  face_ = new QComboBox(projectionBox);
-  face_->setObjectName("face");
-  face_->addItems(namesOf(kObliqueFaceNames));
-  face_->setToolTip("Oblique: the model's face parallel to the picture plane");
-  projectionRow->addWidget(projection_, 1);
-  projectionRow->addWidget(projectionPreset_, 1);
-  projectionRow->addWidget(new QLabel("face", projectionBox));
-  projectionRow->addWidget(face_);
-  projectionColumn->addLayout(projectionRow);
-  addSliders(projectionColumn, projectionBox, {
-           {"alpha", "axo. alpha", "Axonometric: Q = Rx(alpha) Ry(beta); the turn about x, degrees"},
-           {"beta", "axo. beta", "Axonometric: the turn about y, degrees"},
-           {"length", "oblique L", "Oblique: the foreshortening of receding lines (cavalier 1, cabinet 1/2)"},
-           {"phi", "oblique phi", "Oblique: the angle of receding lines, degrees"}});
-  viewTab->addWidget(projectionBox);
-  connect(projection_, &QComboBox::currentTextChanged, this, [this](const QString& t) {
-    ProjectionParams q = state_.view().projection;
-    if (auto kind = parseProjection(t.toStdString())) q.kind = *kind;
-    setProjection(q);
-  });
-  connect(face_, &QComboBox::currentTextChanged, this, [this](const QString& t) {
-    ProjectionParams q = state_.view().projection;
-    if (auto face = parseObliqueFace(t.toStdString())) q.face = *face;
-    setProjection(q);
-  });
-  connect(projectionPreset_, &QComboBox::activated, this, [this](int index) {
-    const QString preset = projectionPreset_->itemText(index);
-    projectionPreset_->setCurrentIndex(0);
-    ProjectionParams q = state_.view().projection;
-    q.face = ObliqueFace::XY;
-    if (preset == "front") q.kind = Projection::Orthographic;
-    else if (preset == "side") q.kind = Projection::Axonometric, q.alpha = 0, q.beta = -90;
-    else if (preset == "top") q.kind = Projection::Axonometric, q.alpha = 90, q.beta = 0;
-    else if (preset == "isometric") q.kind = Projection::Axonometric, parseAxonometric("isometric", q);
-    else if (preset == "cavalier" || preset == "cabinet") q.kind = Projection::Oblique, parseOblique(preset.toStdString(), q);
-    else return;
-    setProjection(q);
-  });
+void MainWindow::panelEdited() {
+  showError({});
+  syncWidgets(false);
+  changed();
+}
 
-  auto* switches = new QGroupBox("Switches", panel);
-  auto* form = new QFormLayout(switches);
-  autoRedraw_ = new QCheckBox("redraw on every change while a redraw takes under 50 ms", switches);
-  autoRedraw_->setToolTip("Off, or a redraw slower than 50 ms: a change marks the picture out of date (in the status "
-                          "bar) until Redraw. The mouse's navigation always redraws. --auto-redraw: on every change, "
-                          "however slow");
-  autoRedraw_->setObjectName("autoRedraw");
-  autoRedraw_->setChecked(options_.autoRedraw || options_.redrawWhenCheap);
-  form->addRow("Auto-redraw", autoRedraw_);
-  progressive_ = new QCheckBox("show each supersampling pass", switches);
-  progressive_->setObjectName("progressive");
-  progressive_->setChecked(options_.progressive);
-  form->addRow("Progressive", progressive_);
-  colorMode_ = new QComboBox(switches);
-  colorMode_->setObjectName("colorMode");
-  colorMode_->addItems(namesOf(kColorModeNames));
-  form->addRow("Colours", colorMode_);
-  shading_ = new QComboBox(switches);
-  shading_->setObjectName("shading");
-  shading_->addItems(namesOf(kShadingNames));
-  shading_->setToolTip("--shading: flat, one colour per triangle (the contract's), or smooth, the vertices' colours "
-                       "interpolated as GL_SMOOTH (material and shaded colours; docs/shading.md)");
-  form->addRow("Shading", shading_);
-  depthFormat_ = new QComboBox(switches);
-  depthFormat_->setObjectName("depthFormat");
-  depthFormat_->addItems(namesOf(kDepthFormatNames));
-  form->addRow("Depth format", depthFormat_);
-  clip_ = new QCheckBox("clip as OpenGL does (else discard)", switches);
-  clip_->setObjectName("clip");
-  clip_->setToolTip("Contract 4.3: --frustum clip cuts triangles at the frustum's planes; discard (the handout's "
-                    "rule) drops any triangle with a vertex on or outside it");
-  form->addRow("Frustum", clip_);
-  connect(clip_, &QCheckBox::toggled, this, [this](bool on) {
-    state_.setFrustumMode(on ? FrustumMode::Clip : FrustumMode::Discard);
-    changed();
-  });
-  compare_ = new QCheckBox("Compare with OpenGL", switches);
-  compare_->setObjectName("compare");
-  compare_->setEnabled(RenderWorker::referenceAvailable());
-  if (!RenderWorker::referenceAvailable()) compare_->setToolTip("built without OSMesa");
-  driver_ = new QComboBox(switches);
-  driver_->setObjectName("driver");
-  driver_->addItems(namesOf(kReferenceDriverNames));
-  driver_->setCurrentText(q(options_.driver));
-  driver_->setToolTip("OSMesa picks its driver once per process: to change it, restart with --driver");
-  auto* compareRow = new QHBoxLayout;
-  compareRow->addWidget(compare_);
-  compareRow->addWidget(driver_);
-  form->addRow("OpenGL", compareRow);
-  renderTab->addWidget(switches);
-  connect(colorMode_, &QComboBox::currentTextChanged, this, [this](const QString& t) {
-    if (auto m = parseColorMode(t.toStdString())) state_.setColorMode(*m);
-    changed();
-  });
-  connect(shading_, &QComboBox::currentTextChanged, this, [this](const QString& t) {
-    if (auto s = parseShading(t.toStdString())) state_.setShading(*s);
-    changed();
-  });
-  connect(depthFormat_, &QComboBox::currentTextChanged, this, [this](const QString& t) {
-    if (auto f = parseDepthFormat(t.toStdString())) state_.setDepthFormat(*f);
-    changed();
-  });
-  connect(compare_, &QCheckBox::toggled, this, [this](bool) { redraw(); });
-  connect(driver_, &QComboBox::currentTextChanged, this, [this](const QString& t) {
+void MainWindow::panelRefused(const QString& why) {
+  showError(why);
+  syncWidgets(false);
+}
+
+void MainWindow::buildPanels(QVBoxLayout* column) {
+  auto* tabs = new QTabWidget(column->parentWidget());
+  tabs->setObjectName("tabs");
+  // Each tab scrolls on its own when the window is short.
+  auto addTab = [&](const QString& name, const QString& title, QWidget* content) {
+    auto* area = new QScrollArea(tabs);
+    area->setObjectName("tab-" + name);
+    area->setWidgetResizable(true);
+    area->setFrameShape(QFrame::NoFrame);
+    auto* page = new QWidget(area);
+    area->setWidget(page);
+    auto* layout = new QVBoxLayout(page);
+    content->setParent(page);
+    layout->addWidget(content);
+    layout->addStretch(1);
+    tabs->addTab(area, title);
+  };
+
+  view_ = new ViewPanel(state_);
+  connectPanel(view_);
+  connect(view_, &ViewPanel::fitRequested, this, [this] { fitView(); });
+  addTab("view", "View", view_);
+
+  render_ = new RenderPanel(state_, options_.autoRedraw || options_.redrawWhenCheap, options_.progressive,
+                            q(options_.driver));
+  connectPanel(render_);
+  render_->setPaneSize([this] { return colorArea_->viewport()->size(); });
+  connect(render_, &RenderPanel::compareToggled, this, [this](bool) { redraw(); });
+  connect(render_, &RenderPanel::driverChosen, this, [this](const QString& t) {
     if (t.toStdString() == options_.driver) return;
     if (referenceUsed_) {
       showError("OSMesa chooses its driver once per process: restart zbuf-view with --driver " + t);
-      QSignalBlocker block(driver_);
-      driver_->setCurrentText(q(options_.driver));
+      render_->showDriver(q(options_.driver));
       return;
     }
     options_.driver = t.toStdString();
   });
-
+  addTab("render", "Render", render_);
   auto* redrawAction = new QAction("Redraw", this);
   redrawAction->setObjectName("action-redraw");
   redrawAction->setShortcuts({QKeySequence("F5"), QKeySequence("Ctrl+R")});
@@ -510,11 +278,24 @@ void MainWindow::buildUi() {
   addAction(redrawAction);
   auto* compareAction = new QAction("Compare with OpenGL", this);
   compareAction->setShortcut(QKeySequence("Ctrl+G"));
-  connect(compareAction, &QAction::triggered, compare_, &QCheckBox::toggle);
+  connect(compareAction, &QAction::triggered, render_, &RenderPanel::toggleCompare);
   addAction(compareAction);
 
-  hierarchy_ = new HierarchyPanel(panel);
-  hierarchyTab->addWidget(hierarchy_);
+  timeline_ = new TimelinePanel(state_);
+  connectPanel(timeline_);
+  connect(timeline_, &TimelinePanel::stepRequested, this, &MainWindow::stepFrame);
+  connect(timeline_, &TimelinePanel::playToggled, this, &MainWindow::setPlaying);
+  connect(timeline_, &TimelinePanel::clearRequested, this, &MainWindow::clearKeys);
+  connect(timeline_, &TimelinePanel::frameChosen, this, [this](int f) { setFrame(f); });
+  connect(&playTimer_, &QTimer::timeout, this, &MainWindow::playTick);
+  for (const auto& [name, key, fn] : std::vector<std::tuple<QString, QKeySequence, std::function<void()>>>{
+           {"prevFrame", QKeySequence("Ctrl+Left"), [this] { stepFrame(-1); }},
+           {"nextFrame", QKeySequence("Ctrl+Right"), [this] { stepFrame(1); }},
+           {"play", QKeySequence("Ctrl+P"), [this] { timeline_->togglePlay(); }}})
+    addShortcut(name, name, key, fn);
+  addTab("animation", "Animation", timeline_);
+
+  hierarchy_ = new HierarchyPanel;
   connect(hierarchy_, &HierarchyPanel::nodeSelected, this, &MainWindow::selectNode);
   connect(hierarchy_, &HierarchyPanel::transformEdited, this, [this](int node, NodeTransform t) {
     if (editor_.setTransform(node, t)) hierarchyEdited();
@@ -528,60 +309,76 @@ void MainWindow::buildUi() {
   });
   addShortcut("undo", "Undo edit", QKeySequence::Undo, [this] { undoEdit(); });
   addShortcut("redo", "Redo edit", QKeySequence::Redo, [this] { redoEdit(); });
+  addTab("hierarchy", "Hierarchy", hierarchy_);
 
-  edit_ = new EditPanel(panel);
-  editingTab->addWidget(edit_);
+  edit_ = new EditPanel;
   connect(edit_, &EditPanel::viewsChanged, this, [this] {
     setupEditViews(true);
     redraw();
   });
   connect(edit_, &EditPanel::brushChanged, this, &MainWindow::showBrush);
   connect(edit_, &EditPanel::saveRequested, this, &MainWindow::saveSceneAs);
+  addTab("editing", "Editing", edit_);
 
-  for (QVBoxLayout* tab : {viewTab, renderTab, animationTab, hierarchyTab, editingTab, filesTab}) tab->addStretch(1);
+  const QString scenes = "Scenes (*.sc *.scb *.bpt *.obj *.ply *.stl *.off *.gltf *.glb *.dae *.3ds);;All files (*)";
+  const QString cameras = "Cameras (*.cam);;All files (*)";
+  auto ask = [this](const QString& title, const QString& filter, bool save, std::function<void(const QString&)> then) {
+    return [this, title, filter, save, then] {
+      const QString p = pickFile(title, filter, save);
+      if (!p.isEmpty()) then(p);
+    };
+  };
+  auto pickBoth = [this, scenes, cameras] {
+    const QString s = pickFile("Load both: the scene", scenes, false);
+    if (s.isEmpty()) return;
+    const QString c = pickFile("Load both: the camera", cameras, false);
+    if (!c.isEmpty()) loadBoth(s, c);
+  };
+  const std::vector<std::tuple<QString, QString, QKeySequence, std::function<void()>>> fileActions = {
+      {"loadScene", "Load scene", QKeySequence("Ctrl+O"), ask("Load scene", scenes, false, [this](const QString& p) { loadScene(p); })},
+      {"loadCamera", "Load camera", QKeySequence("Ctrl+Shift+O"), ask("Load camera", cameras, false, [this](const QString& p) { loadCamera(p); })},
+      {"loadBoth", "Load both", QKeySequence("Ctrl+B"), pickBoth},
+      {"loadKeys", "Load keyframes", QKeySequence("Ctrl+K"),
+       ask("Load keyframes", "Keyframe files (*.json);;All files (*)", false, [this](const QString& p) { loadKeys(p); })},
+      {"resetView", "Reset view", QKeySequence("Ctrl+0"), [this] { resetView(); }},
+      {"saveImage", "Save image", QKeySequence("Ctrl+S"),
+       ask("Save image", "Images (*.png *.tif *.exr *.jpg);;All files (*)", true, [this](const QString& p) { saveImage(p); })},
+      {"saveDepth", "Save depth", QKeySequence("Ctrl+D"),
+       ask("Save depth (EXR/TIFF: float window z; PNG: the visualization)", "Depth (*.exr *.tif *.png);;All files (*)", true,
+           [this](const QString& p) { saveDepth(p); })},
+      {"saveCamera", "Save camera", QKeySequence("Ctrl+Shift+S"),
+       ask("Save camera", "Cameras (*.cam)", true, [this](const QString& p) { saveCamera(p); })},
+      {"copyCommand", "Copy command line", QKeySequence("Ctrl+Shift+C"), [this] { copyCommandLine(); }},
+      {"addToSuite", "Add to suite", QKeySequence("Ctrl+Shift+A"),
+       ask("Add to suite: the case file (SUITE/FAMILY/NAME.json)", "Conformance cases (*.json)", true,
+           [this](const QString& p) { addToSuite(p); })},
+  };
+  std::vector<QAction*> actions;
+  for (const auto& [name, text, key, fn] : fileActions) actions.push_back(addShortcut(name, text, key, fn));
+  files_ = new FilesPanel(actions);
+  addTab("files", "Files", files_);
   column->addWidget(tabs, 1);
+}
 
-  // The canvases, and under them what the last frame counted and the pixel under the mouse.
-  auto* right = new QWidget(splitter);
+void MainWindow::buildCanvases(QWidget* right) {
   auto* rightColumn = new QVBoxLayout(right);
   rightColumn->setContentsMargins(0, 0, 0, 0);
   // Above the canvases: the zoom they share, the magnifier, the differences, the mouse's keys.
-  auto* bar = new QHBoxLayout;
-  rightColumn->addLayout(bar);
-  zoom_ = new QComboBox(right);
-  zoom_->setObjectName("zoom");
-  zoom_->addItems({"fit", "1:1", "2x", "4x", "8x"});
-  zoom_->setToolTip("Every canvas's zoom, pixels drawn as blocks (Ctrl+wheel steps through these)");
-  connect(zoom_, &QComboBox::currentIndexChanged, this,
+  bar_ = new CanvasBar(differenceChoices(), right);
+  rightColumn->addWidget(bar_);
+  connect(bar_, &CanvasBar::zoomChosen, this,
           [this](int i) { setCanvasZoom(kZoomScales[std::size_t(std::clamp(i, 0, int(std::size(kZoomScales)) - 1))]); });
-  zoomLabel_ = new QLabel(right);
-  zoomLabel_->setObjectName("zoomScale");
-  zoomLabel_->setMinimumWidth(44);
-  magnifier_ = new QCheckBox("magnifier", right);
-  magnifier_->setObjectName("magnifier");
-  magnifier_->setToolTip("21 x 21 pixels around the mouse at 8x, beside it");
-  connect(magnifier_, &QCheckBox::toggled, this, [this](bool on) {
+  connect(bar_, &CanvasBar::magnifierToggled, this, [this](bool on) {
     for (const auto& [name, c] : canvases_) c->setMagnifier(on);
   });
-  trackball_ = new QCheckBox("trackball", right);
-  trackball_->setObjectName("trackball");
-  trackball_->setToolTip("A drag turns the view as a ball under the mouse (Shoemake's arcball: rz too), not by rx "
-                         "and ry; either way the result is the sliders' angles");
-  nextDifference_ = new QPushButton("Next difference", right);
-  nextDifference_->setObjectName("nextDifference");
-  nextDifference_->setToolTip("The next pixel of this class in the comparison: marked, centred, inspected (F6)");
-  connect(nextDifference_, &QPushButton::clicked, this, [this] { nextDifference(); });
-  differenceClass_ = new QComboBox(right);
-  differenceClass_->setObjectName("differenceClass");
-  differenceClass_->addItems(differenceChoices());
-  connect(differenceClass_, &QComboBox::currentIndexChanged, this, [this] { markPixel(std::nullopt); });
-  for (QWidget* w : std::initializer_list<QWidget*>{new QLabel("zoom", right), zoom_, zoomLabel_, magnifier_, trackball_,
-                                                    nextDifference_, differenceClass_})
-    bar->addWidget(w);
-  differenceLabel_ = new QLabel(right);
-  differenceLabel_->setObjectName("difference");
-  differenceLabel_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
-  bar->addWidget(differenceLabel_, 1);
+  connect(bar_, &CanvasBar::nextDifferenceRequested, this, [this] { nextDifference(); });
+  connect(bar_, &CanvasBar::differenceClassChanged, this, [this] { markPixel(std::nullopt); });
+  navigation_ = new NavigationController(state_, this);
+  navigation_->setLeftButtonNavigates([this] { return hierarchy_->tool() == Tool::Select; });
+  connect(bar_, &CanvasBar::trackballToggled, navigation_, &NavigationController::setTrackball);
+  connect(navigation_, &NavigationController::navigated, this, &MainWindow::navigate);
+  connect(navigation_, &NavigationController::clicked, this, &MainWindow::pickNode);
+  connect(navigation_, &NavigationController::zoomStepped, bar_, &CanvasBar::stepZoom);
   navigationHint_ = new QLabel(right);
   navigationHint_->setObjectName("navigationHint");
   navigationHint_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
@@ -589,27 +386,9 @@ void MainWindow::buildUi() {
   rightColumn->addWidget(navigationHint_);
   auto* canvasGrid = new QWidget(right);
   rightColumn->addWidget(canvasGrid, 1);
-  // Under the canvases, in a pane of fixed height: what the frame counted, the comparison and
-  // the pixel under the mouse. Their texts change with every frame and never move a canvas.
-  auto* infoArea = new QScrollArea(right);
-  infoArea->setObjectName("info");
-  infoArea->setWidgetResizable(true);
-  infoArea->setFixedHeight(150);
-  auto* info = new QWidget(infoArea);
-  infoArea->setWidget(info);
-  auto* infoColumn = new QVBoxLayout(info);
-  rightColumn->addWidget(infoArea);
-  for (auto** label : {&counts_, &compareCounts_, &pixelInfo_}) {
-    *label = new QLabel(info);
-    (*label)->setWordWrap(true);
-    (*label)->setTextInteractionFlags(Qt::TextSelectableByMouse);
-    infoColumn->addWidget(*label);
-  }
-  infoColumn->addStretch(1);
-  counts_->setObjectName("counts");
-  compareCounts_->setObjectName("compareCounts");
-  pixelInfo_->setObjectName("pixelInfo");
-  pixelInfo_->setText("Hover over or click a pixel to see its triangle and depth.");
+  inspector_ = new InspectorPanel(right);
+  rightColumn->addWidget(inspector_);
+
   auto* grid = new QGridLayout(canvasGrid);
   auto addCanvas = [&](const QString& name, const QString& title, int row, int col) {
     auto* box = new QWidget(canvasGrid);
@@ -634,19 +413,30 @@ void MainWindow::buildUi() {
     areas_.push_back(area);
     for (QScrollBar* b : {area->horizontalScrollBar(), area->verticalScrollBar()})
       connect(b, &QScrollBar::valueChanged, this, [this, area] { syncScrolling(area); });
+    if (name == "color") colorArea_ = area;
+    return std::pair(box, area);
+  };
+  // The canvases of the frame: the pixel under the mouse is reported, and the mouse navigates.
+  for (const auto& [name, title, row, col] : std::vector<std::tuple<QString, QString, int, int>>{
+           {"color", "zbuf: colour", 0, 0},
+           {"depth", "zbuf: depth buffer (near white, far grey, background blue)", 0, 1},
+           {"gl", "OpenGL (OSMesa)", 1, 0},
+           {"mask", "difference: grey match, blue edge, green tie, red missing, magenta extra, orange wrong, yellow depth",
+            1, 1}}) {
+    const auto [box, area] = addCanvas(name, title, row, col);
+    Canvas* c = canvases_[name];
     connect(c, &Canvas::hovered, this, &MainWindow::showPixel);
     connect(c, &Canvas::clicked, this, &MainWindow::showPixel);
-    connectNavigation(c);
-    if (name == "color") colorArea_ = area;
-    return box;
-  };
-  addCanvas("color", "zbuf: colour", 0, 0);
+    navigation_->attach(c, area);
+    if (name == "gl") glBox_ = box;
+    if (name == "mask") maskBox_ = box;
+  }
   {
     Canvas* c = canvases_["color"];
     connect(c, &Canvas::pressed, this, &MainWindow::canvasPressed);
     connect(c, &Canvas::dragged, this, &MainWindow::canvasDragged);
     connect(c, &Canvas::released, this, [this] { canvasReleased(); });
-    // The select tool selects on a click that does not turn the view (connectNavigation); the
+    // The select tool selects on a click that does not turn the view (the navigation's); the
     // widget tools select where a press misses the widget.
     connect(c, &Canvas::clicked, this, [this](int x, int y) {
       if (hierarchy_->tool() != Tool::Select) pickNode(x, y);
@@ -659,17 +449,13 @@ void MainWindow::buildUi() {
       if (key == Qt::Key_N) hierarchy_->setConstraint(-1);
     });
   }
-  addCanvas("depth", "zbuf: depth buffer (near white, far grey, background blue)", 0, 1);
-  glBox_ = addCanvas("gl", "OpenGL (OSMesa)", 1, 0);
-  maskBox_ = addCanvas("mask", "difference: grey match, blue edge, green tie, red missing, magenta extra, "
-                               "orange wrong, yellow depth", 1, 1);
   glBox_->setVisible(false);
   maskBox_->setVisible(false);
+  // The edit views: their own frames, no pixel report (that names the colour canvas's frame).
   for (int i = 0; i < 2; ++i) {
     const QString name = QString("edit%1").arg(i + 1);
-    editBox_[i] = addCanvas(name, "edit view", 2, i);
+    editBox_[i] = addCanvas(name, "edit view", 2, i).first;
     Canvas* c = canvases_[name];
-    disconnect(c, nullptr, this, nullptr);  // no pixel report: that names the colour canvas's frame
     connect(c, &Canvas::pressed, this, [this, i](QPointF p, Qt::KeyboardModifiers m) { editPressed(i + 1, p, m); });
     connect(c, &Canvas::dragged, this, [this, i](QPointF p, Qt::KeyboardModifiers) { editDragged(i + 1, p); });
     connect(c, &Canvas::released, this, [this] { editReleased(); });
@@ -677,26 +463,6 @@ void MainWindow::buildUi() {
   }
   grid->setColumnStretch(0, 1);
   grid->setColumnStretch(1, 1);
-  splitter->addWidget(panelArea);
-  splitter->addWidget(right);
-  splitter->setStretchFactor(1, 1);
-  panelArea->setMinimumWidth(440);
-  colorArea_->viewport()->installEventFilter(this);  // fit zoom follows the pane's size
-  // The panel's sliders, boxes and spin boxes turn with the wheel only when they have the
-  // focus; otherwise the wheel scrolls the tab.
-  for (QWidget* w : panelArea->findChildren<QWidget*>())
-    if (qobject_cast<QAbstractSlider*>(w) || qobject_cast<QComboBox*>(w) || qobject_cast<QAbstractSpinBox*>(w)) {
-      w->setFocusPolicy(Qt::StrongFocus);
-      w->installEventFilter(this);
-    }
-  addShortcut("fitView", "Fit view", QKeySequence("F"), [this] { fitView(); });
-  addShortcut("nextDifference", "Next difference", QKeySequence("F6"), [this] { nextDifference(); });
-  setMinimumSize(kMinimumWidth, kMinimumHeight);
-  resize(1280, 720);
-  // The zoom asked for at start, if the box has it; else fit.
-  const auto* start = std::find(std::begin(kZoomScales), std::end(kZoomScales), options_.zoom);
-  zoom_->setCurrentIndex(start == std::end(kZoomScales) ? 0 : int(start - std::begin(kZoomScales)));
-  zoomScale_ = start == std::end(kZoomScales) ? 0 : *start;
 }
 
 bool MainWindow::eventFilter(QObject* watched, QEvent* event) {
@@ -720,17 +486,6 @@ QAction* MainWindow::addShortcut(const QString& name, const QString& text, const
   connect(action, &QAction::triggered, this, std::move(fn));
   addAction(action);
   return action;
-}
-
-void MainWindow::addSliders(QLayout* layout, QWidget* parent, const std::vector<SliderSpec>& rows) {
-  for (const auto& [name, label, tip] : rows) {
-    auto* row = new SliderRow(name, label, tip, parent);
-    sliders_[name] = row;
-    layout->addWidget(row);
-    connect(row, &SliderRow::edited, this, [this, n = name](double v) { viewEdited(n, v); });
-    connect(row, &SliderRow::invalid, this,
-            [this, n = name](const QString& t) { showError(n + ": '" + t + "' is not a number"); });
-  }
 }
 
 void MainWindow::buildMenus() {
@@ -867,79 +622,12 @@ void MainWindow::finishLoad() {
 }
 
 void MainWindow::syncWidgets(bool recentre) {
-  const ViewParams& v = state_.view();
-  if (recentre) {
-    const LoadedScene& scene = *state_.scene();
-    // Two radii of the bounding sphere: the box's diagonal.
-    double reach = scene.soup.bounds.empty() ? v.d1 : glm::length(scene.soup.bounds.hi - scene.soup.bounds.lo);
-    if (!(reach > 0) || !std::isfinite(reach)) reach = v.d1;
-    sliders_["d1"]->setMapping(SliderMapping::logarithmic(v.d1, 50));
-    sliders_["d2"]->setMapping(SliderMapping::logarithmic(v.d2, 50));
-    sliders_["fov"]->setMapping(SliderMapping::linear(1, 179));
-    for (const char* r : {"rx", "ry", "rz"}) sliders_[r]->setMapping(SliderMapping::linear(-180, 180));
-    for (const char* t : {"tx", "ty", "tz"}) sliders_[t]->setMapping(SliderMapping::linear(-reach, reach));
-    SliderMapping size = SliderMapping::linear(100, 4096);
-    size.integer = true;
-    sliders_["width"]->setMapping(size);
-    sliders_["height"]->setMapping(size);
-    sliders_["alpha"]->setMapping(SliderMapping::linear(-90, 90));
-    sliders_["beta"]->setMapping(SliderMapping::linear(-180, 180));
-    sliders_["length"]->setMapping(SliderMapping::linear(0, 2));
-    sliders_["phi"]->setMapping(SliderMapping::linear(0, 360));
-    SliderMapping samples = SliderMapping::linear(1, 66);
-    samples.integer = true;
-    sliders_["samples"]->setMapping(samples);
-    // The lens up to a quarter of the scene's size; the focus about the frustum centre,
-    // where it starts (a lens of radius 0 until the aperture moves).
-    sliders_["aperture"]->setMapping(SliderMapping::linear(0, reach / 4));
-    sliders_["focus"]->setMapping(SliderMapping::logarithmic(v.d1, 10));
-    sliders_["shutter"]->setMapping(SliderMapping::linear(0, 1));
-    if (!state_.depthOfField().enabled()) state_.setDepthOfField({0, v.d1});
-  }
-  const std::pair<const char*, double> values[] = {{"d1", v.d1}, {"d2", v.d2}, {"fov", v.fov}, {"rx", v.rx},
-                                                   {"ry", v.ry}, {"rz", v.rz}, {"tx", v.tx}, {"ty", v.ty},
-                                                   {"tz", v.tz}, {"width", double(v.width)},
-                                                   {"height", double(v.height)},
-                                                   {"samples", double(state_.samples())},
-                                                   {"alpha", v.projection.alpha}, {"beta", v.projection.beta},
-                                                   {"length", v.projection.length}, {"phi", v.projection.phi},
-                                                   {"aperture", state_.depthOfField().aperture},
-                                                   {"focus", state_.depthOfField().focus},
-                                                   {"shutter", state_.shutter()}};
-  for (const auto& [name, value] : values) sliders_[name]->setValue(value);
-  {
-    const bool animated = bool(state_.animation());
-    const auto [first, last] = timelineRange();
-    QSignalBlocker block(timeline_);
-    timeline_->setRange(first, last);
-    timeline_->setValue(int(std::lround(state_.frame())));
-    for (QWidget* w : std::initializer_list<QWidget*>{timeline_, play_, prevFrame_, nextFrame_, clearKeys_})
-      w->setEnabled(animated);
-    sliders_["shutter"]->setEnabled(animated);
-    sliders_["focus"]->setEnabled(state_.depthOfField().enabled());
-    updateFrameLabel();
-  }
-  {
-    QSignalBlocker a(projection_), b(face_);
-    projection_->setCurrentText(q(std::string(toString(v.projection.kind))));
-    face_->setCurrentText(q(std::string(toString(v.projection.face))));
-    const bool axo = v.projection.kind == Projection::Axonometric, oblique = v.projection.kind == Projection::Oblique;
-    sliders_["alpha"]->setEnabled(axo);
-    sliders_["beta"]->setEnabled(axo);
-    sliders_["length"]->setEnabled(oblique);
-    sliders_["phi"]->setEnabled(oblique);
-    face_->setEnabled(oblique);
-  }
-  {
-    QSignalBlocker block(clip_);
-    clip_->setChecked(state_.frustumMode() == FrustumMode::Clip);
-  }
-  {
-    QSignalBlocker a(colorMode_), b(depthFormat_), c(shading_);
-    colorMode_->setCurrentText(q(std::string(toString(state_.colorMode()))));
-    shading_->setCurrentText(q(std::string(toString(state_.shading()))));
-    depthFormat_->setCurrentText(q(std::string(toString(state_.depthFormat()))));
-  }
+  // The lens's focus starts at the frustum centre (a lens of radius 0 until the aperture moves).
+  if (recentre && !state_.depthOfField().enabled()) state_.setDepthOfField({0, state_.view().d1});
+  view_->showState(recentre);
+  render_->showState(recentre);
+  timeline_->showState(recentre, timelineRange());
+  updateFrameLabel();
   const LoadedScene& scene = *state_.scene();
   QString text = "Scene: " + (scene.source.empty() ? QString("(none)") : q(scene.source)) + " - " +
                  QString::number(scene.soup.input) + " triangles";
@@ -948,45 +636,6 @@ void MainWindow::syncWidgets(bool recentre) {
   sceneLabel_->setText(text);
   sceneLabel_->setToolTip(text);
   showCommandLine();
-}
-
-void MainWindow::viewEdited(const QString& name, double value) {
-  try {
-    if (name == "samples") {
-      state_.setSamples(int(value));
-    } else if (name == "aperture" || name == "focus") {
-      DepthOfField dof = state_.depthOfField();
-      (name == "aperture" ? dof.aperture : dof.focus) = value;
-      state_.setDepthOfField(dof);
-    } else if (name == "shutter") {
-      state_.setShutter(value);
-    } else {
-      ViewParams v = state_.view();
-      if (name == "d1") v.d1 = value;
-      else if (name == "d2") v.d2 = value;
-      else if (name == "fov") v.fov = value;
-      else if (name == "rx") v.rx = value;
-      else if (name == "ry") v.ry = value;
-      else if (name == "rz") v.rz = value;
-      else if (name == "tx") v.tx = value;
-      else if (name == "ty") v.ty = value;
-      else if (name == "tz") v.tz = value;
-      else if (name == "alpha") v.projection.alpha = value;
-      else if (name == "beta") v.projection.beta = value;
-      else if (name == "length") v.projection.length = value;
-      else if (name == "phi") v.projection.phi = value;
-      else if (name == "width") v.width = int(value);
-      else if (name == "height") v.height = int(value);
-      state_.setView(v);
-    }
-    showError({});
-  } catch (const ViewError& e) {
-    showError(q(e.what()) + " - the view is as it was");
-    syncWidgets(false);
-    return;
-  }
-  syncWidgets(false);
-  changed();
 }
 
 bool MainWindow::loadKeys(const QString& path) {
@@ -1039,7 +688,7 @@ std::pair<int, int> MainWindow::timelineRange() const {
 
 void MainWindow::updateFrameLabel() {
   if (!state_.animation()) {
-    frameLabel_->setText("Nothing moves: load keyframes (Ctrl+K), or start with --motion");
+    timeline_->showFrameText("Nothing moves: load keyframes (Ctrl+K), or start with --motion");
     return;
   }
   const auto [first, last] = timelineRange();
@@ -1048,7 +697,7 @@ void MainWindow::updateFrameLabel() {
   if (shown_ && shown_->final && shown_->request.frame == state_.frame())
     text += QString(" - %1 ms to draw").arg(shown_->redrawMs, 0, 'f', 1);
   if (playing()) text += QString(" - playing at up to %1 frames/s").arg(state_.animation()->fps);
-  frameLabel_->setText(text);
+  timeline_->showFrameText(text);
 }
 
 void MainWindow::setFrame(double frame) {
@@ -1076,11 +725,7 @@ void MainWindow::stepFrame(int delta) {
 
 void MainWindow::setPlaying(bool on) {
   if (on && !state_.animation()) on = false;
-  {
-    QSignalBlocker block(play_);
-    play_->setChecked(on);
-    play_->setText(on ? "Pause" : "Play");
-  }
+  timeline_->showPlaying(on);
   if (on) {
     playTimer_.start(int(std::lround(1000.0 / state_.animation()->fps)));
   } else {
@@ -1132,17 +777,17 @@ void MainWindow::setProjection(const ProjectionParams& projection) {
   changed();
 }
 
-void MainWindow::setCompare(bool on) { compare_->setChecked(on); }
+void MainWindow::setCompare(bool on) { render_->setCompare(on); }
 
 void MainWindow::changed() {
   showCommandLine();
   // What the last whole frame cost the worker: the redraw, the triangle ids and OpenGL.
   const double lastMs = shown_ && shown_->final ? shown_->redrawMs + shown_->idsMs + shown_->openglMs : 0;
-  if (autoRedraw_->isChecked() && (lastMs < kCheapRedrawMs || options_.autoRedraw)) {
+  if (render_->autoRedraw() && (lastMs < kCheapRedrawMs || options_.autoRedraw)) {
     redraw();
     return;
   }
-  stale_->setText(autoRedraw_->isChecked()
+  stale_->setText(render_->autoRedraw()
                       ? QString("Out of date: the last frame took %1 ms - Redraw (F5)").arg(lastMs, 0, 'f', 0)
                       : QString("Out of date - Redraw (F5)"));
 }
@@ -1169,17 +814,7 @@ bool MainWindow::editsUnsaved() const {
   return !editor_.empty() && editor_.canUndo() && editor_.revision() != savedRevision_;
 }
 
-void MainWindow::showCommandLine() {
-  command_->setText(commandLine());
-  command_->setCursorPosition(0);
-  // The command names the scene's file, which edits not saved are not in: it would draw
-  // another picture, so the box says so rather than look like the truth.
-  const bool stale = editsUnsaved();
-  command_->setStyleSheet(stale ? "QLineEdit { background: #fff3c4 }" : "");
-  command_->setToolTip(stale ? "The edits are not in any file: this command draws the scene as it was loaded or last "
-                               "saved. Save the scene (Copy command line offers to) for a command that draws the canvas."
-                             : "The zbuf render command that reproduces the current picture");
-}
+void MainWindow::showCommandLine() { files_->showCommand(commandLine(), editsUnsaved()); }
 
 bool MainWindow::copyCommandLine() {
   QString note;
@@ -1242,8 +877,8 @@ void MainWindow::redraw() {
     showError(q(e.what()));
     return;
   }
-  task.progressive = progressive_->isChecked();
-  task.compare = compare_->isChecked() && compare_->isEnabled();
+  task.progressive = render_->progressive();
+  task.compare = render_->compare();
   referenceUsed_ = referenceUsed_ || task.compare;
   task.driver = options_.driver;
   task.threads = options_.threads;
@@ -1288,10 +923,9 @@ void MainWindow::onFrame(std::shared_ptr<const Frame> frame) {
     canvas("mask")->setImage(toQImage(w, h, frame->comparison->comparison.mask));
   }
   applyZoom();
-  nextDifference_->setEnabled(frame->comparison.has_value());
-  differenceClass_->setEnabled(frame->comparison.has_value());
+  bar_->setComparing(frame->comparison.has_value());
   markPixel(std::nullopt);  // the differences are this frame's now
-  differenceLabel_->clear();
+  bar_->showDifference({});
   for (const auto& [name, c] : canvases_)
     if (c->isVisible()) c->repaint();
   const double displayMs = double(display.nsecsElapsed()) / 1e6;
@@ -1299,8 +933,9 @@ void MainWindow::onFrame(std::shared_ptr<const Frame> frame) {
   updateOverlay();  // the selected node's widget, projected by this frame's matrices
   updateFrameLabel();
 
-  // The median is of redraws of one job: a new scene, size or sample count starts it anew.
-  const auto job = std::make_tuple(static_cast<const void*>(frame->request.scene.get()), w, h, frame->request.samples,
+  // The median is of redraws of one job: a new scene, size or sample count starts it anew (an
+  // edit keeps the soup's layout, and the job).
+  const auto job = std::make_tuple(frame->request.scene->layout, w, h, frame->request.samples,
                                    frame->comparison.has_value());
   if (job != medianJob_) recentMs_.clear();
   medianJob_ = job;
@@ -1318,7 +953,7 @@ void MainWindow::onFrame(std::shared_ptr<const Frame> frame) {
                      .arg(h)
                      .arg(frame->request.samples)
                      .arg(frame->request.samples == 1 ? "" : "s")
-                     .arg(progressive_->isChecked() && frame->request.samples > 1 ? " (progressive: averaging included)" : "")
+                     .arg(render_->progressive() && frame->request.samples > 1 ? " (progressive: averaging included)" : "")
                      .arg(displayMs, 0, 'f', 2) +
                  // The worker's other steps, and what the user waited: a slow frame says why.
                  QString("\nAlso: %1triangle ids %2 ms%3; %4 ms from the request to the screen%5")
@@ -1329,7 +964,7 @@ void MainWindow::onFrame(std::shared_ptr<const Frame> frame) {
                      .arg(double(requested_.nsecsElapsed()) / 1e6, 0, 'f', 1)
                      .arg(loadMs_ > 0 ? QString("; the scene loaded in %1 ms").arg(loadMs_, 0, 'f', 1) : QString()));
   const Counts& c = frame->result.counts;
-  counts_->setText(QString("Triangles%1: %2 input, %3 degenerate, %4 outside, %5 back-facing, %6 edge-on, "
+  inspector_->showCounts(QString("Triangles%1: %2 input, %3 degenerate, %4 outside, %5 back-facing, %6 edge-on, "
                            "%7 rasterized%10. Fragments: %8 tested, %9 written.")
                        .arg(frame->request.samples > 1 ? QString(" (summed over %1 passes)").arg(frame->request.samples) : QString())
                        .arg(c.input)
@@ -1346,7 +981,7 @@ void MainWindow::onFrame(std::shared_ptr<const Frame> frame) {
   if (frame->comparison) {
     const RenderResult& theirs = frame->comparison->theirs;
     const Comparison& cf = frame->comparison->comparison;
-    compareCounts_->setText(QString("OpenGL: %1\n%2 of %3 pixels match; %4 edge, %5 tie, %6 real (missing %7, "
+    inspector_->showComparison(QString("OpenGL: %1\n%2 of %3 pixels match; %4 edge, %5 tie, %6 real (missing %7, "
                                     "extra %8, wrong %9, depth %10); %11: %12")
                                 .arg(q(theirs.renderer))
                                 .arg(cf.matching)
@@ -1361,7 +996,7 @@ void MainWindow::onFrame(std::shared_ptr<const Frame> frame) {
                                 .arg(cf.passed ? "PASS" : "FAIL")
                                 .arg(q(cf.verdict)));
   } else {
-    compareCounts_->clear();
+    inspector_->showComparison({});
   }
   // The inspector shows the new frame's values at the pixel it showed.
   if (inspected_) showPixel(inspected_->x(), inspected_->y());
@@ -1416,7 +1051,7 @@ void MainWindow::showPixel(int x, int y) {
     s += QString(", depth z24 %1, f32 %2.").arg(std::uint32_t(std::lround(double(gz) * kZ24Max))).arg(double(gz), 0, 'g', 9);
     if (k < classes.size()) s += "\nComparison: " + QString(explainClass(classes[k])) + ".";
   }
-  pixelInfo_->setText(s);
+  inspector_->showPixel(s);
 }
 
 bool MainWindow::saveFrame(const QString& what, const QString& path,

@@ -1,9 +1,14 @@
-// The viewer's window: a thin layer over the viewing state (renderer/session). Widgets set
-// the state; Redraw hands its request to the render thread (viewer/render_worker.h) and the
-// canvases show the frame that comes back: the colour image, the depth visualization and,
-// with "Compare with OpenGL", the OSMesa picture and the difference mask. Scene and camera
-// files load off the GUI thread; a bad file or an impossible view is reported in the window
-// and leaves the scene, camera and sliders as they were.
+// The viewer's window: a thin layer over the viewing state (renderer/session). Its panels
+// (view_panel.h, render_panel.h, timeline_panel.h, hierarchy_tools.h, edit_tools.h,
+// files_panel.h, canvas_bar.h, inspector_panel.h) set the state and show what it holds; the
+// navigation controller (navigation_controller.h) turns the mouse into slider values. The
+// window composes them: Redraw hands the state's request to the render thread
+// (viewer/render_worker.h) and the canvases show the frame that comes back: the colour image,
+// the depth visualization and, with "Compare with OpenGL", the OSMesa picture and the
+// difference mask. Scene and camera files load off the GUI thread; a bad file or an
+// impossible view is reported in the window and leaves the scene, camera and sliders as they
+// were. main_window_canvas.cpp holds the canvases' zoom and differences, main_window_editing.cpp
+// the geometry edits.
 #pragma once
 
 #include <array>
@@ -29,16 +34,23 @@
 #include <QSlider>
 #include <QSpinBox>
 #include <QTimer>
+#include <QVBoxLayout>
 
 #include "renderer/session/edited_scene.h"
 #include "renderer/session/hierarchy_editor.h"
 #include "renderer/session/render_options.h"
 #include "renderer/session/viewing_state.h"
 #include "viewer/canvas.h"
+#include "viewer/canvas_bar.h"
 #include "viewer/edit_tools.h"
+#include "viewer/files_panel.h"
 #include "viewer/hierarchy_tools.h"
+#include "viewer/inspector_panel.h"
+#include "viewer/navigation_controller.h"
+#include "viewer/render_panel.h"
 #include "viewer/render_worker.h"
-#include "viewer/slider_row.h"
+#include "viewer/timeline_panel.h"
+#include "viewer/view_panel.h"
 
 namespace zbuf::viewer {
 
@@ -64,7 +76,7 @@ class MainWindow : public QMainWindow {
   // The frame on the canvases (null before the first).
   const std::shared_ptr<const Frame>& frame() const { return shown_; }
   QString errorText() const { return error_->text(); }
-  QString pixelInfo() const { return pixelInfo_->text(); }
+  QString pixelInfo() const { return inspector_->pixelText(); }
   QString commandLine() const;  // "zbuf render ..." for the current state
   bool idle() const;            // nothing loading, and the last request's frame is shown
   // What asks the user for a file name (title, filter, save or open; empty: cancelled). The
@@ -167,21 +179,22 @@ class MainWindow : public QMainWindow {
     QString error;
   };
   void buildUi();
+  void buildPanels(QVBoxLayout* column);
+  void buildCanvases(QWidget* right);
   void buildMenus();
-  struct SliderSpec {
-    QString name, label, tip;
-  };
-  void addSliders(QLayout* layout, QWidget* parent, const std::vector<SliderSpec>& rows);
+  // A panel's change: taken (clear the error, show the state, redraw if cheap) or refused.
+  template <class Panel>
+  void connectPanel(Panel* panel);
+  void panelEdited();
+  void panelRefused(const QString& why);
   // A window-wide shortcut named action-NAME (the menus sort actions by that name).
   QAction* addShortcut(const QString& name, const QString& text, const QKeySequence& key, std::function<void()> fn);
   void startLoad(const QString& scenePath, const QString& cameraPath);
   void finishLoad();
   void syncWidgets(bool recentre);
-  void viewEdited(const QString& slider, double value);
   void changed();  // the state changed: redraw if auto-redraw is on
   void showError(const QString& text);
   void navigate(const ViewParams& view);  // a mouse step: the sliders' values, then a redraw
-  void connectNavigation(Canvas* canvas);
   void updateNavigationHint();  // which buttons navigate with the tool chosen
   void applyZoom();
   void syncScrolling(QScrollArea* from);
@@ -235,25 +248,20 @@ class MainWindow : public QMainWindow {
   std::uint64_t loadSerial_ = 0;
   bool loading_ = false;
 
-  std::map<QString, SliderRow*> sliders_;
-  QSpinBox *width_ = nullptr, *height_ = nullptr;
-  QComboBox *projection_ = nullptr, *projectionPreset_ = nullptr, *face_ = nullptr;
-  QComboBox *sizePreset_ = nullptr, *colorMode_ = nullptr, *shading_ = nullptr, *depthFormat_ = nullptr,
-            *driver_ = nullptr;
-  QCheckBox* clip_ = nullptr;
-  QCheckBox *autoRedraw_ = nullptr, *progressive_ = nullptr, *compare_ = nullptr;
-  QLabel *error_ = nullptr, *time_ = nullptr, *counts_ = nullptr, *compareCounts_ = nullptr, *pixelInfo_ = nullptr,
-         *sceneLabel_ = nullptr;
-  QLineEdit* command_ = nullptr;
+  ViewPanel* view_ = nullptr;
+  RenderPanel* render_ = nullptr;
+  TimelinePanel* timeline_ = nullptr;
+  FilesPanel* files_ = nullptr;
+  CanvasBar* bar_ = nullptr;
+  InspectorPanel* inspector_ = nullptr;
+  NavigationController* navigation_ = nullptr;
+  QLabel *error_ = nullptr, *time_ = nullptr, *sceneLabel_ = nullptr;
   QProgressBar* progress_ = nullptr;
   QScrollArea* colorArea_ = nullptr;
   std::map<QString, Canvas*> canvases_;
   QWidget *glBox_ = nullptr, *maskBox_ = nullptr;
   QMenu* recentMenu_ = nullptr;
   QString keysFile_;
-  QSlider* timeline_ = nullptr;
-  QPushButton *play_ = nullptr, *prevFrame_ = nullptr, *nextFrame_ = nullptr, *clearKeys_ = nullptr;
-  QLabel* frameLabel_ = nullptr;
   QTimer playTimer_;
 
   HierarchyPanel* hierarchy_ = nullptr;
@@ -269,26 +277,14 @@ class MainWindow : public QMainWindow {
   };
   WidgetDrag drag_;
 
-  // The mouse's navigation in progress (viewer/main_window_canvas.cpp).
-  struct Navigation {
-    enum Mode { None, Orbit, Pan } mode = None;
-    Qt::MouseButton button = Qt::NoButton;
-    Canvas* canvas = nullptr;
-    QPointF press, last;  // screen pixels
-    bool moved = false;   // past the click's slop: a drag, not a click
-  };
-  Navigation nav_;
   double zoomScale_ = 0;  // 0: fit
   std::vector<QScrollArea*> areas_;
   bool syncingScroll_ = false;
   std::optional<QPoint> marked_;
   std::optional<QPoint> inspected_;  // the pixel the inspector shows, shown again for each new frame
-  QComboBox *zoom_ = nullptr, *differenceClass_ = nullptr;
-  QCheckBox *magnifier_ = nullptr, *trackball_ = nullptr;
-  QLabel *zoomLabel_ = nullptr, *differenceLabel_ = nullptr, *navigationHint_ = nullptr, *stale_ = nullptr;
-  QPushButton* nextDifference_ = nullptr;
+  QLabel *navigationHint_ = nullptr, *stale_ = nullptr;
   // The job the median of redraw times belongs to: a new scene, size or sample count starts anew.
-  std::tuple<const void*, int, int, int, bool> medianJob_{};
+  std::tuple<std::uint64_t, int, int, int, bool> medianJob_{};  // the soup's layout, canvas, samples, compare
   QElapsedTimer requested_, loadClock_;  // since the newest redraw request, and the load's start
   double loadMs_ = 0;
 

@@ -78,4 +78,14 @@ void SliderRow::setValue(double value) {
   field_->setToolTip(QString::fromStdString(roundTripDecimal(value)));
 }
 
+std::map<QString, SliderRow*> addSliderRows(QLayout* layout, QWidget* parent, const std::vector<SliderSpec>& rows) {
+  std::map<QString, SliderRow*> out;
+  for (const SliderSpec& spec : rows) {
+    auto* row = new SliderRow(spec.name, spec.label, spec.tip, parent);
+    layout->addWidget(row);
+    out[spec.name] = row;
+  }
+  return out;
+}
+
 }  // namespace zbuf::viewer

@@ -3,7 +3,11 @@
 // means and puts the state's value back (setValue), so the state stays the one truth.
 #pragma once
 
+#include <map>
+#include <vector>
+
 #include <QLabel>
+#include <QLayout>
 #include <QLineEdit>
 #include <QSlider>
 #include <QWidget>
@@ -38,5 +42,12 @@ class SliderRow : public QWidget {
   QSlider* slider_;
   QLineEdit* field_;
 };
+
+// Rows of sliders made and added to `layout` in order, by name (a row's objectName is
+// "slider-NAME").
+struct SliderSpec {
+  QString name, label, tip;
+};
+std::map<QString, SliderRow*> addSliderRows(QLayout* layout, QWidget* parent, const std::vector<SliderSpec>& rows);
 
 }  // namespace zbuf::viewer
