@@ -17,8 +17,11 @@ add_library(zbuf_viewer STATIC
   timeline_panel.cpp timeline_panel.h
   files_panel.cpp files_panel.h
   canvas_bar.cpp canvas_bar.h
+  canvas_grid.cpp canvas_grid.h
   inspector_panel.cpp inspector_panel.h
   navigation_controller.cpp navigation_controller.h
+  gizmo_drag.cpp gizmo_drag.h
+  mesh_drag.cpp mesh_drag.h
   slider_mapping.h
 )
 set_target_properties(zbuf_viewer PROPERTIES AUTOMOC ON)

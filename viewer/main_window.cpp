@@ -133,8 +133,7 @@ MainWindow::~MainWindow() {
 }
 
 Canvas* MainWindow::canvas(const QString& name) const {
-  const auto it = canvases_.find(name);
-  return it == canvases_.end() ? nullptr : it->second;
+  return grid_->canvas(name);
 }
 
 // The worker may still be returning to its queue after sending the frame; the frame on the
@@ -197,7 +196,6 @@ void MainWindow::buildUi() {
   splitter->addWidget(right);
   splitter->setStretchFactor(1, 1);
   panelArea->setMinimumWidth(440);
-  colorArea_->viewport()->installEventFilter(this);  // fit zoom follows the pane's size
   // The panel's sliders, boxes and spin boxes turn with the wheel only when they have the
   // focus; otherwise the wheel scrolls the tab.
   for (QWidget* w : panelArea->findChildren<QWidget*>())
@@ -212,7 +210,7 @@ void MainWindow::buildUi() {
   // The zoom asked for at start, if the box has it; else fit.
   const auto* start = std::find(std::begin(kZoomScales), std::end(kZoomScales), options_.zoom);
   bar_->setZoomIndex(start == std::end(kZoomScales) ? 0 : int(start - std::begin(kZoomScales)));
-  zoomScale_ = start == std::end(kZoomScales) ? 0 : *start;
+  grid_->setZoom(start == std::end(kZoomScales) ? 0 : *start);
 }
 
 template <class Panel>
@@ -259,7 +257,7 @@ void MainWindow::buildPanels(QVBoxLayout* column) {
   render_ = new RenderPanel(state_, options_.autoRedraw || options_.redrawWhenCheap, options_.progressive,
                             q(options_.driver));
   connectPanel(render_);
-  render_->setPaneSize([this] { return colorArea_->viewport()->size(); });
+  render_->setPaneSize([this] { return grid_->paneSize(); });
   connect(render_, &RenderPanel::compareToggled, this, [this](bool) { redraw(); });
   connect(render_, &RenderPanel::driverChosen, this, [this](const QString& t) {
     if (t.toStdString() == options_.driver) return;
@@ -368,11 +366,8 @@ void MainWindow::buildCanvases(QWidget* right) {
   rightColumn->addWidget(bar_);
   connect(bar_, &CanvasBar::zoomChosen, this,
           [this](int i) { setCanvasZoom(kZoomScales[std::size_t(std::clamp(i, 0, int(std::size(kZoomScales)) - 1))]); });
-  connect(bar_, &CanvasBar::magnifierToggled, this, [this](bool on) {
-    for (const auto& [name, c] : canvases_) c->setMagnifier(on);
-  });
   connect(bar_, &CanvasBar::nextDifferenceRequested, this, [this] { nextDifference(); });
-  connect(bar_, &CanvasBar::differenceClassChanged, this, [this] { markPixel(std::nullopt); });
+  connect(bar_, &CanvasBar::differenceClassChanged, this, [this] { grid_->mark(std::nullopt); });
   navigation_ = new NavigationController(state_, this);
   navigation_->setLeftButtonNavigates([this] { return hierarchy_->tool() == Tool::Select; });
   connect(bar_, &CanvasBar::trackballToggled, navigation_, &NavigationController::setTrackball);
@@ -384,55 +379,21 @@ void MainWindow::buildCanvases(QWidget* right) {
   navigationHint_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
   navigationHint_->setStyleSheet("color: palette(mid)");
   rightColumn->addWidget(navigationHint_);
-  auto* canvasGrid = new QWidget(right);
-  rightColumn->addWidget(canvasGrid, 1);
+  grid_ = new CanvasGrid(right);
+  rightColumn->addWidget(grid_, 1);
+  connect(grid_, &CanvasGrid::zoomApplied, bar_, &CanvasBar::showZoomScale);
+  connect(bar_, &CanvasBar::magnifierToggled, grid_, &CanvasGrid::setMagnifier);
   inspector_ = new InspectorPanel(right);
   rightColumn->addWidget(inspector_);
-
-  auto* grid = new QGridLayout(canvasGrid);
-  auto addCanvas = [&](const QString& name, const QString& title, int row, int col) {
-    auto* box = new QWidget(canvasGrid);
-    auto* boxLayout = new QVBoxLayout(box);
-    boxLayout->setContentsMargins(0, 0, 0, 0);
-    auto* label = new QLabel(title, box);
-    label->setObjectName("title-" + name);
-    // One line, whatever the pane's width: a wrapped title would make this pane shorter than
-    // its neighbour's. The whole title is the tooltip.
-    label->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
-    label->setToolTip(title);
-    boxLayout->addWidget(label);
-    auto* area = new QScrollArea(box);
-    area->setObjectName("area-" + name);
-    area->setAlignment(Qt::AlignCenter);
-    auto* c = new Canvas(name, title, area);
-    area->setWidget(c);
-    area->setMinimumSize(200, 120);
-    boxLayout->addWidget(area, 1);
-    grid->addWidget(box, row, col);
-    canvases_[name] = c;
-    areas_.push_back(area);
-    for (QScrollBar* b : {area->horizontalScrollBar(), area->verticalScrollBar()})
-      connect(b, &QScrollBar::valueChanged, this, [this, area] { syncScrolling(area); });
-    if (name == "color") colorArea_ = area;
-    return std::pair(box, area);
-  };
   // The canvases of the frame: the pixel under the mouse is reported, and the mouse navigates.
-  for (const auto& [name, title, row, col] : std::vector<std::tuple<QString, QString, int, int>>{
-           {"color", "zbuf: colour", 0, 0},
-           {"depth", "zbuf: depth buffer (near white, far grey, background blue)", 0, 1},
-           {"gl", "OpenGL (OSMesa)", 1, 0},
-           {"mask", "difference: grey match, blue edge, green tie, red missing, magenta extra, orange wrong, yellow depth",
-            1, 1}}) {
-    const auto [box, area] = addCanvas(name, title, row, col);
-    Canvas* c = canvases_[name];
+  for (const char* name : {"color", "depth", "gl", "mask"}) {
+    Canvas* c = grid_->canvas(name);
     connect(c, &Canvas::hovered, this, &MainWindow::showPixel);
     connect(c, &Canvas::clicked, this, &MainWindow::showPixel);
-    navigation_->attach(c, area);
-    if (name == "gl") glBox_ = box;
-    if (name == "mask") maskBox_ = box;
+    navigation_->attach(c, grid_->area(name));
   }
   {
-    Canvas* c = canvases_["color"];
+    Canvas* c = grid_->canvas("color");
     connect(c, &Canvas::pressed, this, &MainWindow::canvasPressed);
     connect(c, &Canvas::dragged, this, &MainWindow::canvasDragged);
     connect(c, &Canvas::released, this, [this] { canvasReleased(); });
@@ -449,26 +410,17 @@ void MainWindow::buildCanvases(QWidget* right) {
       if (key == Qt::Key_N) hierarchy_->setConstraint(-1);
     });
   }
-  glBox_->setVisible(false);
-  maskBox_->setVisible(false);
   // The edit views: their own frames, no pixel report (that names the colour canvas's frame).
   for (int i = 0; i < 2; ++i) {
-    const QString name = QString("edit%1").arg(i + 1);
-    editBox_[i] = addCanvas(name, "edit view", 2, i).first;
-    Canvas* c = canvases_[name];
+    Canvas* c = grid_->canvas(QString("edit%1").arg(i + 1));
     connect(c, &Canvas::pressed, this, [this, i](QPointF p, Qt::KeyboardModifiers m) { editPressed(i + 1, p, m); });
     connect(c, &Canvas::dragged, this, [this, i](QPointF p, Qt::KeyboardModifiers) { editDragged(i + 1, p); });
     connect(c, &Canvas::released, this, [this] { editReleased(); });
-    editBox_[i]->setVisible(false);
   }
-  grid->setColumnStretch(0, 1);
-  grid->setColumnStretch(1, 1);
 }
 
 bool MainWindow::eventFilter(QObject* watched, QEvent* event) {
-  if (colorArea_ && watched == colorArea_->viewport()) {
-    if (event->type() == QEvent::Resize && !(zoomScale_ > 0)) applyZoom();
-  } else if (event->type() == QEvent::Wheel) {  // a panel's slider, box or spin box
+  if (event->type() == QEvent::Wheel) {  // a panel's slider, box or spin box
     auto* w = qobject_cast<QWidget*>(watched);
     if (w && !w->hasFocus()) {
       event->ignore();  // not handled here: it goes on to the scrolling pane
@@ -909,24 +861,23 @@ void MainWindow::onFrame(std::shared_ptr<const Frame> frame) {
   canvas("color")->setImage(toQImage(w, h, frame->result.rgb));
   canvas("depth")->setImage(toQImage(w, h, frame->depthVis));
   if (!frame->final) {
-    applyZoom();
+    grid_->applyZoom();
     canvas("color")->repaint();
     time_->setText(QString("pass %1 of %2 (progressive), %3 ms so far").arg(frame->passesDone).arg(frame->passes)
                        .arg(double(requested_.nsecsElapsed()) / 1e6, 0, 'f', 0));
     emit frameShown(false);
     return;
   }
-  glBox_->setVisible(frame->comparison.has_value());
-  maskBox_->setVisible(frame->comparison.has_value());
+  grid_->showComparison(frame->comparison.has_value());
   if (frame->comparison) {
     canvas("gl")->setImage(toQImage(w, h, frame->comparison->theirs.rgb));
     canvas("mask")->setImage(toQImage(w, h, frame->comparison->comparison.mask));
   }
-  applyZoom();
+  grid_->applyZoom();
   bar_->setComparing(frame->comparison.has_value());
-  markPixel(std::nullopt);  // the differences are this frame's now
+  grid_->mark(std::nullopt);  // the differences are this frame's now
   bar_->showDifference({});
-  for (const auto& [name, c] : canvases_)
+  for (const auto& [name, c] : grid_->canvases())
     if (c->isVisible()) c->repaint();
   const double displayMs = double(display.nsecsElapsed()) / 1e6;
   shown_ = frame;
@@ -1175,7 +1126,7 @@ constexpr std::size_t kMaxFlatEditableTriangles = 1000000;
 }  // namespace
 
 void MainWindow::setupHierarchy() {
-  drag_ = {};
+  gizmoDrag_ = {};
   meshDrag_ = {};
   savedRevision_ = 0;
   edited_.clear();
@@ -1259,102 +1210,43 @@ void MainWindow::updateOverlay() {
     c->setOverlay({});
     return;
   }
-  const Gizmo g = drag_.active ? gizmoFor(editor_.graph(), editor_.selected(), hierarchy_->worldFrame(),
-                                          drag_.gizmo.length)
+  const Gizmo g = gizmoDrag_.active() ? gizmoFor(editor_.graph(), editor_.selected(), hierarchy_->worldFrame(),
+                                                 gizmoDrag_.gizmo().length)
                                : selectedGizmo();
   const RenderJob job = shown_->request.job;
   const Tool tool = hierarchy_->tool();
-  const int axis = drag_.active ? drag_.axis : (tool == Tool::Trackball ? hierarchy_->constraint() : -1);
+  const int axis = gizmoDrag_.active() ? gizmoDrag_.axis() : (tool == Tool::Trackball ? hierarchy_->constraint() : -1);
   c->setOverlay([job, g, tool, axis](QPainter& p) { paintGizmo(p, job, g, tool, axis); });
 }
 
 void MainWindow::canvasPressed(QPointF position, Qt::KeyboardModifiers modifiers) {
-  drag_ = {};
+  gizmoDrag_ = {};
   const Tool tool = hierarchy_->tool();
   if (tool == Tool::Vertex || tool == Tool::Paint) {
     editPressed(0, position, modifiers);
     return;
   }
   if (editor_.empty() || editor_.selected() < 0 || !shown_ || tool == Tool::Select) return;
-  WidgetDrag d;
-  d.tool = tool;
-  d.press = position;
-  d.job = shown_->request.job;
-  d.gizmo = selectedGizmo();
-  if (tool == Tool::Move) d.axis = arrowAt(d.job, d.gizmo, position, 8);
-  if (tool == Tool::Rotate) d.axis = ringAt(d.job, d.gizmo, position, 8);
-  bool hit = d.axis >= 0;
-  if (tool == Tool::Trackball) {
-    const auto o = canvasPoint(d.job, d.gizmo.origin);
-    hit = o && std::hypot(position.x() - o->x(), position.y() - o->y()) <= 1.25 * kTrackballRadius;
-    d.axis = hierarchy_->constraint();
-  }
-  if (!hit) return;  // the click selects instead (pickNode)
-  d.active = true;
-  drag_ = d;
-  editor_.beginDrag(editor_.selected());
-  updateOverlay();
+  // A press that misses the widget selects instead (pickNode).
+  if (gizmoDrag_.press(editor_, tool, hierarchy_->constraint(), position, shown_->request.job, selectedGizmo()))
+    updateOverlay();
 }
 
 void MainWindow::canvasDragged(QPointF position, Qt::KeyboardModifiers modifiers) {
-  if (meshDrag_.active) editDragged(0, position);
-  if (!drag_.active) return;
-  const int node = editor_.selected();
-  const NodeTransform& start = editor_.dragStart();
-  const bool snap = hierarchy_->snap() || (modifiers & Qt::ShiftModifier);
-  const double angleStep = snap ? std::numbers::pi / 12 : 0;  // 15 degrees
-  const Gizmo& g = drag_.gizmo;
-  const auto o = canvasPoint(drag_.job, g.origin);
-  if (!o) return;
-  NodeTransform next = start;
-  if (drag_.tool == Tool::Move) {
-    // The mouse's motion along the arrow on the canvas, in the arrow's world length.
-    const auto tip = canvasPoint(drag_.job, g.origin + g.length * g.axes[drag_.axis]);
-    if (!tip) return;
-    const QPointF along = *tip - *o;
-    const double len2 = QPointF::dotProduct(along, along);
-    if (len2 < 1) return;
-    double distance = QPointF::dotProduct(position - drag_.press, along) / len2 * g.length;
-    if (snap) distance = std::round(distance / 0.05) * 0.05;
-    next = editor_.translatedInWorld(node, start, distance * g.axes[drag_.axis]);
-  } else if (drag_.tool == Tool::Rotate) {
-    // The mouse's turn about the widget's centre on the canvas (y down), signed by whether
-    // the axis points at the viewer.
-    const double a0 = std::atan2(-(drag_.press.y() - o->y()), drag_.press.x() - o->x());
-    const double a1 = std::atan2(-(position.y() - o->y()), position.x() - o->x());
-    const glm::dvec3 axisEye = glm::dmat3(drag_.job.eyeFromWorld) * g.axes[drag_.axis];
-    double angle = (a1 - a0) * (axisEye.z >= 0 ? 1 : -1);
-    angle = snapAngle(std::remainder(angle, 2 * std::numbers::pi), angleStep);
-    next = editor_.rotatedInWorld(node, start, glm::angleAxis(angle, g.axes[drag_.axis]));
-  } else {
-    // The trackball in eye space, turned into a world rotation; kept to one axis on request.
-    auto ball = [&](QPointF p) {
-      return glm::dvec2((p.x() - o->x()) / kTrackballRadius, -(p.y() - o->y()) / kTrackballRadius);
-    };
-    const glm::dquat eye = arcballRotation(ball(drag_.press), ball(position));
-    const glm::dquat worldFromEye = glm::inverse(glm::quat_cast(glm::dmat3(drag_.job.eyeFromWorld)));
-    glm::dquat delta = glm::normalize(worldFromEye * eye * glm::inverse(worldFromEye));
-    if (drag_.axis >= 0) {
-      const glm::dvec3 axis = g.axes[drag_.axis];
-      delta = glm::angleAxis(snapAngle(twistAngle(twistAbout(delta, axis), axis), angleStep), axis);
-    }
-    next = editor_.rotatedInWorld(node, start, delta);
-  }
-  editor_.preview(next);
-  hierarchyEdited();
+  if (meshDrag_.active()) editDragged(0, position);
+  if (gizmoDrag_.move(editor_, position, hierarchy_->snap() || (modifiers & Qt::ShiftModifier))) hierarchyEdited();
 }
 
 void MainWindow::canvasReleased() {
-  if (meshDrag_.active) editReleased();
-  if (!drag_.active) return;
-  editor_.commitDrag();
-  drag_ = {};
+  if (meshDrag_.active()) editReleased();
+  if (!gizmoDrag_.active()) return;
+  gizmoDrag_.release(editor_);
   hierarchy_->showState(editor_);
   updateOverlay();
 }
 
 void MainWindow::pickNode(int x, int y) {
-  if (drag_.active || editor_.empty() || !shown_) return;
+  if (gizmoDrag_.active() || editor_.empty() || !shown_) return;
   if (hierarchy_->tool() == Tool::Vertex || hierarchy_->tool() == Tool::Paint) return;
   const Frame& f = *shown_;
   const std::size_t k = std::size_t(y) * std::size_t(f.result.width) + std::size_t(x);

@@ -42,10 +42,13 @@
 #include "renderer/session/viewing_state.h"
 #include "viewer/canvas.h"
 #include "viewer/canvas_bar.h"
+#include "viewer/canvas_grid.h"
 #include "viewer/edit_tools.h"
 #include "viewer/files_panel.h"
+#include "viewer/gizmo_drag.h"
 #include "viewer/hierarchy_tools.h"
 #include "viewer/inspector_panel.h"
+#include "viewer/mesh_drag.h"
 #include "viewer/navigation_controller.h"
 #include "viewer/render_panel.h"
 #include "viewer/render_worker.h"
@@ -136,7 +139,7 @@ class MainWindow : public QMainWindow {
   // or one class) after the marked one, around at the end; it is marked on every canvas,
   // centred in each pane and shown in the inspector. False when there is none.
   bool nextDifference();
-  std::optional<QPoint> markedPixel() const { return marked_; }
+  std::optional<QPoint> markedPixel() const { return grid_->marked(); }
   // As a click on pixel (x, y) of the colour canvas (column, row from the top) does.
   void inspectPixel(int x, int y) { showPixel(x, y); }
   void selectNode(int node);
@@ -196,10 +199,6 @@ class MainWindow : public QMainWindow {
   void showError(const QString& text);
   void navigate(const ViewParams& view);  // a mouse step: the sliders' values, then a redraw
   void updateNavigationHint();  // which buttons navigate with the tool chosen
-  void applyZoom();
-  void syncScrolling(QScrollArea* from);
-  void centreOn(QPoint pixel);
-  void markPixel(std::optional<QPoint> pixel);
   static QStringList differenceChoices();
   void showCommandLine();     // the command box, marked when edits are in no file
   bool editsUnsaved() const;
@@ -224,7 +223,7 @@ class MainWindow : public QMainWindow {
   void editPressed(int view, QPointF position, Qt::KeyboardModifiers modifiers);
   void editDragged(int view, QPointF position);
   void editReleased();
-  void dab(QPointF position);
+  void showEdit(const MeshDrag::Step& step);  // a mesh drag's step: its status, and the scene following
   void showEditStatus(const QString& what);
   void toolChanged();
   void showBrush();  // the brush outlined on the canvases while the paint tool is chosen
@@ -253,13 +252,11 @@ class MainWindow : public QMainWindow {
   TimelinePanel* timeline_ = nullptr;
   FilesPanel* files_ = nullptr;
   CanvasBar* bar_ = nullptr;
+  CanvasGrid* grid_ = nullptr;
   InspectorPanel* inspector_ = nullptr;
   NavigationController* navigation_ = nullptr;
   QLabel *error_ = nullptr, *time_ = nullptr, *sceneLabel_ = nullptr;
   QProgressBar* progress_ = nullptr;
-  QScrollArea* colorArea_ = nullptr;
-  std::map<QString, Canvas*> canvases_;
-  QWidget *glBox_ = nullptr, *maskBox_ = nullptr;
   QMenu* recentMenu_ = nullptr;
   QString keysFile_;
   QTimer playTimer_;
@@ -267,20 +264,8 @@ class MainWindow : public QMainWindow {
   HierarchyPanel* hierarchy_ = nullptr;
   HierarchyEditor editor_;
   EditedScene edited_;  // editor_'s scene, patched a step at a time
-  struct WidgetDrag {
-    bool active = false;
-    Tool tool = Tool::Select;
-    int axis = -1;
-    QPointF press;
-    RenderJob job;  // the frame the drag started on: the widget's projection
-    Gizmo gizmo;
-  };
-  WidgetDrag drag_;
+  GizmoDrag gizmoDrag_;
 
-  double zoomScale_ = 0;  // 0: fit
-  std::vector<QScrollArea*> areas_;
-  bool syncingScroll_ = false;
-  std::optional<QPoint> marked_;
   std::optional<QPoint> inspected_;  // the pixel the inspector shows, shown again for each new frame
   QLabel *navigationHint_ = nullptr, *stale_ = nullptr;
   // The job the median of redraw times belongs to: a new scene, size or sample count starts anew.
@@ -289,7 +274,6 @@ class MainWindow : public QMainWindow {
   double loadMs_ = 0;
 
   EditPanel* edit_ = nullptr;
-  QWidget* editBox_[2] = {};
   struct EditViewSlot {
     ViewingState state;
     std::unique_ptr<RenderWorker> worker;
@@ -297,18 +281,6 @@ class MainWindow : public QMainWindow {
     std::uint64_t wanted = 0;
   };
   std::array<EditViewSlot, 2> editViews_;
-  struct MeshDrag {
-    bool active = false;
-    Tool tool = Tool::Select;
-    QPointF press, last;
-    // Of the frame the drag started on: its job, and for the brush its ids and depth. Not the
-    // frame itself: it would hold its scene for the whole drag, and the edited scene could not
-    // patch that one (session/edited_scene.h).
-    RenderJob job;
-    std::vector<std::uint32_t> triangleIds;
-    std::vector<float> depth;
-    glm::dvec3 pWindow{0};               // the picked vertex (or the pixel) where it started
-  };
   MeshDrag meshDrag_;
   QString editWhat_;  // what the last edit did, shown with the degenerate count
   std::uint64_t savedRevision_ = 0;  // the editor's revision when last loaded or saved

@@ -1,6 +1,6 @@
 // The viewer's window, its canvases as a user handles them: a step of the mouse's navigation
-// (navigation_controller.h) set and drawn, Fit view, the zoom that every canvas shares with its
-// scrolling, and "Next difference" through the comparison's pixels by class.
+// (navigation_controller.h) set and drawn, Fit view, the zoom (canvas_grid.h), and "Next
+// difference" through the comparison's pixels by class.
 #include <algorithm>
 #include <cmath>
 
@@ -57,53 +57,9 @@ void MainWindow::fitView() {
   navigate(*fitted);
 }
 
-void MainWindow::setCanvasZoom(double scale) {
-  zoomScale_ = scale;
-  applyZoom();
-}
+void MainWindow::setCanvasZoom(double scale) { grid_->setZoom(scale); }
 
-double MainWindow::canvasZoom() const { return canvas("color")->zoom(); }
-
-void MainWindow::applyZoom() {
-  double s = zoomScale_;
-  if (!(s > 0)) {
-    // Fit: the colour picture whole in its pane (never magnified past 8x).
-    const QImage& image = canvas("color")->image();
-    const QSize pane = colorArea_->viewport()->size() - QSize(2, 2);
-    s = image.isNull() ? 1.0
-                       : std::clamp(std::min(double(pane.width()) / image.width(), double(pane.height()) / image.height()),
-                                    1.0 / 64, 8.0);
-    if (s >= 1) s = std::floor(s);  // enlarged by whole pixels only: every pixel the same block
-  }
-  for (const auto& [name, c] : canvases_) c->setZoom(s);
-  bar_->showZoomScale(s);
-}
-
-void MainWindow::syncScrolling(QScrollArea* from) {
-  if (syncingScroll_) return;
-  syncingScroll_ = true;
-  for (QScrollArea* a : areas_) {
-    if (a == from) continue;
-    a->horizontalScrollBar()->setValue(from->horizontalScrollBar()->value());
-    a->verticalScrollBar()->setValue(from->verticalScrollBar()->value());
-  }
-  syncingScroll_ = false;
-}
-
-void MainWindow::centreOn(QPoint pixel) {
-  const double s = canvasZoom();
-  for (QScrollArea* a : areas_) {
-    const QSize pane = a->viewport()->size();
-    a->horizontalScrollBar()->setValue(int(std::lround((pixel.x() + 0.5) * s - pane.width() / 2.0)));
-    a->verticalScrollBar()->setValue(int(std::lround((pixel.y() + 0.5) * s - pane.height() / 2.0)));
-  }
-}
-
-void MainWindow::markPixel(std::optional<QPoint> pixel) {
-  marked_ = pixel;
-  for (const auto& [name, c] : canvases_)
-    if (!name.startsWith("edit")) c->setMarker(pixel);
-}
+double MainWindow::canvasZoom() const { return grid_->zoom(); }
 
 bool MainWindow::nextDifference() {
   if (!shown_ || !shown_->comparison) {
@@ -115,7 +71,8 @@ bool MainWindow::nextDifference() {
   const int choice = bar_->differenceClass();
   const std::size_t n = classes.size();
   std::size_t count = 0, rank = 0;
-  const std::size_t start = marked_ ? std::size_t(marked_->y()) * std::size_t(w) + std::size_t(marked_->x()) + 1 : 0;
+  const std::optional<QPoint> marked = grid_->marked();
+  const std::size_t start = marked ? std::size_t(marked->y()) * std::size_t(w) + std::size_t(marked->x()) + 1 : 0;
   std::optional<std::size_t> found, first;
   for (std::size_t i = 0; i < n; ++i) {
     if (!wanted(classes[i], choice)) continue;
@@ -126,12 +83,12 @@ bool MainWindow::nextDifference() {
   if (!found && first) found = first, rank = 1;  // past the last: around to the first
   if (!found) {
     bar_->showDifference("No " + bar_->differenceClassName() + " pixels in this frame");
-    markPixel(std::nullopt);
+    grid_->mark(std::nullopt);
     return false;
   }
   const QPoint pixel(int(*found % std::size_t(w)), int(*found / std::size_t(w)));
-  markPixel(pixel);
-  centreOn(pixel);
+  grid_->mark(pixel);
+  grid_->centreOn(pixel);
   showPixel(pixel.x(), pixel.y());
   bar_->showDifference(QString("%1 of %2 %3 pixels: (%4, %5) from the top, %6")
                            .arg(rank)

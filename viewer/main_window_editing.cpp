@@ -1,7 +1,7 @@
 // The viewer's window, its geometry editing (docs/editing.md): the two orthographic edit
 // views (each a ViewingState of its own, drawn on a render thread of its own, newest request
-// wins), and the mouse of the vertex and paint tools on the colour canvas and the edit views,
-// turned into HierarchyEditor steps. The picking and the brush are session/mesh_editing.h's.
+// wins), the vertex and paint tools' drags (mesh_drag.h) on the colour canvas and the edit
+// views, and saving the edited scene.
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -23,12 +23,7 @@ namespace {
 QString q(const std::string& s) { return QString::fromStdString(s); }
 
 constexpr int kEditViewSize = 320;
-constexpr double kPickRadius = 6;  // pixels
 constexpr std::size_t kMaxOutlinedTriangles = 20000;
-
-FrameBuffers buffersOf(const Frame& f) {
-  return {&f.request.job, &f.triangleIds, &f.result.depth, f.request.scene.get()};
-}
 
 }  // namespace
 
@@ -47,7 +42,7 @@ void MainWindow::setEditViews(bool shown, EditView first, EditView second) {
 void MainWindow::setupEditViews(bool refit) {
   const bool shown = edit_->viewsShown();
   for (int i = 0; i < 2; ++i) {
-    editBox_[i]->setVisible(shown);
+    grid_->showEditView(i + 1, shown);
     EditViewSlot& slot = editViews_[std::size_t(i)];
     if (!shown) {
       slot.shown.reset();
@@ -157,90 +152,28 @@ void MainWindow::toolChanged() {
 }
 
 void MainWindow::editPressed(int view, QPointF position, Qt::KeyboardModifiers modifiers) {
-  meshDrag_ = {};
-  const Tool tool = hierarchy_->tool();
-  if (tool != Tool::Vertex && tool != Tool::Paint) return;
   const std::shared_ptr<const Frame>& frame = view == 0 ? shown_ : editViews_[std::size_t(view - 1)].shown;
-  if (!frame || frame->triangleIds.empty() || frame->result.depth.size() != frame->triangleIds.size()) return;
-  if (editor_.empty()) {
-    showEditStatus("Editing is off for this scene (it is too large to copy into an editable hierarchy)");
+  if (!frame) {
+    meshDrag_ = {};
     return;
   }
-  const FrameBuffers buffers = buffersOf(*frame);
-  MeshDrag d;
-  d.tool = tool;
-  d.press = d.last = position;
-  d.job = frame->request.job;
-  if (tool == Tool::Paint) d.triangleIds = frame->triangleIds, d.depth = frame->result.depth;
-  if (tool == Tool::Vertex) {
-    const bool apart = edit_->apart() || (modifiers & Qt::AltModifier);
-    std::vector<VertexRef> moving;
-    QString what;
-    if (const auto v = pickVertex(buffers, editor_.graph(), position.x(), position.y(), kPickRadius)) {
-      moving = sharedVertices(editor_.graph(), *v, apart);
-      const auto w = windowPoint(frame->request.job, worldPosition(editor_.graph(), *v));
-      if (!w) return;
-      d.pWindow = *w;
-      what = QString("vertex %1 of node '%2'").arg(v->vertex).arg(q(editor_.graph().nodes[std::size_t(v->node)].name));
-    } else if (const auto t = triangleAt(buffers, int(std::floor(position.x())), int(std::floor(position.y())))) {
-      const auto vs = triangleVertices(*frame->request.scene, editor_.graph(), *t);
-      if (!vs) {
-        showEditStatus(QString("Triangle %1 is part of a sphere, which has no vertices to move").arg(*t));
-        return;
-      }
-      moving = sharedVertices(editor_.graph(), std::vector<VertexRef>(vs->begin(), vs->end()), apart);
-      const std::size_t k = std::size_t(std::floor(position.y())) * std::size_t(frame->result.width) +
-                            std::size_t(std::floor(position.x()));
-      d.pWindow = {position.x(), position.y(), frame->result.depth[k]};
-      what = QString("triangle %1").arg(*t);
-    }
-    if (moving.empty() || !editor_.beginVertexDrag(moving)) return;
-    showEditStatus(QString("Moving %1 (%2 vertices%3)").arg(what).arg(moving.size()).arg(apart ? ", apart" : ""));
-  } else {
-    editor_.beginStroke(edit_->brush().color);
-  }
-  d.active = true;
-  meshDrag_ = d;
-  if (tool == Tool::Paint) dab(position);
-}
-
-void MainWindow::dab(QPointF position) {
-  const Brush brush = edit_->brush();
-  // Dabs along the mouse's path, a quarter of the radius apart, so a fast stroke has no gaps.
-  const QPointF from = meshDrag_.last;
-  const double length = std::hypot(position.x() - from.x(), position.y() - from.y());
-  const int steps = std::max(1, int(std::ceil(length / std::max(1.0, brush.radius / 4))));
-  // The frame's ids and depth with the scene as it is now: a stroke moves no vertex, so the
-  // triangles the ids name are where the frame drew them.
-  const FrameBuffers buffers{&meshDrag_.job, &meshDrag_.triangleIds, &meshDrag_.depth, state_.scene().get()};
-  for (int k = 1; k <= steps; ++k) {
-    const QPointF p = from + (position - from) * (double(k) / steps);
-    editor_.paint(brushFootprint(buffers, editor_.graph(), p.x(), p.y(), brush));
-  }
-  meshDrag_.last = position;
-  hierarchyEdited();
+  const bool apart = edit_->apart() || (modifiers & Qt::AltModifier);
+  showEdit(meshDrag_.press(editor_, hierarchy_->tool(), *frame, position, apart, edit_->brush(), *state_.scene()));
 }
 
 void MainWindow::editDragged(int, QPointF position) {
-  if (!meshDrag_.active) return;
-  if (meshDrag_.tool == Tool::Paint) {
-    dab(position);
-    return;
-  }
-  editor_.previewVertexOffset(planeOffset(meshDrag_.job, meshDrag_.pWindow,
-                                          position.x() - meshDrag_.press.x(), position.y() - meshDrag_.press.y()));
-  meshDrag_.last = position;
-  hierarchyEdited();
+  showEdit(meshDrag_.move(editor_, position, edit_->brush(), *state_.scene()));
 }
 
 void MainWindow::editReleased() {
-  if (!meshDrag_.active) return;
-  const Tool tool = meshDrag_.tool;
-  editor_.commitDrag();
-  meshDrag_ = {};
+  if (!meshDrag_.active()) return;
+  showEdit(meshDrag_.release(editor_));
   hierarchy_->showState(editor_);
-  showEditStatus(tool == Tool::Paint ? QString("Painted %1 vertices").arg(editor_.lastEditSize())
-                                     : QString("Moved %1 vertices").arg(editor_.lastEditSize()));
+}
+
+void MainWindow::showEdit(const MeshDrag::Step& step) {
+  if (!step.status.isEmpty()) showEditStatus(step.status);
+  if (step.changed) hierarchyEdited();
 }
 
 void MainWindow::showEditStatus(const QString& what) {
