@@ -6,6 +6,8 @@
 #include <QLabel>
 #include <QScrollArea>
 
+#include "viewer/render_worker.h"
+
 namespace zbuf::viewer {
 
 class InspectorPanel : public QScrollArea {
@@ -13,9 +15,13 @@ class InspectorPanel : public QScrollArea {
  public:
   explicit InspectorPanel(QWidget* parent = nullptr);
 
-  void showCounts(const QString& text) { counts_->setText(text); }
-  void showComparison(const QString& text) { comparison_->setText(text); }
-  void showPixel(const QString& text) { pixel_->setText(text); }
+  // The frame's counts (contract section 4) and, with the comparison, OpenGL's renderer and
+  // the pixels by class with the verdict.
+  void showFrame(const Frame& frame);
+  // Pixel (x, y) of the frame (column, row from the top): its raster and GL coordinates, its
+  // colour, the triangle that wrote it (index, object, polygon), its depth as z24 and f32,
+  // and OpenGL's and the comparison's. False, and nothing shown, off the frame.
+  bool showPixel(const Frame& frame, int x, int y);
   QString pixelText() const { return pixel_->text(); }
 
  private:
