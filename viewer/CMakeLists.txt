@@ -22,6 +22,7 @@ add_library(zbuf_viewer STATIC
   navigation_controller.cpp navigation_controller.h
   gizmo_drag.cpp gizmo_drag.h
   mesh_drag.cpp mesh_drag.h
+  scene_loader.cpp scene_loader.h
   slider_mapping.h
 )
 set_target_properties(zbuf_viewer PROPERTIES AUTOMOC ON)

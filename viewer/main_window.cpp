@@ -7,7 +7,6 @@
 #include <cmath>
 #include <functional>
 #include <fstream>
-#include <mutex>
 #include <numbers>
 
 #include <QApplication>
@@ -34,7 +33,6 @@
 #include <QTabWidget>
 #include <QTimer>
 #include <QVBoxLayout>
-#include <QtConcurrent/QtConcurrentRun>
 
 #include <glm/geometric.hpp>
 
@@ -61,13 +59,6 @@ constexpr double kZoomScales[] = {0, 1, 2, 4, 8};
 
 QString q(const std::string& s) { return QString::fromStdString(s); }
 
-// What a load in progress reports, read by a timer on the GUI thread (the loader never
-// touches a widget, so a window closed mid-load is safe).
-struct LoadStatus {
-  std::mutex mutex;
-  double fraction = 0;
-  std::string stage;
-};
 
 }  // namespace
 
@@ -93,7 +84,13 @@ MainWindow::MainWindow(ViewerOptions options, QWidget* parent)
     connect(editViews_[std::size_t(i)].worker.get(), &RenderWorker::frameReady, this,
             [this, i](std::shared_ptr<const Frame> frame) { onEditFrame(i + 1, std::move(frame)); }, Qt::QueuedConnection);
   }
-  connect(&loadWatcher_, &QFutureWatcher<Loaded>::finished, this, &MainWindow::finishLoad);
+  loader_ = new SceneLoader(this);
+  connect(loader_, &SceneLoader::finished, this, &MainWindow::finishLoad);
+  connect(loader_, &SceneLoader::progress, this, [this](double fraction, const QString& stage) {
+    progress_->setRange(0, 100);
+    progress_->setValue(int(fraction * 100));
+    progress_->setFormat(stage + " %p%");
+  });
   QSettings settings;
   restoreGeometry(settings.value("window/geometry").toByteArray());
   if (auto* splitter = findChild<QSplitter*>("splitter")) splitter->restoreState(settings.value("window/splitter").toByteArray());
@@ -113,7 +110,8 @@ void MainWindow::updateNavigationHint() {
 }
 
 MainWindow::~MainWindow() {
-  loadWatcher_.waitForFinished();
+  delete loader_;  // waits for a load in progress, before the state it would be given goes
+  loader_ = nullptr;
   worker_.reset();  // joins the render thread before the widgets go
   for (EditViewSlot& slot : editViews_) slot.worker.reset();
 }
@@ -125,7 +123,7 @@ Canvas* MainWindow::canvas(const QString& name) const {
 // The worker may still be returning to its queue after sending the frame; the frame on the
 // canvases is what counts.
 bool MainWindow::idle() const {
-  if (loading_ || wantedSerial_ != (shown_ ? shown_->serial : 0)) return false;
+  if (loader_->busy() || wantedSerial_ != (shown_ ? shown_->serial : 0)) return false;
   for (const EditViewSlot& slot : editViews_)
     if (edit_->viewsShown() && slot.wanted != (slot.shown ? slot.shown->serial : 0)) return false;
   return true;
@@ -465,51 +463,14 @@ void MainWindow::loadCamera(const QString& path) { startLoad({}, path); }
 void MainWindow::loadBoth(const QString& scenePath, const QString& cameraPath) { startLoad(scenePath, cameraPath); }
 
 void MainWindow::startLoad(const QString& scenePath, const QString& cameraPath) {
-  auto status = std::make_shared<LoadStatus>();
-  const SceneLoadSettings settings = options_.loadSettings;
-  const std::string scene = scenePath.toStdString(), camera = cameraPath.toStdString();
-  loading_ = true;
-  ++loadSerial_;
-  loadClock_.start();
   progress_->setVisible(true);
   progress_->setRange(0, 0);
   progress_->setFormat("loading");
-  // A newer load replaces the watched future: only the newest one's result is adopted.
-  loadWatcher_.setFuture(QtConcurrent::run([=]() -> Loaded {
-    Loaded r;
-    r.scenePath = QString::fromStdString(scene);
-    r.cameraPath = QString::fromStdString(camera);
-    try {
-      if (!scene.empty())
-        r.scene = loadSceneSource(scene, settings, [status](double f, const std::string& stage) {
-          std::lock_guard lock(status->mutex);
-          status->fraction = f;
-          status->stage = stage;
-        });
-      if (!camera.empty()) r.camera = loadCameraFile(camera, settings);
-    } catch (const std::exception& e) {
-      r.error = QString::fromStdString(e.what());
-    }
-    return r;
-  }));
-  auto* poll = new QTimer(this);
-  connect(poll, &QTimer::timeout, this, [this, poll, status, serial = loadSerial_] {
-    if (serial != loadSerial_ || !loading_) {
-      poll->deleteLater();
-      return;
-    }
-    std::lock_guard lock(status->mutex);
-    progress_->setRange(0, 100);
-    progress_->setValue(int(status->fraction * 100));
-    progress_->setFormat(q(status->stage) + " %p%");
-  });
-  poll->start(100);
+  loader_->start(scenePath, cameraPath, options_.loadSettings);
 }
 
-void MainWindow::finishLoad() {
-  const Loaded r = loadWatcher_.result();
-  loading_ = false;
-  loadMs_ = double(loadClock_.nsecsElapsed()) / 1e6;
+void MainWindow::finishLoad(const LoadedFiles& r) {
+  loadMs_ = r.ms;
   progress_->setVisible(false);
   if (!r.error.isEmpty()) {
     showError("Not loaded: " + r.error + " (the scene, camera and sliders are as they were)");

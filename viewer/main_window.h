@@ -23,7 +23,6 @@
 #include <QCheckBox>
 #include <QComboBox>
 #include <QElapsedTimer>
-#include <QFutureWatcher>
 #include <QLabel>
 #include <QLineEdit>
 #include <QMainWindow>
@@ -52,6 +51,7 @@
 #include "viewer/navigation_controller.h"
 #include "viewer/render_panel.h"
 #include "viewer/render_worker.h"
+#include "viewer/scene_loader.h"
 #include "viewer/timeline_panel.h"
 #include "viewer/view_panel.h"
 
@@ -175,12 +175,7 @@ class MainWindow : public QMainWindow {
   bool eventFilter(QObject* watched, QEvent* event) override;
 
  private:
-  struct Loaded {
-    std::shared_ptr<const LoadedScene> scene;
-    std::optional<Camera> camera;
-    QString scenePath, cameraPath;
-    QString error;
-  };
+
   void buildUi();
   void buildPanels(QVBoxLayout* column);
   void buildCanvases(QWidget* right);
@@ -193,7 +188,7 @@ class MainWindow : public QMainWindow {
   // A window-wide shortcut named action-NAME (the menus sort actions by that name).
   QAction* addShortcut(const QString& name, const QString& text, const QKeySequence& key, std::function<void()> fn);
   void startLoad(const QString& scenePath, const QString& cameraPath);
-  void finishLoad();
+  void finishLoad(const LoadedFiles& loaded);
   void syncWidgets(bool recentre);
   void changed();  // the state changed: redraw if auto-redraw is on
   void showError(const QString& text);
@@ -243,9 +238,7 @@ class MainWindow : public QMainWindow {
   std::deque<double> recentMs_;
   bool referenceUsed_ = false;  // OSMesa has picked its driver for this process
 
-  QFutureWatcher<Loaded> loadWatcher_;
-  std::uint64_t loadSerial_ = 0;
-  bool loading_ = false;
+  SceneLoader* loader_ = nullptr;
 
   ViewPanel* view_ = nullptr;
   RenderPanel* render_ = nullptr;
@@ -270,7 +263,7 @@ class MainWindow : public QMainWindow {
   QLabel *navigationHint_ = nullptr, *stale_ = nullptr;
   // The job the median of redraw times belongs to: a new scene, size or sample count starts anew.
   std::tuple<std::uint64_t, int, int, int, bool> medianJob_{};  // the soup's layout, canvas, samples, compare
-  QElapsedTimer requested_, loadClock_;  // since the newest redraw request, and the load's start
+  QElapsedTimer requested_;  // since the newest redraw request
   double loadMs_ = 0;
 
   EditPanel* edit_ = nullptr;
