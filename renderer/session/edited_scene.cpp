@@ -57,6 +57,9 @@ std::shared_ptr<const LoadedScene> EditedScene::update(const LoadedScene& base, 
     const bool unheld = b.scene.use_count() == 1 && b.graph.use_count() == 2;  // here, and as scene->graph
     if (unheld && (pick == buffers_.size() || b.revision > buffers_[pick].revision)) pick = i;
   }
+  // Nothing changed since the freshest: it is the scene now (held or not, nothing writes to it).
+  if (buffers_[freshest].revision == editor.revision() && buffers_[freshest].scene->source == base.source)
+    return buffers_[freshest].scene;
   if (pick < buffers_.size()) {
     std::atomic_thread_fence(std::memory_order_acquire);
     ++counts_.patched;

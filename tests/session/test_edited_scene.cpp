@@ -197,6 +197,9 @@ TEST_CASE("A drag step on a grid patches the touched polygons and rebuilds nothi
     checkSame(*edited.update(base, editor), *sceneFromGraph(base, editor.graph()));
   }
   CHECK(edited.counts().patched == 5);
+  const auto last = edited.update(base, editor);  // nothing changed: the same scene, no step
+  CHECK(edited.update(base, editor) == last);
+  CHECK(edited.counts().patched == 5);
   CHECK(edited.counts().polygons == 5 * 6);
   CHECK(edited.counts().rebuilt[std::size_t(RebuildReason::FirstScene)] == 1);
   std::uint64_t rebuilds = 0;
