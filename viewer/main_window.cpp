@@ -1,13 +1,11 @@
 // The viewer's window. See main_window.h.
 #include "viewer/main_window.h"
 #include "viewer/generator_dialog.h"
-#include "viewer/name_list.h"
 
 #include <algorithm>
 #include <cmath>
 #include <functional>
 #include <fstream>
-#include <numbers>
 
 #include <QApplication>
 #include <QClipboard>
@@ -16,18 +14,11 @@
 #include <QDropEvent>
 #include <QElapsedTimer>
 #include <QFileDialog>
-#include <QDir>
 #include <QFileInfo>
-#include <QFormLayout>
-#include <QGridLayout>
-#include <QGroupBox>
-#include <QHBoxLayout>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QMimeData>
 #include <QSettings>
-#include <QSignalBlocker>
-#include <QScrollBar>
 #include <QSplitter>
 #include <QStatusBar>
 #include <QTabWidget>
@@ -37,7 +28,6 @@
 #include <glm/geometric.hpp>
 
 #include "renderer/animation/keyframes.h"
-#include "renderer/math/trackball.h"
 #include "renderer/scene/gltf_hierarchy.h"
 #include "renderer/io/image_io.h"
 #include "renderer/scene/composer.h"

@@ -47,6 +47,11 @@ void EditedScene::clear() { buffers_.clear(); }
 std::shared_ptr<const LoadedScene> EditedScene::update(const LoadedScene& base, const HierarchyEditor& editor) {
   if (buffers_.empty() || editor.lineage() != lineage_) return rebuild(base, editor, RebuildReason::FirstScene);
   if (!(base.settings == settings_)) return rebuild(base, editor, RebuildReason::Settings);
+  // A scene nobody else holds that the editor's history no longer reaches is let go of: the
+  // steps since it are forgotten, and a copy of a fresher one costs less than a rebuild.
+  auto unheld = [](const Buffer& b) { return b.scene.use_count() == 1 && b.graph.use_count() == 2; };
+  std::erase_if(buffers_, [&](const Buffer& b) { return unheld(b) && !editor.remembersSince(b.revision); });
+  if (buffers_.empty()) return rebuild(base, editor, RebuildReason::TooFarBehind);
   // The freshest scene nobody else holds. use_count is read relaxed; the fence pairs with the
   // last other holder's release of it, so that whatever that holder (a render thread) did
   // with the scene happens before the patch below writes to it.
@@ -54,8 +59,7 @@ std::shared_ptr<const LoadedScene> EditedScene::update(const LoadedScene& base, 
   for (std::size_t i = 0; i < buffers_.size(); ++i) {
     const Buffer& b = buffers_[i];
     if (b.revision > buffers_[freshest].revision) freshest = i;
-    const bool unheld = b.scene.use_count() == 1 && b.graph.use_count() == 2;  // here, and as scene->graph
-    if (unheld && (pick == buffers_.size() || b.revision > buffers_[pick].revision)) pick = i;
+    if (unheld(b) && (pick == buffers_.size() || b.revision > buffers_[pick].revision)) pick = i;
   }
   // Nothing changed since the freshest: it is the scene now (held or not, nothing writes to it).
   if (buffers_[freshest].revision == editor.revision() && buffers_[freshest].scene->source == base.source)

@@ -485,8 +485,9 @@ TEST_CASE("zbuf bench --edit times drag and dab steps that patch the scene, and 
   CHECK(scene["steps"][1]["vertices"].get<double>() > 0);
   for (const auto& step : scene["steps"]) CHECK(step["median_ms"].get<double>() > 0);
   CHECK(scene["rebuild_ms"].get<double>() > 0);
-  // Every timed step patched: the rebuilds are the first scene and the first dab's materials.
-  CHECK(scene["patched"].get<int>() >= 6);
+  // The rebuilds are the first scene's and the first dab's (its materials); every drag step
+  // after the first patched (a dab that paints nothing new changes nothing, and is no step).
+  CHECK(scene["patched"].get<int>() + scene["copied"].get<int>() >= 4);
   CHECK(scene["rebuilt"]["first scene"] == 1);
   CHECK(scene["rebuilt"]["a transform or a material binding changed"] == 1);
   CHECK(scene["rebuilt"]["a triangle became degenerate or stopped being so"] == 0);

@@ -283,3 +283,26 @@ TEST_CASE("Moving the last vertices off a face of the bounds shrinks the bounds 
   CHECK(shrunk->soup.bounds.lo.x == Approx(-0.5));
   CHECK(edited.counts().boundsRescans == 1);
 }
+
+TEST_CASE("A pooled scene the edit history no longer reaches is let go of, and nothing is rebuilt",
+          "[session][edited-scene]") {
+  LoadedScene base;
+  base.source = "grid:2x2";
+  HierarchyEditor editor(generateGraph("grid:2x2"));
+  EditedScene edited;
+  std::shared_ptr<const LoadedScene> held = edited.update(base, editor);
+  REQUIRE(editor.beginVertexDrag({{1, 0, 0}}));
+  editor.previewVertexOffset({0.01, 0, 0});
+  edited.update(base, editor);  // the first is held: a copy
+  REQUIRE(edited.pooled() == 2);
+  held.reset();  // free now, and left behind while the other is patched
+  for (int i = 1; i <= 5000; ++i) {  // more changes than the editor's journal keeps
+    editor.previewVertexOffset({0.01 * (i % 7), 0, 0});
+    edited.update(base, editor);
+  }
+  CHECK(edited.pooled() == 1);
+  checkSame(*edited.update(base, editor), *sceneFromGraph(base, editor.graph()));
+  std::uint64_t rebuilds = 0;
+  for (const std::uint64_t n : edited.counts().rebuilt) rebuilds += n;
+  CHECK(rebuilds == 1);  // the first scene's
+}
