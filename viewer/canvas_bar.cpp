@@ -6,6 +6,40 @@
 #include <QHBoxLayout>
 
 namespace zbuf::viewer {
+namespace {
+
+// After the first choice, all real errors, these one at a time.
+constexpr PixelClass kDifferenceClasses[] = {PixelClass::Edge,  PixelClass::Tie,   PixelClass::Missing, PixelClass::Extra,
+                                             PixelClass::Wrong, PixelClass::Depth, PixelClass::Gap};
+
+bool wanted(PixelClass c, int choice) {
+  if (choice <= 0) return isRealError(c);
+  return std::size_t(choice - 1) < std::size(kDifferenceClasses) && c == kDifferenceClasses[choice - 1];
+}
+
+}  // namespace
+
+QStringList differenceChoices() {
+  QStringList choices{"real errors"};
+  for (const PixelClass c : kDifferenceClasses) choices << toString(c);
+  return choices;
+}
+
+std::optional<DifferenceStep> nextDifference(const std::vector<PixelClass>& classes, int choice,
+                                             std::optional<std::size_t> after) {
+  const std::size_t start = after ? *after + 1 : 0;
+  std::size_t count = 0, rank = 0;
+  std::optional<std::size_t> found, first;
+  for (std::size_t i = 0; i < classes.size(); ++i) {
+    if (!wanted(classes[i], choice)) continue;
+    ++count;
+    if (!first) first = i;
+    if (!found && i >= start) found = i, rank = count;
+  }
+  if (!found && first) found = first, rank = 1;  // past the last: around to the first
+  if (!found) return std::nullopt;
+  return DifferenceStep{*found, rank, count};
+}
 
 CanvasBar::CanvasBar(const QStringList& differenceClasses, QWidget* parent) : QWidget(parent) {
   setObjectName("canvasBar");

@@ -4,13 +4,31 @@
 // steps, and shows here where it got to.
 #pragma once
 
+#include <cstddef>
+#include <optional>
+#include <vector>
+
 #include <QCheckBox>
 #include <QComboBox>
 #include <QLabel>
 #include <QPushButton>
 #include <QWidget>
 
+#include "harness/compare.h"
+
 namespace zbuf::viewer {
+
+// The choices of "Next difference": 0, every real error; then one class each, named as the
+// harness names them.
+QStringList differenceChoices();
+// Among the comparison's pixel classes (raster order), the next pixel of choice `choice` after
+// pixel `after` (without one: the first), around to the first past the last: its index, its
+// rank among them (from 1) and how many there are; nullopt when there is none.
+struct DifferenceStep {
+  std::size_t pixel = 0, rank = 0, count = 0;
+};
+std::optional<DifferenceStep> nextDifference(const std::vector<PixelClass>& classes, int choice,
+                                             std::optional<std::size_t> after);
 
 class CanvasBar : public QWidget {
   Q_OBJECT

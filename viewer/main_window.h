@@ -194,7 +194,6 @@ class MainWindow : public QMainWindow {
   void showError(const QString& text);
   void navigate(const ViewParams& view);  // a mouse step: the sliders' values, then a redraw
   void updateNavigationHint();  // which buttons navigate with the tool chosen
-  static QStringList differenceChoices();
   void showCommandLine();     // the command box, marked when edits are in no file
   bool editsUnsaved() const;
   void adoptSavedFile(const std::string& file);  // the scene's source from now on  // edits since the scene was loaded or last saved

@@ -15,23 +15,7 @@ namespace {
 
 QString q(const std::string& s) { return QString::fromStdString(s); }
 
-// The difference classes "Next difference" steps through, after its first choice, all real
-// errors; the box names them as the harness does (toString).
-constexpr PixelClass kDifferenceClasses[] = {PixelClass::Edge,  PixelClass::Tie,   PixelClass::Missing, PixelClass::Extra,
-                                             PixelClass::Wrong, PixelClass::Depth, PixelClass::Gap};
-
-bool wanted(PixelClass c, int choice) {
-  if (choice <= 0) return isRealError(c);
-  return std::size_t(choice - 1) < std::size(kDifferenceClasses) && c == kDifferenceClasses[choice - 1];
-}
-
 }  // namespace
-
-QStringList MainWindow::differenceChoices() {
-  QStringList choices{"real errors"};
-  for (const PixelClass c : kDifferenceClasses) choices << toString(c);
-  return choices;
-}
 
 void MainWindow::navigate(const ViewParams& view) {
   try {
@@ -68,35 +52,27 @@ bool MainWindow::nextDifference() {
   }
   const std::vector<PixelClass>& classes = shown_->comparison->comparison.classes;
   const int w = shown_->result.width;
-  const int choice = bar_->differenceClass();
-  const std::size_t n = classes.size();
-  std::size_t count = 0, rank = 0;
   const std::optional<QPoint> marked = grid_->marked();
-  const std::size_t start = marked ? std::size_t(marked->y()) * std::size_t(w) + std::size_t(marked->x()) + 1 : 0;
-  std::optional<std::size_t> found, first;
-  for (std::size_t i = 0; i < n; ++i) {
-    if (!wanted(classes[i], choice)) continue;
-    ++count;
-    if (!first) first = i;
-    if (!found && i >= start) found = i, rank = count;
-  }
-  if (!found && first) found = first, rank = 1;  // past the last: around to the first
-  if (!found) {
+  const auto step = zbuf::viewer::nextDifference(
+      classes, bar_->differenceClass(),
+      marked ? std::optional(std::size_t(marked->y()) * std::size_t(w) + std::size_t(marked->x())) : std::nullopt);
+  if (!step) {
     bar_->showDifference("No " + bar_->differenceClassName() + " pixels in this frame");
     grid_->mark(std::nullopt);
     return false;
   }
-  const QPoint pixel(int(*found % std::size_t(w)), int(*found / std::size_t(w)));
+  const std::size_t found = step->pixel;
+  const QPoint pixel(int(found % std::size_t(w)), int(found / std::size_t(w)));
   grid_->mark(pixel);
   grid_->centreOn(pixel);
   showPixel(pixel.x(), pixel.y());
   bar_->showDifference(QString("%1 of %2 %3 pixels: (%4, %5) from the top, %6")
-                           .arg(rank)
-                           .arg(count)
+                           .arg(step->rank)
+                           .arg(step->count)
                            .arg(bar_->differenceClassName())
                            .arg(pixel.x())
                            .arg(pixel.y())
-                           .arg(q(toString(classes[*found]))));
+                           .arg(q(toString(classes[found]))));
   return true;
 }
 

@@ -1503,6 +1503,39 @@ class TestViewer : public QObject {
   // Next difference visits every pixel of the chosen class once, in raster order, marks and
   // centres it, then starts again. softpipe draws five of the table's pixels otherwise than
   // zbuf (edge pixels: within 2/256 pixel of an edge).
+  void nextDifferenceStepsThroughAPlantedDifferenceOncePerPixelInRasterOrderAndAround() {
+    // A 7 x 5 comparison with planted pixels: real errors (missing, wrong, depth) and two edges.
+    std::vector<zbuf::PixelClass> classes(35, zbuf::PixelClass::Match);
+    for (const std::size_t k : {3, 9, 20, 34}) classes[k] = zbuf::PixelClass::Missing;
+    classes[12] = zbuf::PixelClass::Wrong;
+    classes[27] = zbuf::PixelClass::Depth;
+    classes[0] = classes[21] = zbuf::PixelClass::Edge;
+    const QStringList choices = zbuf::viewer::differenceChoices();
+    QCOMPARE(choices.front(), QString("real errors"));
+    // The pixels visited from none marked until the walk comes around to the first, each
+    // only while its rank is the next one.
+    auto walk = [&](int choice) {
+      std::vector<std::size_t> visited;
+      std::optional<std::size_t> at;
+      for (int i = 0; i < 10; ++i) {
+        const auto step = zbuf::viewer::nextDifference(classes, choice, at);
+        if (!step || step->rank != visited.size() + 1) break;
+        visited.push_back(step->pixel);
+        at = step->pixel;
+      }
+      return visited;
+    };
+    QCOMPARE(walk(0), (std::vector<std::size_t>{3, 9, 12, 20, 27, 34}));
+    QCOMPARE(walk(int(choices.indexOf("edge"))), (std::vector<std::size_t>{0, 21}));
+    QCOMPARE(walk(int(choices.indexOf("missing"))), (std::vector<std::size_t>{3, 9, 20, 34}));
+    QVERIFY(!zbuf::viewer::nextDifference(classes, int(choices.indexOf("gap")), std::nullopt));
+    // From the last, around to the first; the count is of the whole class.
+    const auto around = zbuf::viewer::nextDifference(classes, 0, 34);
+    QVERIFY(around);
+    QCOMPARE(around->pixel, std::size_t(3));
+    QCOMPARE(around->count, std::size_t(6));
+  }
+
   void nextDifferenceVisitsEveryPixelOfTheChosenClassOnceAndCentresIt() {
 #ifndef ZBUF_HAVE_REFERENCE
     QSKIP("built without OSMesa");
