@@ -106,14 +106,15 @@ void RenderWorker::render(RenderTask task) {
     }
     SoftwareRenderer* renderer = renderer_.get();
 
+    // Progressive frames need each sample pass's planes: an observer, the passes one at a time.
     PassObserver observer;
     SampleAccumulator soFar;
-    if (req.passes.size() > 1) {
+    if (req.passes.size() > 1 && task.progressive) {
       soFar.reset(req.job.width, req.job.height);
       observer = [&](int k, const RenderResult& pass) {
         if (superseded()) throw Superseded{};
         emit passDone(req.serial, k, int(req.passes.size()));
-        if (!task.progressive || k == int(req.passes.size())) return;
+        if (k == int(req.passes.size())) return;
         soFar.add(pass.rgb, pass.depth);
         auto partial = std::make_shared<Frame>();
         partial->serial = req.serial;
@@ -142,9 +143,22 @@ void RenderWorker::render(RenderTask task) {
     // Timed as `zbuf render --repeat` times it: the whole job, transform included. The
     // progressive observer's averaging runs inside it, so with progressive on the time
     // includes that work (the window says so).
+    // Without progressive frames, between sample passes it only stops when superseded and says
+    // how far it is: through the renderer's cheap progress call, so that the passes are drawn
+    // as `zbuf render` draws them (side by side on the threads, no planes copied out).
+    struct ProgressOff {
+      SoftwareRenderer* renderer;
+      ~ProgressOff() { renderer->setProgress({}); }  // the call refers to this frame's locals
+    } progressOff{renderer};
+    if (req.passes.size() > 1 && !task.progressive)
+      renderer->setProgress([&](int k, int total) {
+        if (superseded()) throw Superseded{};
+        emit passDone(req.serial, k, total);
+      });
     const auto t0 = std::chrono::steady_clock::now();
     renderer->redraw(req.soup(), req.colors(), req.passes, observer);
     frame->redrawMs = msSince(t0);
+    renderer->setProgress({});
     frame->result = renderer->result();
     frame->passesDone = int(req.passes.size());
     frame->depthVis = visualizeDepth(frame->result.depth);

@@ -802,6 +802,49 @@ class TestViewer : public QObject {
     QVERIFY2(sameImage(w.canvas("color")->image(), expected.width, expected.height, expected.rgb, why), qPrintable(why));
   }
 
+  void aLongSupersampledRedrawSaysHowManyPassesAreDoneAndDrawsWhatZbufRenderDraws() {
+    MainWindow w(options());
+    w.show();
+    w.state().setCanvasSize(400, 300);
+    w.loadScene("random:300000:seed=2");
+    QVERIFY(waitIdle(w));
+    w.state().setSamples(66);
+    // The time line while it renders, read as often as the event loop lets it run.
+    QStringList seen;
+    w.redraw();
+    for (QElapsedTimer t; !t.isValid() || (!w.idle() && t.elapsed() < 60000);) {
+      if (!t.isValid()) t.start();
+      QTest::qWait(2);
+      const QString text = w.findChild<QLabel*>("time")->text();
+      if (text.startsWith("rendering: ") && (seen.isEmpty() || seen.back() != text)) seen << text;
+    }
+    QVERIFY(w.idle());
+    QVERIFY2(!seen.isEmpty(), "no progress was shown while 66 passes of 300,000 triangles were drawn");
+    int last = 0;
+    for (const QString& text : seen) {  // "rendering: K of 66 sample passes done, T ms so far"
+      const int k = text.section(' ', 1, 1).toInt();
+      QVERIFY2(k > last && k <= 66 && text.contains(" of 66 sample passes done"), qPrintable(text));
+      last = k;
+    }
+    const zbuf::viewer::Frame& f = *w.frame();
+    QCOMPARE(f.passesDone, 66);
+    const zbuf::RenderResult expected = zbuf::renderSoftware(f.request.soup(), f.request.colors(), f.request.passes);
+    QString why;
+    QVERIFY2(sameImage(w.canvas("color")->image(), expected.width, expected.height, expected.rgb, why), qPrintable(why));
+
+    // A redraw asked for while one is between its passes: the first stops there, unseen.
+    QSignalSpy shown(&w, &MainWindow::frameShown);
+    w.redraw();
+    QVERIFY(QTest::qWaitFor([&] { return w.findChild<QLabel*>("time")->text().startsWith("rendering: "); }, 60000));
+    zbuf::ViewParams turned = w.state().view();
+    turned.ry += 30;
+    w.applyView(turned);
+    w.redraw();
+    QVERIFY(waitIdle(w));
+    QCOMPARE(shown.count(), 1);
+    QCOMPARE(w.frame()->request.view.ry, turned.ry);
+  }
+
   void progressiveRefinementShowsEachPassThenTheAverage() {
     zbuf::viewer::ViewerOptions o = options();
     o.progressive = true;
