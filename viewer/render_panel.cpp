@@ -29,15 +29,12 @@ RenderPanel::RenderPanel(ViewingState& state, bool autoRedraw, bool progressive,
 
   auto* canvasBox = new QGroupBox("Canvas and samples", this);
   auto* canvasColumn = new QVBoxLayout(canvasBox);
+  const auto slid = [this](const QString& name, double v) { setSlider(name, v); };
+  const auto typo = [this](const QString& message) { emit notANumber(message); };
   sliders_ = addSliderRows(canvasColumn, canvasBox, {
       {"width", "width", "Canvas width in pixels"},
       {"height", "height", "Canvas height in pixels"},
-      {"samples", "samples/pixel", "Samples per pixel: shifted passes, box-filtered (contract section 6)"}});
-  for (const auto& [name, row] : sliders_) {
-    connect(row, &SliderRow::edited, this, [this, n = name](double v) { setSlider(n, v); });
-    connect(row, &SliderRow::invalid, this,
-            [this, n = name](const QString& t) { emit notANumber(n + ": '" + t + "' is not a number"); });
-  }
+      {"samples", "samples/pixel", "Samples per pixel: shifted passes, box-filtered (contract section 6)"}}, slid, typo);
   sizePreset_ = new QComboBox(canvasBox);
   sizePreset_->setObjectName("sizePreset");
   sizePreset_->addItems({"size preset...", "100 x 100", "300 x 300", "512 x 512", "1024 x 1024", "fit the window"});

@@ -4,6 +4,8 @@
 #include <charconv>
 #include <cmath>
 
+#include <glm/geometric.hpp>
+
 #include <QHBoxLayout>
 #include <QSignalBlocker>
 
@@ -78,14 +80,26 @@ void SliderRow::setValue(double value) {
   field_->setToolTip(QString::fromStdString(roundTripDecimal(value)));
 }
 
-std::map<QString, SliderRow*> addSliderRows(QLayout* layout, QWidget* parent, const std::vector<SliderSpec>& rows) {
+std::map<QString, SliderRow*> addSliderRows(QLayout* layout, QWidget* parent, const std::vector<SliderSpec>& rows,
+                                            const std::function<void(const QString& name, double value)>& edited,
+                                            const std::function<void(const QString& message)>& notANumber) {
   std::map<QString, SliderRow*> out;
   for (const SliderSpec& spec : rows) {
     auto* row = new SliderRow(spec.name, spec.label, spec.tip, parent);
     layout->addWidget(row);
     out[spec.name] = row;
+    QObject::connect(row, &SliderRow::edited, parent, [edited, n = spec.name](double v) { edited(n, v); });
+    QObject::connect(row, &SliderRow::invalid, parent,
+                     [notANumber, n = spec.name](const QString& t) { notANumber(n + ": '" + t + "' is not a number"); });
   }
   return out;
+}
+
+double sceneReach(const ViewingState& state) {
+  const Bounds3& bounds = state.scene()->soup.bounds;
+  const double d1 = state.view().d1;
+  const double reach = bounds.empty() ? d1 : glm::length(bounds.hi - bounds.lo);
+  return reach > 0 && std::isfinite(reach) ? reach : d1;
 }
 
 }  // namespace zbuf::viewer

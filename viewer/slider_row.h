@@ -3,6 +3,7 @@
 // means and puts the state's value back (setValue), so the state stays the one truth.
 #pragma once
 
+#include <functional>
 #include <map>
 #include <vector>
 
@@ -12,6 +13,7 @@
 #include <QSlider>
 #include <QWidget>
 
+#include "renderer/session/viewing_state.h"
 #include "viewer/slider_mapping.h"
 
 namespace zbuf::viewer {
@@ -44,10 +46,17 @@ class SliderRow : public QWidget {
 };
 
 // Rows of sliders made and added to `layout` in order, by name (a row's objectName is
-// "slider-NAME").
+// "slider-NAME"). A row's edit goes to `edited` with its name; text typed in it that is not a
+// number goes to `notANumber` as the message to show ("d1: 'x' is not a number").
 struct SliderSpec {
   QString name, label, tip;
 };
-std::map<QString, SliderRow*> addSliderRows(QLayout* layout, QWidget* parent, const std::vector<SliderSpec>& rows);
+std::map<QString, SliderRow*> addSliderRows(QLayout* layout, QWidget* parent, const std::vector<SliderSpec>& rows,
+                                            const std::function<void(const QString& name, double value)>& edited,
+                                            const std::function<void(const QString& message)>& notANumber);
+
+// How far the tracks that follow the scene reach (the translations, the lens): the diagonal
+// of its bounds, two radii of its bounding sphere; d1 when it has no finite bounds.
+double sceneReach(const ViewingState& state);
 
 }  // namespace zbuf::viewer

@@ -3,8 +3,6 @@
 
 #include <cmath>
 
-#include <glm/geometric.hpp>
-
 #include <QGroupBox>
 #include <QHBoxLayout>
 #include <QSignalBlocker>
@@ -18,17 +16,14 @@ TimelinePanel::TimelinePanel(ViewingState& state, QWidget* parent) : QWidget(par
   column->setContentsMargins(0, 0, 0, 0);
   auto* box = new QGroupBox("Depth of field, motion blur, animation", this);
   auto* boxColumn = new QVBoxLayout(box);
+  const auto slid = [this](const QString& name, double v) { setSlider(name, v); };
+  const auto typo = [this](const QString& message) { emit notANumber(message); };
   sliders_ = addSliderRows(boxColumn, box, {
       {"aperture", "aperture", "Depth of field: the lens radius in world units (0: a pinhole, everything sharp); "
                                "one lens point per sample pass"},
       {"focus", "focus", "Depth of field: the distance from the eye of the plane that stays sharp"},
       {"shutter", "shutter", "Motion blur: how long the shutter stays open from the frame's time, in frames; "
-                             "one time per sample pass (needs keyframes or --motion)"}});
-  for (const auto& [name, row] : sliders_) {
-    connect(row, &SliderRow::edited, this, [this, n = name](double v) { setSlider(n, v); });
-    connect(row, &SliderRow::invalid, this,
-            [this, n = name](const QString& t) { emit notANumber(n + ": '" + t + "' is not a number"); });
-  }
+                             "one time per sample pass (needs keyframes or --motion)"}}, slid, typo);
   auto* buttons = new QHBoxLayout;
   prevFrame_ = new QPushButton("<", box);
   prevFrame_->setObjectName("prevFrame");
@@ -80,9 +75,7 @@ void TimelinePanel::setSlider(const QString& name, double value) {
 void TimelinePanel::showState(bool recentre, std::pair<int, int> range) {
   const ViewParams& v = state_.view();
   if (recentre) {
-    const Bounds3& bounds = state_.scene()->soup.bounds;
-    double reach = bounds.empty() ? v.d1 : glm::length(bounds.hi - bounds.lo);
-    if (!(reach > 0) || !std::isfinite(reach)) reach = v.d1;
+    const double reach = sceneReach(state_);
     // The lens up to a quarter of the scene's size; the focus about the frustum centre,
     // where it starts (a lens of radius 0 until the aperture moves).
     sliders_["aperture"]->setMapping(SliderMapping::linear(0, reach / 4));

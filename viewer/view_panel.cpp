@@ -1,10 +1,6 @@
 // The View tab. See view_panel.h.
 #include "viewer/view_panel.h"
 
-#include <cmath>
-
-#include <glm/geometric.hpp>
-
 #include <QGroupBox>
 #include <QHBoxLayout>
 #include <QLabel>
@@ -29,6 +25,8 @@ ViewPanel::ViewPanel(ViewingState& state, QWidget* parent) : QWidget(parent), st
 
   auto* view = new QGroupBox("View (contract section 2)", this);
   auto* viewColumn = new QVBoxLayout(view);
+  const auto slid = [this](const QString& name, double v) { setSlider(name, v); };
+  const auto typo = [this](const QString& message) { emit notANumber(message); };
   sliders_ = addSliderRows(viewColumn, view, {
       {"d1", "d1", "Observer to the frustum centre (logarithmic track)"},
       {"d2", "d2", "Near plane to far plane, less than 2 d1 (logarithmic track)"},
@@ -38,7 +36,7 @@ ViewPanel::ViewPanel(ViewingState& state, QWidget* parent) : QWidget(parent), st
       {"rz", "rotate z", "Rotation about z, degrees"},
       {"tx", "translate x", "Translation along x, after the rotations"},
       {"ty", "translate y", "Translation along y"},
-      {"tz", "translate z", "Translation along z"}});
+      {"tz", "translate z", "Translation along z"}}, slid, typo);
   auto* fit = new QPushButton("Fit view (F)", view);
   fit->setObjectName("fitView");
   fit->setToolTip("d1, d2 and the translation chosen so that the whole scene is inside the view volume; "
@@ -71,14 +69,9 @@ ViewPanel::ViewPanel(ViewingState& state, QWidget* parent) : QWidget(parent), st
       {"alpha", "axo. alpha", "Axonometric: Q = Rx(alpha) Ry(beta); the turn about x, degrees"},
       {"beta", "axo. beta", "Axonometric: the turn about y, degrees"},
       {"length", "oblique L", "Oblique: the foreshortening of receding lines (cavalier 1, cabinet 1/2)"},
-      {"phi", "oblique phi", "Oblique: the angle of receding lines, degrees"}}));
+      {"phi", "oblique phi", "Oblique: the angle of receding lines, degrees"}}, slid, typo));
   column->addWidget(projectionBox);
 
-  for (const auto& [name, row] : sliders_) {
-    connect(row, &SliderRow::edited, this, [this, n = name](double v) { setSlider(n, v); });
-    connect(row, &SliderRow::invalid, this,
-            [this, n = name](const QString& t) { emit notANumber(n + ": '" + t + "' is not a number"); });
-  }
   connect(projection_, &QComboBox::currentTextChanged, this, [this](const QString& t) {
     ProjectionParams p = state_.view().projection;
     if (auto kind = parseProjection(t.toStdString())) p.kind = *kind;
@@ -141,10 +134,7 @@ void ViewPanel::setProjection(const ProjectionParams& projection) {
 void ViewPanel::showState(bool recentre) {
   const ViewParams& v = state_.view();
   if (recentre) {
-    const Bounds3& bounds = state_.scene()->soup.bounds;
-    // Two radii of the bounding sphere: the box's diagonal.
-    double reach = bounds.empty() ? v.d1 : glm::length(bounds.hi - bounds.lo);
-    if (!(reach > 0) || !std::isfinite(reach)) reach = v.d1;
+    const double reach = sceneReach(state_);
     sliders_["d1"]->setMapping(SliderMapping::logarithmic(v.d1, 50));
     sliders_["d2"]->setMapping(SliderMapping::logarithmic(v.d2, 50));
     sliders_["fov"]->setMapping(SliderMapping::linear(1, 179));
