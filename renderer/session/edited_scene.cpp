@@ -94,8 +94,7 @@ std::shared_ptr<const LoadedScene> EditedScene::update(const LoadedScene& base, 
   while (buffers_.size() > kMaxPooled) {
     std::size_t stalest = buffers_.size();
     for (std::size_t i = 0; i < buffers_.size(); ++i)
-      if (buffers_[i].scene.use_count() == 1 &&
-          (stalest == buffers_.size() || buffers_[i].revision < buffers_[stalest].revision))
+      if (unheld(buffers_[i]) && (stalest == buffers_.size() || buffers_[i].revision < buffers_[stalest].revision))
         stalest = i;
     if (stalest == buffers_.size()) break;
     buffers_.erase(buffers_.begin() + std::ptrdiff_t(stalest));

@@ -100,6 +100,12 @@ std::pair<std::vector<std::uint8_t>, std::vector<float>> draw(std::shared_ptr<co
   return {renderer.rgb(), renderer.depth()};
 }
 
+std::uint64_t rebuilds(const EditedScene& edited) {
+  std::uint64_t n = 0;
+  for (const std::uint64_t k : edited.counts().rebuilt) n += k;
+  return n;
+}
+
 std::vector<VertexRef> allVertices(const SceneGraph& g) {
   std::vector<VertexRef> out;
   for (std::size_t n = 0; n < g.nodes.size(); ++n)
@@ -202,9 +208,7 @@ TEST_CASE("A drag step on a grid patches the touched polygons and rebuilds nothi
   CHECK(edited.counts().patched == 5);
   CHECK(edited.counts().polygons == 5 * 6);
   CHECK(edited.counts().rebuilt[std::size_t(RebuildReason::FirstScene)] == 1);
-  std::uint64_t rebuilds = 0;
-  for (const std::uint64_t n : edited.counts().rebuilt) rebuilds += n;
-  CHECK(rebuilds == 1);
+  CHECK(rebuilds(edited) == 1);
 }
 
 TEST_CASE("A triangle squashed to zero area, a transform and another editor are rebuilt and counted by reason",
@@ -302,7 +306,5 @@ TEST_CASE("A pooled scene the edit history no longer reaches is let go of, and n
   }
   CHECK(edited.pooled() == 1);
   checkSame(*edited.update(base, editor), *sceneFromGraph(base, editor.graph()));
-  std::uint64_t rebuilds = 0;
-  for (const std::uint64_t n : edited.counts().rebuilt) rebuilds += n;
-  CHECK(rebuilds == 1);  // the first scene's
+  CHECK(rebuilds(edited) == 1);  // the first scene's
 }
