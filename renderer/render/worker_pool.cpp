@@ -136,8 +136,10 @@ void WorkerPool::work() {
     if (!spinUntil(fresh, [&] { return resting_.load(std::memory_order_relaxed) || onCallersCore(); })) {
       std::unique_lock<std::mutex> lock(mutex_);
       ++sleepingWorkers_;
+      const std::uint64_t wakesBefore = wakes_;
       wake_.wait(lock, fresh);
-      --sleepingWorkers_;
+      // Counted out by the call that woke it (parallelFor), unless it never blocked.
+      if (wakes_ == wakesBefore) --sleepingWorkers_;
     }
     if (stop_.load()) return;
     seen = generation_.load();
@@ -176,6 +178,12 @@ void WorkerPool::parallelFor(std::size_t n, const std::function<void(std::size_t
   generation_.store(generation);
   if (sleepingWorkers_.load() > 0) {
     std::lock_guard<std::mutex> lock(mutex_);  // a worker between its check and its wait holds it
+    // The woken are awake from now, not from when the kernel first runs them: asleep() must
+    // not say "cold" while a worker it woke waits to be scheduled, and rest() waits for it.
+    if (sleepingWorkers_.load() > 0) {
+      sleepingWorkers_.store(0);
+      ++wakes_;
+    }
     wake_.notify_all();
   }
   runShare(generation);

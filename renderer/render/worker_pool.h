@@ -58,7 +58,8 @@ class WorkerPool {
   // hands the cores to other work now (a benchmark timing another renderer next, which a
   // spinning worker would slow).
   void rest();
-  // True while every worker is blocked (none spinning): a call now pays for waking them.
+  // True while every worker is blocked and none woken (none spinning, none about to run): a
+  // call now pays for waking them.
   bool asleep() const { return sleepingWorkers_.load() == int(workers_.size()); }
 
   static constexpr std::chrono::microseconds kSpin{200};
@@ -81,7 +82,9 @@ class WorkerPool {
   // last call's word took one index too many, ran it twice or with the last call's body.
   std::atomic<std::uint64_t> next_{0};
   std::atomic<std::uint32_t> generation_{0};
+  // Workers blocked and not yet woken: a wake counts its sleepers out at once (worker_pool.cpp).
   std::atomic<int> sleepingWorkers_{0};
+  std::uint64_t wakes_ = 0;  // under mutex_: how many wakes have counted sleepers out
   std::atomic<bool> callerSleeping_{false}, stop_{false}, resting_{false};
   std::atomic<int> callerCpu_{-1};  // the caller's core at its last parallelFor, -1 unknown
 };
