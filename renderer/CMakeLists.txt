@@ -122,18 +122,24 @@ if(zbuf_have_v3)
 endif()
 zbuf_set_target_options(zbuf_renderer)
 
-# OpenImageIO in a module (libzbuf-imageio.so) that zbuf::imageio opens at the first image
-# read or write: its hundreds of shared objects would cost every start (scripts/startup-time).
+# Image files through two modules that zbuf::imageio opens at their first use, since
+# loading their libraries would cost every start (scripts/startup-time): PNG and EXR through
+# libpng and OpenEXR (libzbuf-pngexr.so, milliseconds), every other format through
+# OpenImageIO (libzbuf-imageio.so, its hundreds of shared objects).
+pkg_check_modules(zbuf_png_exr REQUIRED IMPORTED_TARGET GLOBAL libpng OpenEXR zlib)  # GLOBAL: test_image_files makes its inputs with them
+set(zbuf_png_exr_sources io/image_files_png.cpp io/image_files_exr.cpp io/image_files_module.cpp)
 if(ZBUF_LINK_MODULES)
-  add_library(zbuf_imageio STATIC io/image_io.cpp io/image_io_oiio.cpp)
-  target_link_libraries(zbuf_imageio PUBLIC zbuf::core PRIVATE PkgConfig::OpenImageIO)
+  add_library(zbuf_imageio STATIC io/image_io.cpp io/image_io_oiio.cpp ${zbuf_png_exr_sources})
+  target_link_libraries(zbuf_imageio PUBLIC zbuf::core PRIVATE PkgConfig::OpenImageIO PkgConfig::zbuf_png_exr)
   target_compile_definitions(zbuf_imageio PRIVATE ZBUF_LINK_MODULES)
 else()
   zbuf_add_module(zbuf_imageio_module zbuf-imageio io/image_io_oiio.cpp)
   target_link_libraries(zbuf_imageio_module PRIVATE PkgConfig::OpenImageIO)
+  zbuf_add_module(zbuf_pngexr_module zbuf-pngexr ${zbuf_png_exr_sources})
+  target_link_libraries(zbuf_pngexr_module PRIVATE PkgConfig::zbuf_png_exr)
   add_library(zbuf_imageio STATIC io/image_io.cpp)
   target_link_libraries(zbuf_imageio PUBLIC zbuf::core)
-  add_dependencies(zbuf_imageio zbuf_imageio_module)
+  add_dependencies(zbuf_imageio zbuf_imageio_module zbuf_pngexr_module)
 endif()
 add_library(zbuf::imageio ALIAS zbuf_imageio)
 target_include_directories(zbuf_imageio PUBLIC "${PROJECT_SOURCE_DIR}")

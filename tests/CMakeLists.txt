@@ -24,6 +24,7 @@ endfunction()
 
 zbuf_add_suite(test_math math/test_transform.cpp math/test_trackball.cpp LIBS zbuf::core)
 zbuf_add_suite(test_io io/test_subprocess.cpp LIBS zbuf::core)
+zbuf_add_suite(test_image_files io/test_image_files.cpp LIBS zbuf::imageio PkgConfig::OpenImageIO PkgConfig::zbuf_png_exr)
 zbuf_add_suite(test_view view/test_view.cpp view/test_sample_offsets.cpp LIBS zbuf::renderer)
 zbuf_add_suite(test_scene scene/test_colors.cpp scene/test_triangulate.cpp scene/test_composer.cpp scene/test_limits.cpp scene/test_primitives.cpp LIBS zbuf::core)
 target_compile_definitions(test_scene PRIVATE ZBUF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

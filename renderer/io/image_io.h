@@ -1,7 +1,9 @@
-// Stage: output. Images to and from files through OpenImageIO, any format it knows, chosen
-// by the file's extension. Colour is RGB8, depth a single float channel "Z"; both top row
-// first, as files store them. OpenImageIO lives in a module of its own (image_io_module.h),
-// loaded at the first call here; a module that cannot be loaded is an ImageError too.
+// Stage: output. Images to and from files, any format OpenImageIO knows, chosen by the file's
+// extension. Colour is RGB8, depth a single float channel "Z"; both top row first, as files
+// store them. PNG colour and EXR depth are written, and plain PNG and EXR files read, through
+// libpng and OpenEXR (libzbuf-pngexr.so), to the same bytes and samples as OpenImageIO;
+// everything else goes through OpenImageIO (libzbuf-imageio.so). Each module is loaded at its
+// first call (image_io_module.h); a module that cannot be loaded is an ImageError too.
 #pragma once
 
 #include <cstdint>

@@ -2,8 +2,6 @@
 // of image_io_module.h (the programs load it at their first image; see module_loader.h).
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
-#include <ctime>
 #include <memory>
 
 #include <OpenImageIO/imagebuf.h>
@@ -11,26 +9,14 @@
 #include <OpenImageIO/imageio.h>
 
 #include "renderer/io/image_io_module.h"
+#include "renderer/io/output_time.h"
 
 // A namespace of its own: the forwarders of image_io.h have these names in zbuf.
 namespace zbuf::oiio {
 namespace {
 
-// OpenImageIO's OpenEXR writer stamps the wall-clock time into DateTime when the spec has
-// none, so two renders of one scene would differ in bytes. Outputs carry no time unless
-// SOURCE_DATE_EPOCH (reproducible-builds.org) gives one.
-void stampTime(OIIO::ImageSpec& spec) {
-  const char* epoch = std::getenv("SOURCE_DATE_EPOCH");
-  char text[32] = "";
-  if (epoch && *epoch) {
-    char* end = nullptr;
-    const long long seconds = std::strtoll(epoch, &end, 10);
-    const std::time_t t = static_cast<std::time_t>(seconds);
-    std::tm utc{};
-    if (*end == '\0' && seconds >= 0 && ::gmtime_r(&t, &utc)) std::strftime(text, sizeof text, "%Y:%m:%d %H:%M:%S", &utc);
-  }
-  spec.attribute("DateTime", text);
-}
+// Outputs carry no time unless SOURCE_DATE_EPOCH gives one (output_time.h).
+void stampTime(OIIO::ImageSpec& spec) { spec.attribute("DateTime", outputDateTime()); }
 
 void write(const std::string& path, OIIO::ImageSpec spec, const void* data) {
   stampTime(spec);

@@ -1,5 +1,6 @@
-// Stage: io. zbuf's optional heavy parts, loaded when first used: the OpenImageIO side
-// (libzbuf-imageio.so) and the OpenGL reference (libzbuf-reference.so). Linking them into
+// Stage: io. zbuf's optional heavy parts, loaded when first used: PNG and EXR files
+// (libzbuf-pngexr.so), every other image through OpenImageIO (libzbuf-imageio.so) and the
+// OpenGL reference (libzbuf-reference.so). Linking them into
 // the programs made every start pay for loading their libraries (OpenImageIO's hundreds of
 // shared objects and Mesa's LLVM, mapped before `zbuf --help` printed a line;
 // `scripts/startup-time` measures it), so the programs link small forwarders and open a module

@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 #include <string>
 
@@ -15,6 +16,7 @@
 #include <nlohmann/json.hpp>
 
 #include "renderer/io/image_io.h"
+#include "renderer/io/module_loader.h"
 #include "tests/support/run_zbuf.h"
 
 namespace fs = std::filesystem;
@@ -422,7 +424,7 @@ TEST_CASE("zbuf bench prints and writes each workload's first redraw and where i
 }
 
 #ifndef ZBUF_LINK_MODULES  // a sanitizer build links the modules in; CTest reports this test skipped there
-TEST_CASE("zbuf starts without OpenImageIO, Mesa or LLVM and loads them only for images and the reference", "[cli][startup]") {
+TEST_CASE("zbuf starts without image libraries, Mesa or LLVM, loads libpng and OpenEXR for PNG and EXR, and OpenImageIO only for other formats", "[cli][startup]") {
   // The dynamic loader's list of what the program needs at start (ldd's way).
   const std::string listed = (outDir() / "needed.txt").string();
   REQUIRE(std::system(("LD_TRACE_LOADED_OBJECTS=1 '" + std::string(ZBUF_EXE) + "' > '" + listed + "'").c_str()) == 0);
@@ -430,7 +432,7 @@ TEST_CASE("zbuf starts without OpenImageIO, Mesa or LLVM and loads them only for
   std::stringstream needed;
   needed << in.rdbuf();
   CHECK(needed.str().find("libc.so") != std::string::npos);
-  for (const char* heavy : {"OpenImageIO", "OSMesa", "LLVM", "GLU"}) {
+  for (const char* heavy : {"OpenImageIO", "OpenEXR", "libpng", "OSMesa", "LLVM", "GLU"}) {
     CAPTURE(heavy);
     CHECK(needed.str().find(heavy) == std::string::npos);
   }
@@ -452,8 +454,24 @@ TEST_CASE("zbuf starts without OpenImageIO, Mesa or LLVM and loads them only for
   };
   int raw = std::system((noModules + exe + "render '" + example + "' -o '" + png + "' 2> '" + err + "'").c_str());
   CHECK(WEXITSTATUS(raw) == 2);
-  CHECK(slurp(err) == "zbuf: " + png + ": cannot read or write images: libzbuf-imageio.so was not found: looked for "
-                          "/nonexistent/libzbuf-imageio.so (absent); set ZBUF_MODULE_DIR or reinstall zbuf\n");
+  CHECK(slurp(err) == "zbuf: " + png + ": cannot read or write images: libzbuf-pngexr.so was not found: looked for "
+                          "/nonexistent/libzbuf-pngexr.so (absent); set ZBUF_MODULE_DIR or reinstall zbuf\n");
+  // PNG and EXR, written and read, need only libzbuf-pngexr.so; another format needs
+  // libzbuf-imageio.so (OpenImageIO), and says so.
+  const std::filesystem::path onlyPngExr = outDir() / "only-pngexr-modules";
+  std::filesystem::create_directories(onlyPngExr);
+  std::filesystem::remove(onlyPngExr / "libzbuf-pngexr.so");
+  std::filesystem::create_symlink(std::filesystem::path(zbuf::moduleDirectory("libzbuf-pngexr.so")) / "libzbuf-pngexr.so",
+                                  onlyPngExr / "libzbuf-pngexr.so");
+  const std::string pngExrOnly = "ZBUF_MODULE_DIR='" + onlyPngExr.string() + "' ";
+  const std::string a = (outDir() / "pngexr-only.png").string(), z = (outDir() / "pngexr-only.exr").string();
+  CHECK(std::system((pngExrOnly + exe + "render '" + example + "' -o '" + a + "' --depth '" + z + "' > /dev/null").c_str()) == 0);
+  CHECK(std::system((pngExrOnly + exe + "compare '" + a + "' '" + a + "' --depth-a '" + z + "' --depth-b '" + z +
+                     "' > /dev/null").c_str()) == 0);
+  const std::string tif = (outDir() / "pngexr-only.tif").string();
+  raw = std::system((pngExrOnly + exe + "render '" + example + "' -o '" + tif + "' 2> '" + err + "'").c_str());
+  CHECK(WEXITSTATUS(raw) == 2);
+  CHECK(slurp(err).find(tif + ": cannot read or write images: libzbuf-imageio.so was not found") != std::string::npos);
 #ifdef ZBUF_HAVE_REFERENCE
   raw = std::system((noModules + exe + "reference '" + example + "' 2> '" + err + "'").c_str());
   CHECK(WEXITSTATUS(raw) == 2);
