@@ -179,7 +179,9 @@ Timing measure(const std::string& scene, int width, int height, int samples, boo
 }
 
 void printReferenceLine(const BenchOptions& o, const std::string& renderer, int threads) {
-  std::printf("machine: %s\n", thisMachine().describe().c_str());
+  const MachineInfo machine = thisMachine();
+  std::printf("machine: %s\n", machine.describe().c_str());
+  std::printf("cpu: %s\n", machine.details().c_str());
   if (o.threads == 0)
     std::printf("zbuf: the %s kernel, --threads 0, one per core (%d here) for passes of 2,000 triangles or 1 Mpx and "
                 "more, else one\n",
@@ -216,7 +218,8 @@ int bench(const BenchOptions& o) {
               "min ms", "first ms", "Mtri/s", "Mfrag/s", "+peak MiB");
   if (o.reference) std::printf(" %12s %10s %8s", "llvmpipe ms", "min ms", "ratio");
   std::printf("\n");
-  nlohmann::json doc = {{"frames", o.frames}, {"warmup", o.warmup}, {"kernel", passKernel().name},
+  nlohmann::json doc = {{"frames", o.frames},          {"warmup", o.warmup},
+                        {"kernel", passKernel().name}, {"machine", machineJson(thisMachine())},
                         {"workloads", nlohmann::json::array()}};
   for (const auto& [w, r] : rows) {
     const std::string canvas = std::to_string(w->width) + "x" + std::to_string(w->height);

@@ -270,7 +270,10 @@ int benchEdit(const EditBenchOptions& o) {
                              {"reference_ms", r.referenceMs}, {"patched", r.counts.patched},
                              {"copied", r.counts.copied}, {"rebuilt", rebuilt}});
   }
-  std::printf("machine: %s\n", thisMachine().describe().c_str());
+  const MachineInfo machine = thisMachine();
+  std::printf("machine: %s\n", machine.describe().c_str());
+  std::printf("cpu: %s\n", machine.details().c_str());
+  doc["machine"] = machineJson(machine);
   std::printf("redraw: zbuf's, the %s kernel, of the scene after the last dab at %dx%d", passKernel().name, width,
               height);
   if (o.reference) std::printf("; llvmpipe's: the scene's arrays handed over again, drawn, glFinish and read back");

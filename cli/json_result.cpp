@@ -26,6 +26,18 @@ double median(std::vector<double> v) {
   return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
+nlohmann::json machineJson(const MachineInfo& m) {
+  return {{"cpu", m.cpu},
+          {"cpus", m.cpus},
+          {"vendor", m.vendor},
+          {"family", m.family},
+          {"model", m.model},
+          {"stepping", m.stepping},
+          {"features", m.features},
+          {"kernel", m.kernel},
+          {"clock_source", m.clockSource}};
+}
+
 nlohmann::json countsJson(const Counts& c) {
   return {{"input", c.input},
           {"degenerate_3d", c.degenerate3d},

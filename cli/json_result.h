@@ -11,6 +11,7 @@
 
 #include "renderer/session/viewing_state.h"
 #include "renderer/pipeline/counts.h"
+#include "renderer/io/machine_info.h"
 
 namespace zbuf::cli {
 
@@ -18,6 +19,10 @@ nlohmann::json countsJson(const Counts& counts);
 nlohmann::json renderJson(const RenderRequest& prepared, const std::string& sceneName,
                           const Counts& counts, const std::string& renderer,
                           const std::vector<double>& redrawMs, const std::vector<Counts>& passCounts = {});
+
+// What a benchmark ran on (machine_info.h): the processor, its family and the instruction
+// sets that choose the kernel, the operating system's kernel and clock source.
+nlohmann::json machineJson(const MachineInfo& machine);
 
 // Writes the document, or throws std::runtime_error naming the file.
 void writeJson(const std::string& path, const nlohmann::json& doc);

@@ -285,7 +285,9 @@ HistoryTrend readTrend(const std::string& file) {
     while (s.step()) {
       HistoryRun r;
       r.id = s.integer(0), r.kind = s.text(1);
-      r.stamp = {s.text(2), s.text(3), s.text(4), {s.text(6), int(s.integer(7)), s.text(8), s.text(5)}};
+      r.stamp = {s.text(2), s.text(3), s.text(4), {}};
+      r.stamp.machine.cpu = s.text(6), r.stamp.machine.cpus = int(s.integer(7));
+      r.stamp.machine.kernel = s.text(8), r.stamp.machine.host = s.text(5);
       r.request = s.text(9);
       t.runs.push_back(std::move(r));
     }

@@ -16,6 +16,7 @@
 #include <nlohmann/json.hpp>
 
 #include "renderer/io/image_io.h"
+#include "renderer/io/machine_info.h"
 #include "renderer/io/module_loader.h"
 #include "tests/support/run_zbuf.h"
 
@@ -421,6 +422,45 @@ TEST_CASE("zbuf bench prints and writes each workload's first redraw and where i
     CHECK(sum <= w["median_ms"].get<double>() * 2);  // a mean beside a median, of the same redraws
   }
   CHECK(doc["workloads"][1]["stages_ms"]["frustum"].get<double>() > 0);  // W5 has 8 passes
+}
+
+TEST_CASE("zbuf bench names the processor, its family, the instruction sets the kernels use and the clock source",
+          "[cli][bench][machine]") {
+  const std::string json = (outDir() / "bench-machine.json").string(), table = (outDir() / "bench-machine.txt").string();
+  REQUIRE(runZbuf("bench --workload W2 --frames 1 --warmup 0 --json '" + json + "'", table).status == 0);
+  std::ifstream tableIn(table);
+  std::stringstream printed;
+  printed << tableIn.rdbuf();
+  std::ifstream in(json);
+  const nlohmann::json machine = nlohmann::json::parse(in)["machine"];
+  // What /proc/cpuinfo and sysfs say, read here by other means than machine_info.cpp's.
+  std::ifstream cpuinfo("/proc/cpuinfo");
+  std::string all((std::istreambuf_iterator<char>(cpuinfo)), std::istreambuf_iterator<char>());
+  const std::string first = all.substr(0, all.find("\n\n"));
+  const auto value = [&](const std::string& key) {
+    const std::size_t at = first.find("\n" + key + "\t");
+    if (at == std::string::npos) return std::string();
+    const std::size_t colon = first.find(": ", at);
+    return first.substr(colon + 2, first.find('\n', colon) - colon - 2);
+  };
+  CHECK(machine["cpu"] == value("model name"));
+  if (!value("cpu family").empty()) {
+    CHECK(machine["family"] == std::stoi(value("cpu family")));
+    CHECK(machine["model"] == std::stoi(value("model")));
+  }
+  std::string flags = " ";  // appended, not " " + ... + " ": gcc 12 warns falsely (-Wrestrict) on the chain
+  flags.append(value("flags")).append(" ");
+  for (const char* feature : zbuf::kFeatures) {
+    CAPTURE(feature);
+    const bool listed = std::find(machine["features"].begin(), machine["features"].end(), feature) != machine["features"].end();
+    CHECK(listed == (flags.find(std::string(" ") + feature + " ") != std::string::npos));
+  }
+  std::ifstream clock("/sys/devices/system/clocksource/clocksource0/current_clocksource");
+  std::string source;
+  std::getline(clock, source);
+  CHECK(machine["clock_source"] == source);
+  CHECK(printed.str().find("cpu: ") != std::string::npos);
+  CHECK(printed.str().find("clock source " + (source.empty() ? std::string("unknown") : source)) != std::string::npos);
 }
 
 #ifndef ZBUF_LINK_MODULES  // a sanitizer build links the modules in; CTest reports this test skipped there

@@ -26,7 +26,7 @@ fs::path freshFile(const std::string& name) {
 RunStamp stamp(const std::string& commit) {
   RunStamp s;
   s.commit = commit, s.version = "0.1.0", s.time = "2026-12-23T12:00:00Z";
-  s.machine = {"Test CPU", 2, "Linux 6.1", "testhost"};
+  s.machine.cpu = "Test CPU", s.machine.cpus = 2, s.machine.kernel = "Linux 6.1", s.machine.host = "testhost";
   return s;
 }
 
