@@ -1,5 +1,6 @@
 // Stage: pipeline, steps 3 and 5 to 8 of contract section 4 for eight triangles at a time
-// (mode discard, the x86-64-v3 kernel). In: the vertex stage's arrays (vertex_raster.h) for a
+// (the x86-64-v3 and v4 kernels; in mode clip the triangles inside every plane, the others
+// handed back to the clipper in their place). In: the vertex stage's arrays (vertex_raster.h) for a
 // run of triangles; out, as triangle_setup.h's scalar setupSnapped gives them, each
 // triangle counted under its outcome (outside, edge-on, back-facing, rasterized) and the
 // ones to draw handed on in order.
@@ -16,6 +17,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <cstddef>
 #include <cstring>
 #include <type_traits>
 
@@ -107,6 +109,13 @@ inline void prefetchForWrite(std::uintptr_t address) {
   else __builtin_prefetch(reinterpret_cast<const void*>(address), 1);
 }
 
+// A triangle that needs clipping, handed back in its place in the order (mode clip); none
+// in mode discard, whose `clip` is nullptr.
+template <typename Clip>
+inline void clipLane(Clip& clip, std::size_t t) {
+  if constexpr (!std::is_same_v<Clip, std::nullptr_t>) clip(t);
+}
+
 inline int laneBits(__m256i mask) { return _mm256_movemask_ps(_mm256_castsi256_ps(mask)); }
 inline int count(int bits) { return __builtin_popcount(unsigned(bits)); }
 
@@ -143,8 +152,10 @@ struct LaneSetups {
 // lanes: edge k runs from vertex k to vertex k + 1 (edgeFunctions' order), taken at the
 // centre of the box's top-left pixel in int32. A small box keeps every product far inside
 // int32; a large box's lanes may wrap, and those triangles are set up whole instead.
+template <typename Clip>
 inline void emitToBatch(const __m256i X[3], const __m256i Y[3], __m256i bx0, __m256i by0, __m256i bx1, __m256i by1,
-                        __m256 a0, __m256 dzdx, __m256 dzdy, int drawBits, std::size_t t, const BatchSink& sink) {
+                        __m256 a0, __m256 dzdx, __m256 dzdy, int drawBits, int clipBits, std::size_t t,
+                        const BatchSink& sink, Clip& clip) {
   const __m256i zero = _mm256_setzero_si256(), ones = _mm256_set1_epi32(-1);
   const __m256i cornerX = _mm256_slli_epi32(bx0, kSubpixelBits), cornerY = _mm256_slli_epi32(by0, kSubpixelBits);
   const __m256i extentX = _mm256_sub_epi32(bx1, bx0), extentY = _mm256_sub_epi32(by1, by0);
@@ -173,9 +184,11 @@ inline void emitToBatch(const __m256i X[3], const __m256i Y[3], __m256i bx0, __m
                      _mm256_loadu_si256(reinterpret_cast<const __m256i*>(sink.colors + t)));
   LaneSetups large;  // spilled at the first large lane
   bool spilled = false;
-  for (int bits = drawBits; bits != 0; bits &= bits - 1) {
+  for (int bits = drawBits | clipBits; bits != 0; bits &= bits - 1) {
     const int lane = __builtin_ctz(unsigned(bits));
-    if (smallBits & (1 << lane)) {
+    if (clipBits & (1 << lane)) {
+      clipLane(clip, t + std::size_t(lane));
+    } else if (smallBits & (1 << lane)) {
       alignas(64) std::int32_t record[16];
       for (int f = 0; f < 16; ++f) record[f] = field[f][lane];
       const int minY = record[13], maxY = minY + int(std::uint32_t(record[14]) >> 16);
@@ -203,9 +216,15 @@ inline void emitToBatch(const __m256i X[3], const __m256i Y[3], __m256i bx0, __m
 // from `corners` (SoupCorners or SharedCorners, vertex_raster.h); discard (one byte per scene
 // triangle, 1 = outside in some pass) may be null. Calls draw(setup, t) in triangle order.
 // Returns the first triangle not done.
-template <typename Corners, typename Draw>
+//
+// Mode clip passes `clip`, and corners whose codes are clipVertices' (vertex_raster.h): a
+// triangle outside one plane with all three corners is outside; one with a corner outside
+// some plane is handed to clip(t), in its place in the order, uncounted (the clipper counts
+// it); one inside every plane is set up here, unless a corner is kClipUnsnappable (outside).
+template <typename Corners, typename Draw, typename Clip = std::nullptr_t>
 std::size_t setupEightAtATime(const Corners& corners, const std::uint8_t* discard, std::size_t first, std::size_t last,
-                              int width, int height, Counts& counts, Draw&& draw) {
+                              int width, int height, Counts& counts, Draw&& draw, Clip clip = nullptr) {
+  constexpr bool kClips = !std::is_same_v<Clip, std::nullptr_t>;
   using namespace setup_x8_detail;
   const __m256i zero = _mm256_setzero_si256();
   const __m256i maxX = _mm256_set1_epi32(width - 1), maxY = _mm256_set1_epi32(height - 1);
@@ -218,18 +237,25 @@ std::size_t setupEightAtATime(const Corners& corners, const std::uint8_t* discar
     __m256i outside = _mm256_or_si256(_mm256_or_si256(code[0], code[1]), code[2]);
     if (discard)
       outside = _mm256_or_si256(outside, _mm256_cvtepu8_epi32(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(discard + t))));
-    const int outBits = 0xff & ~laneBits(_mm256_cmpeq_epi32(outside, zero));
+    int outBits = 0xff & ~laneBits(_mm256_cmpeq_epi32(outside, zero)), clipBits = 0;
+    if constexpr (kClips) {
+      const __m256i planes = _mm256_set1_epi32(0x3f);
+      const __m256i allOut = _mm256_and_si256(_mm256_and_si256(_mm256_and_si256(code[0], code[1]), code[2]), planes);
+      clipBits = 0xff & ~laneBits(_mm256_cmpeq_epi32(_mm256_and_si256(outside, planes), zero)) &
+                 laneBits(_mm256_cmpeq_epi32(allOut, zero));
+      outBits &= ~clipBits;
+    }
     // Cull: twice the signed area from the snapped positions (negative: a front face).
     int negative = 0, flat = 0;
     areaSigns(_mm256_sub_epi32(X[1], X[0]), _mm256_sub_epi32(Y[2], Y[0]), _mm256_sub_epi32(Y[1], Y[0]),
               _mm256_sub_epi32(X[2], X[0]), negative, flat);
-    const int inBits = 0xff & ~outBits;
+    const int inBits = 0xff & ~outBits & ~clipBits;
     const int frontBits = inBits & negative;
     counts.outside += unsigned(count(outBits));
     counts.degenerate2d += unsigned(count(inBits & flat));
     counts.backfacing += unsigned(count(inBits & ~negative & ~flat));
     counts.rasterized += unsigned(count(frontBits));  // an empty box counts as rasterized, as in count()
-    if (frontBits == 0) continue;
+    if ((frontBits | clipBits) == 0) continue;
     // The pixel box, clamped to the canvas; an empty one draws nothing.
     const __m256i loX = _mm256_min_epi32(_mm256_min_epi32(X[0], X[1]), X[2]);
     const __m256i hiX = _mm256_max_epi32(_mm256_max_epi32(X[0], X[1]), X[2]);
@@ -241,7 +267,7 @@ std::size_t setupEightAtATime(const Corners& corners, const std::uint8_t* discar
     const __m256i by1 = _mm256_min_epi32(maxY, _mm256_srai_epi32(hiY, kSubpixelBits));
     const int emptyBits = laneBits(_mm256_or_si256(_mm256_cmpgt_epi32(bx0, bx1), _mm256_cmpgt_epi32(by0, by1)));
     const int drawBits = frontBits & ~emptyBits;
-    if (drawBits == 0) continue;
+    if ((drawBits | clipBits) == 0) continue;
     // The depth plane, in depthPlane's order of float32 operations.
     __m256 x[3], y[3], z[3];
     rasterCorners(corners, t, x, y, z);
@@ -258,14 +284,18 @@ std::size_t setupEightAtATime(const Corners& corners, const std::uint8_t* discar
     const __m256 dzdy = _mm256_sub_ps(_mm256_mul_ps(dz20, dx01o), _mm256_mul_ps(dz01, dx20o));
     const __m256 a0 = _mm256_sub_ps(z[0], _mm256_add_ps(_mm256_mul_ps(dzdx, x0c), _mm256_mul_ps(dzdy, y0c)));
     if constexpr (std::is_same_v<std::remove_cvref_t<Draw>, BatchSink>) {
-      emitToBatch(X, Y, bx0, by0, bx1, by1, a0, dzdx, dzdy, drawBits, t, draw);
+      emitToBatch(X, Y, bx0, by0, bx1, by1, a0, dzdx, dzdy, drawBits, clipBits, t, draw, clip);
       continue;
     }
     LaneSetups lanes;
     lanes.store(X, Y, bx0, by0, bx1, by1, a0, dzdx, dzdy);
     TriangleSetup setup;
-    for (int bits = drawBits; bits != 0; bits &= bits - 1) {
+    for (int bits = drawBits | clipBits; bits != 0; bits &= bits - 1) {
       const int lane = __builtin_ctz(unsigned(bits));
+      if (clipBits & (1 << lane)) {
+        clipLane(clip, t + std::size_t(lane));
+        continue;
+      }
       lanes.setupOf(lane, setup);
       draw(setup, t + std::size_t(lane));
     }

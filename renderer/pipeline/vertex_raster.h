@@ -14,6 +14,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <new>
 #include <vector>
 
@@ -24,6 +25,7 @@
 #include <immintrin.h>
 #endif
 
+#include "renderer/pipeline/clip_triangle.h"
 #include "renderer/pipeline/frustum_rule.h"
 #include "renderer/pipeline/kernel_abi.h"
 #include "renderer/pipeline/vertex_transform.h"
@@ -87,6 +89,10 @@ struct CornerValues {
   std::uint32_t outcode;
 };
 
+// Mode clip's code bit for a vertex inside every plane whose raster position cannot be
+// snapped (the eye point, w = 0): a triangle with one is dropped unless it needs clipping.
+inline constexpr std::uint8_t kClipUnsnappable = 1 << 6;
+
 // Where the triangle loop finds corner k of triangle t. The soup's own order: vertex 3 t + k
 // is arrays[3 t + k - base] (the arrays hold a batch of triangles).
 struct SoupCorners {
@@ -118,6 +124,16 @@ inline CornerValues one(const glm::mat4& clipFromWorld, const RasterFromNdc& ras
   const glm::vec4 pClip = transformToClip(clipFromWorld, pWorld);
   const std::uint8_t code = outcode(pClip);
   const glm::vec3 pRaster = rasterFromClip(rasterFromNdc, pClip);
+  return {pRaster.x, pRaster.y, pRaster.z, code ? 0 : snapToSubpixel(pRaster.x), code ? 0 : snapToSubpixel(pRaster.y),
+          code};
+}
+
+// Mode clip: clip_triangle.h's per-vertex part (clipMask's six plane bits, or
+// kClipUnsnappable) and the raster position as clipAndDraw forms it.
+inline CornerValues oneClipped(const RasterFromNdc& rasterFromNdc, const glm::vec4& pClip) {
+  const std::uint8_t mask = clipMask(pClip);
+  const glm::vec3 pRaster = rasterFromClip(rasterFromNdc, pClip);
+  const std::uint8_t code = mask ? mask : snappable(pRaster) ? 0 : kClipUnsnappable;
   return {pRaster.x, pRaster.y, pRaster.z, code ? 0 : snapToSubpixel(pRaster.x), code ? 0 : snapToSubpixel(pRaster.y),
           code};
 }
@@ -195,24 +211,64 @@ struct EightCorners {
   __m256i X, Y, outcode;
 };
 
-inline EightCorners eight(const glm::mat4& clipFromWorld, const RasterFromNdc& v, const float* pWorld) {
-  __m256 px, py, pz;
-  loadXyz(pWorld, px, py, pz);
-  const __m256 cx = row(clipFromWorld, 0, px, py, pz), cy = row(clipFromWorld, 1, px, py, pz);
-  const __m256 cz = row(clipFromWorld, 2, px, py, pz), cw = row(clipFromWorld, 3, px, py, pz);
-  const __m256i code = outcodes(cx, cy, cz, cw);
-  // rasterFromClip(): 1/w, then x/w scaled and offset with one fused multiply-add.
+// rasterFromClip() and snapToSubpixel() for eight clip-space vertices; X, Y 0 where code is not 0.
+inline EightCorners rasterAndSnap(const RasterFromNdc& v, __m256 cx, __m256 cy, __m256 cz, __m256 cw, __m256i code) {
   const __m256 invW = _mm256_div_ps(_mm256_set1_ps(1.0f), cw);
   const __m256 rx = _mm256_fmadd_ps(_mm256_mul_ps(cx, invW), _mm256_set1_ps(v.scaleX), _mm256_set1_ps(v.offsetX));
   const __m256 ry = _mm256_fmadd_ps(_mm256_mul_ps(cy, invW), _mm256_set1_ps(v.scaleY), _mm256_set1_ps(v.offsetY));
   const __m256 rz = _mm256_fmadd_ps(_mm256_mul_ps(cz, invW), _mm256_set1_ps(v.scaleZ), _mm256_set1_ps(v.offsetZ));
-  // snapToSubpixel(): (x - 0.5) * 256, rounded to nearest even; 0 off the frustum.
   const __m256i inside = _mm256_cmpeq_epi32(code, _mm256_setzero_si256());
   const __m256 half = _mm256_set1_ps(0.5f), one = _mm256_set1_ps(float(kSubpixelOne));
   constexpr int kNearest = _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC;
   const __m256i sx = _mm256_cvtps_epi32(_mm256_round_ps(_mm256_mul_ps(_mm256_sub_ps(rx, half), one), kNearest));
   const __m256i sy = _mm256_cvtps_epi32(_mm256_round_ps(_mm256_mul_ps(_mm256_sub_ps(ry, half), one), kNearest));
   return {rx, ry, rz, _mm256_and_si256(sx, inside), _mm256_and_si256(sy, inside), code};
+}
+
+inline EightCorners eight(const glm::mat4& clipFromWorld, const RasterFromNdc& v, const float* pWorld) {
+  __m256 px, py, pz;
+  loadXyz(pWorld, px, py, pz);
+  const __m256 cx = row(clipFromWorld, 0, px, py, pz), cy = row(clipFromWorld, 1, px, py, pz);
+  const __m256 cz = row(clipFromWorld, 2, px, py, pz), cw = row(clipFromWorld, 3, px, py, pz);
+  return rasterAndSnap(v, cx, cy, cz, cw, outcodes(cx, cy, cz, cw));
+}
+
+// oneClipped() for eight consecutive clip-space vertices (32 floats): clipMask's distances in
+// planeDistance's order of products and sums, so the same bits.
+inline EightCorners eightClipped(const RasterFromNdc& v, const float* pClip) {
+  // Two vertices a vector; the 128-bit halves paired as (0, 4), (1, 5), (2, 6), (3, 7), then
+  // a 4 x 4 transpose in each half.
+  const __m256 r0 = _mm256_loadu_ps(pClip), r1 = _mm256_loadu_ps(pClip + 8);
+  const __m256 r2 = _mm256_loadu_ps(pClip + 16), r3 = _mm256_loadu_ps(pClip + 24);
+  const __m256 t0 = _mm256_permute2f128_ps(r0, r2, 0x20), t1 = _mm256_permute2f128_ps(r0, r2, 0x31);
+  const __m256 t2 = _mm256_permute2f128_ps(r1, r3, 0x20), t3 = _mm256_permute2f128_ps(r1, r3, 0x31);
+  const __m256 a = _mm256_unpacklo_ps(t0, t1), b = _mm256_unpackhi_ps(t0, t1);
+  const __m256 c = _mm256_unpacklo_ps(t2, t3), d = _mm256_unpackhi_ps(t2, t3);
+  const __m256 cx = _mm256_shuffle_ps(a, c, 0x44), cy = _mm256_shuffle_ps(a, c, 0xEE);
+  const __m256 cz = _mm256_shuffle_ps(b, d, 0x44), cw = _mm256_shuffle_ps(b, d, 0xEE);
+  static constexpr float kPlanes[6][4] = {{-1, 0, 0, 1}, {1, 0, 0, 1}, {0, -1, 0, 1},
+                                          {0, 1, 0, 1},  {0, 0, 1, 1}, {0, 0, -1, 1}};
+  __m256i mask = _mm256_setzero_si256();
+  for (int k = 0; k < 6; ++k) {
+    const float* p = kPlanes[k];
+    const __m256 xy = _mm256_add_ps(_mm256_mul_ps(cx, _mm256_set1_ps(p[0])), _mm256_mul_ps(cy, _mm256_set1_ps(p[1])));
+    const __m256 xyz = _mm256_add_ps(xy, _mm256_mul_ps(cz, _mm256_set1_ps(p[2])));
+    const __m256 dist = _mm256_add_ps(xyz, _mm256_mul_ps(cw, _mm256_set1_ps(p[3])));
+    mask = _mm256_or_si256(mask, bit(_mm256_cmp_ps(dist, _mm256_setzero_ps(), _CMP_LT_OQ), 1 << k));
+  }
+  EightCorners e = rasterAndSnap(v, cx, cy, cz, cw, mask);
+  // snappable(): |x|, |y| within the limit and z finite, each false for NaN.
+  const __m256 sign = _mm256_set1_ps(-0.0f), limit = _mm256_set1_ps(kMaxSnappableRaster);
+  const __m256 snappableXy = _mm256_and_ps(_mm256_cmp_ps(_mm256_andnot_ps(sign, e.x), limit, _CMP_LE_OQ),
+                                           _mm256_cmp_ps(_mm256_andnot_ps(sign, e.y), limit, _CMP_LE_OQ));
+  const __m256 finiteZ =
+      _mm256_cmp_ps(_mm256_andnot_ps(sign, e.z), _mm256_set1_ps(std::numeric_limits<float>::infinity()), _CMP_LT_OQ);
+  const __m256i unsnappable = _mm256_andnot_si256(_mm256_castps_si256(_mm256_and_ps(snappableXy, finiteZ)),
+                                                  _mm256_cmpeq_epi32(mask, _mm256_setzero_si256()));
+  e.outcode = _mm256_or_si256(mask, _mm256_and_si256(unsnappable, _mm256_set1_epi32(kClipUnsnappable)));
+  const __m256i snapped = _mm256_cmpeq_epi32(e.outcode, _mm256_setzero_si256());
+  e.X = _mm256_and_si256(e.X, snapped), e.Y = _mm256_and_si256(e.Y, snapped);
+  return e;
 }
 
 inline void store(const EightCorners& c, std::size_t first, VertexRasterArrays& out) {
@@ -275,6 +331,18 @@ void rasterizeVertices(const glm::mat4& clipFromWorld, const RasterFromNdc& rast
                          v, out);
 #endif
   for (; v < last; ++v) vertex_detail::store(vertex_detail::one(clipFromWorld, rasterFromNdc, positions[v]), v, out);
+}
+
+// Mode clip: oneClipped() of clip-space vertices [first, last) into `out` at the same indices.
+inline void clipVertices(const RasterFromNdc& rasterFromNdc, const glm::vec4* pClip, std::size_t first,
+                         std::size_t last, VertexRasterArrays& out) {
+  std::size_t v = first;
+#ifdef __AVX2__
+  static_assert(sizeof(glm::vec4) == 4 * sizeof(float));
+  for (; v + 8 <= last; v += 8)
+    vertex_detail::store(vertex_detail::eightClipped(rasterFromNdc, reinterpret_cast<const float*>(pClip + v)), v, out);
+#endif
+  for (; v < last; ++v) vertex_detail::store(vertex_detail::oneClipped(rasterFromNdc, pClip[v]), v, out);
 }
 
 // The outcodes alone, of vertices [first, last), into codes[first ..]: for the frustum rule

@@ -112,8 +112,13 @@ void setupTriangles(const RenderJob& job, const std::vector<std::uint8_t>* disca
   TriangleSetup setup;
   if (job.frustumMode == FrustumMode::Clip) {
     const RasterFromNdc rasterFromNdc = RasterFromNdc::forCanvas(job.width, job.height);
-    for (std::size_t t = first; t < last; ++t)
-      clipAndDraw(&scratch.pClip[3 * t], rasterFromNdc, job, t, counts, setup, draw);
+    const auto clip = [&](std::size_t t) { clipAndDraw(&scratch.pClip[3 * t], rasterFromNdc, job, t, counts, setup, draw); };
+#ifdef __AVX2__
+    // `corners` holds clipVertices' codes: the triangles inside every plane are set up eight
+    // at a time, the ones to clip handed back in order.
+    first = setupEightAtATime(corners, nullptr, first, last, job.width, job.height, counts, draw, clip);
+#endif
+    for (std::size_t t = first; t < last; ++t) clip(t);
     return;
   }
 #ifdef __AVX2__
@@ -140,6 +145,21 @@ bool readsShared(const TriangleSoup& soup, const RenderJob& job) {
   return job.frustumMode != FrustumMode::Clip && soup.hasSharedCorners();
 }
 
+// The vertex stage's values for the corners of triangles [first, last), into `out` from 0:
+// in mode discard from the world positions; in mode clip from scratch.pClip, with the clip
+// codes (clipVertices), where only the eight-at-a-time setup reads them.
+void batchVertices(const RenderJob& job, const glm::mat4& clipFromWorld, const RasterFromNdc& rasterFromNdc,
+                   const TriangleSoup& soup, [[maybe_unused]] const PassScratch& scratch, std::size_t first, std::size_t last,
+                   VertexRasterArrays& out) {
+  if (job.frustumMode != FrustumMode::Clip) {
+    rasterizeVertices(clipFromWorld, rasterFromNdc, soup.positions.data() + 3 * first, 0, 3 * (last - first), out);
+    return;
+  }
+#ifdef __AVX2__
+  clipVertices(rasterFromNdc, scratch.pClip.data() + 3 * first, 0, 3 * (last - first), out);
+#endif
+}
+
 // One thread: set up a batch of triangles, in order, into a list; then rasterize it; no
 // binning. A batch's setups stay in cache (the whole of W4's took 100 MB). In mode clip the
 // vertices are in scratch.pClip already.
@@ -162,11 +182,10 @@ Counts drawBatchByBatch(const TriangleSoup& soup, std::span<const std::uint32_t>
   }
   for (std::size_t first = 0; first < soup.size(); first += kChunkTriangles) {
     const std::size_t last = std::min(soup.size(), first + kChunkTriangles);
-    if (!clip && !shared) {
+    if (!shared) {
       // The batch's vertices, into arrays that stay in the first-level cache.
       scratch.vertices.resize(3 * kChunkTriangles);
-      rasterizeVertices(clipFromWorld, rasterFromNdc, soup.positions.data() + 3 * first, 0, 3 * (last - first),
-                        scratch.vertices);
+      batchVertices(job, clipFromWorld, rasterFromNdc, soup, scratch, first, last, scratch.vertices);
       clock.lap(&StageTimes::vertex);
     }
     // The triangles' setups, handed to `draw`, from the form the vertex stage wrote.
@@ -175,8 +194,7 @@ Counts drawBatchByBatch(const TriangleSoup& soup, std::span<const std::uint32_t>
         setupTriangles(job, discard, scratch, SharedCorners{scratch.records, soup.sharedCorners.data()}, first, last,
                        counts, draw);
       else
-        setupTriangles(job, discard, scratch, SoupCorners{scratch.vertices, clip ? 0 : 3 * first}, first, last, counts,
-                       draw);
+        setupTriangles(job, discard, scratch, SoupCorners{scratch.vertices, 3 * first}, first, last, counts, draw);
     };
     if (!smooth) {
       scratch.batch.clear();
@@ -324,17 +342,13 @@ Counts renderPass(const TriangleSoup& soup, std::span<const std::uint32_t> color
           runBytes = bytes;
         }
         const std::size_t first = c * kChunkTriangles, last = std::min(soup.size(), (c + 1) * kChunkTriangles);
-        if (clip) {  // clipAndDraw reads scratch.pClip, not the corners
-          setupTriangles(job, discard, scratch, SoupCorners{scratch.vertices, 0}, first, last, scratch.runCounts[run], sink);
-          continue;
-        }
         if (shared) {
           setupTriangles(job, discard, scratch, SharedCorners{scratch.records, soup.sharedCorners.data()}, first, last,
                          scratch.runCounts[run], sink);
           continue;
         }
         VertexRasterArrays& local = scratch.threadVertices[pool ? std::size_t(pool->place()) : 0];
-        rasterizeVertices(clipFromWorld, rasterFromNdc, soup.positions.data() + 3 * first, 0, 3 * (last - first), local);
+        batchVertices(job, clipFromWorld, rasterFromNdc, soup, scratch, first, last, local);
         setupTriangles(job, discard, scratch, SoupCorners{local, 3 * first}, first, last, scratch.runCounts[run], sink);
       }
     };
@@ -342,7 +356,7 @@ Counts renderPass(const TriangleSoup& soup, std::span<const std::uint32_t> color
     return !overBudget.load();
   };
   scratch.runMs.assign(runs, 0.0);
-  if (!clip && !shared) {
+  if (!shared) {
     scratch.threadVertices.resize(std::size_t(threads));
     for (VertexRasterArrays& local : scratch.threadVertices) local.resize(3 * kChunkTriangles);
   }

@@ -401,6 +401,56 @@ TEST_CASE("mode clip and an f32 depth buffer give the same picture and counts fo
   }
 }
 
+TEST_CASE("in mode clip every kernel draws the portable kernel's picture, depth and counts, NaN and infinite vertices too",
+          "[raster][kernels][clipping]") {
+  // The observer inside the scene (W6's view), so that a third of the triangles that reach the
+  // frustum are clipped and the eight-at-a-time setup hands them back in order among the
+  // others; NaN, infinite and huge vertices (masks of NaN distances, raster positions that do
+  // not snap); 20,003 triangles, so the scalar tails run too; smooth shading's unbinned path.
+  TriangleSoup soup = triangulate(generateScene("random:20003:seed=6:size=0.3"));
+  const float nan = std::numeric_limits<float>::quiet_NaN(), inf = std::numeric_limits<float>::infinity();
+  for (std::size_t v : {4u, 100u, 2000u}) soup.positions[v].y = nan;
+  for (std::size_t v : {17u, 301u}) soup.positions[v].z = inf;
+  soup.positions[3000] = {-inf, inf, 0};
+  soup.positions[3003] = {1e30f, 1e30f, -1e30f};
+  soup.positions[5004] = {nan, nan, nan};
+  ViewParams view;
+  view.width = 331, view.height = 257, view.d1 = 1, view.d2 = 1.9, view.fov = 60;
+  const ViewMatrices m = makeViewMatrices(view, std::nullopt);
+  std::vector<const PassKernel*> fast;
+  for (const PassKernel* k : {x86_64_v3PassKernel(), x86_64_v4PassKernel()})
+    if (k) fast.push_back(k);
+  if (fast.empty()) {
+    WARN("skipped: this CPU has no x86-64-v3 (AVX2, FMA): only the portable kernel exists here");
+    return;
+  }
+  WorkerPool pool(2);
+  for (Shading shading : {Shading::Flat, Shading::Smooth}) {
+    const std::vector<std::uint32_t> colors = shading == Shading::Smooth ? vertexColors(soup, ColorMode::Random)
+                                                                         : triangleColors(soup, ColorMode::Random);
+    for (DepthFormat format : {DepthFormat::Z24, DepthFormat::F32}) {
+      RenderJob job{view.width, view.height, m.eyeFromWorld, m.clipFromEye, format};
+      job.frustumMode = FrustumMode::Clip;
+      job.shading = shading;
+      Framebuffer a;
+      PassScratch sa;
+      const Counts ca = portablePassKernel().run(soup, colors, job, nullptr, a, sa);
+      REQUIRE(ca.clipped > 1000);
+      CHECK(ca.rasterized > 1000);
+      CHECK(ca.outside > 1000);
+      for (const PassKernel* k : fast)
+        for (WorkerPool* threads : {static_cast<WorkerPool*>(nullptr), &pool}) {
+          CAPTURE(k->name, toString(format), shading == Shading::Smooth, threads != nullptr);
+          Framebuffer b;
+          PassScratch sb;
+          sb.pool = threads;
+          const Counts cb = k->run(soup, colors, job, nullptr, b, sb);
+          checkSamePass(ca, a, cb, b);
+        }
+    }
+  }
+}
+
 TEST_CASE("a soup's shared form draws the same picture, depth and counts as its own order, in every kernel, depth "
           "format, shading and thread count",
           "[render][shared][kernels][threads]") {
