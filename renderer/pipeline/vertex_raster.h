@@ -233,19 +233,39 @@ inline EightCorners eight(const glm::mat4& clipFromWorld, const RasterFromNdc& v
   return rasterAndSnap(v, cx, cy, cz, cw, outcodes(cx, cy, cz, cw));
 }
 
-// oneClipped() for eight consecutive clip-space vertices (32 floats): clipMask's distances in
-// planeDistance's order of products and sums, so the same bits.
-inline EightCorners eightClipped(const RasterFromNdc& v, const float* pClip) {
-  // Two vertices a vector; the 128-bit halves paired as (0, 4), (1, 5), (2, 6), (3, 7), then
-  // a 4 x 4 transpose in each half.
-  const __m256 r0 = _mm256_loadu_ps(pClip), r1 = _mm256_loadu_ps(pClip + 8);
-  const __m256 r2 = _mm256_loadu_ps(pClip + 16), r3 = _mm256_loadu_ps(pClip + 24);
-  const __m256 t0 = _mm256_permute2f128_ps(r0, r2, 0x20), t1 = _mm256_permute2f128_ps(r0, r2, 0x31);
-  const __m256 t2 = _mm256_permute2f128_ps(r1, r3, 0x20), t3 = _mm256_permute2f128_ps(r1, r3, 0x31);
-  const __m256 a = _mm256_unpacklo_ps(t0, t1), b = _mm256_unpackhi_ps(t0, t1);
-  const __m256 c = _mm256_unpacklo_ps(t2, t3), d = _mm256_unpackhi_ps(t2, t3);
-  const __m256 cx = _mm256_shuffle_ps(a, c, 0x44), cy = _mm256_shuffle_ps(a, c, 0xEE);
-  const __m256 cz = _mm256_shuffle_ps(b, d, 0x44), cw = _mm256_shuffle_ps(b, d, 0xEE);
+inline void store(const EightCorners& c, std::size_t first, VertexRasterArrays& out) {
+  _mm256_storeu_ps(&out.x[first], c.x);
+  _mm256_storeu_ps(&out.y[first], c.y);
+  _mm256_storeu_ps(&out.z[first], c.z);
+  _mm256_storeu_si256(reinterpret_cast<__m256i*>(&out.X[first]), c.X);
+  _mm256_storeu_si256(reinterpret_cast<__m256i*>(&out.Y[first]), c.Y);
+  storeCodes(c.outcode, &out.outcode[first]);
+}
+
+// Four vectors of eight lanes as eight 16-byte records (a, b, c, d) at out[0 .. 7]: a 4 x 4
+// transpose in each 128-bit half, whose records are 0 .. 3 and 4 .. 7.
+inline void storeRecords(__m256 a, __m256 b, __m256 c, __m256 d, float* out) {
+  const __m256 ab0 = _mm256_unpacklo_ps(a, b), ab1 = _mm256_unpackhi_ps(a, b);
+  const __m256 cd0 = _mm256_unpacklo_ps(c, d), cd1 = _mm256_unpackhi_ps(c, d);
+  const __m256 r04 = _mm256_shuffle_ps(ab0, cd0, 0x44), r15 = _mm256_shuffle_ps(ab0, cd0, 0xEE);
+  const __m256 r26 = _mm256_shuffle_ps(ab1, cd1, 0x44), r37 = _mm256_shuffle_ps(ab1, cd1, 0xEE);
+  _mm256_storeu_ps(out, _mm256_permute2f128_ps(r04, r15, 0x20));
+  _mm256_storeu_ps(out + 8, _mm256_permute2f128_ps(r26, r37, 0x20));
+  _mm256_storeu_ps(out + 16, _mm256_permute2f128_ps(r04, r15, 0x31));
+  _mm256_storeu_ps(out + 24, _mm256_permute2f128_ps(r26, r37, 0x31));
+}
+
+// oneClipped() for eight vertices from world space (24 floats): their clip-space positions
+// (transformToClip's arithmetic, as eight() does) stored at pClip[0 .. 7] for the clipper,
+// then clipMask's distances in planeDistance's order of products and sums, so the same bits.
+inline EightCorners eightClipped(const glm::mat4& clipFromWorld, const RasterFromNdc& v, const float* pWorld,
+                                 glm::vec4* pClip) {
+  __m256 px, py, pz;
+  loadXyz(pWorld, px, py, pz);
+  const __m256 cx = row(clipFromWorld, 0, px, py, pz), cy = row(clipFromWorld, 1, px, py, pz);
+  const __m256 cz = row(clipFromWorld, 2, px, py, pz), cw = row(clipFromWorld, 3, px, py, pz);
+  static_assert(sizeof(glm::vec4) == 4 * sizeof(float));
+  storeRecords(cx, cy, cz, cw, reinterpret_cast<float*>(pClip));
   static constexpr float kPlanes[6][4] = {{-1, 0, 0, 1}, {1, 0, 0, 1}, {0, -1, 0, 1},
                                           {0, 1, 0, 1},  {0, 0, 1, 1}, {0, 0, -1, 1}};
   __m256i mask = _mm256_setzero_si256();
@@ -269,28 +289,6 @@ inline EightCorners eightClipped(const RasterFromNdc& v, const float* pClip) {
   const __m256i snapped = _mm256_cmpeq_epi32(e.outcode, _mm256_setzero_si256());
   e.X = _mm256_and_si256(e.X, snapped), e.Y = _mm256_and_si256(e.Y, snapped);
   return e;
-}
-
-inline void store(const EightCorners& c, std::size_t first, VertexRasterArrays& out) {
-  _mm256_storeu_ps(&out.x[first], c.x);
-  _mm256_storeu_ps(&out.y[first], c.y);
-  _mm256_storeu_ps(&out.z[first], c.z);
-  _mm256_storeu_si256(reinterpret_cast<__m256i*>(&out.X[first]), c.X);
-  _mm256_storeu_si256(reinterpret_cast<__m256i*>(&out.Y[first]), c.Y);
-  storeCodes(c.outcode, &out.outcode[first]);
-}
-
-// Four vectors of eight lanes as eight 16-byte records (a, b, c, d) at out[0 .. 7]: a 4 x 4
-// transpose in each 128-bit half, whose records are 0 .. 3 and 4 .. 7.
-inline void storeRecords(__m256 a, __m256 b, __m256 c, __m256 d, float* out) {
-  const __m256 ab0 = _mm256_unpacklo_ps(a, b), ab1 = _mm256_unpackhi_ps(a, b);
-  const __m256 cd0 = _mm256_unpacklo_ps(c, d), cd1 = _mm256_unpackhi_ps(c, d);
-  const __m256 r04 = _mm256_shuffle_ps(ab0, cd0, 0x44), r15 = _mm256_shuffle_ps(ab0, cd0, 0xEE);
-  const __m256 r26 = _mm256_shuffle_ps(ab1, cd1, 0x44), r37 = _mm256_shuffle_ps(ab1, cd1, 0xEE);
-  _mm256_storeu_ps(out, _mm256_permute2f128_ps(r04, r15, 0x20));
-  _mm256_storeu_ps(out + 8, _mm256_permute2f128_ps(r26, r37, 0x20));
-  _mm256_storeu_ps(out + 16, _mm256_permute2f128_ps(r04, r15, 0x31));
-  _mm256_storeu_ps(out + 24, _mm256_permute2f128_ps(r26, r37, 0x31));
 }
 
 inline void store(const EightCorners& c, std::size_t first, VertexRecords& out) {
@@ -333,16 +331,21 @@ void rasterizeVertices(const glm::mat4& clipFromWorld, const RasterFromNdc& rast
   for (; v < last; ++v) vertex_detail::store(vertex_detail::one(clipFromWorld, rasterFromNdc, positions[v]), v, out);
 }
 
-// Mode clip: oneClipped() of clip-space vertices [first, last) into `out` at the same indices.
-inline void clipVertices(const RasterFromNdc& rasterFromNdc, const glm::vec4* pClip, std::size_t first,
-                         std::size_t last, VertexRasterArrays& out) {
+// Mode clip: vertices [first, last) of `positions` to clip space, into pClip at the same
+// indices (for the clipper), and their oneClipped() values into `out`.
+inline void clipVertices(const glm::mat4& clipFromWorld, const RasterFromNdc& rasterFromNdc, const glm::vec3* positions,
+                         std::size_t first, std::size_t last, glm::vec4* pClip, VertexRasterArrays& out) {
   std::size_t v = first;
 #ifdef __AVX2__
-  static_assert(sizeof(glm::vec4) == 4 * sizeof(float));
   for (; v + 8 <= last; v += 8)
-    vertex_detail::store(vertex_detail::eightClipped(rasterFromNdc, reinterpret_cast<const float*>(pClip + v)), v, out);
+    vertex_detail::store(vertex_detail::eightClipped(clipFromWorld, rasterFromNdc,
+                                                     reinterpret_cast<const float*>(positions + v), pClip + v),
+                         v, out);
 #endif
-  for (; v < last; ++v) vertex_detail::store(vertex_detail::oneClipped(rasterFromNdc, pClip[v]), v, out);
+  for (; v < last; ++v) {
+    pClip[v] = transformToClip(clipFromWorld, positions[v]);
+    vertex_detail::store(vertex_detail::oneClipped(rasterFromNdc, pClip[v]), v, out);
+  }
 }
 
 // The outcodes alone, of vertices [first, last), into codes[first ..]: for the frustum rule

@@ -146,23 +146,21 @@ bool readsShared(const TriangleSoup& soup, const RenderJob& job) {
 }
 
 // The vertex stage's values for the corners of triangles [first, last), into `out` from 0:
-// in mode discard from the world positions; in mode clip from scratch.pClip, with the clip
-// codes (clipVertices), where only the eight-at-a-time setup reads them.
+// in mode discard from the world positions; in mode clip the corners' clip-space positions
+// too, into pClip at their own indices (for the clipper), with the clip codes
+// (clipVertices), which only the eight-at-a-time setup reads.
 void batchVertices(const RenderJob& job, const glm::mat4& clipFromWorld, const RasterFromNdc& rasterFromNdc,
-                   const TriangleSoup& soup, [[maybe_unused]] const PassScratch& scratch, std::size_t first, std::size_t last,
+                   const TriangleSoup& soup, std::vector<glm::vec4>& pClip, std::size_t first, std::size_t last,
                    VertexRasterArrays& out) {
-  if (job.frustumMode != FrustumMode::Clip) {
-    rasterizeVertices(clipFromWorld, rasterFromNdc, soup.positions.data() + 3 * first, 0, 3 * (last - first), out);
-    return;
-  }
-#ifdef __AVX2__
-  clipVertices(rasterFromNdc, scratch.pClip.data() + 3 * first, 0, 3 * (last - first), out);
-#endif
+  const glm::vec3* positions = soup.positions.data() + 3 * first;
+  if (job.frustumMode != FrustumMode::Clip)
+    rasterizeVertices(clipFromWorld, rasterFromNdc, positions, 0, 3 * (last - first), out);
+  else
+    clipVertices(clipFromWorld, rasterFromNdc, positions, 0, 3 * (last - first), pClip.data() + 3 * first, out);
 }
 
 // One thread: set up a batch of triangles, in order, into a list; then rasterize it; no
-// binning. A batch's setups stay in cache (the whole of W4's took 100 MB). In mode clip the
-// vertices are in scratch.pClip already.
+// binning. A batch's setups stay in cache (the whole of W4's took 100 MB).
 Counts drawBatchByBatch(const TriangleSoup& soup, std::span<const std::uint32_t> colors, const RenderJob& job,
                         const std::vector<std::uint8_t>* discard, Framebuffer& fb, PassScratch& scratch,
                         StageClock& clock) {
@@ -185,7 +183,7 @@ Counts drawBatchByBatch(const TriangleSoup& soup, std::span<const std::uint32_t>
     if (!shared) {
       // The batch's vertices, into arrays that stay in the first-level cache.
       scratch.vertices.resize(3 * kChunkTriangles);
-      batchVertices(job, clipFromWorld, rasterFromNdc, soup, scratch, first, last, scratch.vertices);
+      batchVertices(job, clipFromWorld, rasterFromNdc, soup, scratch.pClip, first, last, scratch.vertices);
       clock.lap(&StageTimes::vertex);
     }
     // The triangles' setups, handed to `draw`, from the form the vertex stage wrote.
@@ -254,23 +252,15 @@ Counts renderPass(const TriangleSoup& soup, std::span<const std::uint32_t> color
   else fb.clearRows(0, job.height);
   clock.lap(&StageTimes::clear);
 
-  // Phase 1: every vertex to clip space in mode clip; in mode discard, a soup's shared form
-  // (every distinct position once) on to raster space and snapped. A soup without one is done
-  // batch by batch below, fused with the setup, as is the shared form with one thread.
+  // Phase 1: in mode discard, a soup's shared form (every distinct position once) to raster
+  // space and snapped. A soup without one, and every soup in mode clip, is done batch by batch
+  // below, fused with the setup, as is the shared form with one thread.
   const glm::mat4 clipFromWorld = clipFromWorldFloat(job.clipFromEye, job.eyeFromWorld);
   const std::size_t vertices = soup.positions.size();
   constexpr std::size_t kVertexBlock = 16384;
-  const std::size_t vertexBlocks = (vertices + kVertexBlock - 1) / kVertexBlock;
   const RasterFromNdc rasterFromNdc = RasterFromNdc::forCanvas(job.width, job.height);
   const bool clip = job.frustumMode == FrustumMode::Clip;
-  if (clip) {
-    scratch.pClip.resize(vertices);
-    forEach(pool, vertexBlocks, [&](std::size_t b) {
-      const std::size_t end = std::min(vertices, (b + 1) * kVertexBlock);
-      for (std::size_t v = b * kVertexBlock; v < end; ++v)
-        scratch.pClip[v] = transformToClip(clipFromWorld, soup.positions[v]);
-    });
-  }
+  if (clip) scratch.pClip.resize(vertices);  // each batch's corners, by its thread (batchVertices)
   const bool shared = readsShared(soup, job);
   if (shared && pool) {
     const std::size_t distinct = soup.sharedPositions.size();
@@ -348,7 +338,7 @@ Counts renderPass(const TriangleSoup& soup, std::span<const std::uint32_t> color
           continue;
         }
         VertexRasterArrays& local = scratch.threadVertices[pool ? std::size_t(pool->place()) : 0];
-        batchVertices(job, clipFromWorld, rasterFromNdc, soup, scratch, first, last, local);
+        batchVertices(job, clipFromWorld, rasterFromNdc, soup, scratch.pClip, first, last, local);
         setupTriangles(job, discard, scratch, SoupCorners{local, 3 * first}, first, last, scratch.runCounts[run], sink);
       }
     };
