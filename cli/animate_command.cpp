@@ -18,6 +18,7 @@
 #include "renderer/session/render_options_cli11.h"
 #include "renderer/io/image_io.h"
 #include "renderer/render/software_renderer.h"
+#include "renderer/io/stopwatch.h"
 
 namespace zbuf::cli {
 namespace {
@@ -123,7 +124,7 @@ int run(AnimateOptions o) {
     if (!o.gif.empty()) gifFrames.push_back(renderer.rgb());
     ++done;
     const auto now = std::chrono::steady_clock::now();
-    const double ms = std::chrono::duration<double, std::milli>(now - t0).count();
+    const double ms = millisecondsOf(now - t0);
     const double elapsed = std::chrono::duration<double>(now - start).count();
     if (tty) {
       const int width = 30, filled = total ? width * done / total : width;

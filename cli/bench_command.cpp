@@ -23,6 +23,7 @@
 #include "cli/bench_edit.h"
 #include "cli/json_result.h"
 #include "cli/command_options.h"
+#include "renderer/io/stopwatch.h"
 #include "renderer/session/render_options_cli11.h"
 #include "renderer/render/pass_kernel.h"
 #include "renderer/render/software_renderer.h"
@@ -79,7 +80,6 @@ constexpr double StageTimes::*kStageFields[] = {&StageTimes::clear,  &StageTimes
                                                 &StageTimes::setup,  &StageTimes::raster,  &StageTimes::resolve};
 constexpr const char* kStageNames[] = {"clear", "frustum", "vertex", "setup", "raster", "resolve"};
 
-double ms(std::chrono::steady_clock::duration d) { return std::chrono::duration<double, std::milli>(d).count(); }
 
 // Peak resident memory since the last reset, in MiB (Linux: VmHWM, reset by clear_refs 5).
 void resetPeakMemory() { std::ofstream("/proc/self/clear_refs") << "5"; }
@@ -130,13 +130,13 @@ Timing measure(const std::string& scene, int width, int height, int samples, boo
   auto timeOurs = [&] {
     const auto t0 = std::chrono::steady_clock::now();
     renderer.redraw(soup, colors, passes);
-    ours.push_back(ms(std::chrono::steady_clock::now() - t0));
+    ours.push_back(millisecondsSince(t0));
     stages += renderer.stageTimes();
   };
   // As a front end does it: prepare at load, then the first redraw, the one a user times.
   const auto prepareStart = std::chrono::steady_clock::now();
   renderer.prepare(soup, colors, passes);
-  row.prepareMs = ms(std::chrono::steady_clock::now() - prepareStart);
+  row.prepareMs = millisecondsSince(prepareStart);
   timeOurs();
   row.firstMs = ours.front();
   for (int i = 0; i < o.warmup; ++i) timeOurs();
@@ -162,7 +162,7 @@ Timing measure(const std::string& scene, int width, int height, int samples, boo
       renderer.rest();
       const auto t0 = std::chrono::steady_clock::now();
       gl.redrawPrepared(rgb);
-      ref.push_back(ms(std::chrono::steady_clock::now() - t0));
+      ref.push_back(millisecondsSince(t0));
     }
     row.refMedian = median(ref);
     row.refMin = *std::min_element(ref.begin(), ref.end());

@@ -19,6 +19,7 @@
 
 #include "cli/command_options.h"
 #include "cli/json_result.h"
+#include "renderer/io/stopwatch.h"
 #include "renderer/io/machine_info.h"
 #include "renderer/render/software_renderer.h"
 #include "renderer/scene/printable.h"
@@ -31,10 +32,6 @@
 
 namespace zbuf::cli {
 namespace {
-
-double msSince(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-}
 
 // One kind of step: the first (a rebuild), the ones that copied a held scene while the pool
 // grew, then the timed ones.
@@ -66,7 +63,7 @@ class Stepper {
     edit();
     state_.replaceScene(edited_.update(*state_.scene(), editor_));
     RenderRequest r = state_.request();
-    const double t = msSince(t0);
+    const double t = millisecondsSince(t0);
     held_.push_back(std::move(r));
     while (held_.size() > 2) held_.pop_front();
     copied = edited_.counts().copied != copiesBefore;
@@ -163,7 +160,7 @@ EditRow measureEdits(const std::string& spec, int width, int height, const EditB
     const auto t0 = std::chrono::steady_clock::now();
     state.replaceScene(sceneFromGraph(*state.scene(), editor.graph()));
     (void)state.request();
-    rebuilds.push_back(msSince(t0));
+    rebuilds.push_back(millisecondsSince(t0));
   }
   row.rebuildMs = median(rebuilds);
 
@@ -197,7 +194,7 @@ EditRow measureEdits(const std::string& spec, int width, int height, const EditB
   for (int k = 0; k < std::min(o.frames, 10); ++k) {
     const auto t0 = std::chrono::steady_clock::now();
     renderer.redraw(r.soup(), r.colors(), r.passes);
-    redraws.push_back(msSince(t0));
+    redraws.push_back(millisecondsSince(t0));
   }
   row.redrawMs = median(redraws);
 #ifdef ZBUF_HAVE_REFERENCE
@@ -210,7 +207,7 @@ EditRow measureEdits(const std::string& spec, int width, int height, const EditB
       const auto t0 = std::chrono::steady_clock::now();
       gl.prepare(r.soup(), r.colors(), r.passes);  // the scene changed: its arrays again
       gl.redrawPrepared(rgb);
-      draws.push_back(msSince(t0));
+      draws.push_back(millisecondsSince(t0));
     }
     row.referenceMs = median(draws);
   }

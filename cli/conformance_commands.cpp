@@ -37,6 +37,7 @@
 #include "renderer/framebuffer/depth_visualization.h"
 #include "renderer/io/image_io.h"
 #include "renderer/scene/printable.h"
+#include "renderer/io/stopwatch.h"
 
 namespace fs = std::filesystem;
 
@@ -67,7 +68,7 @@ int reference(const ReferenceOptions& o) {
   for (int i = 0; i < o.repeat; ++i) {
     const auto t0 = std::chrono::steady_clock::now();
     r = renderReference(p.soup(), p.colors(), p.passes, driver);
-    ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    ms.push_back(millisecondsSince(t0));
   }
   if (!o.output.empty()) writeRgb8(o.output, r.width, r.height, r.rgb);
   if (!o.depthPath.empty()) writeDepth(o.depthPath, r.width, r.height, r.depth);

@@ -17,6 +17,7 @@
 #include "renderer/framebuffer/sample_accumulator.h"
 #include "renderer/io/image_io.h"
 #include "renderer/render/software_renderer.h"
+#include "renderer/io/stopwatch.h"
 
 namespace zbuf::cli {
 namespace {
@@ -90,7 +91,7 @@ int run(const RenderCommandOptions& o) {
   const auto prepareStart = std::chrono::steady_clock::now();
   renderer.prepare(p.soup(), p.colors(), p.passes);
   const double prepareMs =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - prepareStart).count();
+      millisecondsSince(prepareStart);
   std::vector<double> ms;
   ms.reserve(o.repeat);
   for (int i = 0; i < o.repeat; ++i) {
@@ -98,7 +99,7 @@ int run(const RenderCommandOptions& o) {
     redrawStart = t0;
     renderer.redraw(p.soup(), p.colors(), p.passes);
     const auto t1 = std::chrono::steady_clock::now();
-    ms.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
+    ms.push_back(millisecondsOf(t1 - t0));
   }
   if (!o.progressiveDir.empty()) {
     // Not timed: one image per pass count, the average of the first k passes.

@@ -3,6 +3,7 @@
 
 #include <chrono>
 
+#include "renderer/io/stopwatch.h"
 #include "renderer/framebuffer/depth_visualization.h"
 #include "renderer/framebuffer/sample_accumulator.h"
 #include "renderer/render/software_renderer.h"
@@ -85,12 +86,6 @@ void RenderWorker::run() {
   }
 }
 
-namespace {
-double msSince(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-}
-}  // namespace
-
 void RenderWorker::render(RenderTask task) {
   const RenderRequest& req = task.request;
   auto frame = std::make_shared<Frame>();
@@ -135,7 +130,7 @@ void RenderWorker::render(RenderTask task) {
         preparedPasses_ != req.passes.size()) {
       const auto p0 = std::chrono::steady_clock::now();
       renderer->prepare(req.soup(), req.colors(), req.passes);
-      frame->prepareMs = msSince(p0);
+      frame->prepareMs = millisecondsSince(p0);
       preparedLayout_ = req.scene->layout;
       preparedWidth_ = req.job.width, preparedHeight_ = req.job.height;
       preparedPasses_ = req.passes.size();
@@ -157,7 +152,7 @@ void RenderWorker::render(RenderTask task) {
       });
     const auto t0 = std::chrono::steady_clock::now();
     renderer->redraw(req.soup(), req.colors(), req.passes, observer);
-    frame->redrawMs = msSince(t0);
+    frame->redrawMs = millisecondsSince(t0);
     renderer->setProgress({});
     frame->result = renderer->result();
     frame->passesDone = int(req.passes.size());
@@ -179,7 +174,7 @@ void RenderWorker::render(RenderTask task) {
       zbufIds = renderer->result();
       frame->triangleIds = idsFromColors(*zbufIds, ColorMode::Id);
     }
-    frame->idsMs = msSince(i0);
+    frame->idsMs = millisecondsSince(i0);
     if (superseded()) return;
 
   } catch (const Superseded&) {
@@ -223,7 +218,7 @@ void RenderWorker::render(RenderTask task) {
   } catch (const std::exception& e) {
     frame->error = std::string("OpenGL: ") + e.what();
   }
-  if (task.compare) frame->openglMs = msSince(g0);
+  if (task.compare) frame->openglMs = millisecondsSince(g0);
   emit frameReady(frame);
 }
 

@@ -25,6 +25,7 @@
 #include "renderer/raster/rasterize_triangle.h"
 #include "renderer/render/pass_kernel.h"
 #include "renderer/render/worker_pool.h"
+#include "renderer/io/stopwatch.h"
 
 namespace zbuf::ZBUF_KERNEL_NAMESPACE {
 namespace {
@@ -287,7 +288,7 @@ Counts renderPass(const TriangleSoup& soup, std::span<const std::uint32_t> color
     if (!scratch.times) return body();
     const auto start = std::chrono::steady_clock::now();
     body();
-    ms[i] += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    ms[i] += millisecondsSince(start);
   };
   const auto sum = [](const std::vector<double>& ms) { return std::accumulate(ms.begin(), ms.end(), 0.0); };
 

@@ -30,6 +30,7 @@
 #include "renderer/pipeline/triangle_setup.h"
 #include "renderer/render/render_job.h"
 #include "renderer/scene/triangle_soup.h"
+#include "renderer/io/stopwatch.h"
 
 namespace zbuf {
 
@@ -67,7 +68,7 @@ class StageClock {
   void lap(double StageTimes::*field) {
     if (!times_) return;
     const auto now = std::chrono::steady_clock::now();
-    times_->*field += std::chrono::duration<double, std::milli>(now - last_).count();
+    times_->*field += millisecondsOf(now - last_);
     last_ = now;
   }
   // Starts the next lap now, counting the time since the last one nowhere.

@@ -15,6 +15,7 @@
 #include "renderer/scene/triangulate.h"
 #include "renderer/view/sample_offsets.h"
 #include "renderer/view/view.h"
+#include "renderer/io/stopwatch.h"
 
 using namespace zbuf;
 
@@ -259,7 +260,7 @@ TEST_CASE("a redraw's stage times are each non-negative and together within its 
   SoftwareRenderer r;
   const auto t0 = std::chrono::steady_clock::now();
   scene.redraw(r);
-  const double wallMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  const double wallMs = millisecondsSince(t0);
   const StageTimes& s = r.stageTimes();
   for (double v : {s.clear, s.frustum, s.vertex, s.setup, s.raster, s.resolve}) CHECK(v >= 0);
   CHECK(s.raster > 0);
