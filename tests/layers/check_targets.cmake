@@ -14,7 +14,7 @@ set(rules
   "zbuf_pipeline|renderer/pipeline/"
   "zbuf_kernel_portable|renderer/render/pass_kernel."
   "zbuf_renderer|renderer/render/"
-  "zbuf_imageio|renderer/io/image_io"
+  "zbuf_imageio|renderer/io/image_io|renderer/io/image_files_"  # image_files_: linked in by a sanitizer build
   "zbuf_assimp_import|renderer/scene/assimp_"
   "zbuf_assimp|renderer/scene/assimp_|renderer/scene/gltf_"
   "zbuf_session|renderer/session/"
