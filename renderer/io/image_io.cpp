@@ -17,15 +17,23 @@
 namespace zbuf {
 namespace {
 
+// A module's entry point where a sanitizer build links the modules in, else null: the
+// module is opened and the entry found by its name.
+#ifdef ZBUF_LINK_MODULES
+#define ZBUF_LINKED_ENTRY(entry) (&entry)
+#else
+#define ZBUF_LINKED_ENTRY(entry) nullptr
+#endif
+
 // A module's table, opened at the first call; `path` names the file in the error.
 template <typename Table>
-const Table& openModule(const std::string& path, const char* file, const char* entry, const Table* linkedIn) {
+const Table& openModule(const std::string& path, const char* file, const char* entry, const Table* (*linked)()) {
   static const Table* table = nullptr;
   static std::string error;
   static std::once_flag once;
   std::call_once(once, [&] {
-    if (linkedIn) {
-      table = linkedIn;  // a sanitizer build links the modules in
+    if (linked) {
+      table = linked();
       return;
     }
     try {
@@ -40,21 +48,12 @@ const Table& openModule(const std::string& path, const char* file, const char* e
 }
 
 const ImageIoModule& imageIo(const std::string& path) {
-#ifdef ZBUF_LINK_MODULES
-  const ImageIoModule* linked = zbuf_imageio_module_v1();
-#else
-  const ImageIoModule* linked = nullptr;
-#endif
-  return openModule(path, kImageIoModuleFile, kImageIoModuleEntry, linked);
+  return openModule<ImageIoModule>(path, kImageIoModuleFile, kImageIoModuleEntry,
+                                   ZBUF_LINKED_ENTRY(zbuf_imageio_module_v1));
 }
 
 const PngExrModule& pngExr(const std::string& path) {
-#ifdef ZBUF_LINK_MODULES
-  const PngExrModule* linked = zbuf_pngexr_module_v1();
-#else
-  const PngExrModule* linked = nullptr;
-#endif
-  return openModule(path, kPngExrModuleFile, kPngExrModuleEntry, linked);
+  return openModule<PngExrModule>(path, kPngExrModuleFile, kPngExrModuleEntry, ZBUF_LINKED_ENTRY(zbuf_pngexr_module_v1));
 }
 
 void check(const std::string& error) {
