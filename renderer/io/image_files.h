@@ -25,6 +25,7 @@ std::string writeExrDepth(const std::string& path, int width, int height, const 
 bool isPng(const unsigned char* head, std::size_t size);
 bool isExr(const unsigned char* head, std::size_t size);
 ReadOutcome readPng(const std::string& path, StoredImage& image, std::string& message);
-ReadOutcome readExr(const std::string& path, StoredImage& image, std::string& message);
+// head: the file's first 8 bytes (isExr's), whose version field says deep or multi-part.
+ReadOutcome readExr(const std::string& path, const unsigned char head[8], StoredImage& image, std::string& message);
 
 }  // namespace zbuf::files

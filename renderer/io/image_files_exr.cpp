@@ -6,7 +6,7 @@
 #include <OpenEXR/ImfInputFile.h>
 #include <OpenEXR/ImfOutputFile.h>
 #include <OpenEXR/ImfStandardAttributes.h>
-#include <OpenEXR/ImfTestFile.h>
+#include <OpenEXR/ImfVersion.h>
 
 #include <exception>
 
@@ -40,10 +40,12 @@ std::string writeExrDepth(const std::string& path, int width, int height, const 
   return {};
 }
 
-ReadOutcome readExr(const std::string& path, StoredImage& image, std::string& message) {
+ReadOutcome readExr(const std::string& path, const unsigned char head[8], StoredImage& image, std::string& message) {
+  // The version field, little-endian after the magic number.
+  const int version = int(std::uint32_t(head[4]) | std::uint32_t(head[5]) << 8 | std::uint32_t(head[6]) << 16 |
+                          std::uint32_t(head[7]) << 24);
+  if (Imf::isNonImage(version) || Imf::isMultiPart(version)) return ReadOutcome::Declined;  // deep, multi-part
   try {
-    bool tiled = false, deep = false, multiPart = false;
-    if (!Imf::isOpenExrFile(path.c_str(), tiled, deep, multiPart) || deep || multiPart) return ReadOutcome::Declined;
     Imf::InputFile in(path.c_str());
     const Imf::Header& header = in.header();
     const Imf::ChannelList& channels = header.channels();

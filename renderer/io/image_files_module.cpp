@@ -7,7 +7,7 @@
 namespace zbuf::files {
 namespace {
 
-ReadOutcome read(const std::string& path, StoredImage& image, std::string& message) {
+ReadOutcome read(const std::string& path, bool bytesOnly, StoredImage& image, std::string& message) {
   unsigned char head[8] = {};
   std::size_t got = 0;
   if (std::FILE* file = std::fopen(path.c_str(), "rb")) {
@@ -16,7 +16,7 @@ ReadOutcome read(const std::string& path, StoredImage& image, std::string& messa
   }
   try {
     if (isPng(head, got)) return readPng(path, image, message);
-    if (isExr(head, got)) return readExr(path, image, message);
+    if (isExr(head, got)) return bytesOnly ? ReadOutcome::Declined : readExr(path, head, image, message);
   } catch (const std::exception& e) {  // std::bad_alloc, mostly
     message = path + ": " + e.what();
     return ReadOutcome::Failed;

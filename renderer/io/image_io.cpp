@@ -69,10 +69,10 @@ bool hasExtension(const std::string& path, const char* extension) {
 }
 
 // The file as libzbuf-pngexr.so reads it, or nothing when it leaves the file to OpenImageIO.
-std::optional<StoredImage> readStored(const std::string& path) {
+std::optional<StoredImage> readStored(const std::string& path, bool bytesOnly = false) {
   StoredImage image;
   std::string message;
-  switch (pngExr(path).read(path, image, message)) {
+  switch (pngExr(path).read(path, bytesOnly, image, message)) {
     case ReadOutcome::Read: return image;
     case ReadOutcome::Failed: throw ImageError(message);
     case ReadOutcome::Declined: break;
@@ -126,7 +126,7 @@ Image readImage(const std::string& path) {
 std::vector<std::uint8_t> readRgb8(const std::string& path, int& width, int& height) {
   std::vector<std::uint8_t> rgb;
   // An EXR's floats to bytes is OpenImageIO's conversion: that file goes to it.
-  if (std::optional<StoredImage> stored = readStored(path); stored && !stored->bytes.empty()) {
+  if (std::optional<StoredImage> stored = readStored(path, true)) {
     width = stored->width;
     height = stored->height;
     if (stored->channels == 3) return std::move(stored->bytes);

@@ -49,8 +49,9 @@ struct PngExrModule {
   // Declined for a file it cannot open, one that is neither PNG nor EXR by its first bytes,
   // and one holding what OpenImageIO converts (a PNG of 16 bits or with alpha, an EXR of
   // several channels, integer samples, subsampled, deep or multi-part), so that every file
-  // reads as OpenImageIO reads it.
-  ReadOutcome (*read)(const std::string& path, StoredImage& image, std::string& message);
+  // reads as OpenImageIO reads it. bytesOnly: every EXR declined too, unread (a caller that
+  // wants bytes leaves the conversion of floats to OpenImageIO).
+  ReadOutcome (*read)(const std::string& path, bool bytesOnly, StoredImage& image, std::string& message);
 };
 
 inline constexpr const char* kPngExrModuleFile = "libzbuf-pngexr.so";
