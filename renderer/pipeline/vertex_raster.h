@@ -25,7 +25,6 @@
 #include <immintrin.h>
 #endif
 
-#include "renderer/pipeline/clip_triangle.h"
 #include "renderer/pipeline/frustum_rule.h"
 #include "renderer/pipeline/kernel_abi.h"
 #include "renderer/pipeline/vertex_transform.h"
@@ -124,16 +123,6 @@ inline CornerValues one(const glm::mat4& clipFromWorld, const RasterFromNdc& ras
   const glm::vec4 pClip = transformToClip(clipFromWorld, pWorld);
   const std::uint8_t code = outcode(pClip);
   const glm::vec3 pRaster = rasterFromClip(rasterFromNdc, pClip);
-  return {pRaster.x, pRaster.y, pRaster.z, code ? 0 : snapToSubpixel(pRaster.x), code ? 0 : snapToSubpixel(pRaster.y),
-          code};
-}
-
-// Mode clip: clip_triangle.h's per-vertex part (clipMask's six plane bits, or
-// kClipUnsnappable) and the raster position as clipAndDraw forms it.
-inline CornerValues oneClipped(const RasterFromNdc& rasterFromNdc, const glm::vec4& pClip) {
-  const std::uint8_t mask = clipMask(pClip);
-  const glm::vec3 pRaster = rasterFromClip(rasterFromNdc, pClip);
-  const std::uint8_t code = mask ? mask : snappable(pRaster) ? 0 : kClipUnsnappable;
   return {pRaster.x, pRaster.y, pRaster.z, code ? 0 : snapToSubpixel(pRaster.x), code ? 0 : snapToSubpixel(pRaster.y),
           code};
 }
@@ -255,9 +244,11 @@ inline void storeRecords(__m256 a, __m256 b, __m256 c, __m256 d, float* out) {
   _mm256_storeu_ps(out + 24, _mm256_permute2f128_ps(r26, r37, 0x31));
 }
 
-// oneClipped() for eight vertices from world space (24 floats): their clip-space positions
-// (transformToClip's arithmetic, as eight() does) stored at pClip[0 .. 7] for the clipper,
-// then clipMask's distances in planeDistance's order of products and sums, so the same bits.
+// Mode clip, eight vertices from world space (24 floats): their clip-space positions
+// (transformToClip's arithmetic, as eight() does) stored at pClip[0 .. 7] for the clipper;
+// the code is clipMask's six plane bits (its distances in planeDistance's order of products
+// and sums, so the same bits), or kClipUnsnappable; the raster position is rasterFromClip's,
+// snapped where the code is 0, as clipAndDraw forms them.
 inline EightCorners eightClipped(const glm::mat4& clipFromWorld, const RasterFromNdc& v, const float* pWorld,
                                  glm::vec4* pClip) {
   __m256 px, py, pz;
@@ -332,9 +323,12 @@ void rasterizeVertices(const glm::mat4& clipFromWorld, const RasterFromNdc& rast
 }
 
 // Mode clip: vertices [first, last) of `positions` to clip space, into pClip at the same
-// indices (for the clipper), and their oneClipped() values into `out`.
-inline void clipVertices(const glm::mat4& clipFromWorld, const RasterFromNdc& rasterFromNdc, const glm::vec3* positions,
-                         std::size_t first, std::size_t last, glm::vec4* pClip, VertexRasterArrays& out) {
+// indices (for the clipper), and eightClipped's values into `out` for each whole eight from
+// `first`. The rest get no codes: only the eight-at-a-time setup reads them, and the corners
+// of its whole eights of triangles are whole eights of corners (the scalar clipper reads pClip).
+inline void clipVertices(const glm::mat4& clipFromWorld, [[maybe_unused]] const RasterFromNdc& rasterFromNdc,
+                         const glm::vec3* positions, std::size_t first, std::size_t last, glm::vec4* pClip,
+                         [[maybe_unused]] VertexRasterArrays& out) {
   std::size_t v = first;
 #ifdef __AVX2__
   for (; v + 8 <= last; v += 8)
@@ -342,10 +336,7 @@ inline void clipVertices(const glm::mat4& clipFromWorld, const RasterFromNdc& ra
                                                      reinterpret_cast<const float*>(positions + v), pClip + v),
                          v, out);
 #endif
-  for (; v < last; ++v) {
-    pClip[v] = transformToClip(clipFromWorld, positions[v]);
-    vertex_detail::store(vertex_detail::oneClipped(rasterFromNdc, pClip[v]), v, out);
-  }
+  for (; v < last; ++v) pClip[v] = transformToClip(clipFromWorld, positions[v]);
 }
 
 // The outcodes alone, of vertices [first, last), into codes[first ..]: for the frustum rule
