@@ -178,8 +178,7 @@ Timing measure(const std::string& scene, int width, int height, int samples, boo
   return row;
 }
 
-void printReferenceLine(const BenchOptions& o, const std::string& renderer, int threads) {
-  const MachineInfo machine = thisMachine();
+void printReferenceLine(const BenchOptions& o, const MachineInfo& machine, const std::string& renderer, int threads) {
   std::printf("machine: %s\n", machine.describe().c_str());
   std::printf("cpu: %s\n", machine.details().c_str());
   if (o.threads == 0)
@@ -218,8 +217,9 @@ int bench(const BenchOptions& o) {
               "min ms", "first ms", "Mtri/s", "Mfrag/s", "+peak MiB");
   if (o.reference) std::printf(" %12s %10s %8s", "llvmpipe ms", "min ms", "ratio");
   std::printf("\n");
+  const MachineInfo machine = thisMachine();
   nlohmann::json doc = {{"frames", o.frames},          {"warmup", o.warmup},
-                        {"kernel", passKernel().name}, {"machine", machineJson(thisMachine())},
+                        {"kernel", passKernel().name}, {"machine", machineJson(machine)},
                         {"workloads", nlohmann::json::array()}};
   for (const auto& [w, r] : rows) {
     const std::string canvas = std::to_string(w->width) + "x" + std::to_string(w->height);
@@ -250,7 +250,7 @@ int bench(const BenchOptions& o) {
     for (double StageTimes::*f : kStageFields) std::printf(" %9.3f", r.stages.*f);
     std::printf(" %9.3f %10.3f %10.3f\n", r.stages.total(), r.stages.setupThreads, r.stages.rasterThreads);
   }
-  printReferenceLine(o, rows.front().second.refRenderer, SoftwareRenderer(o.threads).threads());
+  printReferenceLine(o, machine, rows.front().second.refRenderer, SoftwareRenderer(o.threads).threads());
   if (!o.jsonPath.empty()) writeJson(o.jsonPath, doc);
   if (!o.history.empty()) {
 #ifdef ZBUF_HAVE_REFERENCE
@@ -308,7 +308,12 @@ int sweep(const BenchOptions& o) {
   }
   std::printf("%-9s %10s %11s %11s %10s %10s %12s %8s\n", "axis", "triangles", "canvas", "fragments", "median ms",
               "min ms", "llvmpipe ms", "ratio");
-  nlohmann::json doc = {{"frames", o.frames}, {"warmup", o.warmup}, {"points", nlohmann::json::array()}};
+  const MachineInfo machine = thisMachine();
+  nlohmann::json doc = {{"frames", o.frames},
+                        {"warmup", o.warmup},
+                        {"kernel", passKernel().name},
+                        {"machine", machineJson(machine)},
+                        {"points", nlohmann::json::array()}};
   std::string refRenderer;
   for (const Point& p : points) {
     char scene[96];
@@ -330,7 +335,7 @@ int sweep(const BenchOptions& o) {
                              {"min_ms", r.oursMin}, {"first_ms", r.firstMs}, {"peak_mib", r.peakMiB},
                              {"reference_median_ms", r.refMedian}, {"reference_min_ms", r.refMin}});
   }
-  printReferenceLine(o, refRenderer, SoftwareRenderer(o.threads).threads());
+  printReferenceLine(o, machine, refRenderer, SoftwareRenderer(o.threads).threads());
   if (!o.jsonPath.empty()) writeJson(o.jsonPath, doc);
   return 0;
 }

@@ -571,6 +571,7 @@ TEST_CASE("zbuf bench --sweep writes one CSV and JSON row per triangle count and
   std::ifstream jin(json);
   const nlohmann::json doc = nlohmann::json::parse(jin);
   REQUIRE(doc["points"].size() == 3);
+  CHECK(doc["machine"]["cpus"].get<int>() > 0);  // named as the workload table names it
   CHECK(doc["points"][1]["scene"] == "random:2000:seed=1:size=0.223607");  // size 10 / sqrt(N)
   CHECK(doc["points"][2]["fragments_tested"].get<long long>() > 0);
   const Run bad = runZbuf("bench --sweep --sweep-canvas 64,0");
