@@ -86,11 +86,10 @@ inline std::uint64_t sumLanes(__m256i v) {
   return sum;
 }
 
-// Window depth to z24 in eight lanes: round to nearest even, as toZ24.
-inline __m256i z24Lanes(__m256 z) {
-  return _mm256_cvttps_epi32(
-      _mm256_round_ps(_mm256_mul_ps(z, _mm256_set1_ps(float(kZ24Max))), _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC));
-}
+// Window depth to z24 in eight lanes: rounded in the current rounding mode (nearest even),
+// as toZ24's nearbyint, by the conversion itself (a separate round cost an instruction per
+// span of eight).
+inline __m256i z24Lanes(__m256 z) { return _mm256_cvtps_epi32(_mm256_mul_ps(z, _mm256_set1_ps(float(kZ24Max)))); }
 
 // Eight pixels (depth at `stored`, colour at `pixel`) whose covered lanes are `hit`, at window
 // depths z: the GL_LESS test and the writes; the lanes that passed come back. `whole`: the
