@@ -160,9 +160,9 @@ inline __mmask8 testAndWriteMasked(__mmask8 hit, __m256 z, Stored* stored, std::
 // nearest even), so the bits are the same. The edge functions start at the box's corner and
 // step by whole pixels in int32 (a box under 64 pixels keeps them far inside its range).
 //
-// As measured on W1 (docs/performance-history.md): a span of eight pixels is shaded whether or
-// not it covers any (skipping empty spans costs a branch that mispredicts), the
-// counts are summed per lane, and eight pixels that lie left of `limitX` (the canvas's
+// As measured on W1 (docs/performance-history.md): in a box up to 16 pixels wide a span of
+// eight pixels is shaded whether or not it covers any (skipping empty spans costs a branch
+// that mispredicts; wider boxes: see the row loop), the counts are summed per lane, and eight pixels that lie left of `limitX` (the canvas's
 // right edge) are read and written whole, the lanes off the triangle keeping their values;
 // nearer that edge masked moves touch nothing beyond it, so that no span runs into the
 // next row.
@@ -225,6 +225,23 @@ void rasterizeSmallAvx2(const RasterTriangle& t, int width, int limitX, std::uin
 #endif
   };
 
+#ifndef __AVX512VL__
+  // Eight pixels from minX + start on the row starting at `row`, `bits` (bit k: pixel
+  // start + k) those covered: the same arithmetic per pixel as shadeSpan.
+  const __m256i laneBit = _mm256_setr_epi32(1, 2, 4, 8, 16, 32, 64, 128);
+  const int wholeUpTo = limitX - t.minX - 8;  // spans starting at or left of it are whole
+  auto shadeRun = [&](unsigned bits, std::size_t row, int start, __m256 fy) ZBUF_ALWAYS_INLINE {
+    const __m256 fx = _mm256_cvtepi32_ps(_mm256_add_epi32(_mm256_set1_epi32(t.minX + start), iota));
+    __m256 z = _mm256_fmadd_ps(dzdy, fy, _mm256_fmadd_ps(dzdx, fx, a0));
+    z = _mm256_min_ps(_mm256_max_ps(z, zero), one);
+    const __m256i hit = _mm256_cmpeq_epi32(_mm256_and_si256(_mm256_set1_epi32(int(bits)), laneBit), laneBit);
+    testedLanes = _mm256_sub_epi32(testedLanes, hit);
+    const __m256i pass = testAndWrite<z24>(hit, z, depth.plane + row + std::size_t(start), colors + row + std::size_t(start),
+                                           start <= wholeUpTo, colorv);
+    writtenLanes = _mm256_sub_epi32(writtenLanes, pass);
+  };
+#endif
+
   // The row loop, compiled once for one span per row, once for two and once for any number,
   // so that the choice costs one branch per triangle, not one per row.
   auto rows = [&](auto spansPerRow) ZBUF_ALWAYS_INLINE {
@@ -240,6 +257,9 @@ void rasterizeSmallAvx2(const RasterTriangle& t, int width, int limitX, std::uin
         shadeSpan(_mm256_add_epi32(rowStart[0], stepX8[0]), _mm256_add_epi32(rowStart[1], stepX8[1]),
                   _mm256_add_epi32(rowStart[2], stepX8[2]), row, 1, _mm256_add_ps(fx0, _mm256_set1_ps(8.0f)), fy);
       } else {
+#ifdef __AVX512VL__
+        // Every span of the box: with AVX-512's masked moves an empty span costs little, and
+        // finding the row's run first (as below) measured slower on W6's wide boxes.
         __m256i g0 = rowStart[0], g1 = rowStart[1], g2 = rowStart[2];
         __m256 fx = fx0;
         for (int span = 0; span < spans; ++span) {
@@ -247,6 +267,25 @@ void rasterizeSmallAvx2(const RasterTriangle& t, int width, int limitX, std::uin
           g0 = _mm256_add_epi32(g0, stepX8[0]), g1 = _mm256_add_epi32(g1, stepX8[1]), g2 = _mm256_add_epi32(g2, stepX8[2]);
           fx = _mm256_add_ps(fx, _mm256_set1_ps(8.0f));
         }
+#else
+        // The row's coverage first, from the edge functions alone (three ors and a sign mask
+        // per eight pixels, cheap beside the depth test and the writes); then only the spans
+        // from its first covered pixel to its last are shaded (a triangle's row is one run),
+        // where the box's whole width took about twice as many. (Doing so for boxes 9 to 16
+        // wide too measured slower: there a row's two spans cost less than finding its run.)
+        const std::uint64_t inBox = w >= 64 ? ~std::uint64_t(0) : (std::uint64_t(1) << w) - 1;
+        std::uint64_t outside = 0;
+        __m256i g0 = rowStart[0], g1 = rowStart[1], g2 = rowStart[2];
+        for (int span = 0; span < spans; ++span) {
+          const __m256 signs = _mm256_castsi256_ps(_mm256_or_si256(_mm256_or_si256(g0, g1), g2));
+          outside |= std::uint64_t(unsigned(_mm256_movemask_ps(signs))) << (8 * span);
+          g0 = _mm256_add_epi32(g0, stepX8[0]), g1 = _mm256_add_epi32(g1, stepX8[1]), g2 = _mm256_add_epi32(g2, stepX8[2]);
+        }
+        if (const std::uint64_t covered = ~outside & inBox) {
+          const int first = __builtin_ctzll(covered), last = 63 - __builtin_clzll(covered);
+          for (int start = first; start <= last; start += 8) shadeRun(unsigned(covered >> start) & 0xffu, row, start, fy);
+        }
+#endif
       }
       rowStart[0] = _mm256_add_epi32(rowStart[0], stepY[0]);
       rowStart[1] = _mm256_add_epi32(rowStart[1], stepY[1]);

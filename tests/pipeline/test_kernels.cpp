@@ -78,6 +78,29 @@ void checkFrustumStraddlersAgree(const PassKernel* fast) {
   }
 }
 
+// Triangles whose boxes are 17 to 63 pixels wide, many of them cut by the canvas's right
+// edge: the x86-64-v3 raster finds such a row's covered run first and shades it from its first
+// pixel, in spans that start anywhere in the box and end past it or past the canvas.
+void checkWideSmallBoxesAgree(const PassKernel* fast) {
+  for (const char* spec : {"random:3000:seed=12:size=0.25", "random:1200:seed=13:size=0.4"}) {
+    for (DepthFormat format : {DepthFormat::Z24, DepthFormat::F32}) {
+      CAPTURE(spec, toString(format));
+      const TriangleSoup soup = triangulate(generateScene(spec));
+      const std::vector<std::uint32_t> colors = triangleColors(soup, ColorMode::Random);
+      ViewParams view;
+      view.width = 301, view.height = 199, view.tx = 1.5, view.ry = 15;  // the scene across the right edge
+      const ViewMatrices m = makeViewMatrices(view, std::nullopt);
+      const RenderJob job{view.width, view.height, m.eyeFromWorld, m.clipFromEye, format};
+      Framebuffer a, b;
+      PassScratch sa, sb;
+      const Counts ca = portablePassKernel().run(soup, colors, job, nullptr, a, sa);
+      const Counts cb = fast->run(soup, colors, job, nullptr, b, sb);
+      checkSamePass(ca, a, cb, b);
+      CHECK(cb.fragmentsWritten > 10000);
+    }
+  }
+}
+
 }  // namespace
 
 TEST_CASE("the x86-64-v3 kernel and the portable kernel give identical framebuffers", "[raster][kernels]") {
@@ -87,6 +110,16 @@ TEST_CASE("the x86-64-v3 kernel and the portable kernel give identical framebuff
 
 TEST_CASE("the x86-64-v4 kernel and the portable kernel give identical framebuffers", "[raster][kernels]") {
   if (const PassKernel* fast = x86_64_v4PassKernel()) return checkFramebuffersAgree(fast);
+  WARN("skipped: this CPU has no x86-64-v4 (AVX-512): that kernel cannot run here");
+}
+
+TEST_CASE("the x86-64-v3 kernel draws boxes 17 to 63 pixels wide as the portable kernel does, at the canvas's right edge too", "[raster][kernels]") {
+  if (const PassKernel* fast = x86_64_v3PassKernel()) return checkWideSmallBoxesAgree(fast);
+  WARN("skipped: this CPU has no x86-64-v3 (AVX2, FMA): only the portable kernel exists here");
+}
+
+TEST_CASE("the x86-64-v4 kernel draws boxes 17 to 63 pixels wide as the portable kernel does, at the canvas's right edge too", "[raster][kernels]") {
+  if (const PassKernel* fast = x86_64_v4PassKernel()) return checkWideSmallBoxesAgree(fast);
   WARN("skipped: this CPU has no x86-64-v4 (AVX-512): that kernel cannot run here");
 }
 
