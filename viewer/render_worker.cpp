@@ -20,6 +20,9 @@ namespace {
 // Thrown from the pass observer when a newer request is waiting: the redraw stops there.
 struct Superseded {};
 
+// A redraw reports its sample passes to the window once it has run this long.
+constexpr double kProgressAfterMs = 100;
+
 std::vector<std::uint32_t> idsFromColors(const RenderResult& r, ColorMode mode) {
   std::vector<std::uint32_t> ids(std::size_t(r.width) * std::size_t(r.height));
   for (std::size_t k = 0; k < ids.size(); ++k) {
@@ -141,16 +144,21 @@ void RenderWorker::render(RenderTask task) {
     // Without progressive frames, between sample passes it only stops when superseded and says
     // how far it is: through the renderer's cheap progress call, so that the passes are drawn
     // as `zbuf render` draws them (side by side on the threads, no planes copied out).
+    // How far it is only once it has run kProgressAfterMs: each report is a signal posted to
+    // the GUI thread, which wakes that thread to set the time line, and in a short redraw those
+    // wake-ups were most of what the viewer's redraw cost beyond `zbuf render`'s
+    // (docs/viewer.md); no one reads a line shown for less than a tenth of a second.
     struct ProgressOff {
       SoftwareRenderer* renderer;
       ~ProgressOff() { renderer->setProgress({}); }  // the call refers to this frame's locals
     } progressOff{renderer};
+    std::chrono::steady_clock::time_point t0;
     if (req.passes.size() > 1 && !task.progressive)
       renderer->setProgress([&](int k, int total) {
         if (superseded()) throw Superseded{};
-        emit passDone(req.serial, k, total);
+        if (millisecondsSince(t0) >= kProgressAfterMs) emit passDone(req.serial, k, total);
       });
-    const auto t0 = std::chrono::steady_clock::now();
+    t0 = std::chrono::steady_clock::now();
     renderer->redraw(req.soup(), req.colors(), req.passes, observer);
     frame->redrawMs = millisecondsSince(t0);
     renderer->setProgress({});

@@ -845,6 +845,44 @@ class TestViewer : public QObject {
     QCOMPARE(w.frame()->request.view.ry, turned.ry);
   }
 
+  void aShortSupersampledRedrawReportsNoPassesToTheWindowALongOneReportsThem() {
+    // Each report wakes the GUI thread; a redraw over in milliseconds sends none (render_worker.cpp).
+    MainWindow w(options());
+    w.state().setCanvasSize(400, 300);
+    w.loadScene(kScene);
+    QVERIFY(waitIdle(w));
+    w.state().setSamples(8);
+    zbuf::viewer::RenderWorker worker;
+    QSignalSpy frames(&worker, &zbuf::viewer::RenderWorker::frameReady);
+    QSignalSpy reports(&worker, &zbuf::viewer::RenderWorker::passDone);
+    zbuf::viewer::RenderTask task;
+    task.request = w.state().request();
+    task.threads = 2;
+    worker.submit(task);
+    QVERIFY(frames.wait(30000));
+    QCOMPARE(frames.count(), 1);
+    const auto shortFrame = frames.takeFirst().at(0).value<std::shared_ptr<const zbuf::viewer::Frame>>();
+    QVERIFY2(shortFrame->redrawMs < 100, "the example's 8-sample redraw took a tenth of a second: not a short one");
+    QCOMPARE(reports.count(), 0);
+
+    w.loadScene("random:300000:seed=2");
+    QVERIFY(waitIdle(w));
+    w.state().setSamples(66);
+    task.request = w.state().request();
+    worker.submit(task);
+    QVERIFY(frames.wait(60000));
+    const auto longFrame = frames.takeFirst().at(0).value<std::shared_ptr<const zbuf::viewer::Frame>>();
+    QVERIFY2(longFrame->redrawMs >= 200, "66 passes of 300,000 triangles took under 0.2 s: not a long redraw");
+    QVERIFY(reports.count() > 0);
+    int last = 0;
+    for (const QList<QVariant>& r : reports) {  // passes in order, each past the first tenth of a second
+      const int done = r.at(1).toInt();
+      QVERIFY(done > last && done <= 66);
+      QCOMPARE(r.at(2).toInt(), 66);
+      last = done;
+    }
+  }
+
   void progressiveRefinementShowsEachPassThenTheAverage() {
     zbuf::viewer::ViewerOptions o = options();
     o.progressive = true;
