@@ -152,6 +152,7 @@ inline __mmask8 testAndWriteMasked(__mmask8 hit, __m256 z, Stored* stored, std::
   _mm256_mask_storeu_epi32(pixel, pass, colorv);
   return pass;
 }
+
 #endif
 
 // The same loop eight pixels at a time, for the x86-64-v3 kernel: coverage as a lane mask,
@@ -177,11 +178,86 @@ struct LaneCounts {
   }
 };
 
+// gcc 12's AVX-512 intrinsics pass an undefined vector as the unused merge source, and inlined
+// here its -W(maybe-)uninitialized reports each one, falsely: no lane of it is ever read.
+#if defined(__AVX512F__) && defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#pragma GCC diagnostic ignored "-Wuninitialized"
+#endif
+
+#ifdef __AVX512VL__
+// A small triangle's box wider than 16 pixels, on the x86-64-v4 kernel: sixteen pixels a step
+// across the box's whole width (with AVX-512's masked moves an empty step costs little;
+// finding each row's covered run first, as the v3 kernel does, measured slower here). Each
+// lane does rasterizeSmallAvx2's arithmetic, so the bits are the same.
+template <typename Depth>
+void rasterizeWideAvx512(const RasterTriangle& t, int width, std::uint32_t* colors, Depth depth, LaneCounts& lanes) {
+  constexpr bool z24 = std::is_same_v<Depth, Z24Depth>;
+  const int w = t.width();
+  const __m512i iota = _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
+  __m512i rowStart[3], step16[3], stepY[3];
+  for (int k = 0; k < 3; ++k) {
+    const __m512i sx = _mm512_set1_epi32(t.stepX[k]);
+    rowStart[k] = _mm512_add_epi32(_mm512_set1_epi32(t.edge[k]), _mm512_mullo_epi32(iota, sx));
+    step16[k] = _mm512_slli_epi32(sx, 4);
+    stepY[k] = _mm512_set1_epi32(t.stepY[k]);
+  }
+  const __m512 dzdx = _mm512_set1_ps(t.depth.dzdx), dzdy = _mm512_set1_ps(t.depth.dzdy), a0 = _mm512_set1_ps(t.depth.a0);
+  const __m512 zero = _mm512_setzero_ps(), one = _mm512_set1_ps(1.0f);
+  const __m512 fx0 = _mm512_cvtepi32_ps(_mm512_add_epi32(_mm512_set1_epi32(t.minX), iota));
+  const __m512i colorv = _mm512_set1_epi32(std::int32_t(t.color)), oneLane = _mm512_set1_epi32(1);
+  __m512i tested = _mm512_setzero_si512(), written = _mm512_setzero_si512();
+  std::size_t row = std::size_t(t.minY) * std::size_t(width) + std::size_t(t.minX);
+  __m512 fy = _mm512_set1_ps(float(t.minY));  // whole numbers below 2^24: adding 1 is exact
+  for (int y = 0, h = t.height(); y < h; ++y, row += std::size_t(width)) {
+    __m512i g0 = rowStart[0], g1 = rowStart[1], g2 = rowStart[2];
+    __m512 fx = fx0;
+    for (int i = 0; i < w; i += 16) {
+      __m512 z = _mm512_fmadd_ps(dzdy, fy, _mm512_fmadd_ps(dzdx, fx, a0));
+      z = _mm512_min_ps(_mm512_max_ps(z, zero), one);
+      const __mmask16 inBox = w - i >= 16 ? __mmask16(0xffff) : __mmask16((1u << (w - i)) - 1);
+      // Covered where g0 | g1 | g2 (one ternary-logic op) has no sign bit.
+      const __mmask16 hit =
+          _mm512_mask_cmpge_epi32_mask(inBox, _mm512_ternarylogic_epi32(g0, g1, g2, 0xfe), _mm512_setzero_si512());
+      tested = _mm512_mask_add_epi32(tested, hit, tested, oneLane);
+      auto* stored = depth.plane + row + std::size_t(i);
+      std::uint32_t* pixel = colors + row + std::size_t(i);
+      __mmask16 pass;
+      if constexpr (z24) {
+        const __m512i value = _mm512_cvtps_epi32(_mm512_mul_ps(z, _mm512_set1_ps(float(kZ24Max))));  // as z24Lanes
+        const __m512i old = _mm512_maskz_loadu_epi32(hit, stored);
+        pass = _mm512_mask_cmpgt_epi32_mask(hit, old, value);
+        _mm512_mask_storeu_epi32(stored, pass, value);
+      } else {
+        const __m512 old = _mm512_maskz_loadu_ps(hit, stored);
+        pass = _mm512_mask_cmp_ps_mask(hit, z, old, _CMP_LT_OQ);
+        _mm512_mask_storeu_ps(stored, pass, z);
+      }
+      _mm512_mask_storeu_epi32(pixel, pass, colorv);
+      written = _mm512_mask_add_epi32(written, pass, written, oneLane);
+      g0 = _mm512_add_epi32(g0, step16[0]), g1 = _mm512_add_epi32(g1, step16[1]), g2 = _mm512_add_epi32(g2, step16[2]);
+      fx = _mm512_add_ps(fx, _mm512_set1_ps(16.0f));
+    }
+    for (int k = 0; k < 3; ++k) rowStart[k] = _mm512_add_epi32(rowStart[k], stepY[k]);
+    fy = _mm512_add_ps(fy, one);
+  }
+  // Sixteen lanes' counts folded into the eight the batch keeps (each still far inside int32).
+  lanes.tested = _mm256_add_epi32(lanes.tested, _mm256_add_epi32(_mm512_castsi512_si256(tested),
+                                                                 _mm512_extracti64x4_epi64(tested, 1)));
+  lanes.written = _mm256_add_epi32(lanes.written, _mm256_add_epi32(_mm512_castsi512_si256(written),
+                                                                   _mm512_extracti64x4_epi64(written, 1)));
+}
+#endif
+
 template <typename Depth>
 void rasterizeSmallAvx2(const RasterTriangle& t, int width, int limitX, std::uint32_t* colors, Depth depth,
                         LaneCounts& lanes) {
   constexpr bool z24 = std::is_same_v<Depth, Z24Depth>;
   const int w = t.width();
+#ifdef __AVX512VL__
+  if (w > 16) return rasterizeWideAvx512(t, width, colors, depth, lanes);
+#endif
   const __m256i iota = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
   __m256i rowStart[3], stepX8[3], stepY[3];
   for (int k = 0; k < 3; ++k) {
@@ -246,7 +322,7 @@ void rasterizeSmallAvx2(const RasterTriangle& t, int width, int limitX, std::uin
   // so that the choice costs one branch per triangle, not one per row.
   auto rows = [&](auto spansPerRow) ZBUF_ALWAYS_INLINE {
     constexpr int kSpans = decltype(spansPerRow)::value;
-    const int spans = (w + 7) / 8;
+    [[maybe_unused]] const int spans = (w + 7) / 8;
     std::size_t row = std::size_t(t.minY) * std::size_t(width) + std::size_t(t.minX);
     __m256 fy = _mm256_set1_ps(float(t.minY));  // whole numbers below 2^24: adding 1 is exact
     for (int y = 0, h = t.height(); y < h; ++y, row += std::size_t(width)) {
@@ -258,15 +334,7 @@ void rasterizeSmallAvx2(const RasterTriangle& t, int width, int limitX, std::uin
                   _mm256_add_epi32(rowStart[2], stepX8[2]), row, 1, _mm256_add_ps(fx0, _mm256_set1_ps(8.0f)), fy);
       } else {
 #ifdef __AVX512VL__
-        // Every span of the box: with AVX-512's masked moves an empty span costs little, and
-        // finding the row's run first (as below) measured slower on W6's wide boxes.
-        __m256i g0 = rowStart[0], g1 = rowStart[1], g2 = rowStart[2];
-        __m256 fx = fx0;
-        for (int span = 0; span < spans; ++span) {
-          shadeSpan(g0, g1, g2, row, span, fx, fy);
-          g0 = _mm256_add_epi32(g0, stepX8[0]), g1 = _mm256_add_epi32(g1, stepX8[1]), g2 = _mm256_add_epi32(g2, stepX8[2]);
-          fx = _mm256_add_ps(fx, _mm256_set1_ps(8.0f));
-        }
+        // Not reached: boxes this wide are drawn sixteen pixels a step (rasterizeWideAvx512).
 #else
         // The row's coverage first, from the edge functions alone (three ors and a sign mask
         // per eight pixels, cheap beside the depth test and the writes); then only the spans
@@ -299,6 +367,10 @@ void rasterizeSmallAvx2(const RasterTriangle& t, int width, int limitX, std::uin
   lanes.tested = testedLanes;
   lanes.written = writtenLanes;
 }
+
+#if defined(__AVX512F__) && defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic pop
+#endif
 
 // Triangles whose box is 64 pixels or more on a side: each row's covered run found exactly
 // from the three edge functions (F(x) = F0 + A x >= 0 holds from ceil(-F0 / A) on when A > 0,
