@@ -152,7 +152,6 @@ inline __mmask8 testAndWriteMasked(__mmask8 hit, __m256 z, Stored* stored, std::
   _mm256_mask_storeu_epi32(pixel, pass, colorv);
   return pass;
 }
-
 #endif
 
 // The same loop eight pixels at a time, for the x86-64-v3 kernel: coverage as a lane mask,
@@ -163,10 +162,10 @@ inline __mmask8 testAndWriteMasked(__mmask8 hit, __m256 z, Stored* stored, std::
 //
 // As measured on W1 (docs/performance-history.md): in a box up to 16 pixels wide a span of
 // eight pixels is shaded whether or not it covers any (skipping empty spans costs a branch
-// that mispredicts; wider boxes: see the row loop), the counts are summed per lane, and eight pixels that lie left of `limitX` (the canvas's
-// right edge) are read and written whole, the lanes off the triangle keeping their values;
-// nearer that edge masked moves touch nothing beyond it, so that no span runs into the
-// next row.
+// that mispredicts; wider boxes: see the row loop), the counts are summed per lane, and eight
+// pixels that lie left of `limitX` (the canvas's right edge) are read and written whole, the
+// lanes off the triangle keeping their values; nearer that edge masked moves touch nothing
+// beyond it, so that no span runs into the next row.
 // Fragment counts kept per lane across a batch of triangles and summed once at its end
 // (summing them per triangle cost a sixth of W1's raster time). A lane counts at most one
 // fragment per pixel of a box under 64x64, so 1,024 triangles stay far inside int32.
