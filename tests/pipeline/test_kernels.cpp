@@ -29,23 +29,31 @@ void checkSamePass(const Counts& ca, const Framebuffer& a, const Counts& cb, con
   CHECK(a.depthF32 == b.depthF32);
 }
 
+// `spec` seen by `view`, drawn by the portable kernel and by `fast`: the two passes must agree,
+// and the fast one must have written more than `minWritten` fragments; its framebuffer back.
+Framebuffer drawAndCompare(const PassKernel* fast, const char* spec, const ViewParams& view, DepthFormat format,
+                           std::uint64_t minWritten) {
+  CAPTURE(spec, toString(format));
+  const TriangleSoup soup = triangulate(generateScene(spec));
+  const std::vector<std::uint32_t> colors = triangleColors(soup, ColorMode::Random);
+  const ViewMatrices m = makeViewMatrices(view, std::nullopt);
+  const RenderJob job{view.width, view.height, m.eyeFromWorld, m.clipFromEye, format};
+  Framebuffer a, b;
+  PassScratch sa, sb;
+  const Counts ca = portablePassKernel().run(soup, colors, job, nullptr, a, sa);
+  const Counts cb = fast->run(soup, colors, job, nullptr, b, sb);
+  checkSamePass(ca, a, cb, b);
+  CHECK(cb.fragmentsWritten > minWritten);
+  return b;
+}
+
 void checkFramebuffersAgree(const PassKernel* fast) {
   const char* specs[] = {"random:20000:seed=4", "random:3000:seed=5:size=0.6", "sphere:80x40", "grid:30x20"};
+  ViewParams view;
+  view.width = 333, view.height = 217, view.rx = 20, view.ry = 40;
   for (const char* spec : specs) {
     for (DepthFormat format : {DepthFormat::Z24, DepthFormat::F32}) {
-      CAPTURE(spec, toString(format));
-      const TriangleSoup soup = triangulate(generateScene(spec));
-      const std::vector<std::uint32_t> colors = triangleColors(soup, ColorMode::Random);
-      ViewParams view;
-      view.width = 333, view.height = 217, view.rx = 20, view.ry = 40;
-      const ViewMatrices m = makeViewMatrices(view, std::nullopt);
-      const RenderJob job{view.width, view.height, m.eyeFromWorld, m.clipFromEye, format};
-      Framebuffer a, b;
-      PassScratch sa, sb;
-      const Counts ca = portablePassKernel().run(soup, colors, job, nullptr, a, sa);
-      const Counts cb = fast->run(soup, colors, job, nullptr, b, sb);
-      checkSamePass(ca, a, cb, b);
-      CHECK(cb.fragmentsWritten > 1000);
+      const Framebuffer b = drawAndCompare(fast, spec, view, format, 1000);
       std::vector<std::uint8_t> rgbA, rgbB;  // 333 x 217 pixels: the four-at-a-time loop has a tail
       portablePassKernel().toRgb8(b, rgbA);
       fast->toRgb8(b, rgbB);
@@ -79,26 +87,13 @@ void checkFrustumStraddlersAgree(const PassKernel* fast) {
 }
 
 // Triangles whose boxes are 17 to 63 pixels wide, many of them cut by the canvas's right
-// edge: the x86-64-v3 raster finds such a row's covered run first and shades it from its first
-// pixel, in spans that start anywhere in the box and end past it or past the canvas.
+// edge: the x86-64-v3 raster shades only each row's covered run, in spans that start anywhere
+// in the box and end past it or past the canvas; the x86-64-v4 one goes sixteen pixels a step.
 void checkWideSmallBoxesAgree(const PassKernel* fast) {
-  for (const char* spec : {"random:3000:seed=12:size=0.25", "random:1200:seed=13:size=0.4"}) {
-    for (DepthFormat format : {DepthFormat::Z24, DepthFormat::F32}) {
-      CAPTURE(spec, toString(format));
-      const TriangleSoup soup = triangulate(generateScene(spec));
-      const std::vector<std::uint32_t> colors = triangleColors(soup, ColorMode::Random);
-      ViewParams view;
-      view.width = 301, view.height = 199, view.tx = 1.5, view.ry = 15;  // the scene across the right edge
-      const ViewMatrices m = makeViewMatrices(view, std::nullopt);
-      const RenderJob job{view.width, view.height, m.eyeFromWorld, m.clipFromEye, format};
-      Framebuffer a, b;
-      PassScratch sa, sb;
-      const Counts ca = portablePassKernel().run(soup, colors, job, nullptr, a, sa);
-      const Counts cb = fast->run(soup, colors, job, nullptr, b, sb);
-      checkSamePass(ca, a, cb, b);
-      CHECK(cb.fragmentsWritten > 10000);
-    }
-  }
+  ViewParams view;
+  view.width = 301, view.height = 199, view.tx = 1.5, view.ry = 15;  // the scene across the right edge
+  for (const char* spec : {"random:3000:seed=12:size=0.25", "random:1200:seed=13:size=0.4"})
+    for (DepthFormat format : {DepthFormat::Z24, DepthFormat::F32}) drawAndCompare(fast, spec, view, format, 10000);
 }
 
 }  // namespace
