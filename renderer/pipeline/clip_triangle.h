@@ -17,6 +17,7 @@
 // which the caller drops.
 #pragma once
 
+#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <utility>
@@ -24,7 +25,9 @@
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
+#include "renderer/pipeline/counts.h"
 #include "renderer/pipeline/kernel_abi.h"
+#include "renderer/pipeline/triangle_setup.h"
 #include "renderer/pipeline/viewport.h"
 
 namespace zbuf {
@@ -70,6 +73,9 @@ inline void interpolate(const RasterFromNdc& v, float t, const glm::vec4& base, 
 
 }  // namespace clip_detail
 
+// clipMask's bits: one per plane.
+constexpr std::uint8_t kClipPlaneBits = 0x3f;
+
 // Bit k set: the vertex is outside plane k (its distance is negative). A vertex on a plane is
 // inside, unlike mode discard's strict rule.
 inline std::uint8_t clipMask(const glm::vec4& c) {
@@ -79,6 +85,19 @@ inline std::uint8_t clipMask(const glm::vec4& c) {
   return mask;
 }
 
+// A clipped triangle's count, from the setup outcomes of its fan's pieces in order (those that
+// could not be snapped left out): rasterized if any piece is a front face (drawn, or with no
+// pixel centre in its box), else as its first piece, else, with none left, outside.
+inline void countClipped(const SetupOutcome* outcomes, int n, Counts& counts) {
+  for (int i = 0; i < n; ++i)
+    if (outcomes[i] == SetupOutcome::Rasterize || outcomes[i] == SetupOutcome::Empty) {
+      ++counts.rasterized;
+      return;
+    }
+  if (n > 0) countOutcome(outcomes[0], counts);
+  else ++counts.outside;
+}
+
 // Clips the triangle when some vertex is outside a plane. A non-finite distance on a plane
 // being clipped drops the whole triangle (Outside), as Mesa discards NaN and infinity.
 inline ClipOutcome clipTriangle(const glm::vec4 pClip[3], const glm::vec3 pRaster[3], const std::uint8_t masks[3],
@@ -86,9 +105,11 @@ inline ClipOutcome clipTriangle(const glm::vec4 pClip[3], const glm::vec3 pRaste
   std::uint8_t pending = masks[0] | masks[1] | masks[2];
   if (pending == 0) return ClipOutcome::Inside;
   if ((masks[0] & masks[1] & masks[2]) != 0) return ClipOutcome::Outside;
-  ClippedPolygon a, b;
-  ClippedPolygon* in = &a;
-  ClippedPolygon* next = &b;
+  // The polygon moves between `out` and `spare` once per plane; it starts in the one from which
+  // the last plane's walk ends in `out`, so that it is never copied whole (284 bytes).
+  ClippedPolygon spare;
+  ClippedPolygon* in = std::popcount(unsigned(pending)) % 2 == 0 ? &out : &spare;
+  ClippedPolygon* next = in == &out ? &spare : &out;
   in->count = 3;
   for (int i = 0; i < 3; ++i) in->pClip[i] = pClip[i], in->pRaster[i] = pRaster[i];
   while (pending && in->count >= 3) {
@@ -132,7 +153,7 @@ inline ClipOutcome clipTriangle(const glm::vec4 pClip[3], const glm::vec3 pRaste
     next->count = m;
     std::swap(in, next);
   }
-  out = *in;
+  out.count = in->count;  // a walk left with under 3 vertices may have ended in `spare`
   return ClipOutcome::Clipped;
 }
 

@@ -123,7 +123,7 @@ struct BatchSink {
   const std::int32_t* stripeOfRow = nullptr;
 
   template <typename F>
-  void toBatches(int minY, int maxY, F&& f) const {
+  ZBUF_ALWAYS_INLINE void toBatches(int minY, int maxY, F&& f) const {
     if (!stripeOfRow) return f(batches[0]);
     const int k0 = stripeOfRow[minY], k1 = stripeOfRow[maxY];
     f(batches[k0]);

@@ -8,8 +8,9 @@
 
 #include <glm/vec3.hpp>
 
-#include "renderer/pipeline/viewport.h"
+#include "renderer/pipeline/counts.h"
 #include "renderer/pipeline/kernel_abi.h"
+#include "renderer/pipeline/viewport.h"
 
 namespace zbuf {
 
@@ -39,6 +40,16 @@ enum class SetupOutcome { Rasterize, Degenerate2d, Backfacing, Empty };
 // per CPU level.
 
 inline namespace ZBUF_KERNEL_ABI {
+
+// A triangle's count under its outcome: an empty box counts as rasterized.
+inline void countOutcome(SetupOutcome outcome, Counts& counts) {
+  switch (outcome) {
+    case SetupOutcome::Degenerate2d: ++counts.degenerate2d; break;
+    case SetupOutcome::Backfacing: ++counts.backfacing; break;
+    case SetupOutcome::Empty:
+    case SetupOutcome::Rasterize: ++counts.rasterized; break;
+  }
+}
 
 namespace setup_detail {
 

@@ -1,9 +1,9 @@
 // Stage: pipeline, steps 3 and 5 to 8 of contract section 4 for eight triangles at a time
-// (the x86-64-v3 and v4 kernels; in mode clip the triangles inside every plane, the others
-// handed back to the clipper in their place). In: the vertex stage's arrays (vertex_raster.h) for a
-// run of triangles; out, as triangle_setup.h's scalar setupSnapped gives them, each
+// (the x86-64-v3 and v4 kernels; in mode clip the triangles inside every plane, and the
+// pieces the clipper cuts the others into). In: the vertex stage's arrays (vertex_raster.h)
+// for a run of triangles; out, as triangle_setup.h's scalar setupSnapped gives them, each
 // triangle counted under its outcome (outside, edge-on, back-facing, rasterized) and the
-// ones to draw handed on in order.
+// ones to draw (or their pieces) handed on in order.
 //
 // Why: the scalar loop's branches on outside / back-facing / empty follow the scene's
 // random order and mispredict; here the eight outcomes are lane masks, and only the
@@ -24,6 +24,7 @@
 #include <cpuid.h>
 #include <immintrin.h>
 
+#include "renderer/pipeline/clip_triangle.h"
 #include "renderer/pipeline/counts.h"
 #include "renderer/pipeline/raster_batch.h"
 #include "renderer/pipeline/kernel_abi.h"
@@ -34,20 +35,49 @@ namespace zbuf {
 
 inline namespace ZBUF_KERNEL_ABI {
 
+// Mode clip: the pieces that the clipped triangles of one group of eight fan into
+// (clip_triangle.h), appended by the clipper callback in order, the ones that cannot be
+// snapped left out; set up eight at a time by the same lanes as whole triangles.
+struct FanPieces {
+  static constexpr int kCapacity = 8 * (kMaxClippedVertices - 2);
+  static_assert(kCapacity % 8 == 0);
+  int count = 0;
+  alignas(32) float x[3][kCapacity], y[3][kCapacity], z[3][kCapacity];
+  alignas(32) std::uint32_t color[kCapacity];
+
+  void add(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c) {
+    const glm::vec3* corner[3] = {&a, &b, &c};
+    for (int k = 0; k < 3; ++k) x[k][count] = corner[k]->x, y[k][count] = corner[k]->y, z[k][count] = corner[k]->z;
+    ++count;
+  }
+  // Zeros in the lanes after the last piece, up to a whole eight, so that no lane reads
+  // memory never written.
+  void pad() {
+    for (int p = count; p % 8 != 0; ++p)
+      for (int k = 0; k < 3; ++k) x[k][p] = y[k][p] = z[k][p] = 0.0f, color[p] = 0;
+  }
+};
+
 namespace setup_x8_detail {
+
+// Why ZBUF_ALWAYS_INLINE on the corner loads, the area signs, boxes, planes and lanes: the
+// setup loop is one function of many parts, and where gcc 12's budget left a part out of line
+// its vectors went through memory (an out-of-line snappedCorners cost W1's setup a sixth; the
+// shared records' loads out of line, W2's a tenth).
 
 inline __m256i loadInts(const std::int32_t* p) { return _mm256_loadu_si256(reinterpret_cast<const __m256i*>(p)); }
 
 // The k-th vertex's value of each of eight triangles whose vertices are 3 t .. 3 t + 23.
-inline void corners(const std::int32_t* p, __m256i c[3]) {
+ZBUF_ALWAYS_INLINE inline void corners(const std::int32_t* p, __m256i c[3]) {
   vertex_detail::deinterleave3(loadInts(p), loadInts(p + 8), loadInts(p + 16), c[0], c[1], c[2]);
 }
-inline void corners(const float* p, __m256 c[3]) {
+ZBUF_ALWAYS_INLINE inline void corners(const float* p, __m256 c[3]) {
   vertex_detail::deinterleave3(_mm256_loadu_ps(p), _mm256_loadu_ps(p + 8), _mm256_loadu_ps(p + 16), c[0], c[1], c[2]);
 }
 
 // Eight triangles' outcodes and snapped corners (corner k of triangle t + l in lane l of
 // code[k], X[k], Y[k]), from the soup-order arrays or the shared records.
+ZBUF_ALWAYS_INLINE
 inline void snappedCorners(const SoupCorners& s, std::size_t t, __m256i code[3], __m256i X[3], __m256i Y[3]) {
   const std::size_t i = 3 * t - s.base;
   const __m128i codes16 = _mm_loadu_si128(reinterpret_cast<const __m128i*>(&s.arrays.outcode[i]));
@@ -57,6 +87,7 @@ inline void snappedCorners(const SoupCorners& s, std::size_t t, __m256i code[3],
   corners(&s.arrays.X[i], X);
   corners(&s.arrays.Y[i], Y);
 }
+ZBUF_ALWAYS_INLINE
 inline void snappedCorners(const SharedCorners& s, std::size_t t, __m256i code[3], __m256i X[3], __m256i Y[3]) {
   const float* records = reinterpret_cast<const float*>(s.records.snapped.data());
   for (int k = 0; k < 3; ++k) {
@@ -67,19 +98,21 @@ inline void snappedCorners(const SharedCorners& s, std::size_t t, __m256i code[3
 }
 
 // Their raster positions, the same way.
+ZBUF_ALWAYS_INLINE
 inline void rasterCorners(const SoupCorners& s, std::size_t t, __m256 x[3], __m256 y[3], __m256 z[3]) {
   const std::size_t i = 3 * t - s.base;
   corners(&s.arrays.x[i], x);
   corners(&s.arrays.y[i], y);
   corners(&s.arrays.z[i], z);
 }
+ZBUF_ALWAYS_INLINE
 inline void rasterCorners(const SharedCorners& s, std::size_t t, __m256 x[3], __m256 y[3], __m256 z[3]) {
   const float* records = reinterpret_cast<const float*>(s.records.raster.data());
   for (int k = 0; k < 3; ++k) vertex_detail::loadRecords(records, s.corners + 3 * t, k, x[k], y[k], z[k]);
 }
 
 // Sign of twice the signed area, exactly: two 4-lane halves in double.
-inline void areaSigns(__m256i dx1, __m256i dy2, __m256i dy1, __m256i dx2, int& negative, int& zero) {
+ZBUF_ALWAYS_INLINE inline void areaSigns(__m256i dx1, __m256i dy2, __m256i dy1, __m256i dx2, int& negative, int& zero) {
   negative = 0, zero = 0;
   for (int half = 0; half < 2; ++half) {
     auto part = [&](__m256i v) {
@@ -109,15 +142,52 @@ inline void prefetchForWrite(std::uintptr_t address) {
   else __builtin_prefetch(reinterpret_cast<const void*>(address), 1);
 }
 
-// A triangle that needs clipping, handed back in its place in the order (mode clip); none
-// in mode discard, whose `clip` is nullptr.
-template <typename Clip>
-inline void clipLane(Clip& clip, std::size_t t) {
-  if constexpr (!std::is_same_v<Clip, std::nullptr_t>) clip(t);
-}
-
 inline int laneBits(__m256i mask) { return _mm256_movemask_ps(_mm256_castsi256_ps(mask)); }
 inline int count(int bits) { return __builtin_popcount(unsigned(bits)); }
+
+// Eight triangles' pixel boxes, clamped to the canvas (maxX, maxY: its last column and row in
+// every lane, made once by the caller); emptyBits: the lanes whose box holds no pixel centre.
+struct EightBoxes {
+  __m256i x0, y0, x1, y1;
+  int emptyBits;
+};
+
+ZBUF_ALWAYS_INLINE inline EightBoxes pixelBoxes(const __m256i X[3], const __m256i Y[3], __m256i maxX, __m256i maxY) {
+  const __m256i zero = _mm256_setzero_si256(), roundUp = _mm256_set1_epi32(kSubpixelOne - 1);
+  const __m256i loX = _mm256_min_epi32(_mm256_min_epi32(X[0], X[1]), X[2]);
+  const __m256i hiX = _mm256_max_epi32(_mm256_max_epi32(X[0], X[1]), X[2]);
+  const __m256i loY = _mm256_min_epi32(_mm256_min_epi32(Y[0], Y[1]), Y[2]);
+  const __m256i hiY = _mm256_max_epi32(_mm256_max_epi32(Y[0], Y[1]), Y[2]);
+  EightBoxes b;
+  b.x0 = _mm256_max_epi32(zero, _mm256_srai_epi32(_mm256_add_epi32(loX, roundUp), kSubpixelBits));
+  b.y0 = _mm256_max_epi32(zero, _mm256_srai_epi32(_mm256_add_epi32(loY, roundUp), kSubpixelBits));
+  b.x1 = _mm256_min_epi32(maxX, _mm256_srai_epi32(hiX, kSubpixelBits));
+  b.y1 = _mm256_min_epi32(maxY, _mm256_srai_epi32(hiY, kSubpixelBits));
+  b.emptyBits = laneBits(_mm256_or_si256(_mm256_cmpgt_epi32(b.x0, b.x1), _mm256_cmpgt_epi32(b.y0, b.y1)));
+  return b;
+}
+
+// Eight triangles' depth planes, in depthPlane's order of float32 operations.
+struct EightPlanes {
+  __m256 a0, dzdx, dzdy;
+};
+
+ZBUF_ALWAYS_INLINE inline EightPlanes depthPlanes(const __m256 x[3], const __m256 y[3], const __m256 z[3]) {
+  const __m256 half = _mm256_set1_ps(0.5f);
+  const __m256 x0c = _mm256_sub_ps(x[0], half), y0c = _mm256_sub_ps(y[0], half);
+  const __m256 dx01 = _mm256_sub_ps(x[0], x[1]), dy01 = _mm256_sub_ps(y[0], y[1]);
+  const __m256 dx20 = _mm256_sub_ps(x[2], x[0]), dy20 = _mm256_sub_ps(y[2], y[0]);
+  const __m256 ooa =
+      _mm256_div_ps(_mm256_set1_ps(1.0f), _mm256_sub_ps(_mm256_mul_ps(dx01, dy20), _mm256_mul_ps(dx20, dy01)));
+  const __m256 dx01o = _mm256_mul_ps(dx01, ooa), dy01o = _mm256_mul_ps(dy01, ooa);
+  const __m256 dx20o = _mm256_mul_ps(dx20, ooa), dy20o = _mm256_mul_ps(dy20, ooa);
+  const __m256 dz01 = _mm256_sub_ps(z[0], z[1]), dz20 = _mm256_sub_ps(z[2], z[0]);
+  EightPlanes p;
+  p.dzdx = _mm256_sub_ps(_mm256_mul_ps(dz01, dy20o), _mm256_mul_ps(dz20, dy01o));
+  p.dzdy = _mm256_sub_ps(_mm256_mul_ps(dz20, dx01o), _mm256_mul_ps(dz01, dx20o));
+  p.a0 = _mm256_sub_ps(z[0], _mm256_add_ps(_mm256_mul_ps(p.dzdx, x0c), _mm256_mul_ps(p.dzdy, y0c)));
+  return p;
+}
 
 // Eight triangles' snapped corners, pixel boxes and depth planes, out of the registers, and a
 // lane's full setup (triangle_setup.h) from them.
@@ -125,19 +195,18 @@ struct LaneSetups {
   alignas(32) std::int32_t X[3][8], Y[3][8], box[4][8];
   alignas(32) float plane[3][8];
 
-  void store(const __m256i Xv[3], const __m256i Yv[3], __m256i bx0, __m256i by0, __m256i bx1, __m256i by1, __m256 a0,
-             __m256 dzdx, __m256 dzdy) {
+  void store(const __m256i Xv[3], const __m256i Yv[3], const EightBoxes& b, const EightPlanes& p) {
     for (int k = 0; k < 3; ++k) {
       _mm256_store_si256(reinterpret_cast<__m256i*>(X[k]), Xv[k]);
       _mm256_store_si256(reinterpret_cast<__m256i*>(Y[k]), Yv[k]);
     }
-    _mm256_store_si256(reinterpret_cast<__m256i*>(box[0]), bx0);
-    _mm256_store_si256(reinterpret_cast<__m256i*>(box[1]), by0);
-    _mm256_store_si256(reinterpret_cast<__m256i*>(box[2]), bx1);
-    _mm256_store_si256(reinterpret_cast<__m256i*>(box[3]), by1);
-    _mm256_store_ps(plane[0], a0);
-    _mm256_store_ps(plane[1], dzdx);
-    _mm256_store_ps(plane[2], dzdy);
+    _mm256_store_si256(reinterpret_cast<__m256i*>(box[0]), b.x0);
+    _mm256_store_si256(reinterpret_cast<__m256i*>(box[1]), b.y0);
+    _mm256_store_si256(reinterpret_cast<__m256i*>(box[2]), b.x1);
+    _mm256_store_si256(reinterpret_cast<__m256i*>(box[3]), b.y1);
+    _mm256_store_ps(plane[0], p.a0);
+    _mm256_store_ps(plane[1], p.dzdx);
+    _mm256_store_ps(plane[2], p.dzdy);
   }
   void setupOf(int lane, TriangleSetup& setup) const {
     const std::int64_t Xs[3] = {X[0][lane], X[1][lane], X[2][lane]};
@@ -148,66 +217,124 @@ struct LaneSetups {
   }
 };
 
-// The records of raster_batch.h for the lanes in drawBits, in lane order, straight from the
-// lanes: edge k runs from vertex k to vertex k + 1 (edgeFunctions' order), taken at the
-// centre of the box's top-left pixel in int32. A small box keeps every product far inside
-// int32; a large box's lanes may wrap, and those triangles are set up whole instead.
-template <typename Clip>
-inline void emitToBatch(const __m256i X[3], const __m256i Y[3], __m256i bx0, __m256i by0, __m256i bx1, __m256i by1,
-                        __m256 a0, __m256 dzdx, __m256 dzdy, int drawBits, int clipBits, std::size_t t,
-                        const BatchSink& sink, Clip& clip) {
-  const __m256i zero = _mm256_setzero_si256(), ones = _mm256_set1_epi32(-1);
-  const __m256i cornerX = _mm256_slli_epi32(bx0, kSubpixelBits), cornerY = _mm256_slli_epi32(by0, kSubpixelBits);
-  const __m256i extentX = _mm256_sub_epi32(bx1, bx0), extentY = _mm256_sub_epi32(by1, by0);
-  const __m256i limit = _mm256_set1_epi32(kSmallBox);
-  const int smallBits = laneBits(_mm256_and_si256(_mm256_cmpgt_epi32(limit, extentX), _mm256_cmpgt_epi32(limit, extentY)));
+// Eight set-up lanes as raster_batch.h's records, record field f of lane l in field[f][l]:
+// edge k runs from vertex k to vertex k + 1 (edgeFunctions' order), taken at the centre of
+// the box's top-left pixel in int32. A small box keeps every product far inside int32; a
+// large box's lanes may wrap, and those triangles are drawn whole from LaneSetups instead.
+struct LaneRecords {
   alignas(32) std::int32_t field[16][8];
-  for (int k = 0; k < 3; ++k) {
-    const int j = (k + 1) % 3;
-    const __m256i a = _mm256_sub_epi32(Y[j], Y[k]), b = _mm256_sub_epi32(X[k], X[j]);
-    // The fill rule (edgeFunctions): an edge the triangle does not own loses its zero.
-    const __m256i owned =
-        _mm256_or_si256(_mm256_cmpgt_epi32(a, zero), _mm256_and_si256(_mm256_cmpeq_epi32(a, zero), _mm256_cmpgt_epi32(zero, b)));
-    const __m256i f = _mm256_add_epi32(_mm256_mullo_epi32(a, _mm256_sub_epi32(cornerX, X[k])),
-                                       _mm256_mullo_epi32(b, _mm256_sub_epi32(cornerY, Y[k])));
-    _mm256_store_si256(reinterpret_cast<__m256i*>(field[k]), _mm256_add_epi32(f, _mm256_andnot_si256(owned, ones)));
-    _mm256_store_si256(reinterpret_cast<__m256i*>(field[3 + k]), _mm256_slli_epi32(a, kSubpixelBits));
-    _mm256_store_si256(reinterpret_cast<__m256i*>(field[6 + k]), _mm256_slli_epi32(b, kSubpixelBits));
+  int smallBits;
+
+  ZBUF_ALWAYS_INLINE void fill(const __m256i X[3], const __m256i Y[3], const EightBoxes& box, const EightPlanes& plane,
+                               __m256i colors) {
+    const __m256i zero = _mm256_setzero_si256(), ones = _mm256_set1_epi32(-1);
+    const __m256i cornerX = _mm256_slli_epi32(box.x0, kSubpixelBits);
+    const __m256i cornerY = _mm256_slli_epi32(box.y0, kSubpixelBits);
+    const __m256i extentX = _mm256_sub_epi32(box.x1, box.x0), extentY = _mm256_sub_epi32(box.y1, box.y0);
+    const __m256i limit = _mm256_set1_epi32(kSmallBox);
+    smallBits = laneBits(_mm256_and_si256(_mm256_cmpgt_epi32(limit, extentX), _mm256_cmpgt_epi32(limit, extentY)));
+    for (int k = 0; k < 3; ++k) {
+      const int j = (k + 1) % 3;
+      const __m256i a = _mm256_sub_epi32(Y[j], Y[k]), b = _mm256_sub_epi32(X[k], X[j]);
+      // The fill rule (edgeFunctions): an edge the triangle does not own loses its zero.
+      const __m256i owned = _mm256_or_si256(_mm256_cmpgt_epi32(a, zero),
+                                            _mm256_and_si256(_mm256_cmpeq_epi32(a, zero), _mm256_cmpgt_epi32(zero, b)));
+      const __m256i f = _mm256_add_epi32(_mm256_mullo_epi32(a, _mm256_sub_epi32(cornerX, X[k])),
+                                         _mm256_mullo_epi32(b, _mm256_sub_epi32(cornerY, Y[k])));
+      _mm256_store_si256(reinterpret_cast<__m256i*>(field[k]), _mm256_add_epi32(f, _mm256_andnot_si256(owned, ones)));
+      _mm256_store_si256(reinterpret_cast<__m256i*>(field[3 + k]), _mm256_slli_epi32(a, kSubpixelBits));
+      _mm256_store_si256(reinterpret_cast<__m256i*>(field[6 + k]), _mm256_slli_epi32(b, kSubpixelBits));
+    }
+    _mm256_store_ps(reinterpret_cast<float*>(field[9]), plane.a0);
+    _mm256_store_ps(reinterpret_cast<float*>(field[10]), plane.dzdx);
+    _mm256_store_ps(reinterpret_cast<float*>(field[11]), plane.dzdy);
+    _mm256_store_si256(reinterpret_cast<__m256i*>(field[12]), box.x0);
+    _mm256_store_si256(reinterpret_cast<__m256i*>(field[13]), box.y0);
+    _mm256_store_si256(reinterpret_cast<__m256i*>(field[14]), _mm256_or_si256(extentX, _mm256_slli_epi32(extentY, 16)));
+    _mm256_store_si256(reinterpret_cast<__m256i*>(field[15]), colors);
   }
-  _mm256_store_ps(reinterpret_cast<float*>(field[9]), a0);
-  _mm256_store_ps(reinterpret_cast<float*>(field[10]), dzdx);
-  _mm256_store_ps(reinterpret_cast<float*>(field[11]), dzdy);
-  _mm256_store_si256(reinterpret_cast<__m256i*>(field[12]), bx0);
-  _mm256_store_si256(reinterpret_cast<__m256i*>(field[13]), by0);
-  _mm256_store_si256(reinterpret_cast<__m256i*>(field[14]), _mm256_or_si256(extentX, _mm256_slli_epi32(extentY, 16)));
-  _mm256_store_si256(reinterpret_cast<__m256i*>(field[15]),
-                     _mm256_loadu_si256(reinterpret_cast<const __m256i*>(sink.colors + t)));
-  LaneSetups large;  // spilled at the first large lane
-  bool spilled = false;
-  for (int bits = drawBits | clipBits; bits != 0; bits &= bits - 1) {
-    const int lane = __builtin_ctz(unsigned(bits));
-    if (clipBits & (1 << lane)) {
-      clipLane(clip, t + std::size_t(lane));
-    } else if (smallBits & (1 << lane)) {
-      alignas(64) std::int32_t record[16];
-      for (int f = 0; f < 16; ++f) record[f] = field[f][lane];
-      const int minY = record[13], maxY = minY + int(std::uint32_t(record[14]) >> 16);
-      sink.toBatches(minY, maxY, [&](RasterBatch& batch) ZBUF_ALWAYS_INLINE {
-        RasterTriangle* at = &batch.triangles.emplace_back();
-        std::memcpy(at, record, sizeof record);
-        prefetchForWrite(reinterpret_cast<std::uintptr_t>(at) + 4 * sizeof record);
-      });
-    } else {
-      if (!spilled) {
-        large.store(X, Y, bx0, by0, bx1, by1, a0, dzdx, dzdy);
-        spilled = true;
+};
+
+// Eight set-up lanes, for `draw`: a BatchSink takes the records (and the large lanes'
+// setups), any other the setups.
+template <bool kRecords>
+struct DrawLanes {
+  LaneSetups setups;
+  LaneRecords records;
+
+  // Before drawLane, for the lanes in drawBits; `colors` is read by a BatchSink only.
+  ZBUF_ALWAYS_INLINE void fill(const __m256i X[3], const __m256i Y[3], const EightBoxes& box, const EightPlanes& plane,
+                               int drawBits, const std::uint32_t* colors) {
+    if constexpr (kRecords) {
+      records.fill(X, Y, box, plane, _mm256_loadu_si256(reinterpret_cast<const __m256i*>(colors)));
+      if ((drawBits & ~records.smallBits) == 0) return;
+    }
+    setups.store(X, Y, box, plane);
+  }
+
+  // Lane `lane`, scene triangle t, to `draw`.
+  template <typename Draw>
+  ZBUF_ALWAYS_INLINE void drawLane(Draw& draw, int lane, std::size_t t) const {
+    if constexpr (kRecords) {
+      const BatchSink& sink = draw;
+      if (records.smallBits & (1 << lane)) {
+        alignas(64) std::int32_t record[16];
+        for (int f = 0; f < 16; ++f) record[f] = records.field[f][lane];
+        const int minY = record[13], maxY = minY + int(std::uint32_t(record[14]) >> 16);
+        sink.toBatches(minY, maxY, [&](RasterBatch& batch) ZBUF_ALWAYS_INLINE {
+          RasterTriangle* at = &batch.triangles.emplace_back();
+          std::memcpy(at, record, sizeof record);
+          prefetchForWrite(reinterpret_cast<std::uintptr_t>(at) + 4 * sizeof record);
+        });
+        return;
       }
       TriangleSetup setup;
-      large.setupOf(lane, setup);
-      sink.toBatches(setup.minY, setup.maxY,
-                     [&](RasterBatch& batch) { batch.addLarge(setup, std::uint32_t(field[15][lane])); });
+      setups.setupOf(lane, setup);
+      const std::uint32_t color = std::uint32_t(records.field[15][lane]);
+      sink.toBatches(setup.minY, setup.maxY, [&](RasterBatch& batch) { batch.addLarge(setup, color); });
+    } else {
+      TriangleSetup setup;
+      setups.setupOf(lane, setup);
+      draw(setup, t);
     }
   }
+};
+
+// Eight pieces' setups and outcomes (lanes beyond the last piece in none).
+template <bool kRecords>
+struct PieceSetups {
+  DrawLanes<kRecords> lanes;
+  int frontBits = 0, drawBits = 0, flatBits = 0;
+
+  SetupOutcome outcome(int lane) const {
+    if (frontBits & (1 << lane)) return drawBits & (1 << lane) ? SetupOutcome::Rasterize : SetupOutcome::Empty;
+    return flatBits & (1 << lane) ? SetupOutcome::Degenerate2d : SetupOutcome::Backfacing;
+  }
+};
+
+// Pieces 8 g .. 8 g + 7 (those there are) snapped (snapToSubpixel), culled, boxed and given
+// their planes as whole triangles are.
+template <bool kRecords>
+inline void setUpPieces(const FanPieces& pieces, int g, __m256i maxX, __m256i maxY, PieceSetups<kRecords>& out) {
+  const int first = 8 * g, valid = (1 << std::min(8, pieces.count - first)) - 1;
+  __m256 x[3], y[3], z[3];
+  __m256i X[3], Y[3];
+  for (int k = 0; k < 3; ++k) {
+    x[k] = _mm256_load_ps(&pieces.x[k][first]), y[k] = _mm256_load_ps(&pieces.y[k][first]);
+    z[k] = _mm256_load_ps(&pieces.z[k][first]);
+    X[k] = vertex_detail::snapToSubpixel8(x[k]), Y[k] = vertex_detail::snapToSubpixel8(y[k]);
+  }
+  int negative = 0, flat = 0;
+  areaSigns(_mm256_sub_epi32(X[1], X[0]), _mm256_sub_epi32(Y[2], Y[0]), _mm256_sub_epi32(Y[1], Y[0]),
+            _mm256_sub_epi32(X[2], X[0]), negative, flat);
+  out.frontBits = valid & negative;
+  out.flatBits = valid & flat;
+  out.drawBits = 0;
+  if (out.frontBits == 0) return;
+  const EightBoxes box = pixelBoxes(X, Y, maxX, maxY);
+  out.drawBits = out.frontBits & ~box.emptyBits;
+  if (out.drawBits == 0) return;
+  out.lanes.fill(X, Y, box, depthPlanes(x, y, z), out.drawBits, &pieces.color[first]);
 }
 
 }  // namespace setup_x8_detail
@@ -218,17 +345,32 @@ inline void emitToBatch(const __m256i X[3], const __m256i Y[3], __m256i bx0, __m
 // Returns the first triangle not done.
 //
 // Mode clip passes `clip`, and corners whose codes are clipVertices' (vertex_raster.h): a
-// triangle outside one plane with all three corners is outside; one with a corner outside
-// some plane is handed to clip(t), in its place in the order, uncounted (the clipper counts
-// it); one inside every plane is set up here, unless a corner is kClipUnsnappable (outside).
+// triangle outside one plane with all three corners is outside; one inside every plane is set
+// up here, unless a corner is kClipUnsnappable (outside); one with a corner outside some plane
+// goes to clip(t, pieces), which appends the pieces of its fan that can be snapped to `pieces`
+// and counts the triangle as clipped, and as outside if it appended none. Its pieces are then
+// set up here, eight at a time, drawn in its place in the order, and the triangle counted by
+// their outcomes (countClipped).
 template <typename Corners, typename Draw, typename Clip = std::nullptr_t>
 std::size_t setupEightAtATime(const Corners& corners, const std::uint8_t* discard, std::size_t first, std::size_t last,
                               int width, int height, Counts& counts, Draw&& draw, Clip clip = nullptr) {
   constexpr bool kClips = !std::is_same_v<Clip, std::nullptr_t>;
   using namespace setup_x8_detail;
+  // A BatchSink takes raster_batch.h's records from the lanes, any other `draw` setups.
+  constexpr bool kRecords = std::is_same_v<std::remove_cvref_t<Draw>, BatchSink>;
+  using Lanes = DrawLanes<kRecords>;
+  const std::uint32_t* colors = nullptr;
+  if constexpr (kRecords) colors = static_cast<const BatchSink&>(draw).colors;
   const __m256i zero = _mm256_setzero_si256();
   const __m256i maxX = _mm256_set1_epi32(width - 1), maxY = _mm256_set1_epi32(height - 1);
-  const __m256i roundUp = _mm256_set1_epi32(kSubpixelOne - 1);
+  // Mode clip's pieces of one group, and where each lane's are: [begin[lane], end[lane]).
+  struct Pieces {
+    FanPieces fan;
+    PieceSetups<kRecords> setups[FanPieces::kCapacity / 8];
+    int begin[8], end[8];
+  };
+  std::conditional_t<kClips, Pieces, char> pieces;
+  Lanes lanes;
   std::size_t t = first;
   for (; t + 8 <= last; t += 8) {
     // Frustum rule: the three outcodes of each triangle.
@@ -254,50 +396,53 @@ std::size_t setupEightAtATime(const Corners& corners, const std::uint8_t* discar
     counts.outside += unsigned(count(outBits));
     counts.degenerate2d += unsigned(count(inBits & flat));
     counts.backfacing += unsigned(count(inBits & ~negative & ~flat));
-    counts.rasterized += unsigned(count(frontBits));  // an empty box counts as rasterized, as in count()
-    if ((frontBits | clipBits) == 0) continue;
-    // The pixel box, clamped to the canvas; an empty one draws nothing.
-    const __m256i loX = _mm256_min_epi32(_mm256_min_epi32(X[0], X[1]), X[2]);
-    const __m256i hiX = _mm256_max_epi32(_mm256_max_epi32(X[0], X[1]), X[2]);
-    const __m256i loY = _mm256_min_epi32(_mm256_min_epi32(Y[0], Y[1]), Y[2]);
-    const __m256i hiY = _mm256_max_epi32(_mm256_max_epi32(Y[0], Y[1]), Y[2]);
-    const __m256i bx0 = _mm256_max_epi32(zero, _mm256_srai_epi32(_mm256_add_epi32(loX, roundUp), kSubpixelBits));
-    const __m256i by0 = _mm256_max_epi32(zero, _mm256_srai_epi32(_mm256_add_epi32(loY, roundUp), kSubpixelBits));
-    const __m256i bx1 = _mm256_min_epi32(maxX, _mm256_srai_epi32(hiX, kSubpixelBits));
-    const __m256i by1 = _mm256_min_epi32(maxY, _mm256_srai_epi32(hiY, kSubpixelBits));
-    const int emptyBits = laneBits(_mm256_or_si256(_mm256_cmpgt_epi32(bx0, bx1), _mm256_cmpgt_epi32(by0, by1)));
-    const int drawBits = frontBits & ~emptyBits;
-    if ((drawBits | clipBits) == 0) continue;
-    // The depth plane, in depthPlane's order of float32 operations.
-    __m256 x[3], y[3], z[3];
-    rasterCorners(corners, t, x, y, z);
-    const __m256 half = _mm256_set1_ps(0.5f);
-    const __m256 x0c = _mm256_sub_ps(x[0], half), y0c = _mm256_sub_ps(y[0], half);
-    const __m256 dx01 = _mm256_sub_ps(x[0], x[1]), dy01 = _mm256_sub_ps(y[0], y[1]);
-    const __m256 dx20 = _mm256_sub_ps(x[2], x[0]), dy20 = _mm256_sub_ps(y[2], y[0]);
-    const __m256 ooa =
-        _mm256_div_ps(_mm256_set1_ps(1.0f), _mm256_sub_ps(_mm256_mul_ps(dx01, dy20), _mm256_mul_ps(dx20, dy01)));
-    const __m256 dx01o = _mm256_mul_ps(dx01, ooa), dy01o = _mm256_mul_ps(dy01, ooa);
-    const __m256 dx20o = _mm256_mul_ps(dx20, ooa), dy20o = _mm256_mul_ps(dy20, ooa);
-    const __m256 dz01 = _mm256_sub_ps(z[0], z[1]), dz20 = _mm256_sub_ps(z[2], z[0]);
-    const __m256 dzdx = _mm256_sub_ps(_mm256_mul_ps(dz01, dy20o), _mm256_mul_ps(dz20, dy01o));
-    const __m256 dzdy = _mm256_sub_ps(_mm256_mul_ps(dz20, dx01o), _mm256_mul_ps(dz01, dx20o));
-    const __m256 a0 = _mm256_sub_ps(z[0], _mm256_add_ps(_mm256_mul_ps(dzdx, x0c), _mm256_mul_ps(dzdy, y0c)));
-    if constexpr (std::is_same_v<std::remove_cvref_t<Draw>, BatchSink>) {
-      emitToBatch(X, Y, bx0, by0, bx1, by1, a0, dzdx, dzdy, drawBits, clipBits, t, draw, clip);
-      continue;
+    counts.rasterized += unsigned(count(frontBits));  // an empty box counts as rasterized (countOutcome)
+    if constexpr (kClips) {
+      if (clipBits) {
+        // The clipped lanes' pieces, set up before any lane is drawn, so that they go in order.
+        pieces.fan.count = 0;
+        for (int bits = clipBits; bits != 0; bits &= bits - 1) {
+          const int lane = __builtin_ctz(unsigned(bits));
+          const int begin = pieces.begin[lane] = pieces.fan.count;
+          clip(t + std::size_t(lane), pieces.fan);
+          pieces.end[lane] = pieces.fan.count;
+          if constexpr (kRecords)
+            for (int p = begin; p < pieces.fan.count; ++p) pieces.fan.color[p] = colors[t + std::size_t(lane)];
+        }
+        pieces.fan.pad();
+        for (int g = 0; 8 * g < pieces.fan.count; ++g) setUpPieces(pieces.fan, g, maxX, maxY, pieces.setups[g]);
+        for (int bits = clipBits; bits != 0; bits &= bits - 1) {
+          const int lane = __builtin_ctz(unsigned(bits));
+          SetupOutcome outcomes[FanPieces::kCapacity];
+          const int n = pieces.end[lane] - pieces.begin[lane];
+          for (int i = 0; i < n; ++i) {
+            const int p = pieces.begin[lane] + i;
+            outcomes[i] = pieces.setups[p / 8].outcome(p % 8);
+          }
+          if (n > 0) countClipped(outcomes, n, counts);  // with none, clip() counted it outside
+        }
+      }
     }
-    LaneSetups lanes;
-    lanes.store(X, Y, bx0, by0, bx1, by1, a0, dzdx, dzdy);
-    TriangleSetup setup;
+    if ((frontBits | clipBits) == 0) continue;
+    const EightBoxes box = pixelBoxes(X, Y, maxX, maxY);
+    const int drawBits = frontBits & ~box.emptyBits;
+    if (drawBits) {
+      __m256 x[3], y[3], z[3];
+      rasterCorners(corners, t, x, y, z);
+      lanes.fill(X, Y, box, depthPlanes(x, y, z), drawBits, kRecords ? colors + t : nullptr);
+    }
     for (int bits = drawBits | clipBits; bits != 0; bits &= bits - 1) {
       const int lane = __builtin_ctz(unsigned(bits));
-      if (clipBits & (1 << lane)) {
-        clipLane(clip, t + std::size_t(lane));
-        continue;
+      if constexpr (kClips) {
+        if (clipBits & (1 << lane)) {
+          for (int p = pieces.begin[lane]; p < pieces.end[lane]; ++p) {
+            const PieceSetups<kRecords>& s = pieces.setups[p / 8];
+            if (s.drawBits & (1 << (p % 8))) s.lanes.drawLane(draw, p % 8, t + std::size_t(lane));
+          }
+          continue;
+        }
       }
-      lanes.setupOf(lane, setup);
-      draw(setup, t + std::size_t(lane));
+      lanes.drawLane(draw, lane, t + std::size_t(lane));
     }
   }
   return t;

@@ -200,6 +200,13 @@ struct EightCorners {
   __m256i X, Y, outcode;
 };
 
+// snapToSubpixel() for eight raster coordinates.
+inline __m256i snapToSubpixel8(__m256 raster) {
+  constexpr int kNearest = _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC;
+  const __m256 scaled = _mm256_mul_ps(_mm256_sub_ps(raster, _mm256_set1_ps(0.5f)), _mm256_set1_ps(float(kSubpixelOne)));
+  return _mm256_cvtps_epi32(_mm256_round_ps(scaled, kNearest));
+}
+
 // rasterFromClip() and snapToSubpixel() for eight clip-space vertices; X, Y 0 where code is not 0.
 inline EightCorners rasterAndSnap(const RasterFromNdc& v, __m256 cx, __m256 cy, __m256 cz, __m256 cw, __m256i code) {
   const __m256 invW = _mm256_div_ps(_mm256_set1_ps(1.0f), cw);
@@ -207,11 +214,8 @@ inline EightCorners rasterAndSnap(const RasterFromNdc& v, __m256 cx, __m256 cy, 
   const __m256 ry = _mm256_fmadd_ps(_mm256_mul_ps(cy, invW), _mm256_set1_ps(v.scaleY), _mm256_set1_ps(v.offsetY));
   const __m256 rz = _mm256_fmadd_ps(_mm256_mul_ps(cz, invW), _mm256_set1_ps(v.scaleZ), _mm256_set1_ps(v.offsetZ));
   const __m256i inside = _mm256_cmpeq_epi32(code, _mm256_setzero_si256());
-  const __m256 half = _mm256_set1_ps(0.5f), one = _mm256_set1_ps(float(kSubpixelOne));
-  constexpr int kNearest = _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC;
-  const __m256i sx = _mm256_cvtps_epi32(_mm256_round_ps(_mm256_mul_ps(_mm256_sub_ps(rx, half), one), kNearest));
-  const __m256i sy = _mm256_cvtps_epi32(_mm256_round_ps(_mm256_mul_ps(_mm256_sub_ps(ry, half), one), kNearest));
-  return {rx, ry, rz, _mm256_and_si256(sx, inside), _mm256_and_si256(sy, inside), code};
+  return {rx, ry, rz, _mm256_and_si256(snapToSubpixel8(rx), inside), _mm256_and_si256(snapToSubpixel8(ry), inside),
+          code};
 }
 
 inline EightCorners eight(const glm::mat4& clipFromWorld, const RasterFromNdc& v, const float* pWorld) {
@@ -292,8 +296,11 @@ inline void store(const EightCorners& c, std::size_t first, VertexRecords& out) 
 
 // The inverse, for eight triangles' corner k: the first three values of each record in that
 // triangle's lane, from the records at the eight indices corners[3 l + k] (l the lane).
+// Always inlined, and its lambda too: out of line, the setup's loads of eight triangles'
+// corners went through memory (triangle_setup_x8.h).
+ZBUF_ALWAYS_INLINE
 inline void loadRecords(const float* records, const std::uint32_t* corners, int k, __m256& a, __m256& b, __m256& c) {
-  const auto pair = [&](int lo) {
+  const auto pair = [&](int lo) ZBUF_ALWAYS_INLINE {
     return _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_load_ps(records + 4 * std::size_t(corners[3 * lo + k]))),
                                 _mm_load_ps(records + 4 * std::size_t(corners[3 * (lo + 4) + k])), 1);
   };

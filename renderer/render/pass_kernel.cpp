@@ -49,57 +49,63 @@ SetupOutcome setupAndDraw(const glm::vec3 pRaster[3], const RenderJob& job, std:
   return outcome;
 }
 
-void count(SetupOutcome outcome, Counts& counts) {
-  switch (outcome) {
-    case SetupOutcome::Degenerate2d: ++counts.degenerate2d; break;
-    case SetupOutcome::Backfacing: ++counts.backfacing; break;
-    case SetupOutcome::Empty:
-    case SetupOutcome::Rasterize: ++counts.rasterized; break;
-  }
-}
-
-// Mode clip (contract 4.3): Mesa's clipper, then every piece of the fan through steps 4.5
-// to 4.9. The triangle is counted once: outside if nothing is left, rasterized if any piece
-// is, else as its first piece.
-template <typename Draw>
-void clipAndDraw(const glm::vec4* c, const RasterFromNdc& rasterFromNdc, const RenderJob& job, std::size_t t,
-                 Counts& counts, TriangleSetup& setup, Draw& draw) {
-  const std::uint8_t masks[3] = {clipMask(c[0]), clipMask(c[1]), clipMask(c[2])};
-  const bool needsClip = (masks[0] | masks[1] | masks[2]) != 0;
-  glm::vec3 pRaster[3] = {};
-  for (int v = 0; v < 3; ++v)
-    if (!masks[v]) pRaster[v] = rasterFromClip(rasterFromNdc, c[v]);  // the vertex stage's arithmetic
-  ClippedPolygon poly;
-  switch (needsClip ? clipTriangle(c, pRaster, masks, rasterFromNdc, poly) : ClipOutcome::Inside) {
-    case ClipOutcome::Outside: ++counts.outside; return;
-    case ClipOutcome::Inside:
-      // Only the eye point itself (w = 0, on every plane) divides to a non-finite position.
-      if (!snappable(pRaster[0]) || !snappable(pRaster[1]) || !snappable(pRaster[2])) {
-        ++counts.outside;
-        return;
-      }
-      count(setupAndDraw(pRaster, job, t, setup, draw), counts);
-      return;
-    case ClipOutcome::Clipped: break;
+// Mode clip (contract 4.3), a triangle with a corner outside some plane (masks: clipMask's;
+// pRaster: the raster positions of the corners inside every plane): Mesa's clipper, into
+// `poly`, whose fan's pieces are then each set up. Counts the triangle as clipped and its
+// pieces; false, the triangle counted outside, if nothing is left.
+bool clipCounted(const glm::vec4* c, const std::uint8_t masks[3], const glm::vec3 pRaster[3],
+                 const RasterFromNdc& rasterFromNdc, Counts& counts, ClippedPolygon& poly) {
+  if (clipTriangle(c, pRaster, masks, rasterFromNdc, poly) == ClipOutcome::Outside) {
+    ++counts.outside;
+    return false;
   }
   ++counts.clipped;
   if (poly.count < 3) {
     ++counts.outside;
-    return;
+    return false;
   }
-  std::optional<SetupOutcome> first;
-  bool drawn = false;
+  counts.pieces += std::uint64_t(poly.count - 2);
+  return true;
+}
+
+// The same, then every piece of the fan (P[i-1], P[i], P0) that can be snapped through steps
+// 4.5 to 4.9, one at a time; the triangle counted by its pieces' outcomes (countClipped).
+template <typename Draw>
+void drawClipped(const glm::vec4* c, const std::uint8_t masks[3], const glm::vec3 pRaster[3],
+                 const RasterFromNdc& rasterFromNdc, const RenderJob& job, std::size_t t, Counts& counts,
+                 TriangleSetup& setup, Draw& draw) {
+  ClippedPolygon poly;
+  if (!clipCounted(c, masks, pRaster, rasterFromNdc, counts, poly)) return;
+  SetupOutcome outcomes[kMaxClippedVertices];
+  int n = 0;
   for (int i = 2; i < poly.count; ++i) {
     const glm::vec3 piece[3] = {poly.pRaster[i - 1], poly.pRaster[i], poly.pRaster[0]};
-    ++counts.pieces;
     if (!snappable(piece[0]) || !snappable(piece[1]) || !snappable(piece[2])) continue;
-    const SetupOutcome o = setupAndDraw(piece, job, t, setup, draw);
-    if (!first) first = o;
-    drawn = drawn || o == SetupOutcome::Rasterize || o == SetupOutcome::Empty;
+    outcomes[n++] = setupAndDraw(piece, job, t, setup, draw);
   }
-  if (drawn) ++counts.rasterized;
-  else if (first) count(*first, counts);
-  else ++counts.outside;
+  countClipped(outcomes, n, counts);
+}
+
+// Mode clip for one triangle from its clip-space corners alone: the clip codes and raster
+// positions first, as the vertex stage forms them (eightClipped), then drawClipped if a
+// corner is outside some plane.
+template <typename Draw>
+void clipAndDraw(const glm::vec4* c, const RasterFromNdc& rasterFromNdc, const RenderJob& job, std::size_t t,
+                 Counts& counts, TriangleSetup& setup, Draw& draw) {
+  const std::uint8_t masks[3] = {clipMask(c[0]), clipMask(c[1]), clipMask(c[2])};
+  glm::vec3 pRaster[3] = {};
+  for (int v = 0; v < 3; ++v)
+    if (!masks[v]) pRaster[v] = rasterFromClip(rasterFromNdc, c[v]);  // the vertex stage's arithmetic
+  if ((masks[0] | masks[1] | masks[2]) != 0) {
+    drawClipped(c, masks, pRaster, rasterFromNdc, job, t, counts, setup, draw);
+    return;
+  }
+  // Only the eye point itself (w = 0, on every plane) divides to a non-finite position.
+  if (!snappable(pRaster[0]) || !snappable(pRaster[1]) || !snappable(pRaster[2])) {
+    ++counts.outside;
+    return;
+  }
+  countOutcome(setupAndDraw(pRaster, job, t, setup, draw), counts);
 }
 
 // Steps 3 to 6 for triangles [first, last): frustum rule (or clipping), divide and
@@ -116,8 +122,26 @@ void setupTriangles(const RenderJob& job, const std::vector<std::uint8_t>* disca
     const auto clip = [&](std::size_t t) { clipAndDraw(&scratch.pClip[3 * t], rasterFromNdc, job, t, counts, setup, draw); };
 #ifdef __AVX2__
     // `corners` holds clipVertices' codes: the triangles inside every plane are set up eight
-    // at a time, the ones to clip handed back in order.
-    first = setupEightAtATime(corners, nullptr, first, last, job.width, job.height, counts, draw, clip);
+    // at a time; the ones to clip are handed back, and their pieces set up there too, eight
+    // at a time. Each corner's planes and raster position come from the vertex stage.
+    const auto clipCoded = [&](std::size_t t, FanPieces& pieces) {
+      std::uint8_t masks[3];
+      glm::vec3 pRaster[3];
+      for (int k = 0; k < 3; ++k) {
+        const CornerValues v = corners(3 * t + std::size_t(k));
+        masks[k] = std::uint8_t(v.outcode & kClipPlaneBits);
+        pRaster[k] = {v.x, v.y, v.z};
+      }
+      ClippedPolygon poly;
+      if (!clipCounted(&scratch.pClip[3 * t], masks, pRaster, rasterFromNdc, counts, poly)) return;
+      bool snaps[kMaxClippedVertices];
+      for (int i = 0; i < poly.count; ++i) snaps[i] = snappable(poly.pRaster[i]);
+      const int before = pieces.count;
+      for (int i = 2; i < poly.count; ++i)
+        if (snaps[i - 1] && snaps[i] && snaps[0]) pieces.add(poly.pRaster[i - 1], poly.pRaster[i], poly.pRaster[0]);
+      if (pieces.count == before) ++counts.outside;
+    };
+    first = setupEightAtATime(corners, nullptr, first, last, job.width, job.height, counts, draw, clipCoded);
 #endif
     for (std::size_t t = first; t < last; ++t) clip(t);
     return;
@@ -136,7 +160,7 @@ void setupTriangles(const RenderJob& job, const std::vector<std::uint8_t>* disca
     const std::int32_t X[3] = {c[0].X, c[1].X, c[2].X}, Y[3] = {c[0].Y, c[1].Y, c[2].Y};
     const SetupOutcome outcome = setupSnapped(X, Y, pRaster, job.width, job.height, setup);
     if (outcome == SetupOutcome::Rasterize) draw(setup, t);
-    count(outcome, counts);
+    countOutcome(outcome, counts);
   }
 }
 

@@ -5,6 +5,7 @@
 
 #include <chrono>
 #include <limits>
+#include <random>
 #include <thread>
 
 #include "renderer/pipeline/frustum_rule.h"
@@ -476,6 +477,59 @@ TEST_CASE("in mode clip every kernel draws the portable kernel's picture, depth 
           const Counts cb = k->run(soup, colors, job, nullptr, b, sb);
           checkSamePass(ca, a, cb, b);
         }
+    }
+  }
+}
+
+TEST_CASE("in mode clip every kernel draws groups of eight triangles that each fan into many pieces as the portable "
+          "kernel does",
+          "[raster][kernels][clipping]") {
+  // Clip space is world space here (identity matrices, w = 1); each triangle is large
+  // (corners up to 5 from the origin) and its centroid inside the frustum: most cross several of the six planes, so that whole groups of eight
+  // are clipped and the eight-at-a-time setup holds dozens of pieces for one group (up to
+  // seven per triangle) and draws each in its triangle's place; back-facing pieces, and
+  // slivers whose box holds no pixel centre, among them.
+  const std::uint32_t seed = 20261224;
+  CAPTURE(seed);
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<float> unit(-1.0f, 1.0f);
+  const auto draw = [&] {  // one draw per statement: the order of a call's arguments is unspecified
+    const float x = unit(rng), y = unit(rng), z = unit(rng);
+    return glm::vec3(x, y, z);
+  };
+  TriangleSoup soup;
+  for (int t = 0; t < 1003; ++t) {
+    const glm::vec3 centroid = 0.5f * draw();
+    glm::vec3 p[3];
+    for (glm::vec3& v : p) v = 5.0f * draw();
+    const glm::vec3 shift = centroid - (p[0] + p[1] + p[2]) / 3.0f;
+    soup.add(p[0] + shift, p[1] + shift, p[2] + shift, std::uint32_t(t));
+  }
+  const std::vector<std::uint32_t> colors = triangleColors(soup, ColorMode::Random);
+  std::vector<const PassKernel*> fast;
+  for (const PassKernel* k : {x86_64_v3PassKernel(), x86_64_v4PassKernel()})
+    if (k) fast.push_back(k);
+  if (fast.empty()) {
+    WARN("skipped: this CPU has no x86-64-v3 (AVX2, FMA): only the portable kernel exists here");
+    return;
+  }
+  for (DepthFormat format : {DepthFormat::Z24, DepthFormat::F32}) {
+    RenderJob job;
+    job.width = 67, job.height = 43, job.depthFormat = format;
+    job.frustumMode = FrustumMode::Clip;
+    Framebuffer a;
+    PassScratch sa;
+    const Counts ca = portablePassKernel().run(soup, colors, job, nullptr, a, sa);
+    REQUIRE(ca.clipped == soup.size());
+    CHECK(ca.pieces > 3 * ca.clipped);
+    CHECK(ca.rasterized > 400);
+    CHECK(ca.backfacing > 400);
+    for (const PassKernel* k : fast) {
+      CAPTURE(k->name, toString(format));
+      Framebuffer b;
+      PassScratch sb;
+      const Counts cb = k->run(soup, colors, job, nullptr, b, sb);
+      checkSamePass(ca, a, cb, b);
     }
   }
 }
