@@ -1,8 +1,9 @@
-// Stage: pipeline, steps 2 to 5 of contract section 4 done once per vertex, for mode discard.
-// World-space float32 vertices in; out, per vertex, its outcode, its raster position (the
-// divide and the viewport) and its snapped sub-pixel position: in structure-of-arrays form
-// for the soup's own order, or as records for its shared form (TriangleSoup::sharedCorners),
-// one per distinct position, which a closed mesh has a sixth as many of as corners.
+// Stage: pipeline, steps 2 to 5 of contract section 4 done once per vertex. World-space
+// float32 vertices in; out, per vertex, its outcode (in mode clip its clip planes' bits), its
+// raster position (the divide and the viewport) and its snapped sub-pixel position: in
+// structure-of-arrays form for the soup's own order, or as records for its shared form
+// (TriangleSoup::sharedCorners), one per distinct position, which a closed mesh has a sixth as
+// many of as corners.
 //
 // Why a stage of its own: a soup vertex belongs to one triangle, but the per-triangle loop
 // that did this work paid three divides and six roundings per triangle one at a time; here
@@ -25,6 +26,7 @@
 #include <immintrin.h>
 #endif
 
+#include "renderer/pipeline/clip_triangle.h"
 #include "renderer/pipeline/frustum_rule.h"
 #include "renderer/pipeline/kernel_abi.h"
 #include "renderer/pipeline/vertex_transform.h"
@@ -118,6 +120,18 @@ struct SharedCorners {
 inline namespace ZBUF_KERNEL_ABI {
 
 namespace vertex_detail {
+
+// Mode clip's values of one vertex, lane by lane eightClipped's: clipMask's plane bits, or
+// kClipUnsnappable for a vertex inside every plane whose raster position does not snap.
+inline CornerValues oneClipped(const glm::mat4& clipFromWorld, const RasterFromNdc& rasterFromNdc,
+                               const glm::vec3& pWorld) {
+  const glm::vec4 pClip = transformToClip(clipFromWorld, pWorld);
+  std::uint32_t code = clipMask(pClip);
+  const glm::vec3 pRaster = rasterFromClip(rasterFromNdc, pClip);
+  if (code == 0 && !snappable(pRaster)) code = kClipUnsnappable;
+  return {pRaster.x, pRaster.y, pRaster.z, code ? 0 : snapToSubpixel(pRaster.x), code ? 0 : snapToSubpixel(pRaster.y),
+          code};
+}
 
 inline CornerValues one(const glm::mat4& clipFromWorld, const RasterFromNdc& rasterFromNdc, const glm::vec3& pWorld) {
   const glm::vec4 pClip = transformToClip(clipFromWorld, pWorld);
@@ -249,7 +263,8 @@ inline void storeRecords(__m256 a, __m256 b, __m256 c, __m256 d, float* out) {
 }
 
 // Mode clip, eight vertices from world space (24 floats): their clip-space positions
-// (transformToClip's arithmetic, as eight() does) stored at pClip[0 .. 7] for the clipper;
+// (transformToClip's arithmetic, as eight() does) stored at pClip[0 .. 7] for the clipper
+// (unless pClip is null);
 // the code is clipMask's six plane bits (its distances in planeDistance's order of products
 // and sums, so the same bits), or kClipUnsnappable; the raster position is rasterFromClip's,
 // snapped where the code is 0, as clipAndDraw forms them.
@@ -260,7 +275,7 @@ inline EightCorners eightClipped(const glm::mat4& clipFromWorld, const RasterFro
   const __m256 cx = row(clipFromWorld, 0, px, py, pz), cy = row(clipFromWorld, 1, px, py, pz);
   const __m256 cz = row(clipFromWorld, 2, px, py, pz), cw = row(clipFromWorld, 3, px, py, pz);
   static_assert(sizeof(glm::vec4) == 4 * sizeof(float));
-  storeRecords(cx, cy, cz, cw, reinterpret_cast<float*>(pClip));
+  if (pClip) storeRecords(cx, cy, cz, cw, reinterpret_cast<float*>(pClip));
   static constexpr float kPlanes[6][4] = {{-1, 0, 0, 1}, {1, 0, 0, 1}, {0, -1, 0, 1},
                                           {0, 1, 0, 1},  {0, 0, 1, 1}, {0, 0, -1, 1}};
   __m256i mask = _mm256_setzero_si256();
@@ -344,6 +359,20 @@ inline void clipVertices(const glm::mat4& clipFromWorld, [[maybe_unused]] const 
                          v, out);
 #endif
   for (; v < last; ++v) pClip[v] = transformToClip(clipFromWorld, positions[v]);
+}
+
+// Mode clip, a soup's shared form: the values of vertices [first, last) of `positions` (the
+// distinct ones) into `out`, every one of them, since any triangle may name any of them.
+inline void clipVertexRecords(const glm::mat4& clipFromWorld, const RasterFromNdc& rasterFromNdc,
+                              const glm::vec3* positions, std::size_t first, std::size_t last, VertexRecords& out) {
+  std::size_t v = first;
+#ifdef __AVX2__
+  for (; v + 8 <= last; v += 8)
+    vertex_detail::store(vertex_detail::eightClipped(clipFromWorld, rasterFromNdc,
+                                                     reinterpret_cast<const float*>(positions + v), nullptr),
+                         v, out);
+#endif
+  for (; v < last; ++v) vertex_detail::store(vertex_detail::oneClipped(clipFromWorld, rasterFromNdc, positions[v]), v, out);
 }
 
 // The outcodes alone, of vertices [first, last), into codes[first ..]: for the frustum rule

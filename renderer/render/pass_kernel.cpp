@@ -113,13 +113,28 @@ void clipAndDraw(const glm::vec4* c, const RasterFromNdc& rasterFromNdc, const R
 // the ones to rasterize (several pieces of one triangle in mode clip). In mode discard the
 // vertex stage (vertex_raster.h) has done the per-vertex part already; `corners` (SoupCorners
 // or SharedCorners) finds its values.
+//
+// Mode clip reads the corners' clip-space positions from scratch.pClip in the soup's own order
+// (batchVertices stored them); with its shared form (SharedCorners) it transforms a clipped
+// triangle's three again, with the vertex stage's arithmetic (transformToClip), from
+// `positions`.
 template <typename Corners, typename Draw>
 void setupTriangles(const RenderJob& job, const std::vector<std::uint8_t>* discard, const PassScratch& scratch,
-                    const Corners& corners, std::size_t first, std::size_t last, Counts& counts, Draw&& draw) {
+                    const glm::mat4& clipFromWorld, const glm::vec3* positions, const Corners& corners,
+                    std::size_t first, std::size_t last, Counts& counts, Draw&& draw) {
   TriangleSetup setup;
   if (job.frustumMode == FrustumMode::Clip) {
     const RasterFromNdc rasterFromNdc = RasterFromNdc::forCanvas(job.width, job.height);
-    const auto clip = [&](std::size_t t) { clipAndDraw(&scratch.pClip[3 * t], rasterFromNdc, job, t, counts, setup, draw); };
+    constexpr bool kShared = std::is_same_v<Corners, SharedCorners>;
+    const auto clipCorners = [&](std::size_t t, glm::vec4 own[3]) -> const glm::vec4* {
+      if constexpr (!kShared) return &scratch.pClip[3 * t];
+      for (std::size_t k = 0; k < 3; ++k) own[k] = transformToClip(clipFromWorld, positions[3 * t + k]);
+      return own;
+    };
+    const auto clip = [&](std::size_t t) {
+      glm::vec4 own[3];
+      clipAndDraw(clipCorners(t, own), rasterFromNdc, job, t, counts, setup, draw);
+    };
 #ifdef __AVX2__
     // `corners` holds clipVertices' codes: the triangles inside every plane are set up eight
     // at a time; the ones to clip are handed back, and their pieces set up there too, eight
@@ -132,8 +147,9 @@ void setupTriangles(const RenderJob& job, const std::vector<std::uint8_t>* disca
         masks[k] = std::uint8_t(v.outcode & kClipPlaneBits);
         pRaster[k] = {v.x, v.y, v.z};
       }
+      glm::vec4 own[3];
       ClippedPolygon poly;
-      if (!clipCounted(&scratch.pClip[3 * t], masks, pRaster, rasterFromNdc, counts, poly)) return;
+      if (!clipCounted(clipCorners(t, own), masks, pRaster, rasterFromNdc, counts, poly)) return;
       bool snaps[kMaxClippedVertices];
       for (int i = 0; i < poly.count; ++i) snaps[i] = snappable(poly.pRaster[i]);
       const int before = pieces.count;
@@ -164,10 +180,25 @@ void setupTriangles(const RenderJob& job, const std::vector<std::uint8_t>* disca
   }
 }
 
-// In mode discard, whether the pass reads the soup's shared form: every distinct position
-// through the vertex stage once, into scratch.records, before any triangle.
-bool readsShared(const TriangleSoup& soup, const RenderJob& job) {
+// Whether the pass reads the soup's shared form: every distinct position through the vertex
+// stage once, into scratch.records, before any triangle. In mode clip only the eight-at-a-time
+// setup reads the records; the portable kernel's clipper reads the corners' clip-space
+// positions alone.
+bool readsShared(const TriangleSoup& soup, [[maybe_unused]] const RenderJob& job) {
+#ifdef __AVX2__
+  return soup.hasSharedCorners();
+#else
   return job.frustumMode != FrustumMode::Clip && soup.hasSharedCorners();
+#endif
+}
+
+// The shared form's vertices [first, last) through the vertex stage, into `records`.
+void sharedVertices(const RenderJob& job, const glm::mat4& clipFromWorld, const RasterFromNdc& rasterFromNdc,
+                    const TriangleSoup& soup, std::size_t first, std::size_t last, VertexRecords& records) {
+  if (job.frustumMode == FrustumMode::Clip)
+    clipVertexRecords(clipFromWorld, rasterFromNdc, soup.sharedPositions.data(), first, last, records);
+  else
+    rasterizeVertices(clipFromWorld, rasterFromNdc, soup.sharedPositions.data(), first, last, records);
 }
 
 // The vertex stage's values for the corners of triangles [first, last), into `out` from 0:
@@ -190,7 +221,6 @@ Counts drawBatchByBatch(const TriangleSoup& soup, std::span<const std::uint32_t>
                         const std::vector<std::uint8_t>* discard, Framebuffer& fb, PassScratch& scratch,
                         StageClock& clock) {
   const bool smooth = job.shading == Shading::Smooth;
-  const bool clip = job.frustumMode == FrustumMode::Clip;
   const glm::mat4 clipFromWorld = clipFromWorldFloat(job.clipFromEye, job.eyeFromWorld);
   const RasterFromNdc rasterFromNdc = RasterFromNdc::forCanvas(job.width, job.height);
   Counts counts;
@@ -199,8 +229,7 @@ Counts drawBatchByBatch(const TriangleSoup& soup, std::span<const std::uint32_t>
   const bool shared = readsShared(soup, job);
   if (shared) {
     scratch.records.resize(soup.sharedPositions.size());
-    rasterizeVertices(clipFromWorld, rasterFromNdc, soup.sharedPositions.data(), 0, soup.sharedPositions.size(),
-                      scratch.records);
+    sharedVertices(job, clipFromWorld, rasterFromNdc, soup, 0, soup.sharedPositions.size(), scratch.records);
     clock.lap(&StageTimes::vertex);
   }
   for (std::size_t first = 0; first < soup.size(); first += kChunkTriangles) {
@@ -213,11 +242,13 @@ Counts drawBatchByBatch(const TriangleSoup& soup, std::span<const std::uint32_t>
     }
     // The triangles' setups, handed to `draw`, from the form the vertex stage wrote.
     const auto setUp = [&](auto&& draw) {
+      const glm::vec3* positions = soup.positions.data();
       if (shared)
-        setupTriangles(job, discard, scratch, SharedCorners{scratch.records, soup.sharedCorners.data()}, first, last,
-                       counts, draw);
+        setupTriangles(job, discard, scratch, clipFromWorld, positions,
+                       SharedCorners{scratch.records, soup.sharedCorners.data()}, first, last, counts, draw);
       else
-        setupTriangles(job, discard, scratch, SoupCorners{scratch.vertices, 3 * first}, first, last, counts, draw);
+        setupTriangles(job, discard, scratch, clipFromWorld, positions, SoupCorners{scratch.vertices, 3 * first}, first,
+                       last, counts, draw);
     };
     if (!smooth) {
       scratch.batch.clear();
@@ -236,10 +267,8 @@ Counts drawBatchByBatch(const TriangleSoup& soup, std::span<const std::uint32_t>
     clock.lap(&StageTimes::setup);
     for (std::size_t k = 0; k < scratch.setups.size(); ++k) {
       const std::size_t t = scratch.setupColors[k];
-      glm::vec4 pClip[3];
-      for (int v = 0; v < 3; ++v)
-        pClip[v] = clip ? scratch.pClip[3 * t + std::size_t(v)]
-                        : transformToClip(clipFromWorld, soup.positions[3 * t + std::size_t(v)]);
+      glm::vec4 pClip[3];  // scratch.pClip's values in mode clip, but that holds none for a shared form
+      for (int v = 0; v < 3; ++v) pClip[v] = transformToClip(clipFromWorld, soup.positions[3 * t + std::size_t(v)]);
       const SmoothColors shade = smoothColors(pClip, &colors[3 * t], job.width, job.height);
       rasterizeSmoothTriangle(scratch.setups[k], shade, fb, counts);
     }
@@ -277,9 +306,9 @@ Counts renderPass(const TriangleSoup& soup, std::span<const std::uint32_t> color
   else fb.clearRows(0, job.height);
   clock.lap(&StageTimes::clear);
 
-  // Phase 1: in mode discard, a soup's shared form (every distinct position once) to raster
-  // space and snapped. A soup without one, and every soup in mode clip, is done batch by batch
-  // below, fused with the setup, as is the shared form with one thread.
+  // Phase 1: a soup's shared form (every distinct position once) to raster space and snapped
+  // (readsShared: in mode clip only in the AVX2 and AVX-512 kernels). A soup without one is
+  // done batch by batch below, fused with the setup, as is the shared form with one thread.
   const glm::mat4 clipFromWorld = clipFromWorldFloat(job.clipFromEye, job.eyeFromWorld);
   const std::size_t vertices = soup.positions.size();
   constexpr std::size_t kVertexBlock = 16384;
@@ -291,8 +320,8 @@ Counts renderPass(const TriangleSoup& soup, std::span<const std::uint32_t> color
     const std::size_t distinct = soup.sharedPositions.size();
     scratch.records.resize(distinct);
     forEach(pool, (distinct + kVertexBlock - 1) / kVertexBlock, [&](std::size_t b) {
-      rasterizeVertices(clipFromWorld, rasterFromNdc, soup.sharedPositions.data(), b * kVertexBlock,
-                        std::min(distinct, (b + 1) * kVertexBlock), scratch.records);
+      sharedVertices(job, clipFromWorld, rasterFromNdc, soup, b * kVertexBlock, std::min(distinct, (b + 1) * kVertexBlock),
+                     scratch.records);
     });
   }
   clock.lap(&StageTimes::vertex);
@@ -358,13 +387,15 @@ Counts renderPass(const TriangleSoup& soup, std::span<const std::uint32_t> color
         }
         const std::size_t first = c * kChunkTriangles, last = std::min(soup.size(), (c + 1) * kChunkTriangles);
         if (shared) {
-          setupTriangles(job, discard, scratch, SharedCorners{scratch.records, soup.sharedCorners.data()}, first, last,
-                         scratch.runCounts[run], sink);
+          setupTriangles(job, discard, scratch, clipFromWorld, soup.positions.data(),
+                         SharedCorners{scratch.records, soup.sharedCorners.data()}, first, last, scratch.runCounts[run],
+                         sink);
           continue;
         }
         VertexRasterArrays& local = scratch.threadVertices[pool ? std::size_t(pool->place()) : 0];
         batchVertices(job, clipFromWorld, rasterFromNdc, soup, scratch.pClip, first, last, local);
-        setupTriangles(job, discard, scratch, SoupCorners{local, 3 * first}, first, last, scratch.runCounts[run], sink);
+        setupTriangles(job, discard, scratch, clipFromWorld, soup.positions.data(), SoupCorners{local, 3 * first}, first,
+                       last, scratch.runCounts[run], sink);
       }
     };
     forEach(pool, runs, [&](std::size_t run) { timed(scratch.runMs, run, [&] { setUpRun(run); }); });

@@ -535,11 +535,12 @@ TEST_CASE("in mode clip every kernel draws groups of eight triangles that each f
 }
 
 TEST_CASE("a soup's shared form draws the same picture, depth and counts as its own order, in every kernel, depth "
-          "format, shading and thread count",
-          "[render][shared][kernels][threads]") {
+          "format, shading, thread count and frustum mode",
+          "[render][shared][kernels][threads][clipping]") {
   // A sphere and a grid share their corners as triangulate() leaves them; the random soups are
   // shared by force (every position distinct but for chance), one of them seen through a
-  // narrow field so that many triangles are outside, with sample passes' discard flags.
+  // narrow field so that many triangles are outside (or clipped), with sample passes' discard
+  // flags in mode discard.
   struct Scene {
     const char* spec;
     double fov;
@@ -558,17 +559,25 @@ TEST_CASE("a soup's shared form draws the same picture, depth and counts as its 
     std::vector<std::uint8_t> discard;
     PassScratch flags;
     portablePassKernel().outsideInAnyPass(apart, passes, discard, flags);
-    const std::vector<std::uint8_t>* noFlags = nullptr;
+    // Mode discard without and with the flags; mode clip, which clips each pass on its own.
+    struct Mode {
+      const std::vector<std::uint8_t>* flags;
+      FrustumMode frustum;
+    };
+    const Mode modes[] = {{nullptr, FrustumMode::Discard}, {&discard, FrustumMode::Discard}, {nullptr, FrustumMode::Clip}};
     for (const PassKernel* kernel : {&portablePassKernel(), x86_64_v3PassKernel(), x86_64_v4PassKernel()}) {
       if (!kernel) continue;  // this CPU has no such level; the others still run
       for (DepthFormat format : {DepthFormat::Z24, DepthFormat::F32})
         for (Shading shading : {Shading::Flat, Shading::Smooth})
           for (WorkerPool* threads : {static_cast<WorkerPool*>(nullptr), &pool})
-            for (const std::vector<std::uint8_t>* d : {noFlags, static_cast<const std::vector<std::uint8_t>*>(&discard)}) {
-              CAPTURE(s.spec, kernel->name, toString(format), int(shading), threads != nullptr, d != nullptr);
+            for (const Mode& mode : modes) {
+              const std::vector<std::uint8_t>* d = mode.flags;
+              CAPTURE(s.spec, kernel->name, toString(format), int(shading), threads != nullptr, d != nullptr,
+                      mode.frustum == FrustumMode::Clip);
               RenderJob job = passes[1];
               job.depthFormat = format;
               job.shading = shading;
+              job.frustumMode = mode.frustum;
               const std::vector<std::uint32_t> colors = renderColors(apart, ColorMode::Random, shading);
               Framebuffer a, b;
               PassScratch sa, sb;
@@ -577,6 +586,7 @@ TEST_CASE("a soup's shared form draws the same picture, depth and counts as its 
               const Counts cb = kernel->run(shared, colors, job, d, b, sb);
               checkSamePass(ca, a, cb, b);
               CHECK(cb.rasterized > 500);
+              if (mode.frustum == FrustumMode::Clip && s.fov < 20) CHECK(cb.clipped > 1000);  // the narrow field
             }
     }
   }
