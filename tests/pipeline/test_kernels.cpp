@@ -22,6 +22,17 @@ using namespace zbuf;
 
 namespace {
 
+// The x86-64-v3 and v4 kernels this CPU runs; a test that compares them with the portable
+// kernel and finds none says so with kNoFastKernel.
+std::vector<const PassKernel*> fastKernels() {
+  std::vector<const PassKernel*> fast;
+  for (const PassKernel* k : {x86_64_v3PassKernel(), x86_64_v4PassKernel()})
+    if (k) fast.push_back(k);
+  return fast;
+}
+constexpr const char* kNoFastKernel =
+    "skipped: this CPU has no x86-64-v3 (AVX2, FMA): only the portable kernel exists here";
+
 // Two passes that must agree: counts, colour and both depth planes, bit for bit.
 void checkSamePass(const Counts& ca, const Framebuffer& a, const Counts& cb, const Framebuffer& b) {
   CHECK(ca == cb);
@@ -101,7 +112,7 @@ void checkWideSmallBoxesAgree(const PassKernel* fast) {
 
 TEST_CASE("the x86-64-v3 kernel and the portable kernel give identical framebuffers", "[raster][kernels]") {
   if (const PassKernel* fast = x86_64_v3PassKernel()) return checkFramebuffersAgree(fast);
-  WARN("skipped: this CPU has no x86-64-v3 (AVX2, FMA): only the portable kernel exists here");
+  WARN(kNoFastKernel);
 }
 
 TEST_CASE("the x86-64-v4 kernel and the portable kernel give identical framebuffers", "[raster][kernels]") {
@@ -111,7 +122,7 @@ TEST_CASE("the x86-64-v4 kernel and the portable kernel give identical framebuff
 
 TEST_CASE("the x86-64-v3 kernel draws boxes 17 to 63 pixels wide as the portable kernel does, at the canvas's right edge too", "[raster][kernels]") {
   if (const PassKernel* fast = x86_64_v3PassKernel()) return checkWideSmallBoxesAgree(fast);
-  WARN("skipped: this CPU has no x86-64-v3 (AVX2, FMA): only the portable kernel exists here");
+  WARN(kNoFastKernel);
 }
 
 TEST_CASE("the x86-64-v4 kernel draws boxes 17 to 63 pixels wide as the portable kernel does, at the canvas's right edge too", "[raster][kernels]") {
@@ -121,7 +132,7 @@ TEST_CASE("the x86-64-v4 kernel draws boxes 17 to 63 pixels wide as the portable
 
 TEST_CASE("the x86-64-v3 kernel agrees where many triangles straddle the frustum, with sample passes' discard flags", "[raster][kernels][frustum]") {
   if (const PassKernel* fast = x86_64_v3PassKernel()) return checkFrustumStraddlersAgree(fast);
-  WARN("skipped: this CPU has no x86-64-v3 (AVX2, FMA): only the portable kernel exists here");
+  WARN(kNoFastKernel);
 }
 
 TEST_CASE("the x86-64-v4 kernel agrees where many triangles straddle the frustum, with sample passes' discard flags", "[raster][kernels][frustum]") {
@@ -447,11 +458,9 @@ TEST_CASE("in mode clip every kernel draws the portable kernel's picture, depth 
   ViewParams view;
   view.width = 331, view.height = 257, view.d1 = 1, view.d2 = 1.9, view.fov = 60;
   const ViewMatrices m = makeViewMatrices(view, std::nullopt);
-  std::vector<const PassKernel*> fast;
-  for (const PassKernel* k : {x86_64_v3PassKernel(), x86_64_v4PassKernel()})
-    if (k) fast.push_back(k);
+  const std::vector<const PassKernel*> fast = fastKernels();
   if (fast.empty()) {
-    WARN("skipped: this CPU has no x86-64-v3 (AVX2, FMA): only the portable kernel exists here");
+    WARN(kNoFastKernel);
     return;
   }
   WorkerPool pool(2);
@@ -506,11 +515,9 @@ TEST_CASE("in mode clip every kernel draws groups of eight triangles that each f
     soup.add(p[0] + shift, p[1] + shift, p[2] + shift, std::uint32_t(t));
   }
   const std::vector<std::uint32_t> colors = triangleColors(soup, ColorMode::Random);
-  std::vector<const PassKernel*> fast;
-  for (const PassKernel* k : {x86_64_v3PassKernel(), x86_64_v4PassKernel()})
-    if (k) fast.push_back(k);
+  const std::vector<const PassKernel*> fast = fastKernels();
   if (fast.empty()) {
-    WARN("skipped: this CPU has no x86-64-v3 (AVX2, FMA): only the portable kernel exists here");
+    WARN(kNoFastKernel);
     return;
   }
   for (DepthFormat format : {DepthFormat::Z24, DepthFormat::F32}) {
