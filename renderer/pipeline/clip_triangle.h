@@ -98,6 +98,16 @@ inline void countClipped(const SetupOutcome* outcomes, int n, Counts& counts) {
   else ++counts.outside;
 }
 
+// Each piece of the fan of `poly` (P[i-1], P[i], P0), in order, to piece(a, b, c), leaving out
+// those with a corner that cannot be snapped (contract 4.3; such pieces still count as pieces).
+template <typename Piece>
+inline void forEachSnappablePiece(const ClippedPolygon& poly, Piece&& piece) {
+  bool snaps[kMaxClippedVertices];
+  for (int i = 0; i < poly.count; ++i) snaps[i] = snappable(poly.pRaster[i]);
+  for (int i = 2; i < poly.count; ++i)
+    if (snaps[i - 1] && snaps[i] && snaps[0]) piece(poly.pRaster[i - 1], poly.pRaster[i], poly.pRaster[0]);
+}
+
 // Clips the triangle when some vertex is outside a plane. A non-finite distance on a plane
 // being clipped drops the whole triangle (Outside), as Mesa discards NaN and infinity.
 inline ClipOutcome clipTriangle(const glm::vec4 pClip[3], const glm::vec3 pRaster[3], const std::uint8_t masks[3],

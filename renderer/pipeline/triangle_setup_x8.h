@@ -53,8 +53,10 @@ struct FanPieces {
   // Zeros in the lanes after the last piece, up to a whole eight, so that no lane reads
   // memory never written.
   void pad() {
-    for (int p = count; p % 8 != 0; ++p)
-      for (int k = 0; k < 3; ++k) x[k][p] = y[k][p] = z[k][p] = 0.0f, color[p] = 0;
+    for (int p = count; p % 8 != 0; ++p) {
+      for (int k = 0; k < 3; ++k) x[k][p] = y[k][p] = z[k][p] = 0.0f;
+      color[p] = 0;
+    }
   }
 };
 
@@ -381,7 +383,7 @@ std::size_t setupEightAtATime(const Corners& corners, const std::uint8_t* discar
       outside = _mm256_or_si256(outside, _mm256_cvtepu8_epi32(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(discard + t))));
     int outBits = 0xff & ~laneBits(_mm256_cmpeq_epi32(outside, zero)), clipBits = 0;
     if constexpr (kClips) {
-      const __m256i planes = _mm256_set1_epi32(0x3f);
+      const __m256i planes = _mm256_set1_epi32(kClipPlaneBits);
       const __m256i allOut = _mm256_and_si256(_mm256_and_si256(_mm256_and_si256(code[0], code[1]), code[2]), planes);
       clipBits = 0xff & ~laneBits(_mm256_cmpeq_epi32(_mm256_and_si256(outside, planes), zero)) &
                  laneBits(_mm256_cmpeq_epi32(allOut, zero));

@@ -68,8 +68,8 @@ bool clipCounted(const glm::vec4* c, const std::uint8_t masks[3], const glm::vec
   return true;
 }
 
-// The same, then every piece of the fan (P[i-1], P[i], P0) that can be snapped through steps
-// 4.5 to 4.9, one at a time; the triangle counted by its pieces' outcomes (countClipped).
+// The same, then every piece of the fan that can be snapped (forEachSnappablePiece) through
+// steps 4.5 to 4.9, one at a time; the triangle counted by its pieces' outcomes (countClipped).
 template <typename Draw>
 void drawClipped(const glm::vec4* c, const std::uint8_t masks[3], const glm::vec3 pRaster[3],
                  const RasterFromNdc& rasterFromNdc, const RenderJob& job, std::size_t t, Counts& counts,
@@ -78,11 +78,10 @@ void drawClipped(const glm::vec4* c, const std::uint8_t masks[3], const glm::vec
   if (!clipCounted(c, masks, pRaster, rasterFromNdc, counts, poly)) return;
   SetupOutcome outcomes[kMaxClippedVertices];
   int n = 0;
-  for (int i = 2; i < poly.count; ++i) {
-    const glm::vec3 piece[3] = {poly.pRaster[i - 1], poly.pRaster[i], poly.pRaster[0]};
-    if (!snappable(piece[0]) || !snappable(piece[1]) || !snappable(piece[2])) continue;
+  forEachSnappablePiece(poly, [&](const glm::vec3& p0, const glm::vec3& p1, const glm::vec3& p2) {
+    const glm::vec3 piece[3] = {p0, p1, p2};
     outcomes[n++] = setupAndDraw(piece, job, t, setup, draw);
-  }
+  });
   countClipped(outcomes, n, counts);
 }
 
@@ -150,11 +149,10 @@ void setupTriangles(const RenderJob& job, const std::vector<std::uint8_t>* disca
       glm::vec4 own[3];
       ClippedPolygon poly;
       if (!clipCounted(clipCorners(t, own), masks, pRaster, rasterFromNdc, counts, poly)) return;
-      bool snaps[kMaxClippedVertices];
-      for (int i = 0; i < poly.count; ++i) snaps[i] = snappable(poly.pRaster[i]);
       const int before = pieces.count;
-      for (int i = 2; i < poly.count; ++i)
-        if (snaps[i - 1] && snaps[i] && snaps[0]) pieces.add(poly.pRaster[i - 1], poly.pRaster[i], poly.pRaster[0]);
+      forEachSnappablePiece(poly, [&](const glm::vec3& p0, const glm::vec3& p1, const glm::vec3& p2) {
+        pieces.add(p0, p1, p2);
+      });
       if (pieces.count == before) ++counts.outside;
     };
     first = setupEightAtATime(corners, nullptr, first, last, job.width, job.height, counts, draw, clipCoded);
