@@ -2,6 +2,7 @@
 #include "renderer/render/worker_pool.h"
 
 #ifdef __linux__
+#include <pthread.h>
 #include <sched.h>
 #endif
 
@@ -43,6 +44,14 @@ thread_local const WorkerPool* tPool = nullptr;
 
 WorkerPool::WorkerPool(int threads) {
   if (threads <= 0) threads = int(std::max(1u, std::thread::hardware_concurrency()));
+#ifdef __linux__
+  cpu_set_t allowed;
+  if (sched_getaffinity(0, sizeof allowed, &allowed) == 0)
+    for (int core = 0; core < CPU_SETSIZE; ++core)
+      if (CPU_ISSET(core, &allowed)) cores_.push_back(core);
+#endif
+  offCore_ = std::vector<std::atomic<int>>(std::size_t(std::max(0, threads - 1)));
+  for (std::atomic<int>& off : offCore_) off.store(-1);
   for (int i = 1; i < threads; ++i)
     workers_.emplace_back([this, i] {
       tSlot = i;
@@ -60,6 +69,19 @@ void WorkerPool::rest() {
   resting_.store(true);
   // Returns once every worker sleeps, so that none is spinning when the caller goes on.
   while (sleepingWorkers_.load() < int(workers_.size())) relax();
+}
+
+void WorkerPool::wake() {
+  if (workers_.empty()) return;
+  const int n = threads();
+  std::atomic<int> arrived{0};
+  const auto deadline = std::chrono::steady_clock::now() + kWakeWait;
+  // One index per thread, each held until all have arrived: a thread holding one cannot take
+  // another, so every worker takes one (unless the deadline passes: a loaded machine).
+  parallelFor(std::size_t(n), [&](std::size_t) {
+    arrived.fetch_add(1);
+    while (arrived.load() < n && std::chrono::steady_clock::now() < deadline) relax();
+  });
 }
 
 void WorkerPool::forEachShare(const std::function<void(int)>& body) {
@@ -123,13 +145,39 @@ bool WorkerPool::onCallersCore() const {
   return caller >= 0 && currentCpu() == caller;
 }
 
+#ifdef __linux__
+namespace {
+cpu_set_t allBut(const std::vector<int>& cores, int cpu) {
+  cpu_set_t others;
+  CPU_ZERO(&others);
+  for (int core : cores)
+    if (core != cpu) CPU_SET(core, &others);
+  return others;
+}
+}  // namespace
+#endif
+
+void WorkerPool::rescueWorkersFrom(int cpu) {
+#ifdef __linux__
+  // Kept off one of two cores, a worker may run only on the other: if that is where the
+  // caller is now, it would wait there until the caller stopped. With more cores it always
+  // has another, and moves itself when it needs to (work()), which costs the caller nothing.
+  if (cpu < 0 || cores_.size() != 2) return;
+  for (std::size_t w = 0; w < workers_.size(); ++w) {
+    const int off = offCore_[w].load(std::memory_order_relaxed);
+    if (off < 0 || off == cpu) continue;
+    const cpu_set_t others = allBut(cores_, cpu);
+    if (CPU_COUNT(&others) == 0) continue;
+    pthread_setaffinity_np(workers_[w].native_handle(), sizeof others, &others);
+    offCore_[w].store(cpu, std::memory_order_relaxed);
+  }
+#else
+  (void)cpu;
+#endif
+}
+
 void WorkerPool::work() {
   std::uint32_t seen = 0;
-  // Allowed every core the process may use; moved off one only when the caller is on it.
-#ifdef __linux__
-  cpu_set_t processCores;
-  const bool haveCores = sched_getaffinity(0, sizeof processCores, &processCores) == 0;
-#endif
   for (;;) {
     const auto fresh = [&] { return stop_.load() || generation_.load() != seen; };
     // No spinning on the caller's core: the caller would wait for it to stop.
@@ -146,10 +194,11 @@ void WorkerPool::work() {
 #ifdef __linux__
     // Woken onto the caller's core: leave it for any other of the process's (the scheduler
     // moves the thread at once). The affinity then stays until the caller comes to this core.
-    if (haveCores && onCallersCore()) {
-      cpu_set_t others = processCores;
-      CPU_CLR(callerCpu_.load(std::memory_order_relaxed), &others);
-      if (CPU_COUNT(&others) > 0) sched_setaffinity(0, sizeof others, &others);
+    if (onCallersCore()) {
+      const int callerCpu = callerCpu_.load(std::memory_order_relaxed);
+      const cpu_set_t others = allBut(cores_, callerCpu);
+      if (CPU_COUNT(&others) > 0 && sched_setaffinity(0, sizeof others, &others) == 0)
+        offCore_[std::size_t(tSlot - 1)].store(callerCpu, std::memory_order_relaxed);
     }
 #endif
     runShare(seen);
@@ -173,7 +222,9 @@ void WorkerPool::parallelFor(std::size_t n, const std::function<void(std::size_t
   count_.store(n);
   completed_.store(0);
   next_.store(std::uint64_t(generation) << 32);
-  callerCpu_.store(currentCpu(), std::memory_order_relaxed);
+  const int cpu = currentCpu();
+  rescueWorkersFrom(cpu);  // before the wake
+  callerCpu_.store(cpu, std::memory_order_relaxed);
   resting_.store(false, std::memory_order_relaxed);
   generation_.store(generation);
   if (sleepingWorkers_.load() > 0) {

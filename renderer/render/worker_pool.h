@@ -13,8 +13,11 @@
 // thread that woke it (virtual machines whose vCPUs are packed do), so a worker woken by the
 // caller runs on the caller's core, takes it over and spins there while the caller waits to
 // run again. A worker that finds itself on the caller's core leaves it (its affinity then
-// excludes that core, and no more), and does not spin there. docs/performance-history.md has
-// the measurements behind both.
+// excludes that core, and no more), and does not spin there. On two cores that leaves it one
+// core, and a caller that comes to it (the viewer's render thread, woken by the GUI thread,
+// changes cores from redraw to redraw) would have the worker wait there until it stopped:
+// such a caller moves the worker's exclusion to its own core before it wakes it.
+// docs/performance-history.md has the measurements behind both.
 #pragma once
 
 #include <atomic>
@@ -58,6 +61,10 @@ class WorkerPool {
   // hands the cores to other work now (a benchmark timing another renderer next, which a
   // spinning worker would slow).
   void rest();
+  // Every worker runs before this returns (or kWakeWait has passed): they then spin for kSpin,
+  // so that a call made now finds them on their cores.
+  void wake();
+  static constexpr std::chrono::microseconds kWakeWait{2000};
   // True while every worker is blocked and none woken (none spinning, none about to run): a
   // call now pays for waking them.
   bool asleep() const { return sleepingWorkers_.load() == int(workers_.size()); }
@@ -69,6 +76,8 @@ class WorkerPool {
   void runShare(std::uint32_t generation);
   // True if this thread runs on the core the caller last ran parallelFor on.
   bool onCallersCore() const;
+  // Called by the caller on core `cpu`: a worker allowed only that core is allowed the other.
+  void rescueWorkersFrom(int cpu);
 
   std::vector<std::thread> workers_;
   std::mutex mutex_;
@@ -87,6 +96,8 @@ class WorkerPool {
   std::uint64_t wakes_ = 0;  // under mutex_: how many wakes have counted sleepers out
   std::atomic<bool> callerSleeping_{false}, stop_{false}, resting_{false};
   std::atomic<int> callerCpu_{-1};  // the caller's core at its last parallelFor, -1 unknown
+  std::vector<int> cores_;  // the cores the process was allowed when the pool was made
+  std::vector<std::atomic<int>> offCore_;  // per worker: the core its affinity excludes, -1 none
 };
 
 }  // namespace zbuf

@@ -164,3 +164,74 @@ TEST_CASE("a worker woken from sleep never starts a call's work on the caller's 
   CHECK(startedOnCallersCore == 0);
 }
 #endif
+
+#ifdef __linux__
+TEST_CASE("a caller that moves to another core takes its workers off that core too, and never leaves them only its own", "[render][threads]") {
+  // The viewer's render thread is woken by the GUI thread, so it runs on one core for one
+  // redraw and another for the next. When the worker kept itself off the caller's old core,
+  // on two cores it was then allowed only the core the caller had come to, and did not run
+  // until the caller stopped: whole redraws drawn by one thread.
+  cpu_set_t process;
+  REQUIRE(sched_getaffinity(0, sizeof process, &process) == 0);
+  if (CPU_COUNT(&process) < 2) {
+    WARN("skipped: the process may use one core only");
+    return;
+  }
+  int cores[2] = {0, 0};
+  for (int found = 0, core = 0; found < 2; ++core)
+    if (CPU_ISSET(core, &process)) cores[found++] = core;
+  WorkerPool pool(2);
+  struct Restore {
+    cpu_set_t set;
+    ~Restore() { sched_setaffinity(0, sizeof set, &set); }
+  } restore{process};
+  const auto pinTo = [](int core) {
+    cpu_set_t one;
+    CPU_ZERO(&one);
+    CPU_SET(core, &one);
+    REQUIRE(sched_setaffinity(0, sizeof one, &one) == 0);
+  };
+  const auto busy = [](std::chrono::microseconds d) {
+    for (const auto end = std::chrono::steady_clock::now() + d; std::chrono::steady_clock::now() < end;) {}
+  };
+  int joined = 0, onCallersCore = 0;
+  for (int call = 0; call < 20; ++call) {
+    const int callerCore = cores[call % 2];  // the caller changes cores at every call
+    pinTo(callerCore);
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));  // the worker asleep
+    std::atomic<int> workerCore{-1};
+    pool.parallelFor(32, [&](std::size_t) {
+      if (WorkerPool::slot() != 0) {
+        int none = -1;
+        workerCore.compare_exchange_strong(none, sched_getcpu());
+      }
+      busy(std::chrono::microseconds(20));
+    });
+    joined += workerCore.load() >= 0;
+    onCallersCore += workerCore.load() == callerCore;
+  }
+  INFO("calls the worker joined: " << joined << " of 20");
+  CHECK(joined >= 10);  // it has 640 microseconds of indices to arrive in
+  CHECK(onCallersCore == 0);
+}
+#endif
+
+TEST_CASE("waking a pool, asleep or spinning, leaves every call after it whole", "[render][threads]") {
+  // wake() runs an index on every thread and holds it until all have come: no index may be
+  // lost or run twice around it, and it must return when the pool has one thread or is awake.
+  for (int threads : {1, 2, 3, 8}) {
+    CAPTURE(threads);
+    WorkerPool pool(threads);
+    for (int round = 0; round < 20; ++round) {
+      CAPTURE(round);
+      if (round % 3 == 0) pool.rest();
+      pool.wake();
+      if (round % 4 == 1) pool.wake();  // already awake
+      std::vector<std::atomic<int>> runs(20);
+      pool.parallelFor(runs.size(), [&](std::size_t i) { runs[i].fetch_add(1); });
+      int wrong = 0;
+      for (const std::atomic<int>& r : runs) wrong += r.load() != 1;
+      REQUIRE(wrong == 0);
+    }
+  }
+}
