@@ -158,6 +158,10 @@ void RenderWorker::render(RenderTask task) {
         if (superseded()) throw Superseded{};
         if (millisecondsSince(t0) >= kProgressAfterMs) emit passDone(req.serial, k, total);
       });
+    // The render threads woken before the clock starts, as `zbuf render --repeat`'s redraws
+    // find them: a press comes after they have gone to sleep, and a redraw that started
+    // without them drew its first passes alone. Their waking is in the request-to-screen time.
+    renderer->wake(req.soup(), req.passes);
     t0 = std::chrono::steady_clock::now();
     renderer->redraw(req.soup(), req.colors(), req.passes, observer);
     frame->redrawMs = millisecondsSince(t0);

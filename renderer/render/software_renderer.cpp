@@ -72,15 +72,26 @@ void SoftwareRenderer::prepare(const TriangleSoup& soup, std::span<const std::ui
 }
 
 bool SoftwareRenderer::sharesPass(const TriangleSoup& soup, const RenderJob& job) const {
-  if (!choose_) return true;
-  const long pixels = long(job.width) * long(job.height);
-  if (soup.size() < kShareTriangles && pixels < kSharePixels) return false;
   // Cold: the workers asleep, and no redraw just before this one (after which a redraw
   // would share, and so keep them spinning, in a loop of redraws).
   const bool cold = pool_ && pool_->asleep() && std::chrono::steady_clock::now() - lastRedrawEnd_ > WorkerPool::kSpin;
+  return sharesPass(soup, job, cold);
+}
+
+bool SoftwareRenderer::sharesPass(const TriangleSoup& soup, const RenderJob& job, bool cold) const {
+  if (!choose_) return true;
+  const long pixels = long(job.width) * long(job.height);
+  if (soup.size() < kShareTriangles && pixels < kSharePixels) return false;
   const bool small =
       lastPassFragments_ < kColdShareFragments && soup.size() < kColdShareTriangles && pixels < kSharePixels;
   return !(cold && small);
+}
+
+void SoftwareRenderer::wake(const TriangleSoup& soup, std::span<const RenderJob> passes) {
+  if (!pool_ || passes.empty()) return;
+  // Several passes go side by side on every thread; one goes on them if it would even cold.
+  if (passes.size() == 1 && !sharesPass(soup, passes[0], /*cold=*/true)) return;
+  pool_->wake();
 }
 
 void SoftwareRenderer::finishRedraw(std::size_t passes) {
@@ -208,26 +219,31 @@ std::vector<float> SoftwareRenderer::depth() const {
 
 RenderResult SoftwareRenderer::result() const {
   if (passCounts_.size() <= 1) return passResult(counts_);
-  // Several passes: the averaged picture and mean depth, no integer depth.
-  RenderResult r = passResult(counts_);
+  // Several passes: the averaged picture and mean depth, no integer depth (and none of the last
+  // pass's planes, which would be converted only to be replaced: a copy of the whole canvas).
+  RenderResult r = resultHeader(counts_);
   r.rgb = rgb_;
   r.depth = meanDepth_;
-  r.depthZ24.clear();
   r.passCounts = passCounts_;
   return r;
 }
 
-RenderResult SoftwareRenderer::passResult(const Counts& counts) const {
+RenderResult SoftwareRenderer::resultHeader(const Counts& counts) const {
   RenderResult r;
   r.width = fb_.width;
   r.height = fb_.height;
   r.depthFormat = fb_.depthFormat;
-  passKernel().toRgb8(fb_, r.rgb);
-  r.depth = fb_.depthAsFloat();
-  r.depthZ24 = fb_.depthZ24;
   r.counts = counts;
   r.passCounts = {counts};
   r.renderer = "zbuf";
+  return r;
+}
+
+RenderResult SoftwareRenderer::passResult(const Counts& counts) const {
+  RenderResult r = resultHeader(counts);
+  passKernel().toRgb8(fb_, r.rgb);
+  r.depth = fb_.depthAsFloat();
+  r.depthZ24 = fb_.depthZ24;
   return r;
 }
 

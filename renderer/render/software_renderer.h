@@ -70,6 +70,12 @@ class SoftwareRenderer {
   void rest() {
     if (pool_) pool_->rest();
   }
+  // The render threads, asleep since the last redraw, are woken now, and this returns once
+  // each runs (WorkerPool::wake), if a redraw of these passes would share them: for a caller
+  // that redraws next (the viewer's render thread as it takes a request), whose redraw would
+  // otherwise start alone while the kernel schedules them, and be timed with their waking in
+  // it. A pass the cold rule above would draw alone is left so (no one is woken).
+  void wake(const TriangleSoup& soup, std::span<const RenderJob> passes);
   // True while the render threads are all blocked (after rest(), or kSpin after a redraw once
   // each has been scheduled): the next redraw may then be drawn cold, by one thread.
   bool workersAsleep() const { return !pool_ || pool_->asleep(); }
@@ -92,6 +98,7 @@ class SoftwareRenderer {
   RenderResult passResult(const Counts& counts) const;
 
  private:
+  RenderResult resultHeader(const Counts& counts) const;  // size, format and counts, no planes
   // body(first, last) on the pool's threads, pixels [0, pixels) shared out among them.
   void forPixelRanges(std::size_t pixels, const SampleAccumulator::PixelRangeBody& body);
   // One pass where it is drawn (passSoup: a moving scene's triangles at the pass's time).
@@ -107,6 +114,7 @@ class SoftwareRenderer {
   void finishRedraw(std::size_t passes);
   // Whether a redraw now would share this single pass among the pool's threads (the rule above).
   bool sharesPass(const TriangleSoup& soup, const RenderJob& job) const;
+  bool sharesPass(const TriangleSoup& soup, const RenderJob& job, bool cold) const;
   int threadsUsed_ = 1;
   Framebuffer fb_;
   PassScratch scratch_;

@@ -396,6 +396,25 @@ TEST_CASE("with threads 0 a pass small by its last redraw's fragments is drawn b
   });
 }
 
+TEST_CASE("waking the threads before a redraw leaves a pass small by the cold rule to one thread", "[render][threads]") {
+  // The viewer's render thread wakes the workers before it times a redraw
+  // (SoftwareRenderer::wake): only where the redraw would share them anyway, so that a small
+  // pass is drawn as a Redraw press finds it (by one thread), not by a second thread still cold.
+  forEachChoiceScene([](const ChoiceScene& s, SoftwareRenderer& chooser) {
+    s.redraw(chooser);
+    chooser.rest();
+    for (int wait = 0; wait < 5000 && !chooser.workersAsleep(); ++wait)
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    REQUIRE(chooser.workersAsleep());
+    std::this_thread::sleep_for(WorkerPool::kSpin * 3);
+    chooser.wake(s.soup, std::span<const RenderJob>(&s.job, 1));
+    if (s.small) CHECK(chooser.workersAsleep());  // a small pass wakes no one
+    s.redraw(chooser);
+    CHECK(chooser.threadsUsed() == (s.small ? 1 : 2));
+    s.checkSameAsOneThread(chooser);
+  });
+}
+
 TEST_CASE("after preparing at load the workers sleep, and the first redraw is drawn as a Redraw button's press would be", "[render][threads][prepare]") {
   forEachChoiceScene([](const ChoiceScene& s, SoftwareRenderer& chooser) {
     s.prepare(chooser);
