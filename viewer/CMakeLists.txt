@@ -6,6 +6,7 @@ add_library(zbuf_viewer STATIC
   main_window.cpp main_window.h
   render_worker.cpp render_worker.h
   slider_row.cpp slider_row.h
+  steady_label.cpp steady_label.h
   canvas.cpp canvas.h
   hierarchy_tools.cpp hierarchy_tools.h
   edit_tools.cpp edit_tools.h

@@ -1,6 +1,7 @@
 // The viewer's window. See main_window.h.
 #include "viewer/main_window.h"
 #include "viewer/generator_dialog.h"
+#include "viewer/steady_label.h"
 
 #include <algorithm>
 #include <cmath>
@@ -142,10 +143,10 @@ void MainWindow::buildUi() {
   error_->setWordWrap(false);
   error_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
   statusBar()->addWidget(error_, 1);
-  stale_ = new QLabel(this);
-  stale_->setObjectName("stale");
+  auto* staleBox = new SteadyLabel("stale", false, this);  // cleared at every redraw
+  stale_ = staleBox->label();
   stale_->setStyleSheet("color: #8a5a00; font-weight: bold");
-  statusBar()->addPermanentWidget(stale_);
+  statusBar()->addPermanentWidget(staleBox);
   progress_ = new QProgressBar(this);
   progress_->setObjectName("progress");
   progress_->setVisible(false);
@@ -157,11 +158,10 @@ void MainWindow::buildUi() {
   redrawButton->setMinimumHeight(32);
   connect(redrawButton, &QPushButton::clicked, this, &MainWindow::redraw);
   column->addWidget(redrawButton);
-  time_ = new QLabel(panelArea);
-  time_->setObjectName("time");
-  time_->setWordWrap(true);
+  auto* timeBox = new SteadyLabel("time", true, panelArea);  // set as a redraw starts and ends
+  time_ = timeBox->label();
   time_->setTextInteractionFlags(Qt::TextSelectableByMouse);
-  column->addWidget(time_);
+  column->addWidget(timeBox);
   buildPanels(column);
 
   auto* right = new QWidget(splitter);
@@ -778,6 +778,10 @@ void MainWindow::redraw() {
                                                 .arg(task.request.samples)
                                                 .arg(task.compare ? ", then OpenGL's and the comparison" : "")
                                           : QString(task.compare ? "rendering, then OpenGL's and the comparison..." : "rendering..."));
+  // The line above laid out and painted now, before the render thread starts: left to the
+  // event loop, that work ran on one of the two cores the render was using.
+  QCoreApplication::sendPostedEvents(nullptr, QEvent::LayoutRequest);
+  QCoreApplication::sendPostedEvents(window(), QEvent::UpdateRequest);
   worker_->submit(std::move(task));
   redrawEditViews();
 }

@@ -883,6 +883,43 @@ class TestViewer : public QObject {
     }
   }
 
+  void aRedrawPressLaysNothingOutWhileTheRenderRuns() {
+    // The time line and the "out of date" note change at every press. In a layout, each change
+    // laid the window out again up to the main window (and started a geometry animation of its
+    // central widget), on the GUI thread beside the render (viewer/steady_label.h).
+    MainWindow w(options());
+    w.resize(1100, 700);
+    w.show();
+    w.loadBoth(kScene, kCamera);
+    QVERIFY(waitIdle(w));
+    w.state().setSamples(8);
+    auto* redraw = w.findChild<QPushButton*>("redraw");
+    for (int settle = 0; settle < 3; ++settle) {  // the first frames size the boxes
+      QTest::mouseClick(redraw, Qt::LeftButton);
+      QVERIFY(waitIdle(w));
+    }
+    struct LayoutCounter : QObject {
+      const MainWindow* window;
+      int duringRender = 0;
+      explicit LayoutCounter(const MainWindow* w) : window(w) {}
+      bool eventFilter(QObject*, QEvent* e) override {
+        if (e->type() == QEvent::LayoutRequest && !window->idle()) ++duringRender;
+        return false;
+      }
+    } counter(&w);
+    w.installEventFilter(&counter);
+    w.findChild<QSplitter*>("splitter")->installEventFilter(&counter);
+    for (int press = 0; press < 10; ++press) {
+      QTest::mouseClick(redraw, Qt::LeftButton);
+      QVERIFY(waitIdle(w));
+    }
+    QCOMPARE(counter.duringRender, 0);
+    auto* time = w.findChild<QLabel*>("time");
+    QVERIFY(time->text().startsWith("Redraw: "));
+    // Its box still holds the whole text.
+    QVERIFY(time->height() >= time->heightForWidth(time->width()));
+  }
+
   void progressiveRefinementShowsEachPassThenTheAverage() {
     zbuf::viewer::ViewerOptions o = options();
     o.progressive = true;
