@@ -44,16 +44,42 @@ struct alignas(64) RasterTriangle {
 };
 static_assert(sizeof(RasterTriangle) == 64);
 
+// A batch's records, appended in draw order and read front to back. Why not a std::vector:
+// its emplace_back, which gcc left out of line in the eight-at-a-time setup, value-initialised
+// each record (64 bytes) before the setup overwrote it, in a call of its own: 5% of W2's one
+// thread. Here appending is a compare and an increment; the slots stay allocated (and hold
+// stale records past size()) across clear().
+class RasterRecords {
+ public:
+  ZBUF_ALWAYS_INLINE RasterTriangle& append() {
+    if (size_ == slots_.size()) [[unlikely]] grow();
+    return slots_[size_++];
+  }
+  void push_back(const RasterTriangle& t) { append() = t; }
+  void clear() { size_ = 0; }
+  std::size_t size() const { return size_; }
+  const RasterTriangle* begin() const { return slots_.data(); }
+  const RasterTriangle* end() const { return slots_.data() + size_; }
+
+ private:
+  // raster_batch.cpp: compiled once, for the baseline CPU, since every kernel calls it (an
+  // inline copy could be the AVX-512 kernel's, kept for all of them by the linker).
+  void grow();
+  std::vector<RasterTriangle> slots_;
+  std::size_t size_ = 0;
+};
+
 struct alignas(64) RasterBatch {  // a line of its own: threads fill neighbouring bins
-  std::vector<RasterTriangle> triangles;  // in draw order
-  std::vector<TriangleSetup> large;       // the large ones, in draw order
+  RasterRecords triangles;           // in draw order
+  std::vector<TriangleSetup> large;  // the large ones, in draw order
 
   void clear() {
     triangles.clear();
     large.clear();
   }
   void addLarge(const TriangleSetup& t, std::uint32_t color) {
-    RasterTriangle& r = triangles.emplace_back();
+    RasterTriangle& r = triangles.append();
+    r = RasterTriangle{};
     r.minX = std::int32_t(large.size());
     r.extent = kLargeTriangle;
     r.color = color;

@@ -284,7 +284,7 @@ struct DrawLanes {
         for (int f = 0; f < 16; ++f) record[f] = records.field[f][lane];
         const int minY = record[13], maxY = minY + int(std::uint32_t(record[14]) >> 16);
         sink.toBatches(minY, maxY, [&](RasterBatch& batch) ZBUF_ALWAYS_INLINE {
-          RasterTriangle* at = &batch.triangles.emplace_back();
+          RasterTriangle* at = &batch.triangles.append();
           std::memcpy(at, record, sizeof record);
           prefetchForWrite(reinterpret_cast<std::uintptr_t>(at) + 4 * sizeof record);
         });
