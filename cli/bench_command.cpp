@@ -32,6 +32,7 @@
 #include "renderer/scene/triangulate.h"
 #include "renderer/io/machine_info.h"
 #include "renderer/scene/printable.h"
+#include "renderer/view/sample_offsets.h"
 #ifdef ZBUF_HAVE_REFERENCE
 #include "harness/history.h"
 #include "reference/osmesa_reference.h"
@@ -64,6 +65,7 @@ struct BenchOptions {
   std::vector<std::string> workloads;
   std::vector<std::string> scenes;  // --scene: more workloads, S1, S2, ... at --size
   std::string size = "512x512";
+  int samples = 1;  // --scene: samples per pixel
   int frames = 30, warmup = 3, threads = 0;
   bool reference = false;
   std::string jsonPath, history;
@@ -199,11 +201,13 @@ int bench(const BenchOptions& o) {
         std::find(o.workloads.begin(), o.workloads.end(), w.name) != o.workloads.end())
       selected.push_back(&w);
   if (selected.empty() && o.scenes.empty()) throw UsageError("--workload: expected W1 .. W6");
+  if (o.samples < 1 || o.samples > kMaxSamples)
+    throw UsageError("--samples: expected 1 to " + std::to_string(kMaxSamples) + ", found " + std::to_string(o.samples));
   std::vector<Workload> custom;
   custom.reserve(o.scenes.size());
   const auto [width, height] = parseDims(o.size, "--size: expected WIDTHxHEIGHT such as 512x512");
   for (const std::string& scene : o.scenes)
-    custom.push_back({"S" + std::to_string(custom.size() + 1), scene, width, height, 1, "--scene " + scene});
+    custom.push_back({"S" + std::to_string(custom.size() + 1), scene, width, height, o.samples, "--scene " + scene});
   for (const Workload& w : custom) selected.push_back(&w);
 #ifndef ZBUF_HAVE_REFERENCE
   if (o.reference) throw UsageError("--reference: this zbuf was built without OSMesa");
@@ -351,6 +355,9 @@ void addBenchCommand(CLI::App& app, int& exitCode) {
                   "Also time this scene (a file or generator, e.g. terrain:depth=10 or teapot:64), as S1, S2, ... "
                   "(repeat the option)");
   cmd->add_option("--size", o->size, "--scene: the canvas WIDTHxHEIGHT")->capture_default_str();
+  cmd->add_option("--samples", o->samples,
+                  "--scene: samples per pixel, 1 to " + std::to_string(kMaxSamples) + " (the passes side by side, as zbuf render draws them)")
+      ->capture_default_str();
   cmd->add_option("--frames", o->frames, "Timed redraws per workload, after the warm-up")->capture_default_str();
   cmd->add_option("--warmup", o->warmup, "Untimed redraws first")->capture_default_str();
   cmd->add_option("--threads", o->threads, "Renderer threads (0, the default: one per core, but a single pass under 2,000 triangles and 1 Mpx is drawn by one; the thr column says how many drew each workload)")->capture_default_str();

@@ -424,6 +424,27 @@ TEST_CASE("zbuf bench prints and writes each workload's first redraw and where i
   CHECK(doc["workloads"][1]["stages_ms"]["frustum"].get<double>() > 0);  // W5 has 8 passes
 }
 
+TEST_CASE("zbuf bench --scene --samples times a scene of one's own with that many passes, and refuses a count out of range",
+          "[cli][bench]") {
+  const std::string json = (outDir() / "bench-scene-samples.json").string();
+  REQUIRE(runZbuf("bench --scene sphere:20x11 --size 64x48 --samples 4 --frames 2 --warmup 0 --json '" + json + "'")
+              .status == 0);
+  std::ifstream in(json);
+  const nlohmann::json doc = nlohmann::json::parse(in);
+  REQUIRE(doc["workloads"].size() == 1);
+  const nlohmann::json& w = doc["workloads"][0];
+  CHECK(w["name"] == "S1");
+  CHECK(w["samples"] == 4);
+  CHECK(w["width"] == 64);
+  CHECK(w["stages_ms"]["frustum"].get<double>() > 0);  // several passes: the frustum rule judged for all
+  for (const char* bad : {"0", "257"}) {
+    CAPTURE(bad);
+    const Run r = runZbuf(std::string("bench --scene sphere:20x11 --samples ") + bad);
+    CHECK(r.status == 2);
+    CHECK(r.err == std::string("zbuf: --samples: expected 1 to 256, found ") + bad + "\n");
+  }
+}
+
 TEST_CASE("zbuf bench names the processor, its family, the instruction sets the kernels use and the clock source",
           "[cli][bench][machine]") {
   const std::string json = (outDir() / "bench-machine.json").string(), table = (outDir() / "bench-machine.txt").string();
