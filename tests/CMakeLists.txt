@@ -197,6 +197,34 @@ add_test(NAME "layers: each library compiles only sources from the folders it is
          COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DTARGETS_FILE=${CMAKE_CURRENT_BINARY_DIR}/target_sources.txt
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/layers/check_targets.cmake)
 
+# The kernels' shared code (tests/layers/check_kernel_isolation.py): no function of the
+# programs needs a CPU level above the lowest that may run it, as a copy kept by the linker
+# from the AVX-512 kernel's build would. The check's own test first: a fixture whose inline
+# function the linker keeps from a -march=x86-64-v3 object, called from baseline code.
+find_program(ZBUF_PYTHON3 python3)
+find_program(ZBUF_OBJDUMP objdump)
+set(isolation_name "layers: code the pass kernels share needs no CPU level above the lowest that may run it")
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang" AND ZBUF_PYTHON3
+   AND ZBUF_OBJDUMP)
+  add_executable(kernel_isolation_fixture layers/kernel_isolation/kernel_v3.cpp layers/kernel_isolation/main.cpp)
+  target_include_directories(kernel_isolation_fixture PRIVATE "${PROJECT_SOURCE_DIR}")
+  set_source_files_properties(layers/kernel_isolation/kernel_v3.cpp PROPERTIES COMPILE_OPTIONS "-O2;-march=x86-64-v3")
+  set_source_files_properties(layers/kernel_isolation/main.cpp PROPERTIES COMPILE_OPTIONS "-O2")
+  add_test(NAME "layers: the kernel isolation check finds an inline function kept from an x86-64-v3 object and called from the baseline"
+           COMMAND ${ZBUF_PYTHON3} "${CMAKE_CURRENT_SOURCE_DIR}/layers/check_kernel_isolation.py" --expect scaled
+                   $<TARGET_FILE:kernel_isolation_fixture>)
+  set(isolated $<TARGET_FILE:zbuf>)
+  if(TARGET zbuf-view)
+    list(APPEND isolated $<TARGET_FILE:zbuf-view>)
+  endif()
+  add_test(NAME "${isolation_name}"
+           COMMAND ${ZBUF_PYTHON3} "${CMAKE_CURRENT_SOURCE_DIR}/layers/check_kernel_isolation.py" ${isolated})
+  set_tests_properties("${isolation_name}" PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+else()
+  add_test(NAME "${isolation_name}: skipped (one kernel here, or no python3 or objdump)"
+           COMMAND ${CMAKE_COMMAND} -E echo "skipped: the v3 and v4 kernels are built only on x86-64 with gcc or clang")
+endif()
+
 # The docs' commands as tests: every ```sh block of README.md and docs/*.md runs as written, in
 # order, in a scratch checkout, its key output checked (tests/docs/run-doc-examples says how a
 # block is marked). A sanitizer build skips the slow blocks; a build without the viewer or the

@@ -3,6 +3,9 @@
 // namespace of its own, so that an out-of-line copy made for x86-64-v3 and one made for
 // the portable build never share a name and the linker cannot swap one for the other
 // (it did: W1 ran the portable raster loop, libm's fmaf and all, inside the v3 kernel).
+// What no namespace can hold (std::vector's members for the pipeline's types, say) is still
+// compiled per kernel and shared by name: tests/layers/check_kernel_isolation.py reads the
+// linked programs and fails where such a copy needs a CPU level above its lowest caller's.
 #pragma once
 
 #ifndef ZBUF_KERNEL_ABI
