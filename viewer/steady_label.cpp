@@ -15,7 +15,6 @@ SteadyLabel::SteadyLabel(const QString& name, bool wrap, QWidget* parent)
   label_->setAlignment(Qt::AlignLeft | Qt::AlignTop);
   // A wrapped line takes the width its column gives it and asks for none; one line asks for its text's.
   setSizePolicy(wrap ? QSizePolicy::Ignored : QSizePolicy::Fixed, QSizePolicy::Fixed);
-  room_ = QSize(0, label_->fontMetrics().lineSpacing());
   fit(false);
 }
 
@@ -35,8 +34,8 @@ void SteadyLabel::resizeEvent(QResizeEvent* event) {
 
 void SteadyLabel::fit(bool mayShrink) {
   const int oneLine = label_->fontMetrics().lineSpacing();
-  QSize need = label_->sizeHint().expandedTo(QSize(0, oneLine));
-  if (wrap_) need = QSize(0, std::max(oneLine, label_->heightForWidth(std::max(1, width()))));
+  const QSize need = wrap_ ? QSize(0, std::max(oneLine, label_->heightForWidth(std::max(1, width()))))
+                          : label_->sizeHint().expandedTo(QSize(0, oneLine));
   const QSize room = mayShrink ? need : room_.expandedTo(need);
   if (room == room_) return;
   room_ = room;

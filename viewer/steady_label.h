@@ -38,7 +38,7 @@ class SteadyLabel : public QWidget {
 
   QLabel* label_;
   bool wrap_;
-  QSize room_;
+  QSize room_{0, 0};
 };
 
 }  // namespace zbuf::viewer

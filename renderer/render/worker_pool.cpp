@@ -163,11 +163,10 @@ void WorkerPool::rescueWorkersFrom(int cpu) {
   // caller is now, it would wait there until the caller stopped. With more cores it always
   // has another, and moves itself when it needs to (work()), which costs the caller nothing.
   if (cpu < 0 || cores_.size() != 2) return;
+  const cpu_set_t others = allBut(cores_, cpu);  // never empty: one of two cores is left out
   for (std::size_t w = 0; w < workers_.size(); ++w) {
     const int off = offCore_[w].load(std::memory_order_relaxed);
     if (off < 0 || off == cpu) continue;
-    const cpu_set_t others = allBut(cores_, cpu);
-    if (CPU_COUNT(&others) == 0) continue;
     pthread_setaffinity_np(workers_[w].native_handle(), sizeof others, &others);
     offCore_[w].store(cpu, std::memory_order_relaxed);
   }

@@ -118,6 +118,38 @@ TEST_CASE("a worker pool's shares run once each, and its affine calls every inde
 }
 
 #ifdef __linux__
+namespace {
+
+// The calling thread allowed only `core`; RestoreAffinity puts back the set it had.
+void pinCallerTo(int core) {
+  cpu_set_t one;
+  CPU_ZERO(&one);
+  CPU_SET(core, &one);
+  REQUIRE(sched_setaffinity(0, sizeof one, &one) == 0);
+}
+struct RestoreAffinity {
+  cpu_set_t set;
+  ~RestoreAffinity() { sched_setaffinity(0, sizeof set, &set); }
+};
+
+// One call of 32 indices, each busy (not asleep: a wake-up there would be the kernel's
+// choice, not the pool's) for 20 microseconds: the core on which a worker ran its first
+// index, or -1 if no worker joined.
+int firstWorkerCoreOfACall(WorkerPool& pool) {
+  std::atomic<int> firstCore{-1};
+  pool.parallelFor(32, [&](std::size_t) {
+    if (WorkerPool::slot() != 0) {
+      int none = -1;
+      firstCore.compare_exchange_strong(none, sched_getcpu());
+    }
+    for (const auto end = std::chrono::steady_clock::now() + std::chrono::microseconds(20);
+         std::chrono::steady_clock::now() < end;) {}
+  });
+  return firstCore.load();
+}
+
+}  // namespace
+
 TEST_CASE("a worker woken from sleep never starts a call's work on the caller's core", "[render][threads]") {
   // Where the kernel wakes a thread on its waker's core (as on this project's VMs), the worker
   // took that core from the caller; it must move off it before it works. The caller keeps to
@@ -132,32 +164,15 @@ TEST_CASE("a worker woken from sleep never starts a call's work on the caller's 
   WorkerPool pool(2);  // before the caller is pinned: its worker may use every core
   int callerCore = 0;
   while (!CPU_ISSET(callerCore, &process)) ++callerCore;
-  cpu_set_t one;
-  CPU_ZERO(&one);
-  CPU_SET(callerCore, &one);
-  REQUIRE(sched_setaffinity(0, sizeof one, &one) == 0);
-  struct Restore {
-    cpu_set_t set;
-    ~Restore() { sched_setaffinity(0, sizeof set, &set); }
-  } restore{process};
-  // Busy, not asleep, inside an index: a wake-up there would be the kernel's choice, not ours.
-  const auto busy = [](std::chrono::microseconds d) {
-    for (const auto end = std::chrono::steady_clock::now() + d; std::chrono::steady_clock::now() < end;) {}
-  };
+  pinCallerTo(callerCore);
+  const RestoreAffinity restore{process};
   int callsJoined = 0, startedOnCallersCore = 0;
   // Before the fix, with 3 ms pauses, the worker started 15 of 25 calls it joined there.
   for (int call = 0; call < 40; ++call) {
     std::this_thread::sleep_for(std::chrono::milliseconds(3));
-    std::atomic<int> firstCore{-1};
-    pool.parallelFor(32, [&](std::size_t) {
-      if (WorkerPool::slot() != 0) {
-        int none = -1;
-        firstCore.compare_exchange_strong(none, sched_getcpu());
-      }
-      busy(std::chrono::microseconds(20));
-    });
-    callsJoined += firstCore.load() >= 0;
-    startedOnCallersCore += firstCore.load() == callerCore;
+    const int firstCore = firstWorkerCoreOfACall(pool);
+    callsJoined += firstCore >= 0;
+    startedOnCallersCore += firstCore == callerCore;
   }
   INFO("calls the worker joined: " << callsJoined << " of 40");
   CHECK(callsJoined > 0);
@@ -181,34 +196,15 @@ TEST_CASE("a caller that moves to another core takes its workers off that core t
   for (int found = 0, core = 0; found < 2; ++core)
     if (CPU_ISSET(core, &process)) cores[found++] = core;
   WorkerPool pool(2);
-  struct Restore {
-    cpu_set_t set;
-    ~Restore() { sched_setaffinity(0, sizeof set, &set); }
-  } restore{process};
-  const auto pinTo = [](int core) {
-    cpu_set_t one;
-    CPU_ZERO(&one);
-    CPU_SET(core, &one);
-    REQUIRE(sched_setaffinity(0, sizeof one, &one) == 0);
-  };
-  const auto busy = [](std::chrono::microseconds d) {
-    for (const auto end = std::chrono::steady_clock::now() + d; std::chrono::steady_clock::now() < end;) {}
-  };
+  const RestoreAffinity restore{process};
   int joined = 0, onCallersCore = 0;
   for (int call = 0; call < 20; ++call) {
     const int callerCore = cores[call % 2];  // the caller changes cores at every call
-    pinTo(callerCore);
+    pinCallerTo(callerCore);
     std::this_thread::sleep_for(std::chrono::milliseconds(2));  // the worker asleep
-    std::atomic<int> workerCore{-1};
-    pool.parallelFor(32, [&](std::size_t) {
-      if (WorkerPool::slot() != 0) {
-        int none = -1;
-        workerCore.compare_exchange_strong(none, sched_getcpu());
-      }
-      busy(std::chrono::microseconds(20));
-    });
-    joined += workerCore.load() >= 0;
-    onCallersCore += workerCore.load() == callerCore;
+    const int workerCore = firstWorkerCoreOfACall(pool);
+    joined += workerCore >= 0;
+    onCallersCore += workerCore == callerCore;
   }
   INFO("calls the worker joined: " << joined << " of 20");
   CHECK(joined >= 10);  // it has 640 microseconds of indices to arrive in
