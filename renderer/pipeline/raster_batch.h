@@ -10,6 +10,7 @@
 #pragma once
 
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -27,6 +28,10 @@ constexpr int kSmallBox = 64;
 // extent's value for a triangle kept whole in RasterBatch::large, at index minX.
 constexpr std::uint32_t kLargeTriangle = 0xffffffffu;
 
+// A bit of a small triangle's extent: no pixel of its box can have a depth outside [0, 1],
+// so the raster may leave out its clamp (depthStaysInRange).
+constexpr std::uint32_t kDepthInRange = 1u << 15;
+
 // One small triangle: F_k(minX + i, minY + j) = edge[k] + i stepX[k] + j stepY[k], covered
 // where all three are >= 0 (the fill rule is in edge[]), depth as DepthPlane.
 struct alignas(64) RasterTriangle {
@@ -35,12 +40,13 @@ struct alignas(64) RasterTriangle {
   std::int32_t stepY[3];
   DepthPlane depth;
   std::int32_t minX, minY;
-  std::uint32_t extent;  // (maxX - minX) | (maxY - minY) << 16, or kLargeTriangle
+  std::uint32_t extent;  // (maxX - minX) | (maxY - minY) << 16, maybe | kDepthInRange; or kLargeTriangle
   std::uint32_t color;
 
   bool large() const { return extent == kLargeTriangle; }
-  int width() const { return int(extent & 0xffff) + 1; }
+  int width() const { return int(extent & 0x7fff) + 1; }
   int height() const { return int(extent >> 16) + 1; }
+  bool depthInRange() const { return (extent & kDepthInRange) != 0; }
 };
 static_assert(sizeof(RasterTriangle) == 64);
 
@@ -109,6 +115,35 @@ inline namespace ZBUF_KERNEL_ABI {
 
 inline bool isSmall(const TriangleSetup& t) { return t.maxX - t.minX < kSmallBox && t.maxY - t.minY < kSmallBox; }
 
+// Whether every pixel of the box [minX, maxX] x [minY, maxY] (not negative) gets a depth from
+// the raster's two fmas strictly inside (0, 1), so that its clamp to [0, 1] would change no
+// bit (not even 0's sign): the clamp is two of the eight-pixel step's twenty-odd instructions,
+// and most triangles lie well inside the depth range.
+// Why this holds: the plane P = a0 + dzdx x + dzdy y is linear, so over the box it lies
+// between its corners' values; the two fmas are each within half an ulp, together within
+// 2.02 * 2^-24 * S of P, where S = |a0| + |dzdx| maxX + |dzdy| maxY, and the corners here are
+// evaluated the same way. A margin of 2^-20 S is four times what the two errors together need.
+// A NaN or infinite coefficient makes S so, and the answer false.
+inline bool depthStaysInRange(const DepthPlane& p, int minX, int minY, int maxX, int maxY) {
+  const auto at = [&p](int x, int y) { return std::fma(p.dzdy, float(y), std::fma(p.dzdx, float(x), p.a0)); };
+  const float z00 = at(minX, minY), z10 = at(maxX, minY), z01 = at(minX, maxY), z11 = at(maxX, maxY);
+  const float lo = std::min(std::min(z00, z10), std::min(z01, z11));
+  const float hi = std::max(std::max(z00, z10), std::max(z01, z11));
+  const float margin =
+      0x1p-20f * std::fma(std::fabs(p.dzdy), float(maxY), std::fma(std::fabs(p.dzdx), float(maxX), std::fabs(p.a0)));
+  return lo > margin && hi + margin < 1.0f;
+}
+
+// A small record's extent; the portable kernel's raster keeps its clamp, and without FMA
+// hardware std::fma is a library call, so there the bit is left clear.
+inline std::uint32_t smallExtent([[maybe_unused]] const DepthPlane& p, int minX, int minY, int maxX, int maxY) {
+  const std::uint32_t extent = std::uint32_t(maxX - minX) | std::uint32_t(maxY - minY) << 16;
+#ifdef __FMA__
+  if (depthStaysInRange(p, minX, minY, maxX, maxY)) return extent | kDepthInRange;
+#endif
+  return extent;
+}
+
 // A small triangle's record from its full setup (its box already clipped to a stripe, if any).
 inline RasterTriangle smallTriangle(const TriangleSetup& t, std::uint32_t color) {
   RasterTriangle r;
@@ -121,21 +156,21 @@ inline RasterTriangle smallTriangle(const TriangleSetup& t, std::uint32_t color)
   }
   r.depth = t.depth;
   r.minX = t.minX, r.minY = t.minY;
-  r.extent = std::uint32_t(t.maxX - t.minX) | std::uint32_t(t.maxY - t.minY) << 16;
+  r.extent = smallExtent(t.depth, t.minX, t.minY, t.maxX, t.maxY);
   r.color = color;
   return r;
 }
 
 // A small triangle's part in the box [x0, x1] x [y0, y1], which its own box meets (a band
 // of rows, for the multi-thread path): the corner moves to the box's, and the edge functions
-// with it.
+// with it. A box inside the first keeps its kDepthInRange.
 inline RasterTriangle clippedTo(const RasterTriangle& r, int x0, int y0, int x1, int y1) {
   RasterTriangle c = r;
   const int minX = std::max(r.minX, x0), minY = std::max(r.minY, y0);
   const int maxX = std::min(r.minX + r.width() - 1, x1), maxY = std::min(r.minY + r.height() - 1, y1);
   for (int k = 0; k < 3; ++k) c.edge[k] = r.edge[k] + r.stepX[k] * (minX - r.minX) + r.stepY[k] * (minY - r.minY);
   c.minX = minX, c.minY = minY;
-  c.extent = std::uint32_t(maxX - minX) | std::uint32_t(maxY - minY) << 16;
+  c.extent = std::uint32_t(maxX - minX) | std::uint32_t(maxY - minY) << 16 | (r.extent & kDepthInRange);
   return c;
 }
 

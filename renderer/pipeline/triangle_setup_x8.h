@@ -252,8 +252,30 @@ struct LaneRecords {
     _mm256_store_ps(reinterpret_cast<float*>(field[11]), plane.dzdy);
     _mm256_store_si256(reinterpret_cast<__m256i*>(field[12]), box.x0);
     _mm256_store_si256(reinterpret_cast<__m256i*>(field[13]), box.y0);
-    _mm256_store_si256(reinterpret_cast<__m256i*>(field[14]), _mm256_or_si256(extentX, _mm256_slli_epi32(extentY, 16)));
+    const __m256i extent = _mm256_or_si256(extentX, _mm256_slli_epi32(extentY, 16));
+    _mm256_store_si256(reinterpret_cast<__m256i*>(field[14]),
+                       _mm256_or_si256(extent, _mm256_and_si256(depthInRange(box, plane), _mm256_set1_epi32(kDepthInRange))));
     _mm256_store_si256(reinterpret_cast<__m256i*>(field[15]), colors);
+  }
+
+  // depthStaysInRange (raster_batch.h) in eight lanes, the same operations; all ones where true.
+  // Only a lane whose box is small and not empty reads it.
+  ZBUF_ALWAYS_INLINE static __m256i depthInRange(const EightBoxes& box, const EightPlanes& p) {
+    const __m256 x0 = _mm256_cvtepi32_ps(box.x0), x1 = _mm256_cvtepi32_ps(box.x1);
+    const __m256 y0 = _mm256_cvtepi32_ps(box.y0), y1 = _mm256_cvtepi32_ps(box.y1);
+    const __m256 t0 = _mm256_fmadd_ps(p.dzdx, x0, p.a0), t1 = _mm256_fmadd_ps(p.dzdx, x1, p.a0);
+    const __m256 z00 = _mm256_fmadd_ps(p.dzdy, y0, t0), z10 = _mm256_fmadd_ps(p.dzdy, y0, t1);
+    const __m256 z01 = _mm256_fmadd_ps(p.dzdy, y1, t0), z11 = _mm256_fmadd_ps(p.dzdy, y1, t1);
+    // minps and maxps may drop a NaN; then the margin is NaN or infinite too, and false.
+    const __m256 lo = _mm256_min_ps(_mm256_min_ps(z00, z10), _mm256_min_ps(z01, z11));
+    const __m256 hi = _mm256_max_ps(_mm256_max_ps(z00, z10), _mm256_max_ps(z01, z11));
+    const __m256 sign = _mm256_set1_ps(-0.0f);
+    const __m256 margin = _mm256_mul_ps(
+        _mm256_set1_ps(0x1p-20f),
+        _mm256_fmadd_ps(_mm256_andnot_ps(sign, p.dzdy), y1, _mm256_fmadd_ps(_mm256_andnot_ps(sign, p.dzdx), x1, _mm256_andnot_ps(sign, p.a0))));
+    const __m256 inRange = _mm256_and_ps(_mm256_cmp_ps(lo, margin, _CMP_GT_OQ),
+                                         _mm256_cmp_ps(_mm256_add_ps(hi, margin), _mm256_set1_ps(1.0f), _CMP_LT_OQ));
+    return _mm256_castps_si256(inRange);
   }
 };
 

@@ -190,7 +190,7 @@ struct LaneCounts {
 // across the box's whole width (with AVX-512's masked moves an empty step costs little;
 // finding each row's covered run first, as the v3 kernel does, measured slower here). Each
 // lane does rasterizeSmallAvx2's arithmetic, so the bits are the same.
-template <typename Depth>
+template <bool kClamp, typename Depth>
 void rasterizeWideAvx512(const RasterTriangle& t, int width, std::uint32_t* colors, Depth depth, LaneCounts& lanes) {
   constexpr bool z24 = std::is_same_v<Depth, Z24Depth>;
   const int w = t.width();
@@ -214,7 +214,7 @@ void rasterizeWideAvx512(const RasterTriangle& t, int width, std::uint32_t* colo
     __m512 fx = fx0;
     for (int i = 0; i < w; i += 16) {
       __m512 z = _mm512_fmadd_ps(dzdy, fy, _mm512_fmadd_ps(dzdx, fx, a0));
-      z = _mm512_min_ps(_mm512_max_ps(z, zero), one);
+      if constexpr (kClamp) z = _mm512_min_ps(_mm512_max_ps(z, zero), one);
       const __mmask16 inBox = w - i >= 16 ? __mmask16(0xffff) : __mmask16((1u << (w - i)) - 1);
       // Covered where g0 | g1 | g2 (one ternary-logic op) has no sign bit.
       const __mmask16 hit =
@@ -254,8 +254,14 @@ void rasterizeSmallAvx2(const RasterTriangle& t, int width, int limitX, std::uin
                         LaneCounts& lanes) {
   constexpr bool z24 = std::is_same_v<Depth, Z24Depth>;
   const int w = t.width();
+  // Where no pixel of the box can leave [0, 1] the depth clamp changes no bit and is left out
+  // (kDepthInRange: most triangles): each loop below is compiled with it and without.
+  const bool clamp = !t.depthInRange();
 #ifdef __AVX512VL__
-  if (w > 16) return rasterizeWideAvx512(t, width, colors, depth, lanes);
+  if (w > 16) {
+    if (clamp) return rasterizeWideAvx512<true>(t, width, colors, depth, lanes);
+    return rasterizeWideAvx512<false>(t, width, colors, depth, lanes);
+  }
 #endif
   const __m256i iota = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
   __m256i rowStart[3], stepX8[3], stepY[3];
@@ -275,11 +281,15 @@ void rasterizeSmallAvx2(const RasterTriangle& t, int width, int limitX, std::uin
   __m256i testedLanes = lanes.tested, writtenLanes = lanes.written;
 
   // Pixels minX + 8 span + (0 .. 7) of the row starting at `row`, edge functions g0, g1, g2.
-  auto shadeSpan = [&](__m256i g0, __m256i g1, __m256i g2, std::size_t row, int span, __m256 fx,
-                       __m256 fy) ZBUF_ALWAYS_INLINE {
+  auto depthAt = [&](__m256 fx, __m256 fy, auto clampTag) ZBUF_ALWAYS_INLINE {
+    const __m256 z = _mm256_fmadd_ps(dzdy, fy, _mm256_fmadd_ps(dzdx, fx, a0));
+    if constexpr (decltype(clampTag)::value) return _mm256_min_ps(_mm256_max_ps(z, zero), one);
+    return z;
+  };
+  auto shadeSpan = [&](__m256i g0, __m256i g1, __m256i g2, std::size_t row, int span, __m256 fx, __m256 fy,
+                       auto clampTag) ZBUF_ALWAYS_INLINE {
     const int i = 8 * span;
-    __m256 z = _mm256_fmadd_ps(dzdy, fy, _mm256_fmadd_ps(dzdx, fx, a0));
-    z = _mm256_min_ps(_mm256_max_ps(z, zero), one);
+    const __m256 z = depthAt(fx, fy, clampTag);
 #ifdef __AVX512VL__
     // Covered where g0 | g1 | g2 (one ternary-logic op) has no sign bit.
     const __mmask8 hit =
@@ -305,10 +315,9 @@ void rasterizeSmallAvx2(const RasterTriangle& t, int width, int limitX, std::uin
   // start + k) those covered: the same arithmetic per pixel as shadeSpan.
   const __m256i laneBit = _mm256_setr_epi32(1, 2, 4, 8, 16, 32, 64, 128);
   const int wholeUpTo = limitX - t.minX - 8;  // spans starting at or left of it are whole
-  auto shadeRun = [&](unsigned bits, std::size_t row, int start, __m256 fy) ZBUF_ALWAYS_INLINE {
+  auto shadeRun = [&](unsigned bits, std::size_t row, int start, __m256 fy, auto clampTag) ZBUF_ALWAYS_INLINE {
     const __m256 fx = _mm256_cvtepi32_ps(_mm256_add_epi32(_mm256_set1_epi32(t.minX + start), iota));
-    __m256 z = _mm256_fmadd_ps(dzdy, fy, _mm256_fmadd_ps(dzdx, fx, a0));
-    z = _mm256_min_ps(_mm256_max_ps(z, zero), one);
+    const __m256 z = depthAt(fx, fy, clampTag);
     const __m256i hit = _mm256_cmpeq_epi32(_mm256_and_si256(_mm256_set1_epi32(int(bits)), laneBit), laneBit);
     testedLanes = _mm256_sub_epi32(testedLanes, hit);
     const __m256i pass = testAndWrite<z24>(hit, z, depth.plane + row + std::size_t(start), colors + row + std::size_t(start),
@@ -319,18 +328,19 @@ void rasterizeSmallAvx2(const RasterTriangle& t, int width, int limitX, std::uin
 
   // The row loop, compiled once for one span per row, once for two and once for any number,
   // so that the choice costs one branch per triangle, not one per row.
-  auto rows = [&](auto spansPerRow) ZBUF_ALWAYS_INLINE {
+  auto rows = [&](auto spansPerRow, auto clampTag) ZBUF_ALWAYS_INLINE {
     constexpr int kSpans = decltype(spansPerRow)::value;
     [[maybe_unused]] const int spans = (w + 7) / 8;
     std::size_t row = std::size_t(t.minY) * std::size_t(width) + std::size_t(t.minX);
     __m256 fy = _mm256_set1_ps(float(t.minY));  // whole numbers below 2^24: adding 1 is exact
     for (int y = 0, h = t.height(); y < h; ++y, row += std::size_t(width)) {
       if constexpr (kSpans == 1) {
-        shadeSpan(rowStart[0], rowStart[1], rowStart[2], row, 0, fx0, fy);
+        shadeSpan(rowStart[0], rowStart[1], rowStart[2], row, 0, fx0, fy, clampTag);
       } else if constexpr (kSpans == 2) {
-        shadeSpan(rowStart[0], rowStart[1], rowStart[2], row, 0, fx0, fy);
+        shadeSpan(rowStart[0], rowStart[1], rowStart[2], row, 0, fx0, fy, clampTag);
         shadeSpan(_mm256_add_epi32(rowStart[0], stepX8[0]), _mm256_add_epi32(rowStart[1], stepX8[1]),
-                  _mm256_add_epi32(rowStart[2], stepX8[2]), row, 1, _mm256_add_ps(fx0, _mm256_set1_ps(8.0f)), fy);
+                  _mm256_add_epi32(rowStart[2], stepX8[2]), row, 1, _mm256_add_ps(fx0, _mm256_set1_ps(8.0f)), fy,
+                  clampTag);
       } else {
 #ifdef __AVX512VL__
         // Not reached: boxes this wide are drawn sixteen pixels a step (rasterizeWideAvx512).
@@ -350,7 +360,7 @@ void rasterizeSmallAvx2(const RasterTriangle& t, int width, int limitX, std::uin
         }
         if (const std::uint64_t covered = ~outside & inBox) {
           const int first = __builtin_ctzll(covered), last = 63 - __builtin_clzll(covered);
-          for (int start = first; start <= last; start += 8) shadeRun(unsigned(covered >> start) & 0xffu, row, start, fy);
+          for (int start = first; start <= last; start += 8) shadeRun(unsigned(covered >> start) & 0xffu, row, start, fy, clampTag);
         }
 #endif
       }
@@ -360,9 +370,13 @@ void rasterizeSmallAvx2(const RasterTriangle& t, int width, int limitX, std::uin
       fy = _mm256_add_ps(fy, one);
     }
   };
-  if (w <= 8) rows(std::integral_constant<int, 1>{});
-  else if (w <= 16) rows(std::integral_constant<int, 2>{});
-  else rows(std::integral_constant<int, 0>{});
+  const auto withClamp = [&](auto spansPerRow) ZBUF_ALWAYS_INLINE {
+    if (clamp) rows(spansPerRow, std::true_type{});
+    else rows(spansPerRow, std::false_type{});
+  };
+  if (w <= 8) withClamp(std::integral_constant<int, 1>{});
+  else if (w <= 16) withClamp(std::integral_constant<int, 2>{});
+  else withClamp(std::integral_constant<int, 0>{});
   lanes.tested = testedLanes;
   lanes.written = writtenLanes;
 }

@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "renderer/pipeline/frustum_rule.h"
+#include "renderer/pipeline/raster_batch.h"
 #include "renderer/render/pass_kernel.h"
 #include "renderer/render/software_renderer.h"
 #include "renderer/scene/generators.h"
@@ -556,6 +557,111 @@ TEST_CASE("in mode clip every kernel draws groups of eight triangles that each f
       PassScratch sb;
       const Counts cb = k->run(soup, colors, job, nullptr, b, sb);
       checkSamePass(ca, a, cb, b);
+    }
+  }
+}
+
+TEST_CASE("a box marked depth-in-range has every pixel's depth, as the raster computes it, strictly inside 0 and 1",
+          "[raster][depth]") {
+  // Planes of every steepness over boxes anywhere on a 1920x1080 canvas, half of them moved so
+  // that a corner lies a few ulps from 0 or 1: where depthStaysInRange says yes, the raster may
+  // leave out its clamp, so no pixel of the box may be at or beyond either end.
+  const std::uint32_t seed = 20261224;
+  CAPTURE(seed);
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+  std::uniform_int_distribution<int> posX(0, 1919 - 63), posY(0, 1079 - 63), extent(0, 63), ulps(-40, 40);
+  const auto depth = [](const DepthPlane& p, int x, int y) {  // rasterize_triangle.h's two fmas
+    return std::fma(p.dzdy, float(y), std::fma(p.dzdx, float(x), p.a0));
+  };
+  int inRange = 0, nearAnEnd = 0;
+  for (int n = 0; n < 20000; ++n) {
+    const int minX = posX(rng), minY = posY(rng), maxX = minX + extent(rng), maxY = minY + extent(rng);
+    const float steep = std::ldexp(1.0f, -int(24 * unit(rng)));  // 1 down to 2^-24 a pixel
+    DepthPlane p;
+    p.dzdx = steep * (2 * unit(rng) - 1);
+    p.dzdy = steep * (2 * unit(rng) - 1);
+    p.a0 = unit(rng) - p.dzdx * float(minX + maxX) / 2 - p.dzdy * float(minY + maxY) / 2;
+    if (n % 2) {  // the box's lowest (or highest) corner a few ulps from 0 (or 1)
+      const bool atOne = n % 4 == 1;
+      float corner = depth(p, minX, minY);
+      for (int x : {minX, maxX})
+        for (int y : {minY, maxY}) corner = atOne ? std::max(corner, depth(p, x, y)) : std::min(corner, depth(p, x, y));
+      p.a0 += (atOne ? 1.0f : 0.0f) - corner + float(ulps(rng)) * std::ldexp(std::fabs(p.a0) + 1.0f, -24);
+      ++nearAnEnd;
+    }
+    if (!depthStaysInRange(p, minX, minY, maxX, maxY)) continue;
+    ++inRange;
+    for (int y = minY; y <= maxY; ++y)
+      for (int x = minX; x <= maxX; ++x) {
+        const float z = depth(p, x, y);
+        if (!(z > 0.0f && z < 1.0f)) FAIL("case " << n << ": z " << z << " at (" << x << ", " << y << ")");
+      }
+  }
+  CHECK(inRange > 5000);  // the test holds no vacuous cases only
+  CHECK(nearAnEnd == 10000);
+  const float nan = std::numeric_limits<float>::quiet_NaN(), inf = std::numeric_limits<float>::infinity();
+  CHECK_FALSE(depthStaysInRange({0.0f, 0.0f, 0.0f}, 0, 0, 10, 10));  // z = 0 exactly: the clamp keeps its sign
+  CHECK_FALSE(depthStaysInRange({1.0f, 0.0f, 0.0f}, 0, 0, 10, 10));
+  CHECK_FALSE(depthStaysInRange({0.5f, nan, 0.0f}, 0, 0, 10, 10));
+  CHECK_FALSE(depthStaysInRange({0.5f, 0.0f, inf}, 0, 0, 10, 10));
+  CHECK_FALSE(depthStaysInRange({0.5f, 0.01f, 0.0f}, 0, 0, 60, 10));  // 1.1 at the box's right edge
+  CHECK(depthStaysInRange({0.5f, 0.001f, -0.001f}, 100, 100, 140, 120));
+}
+
+TEST_CASE("every kernel draws triangles that touch the near plane as the portable kernel does, their depths clamped "
+          "at 0",
+          "[raster][kernels][depth]") {
+  // Clip space is world space (identity matrices, w = 1). Each triangle is steep in depth and
+  // has a corner on the near plane (window depth 0), in mode discard one float step inside it
+  // (on the plane is outside there); an edge on it, a quarter of them. The depth plane,
+  // rounded, falls below 0 at some covered pixels near that corner, and the clamp, which the
+  // fast rasters leave out only where it can change no bit, decides their f32 and z24 values.
+  // (At the far plane a depth over 1 fails GL_LESS against the clear either way.)
+  const std::uint32_t seed = 20261225;
+  CAPTURE(seed);
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<float> unit(-1.0f, 1.0f);
+  const auto draw = [&] {  // one draw per statement: the order of a call's arguments is unspecified
+    const float x = unit(rng), y = unit(rng), z = unit(rng);
+    return glm::vec3(x, y, z);
+  };
+  const std::vector<const PassKernel*> fast = fastKernels();
+  if (fast.empty()) {
+    WARN(kNoFastKernel);
+    return;
+  }
+  for (FrustumMode mode : {FrustumMode::Discard, FrustumMode::Clip}) {
+    const float nearZ = mode == FrustumMode::Clip ? -1.0f : std::nextafter(-1.0f, 0.0f);
+    TriangleSoup soup;
+    for (int t = 0; t < 4000; ++t) {
+      glm::vec3 p[3] = {draw(), draw(), draw()};
+      p[0].z = nearZ;
+      p[1] = p[0] + 0.4f * (p[1] - p[0]);
+      p[2] = p[0] + 0.4f * (p[2] - p[0]);
+      if (t % 4 == 0) p[1].z = nearZ;
+      for (glm::vec3& v : p) v.z = std::max(v.z, nearZ);
+      soup.add(p[0], p[1], p[2], std::uint32_t(t));
+    }
+    const std::vector<std::uint32_t> colors = triangleColors(soup, ColorMode::Random);
+    for (DepthFormat format : {DepthFormat::Z24, DepthFormat::F32}) {
+      RenderJob job;
+      job.width = 211, job.height = 149, job.depthFormat = format, job.frustumMode = mode;
+      Framebuffer a;
+      PassScratch sa;
+      const Counts ca = portablePassKernel().run(soup, colors, job, nullptr, a, sa);
+      CHECK(ca.rasterized > 1000);
+      if (format == DepthFormat::F32) {  // the clamp's ground well covered
+        const auto nearZero = std::count_if(a.depthF32.begin(), a.depthF32.end(), [](float z) { return z < 0x1p-16f; });
+        CHECK(nearZero > 50);
+      }
+      for (const PassKernel* k : fast) {
+        CAPTURE(k->name, toString(format), mode == FrustumMode::Clip);
+        Framebuffer b;
+        PassScratch sb;
+        const Counts cb = k->run(soup, colors, job, nullptr, b, sb);
+        checkSamePass(ca, a, cb, b);
+      }
     }
   }
 }
