@@ -11,6 +11,10 @@
 #include <span>
 #include <vector>
 
+#ifdef __AVX2__
+#include <immintrin.h>
+#endif
+
 #include "renderer/framebuffer/framebuffer.h"
 
 namespace zbuf {
@@ -42,7 +46,21 @@ inline void addPlanesToSumsLoop(const Framebuffer& fb, std::size_t first, std::s
     else sum += value;
   };
   const std::uint32_t* color = fb.color.data();
-  for (std::size_t i = first; i < last; ++i) put(colorSum[i], spreadChannels(color[i]));
+  std::size_t i = first;
+#ifdef __AVX2__
+  // spreadChannels as one zero extension of bytes to 16-bit words (0xRRGGBB's bytes are blue,
+  // green, red, 0 in memory) and a mask for the top byte, four pixels a step, where gcc's
+  // vectorized shifts and masks took five times as many instructions.
+  const __m256i keep = _mm256_set1_epi64x(0x0000ffffffffffff);
+  for (; i + 4 <= last; i += 4) {
+    const __m256i spread =
+        _mm256_and_si256(keep, _mm256_cvtepu8_epi16(_mm_loadu_si128(reinterpret_cast<const __m128i*>(color + i))));
+    auto* sum = reinterpret_cast<__m256i*>(colorSum + i);
+    if constexpr (start) _mm256_storeu_si256(sum, spread);
+    else _mm256_storeu_si256(sum, _mm256_add_epi64(_mm256_loadu_si256(sum), spread));
+  }
+#endif
+  for (; i < last; ++i) put(colorSum[i], spreadChannels(color[i]));
   if (fb.depthFormat == DepthFormat::F32) {
     const float* depth = fb.depthF32.data();
     for (std::size_t i = first; i < last; ++i) put(depthSum[i], double(depth[i]));

@@ -184,35 +184,43 @@ TEST_CASE("the box filter refuses a pass past the 257 its 16-bit sums hold", "[f
   CHECK_THROWS_AS(acc.add({255, 255, 255}, {1.0f}), std::length_error);
 }
 
-TEST_CASE("passes added together, their pixels shared out in uneven ranges, sum as passes added one by one", "[framebuffer][samples]") {
-  for (DepthFormat format : {DepthFormat::Z24, DepthFormat::F32}) {
-    CAPTURE(toString(format));
-    const int width = 53, height = 37;
-    std::vector<Framebuffer> drawn;
-    drawSamplePasses("random:2000:seed=5", width, height, 7, format,
-                     [&](const SoftwareRenderer& r) { drawn.push_back(r.framebuffer()); });
-    // A reset accumulator holds the last redraw's sums until its first pass stores over them.
-    SampleAccumulator oneByOne, together;
-    oneByOne.reset(width, height);
-    together.reset(width, height);
-    for (const Framebuffer& fb : drawn) together.add(fb);  // stale sums, as after an earlier redraw
-    together.reset(width, height);
-    for (const Framebuffer& fb : drawn) oneByOne.add(fb);
-    // Ranges of 1, 2, 3, ... pixels, the last one what is left.
-    const SampleAccumulator::ForPixelRanges uneven = [](std::size_t n, const SampleAccumulator::PixelRangeBody& body) {
-      for (std::size_t first = 0, size = 1; first < n; first += size, ++size) body(first, std::min(n, first + size));
-    };
-    std::vector<const Framebuffer*> firstThree, rest;
-    for (std::size_t k = 0; k < drawn.size(); ++k) (k < 3 ? firstThree : rest).push_back(&drawn[k]);
-    together.add(firstThree, &addPlanesToSums, uneven);
-    together.add(rest, &addPlanesToSums, uneven);
-    CHECK(together.passes() == oneByOne.passes());
-    std::vector<std::uint8_t> rgbA, rgbB;
-    std::vector<float> depthA, depthB;
-    oneByOne.resolve(rgbA, depthA);
-    together.resolve(rgbB, depthB, &resolveSums, uneven);
-    CHECK(rgbA == rgbB);
-    CHECK(depthA == depthB);
+TEST_CASE("passes added together, their pixels shared out in uneven ranges, sum as passes added one by one, in every "
+          "kernel",
+          "[framebuffer][samples][kernels]") {
+  // The x86-64 kernels add four pixels a step: the ranges start and end anywhere in a step.
+  std::vector<std::pair<const char*, SampleAccumulator::AddPlanesFn>> adds = {{"portable", &addPlanesToSums}};
+  for (const PassKernel* k : {x86_64_v3PassKernel(), x86_64_v4PassKernel()})
+    if (k) adds.emplace_back(k->name, k->addPlanesToSums);
+  for (const auto& [kernel, addPlanes] : adds) {
+    for (DepthFormat format : {DepthFormat::Z24, DepthFormat::F32}) {
+      CAPTURE(kernel, toString(format));
+      const int width = 53, height = 37;
+      std::vector<Framebuffer> drawn;
+      drawSamplePasses("random:2000:seed=5", width, height, 7, format,
+                       [&](const SoftwareRenderer& r) { drawn.push_back(r.framebuffer()); });
+      // A reset accumulator holds the last redraw's sums until its first pass stores over them.
+      SampleAccumulator oneByOne, together;
+      oneByOne.reset(width, height);
+      together.reset(width, height);
+      for (const Framebuffer& fb : drawn) together.add(fb);  // stale sums, as after an earlier redraw
+      together.reset(width, height);
+      for (const Framebuffer& fb : drawn) oneByOne.add(fb);
+      // Ranges of 1, 2, 3, ... pixels, the last one what is left.
+      const SampleAccumulator::ForPixelRanges uneven = [](std::size_t n, const SampleAccumulator::PixelRangeBody& body) {
+        for (std::size_t first = 0, size = 1; first < n; first += size, ++size) body(first, std::min(n, first + size));
+      };
+      std::vector<const Framebuffer*> firstThree, rest;
+      for (std::size_t k = 0; k < drawn.size(); ++k) (k < 3 ? firstThree : rest).push_back(&drawn[k]);
+      together.add(firstThree, addPlanes, uneven);
+      together.add(rest, addPlanes, uneven);
+      CHECK(together.passes() == oneByOne.passes());
+      std::vector<std::uint8_t> rgbA, rgbB;
+      std::vector<float> depthA, depthB;
+      oneByOne.resolve(rgbA, depthA);
+      together.resolve(rgbB, depthB, &resolveSums, uneven);
+      CHECK(rgbA == rgbB);
+      CHECK(depthA == depthB);
+    }
   }
 }
 
