@@ -109,6 +109,14 @@ void checkWideSmallBoxesAgree(const PassKernel* fast) {
     for (DepthFormat format : {DepthFormat::Z24, DepthFormat::F32}) drawAndCompare(fast, spec, view, format, 10000);
 }
 
+// A point of the cube [-1, 1]^3 for the seeded cases, x, y and z drawn in that order (one draw
+// per statement: the order of a call's arguments is unspecified).
+glm::vec3 pointInCube(std::mt19937& rng) {
+  std::uniform_real_distribution<float> unit(-1.0f, 1.0f);
+  const float x = unit(rng), y = unit(rng), z = unit(rng);
+  return {x, y, z};
+}
+
 }  // namespace
 
 TEST_CASE("the x86-64-v3 kernel and the portable kernel give identical framebuffers", "[raster][kernels]") {
@@ -521,16 +529,11 @@ TEST_CASE("in mode clip every kernel draws groups of eight triangles that each f
   const std::uint32_t seed = 20261224;
   CAPTURE(seed);
   std::mt19937 rng(seed);
-  std::uniform_real_distribution<float> unit(-1.0f, 1.0f);
-  const auto draw = [&] {  // one draw per statement: the order of a call's arguments is unspecified
-    const float x = unit(rng), y = unit(rng), z = unit(rng);
-    return glm::vec3(x, y, z);
-  };
   TriangleSoup soup;
   for (int t = 0; t < 1003; ++t) {
-    const glm::vec3 centroid = 0.5f * draw();
+    const glm::vec3 centroid = 0.5f * pointInCube(rng);
     glm::vec3 p[3];
-    for (glm::vec3& v : p) v = 5.0f * draw();
+    for (glm::vec3& v : p) v = 5.0f * pointInCube(rng);
     const glm::vec3 shift = centroid - (p[0] + p[1] + p[2]) / 3.0f;
     soup.add(p[0] + shift, p[1] + shift, p[2] + shift, std::uint32_t(t));
   }
@@ -621,11 +624,6 @@ TEST_CASE("every kernel draws triangles that touch the near plane as the portabl
   const std::uint32_t seed = 20261225;
   CAPTURE(seed);
   std::mt19937 rng(seed);
-  std::uniform_real_distribution<float> unit(-1.0f, 1.0f);
-  const auto draw = [&] {  // one draw per statement: the order of a call's arguments is unspecified
-    const float x = unit(rng), y = unit(rng), z = unit(rng);
-    return glm::vec3(x, y, z);
-  };
   const std::vector<const PassKernel*> fast = fastKernels();
   if (fast.empty()) {
     WARN(kNoFastKernel);
@@ -635,7 +633,7 @@ TEST_CASE("every kernel draws triangles that touch the near plane as the portabl
     const float nearZ = mode == FrustumMode::Clip ? -1.0f : std::nextafter(-1.0f, 0.0f);
     TriangleSoup soup;
     for (int t = 0; t < 4000; ++t) {
-      glm::vec3 p[3] = {draw(), draw(), draw()};
+      glm::vec3 p[3] = {pointInCube(rng), pointInCube(rng), pointInCube(rng)};
       p[0].z = nearZ;
       p[1] = p[0] + 0.4f * (p[1] - p[0]);
       p[2] = p[0] + 0.4f * (p[2] - p[0]);
