@@ -262,20 +262,16 @@ inline void storeRecords(__m256 a, __m256 b, __m256 c, __m256 d, float* out) {
   _mm256_storeu_ps(out + 24, _mm256_permute2f128_ps(r26, r37, 0x31));
 }
 
-// Mode clip, eight vertices from world space (24 floats): their clip-space positions
-// (transformToClip's arithmetic, as eight() does) stored at pClip[0 .. 7] for the clipper
-// (unless pClip is null);
-// the code is clipMask's six plane bits (its distances in planeDistance's order of products
+// Mode clip, eight vertices from world space (24 floats), taken to clip space with
+// transformToClip's arithmetic (as eight() does, so the clipper's own transform of a corner
+// gets the same bits): the code is clipMask's six plane bits (its distances in planeDistance's order of products
 // and sums, so the same bits), or kClipUnsnappable; the raster position is rasterFromClip's,
 // snapped where the code is 0, as clipAndDraw forms them.
-inline EightCorners eightClipped(const glm::mat4& clipFromWorld, const RasterFromNdc& v, const float* pWorld,
-                                 glm::vec4* pClip) {
+inline EightCorners eightClipped(const glm::mat4& clipFromWorld, const RasterFromNdc& v, const float* pWorld) {
   __m256 px, py, pz;
   loadXyz(pWorld, px, py, pz);
   const __m256 cx = row(clipFromWorld, 0, px, py, pz), cy = row(clipFromWorld, 1, px, py, pz);
   const __m256 cz = row(clipFromWorld, 2, px, py, pz), cw = row(clipFromWorld, 3, px, py, pz);
-  static_assert(sizeof(glm::vec4) == 4 * sizeof(float));
-  if (pClip) storeRecords(cx, cy, cz, cw, reinterpret_cast<float*>(pClip));
   static constexpr float kPlanes[6][4] = {{-1, 0, 0, 1}, {1, 0, 0, 1}, {0, -1, 0, 1},
                                           {0, 1, 0, 1},  {0, 0, 1, 1}, {0, 0, -1, 1}};
   __m256i mask = _mm256_setzero_si256();
@@ -344,21 +340,20 @@ void rasterizeVertices(const glm::mat4& clipFromWorld, const RasterFromNdc& rast
   for (; v < last; ++v) vertex_detail::store(vertex_detail::one(clipFromWorld, rasterFromNdc, positions[v]), v, out);
 }
 
-// Mode clip: vertices [first, last) of `positions` to clip space, into pClip at the same
-// indices (for the clipper), and eightClipped's values into `out` for each whole eight from
-// `first`. The rest get no codes: only the eight-at-a-time setup reads them, and the corners
-// of its whole eights of triangles are whole eights of corners (the scalar clipper reads pClip).
-inline void clipVertices(const glm::mat4& clipFromWorld, [[maybe_unused]] const RasterFromNdc& rasterFromNdc,
-                         const glm::vec3* positions, std::size_t first, std::size_t last, glm::vec4* pClip,
-                         [[maybe_unused]] VertexRasterArrays& out) {
-  std::size_t v = first;
+// Mode clip: eightClipped's values of vertices [first, last) of `positions` into `out`, for
+// each whole eight from `first`. The rest get none: only the eight-at-a-time setup reads them,
+// and the corners of its whole eights of triangles are whole eights of corners (the scalar
+// clipper and the portable kernel work from the positions alone).
+inline void clipVertices([[maybe_unused]] const glm::mat4& clipFromWorld,
+                         [[maybe_unused]] const RasterFromNdc& rasterFromNdc,
+                         [[maybe_unused]] const glm::vec3* positions, [[maybe_unused]] std::size_t first,
+                         [[maybe_unused]] std::size_t last, [[maybe_unused]] VertexRasterArrays& out) {
 #ifdef __AVX2__
-  for (; v + 8 <= last; v += 8)
+  for (std::size_t v = first; v + 8 <= last; v += 8)
     vertex_detail::store(vertex_detail::eightClipped(clipFromWorld, rasterFromNdc,
-                                                     reinterpret_cast<const float*>(positions + v), pClip + v),
+                                                     reinterpret_cast<const float*>(positions + v)),
                          v, out);
 #endif
-  for (; v < last; ++v) pClip[v] = transformToClip(clipFromWorld, positions[v]);
 }
 
 // Mode clip, a soup's shared form: the values of vertices [first, last) of `positions` (the
@@ -369,7 +364,7 @@ inline void clipVertexRecords(const glm::mat4& clipFromWorld, const RasterFromNd
 #ifdef __AVX2__
   for (; v + 8 <= last; v += 8)
     vertex_detail::store(vertex_detail::eightClipped(clipFromWorld, rasterFromNdc,
-                                                     reinterpret_cast<const float*>(positions + v), nullptr),
+                                                     reinterpret_cast<const float*>(positions + v)),
                          v, out);
 #endif
   for (; v < last; ++v) vertex_detail::store(vertex_detail::oneClipped(clipFromWorld, rasterFromNdc, positions[v]), v, out);

@@ -113,20 +113,18 @@ void clipAndDraw(const glm::vec4* c, const RasterFromNdc& rasterFromNdc, const R
 // vertex stage (vertex_raster.h) has done the per-vertex part already; `corners` (SoupCorners
 // or SharedCorners) finds its values.
 //
-// Mode clip reads the corners' clip-space positions from scratch.pClip in the soup's own order
-// (batchVertices stored them); with its shared form (SharedCorners) it transforms a clipped
-// triangle's three again, with the vertex stage's arithmetic (transformToClip), from
-// `positions`.
+// Mode clip transforms the corners of a triangle it clips (or, below the eight-at-a-time
+// setup, judges) to clip space again, from `positions`, with the vertex stage's arithmetic
+// (transformToClip, the same bits): why not keep the vertex stage's, a 16-byte record per
+// corner of the soup, written to memory each pass for the few triangles that are clipped.
 template <typename Corners, typename Draw>
-void setupTriangles(const RenderJob& job, const std::vector<std::uint8_t>* discard, const PassScratch& scratch,
-                    const glm::mat4& clipFromWorld, const glm::vec3* positions, const Corners& corners,
-                    std::size_t first, std::size_t last, Counts& counts, Draw&& draw) {
+void setupTriangles(const RenderJob& job, const std::vector<std::uint8_t>* discard, const glm::mat4& clipFromWorld,
+                    const glm::vec3* positions, const Corners& corners, std::size_t first, std::size_t last,
+                    Counts& counts, Draw&& draw) {
   TriangleSetup setup;
   if (job.frustumMode == FrustumMode::Clip) {
     const RasterFromNdc rasterFromNdc = RasterFromNdc::forCanvas(job.width, job.height);
-    constexpr bool kShared = std::is_same_v<Corners, SharedCorners>;
     const auto clipCorners = [&](std::size_t t, glm::vec4 own[3]) -> const glm::vec4* {
-      if constexpr (!kShared) return &scratch.pClip[3 * t];
       for (std::size_t k = 0; k < 3; ++k) own[k] = transformToClip(clipFromWorld, positions[3 * t + k]);
       return own;
     };
@@ -200,17 +198,15 @@ void sharedVertices(const RenderJob& job, const glm::mat4& clipFromWorld, const 
 }
 
 // The vertex stage's values for the corners of triangles [first, last), into `out` from 0:
-// in mode discard from the world positions; in mode clip the corners' clip-space positions
-// too, into pClip at their own indices (for the clipper), with the clip codes
-// (clipVertices), which only the eight-at-a-time setup reads.
+// in mode discard from the world positions; in mode clip with the clip codes (clipVertices),
+// which only the eight-at-a-time setup reads.
 void batchVertices(const RenderJob& job, const glm::mat4& clipFromWorld, const RasterFromNdc& rasterFromNdc,
-                   const TriangleSoup& soup, std::vector<glm::vec4>& pClip, std::size_t first, std::size_t last,
-                   VertexRasterArrays& out) {
+                   const TriangleSoup& soup, std::size_t first, std::size_t last, VertexRasterArrays& out) {
   const glm::vec3* positions = soup.positions.data() + 3 * first;
   if (job.frustumMode != FrustumMode::Clip)
     rasterizeVertices(clipFromWorld, rasterFromNdc, positions, 0, 3 * (last - first), out);
   else
-    clipVertices(clipFromWorld, rasterFromNdc, positions, 0, 3 * (last - first), pClip.data() + 3 * first, out);
+    clipVertices(clipFromWorld, rasterFromNdc, positions, 0, 3 * (last - first), out);
 }
 
 // One thread: set up a batch of triangles, in order, into a list; then rasterize it; no
@@ -235,17 +231,17 @@ Counts drawBatchByBatch(const TriangleSoup& soup, std::span<const std::uint32_t>
     if (!shared) {
       // The batch's vertices, into arrays that stay in the first-level cache.
       scratch.vertices.resize(3 * kChunkTriangles);
-      batchVertices(job, clipFromWorld, rasterFromNdc, soup, scratch.pClip, first, last, scratch.vertices);
+      batchVertices(job, clipFromWorld, rasterFromNdc, soup, first, last, scratch.vertices);
       clock.lap(&StageTimes::vertex);
     }
     // The triangles' setups, handed to `draw`, from the form the vertex stage wrote.
     const auto setUp = [&](auto&& draw) {
       const glm::vec3* positions = soup.positions.data();
       if (shared)
-        setupTriangles(job, discard, scratch, clipFromWorld, positions,
+        setupTriangles(job, discard, clipFromWorld, positions,
                        SharedCorners{scratch.records, soup.sharedCorners.data()}, first, last, counts, draw);
       else
-        setupTriangles(job, discard, scratch, clipFromWorld, positions, SoupCorners{scratch.vertices, 3 * first}, first,
+        setupTriangles(job, discard, clipFromWorld, positions, SoupCorners{scratch.vertices, 3 * first}, first,
                        last, counts, draw);
     };
     if (!smooth) {
@@ -265,7 +261,7 @@ Counts drawBatchByBatch(const TriangleSoup& soup, std::span<const std::uint32_t>
     clock.lap(&StageTimes::setup);
     for (std::size_t k = 0; k < scratch.setups.size(); ++k) {
       const std::size_t t = scratch.setupColors[k];
-      glm::vec4 pClip[3];  // scratch.pClip's values in mode clip, but that holds none for a shared form
+      glm::vec4 pClip[3];
       for (int v = 0; v < 3; ++v) pClip[v] = transformToClip(clipFromWorld, soup.positions[3 * t + std::size_t(v)]);
       const SmoothColors shade = smoothColors(pClip, &colors[3 * t], job.width, job.height);
       rasterizeSmoothTriangle(scratch.setups[k], shade, fb, counts);
@@ -308,11 +304,8 @@ Counts renderPass(const TriangleSoup& soup, std::span<const std::uint32_t> color
   // (readsShared: in mode clip only in the AVX2 and AVX-512 kernels). A soup without one is
   // done batch by batch below, fused with the setup, as is the shared form with one thread.
   const glm::mat4 clipFromWorld = clipFromWorldFloat(job.clipFromEye, job.eyeFromWorld);
-  const std::size_t vertices = soup.positions.size();
   constexpr std::size_t kVertexBlock = 16384;
   const RasterFromNdc rasterFromNdc = RasterFromNdc::forCanvas(job.width, job.height);
-  const bool clip = job.frustumMode == FrustumMode::Clip;
-  if (clip) scratch.pClip.resize(vertices);  // each batch's corners, by its thread (batchVertices)
   const bool shared = readsShared(soup, job);
   if (shared && pool) {
     const std::size_t distinct = soup.sharedPositions.size();
@@ -385,14 +378,14 @@ Counts renderPass(const TriangleSoup& soup, std::span<const std::uint32_t> color
         }
         const std::size_t first = c * kChunkTriangles, last = std::min(soup.size(), (c + 1) * kChunkTriangles);
         if (shared) {
-          setupTriangles(job, discard, scratch, clipFromWorld, soup.positions.data(),
+          setupTriangles(job, discard, clipFromWorld, soup.positions.data(),
                          SharedCorners{scratch.records, soup.sharedCorners.data()}, first, last, scratch.runCounts[run],
                          sink);
           continue;
         }
         VertexRasterArrays& local = scratch.threadVertices[pool ? std::size_t(pool->place()) : 0];
-        batchVertices(job, clipFromWorld, rasterFromNdc, soup, scratch.pClip, first, last, local);
-        setupTriangles(job, discard, scratch, clipFromWorld, soup.positions.data(), SoupCorners{local, 3 * first}, first,
+        batchVertices(job, clipFromWorld, rasterFromNdc, soup, first, last, local);
+        setupTriangles(job, discard, clipFromWorld, soup.positions.data(), SoupCorners{local, 3 * first}, first,
                        last, scratch.runCounts[run], sink);
       }
     };

@@ -83,7 +83,6 @@ class StageClock {
 
 // What a pass reuses from the last one, and the threads it may use.
 struct PassScratch {
-  std::vector<glm::vec4> pClip;  // mode clip, a soup's own order
   VertexRasterArrays vertices;   // a soup's own order, one thread
   VertexRecords records;         // a soup's shared form (TriangleSoup::sharedCorners)
   std::vector<std::uint8_t> sharedCodes;  // outsideInAnyPass: each pass's outcodes of the shared form's positions

@@ -37,8 +37,6 @@ void SoftwareRenderer::prepare(const TriangleSoup& soup, std::span<const std::ui
   discard_.assign(soup.size(), 0);
   scratch_.setups.reserve(kChunkTriangles);
   scratch_.setupColors.reserve(kChunkTriangles);
-  if (std::any_of(passes.begin(), passes.end(), [](const RenderJob& j) { return j.frustumMode == FrustumMode::Clip; }))
-    scratch_.pClip.resize(soup.positions.size());
   scratch_.records.resize(soup.sharedPositions.size());
   // Passes drawn side by side leave the last lane's framebuffer in fb_ and take fb_'s in
   // exchange: sized and touched now, it is not a fresh allocation, cleared page by page for
