@@ -123,41 +123,36 @@ inline ClipOutcome clipTriangle(const glm::vec4 pClip[3], const glm::vec3 pRaste
   in->count = 3;
   for (int i = 0; i < 3; ++i) in->pClip[i] = pClip[i], in->pRaster[i] = pRaster[i];
   while (pending && in->count >= 3) {
-    int plane = 0;
-    while (!(pending & (1u << plane))) ++plane;
-    pending = std::uint8_t(pending & ~(1u << plane));
+    const int plane = std::countr_zero(unsigned(pending));  // the planes in order, 0 to 5
+    pending = std::uint8_t(pending & (pending - 1));
     const int n = in->count;
     in->pClip[n] = in->pClip[0];  // the walk ends where it began
     in->pRaster[n] = in->pRaster[0];
     float dpPrev = clip_detail::planeDistance(in->pClip[0], plane);
     if (!std::isfinite(dpPrev)) return ClipOutcome::Outside;
+    // Branch-free: each step writes the previous vertex and the crossing and keeps them by
+    // moving m or not. Why: whether a vertex is inside, and which end is nearer the plane, is
+    // as good as random from triangle to triangle, and a branch on each mispredicted wherever
+    // the predictor had not learnt the scene (after another program's frame, or the GUI's).
     int m = 0;
     for (int i = 1; i <= n; ++i) {
-      const glm::vec4& cur = in->pClip[i];
-      const glm::vec4& prev = in->pClip[i - 1];
-      const float dp = clip_detail::planeDistance(cur, plane);
+      const float dp = clip_detail::planeDistance(in->pClip[i], plane);
       if (!std::isfinite(dp)) return ClipOutcome::Outside;
-      bool crosses;
-      if (dpPrev >= 0.0f) {
-        next->pClip[m] = prev;
-        next->pRaster[m] = in->pRaster[i - 1];
-        ++m;
-        crosses = dp < 0.0f;
-      } else {
-        crosses = !(dp < 0.0f);
-      }
-      if (crosses) {
-        // Interpolate from the end nearer the plane, so that t stays small.
-        const float denom = dp - dpPrev;
-        if (dp < 0.0f) {  // leaving
-          if (-dp < dpPrev) clip_detail::interpolate(viewport, dp / denom, cur, prev, next->pClip[m], next->pRaster[m]);
-          else clip_detail::interpolate(viewport, -dpPrev / denom, prev, cur, next->pClip[m], next->pRaster[m]);
-        } else {  // entering
-          if (-dpPrev < dp) clip_detail::interpolate(viewport, -dpPrev / denom, prev, cur, next->pClip[m], next->pRaster[m]);
-          else clip_detail::interpolate(viewport, dp / denom, cur, prev, next->pClip[m], next->pRaster[m]);
-        }
-        ++m;
-      }
+      const bool prevInside = dpPrev >= 0.0f, curInside = !(dp < 0.0f);
+      next->pClip[m] = in->pClip[i - 1];
+      next->pRaster[m] = in->pRaster[i - 1];
+      m += int(prevInside);
+      // The crossing, interpolated from the end nearer the plane, so that t stays small:
+      // leaving, from cur where -dp < dpPrev; entering, from prev where -dpPrev < dp.
+      // (& and | on the comparisons, not && and ?:, which gcc compiles to branches.)
+      const bool fromCur = (prevInside & (-dp < dpPrev)) | (!prevInside & !(-dpPrev < dp));
+      const int base = i - int(!fromCur), other = i - int(fromCur);
+      const std::uint32_t keepCur = -std::uint32_t(fromCur);  // all ones or none: a select of the bits
+      const float t = std::bit_cast<float>((std::bit_cast<std::uint32_t>(dp) & keepCur) |
+                                           (std::bit_cast<std::uint32_t>(-dpPrev) & ~keepCur)) /
+                      (dp - dpPrev);
+      clip_detail::interpolate(viewport, t, in->pClip[base], in->pClip[other], next->pClip[m], next->pRaster[m]);
+      m += int(prevInside != curInside);
       dpPrev = dp;
     }
     next->count = m;
