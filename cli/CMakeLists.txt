@@ -7,6 +7,7 @@ add_executable(zbuf
   scene_commands.cpp
   conformance_commands.cpp
   suite_commands.cpp
+  bench_between.cpp
   bench_command.cpp
   bench_edit.cpp
   command_options.cpp

@@ -20,6 +20,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cli/bench_between.h"
 #include "cli/bench_edit.h"
 #include "cli/json_result.h"
 #include "cli/command_options.h"
@@ -68,6 +69,7 @@ struct BenchOptions {
   int samples = 1;  // --scene: samples per pixel
   int frames = 30, warmup = 3, threads = 0;
   bool reference = false;
+  std::string between = "nothing";  // bench_between.h
   std::string jsonPath, history;
   // --sweep
   bool sweep = false;
@@ -135,16 +137,26 @@ Timing measure(const std::string& scene, int width, int height, int samples, boo
     ours.push_back(millisecondsSince(t0));
     stages += renderer.stageTimes();
   };
+  // --between: the other work before each redraw after the first, zbuf's threads asleep as
+  // before llvmpipe's frame.
+  const Between between = parseBetween(o.between);
+  auto timeOursAfterOther = [&] {
+    if (between != Between::Nothing) {
+      renderer.rest();
+      runBetween(between);
+    }
+    timeOurs();
+  };
   // As a front end does it: prepare at load, then the first redraw, the one a user times.
   const auto prepareStart = std::chrono::steady_clock::now();
   renderer.prepare(soup, colors, passes);
   row.prepareMs = millisecondsSince(prepareStart);
   timeOurs();
   row.firstMs = ours.front();
-  for (int i = 0; i < o.warmup; ++i) timeOurs();
+  for (int i = 0; i < o.warmup; ++i) timeOursAfterOther();
   ours.clear();
   stages = StageTimes{};
-  for (int i = 0; i < o.frames; ++i) timeOurs();
+  for (int i = 0; i < o.frames; ++i) timeOursAfterOther();
   row.peakMiB = statusMiB("VmHWM:") - baseMiB;
   row.triangles = soup.input * passes.size();
   row.fragments = renderer.counts().fragmentsTested;
@@ -191,6 +203,7 @@ void printReferenceLine(const BenchOptions& o, const MachineInfo& machine, const
     std::printf("zbuf: the %s kernel, %d thread%s\n", passKernel().name, o.threads, o.threads == 1 ? "" : "s");
   if (o.reference && !renderer.empty())
     std::printf("reference: %s, its default threads; glFinish and read-back included\n", renderer.c_str());
+  if (!o.reference) std::printf("between redraws: %s\n", describeBetween(parseBetween(o.between)).c_str());
 }
 
 int bench(const BenchOptions& o) {
@@ -212,6 +225,7 @@ int bench(const BenchOptions& o) {
 #ifndef ZBUF_HAVE_REFERENCE
   if (o.reference) throw UsageError("--reference: this zbuf was built without OSMesa");
 #endif
+  const Between between = parseBetween(o.between);
   std::vector<std::pair<const Workload*, Timing>> rows;
   for (const Workload* w : selected) {
     rows.emplace_back(w, measure(w->scene, w->width, w->height, w->samples, w->clip, o));
@@ -224,7 +238,7 @@ int bench(const BenchOptions& o) {
   const MachineInfo machine = thisMachine();
   nlohmann::json doc = {{"frames", o.frames},          {"warmup", o.warmup},
                         {"kernel", passKernel().name}, {"machine", machineJson(machine)},
-                        {"workloads", nlohmann::json::array()}};
+                        {"between", betweenName(between)}, {"workloads", nlohmann::json::array()}};
   for (const auto& [w, r] : rows) {
     const std::string canvas = std::to_string(w->width) + "x" + std::to_string(w->height);
     std::printf("%-3s %9llu %10s %3d %3d %10.3f %10.3f %9.3f %9.1f %9.1f %9.1f", w->name.c_str(),
@@ -314,6 +328,7 @@ int sweep(const BenchOptions& o) {
               "min ms", "llvmpipe ms", "ratio");
   const MachineInfo machine = thisMachine();
   nlohmann::json doc = {{"frames", o.frames},
+                        {"between", betweenName(parseBetween(o.between))},
                         {"warmup", o.warmup},
                         {"kernel", passKernel().name},
                         {"machine", machineJson(machine)},
@@ -362,6 +377,11 @@ void addBenchCommand(CLI::App& app, int& exitCode) {
   cmd->add_option("--warmup", o->warmup, "Untimed redraws first")->capture_default_str();
   cmd->add_option("--threads", o->threads, "Renderer threads (0, the default: one per core, but a single pass under 2,000 triangles and 1 Mpx is drawn by one; the thr column says how many drew each workload)")->capture_default_str();
   cmd->add_flag("--reference", o->reference, "Also time OSMesa llvmpipe, interleaved, and print the ratio");
+  cmd->add_option("--between", o->between,
+                  "What runs between zbuf's redraws, on every core: nothing (back to back), caches (64 MB "
+                  "written) or branches (pseudo-random branches, which the branch predictor learns instead of "
+                  "zbuf's): the state another program's frame leaves, cause by cause")
+      ->capture_default_str();
   cmd->add_option("--json", o->jsonPath, "Write the table as JSON");
   cmd->add_option("--history", o->history,
                   "Append the timings (per workload median, minimum, llvmpipe's median) to this SQLite file, with "
@@ -376,6 +396,13 @@ void addBenchCommand(CLI::App& app, int& exitCode) {
                 "Instead of W1-W6: time one editing step as zbuf-view makes it (a vertex drag's move, a brush dab) on "
                 "each --scene (default grid:707x707), beside a rebuild of the scene and its redraw (docs/editing.md)");
   cmd->callback([o, &exitCode] {
+    const Between between = parseBetween(o->between);
+    if (between != Between::Nothing) {
+      if (o->reference)
+        throw UsageError("--between: not with --reference, whose llvmpipe frame comes between zbuf's redraws already");
+      if (o->edit) throw UsageError("--between: not with --edit");
+    }
+    prepareBetween(between);
     if (!o->sweep && !o->csvPath.empty()) throw UsageError("--csv: only with --sweep");
     if (o->sweep && !o->history.empty()) throw UsageError("--history: not with --sweep");
     if (o->edit) {

@@ -445,6 +445,38 @@ TEST_CASE("zbuf bench --scene --samples times a scene of one's own with that man
   }
 }
 
+TEST_CASE("zbuf bench --between runs other work on every core between the redraws, says which, and refuses "
+          "a name it does not know or a run it cannot mean",
+          "[cli][bench]") {
+  for (const char* between : {"nothing", "caches", "branches"}) {
+    CAPTURE(between);
+    const std::string json = (outDir() / (std::string("bench-between-") + between + ".json")).string();
+    const std::string table = (outDir() / (std::string("bench-between-") + between + ".txt")).string();
+    const Run r = runZbuf(std::string("bench --workload W2 --frames 2 --warmup 1 --between ") + between + " --json '" +
+                              json + "'",
+                          table);
+    REQUIRE(r.status == 0);
+    std::ifstream tableIn(table);
+    std::stringstream printed;
+    printed << tableIn.rdbuf();
+    CHECK(printed.str().find(std::string("between redraws: ") + between + " (") != std::string::npos);
+    std::ifstream in(json);
+    const nlohmann::json doc = nlohmann::json::parse(in);
+    CHECK(doc["between"] == between);
+    REQUIRE(doc["workloads"].size() == 1);
+    CHECK(doc["workloads"][0]["median_ms"].get<double>() > 0);
+  }
+  const Run unknown = runZbuf("bench --workload W2 --frames 1 --between sideways");
+  CHECK(unknown.status == 2);
+  CHECK(unknown.err == "zbuf: --between: expected nothing, caches or branches, found sideways\n");
+  const Run edit = runZbuf("bench --edit --between caches");
+  CHECK(edit.status == 2);
+  CHECK(edit.err == "zbuf: --between: not with --edit\n");
+  // With --reference llvmpipe's frame is what comes between (or, built without OSMesa, the
+  // option itself is refused): never both.
+  CHECK(runZbuf("bench --workload W2 --frames 1 --between branches --reference").status == 2);
+}
+
 TEST_CASE("zbuf bench names the processor, its family, the instruction sets the kernels use and the clock source",
           "[cli][bench][machine]") {
   const std::string json = (outDir() / "bench-machine.json").string(), table = (outDir() / "bench-machine.txt").string();
