@@ -134,6 +134,8 @@ inline ClipOutcome clipTriangle(const glm::vec4 pClip[3], const glm::vec3 pRaste
     // moving m or not. Why: whether a vertex is inside, and which end is nearer the plane, is
     // as good as random from triangle to triangle, and a branch on each mispredicted wherever
     // the predictor had not learnt the scene (after another program's frame, or the GUI's).
+    // A write that is not kept lands where the next kept one goes, so m bounds every write
+    // as it bounds the polygon.
     int m = 0;
     for (int i = 1; i <= n; ++i) {
       const float dp = clip_detail::planeDistance(in->pClip[i], plane);

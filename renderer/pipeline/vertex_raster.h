@@ -263,10 +263,10 @@ inline void storeRecords(__m256 a, __m256 b, __m256 c, __m256 d, float* out) {
 }
 
 // Mode clip, eight vertices from world space (24 floats), taken to clip space with
-// transformToClip's arithmetic (as eight() does, so the clipper's own transform of a corner
-// gets the same bits): the code is clipMask's six plane bits (its distances in planeDistance's order of products
-// and sums, so the same bits), or kClipUnsnappable; the raster position is rasterFromClip's,
-// snapped where the code is 0, as clipAndDraw forms them.
+// transformToClip's arithmetic (as eight() does, so that the clipper's own transform of a
+// corner gets the same bits): the code is clipMask's six plane bits (its distances in
+// planeDistance's order of products and sums, so the same bits), or kClipUnsnappable; the
+// raster position is rasterFromClip's, snapped where the code is 0, as clipAndDraw forms them.
 inline EightCorners eightClipped(const glm::mat4& clipFromWorld, const RasterFromNdc& v, const float* pWorld) {
   __m256 px, py, pz;
   loadXyz(pWorld, px, py, pz);
