@@ -1,6 +1,7 @@
 // Stage: render. The pass kernel's body, compiled once per CPU level into the namespace
 // ZBUF_KERNEL_NAMESPACE (see pass_kernel.h and renderer/CMakeLists.txt).
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <cmath>
 #include <memory>
@@ -38,6 +39,13 @@ void forEach(WorkerPool* pool, std::size_t n, const std::function<void(std::size
   } else {
     for (std::size_t i = 0; i < n; ++i) body(i);
   }
+}
+
+// Triangle t's three corners in clip space, from the world positions, with the vertex stage's
+// arithmetic (transformToClip), so the same bits as the codes and raster positions it formed.
+std::array<glm::vec4, 3> cornersInClip(const glm::mat4& clipFromWorld, const glm::vec3* positions, std::size_t t) {
+  return {transformToClip(clipFromWorld, positions[3 * t]), transformToClip(clipFromWorld, positions[3 * t + 1]),
+          transformToClip(clipFromWorld, positions[3 * t + 2])};
 }
 
 // Steps 4 to 6 for one triangle (or clipped piece): snap, cull, box; counted under its outcome.
@@ -124,13 +132,8 @@ void setupTriangles(const RenderJob& job, const std::vector<std::uint8_t>* disca
   TriangleSetup setup;
   if (job.frustumMode == FrustumMode::Clip) {
     const RasterFromNdc rasterFromNdc = RasterFromNdc::forCanvas(job.width, job.height);
-    const auto clipCorners = [&](std::size_t t, glm::vec4 own[3]) -> const glm::vec4* {
-      for (std::size_t k = 0; k < 3; ++k) own[k] = transformToClip(clipFromWorld, positions[3 * t + k]);
-      return own;
-    };
     const auto clip = [&](std::size_t t) {
-      glm::vec4 own[3];
-      clipAndDraw(clipCorners(t, own), rasterFromNdc, job, t, counts, setup, draw);
+      clipAndDraw(cornersInClip(clipFromWorld, positions, t).data(), rasterFromNdc, job, t, counts, setup, draw);
     };
 #ifdef __AVX2__
     // `corners` holds clipVertices' codes: the triangles inside every plane are set up eight
@@ -144,9 +147,9 @@ void setupTriangles(const RenderJob& job, const std::vector<std::uint8_t>* disca
         masks[k] = std::uint8_t(v.outcode & kClipPlaneBits);
         pRaster[k] = {v.x, v.y, v.z};
       }
-      glm::vec4 own[3];
       ClippedPolygon poly;
-      if (!clipCounted(clipCorners(t, own), masks, pRaster, rasterFromNdc, counts, poly)) return;
+      if (!clipCounted(cornersInClip(clipFromWorld, positions, t).data(), masks, pRaster, rasterFromNdc, counts, poly))
+        return;
       const int before = pieces.count;
       forEachSnappablePiece(poly, [&](const glm::vec3& p0, const glm::vec3& p1, const glm::vec3& p2) {
         pieces.add(p0, p1, p2);
@@ -261,9 +264,8 @@ Counts drawBatchByBatch(const TriangleSoup& soup, std::span<const std::uint32_t>
     clock.lap(&StageTimes::setup);
     for (std::size_t k = 0; k < scratch.setups.size(); ++k) {
       const std::size_t t = scratch.setupColors[k];
-      glm::vec4 pClip[3];
-      for (int v = 0; v < 3; ++v) pClip[v] = transformToClip(clipFromWorld, soup.positions[3 * t + std::size_t(v)]);
-      const SmoothColors shade = smoothColors(pClip, &colors[3 * t], job.width, job.height);
+      const SmoothColors shade =
+          smoothColors(cornersInClip(clipFromWorld, soup.positions.data(), t).data(), &colors[3 * t], job.width, job.height);
       rasterizeSmoothTriangle(scratch.setups[k], shade, fb, counts);
     }
     clock.lap(&StageTimes::raster);
