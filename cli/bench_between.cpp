@@ -72,7 +72,8 @@ const char* betweenName(Between b) {
 
 std::string describeBetween(Between b) {
   switch (b) {
-    case Between::Caches: return "caches (64 MB written on every core, zbuf's threads asleep)";
+    case Between::Caches:
+      return "caches (" + std::to_string(kCacheBytes >> 20) + " MB written on every core, zbuf's threads asleep)";
     case Between::Branches:
       return "branches (" + std::to_string(kBranchSteps) +
              " pseudo-random branches on every core, zbuf's threads asleep)";

@@ -69,7 +69,8 @@ struct BenchOptions {
   int samples = 1;  // --scene: samples per pixel
   int frames = 30, warmup = 3, threads = 0;
   bool reference = false;
-  std::string between = "nothing";  // bench_between.h
+  std::string between = "nothing";  // bench_between.h, as given
+  Between betweenKind = Between::Nothing;  // parsed once, by the command's callback
   std::string jsonPath, history;
   // --sweep
   bool sweep = false;
@@ -139,11 +140,10 @@ Timing measure(const std::string& scene, int width, int height, int samples, boo
   };
   // --between: the other work before each redraw after the first, zbuf's threads asleep as
   // before llvmpipe's frame.
-  const Between between = parseBetween(o.between);
   auto timeOursAfterOther = [&] {
-    if (between != Between::Nothing) {
+    if (o.betweenKind != Between::Nothing) {
       renderer.rest();
-      runBetween(between);
+      runBetween(o.betweenKind);
     }
     timeOurs();
   };
@@ -203,7 +203,7 @@ void printReferenceLine(const BenchOptions& o, const MachineInfo& machine, const
     std::printf("zbuf: the %s kernel, %d thread%s\n", passKernel().name, o.threads, o.threads == 1 ? "" : "s");
   if (o.reference && !renderer.empty())
     std::printf("reference: %s, its default threads; glFinish and read-back included\n", renderer.c_str());
-  if (!o.reference) std::printf("between redraws: %s\n", describeBetween(parseBetween(o.between)).c_str());
+  if (!o.reference) std::printf("between redraws: %s\n", describeBetween(o.betweenKind).c_str());
 }
 
 int bench(const BenchOptions& o) {
@@ -225,7 +225,6 @@ int bench(const BenchOptions& o) {
 #ifndef ZBUF_HAVE_REFERENCE
   if (o.reference) throw UsageError("--reference: this zbuf was built without OSMesa");
 #endif
-  const Between between = parseBetween(o.between);
   std::vector<std::pair<const Workload*, Timing>> rows;
   for (const Workload* w : selected) {
     rows.emplace_back(w, measure(w->scene, w->width, w->height, w->samples, w->clip, o));
@@ -238,7 +237,7 @@ int bench(const BenchOptions& o) {
   const MachineInfo machine = thisMachine();
   nlohmann::json doc = {{"frames", o.frames},          {"warmup", o.warmup},
                         {"kernel", passKernel().name}, {"machine", machineJson(machine)},
-                        {"between", betweenName(between)}, {"workloads", nlohmann::json::array()}};
+                        {"between", betweenName(o.betweenKind)}, {"workloads", nlohmann::json::array()}};
   for (const auto& [w, r] : rows) {
     const std::string canvas = std::to_string(w->width) + "x" + std::to_string(w->height);
     std::printf("%-3s %9llu %10s %3d %3d %10.3f %10.3f %9.3f %9.1f %9.1f %9.1f", w->name.c_str(),
@@ -328,7 +327,7 @@ int sweep(const BenchOptions& o) {
               "min ms", "llvmpipe ms", "ratio");
   const MachineInfo machine = thisMachine();
   nlohmann::json doc = {{"frames", o.frames},
-                        {"between", betweenName(parseBetween(o.between))},
+                        {"between", betweenName(o.betweenKind)},
                         {"warmup", o.warmup},
                         {"kernel", passKernel().name},
                         {"machine", machineJson(machine)},
@@ -396,13 +395,13 @@ void addBenchCommand(CLI::App& app, int& exitCode) {
                 "Instead of W1-W6: time one editing step as zbuf-view makes it (a vertex drag's move, a brush dab) on "
                 "each --scene (default grid:707x707), beside a rebuild of the scene and its redraw (docs/editing.md)");
   cmd->callback([o, &exitCode] {
-    const Between between = parseBetween(o->between);
-    if (between != Between::Nothing) {
+    o->betweenKind = parseBetween(o->between);
+    if (o->betweenKind != Between::Nothing) {
       if (o->reference)
         throw UsageError("--between: not with --reference, whose llvmpipe frame comes between zbuf's redraws already");
       if (o->edit) throw UsageError("--between: not with --edit");
     }
-    prepareBetween(between);
+    prepareBetween(o->betweenKind);
     if (!o->sweep && !o->csvPath.empty()) throw UsageError("--csv: only with --sweep");
     if (o->sweep && !o->history.empty()) throw UsageError("--history: not with --sweep");
     if (o->edit) {
