@@ -11,6 +11,7 @@ void Framebuffer::reset(int w, int h, DepthFormat format) {
 }
 
 void Framebuffer::resize(int w, int h, DepthFormat format) {
+  if (w != width || h != height || format != depthFormat) dirty = RowRange::all(h);
   width = w;
   height = h;
   depthFormat = format;
@@ -25,7 +26,14 @@ void Framebuffer::resize(int w, int h, DepthFormat format) {
   }
 }
 
+void Framebuffer::startPass() {
+  clearing_ = dirty;
+  dirty = RowRange::all(height);
+}
+
 void Framebuffer::clearRows(int y0, int y1) {
+  y0 = std::max(y0, clearing_.first), y1 = std::min(y1, clearing_.last + 1);
+  if (y0 >= y1) return;
   const std::size_t first = std::size_t(y0) * std::size_t(width), last = std::size_t(y1) * std::size_t(width);
   std::fill(color.begin() + std::ptrdiff_t(first), color.begin() + std::ptrdiff_t(last), 0u);
   if (depthFormat == DepthFormat::F32)
@@ -38,6 +46,7 @@ void Framebuffer::clear() {
   std::fill(color.begin(), color.end(), 0u);
   std::fill(depthF32.begin(), depthF32.end(), 1.0f);
   std::fill(depthZ24.begin(), depthZ24.end(), kZ24Max);
+  dirty = RowRange{};
 }
 
 std::vector<float> Framebuffer::depthAsFloat() const {

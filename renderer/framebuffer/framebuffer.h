@@ -3,8 +3,10 @@
 // float (f32) or as 24-bit integers (z24), with the clear and the conversion to RGB8.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <string_view>
 #include <vector>
@@ -38,22 +40,51 @@ inline float z24ToFloat(std::uint32_t z) {
 
 }  // inline namespace ZBUF_KERNEL_ABI
 
+// Rows first to last, inclusive (empty while first > last): the rows a pass drew into.
+struct RowRange {
+  int first = std::numeric_limits<int>::max(), last = std::numeric_limits<int>::min();
+
+  static RowRange all(int height) { return {0, height - 1}; }
+  bool empty() const { return first > last; }
+  void add(int y0, int y1) {
+    first = std::min(first, y0);
+    last = std::max(last, y1);
+  }
+  void add(const RowRange& o) { add(o.first, o.last); }
+};
+
+// A pass clears only the rows that the last pass into these planes drew (`dirty`): a scene
+// that fills a band of the canvas, as most course scenes do, spends in the clear what it
+// covers, where a whole clear cost as much as its raster and, after another program's work,
+// most of the frame (docs/performance.md).
 struct Framebuffer {
   int width = 0, height = 0;
   DepthFormat depthFormat = DepthFormat::Z24;
   std::vector<std::uint32_t> color;    // 0xRRGGBB, background 0
   std::vector<float> depthF32;         // used when depthFormat == F32, cleared to 1.0
   std::vector<std::uint32_t> depthZ24; // used when depthFormat == Z24, cleared to 2^24 - 1
+  // Rows that may hold other values than the clear's; every row after the planes change shape.
+  // The clear, the resolve and the sample accumulator leave the other rows unread, so any
+  // writer of the planes besides a pass adds the rows it writes.
+  RowRange dirty;
 
   // Sizes the planes (reusing their storage) and clears them.
   void reset(int width, int height, DepthFormat format);
   void clear();
-  // The same in two steps, so that threads can clear rows [y0, y1) each.
+  // A pass in three steps, so that threads can clear rows [y0, y1) each: startPass, then
+  // clearRows over every row (only the dirty ones are written), then finishPass with the rows
+  // drawn. Between the first and the last every row counts as dirty, so that a pass cut short
+  // (an exception in its setup) leaves none of its pixels behind the next one's clear.
   void resize(int width, int height, DepthFormat format);
+  void startPass();
   void clearRows(int y0, int y1);
+  void finishPass(const RowRange& drawn) { dirty = drawn; }
 
   // Window z of every pixel (raster order): the float, or the integer / (2^24 - 1).
   std::vector<float> depthAsFloat() const;
+
+ private:
+  RowRange clearing_;  // the rows this pass's clearRows writes: dirty at startPass
 };
 
 }  // namespace zbuf

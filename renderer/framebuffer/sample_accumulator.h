@@ -5,6 +5,7 @@
 // so both average the same way.
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <functional>
@@ -40,6 +41,38 @@ inline std::uint64_t spreadChannels(std::uint32_t packed) {
 // not added (0 + x is x in double too), so that the sums need no clearing.
 template <bool start>
 inline void addPlanesToSumsLoop(const Framebuffer& fb, std::size_t first, std::size_t last, std::uint64_t* colorSum,
+                                double* depthSum);
+
+// Pixels [first, last) of rows the pass did not draw (outside Framebuffer::dirty): the
+// clear's values, added without reading the planes. Colour 0 adds nothing; the depth is the
+// same value depthAsFloat would give, added in the same pass order.
+template <bool start>
+inline void addBackgroundToSums(const Framebuffer& fb, std::size_t first, std::size_t last, std::uint64_t* colorSum,
+                                double* depthSum) {
+  const double background = fb.depthFormat == DepthFormat::F32 ? double(1.0f) : double(z24ToFloat(kZ24Max));
+  for (std::size_t i = first; i < last; ++i) {
+    if constexpr (start) colorSum[i] = 0, depthSum[i] = background;
+    else depthSum[i] += background;
+  }
+}
+
+// The pass's pixels [first, last): its dirty rows from its planes, the others as background.
+template <bool start>
+inline void addPassToSums(const Framebuffer& fb, std::size_t first, std::size_t last, std::uint64_t* colorSum,
+                          double* depthSum) {
+  std::size_t drawnFirst = last, drawnLast = last;  // the dirty rows' pixels within [first, last)
+  if (!fb.dirty.empty()) {
+    const std::size_t width = std::size_t(fb.width);
+    drawnFirst = std::clamp(std::size_t(fb.dirty.first) * width, first, last);
+    drawnLast = std::clamp(std::size_t(fb.dirty.last + 1) * width, drawnFirst, last);
+  }
+  addBackgroundToSums<start>(fb, first, drawnFirst, colorSum, depthSum);
+  addPlanesToSumsLoop<start>(fb, drawnFirst, drawnLast, colorSum, depthSum);
+  addBackgroundToSums<start>(fb, drawnLast, last, colorSum, depthSum);
+}
+
+template <bool start>
+inline void addPlanesToSumsLoop(const Framebuffer& fb, std::size_t first, std::size_t last, std::uint64_t* colorSum,
                                 double* depthSum) {
   auto put = [](auto& sum, auto value) {
     if constexpr (start) sum = value;
@@ -72,8 +105,8 @@ inline void addPlanesToSumsLoop(const Framebuffer& fb, std::size_t first, std::s
 }
 inline void addPlanesToSums(const Framebuffer& fb, std::size_t first, std::size_t last, std::uint64_t* colorSum,
                             double* depthSum, bool start) {
-  if (start) addPlanesToSumsLoop<true>(fb, first, last, colorSum, depthSum);
-  else addPlanesToSumsLoop<false>(fb, first, last, colorSum, depthSum);
+  if (start) addPassToSums<true>(fb, first, last, colorSum, depthSum);
+  else addPassToSums<false>(fb, first, last, colorSum, depthSum);
 }
 
 // The averages of `passes` passes into RGB8 and depth: per channel floor((sum + N/2) / N),

@@ -499,34 +499,47 @@ void rasterize(const TriangleSetup& t, std::uint32_t color, int width, int limit
 }
 
 // A batch in order. limitX: pixels at and right of it are not this call's (the canvas width:
-// spans that reach it use masked moves).
+// spans that reach it use masked moves). Adds the rows of the triangles' boxes to `drawn`.
 template <typename Depth>
 void rasterizeBatch(const RasterBatch& batch, int width, int limitX, std::uint32_t* colorPlane, Depth depth,
-                    Counts& counts) {
+                    Counts& counts, RowRange& drawn) {
+  RowRange rows = drawn;  // in registers through the loop
 #ifdef __AVX2__
   LaneCounts lanes;
   for (const RasterTriangle& t : batch.triangles) {
-    if (!t.large())
+    if (!t.large()) {
+      rows.add(t.minY, t.minY + t.height() - 1);
       rasterizeSmallAvx2(t, width, limitX, colorPlane, depth, lanes);
-    else
-      rasterizeLargeAvx2(batch.large[std::size_t(t.minX)], t.color, width, limitX, colorPlane, depth, counts);
+    } else {
+      const TriangleSetup& s = batch.large[std::size_t(t.minX)];
+      rows.add(s.minY, s.maxY);
+      rasterizeLargeAvx2(s, t.color, width, limitX, colorPlane, depth, counts);
+    }
   }
   lanes.addTo(counts);
 #else
   for (const RasterTriangle& t : batch.triangles) {
-    if (!t.large()) rasterizeSmall(t, width, colorPlane, depth, counts);
-    else rasterize(batch.large[std::size_t(t.minX)], t.color, width, limitX, colorPlane, depth, counts);
+    if (!t.large()) {
+      rows.add(t.minY, t.minY + t.height() - 1);
+      rasterizeSmall(t, width, colorPlane, depth, counts);
+    } else {
+      const TriangleSetup& s = batch.large[std::size_t(t.minX)];
+      rows.add(s.minY, s.maxY);
+      rasterize(s, t.color, width, limitX, colorPlane, depth, counts);
+    }
   }
 #endif
+  drawn = rows;
 }
 
 // One stripe of rows, [y0, y1], drawn by one thread: batches[0 .. runs) at `stride` apart hold
 // its triangles (BatchSink) in draw order, and maybe others (unbinned, they hold all); each
-// triangle's part in the stripe, clipped to it.
+// triangle's part in the stripe, clipped to it. Adds the rows of those parts' boxes to `drawn`.
 // Stripes span whole rows, so the spans stay as wide as with one thread.
 template <typename Depth>
 void rasterizeStripe(const RasterBatch* batches, std::size_t runs, std::size_t stride, int y0, int y1, int width,
-                     std::uint32_t* colorPlane, Depth depth, Counts& counts) {
+                     std::uint32_t* colorPlane, Depth depth, Counts& counts, RowRange& drawn) {
+  RowRange rows = drawn;
 #ifdef __AVX2__
   LaneCounts lanes;
   int sinceSum = 0;  // lane counts are summed every 1,024 triangles, far inside int32
@@ -547,6 +560,7 @@ void rasterizeStripe(const RasterBatch* batches, std::size_t runs, std::size_t s
       if (!r.large()) {
         const int minY = r.minY, maxY = r.minY + r.height() - 1;
         if (maxY < y0 || minY > y1) continue;
+        rows.add(std::max(minY, y0), std::min(maxY, y1));
         drawSmall(minY >= y0 && maxY <= y1 ? r
                                            : clippedTo(r, r.minX, std::max(minY, y0), r.minX + r.width() - 1, std::min(maxY, y1)));
         continue;
@@ -554,6 +568,7 @@ void rasterizeStripe(const RasterBatch* batches, std::size_t runs, std::size_t s
       TriangleSetup s = batch.large[std::size_t(r.minX)];
       s.minY = std::max(s.minY, y0), s.maxY = std::min(s.maxY, y1);
       if (s.minY > s.maxY) continue;
+      rows.add(s.minY, s.maxY);
       if (isSmall(s)) drawSmall(smallTriangle(s, r.color));
       else rasterize(s, r.color, width, width, colorPlane, depth, counts);
     }
@@ -561,27 +576,28 @@ void rasterizeStripe(const RasterBatch* batches, std::size_t runs, std::size_t s
 #ifdef __AVX2__
   lanes.addTo(counts);
 #endif
+  drawn = rows;
 }
 
 }  // namespace raster_detail
 
-inline void rasterizeBatch(const RasterBatch& batch, Framebuffer& fb, int limitX, Counts& counts) {
+inline void rasterizeBatch(const RasterBatch& batch, Framebuffer& fb, int limitX, Counts& counts, RowRange& drawn) {
   if (fb.depthFormat == DepthFormat::F32)
     raster_detail::rasterizeBatch(batch, fb.width, limitX, fb.color.data(), raster_detail::F32Depth{fb.depthF32.data()},
-                                  counts);
+                                  counts, drawn);
   else
     raster_detail::rasterizeBatch(batch, fb.width, limitX, fb.color.data(), raster_detail::Z24Depth{fb.depthZ24.data()},
-                                  counts);
+                                  counts, drawn);
 }
 
 inline void rasterizeStripe(const RasterBatch* batches, std::size_t runs, std::size_t stride, int y0, int y1,
-                            Framebuffer& fb, Counts& counts) {
+                            Framebuffer& fb, Counts& counts, RowRange& drawn) {
   if (fb.depthFormat == DepthFormat::F32)
     raster_detail::rasterizeStripe(batches, runs, stride, y0, y1, fb.width, fb.color.data(),
-                                   raster_detail::F32Depth{fb.depthF32.data()}, counts);
+                                   raster_detail::F32Depth{fb.depthF32.data()}, counts, drawn);
   else
     raster_detail::rasterizeStripe(batches, runs, stride, y0, y1, fb.width, fb.color.data(),
-                                   raster_detail::Z24Depth{fb.depthZ24.data()}, counts);
+                                   raster_detail::Z24Depth{fb.depthZ24.data()}, counts, drawn);
 }
 
 }  // inline namespace ZBUF_KERNEL_ABI

@@ -216,7 +216,7 @@ void batchVertices(const RenderJob& job, const glm::mat4& clipFromWorld, const R
 // binning. A batch's setups stay in cache (the whole of W4's took 100 MB).
 Counts drawBatchByBatch(const TriangleSoup& soup, std::span<const std::uint32_t> colors, const RenderJob& job,
                         const std::vector<std::uint8_t>* discard, Framebuffer& fb, PassScratch& scratch,
-                        StageClock& clock) {
+                        StageClock& clock, RowRange& drawn) {
   const bool smooth = job.shading == Shading::Smooth;
   const glm::mat4 clipFromWorld = clipFromWorldFloat(job.clipFromEye, job.eyeFromWorld);
   const RasterFromNdc rasterFromNdc = RasterFromNdc::forCanvas(job.width, job.height);
@@ -251,7 +251,7 @@ Counts drawBatchByBatch(const TriangleSoup& soup, std::span<const std::uint32_t>
       scratch.batch.clear();
       setUp(BatchSink{&scratch.batch, colors.data()});
       clock.lap(&StageTimes::setup);
-      rasterizeBatch(scratch.batch, fb, job.width, counts);
+      rasterizeBatch(scratch.batch, fb, job.width, counts, drawn);
       clock.lap(&StageTimes::raster);
       continue;
     }
@@ -264,6 +264,7 @@ Counts drawBatchByBatch(const TriangleSoup& soup, std::span<const std::uint32_t>
     clock.lap(&StageTimes::setup);
     for (std::size_t k = 0; k < scratch.setups.size(); ++k) {
       const std::size_t t = scratch.setupColors[k];
+      drawn.add(scratch.setups[k].minY, scratch.setups[k].maxY);
       const SmoothColors shade =
           smoothColors(cornersInClip(clipFromWorld, soup.positions.data(), t).data(), &colors[3 * t], job.width, job.height);
       rasterizeSmoothTriangle(scratch.setups[k], shade, fb, counts);
@@ -283,6 +284,7 @@ Counts renderPass(const TriangleSoup& soup, std::span<const std::uint32_t> color
   // mode's concern).
   WorkerPool* pool = scratch.pool && scratch.pool->threads() > 1 && !smooth ? scratch.pool : nullptr;
   fb.resize(job.width, job.height, job.depthFormat);
+  fb.startPass();
   // Several threads: the stripes of rows (pass_kernel.h), planned first, since the setup bins
   // its triangles by stripe (WorkerPool::forEachAffine gives a thread the same stripes, runs
   // and so cache lines redraw after redraw).
@@ -321,7 +323,9 @@ Counts renderPass(const TriangleSoup& soup, std::span<const std::uint32_t> color
 
   if (!pool) {
     const StageTimes before = scratch.times ? *scratch.times : StageTimes{};
-    const Counts counts = drawBatchByBatch(soup, colors, job, discard, fb, scratch, clock);
+    RowRange drawn;
+    const Counts counts = drawBatchByBatch(soup, colors, job, discard, fb, scratch, clock, drawn);
+    fb.finishPass(drawn);
     if (StageTimes* t = scratch.times) {
       t->setupThreads += (t->vertex - before.vertex) + (t->setup - before.setup);
       t->rasterThreads += t->raster - before.raster;
@@ -416,13 +420,17 @@ Counts renderPass(const TriangleSoup& soup, std::span<const std::uint32_t> color
   // worker then drew them out of the caller's cache.
   scratch.stripeCounts.assign(stripes, Counts{});
   scratch.stripeMs.assign(stripes, 0.0);
+  scratch.stripeRows.assign(stripes, RowRange{});
   forEach(pool, stripes, [&](std::size_t k) {
     timed(scratch.stripeMs, k, [&] {
       fb.clearRows(scratch.stripes.first(k), scratch.stripes.end(k));
       rasterizeStripe(&scratch.bins[binned ? k : 0], runs, stripes, scratch.stripes.first(k), scratch.stripes.end(k) - 1,
-                      fb, scratch.stripeCounts[k]);
+                      fb, scratch.stripeCounts[k], scratch.stripeRows[k]);
     });
   });
+  RowRange drawn;
+  for (const RowRange& rows : scratch.stripeRows) drawn.add(rows);
+  fb.finishPass(drawn);
   clock.lap(&StageTimes::raster);
   if (scratch.times) scratch.times->rasterThreads += sum(scratch.stripeMs);
 

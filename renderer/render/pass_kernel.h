@@ -105,6 +105,7 @@ struct PassScratch {
   std::vector<RasterBatch> bins;
   std::vector<Counts> runCounts, stripeCounts;
   std::vector<double> runMs, stripeMs;  // timed: each run's and stripe's thread time
+  std::vector<RowRange> stripeRows;     // the rows each stripe drew
   std::size_t binBudgetBytes = 0;  // the bins' memory at most (0: as kBinSlack and kBinRecordsPerTriangle say)
   std::size_t binOverflows = 0;    // passes drawn unbinned because the bins outgrew it
   WorkerPool* pool = nullptr;  // null: this thread alone

@@ -124,13 +124,24 @@ const Counts& SoftwareRenderer::redraw(const TriangleSoup& soup, std::span<const
     counts_ = renderPass(soup, colors, passes[0], nullptr, fb_, scratch_);
     passCounts_.push_back(counts_);
     StageClock clock(&times_);
-    if (scratch_.pool) {
+    // Only the rows where rgb_ or the planes may differ from the background (rgb_'s zeros, as
+    // the clear's colour converts): as the clear, the resolve costs what the scene covers.
+    RowRange rows = fb_.dirty;
+    if (rgb_.size() != 3 * fb_.color.size() || rgbWidth_ != fb_.width) {
       rgb_.resize(3 * fb_.color.size());
-      forPixelRanges(fb_.color.size(), [&](std::size_t first, std::size_t last) {
+      rgbWidth_ = fb_.width;
+      rows = RowRange::all(fb_.height);
+    }
+    rows.add(rgbDirty_);
+    rgbDirty_ = fb_.dirty;
+    if (!rows.empty()) {
+      const std::size_t width = std::size_t(fb_.width);
+      const std::size_t first = std::size_t(std::max(0, rows.first)) * width;
+      const std::size_t last = std::size_t(std::min(fb_.height - 1, rows.last) + 1) * width;
+      if (scratch_.pool)
+        forPixelRanges(first, last, [&](std::size_t a, std::size_t b) { passKernel().toRgb8Pixels(fb_, rgb_.data(), a, b); });
+      else
         passKernel().toRgb8Pixels(fb_, rgb_.data(), first, last);
-      });
-    } else {
-      passKernel().toRgb8(fb_, rgb_);
     }
     clock.lap(&StageTimes::resolve);
     if (observer) observer(1, passResult(counts_));
@@ -153,7 +164,7 @@ const Counts& SoftwareRenderer::redraw(const TriangleSoup& soup, std::span<const
     // The sums are added and resolved by all threads too, each in its own range of pixels.
     const SampleAccumulator::ForPixelRanges shareOut = [this](std::size_t pixels,
                                                               const SampleAccumulator::PixelRangeBody& body) {
-      forPixelRanges(pixels, body);
+      forPixelRanges(0, pixels, body);
     };
     for (std::size_t k0 = 0; k0 < passes.size(); k0 += lanes) {
       const std::size_t n = std::min(lanes, passes.size() - k0);
@@ -181,6 +192,8 @@ const Counts& SoftwareRenderer::redraw(const TriangleSoup& soup, std::span<const
       lane.times = StageTimes{};
     }
     accumulator_.resolve(rgb_, meanDepth_, passKernel().resolveSums, shareOut);
+    rgbDirty_ = RowRange::all(passes[0].height);  // every pixel written
+    rgbWidth_ = passes[0].width;
     clock.lap(&StageTimes::resolve);
     finishRedraw(passes.size());
     return counts_;
@@ -196,18 +209,21 @@ const Counts& SoftwareRenderer::redraw(const TriangleSoup& soup, std::span<const
     if (progress_) progress_(int(k + 1), int(passes.size()));
   }
   accumulator_.resolve(rgb_, meanDepth_, passKernel().resolveSums);
+  rgbDirty_ = RowRange::all(passes[0].height);
+  rgbWidth_ = passes[0].width;
   clock.lap(&StageTimes::resolve);
   finishRedraw(passes.size());
   return counts_;
 }
 
-void SoftwareRenderer::forPixelRanges(std::size_t pixels, const SampleAccumulator::PixelRangeBody& body) {
-  // Multiples of 16 pixels, so that no two threads write one cache line of sums or RGB8; range
-  // b on thread b, as the pass kernel gives thread b the b-th part of the rows.
-  const std::size_t blocks = std::size_t(pool_->threads()), units = (pixels + 15) / 16;
+void SoftwareRenderer::forPixelRanges(std::size_t first, std::size_t last, const SampleAccumulator::PixelRangeBody& body) {
+  // Cut at multiples of 16 pixels, so that no two threads write one cache line of sums or
+  // RGB8; range b on thread b, as the pass kernel gives thread b the b-th part of the rows.
+  const std::size_t blocks = std::size_t(pool_->threads()), unit0 = first / 16, units = (last + 15) / 16 - unit0;
+  const auto cut = [&](std::size_t b) { return std::clamp(16 * (unit0 + units * b / blocks), first, last); };
   pool_->forEachShare([&](int share) {
     const std::size_t b = std::size_t(share);
-    body(std::min(pixels, 16 * (units * b / blocks)), std::min(pixels, 16 * (units * (b + 1) / blocks)));
+    body(cut(b), cut(b + 1));
   });
 }
 
@@ -216,7 +232,14 @@ std::vector<float> SoftwareRenderer::depth() const {
 }
 
 RenderResult SoftwareRenderer::result() const {
-  if (passCounts_.size() <= 1) return passResult(counts_);
+  if (passCounts_.empty()) return passResult(counts_);
+  if (passCounts_.size() == 1) {  // rgb_ is the pass's picture already: copied, not converted again
+    RenderResult r = resultHeader(counts_);
+    r.rgb = rgb_;
+    r.depth = fb_.depthAsFloat();
+    r.depthZ24 = fb_.depthZ24;
+    return r;
+  }
   // Several passes: the averaged picture and mean depth, no integer depth (and none of the last
   // pass's planes, which would be converted only to be replaced: a copy of the whole canvas).
   RenderResult r = resultHeader(counts_);

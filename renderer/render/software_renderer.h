@@ -99,8 +99,8 @@ class SoftwareRenderer {
 
  private:
   RenderResult resultHeader(const Counts& counts) const;  // size, format and counts, no planes
-  // body(first, last) on the pool's threads, pixels [0, pixels) shared out among them.
-  void forPixelRanges(std::size_t pixels, const SampleAccumulator::PixelRangeBody& body);
+  // body(a, b) on the pool's threads, pixels [first, last) shared out among them.
+  void forPixelRanges(std::size_t first, std::size_t last, const SampleAccumulator::PixelRangeBody& body);
   // One pass where it is drawn (passSoup: a moving scene's triangles at the pass's time).
   static Counts renderPass(const TriangleSoup& soup, std::span<const std::uint32_t> colors, const RenderJob& job,
                            const std::vector<std::uint8_t>* discard, Framebuffer& fb, PassScratch& scratch);
@@ -119,6 +119,9 @@ class SoftwareRenderer {
   Framebuffer fb_;
   PassScratch scratch_;
   std::vector<std::uint8_t> rgb_;
+  // rgb_'s width, and its rows that may hold other bytes than the background's zeros.
+  int rgbWidth_ = 0;
+  RowRange rgbDirty_;
   SampleAccumulator accumulator_;
   std::vector<float> meanDepth_;  // when there were several passes
   Counts counts_;

@@ -3,10 +3,12 @@
 // must give the portable build's bits exactly, in every depth format.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <limits>
 #include <random>
 #include <thread>
+#include <tuple>
 
 #include "renderer/pipeline/frustum_rule.h"
 #include "renderer/pipeline/raster_batch.h"
@@ -231,6 +233,92 @@ TEST_CASE("a redraw leaves nothing of the one before it, binned or not, on one t
       CHECK(r.framebuffer().depthZ24 == fresh.framebuffer().depthZ24);
       CHECK(r.counts() == fresh.counts());
     }
+  }
+}
+
+TEST_CASE("a redraw clears and converts only the rows the one before drew, and leaves none of them behind", "[raster][clear]") {
+  // A sphere moved up, down, out of sight and back, so that each redraw's rows differ from the
+  // last one's (Framebuffer::dirty): any row a redraw failed to clear or to convert would keep
+  // the earlier view's colour or depth, where a fresh renderer draws the background.
+  const TriangleSoup soup = triangulate(generateScene("sphere:40x20"));
+  ViewParams view;
+  view.width = 201, view.height = 157;
+  const double heights[] = {1.3, -1.4, 0, 9, -1.2, 1.3};  // 9: nothing in sight
+  for (Shading shading : {Shading::Flat, Shading::Smooth})
+    for (DepthFormat format : {DepthFormat::Z24, DepthFormat::F32})
+      for (int samples : {1, 3})
+        for (int threads : {1, 2, 3}) {
+          CAPTURE(shading == Shading::Smooth, toString(format), samples, threads);
+          const std::vector<std::uint32_t> colors = shading == Shading::Smooth ? vertexColors(soup, ColorMode::Random)
+                                                                               : triangleColors(soup, ColorMode::Random);
+          SoftwareRenderer r(threads);
+          std::vector<int> litRows;  // per view, how many rows hold a drawn pixel
+          for (double ty : heights) {
+            CAPTURE(ty);
+            view.ty = ty;
+            std::vector<RenderJob> passes = samplePasses(view, std::nullopt, samples, format);
+            for (RenderJob& p : passes) p.shading = shading;
+            r.redraw(soup, colors, passes);
+            SoftwareRenderer fresh(1);
+            fresh.redraw(soup, colors, passes);
+            REQUIRE(r.rgb() == fresh.rgb());
+            CHECK(r.depth() == fresh.depth());
+            CHECK(r.framebuffer().depthZ24 == fresh.framebuffer().depthZ24);
+            CHECK(r.framebuffer().depthF32 == fresh.framebuffer().depthF32);
+            CHECK(r.framebuffer().color == fresh.framebuffer().color);
+            if (samples > 1) {
+              // The average as the reference takes it, from each pass's whole RGB8 and depth
+              // (SampleAccumulator::add of images), which reads no dirty rows; each pass
+              // with the flags of the frustum rule across passes, as the renderer draws it.
+              std::vector<std::uint8_t> outside;
+              PassScratch flags;
+              portablePassKernel().outsideInAnyPass(soup, passes, outside, flags);
+              SampleAccumulator whole;
+              whole.reset(view.width, view.height);
+              for (const RenderJob& p : passes) {
+                Framebuffer fb;
+                PassScratch scratch;
+                portablePassKernel().run(soup, colors, p, &outside, fb, scratch);
+                std::vector<std::uint8_t> passRgb;
+                portablePassKernel().toRgb8(fb, passRgb);
+                whole.add(passRgb, fb.depthAsFloat());
+              }
+              std::vector<std::uint8_t> rgb;
+              std::vector<float> depth;
+              whole.resolve(rgb, depth);
+              CHECK(r.rgb() == rgb);
+              CHECK(r.depth() == depth);
+            }
+            int lit = 0;
+            for (int y = 0; y < view.height; ++y) {
+              const auto row = r.rgb().begin() + 3 * std::ptrdiff_t(y) * view.width;
+              lit += std::any_of(row, row + 3 * view.width, [](std::uint8_t c) { return c != 0; });
+            }
+            litRows.push_back(lit);
+          }
+          // The views are what they are meant to be: bands of rows, and one of none.
+          CHECK(litRows[0] > 20);
+          CHECK(litRows[0] < view.height / 2);
+          CHECK(litRows[1] > 20);
+          CHECK(litRows[1] < view.height / 2);
+          CHECK(litRows[3] == 0);
+        }
+  // The planes' shape changes: the new rows of a larger canvas, or the other depth plane,
+  // hold nothing the clear did not write.
+  SoftwareRenderer r(1);
+  const std::vector<std::uint32_t> colors = triangleColors(soup, ColorMode::Random);
+  for (auto [width, height, format] : {std::tuple{201, 157, DepthFormat::Z24}, std::tuple{157, 201, DepthFormat::Z24},
+                                       std::tuple{157, 201, DepthFormat::F32}, std::tuple{300, 250, DepthFormat::F32},
+                                       std::tuple{300, 250, DepthFormat::Z24}}) {
+    CAPTURE(width, height, toString(format));
+    view.width = width, view.height = height, view.ty = 0.5;
+    const std::vector<RenderJob> passes = samplePasses(view, std::nullopt, 1, format);
+    r.redraw(soup, colors, passes);
+    SoftwareRenderer fresh(1);
+    fresh.redraw(soup, colors, passes);
+    CHECK(r.rgb() == fresh.rgb());
+    CHECK(r.framebuffer().depthZ24 == fresh.framebuffer().depthZ24);
+    CHECK(r.framebuffer().depthF32 == fresh.framebuffer().depthF32);
   }
 }
 
