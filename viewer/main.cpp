@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <filesystem>
 
+#include <malloc.h>
+
 #include <QApplication>
 #include <QLabel>
 #include <QTimer>
@@ -35,6 +37,14 @@ struct ViewerArgs {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // Each frame's planes (the picture, its depth, the depth view, the triangle ids) are made on
+  // the render thread and freed a frame later. By glibc's defaults that memory went back to
+  // the kernel as it was freed, and every frame faulted it in anew, zeroed page by page on the
+  // render thread's core, and the next Redraw at one sample found its caches full of those
+  // pages (docs/viewer.md). Kept in the process, a frame reuses the last one's memory; planes
+  // over 32 MB (glibc's largest threshold) are still mapped apiece.
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);
+  mallopt(M_TRIM_THRESHOLD, 128 << 20);
   zbuf::registerConformancePatterns();  // "pattern:NAME" scenes, as zbuf render draws them
   CLI::App app{"zbuf-view: the interactive Z-buffer renderer, with OpenGL beside it"};
   ViewerArgs a;
