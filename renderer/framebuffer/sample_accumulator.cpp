@@ -10,6 +10,8 @@ namespace zbuf {
 void SampleAccumulator::reset(int width, int height) {
   const std::size_t n = std::size_t(width) * std::size_t(height);
   passes_ = 0;
+  width_ = width, height_ = height;
+  summed_ = RowRange{};
   colorSum_.resize(n);  // no clearing: the first pass stores its values (addPlanesToSums)
   depthSum_.resize(n);
 }
@@ -24,9 +26,32 @@ void SampleAccumulator::checkRoom(std::size_t more) const {
     throw std::length_error("SampleAccumulator: more than " + std::to_string(kMaxAccumulatedPasses) + " passes");
 }
 
+void SampleAccumulator::sumRows(const RowRange& rows) {
+  if (rows.empty()) return;
+  if (passes_ == 0) {  // the first pass stores its values in them
+    summed_.add(rows);
+    return;
+  }
+  const double background = double(passes_) * kClearDepth;
+  const auto fill = [&](int y0, int y1) {  // rows [y0, y1)
+    if (y0 >= y1) return;
+    const std::size_t first = std::size_t(y0) * std::size_t(width_), last = std::size_t(y1) * std::size_t(width_);
+    std::fill(colorSum_.begin() + std::ptrdiff_t(first), colorSum_.begin() + std::ptrdiff_t(last), 0);
+    std::fill(depthSum_.begin() + std::ptrdiff_t(first), depthSum_.begin() + std::ptrdiff_t(last), background);
+  };
+  if (summed_.empty()) {
+    fill(rows.first, rows.last + 1);
+  } else {
+    fill(rows.first, summed_.first);
+    fill(summed_.last + 1, rows.last + 1);
+  }
+  summed_.add(rows);
+}
+
 void SampleAccumulator::add(const std::vector<std::uint8_t>& rgb, const std::vector<float>& depth) {
   checkRoom(1);
   if (passes_ == 0) clearSums();
+  sumRows(RowRange::all(height_));
   for (std::size_t i = 0; i < colorSum_.size(); ++i)
     colorSum_[i] += spreadChannels(std::uint32_t(rgb[3 * i]) << 16 | std::uint32_t(rgb[3 * i + 1]) << 8 | rgb[3 * i + 2]);
   for (std::size_t i = 0; i < depthSum_.size(); ++i) depthSum_[i] += depth[i];
@@ -41,11 +66,18 @@ void SampleAccumulator::add(const Framebuffer& fb, AddPlanesFn addPlanes) {
 void SampleAccumulator::add(std::span<const Framebuffer* const> passes, AddPlanesFn addPlanes,
                             const ForPixelRanges& forRanges) {
   checkRoom(passes.size());
-  // A range's sums stay in cache while every pass is added to them.
-  forRanges(depthSum_.size(), [&](std::size_t first, std::size_t last) {
-    for (std::size_t k = 0; k < passes.size(); ++k)
-      addPlanes(*passes[k], first, last, colorSum_.data(), depthSum_.data(), passes_ == 0 && k == 0);
-  });
+  RowRange drawn;
+  for (const Framebuffer* fb : passes) drawn.add(fb->dirty);
+  sumRows(drawn);
+  if (!summed_.empty()) {
+    // A range's sums stay in cache while every pass is added to them.
+    const std::size_t first = std::size_t(summed_.first) * std::size_t(width_);
+    const std::size_t last = std::size_t(summed_.last + 1) * std::size_t(width_);
+    forRanges(first, last, [&](std::size_t a, std::size_t b) {
+      for (std::size_t k = 0; k < passes.size(); ++k)
+        addPlanes(*passes[k], a, b, colorSum_.data(), depthSum_.data(), passes_ == 0 && k == 0);
+    });
+  }
   passes_ += int(passes.size());
 }
 
@@ -59,10 +91,19 @@ void SampleAccumulator::resolve(std::vector<std::uint8_t>& rgb, std::vector<floa
     return;
   }
   const std::uint32_t n = std::uint32_t(passes_);
-  forRanges(depthSum_.size(), [&](std::size_t first, std::size_t last) {
-    resolveLoop(colorSum_.data() + first, depthSum_.data() + first, last - first, n, rgb.data() + 3 * first,
-                depth.data() + first);
+  const std::size_t width = std::size_t(width_);
+  const std::size_t first = summed_.empty() ? 0 : std::size_t(summed_.first) * width;
+  const std::size_t last = summed_.empty() ? 0 : std::size_t(summed_.last + 1) * width;
+  forRanges(first, last, [&](std::size_t a, std::size_t b) {
+    resolveLoop(colorSum_.data() + a, depthSum_.data() + a, b - a, n, rgb.data() + 3 * a, depth.data() + a);
   });
+  // The rows no pass drew: what resolveLoop makes of n cleared pixels' sums (colour 0 averages
+  // to 0), without reading them.
+  const float background = float(double(passes_) * kClearDepth / double(n));
+  std::fill(rgb.begin(), rgb.begin() + std::ptrdiff_t(3 * first), 0);
+  std::fill(rgb.begin() + std::ptrdiff_t(3 * last), rgb.end(), 0);
+  std::fill(depth.begin(), depth.begin() + std::ptrdiff_t(first), background);
+  std::fill(depth.begin() + std::ptrdiff_t(last), depth.end(), background);
 }
 
 }  // namespace zbuf

@@ -25,6 +25,10 @@ namespace zbuf {
 // next while at most kMaxAccumulatedPasses passes are added (255 x 257 = 65,535).
 constexpr int kMaxAccumulatedPasses = 257;
 
+// A cleared pixel's window depth in either format: f32's 1.0f, and z24's 2^24 - 1 as
+// z24ToFloat gives it (a test checks both). k of them add to exactly k in double.
+constexpr double kClearDepth = 1.0;
+
 // The per-pixel loops, inline so that each pass kernel (render/pass_kernel.h) compiles them
 // for its CPU level: the x86-64-v3 build vectorizes them (W5's eight adds and its resolve
 // took a fifth of its redraw in the portable build). Both keep the portable arithmetic:
@@ -45,14 +49,12 @@ inline void addPlanesToSumsLoop(const Framebuffer& fb, std::size_t first, std::s
 
 // Pixels [first, last) of rows the pass did not draw (outside Framebuffer::dirty): the
 // clear's values, added without reading the planes. Colour 0 adds nothing; the depth is the
-// same value depthAsFloat would give, added in the same pass order.
+// value depthAsFloat gives a cleared pixel in either format (kClearDepth), in pass order.
 template <bool start>
-inline void addBackgroundToSums(const Framebuffer& fb, std::size_t first, std::size_t last, std::uint64_t* colorSum,
-                                double* depthSum) {
-  const double background = fb.depthFormat == DepthFormat::F32 ? double(1.0f) : double(z24ToFloat(kZ24Max));
+inline void addBackgroundToSums(std::size_t first, std::size_t last, std::uint64_t* colorSum, double* depthSum) {
   for (std::size_t i = first; i < last; ++i) {
-    if constexpr (start) colorSum[i] = 0, depthSum[i] = background;
-    else depthSum[i] += background;
+    if constexpr (start) colorSum[i] = 0, depthSum[i] = kClearDepth;
+    else depthSum[i] += kClearDepth;
   }
 }
 
@@ -66,9 +68,9 @@ inline void addPassToSums(const Framebuffer& fb, std::size_t first, std::size_t 
     drawnFirst = std::clamp(std::size_t(fb.dirty.first) * width, first, last);
     drawnLast = std::clamp(std::size_t(fb.dirty.last + 1) * width, drawnFirst, last);
   }
-  addBackgroundToSums<start>(fb, first, drawnFirst, colorSum, depthSum);
+  addBackgroundToSums<start>(first, drawnFirst, colorSum, depthSum);
   addPlanesToSumsLoop<start>(fb, drawnFirst, drawnLast, colorSum, depthSum);
-  addBackgroundToSums<start>(fb, drawnLast, last, colorSum, depthSum);
+  addBackgroundToSums<start>(drawnLast, last, colorSum, depthSum);
 }
 
 template <bool start>
@@ -133,12 +135,12 @@ inline void resolveSums(const std::uint64_t* colorSum, const double* depthSum, s
 
 class SampleAccumulator {
  public:
-  // How the per-pixel loops are shared out: calls body(first, last) on ranges that cover
-  // [0, n) once each, maybe side by side on several threads. Each pixel's sums do not depend
-  // on the others', so the sums are the same for any share-out.
+  // How the per-pixel loops are shared out: calls body(a, b) on ranges that cover pixels
+  // [first, last) once each, maybe side by side on several threads. Each pixel's sums do not
+  // depend on the others', so the sums are the same for any share-out.
   using PixelRangeBody = std::function<void(std::size_t first, std::size_t last)>;
-  using ForPixelRanges = std::function<void(std::size_t n, const PixelRangeBody& body)>;
-  static void serially(std::size_t n, const PixelRangeBody& body) { body(0, n); }
+  using ForPixelRanges = std::function<void(std::size_t first, std::size_t last, const PixelRangeBody& body)>;
+  static void serially(std::size_t first, std::size_t last, const PixelRangeBody& body) { body(first, last); }
 
   void reset(int width, int height);
   // rgb: 3 bytes per pixel; depth: window z per pixel; both in the same pixel order.
@@ -160,7 +162,14 @@ class SampleAccumulator {
  private:
   void checkRoom(std::size_t more) const;  // throws past kMaxAccumulatedPasses
   void clearSums();  // before a first pass that does not store its values
+  // Adds rows to summed_, their sums set to passes_ cleared pixels' (after the first pass).
+  void sumRows(const RowRange& rows);
   int passes_ = 0;  // the sums hold stale values while it is 0
+  int width_ = 0, height_ = 0;
+  // The rows whose sums are stored. Every pass so far left the others cleared (no pass's
+  // Framebuffer::dirty met them): they are neither added to nor read, and resolve to the
+  // background, so a scene in a band of the canvas accumulates what it covers.
+  RowRange summed_;
   std::vector<std::uint64_t> colorSum_;  // spreadChannels, per pixel
   std::vector<double> depthSum_;
 };

@@ -162,9 +162,9 @@ const Counts& SoftwareRenderer::redraw(const TriangleSoup& soup, std::span<const
     const std::size_t lanes = std::size_t(pool_->threads());
     if (lanes_.size() < lanes) lanes_.resize(lanes);
     // The sums are added and resolved by all threads too, each in its own range of pixels.
-    const SampleAccumulator::ForPixelRanges shareOut = [this](std::size_t pixels,
+    const SampleAccumulator::ForPixelRanges shareOut = [this](std::size_t first, std::size_t last,
                                                               const SampleAccumulator::PixelRangeBody& body) {
-      forPixelRanges(0, pixels, body);
+      forPixelRanges(first, last, body);
     };
     for (std::size_t k0 = 0; k0 < passes.size(); k0 += lanes) {
       const std::size_t n = std::min(lanes, passes.size() - k0);

@@ -240,6 +240,12 @@ TEST_CASE("a redraw clears and converts only the rows the one before drew, and l
   // A sphere moved up, down, out of sight and back, so that each redraw's rows differ from the
   // last one's (Framebuffer::dirty): any row a redraw failed to clear or to convert would keep
   // the earlier view's colour or depth, where a fresh renderer draws the background.
+  // The accumulator adds undrawn rows as kClearDepth, unread: a cleared pixel's in either format.
+  for (DepthFormat format : {DepthFormat::Z24, DepthFormat::F32}) {
+    Framebuffer cleared;
+    cleared.reset(3, 2, format);
+    for (float z : cleared.depthAsFloat()) CHECK(double(z) == kClearDepth);
+  }
   const TriangleSoup soup = triangulate(generateScene("sphere:40x20"));
   ViewParams view;
   view.width = 201, view.height = 157;

@@ -206,8 +206,9 @@ TEST_CASE("passes added together, their pixels shared out in uneven ranges, sum 
       together.reset(width, height);
       for (const Framebuffer& fb : drawn) oneByOne.add(fb);
       // Ranges of 1, 2, 3, ... pixels, the last one what is left.
-      const SampleAccumulator::ForPixelRanges uneven = [](std::size_t n, const SampleAccumulator::PixelRangeBody& body) {
-        for (std::size_t first = 0, size = 1; first < n; first += size, ++size) body(first, std::min(n, first + size));
+      const SampleAccumulator::ForPixelRanges uneven = [](std::size_t from, std::size_t to,
+                                                          const SampleAccumulator::PixelRangeBody& body) {
+        for (std::size_t first = from, size = 1; first < to; first += size, ++size) body(first, std::min(to, first + size));
       };
       std::vector<const Framebuffer*> firstThree, rest;
       for (std::size_t k = 0; k < drawn.size(); ++k) (k < 3 ? firstThree : rest).push_back(&drawn[k]);
