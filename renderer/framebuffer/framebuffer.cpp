@@ -32,9 +32,9 @@ void Framebuffer::startPass() {
 }
 
 void Framebuffer::clearRows(int y0, int y1) {
-  y0 = std::max(y0, clearing_.first), y1 = std::min(y1, clearing_.last + 1);
-  if (y0 >= y1) return;
-  const std::size_t first = std::size_t(y0) * std::size_t(width), last = std::size_t(y1) * std::size_t(width);
+  const RowRange rows{std::max(y0, clearing_.first), std::min(y1 - 1, clearing_.last)};
+  if (rows.empty()) return;
+  const auto [first, last] = rows.pixels(width);
   std::fill(color.begin() + std::ptrdiff_t(first), color.begin() + std::ptrdiff_t(last), 0u);
   if (depthFormat == DepthFormat::F32)
     std::fill(depthF32.begin() + std::ptrdiff_t(first), depthF32.begin() + std::ptrdiff_t(last), 1.0f);

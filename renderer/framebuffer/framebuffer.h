@@ -5,10 +5,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <limits>
 #include <optional>
 #include <string_view>
+#include <utility>
 #include <vector>
 #include "renderer/math/name_table.h"
 #include "renderer/pipeline/kernel_abi.h"
@@ -51,6 +53,11 @@ struct RowRange {
     last = std::max(last, y1);
   }
   void add(const RowRange& o) { add(o.first, o.last); }
+  // Their pixels [first, last) in raster order, in planes `width` wide; [0, 0) when empty.
+  std::pair<std::size_t, std::size_t> pixels(int width) const {
+    if (empty()) return {0, 0};
+    return {std::size_t(first) * std::size_t(width), std::size_t(last + 1) * std::size_t(width)};
+  }
 };
 
 // A pass clears only the rows that the last pass into these planes drew (`dirty`): a scene

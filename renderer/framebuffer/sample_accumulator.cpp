@@ -35,7 +35,7 @@ void SampleAccumulator::sumRows(const RowRange& rows) {
   const double background = double(passes_) * kClearDepth;
   const auto fill = [&](int y0, int y1) {  // rows [y0, y1)
     if (y0 >= y1) return;
-    const std::size_t first = std::size_t(y0) * std::size_t(width_), last = std::size_t(y1) * std::size_t(width_);
+    const auto [first, last] = RowRange{y0, y1 - 1}.pixels(width_);
     std::fill(colorSum_.begin() + std::ptrdiff_t(first), colorSum_.begin() + std::ptrdiff_t(last), 0);
     std::fill(depthSum_.begin() + std::ptrdiff_t(first), depthSum_.begin() + std::ptrdiff_t(last), background);
   };
@@ -71,8 +71,7 @@ void SampleAccumulator::add(std::span<const Framebuffer* const> passes, AddPlane
   sumRows(drawn);
   if (!summed_.empty()) {
     // A range's sums stay in cache while every pass is added to them.
-    const std::size_t first = std::size_t(summed_.first) * std::size_t(width_);
-    const std::size_t last = std::size_t(summed_.last + 1) * std::size_t(width_);
+    const auto [first, last] = summed_.pixels(width_);
     forRanges(first, last, [&](std::size_t a, std::size_t b) {
       for (std::size_t k = 0; k < passes.size(); ++k)
         addPlanes(*passes[k], a, b, colorSum_.data(), depthSum_.data(), passes_ == 0 && k == 0);
@@ -91,9 +90,7 @@ void SampleAccumulator::resolve(std::vector<std::uint8_t>& rgb, std::vector<floa
     return;
   }
   const std::uint32_t n = std::uint32_t(passes_);
-  const std::size_t width = std::size_t(width_);
-  const std::size_t first = summed_.empty() ? 0 : std::size_t(summed_.first) * width;
-  const std::size_t last = summed_.empty() ? 0 : std::size_t(summed_.last + 1) * width;
+  const auto [first, last] = summed_.pixels(width_);
   forRanges(first, last, [&](std::size_t a, std::size_t b) {
     resolveLoop(colorSum_.data() + a, depthSum_.data() + a, b - a, n, rgb.data() + 3 * a, depth.data() + a);
   });

@@ -62,12 +62,10 @@ inline void addBackgroundToSums(std::size_t first, std::size_t last, std::uint64
 template <bool start>
 inline void addPassToSums(const Framebuffer& fb, std::size_t first, std::size_t last, std::uint64_t* colorSum,
                           double* depthSum) {
-  std::size_t drawnFirst = last, drawnLast = last;  // the dirty rows' pixels within [first, last)
-  if (!fb.dirty.empty()) {
-    const std::size_t width = std::size_t(fb.width);
-    drawnFirst = std::clamp(std::size_t(fb.dirty.first) * width, first, last);
-    drawnLast = std::clamp(std::size_t(fb.dirty.last + 1) * width, drawnFirst, last);
-  }
+  // The dirty rows' pixels within [first, last) (empty at `last` when none are).
+  const auto [dirtyFirst, dirtyLast] = fb.dirty.empty() ? std::pair{last, last} : fb.dirty.pixels(fb.width);
+  const std::size_t drawnFirst = std::clamp(dirtyFirst, first, last);
+  const std::size_t drawnLast = std::clamp(dirtyLast, drawnFirst, last);
   addBackgroundToSums<start>(first, drawnFirst, colorSum, depthSum);
   addPlanesToSumsLoop<start>(fb, drawnFirst, drawnLast, colorSum, depthSum);
   addBackgroundToSums<start>(drawnLast, last, colorSum, depthSum);

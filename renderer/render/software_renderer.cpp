@@ -131,15 +131,15 @@ const Counts& SoftwareRenderer::redraw(const TriangleSoup& soup, std::span<const
       rgb_.resize(3 * fb_.color.size());
       rgbWidth_ = fb_.width;
       rows = RowRange::all(fb_.height);
+    } else {
+      rows.add(rgbDirty_);  // rows of the same canvas
     }
-    rows.add(rgbDirty_);
     rgbDirty_ = fb_.dirty;
     if (!rows.empty()) {
-      const std::size_t width = std::size_t(fb_.width);
-      const std::size_t first = std::size_t(std::max(0, rows.first)) * width;
-      const std::size_t last = std::size_t(std::min(fb_.height - 1, rows.last) + 1) * width;
+      const auto [first, last] = rows.pixels(fb_.width);
       if (scratch_.pool)
-        forPixelRanges(first, last, [&](std::size_t a, std::size_t b) { passKernel().toRgb8Pixels(fb_, rgb_.data(), a, b); });
+        forPixelRanges(first, last,
+                       [&](std::size_t a, std::size_t b) { passKernel().toRgb8Pixels(fb_, rgb_.data(), a, b); });
       else
         passKernel().toRgb8Pixels(fb_, rgb_.data(), first, last);
     }
@@ -216,7 +216,8 @@ const Counts& SoftwareRenderer::redraw(const TriangleSoup& soup, std::span<const
   return counts_;
 }
 
-void SoftwareRenderer::forPixelRanges(std::size_t first, std::size_t last, const SampleAccumulator::PixelRangeBody& body) {
+void SoftwareRenderer::forPixelRanges(std::size_t first, std::size_t last,
+                                      const SampleAccumulator::PixelRangeBody& body) {
   // Cut at multiples of 16 pixels, so that no two threads write one cache line of sums or
   // RGB8; range b on thread b, as the pass kernel gives thread b the b-th part of the rows.
   const std::size_t blocks = std::size_t(pool_->threads()), unit0 = first / 16, units = (last + 15) / 16 - unit0;
