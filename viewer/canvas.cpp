@@ -170,13 +170,19 @@ void Canvas::wheelEvent(QWheelEvent* event) {
 }
 
 QImage toQImage(int width, int height, const std::vector<std::uint8_t>& rgb) {
-  QImage image(width, height, QImage::Format_RGB888);
+  // In the backing store's own format, so that painting copies it as it is. An RGB888 image
+  // was converted again at every paint, by Qt's image thread pool, whose threads then took
+  // the cores from the next Redraw's render threads (docs/viewer.md).
+  QImage image(width, height, QImage::Format_RGB32);
   if (rgb.size() < std::size_t(width) * std::size_t(height) * 3) {
     image.fill(Qt::black);
     return image;
   }
-  for (int row = 0; row < height; ++row)
-    std::memcpy(image.scanLine(row), rgb.data() + std::size_t(row) * std::size_t(width) * 3, std::size_t(width) * 3);
+  for (int row = 0; row < height; ++row) {
+    const std::uint8_t* in = rgb.data() + std::size_t(row) * std::size_t(width) * 3;
+    auto* out = reinterpret_cast<QRgb*>(image.scanLine(row));
+    for (int i = 0; i < width; ++i, in += 3) out[i] = qRgb(in[0], in[1], in[2]);
+  }
   return image;
 }
 
