@@ -9,32 +9,6 @@
 #include <glm/geometric.hpp>
 
 namespace zbuf {
-namespace {
-
-// Multiplicative inverses mod 2^24 of the two odd multipliers (Newton's iteration).
-constexpr std::uint32_t inverseMod24(std::uint32_t a) {
-  std::uint32_t x = a;  // correct to 3 bits for odd a
-  for (int i = 0; i < 5; ++i) x = (x * (2 - a * x)) & 0xFFFFFF;
-  return x;
-}
-
-// Undoes x ^= x >> s on 24 bits.
-constexpr std::uint32_t unxorshift(std::uint32_t y, int s) {
-  std::uint32_t x = y;
-  for (int i = 0; i < 24 / s + 1; ++i) x = y ^ (x >> s);
-  return x & 0xFFFFFF;
-}
-
-}  // namespace
-
-std::uint32_t unmix24(std::uint32_t c) {
-  constexpr std::uint32_t inv1 = inverseMod24(0x9E3779u), inv2 = inverseMod24(0x5BD1E9u);
-  static_assert(((0x9E3779u * inv1) & 0xFFFFFF) == 1 && ((0x5BD1E9u * inv2) & 0xFFFFFF) == 1);
-  std::uint32_t x = unxorshift(c & 0xFFFFFF, 11);
-  x = (x * inv2) & 0xFFFFFF;
-  x = unxorshift(x, 12);
-  return (x * inv1) & 0xFFFFFF;
-}
 
 std::uint32_t triangleColor(ColorMode mode, std::uint32_t index, std::uint32_t materialRgb) {
   switch (mode) {
@@ -53,12 +27,6 @@ std::uint32_t triangleColor(ColorMode mode, std::uint32_t index, std::uint32_t m
     }
   }
   return 0;
-}
-
-std::optional<std::uint32_t> triangleOfColor(ColorMode mode, std::uint32_t colour) {
-  colour &= 0xFFFFFF;
-  if (colour == 0 || !colorsNameTriangles(mode)) return std::nullopt;
-  return (mode == ColorMode::Id ? colour : unmix24(colour)) - 1;
 }
 
 namespace {

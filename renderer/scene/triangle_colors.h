@@ -32,8 +32,32 @@ constexpr std::uint32_t mix24(std::uint32_t x) {
   return x;
 }
 
-// The inverse of mix24, so that a tool can say which triangle a pixel shows.
-std::uint32_t unmix24(std::uint32_t colour);
+namespace detail {
+// Multiplicative inverse mod 2^24 of an odd multiplier (Newton's iteration).
+constexpr std::uint32_t inverseMod24(std::uint32_t a) {
+  std::uint32_t x = a;  // correct to 3 bits for odd a
+  for (int i = 0; i < 5; ++i) x = (x * (2 - a * x)) & 0xFFFFFF;
+  return x;
+}
+// Undoes x ^= x >> s on 24 bits.
+constexpr std::uint32_t unxorshift(std::uint32_t y, int s) {
+  std::uint32_t x = y;
+  for (int i = 0; i < 24 / s + 1; ++i) x = y ^ (x >> s);
+  return x & 0xFFFFFF;
+}
+}  // namespace detail
+
+// The inverse of mix24, so that a tool can say which triangle a pixel shows. Inline, as
+// triangleOfColor below: the viewer names the triangle of every pixel of every frame.
+constexpr std::uint32_t unmix24(std::uint32_t colour) {
+  constexpr std::uint32_t inv1 = detail::inverseMod24(0x9E3779u), inv2 = detail::inverseMod24(0x5BD1E9u);
+  static_assert(((0x9E3779u * inv1) & 0xFFFFFF) == 1 && ((0x5BD1E9u * inv2) & 0xFFFFFF) == 1);
+  std::uint32_t x = detail::unxorshift(colour & 0xFFFFFF, 11);
+  x = (x * inv2) & 0xFFFFFF;
+  x = detail::unxorshift(x, 12);
+  return (x * inv1) & 0xFFFFFF;
+}
+static_assert(unmix24(mix24(12345)) == 12345);
 
 // The colour of scene triangle `index`. Material mode: each channel of the diffuse colour
 // moved by ((m >> 8c) & 15) - 8, m = mix24(index + 1), clamped to [0, 255]: a small, fixed
@@ -44,7 +68,11 @@ std::uint32_t triangleColor(ColorMode mode, std::uint32_t index, std::uint32_t m
 constexpr bool colorsNameTriangles(ColorMode mode) { return mode == ColorMode::Random || mode == ColorMode::Id; }
 
 // The triangle a colour names in Random or Id mode, or nullopt for the background.
-std::optional<std::uint32_t> triangleOfColor(ColorMode mode, std::uint32_t colour);
+constexpr std::optional<std::uint32_t> triangleOfColor(ColorMode mode, std::uint32_t colour) {
+  colour &= 0xFFFFFF;
+  if (colour == 0 || !colorsNameTriangles(mode)) return std::nullopt;
+  return (mode == ColorMode::Id ? colour : unmix24(colour)) - 1;
+}
 
 // Shaded mode: the material's diffuse colour lit by one directional light, flat per triangle
 // (Lambert): each channel round(c * (kShadedAmbient + (1 - kShadedAmbient) max(0, n . -l))),
