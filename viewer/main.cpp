@@ -42,9 +42,13 @@ int main(int argc, char** argv) {
   // the kernel as it was freed, and every frame faulted it in anew, zeroed page by page on the
   // render thread's core, and the next Redraw at one sample found its caches full of those
   // pages (docs/viewer.md). Kept in the process, a frame reuses the last one's memory; planes
-  // over 32 MB (glibc's largest threshold) are still mapped apiece.
+  // over 32 MB (glibc's largest threshold) are still mapped apiece. One arena: the render
+  // thread's own arena grows by heaps of 64 MB, and a heap that a freed frame left empty is
+  // unmapped whatever the thresholds say, so at 1280x720 every other frame faulted its 16 MB
+  // in again (9 ms). No hot loop allocates, so the threads sharing one arena's lock costs nothing.
   mallopt(M_MMAP_THRESHOLD, 32 << 20);
   mallopt(M_TRIM_THRESHOLD, 128 << 20);
+  mallopt(M_ARENA_MAX, 1);
   zbuf::registerConformancePatterns();  // "pattern:NAME" scenes, as zbuf render draws them
   CLI::App app{"zbuf-view: the interactive Z-buffer renderer, with OpenGL beside it"};
   ViewerArgs a;
