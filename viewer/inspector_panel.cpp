@@ -102,7 +102,7 @@ bool InspectorPanel::showPixel(const Frame& f, int x, int y) {
                   .arg(h - 1 - y)
                   .arg(y)
                   .arg(rgbAt(f.result.rgb), 6, 16, QChar('0'));
-  const std::uint32_t id = k < f.triangleIds.size() ? f.triangleIds[k] : 0;
+  const std::uint32_t id = k < f.triangleIds().size() ? f.triangleIds()[k] : 0;
   if (id == 0) {
     s += "\nzbuf: background.";
   } else {

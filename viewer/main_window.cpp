@@ -848,9 +848,10 @@ void MainWindow::onFrame(std::shared_ptr<const Frame> frame) {
                      .arg(render_->progressive() && frame->request.samples > 1 ? " (progressive: averaging included)" : "")
                      .arg(displayMs, 0, 'f', 2) +
                  // The worker's other steps, and what the user waited: a slow frame says why.
-                 QString("\nAlso: %1triangle ids %2 ms%3; %4 ms from the request to the screen%5")
+                 QString("\nAlso: %1triangle ids %2%3; %4 ms from the request to the screen%5")
                      .arg(frame->prepareMs > 0 ? QString("preparing %1 ms, ").arg(frame->prepareMs, 0, 'f', 1) : QString())
-                     .arg(frame->idsMs, 0, 'f', 1)
+                     .arg(frame->triangleIdsKnown() ? QString("%1 ms").arg(frame->idsMs, 0, 'f', 1)
+                                                    : QString("drawn when a pixel is inspected"))
                      .arg(frame->comparison ? QString(", OpenGL and the comparison %1 ms").arg(frame->openglMs, 0, 'f', 1)
                                             : QString())
                      .arg(double(requested_.nsecsElapsed()) / 1e6, 0, 'f', 1)
@@ -1110,7 +1111,7 @@ void MainWindow::pickNode(int x, int y) {
   if (hierarchy_->tool() == Tool::Vertex || hierarchy_->tool() == Tool::Paint) return;
   const Frame& f = *shown_;
   const std::size_t k = std::size_t(y) * std::size_t(f.result.width) + std::size_t(x);
-  const std::uint32_t id = k < f.triangleIds.size() ? f.triangleIds[k] : 0;
+  const std::uint32_t id = k < f.triangleIds().size() ? f.triangleIds()[k] : 0;
   if (id == 0) {
     if (hierarchy_->tool() == Tool::Select) selectNode(-1);
     return;

@@ -17,9 +17,10 @@ MeshDrag::Step MeshDrag::press(HierarchyEditor& editor, Tool tool, const Frame& 
                                const Brush& brush, const LoadedScene& scene) {
   *this = {};
   if (tool != Tool::Vertex && tool != Tool::Paint) return {};
-  if (frame.triangleIds.empty() || frame.result.depth.size() != frame.triangleIds.size()) return {};
   if (editor.empty()) return {false, "Editing is off for this scene (it is too large to copy into an editable hierarchy)"};
-  const FrameBuffers buffers{&frame.request.job, &frame.triangleIds, &frame.result.depth, frame.request.scene.get()};
+  const std::vector<std::uint32_t>& ids = frame.triangleIds();
+  if (ids.empty() || frame.result.depth.size() != ids.size()) return {};
+  const FrameBuffers buffers{&frame.request.job, &ids, &frame.result.depth, frame.request.scene.get()};
   tool_ = tool;
   press_ = last_ = position;
   job_ = frame.request.job;
@@ -48,7 +49,7 @@ MeshDrag::Step MeshDrag::press(HierarchyEditor& editor, Tool tool, const Frame& 
     }
     out.status = QString("Moving %1 (%2 vertices%3)").arg(what).arg(moving.size()).arg(apart ? ", apart" : "");
   } else {
-    triangleIds_ = frame.triangleIds;
+    triangleIds_ = ids;
     depth_ = frame.result.depth;
     editor.beginStroke(brush.color);
   }

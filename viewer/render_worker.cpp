@@ -33,7 +33,27 @@ std::vector<std::uint32_t> idsFromColors(const RenderResult& r, ColorMode mode) 
   return ids;
 }
 
+// The unshifted pass, flat: one Id colour per triangle.
+RenderJob idJobOf(const RenderJob& job) {
+  RenderJob idJob = job;
+  idJob.shading = Shading::Flat;
+  return idJob;
+}
+
 }  // namespace
+
+const std::vector<std::uint32_t>& Frame::triangleIds() const {
+  if (!ids_) {
+    if (result.rgb.empty()) {
+      ids_.emplace();  // no picture, no triangles
+    } else {
+      const RenderResult drawn =
+          renderSoftware(request.soup(), triangleColors(request.soup(), ColorMode::Id), idJobOf(request.job));
+      ids_ = idsFromColors(drawn, ColorMode::Id);
+    }
+  }
+  return *ids_;
+}
 
 RenderWorker::RenderWorker() { thread_ = std::thread([this] { run(); }); }
 
@@ -172,19 +192,19 @@ void RenderWorker::render(RenderTask task) {
 
     const auto i0 = std::chrono::steady_clock::now();
     if (req.samples == 1 && colorsNameTriangles(req.colorMode)) {
-      frame->triangleIds = idsFromColors(frame->result, req.colorMode);
-    } else {
-      // The unshifted pass in id colours, with the same renderer (its result is copied
-      // out already); the id table is made once per scene.
+      frame->setTriangleIds(idsFromColors(frame->result, req.colorMode));
+    } else if (task.compare && req.shading == Shading::Smooth && req.samples == 1) {
+      // The comparison of smooth colours needs the id pictures (below): the unshifted pass in
+      // id colours, with the same renderer (its result is copied out already); the id table
+      // is made once per scene. Otherwise no id render here: Frame::triangleIds draws one
+      // when the window first asks.
       if (idLayout_ != req.scene->layout) {
         idColors_ = triangleColors(req.soup(), ColorMode::Id);
         idLayout_ = req.scene->layout;
       }
-      RenderJob idJob = req.job;
-      idJob.shading = Shading::Flat;  // one Id colour per triangle
-      renderer->redraw(req.soup(), idColors_, idJob);
+      renderer->redraw(req.soup(), idColors_, idJobOf(req.job));
       zbufIds = renderer->result();
-      frame->triangleIds = idsFromColors(*zbufIds, ColorMode::Id);
+      frame->setTriangleIds(idsFromColors(*zbufIds, ColorMode::Id));
     }
     frame->idsMs = millisecondsSince(i0);
     if (superseded()) return;

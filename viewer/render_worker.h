@@ -49,17 +49,25 @@ struct Frame {
   RenderRequest request;
   RenderResult result;         // ours: rgb, depth (mean over passes), depthZ24 for one z24 pass
   std::vector<std::uint8_t> depthVis;
-  // triangle index + 1 under each pixel centre of the unshifted pass (0: background),
-  // raster order: from the colours in random and id mode with one sample, else from an
-  // extra id render (not timed).
-  std::vector<std::uint32_t> triangleIds;
+  // Triangle index + 1 under each pixel centre of the unshifted pass (0: background), raster
+  // order. From the colours in random and id mode with one sample (by the worker, with the
+  // frame), or from the id render the comparison drew; else drawn by an id render when first
+  // asked for (a pixel inspected or clicked, a drag begun), on the asking thread: that render
+  // costs what a redraw of one sample does, and most frames are never inspected. Only the
+  // thread the frame was sent to asks (the worker never touches a frame it has sent).
+  const std::vector<std::uint32_t>& triangleIds() const;
+  bool triangleIdsKnown() const { return ids_.has_value(); }
+  void setTriangleIds(std::vector<std::uint32_t> ids) { ids_ = std::move(ids); }
   double redrawMs = 0;         // the renderer's, as `zbuf render --repeat` measures it
   // The rest of the worker's time, not in redrawMs: preparing the renderer for a new scene,
-  // size or pass count (0 when it was ready), finding the triangle under each pixel (an extra
-  // id render unless the colours name triangles), and OpenGL with the comparison.
+  // size or pass count (0 when it was ready), finding the triangle under each pixel from the
+  // colours or by the comparison's id render, and OpenGL with the comparison.
   double prepareMs = 0, idsMs = 0, openglMs = 0;
   std::optional<ComparisonFrame> comparison;
   std::string error;           // a render that could not run (e.g. OpenGL missing)
+
+ private:
+  mutable std::optional<std::vector<std::uint32_t>> ids_;
 };
 
 class RenderWorker : public QObject {

@@ -195,7 +195,7 @@ std::optional<QPoint> pixelOfNode(const MainWindow& w, int node) {
   const auto& objectNode = f.request.scene->objectNode;
   for (int y = 0; y < f.result.height; ++y)
     for (int x = 0; x < f.result.width; ++x) {
-      const std::uint32_t id = f.triangleIds[std::size_t(y) * std::size_t(f.result.width) + std::size_t(x)];
+      const std::uint32_t id = f.triangleIds()[std::size_t(y) * std::size_t(f.result.width) + std::size_t(x)];
       if (id == 0) continue;
       const auto o = f.request.scene->origins.find(id - 1);
       // Away from the edges of its part, so that the click is not ambiguous.
@@ -773,14 +773,33 @@ class TestViewer : public QObject {
     w.loadBoth(kScene, kCamera);
     QVERIFY(waitIdle(w));
     const zbuf::viewer::Frame& f = *w.frame();
+    // Not drawn with the frame (its colours name no triangle): only when first asked for.
+    QVERIFY(!f.triangleIdsKnown());
+    QVERIFY2(w.findChild<QLabel*>("time")->text().contains("triangle ids drawn when a pixel is inspected"),
+             qPrintable(w.findChild<QLabel*>("time")->text()));
     // The ids come from an unshifted id render: they match a plain id-mode render.
     const zbuf::RenderRequest& r = f.request;
     const std::vector<std::uint32_t> ids = zbuf::triangleColors(r.soup(), zbuf::ColorMode::Id);
     const zbuf::RenderResult plain = zbuf::renderSoftware(r.soup(), ids, r.job);
-    for (std::size_t k = 0; k < f.triangleIds.size(); ++k) {
+    const std::vector<std::uint32_t>& drawn = f.triangleIds();
+    QVERIFY(f.triangleIdsKnown());
+    QCOMPARE(drawn.size(), std::size_t(r.job.width) * std::size_t(r.job.height));
+    std::size_t covered = 0;
+    for (std::size_t k = 0; k < drawn.size(); ++k) {
       const std::uint32_t c = std::uint32_t(plain.rgb[3 * k]) << 16 | std::uint32_t(plain.rgb[3 * k + 1]) << 8 | plain.rgb[3 * k + 2];
-      QCOMPARE(f.triangleIds[k], c);  // id colour = index + 1
+      QCOMPARE(drawn[k], c);  // id colour = index + 1
+      covered += c != 0;
     }
+    QVERIFY(covered > 0);
+    // Inspecting a pixel names the triangle the ids give it.
+    for (std::size_t k = 0; k < drawn.size(); ++k)
+      if (drawn[k] != 0) {
+        const int x = int(k % std::size_t(r.job.width)), y = int(k / std::size_t(r.job.width));
+        w.inspectPixel(x, y);
+        const QString text = w.findChild<QLabel*>("pixelInfo")->text();
+        QVERIFY2(text.contains(QString("zbuf: triangle %1").arg(drawn[k] - 1)), qPrintable(text));
+        break;
+      }
   }
 
   void theNewestRequestWinsWhenSlidersMoveFasterThanRedraws() {
@@ -1178,7 +1197,7 @@ class TestViewer : public QObject {
     // A press inside a triangle, away from its vertices, moves the whole triangle.
     const std::shared_ptr<const zbuf::viewer::Frame> held = w.editFrame(1);  // the view redraws during the drag
     const zbuf::viewer::Frame& f = *held;
-    zbuf::FrameBuffers buffers{&f.request.job, &f.triangleIds, &f.result.depth, f.request.scene.get()};
+    zbuf::FrameBuffers buffers{&f.request.job, &f.triangleIds(), &f.result.depth, f.request.scene.get()};
     std::optional<QPointF> inside;
     std::optional<std::array<zbuf::VertexRef, 3>> triangle;
     for (int y = 10; y < f.result.height && !inside; y += 3)
