@@ -116,6 +116,8 @@ void RenderWorker::render(RenderTask task) {
   frame->request = req;
   frame->passes = int(req.passes.size());
   std::optional<RenderResult> zbufIds;  // the id pass, when one is drawn
+  // The comparison of smooth colours at one sample reads both sides' id pictures.
+  const bool comparesSmooth = task.compare && req.shading == Shading::Smooth && req.samples == 1;
   try {
     if (!renderer_ || rendererThreads_ != task.threads) {
       renderer_ = std::make_unique<SoftwareRenderer>(task.threads);
@@ -193,7 +195,7 @@ void RenderWorker::render(RenderTask task) {
     const auto i0 = std::chrono::steady_clock::now();
     if (req.samples == 1 && colorsNameTriangles(req.colorMode)) {
       frame->setTriangleIds(idsFromColors(frame->result, req.colorMode));
-    } else if (task.compare && req.shading == Shading::Smooth && req.samples == 1) {
+    } else if (comparesSmooth) {
       // The comparison of smooth colours needs the id pictures (below): the unshifted pass in
       // id colours, with the same renderer (its result is copied out already); the id table
       // is made once per scene. Otherwise no id render here: Frame::triangleIds draws one
@@ -229,11 +231,10 @@ void RenderWorker::render(RenderTask task) {
       ComparisonFrame cf;
       cf.theirs = gl.render(req.soup(), req.colors(), passes);
       Tolerances bar = barFor(driver, req.depthFormat).tolerances;
-      if (req.shading == Shading::Smooth && req.samples == 1 && zbufIds) {
+      if (comparesSmooth && zbufIds) {
         // Smooth colours name no triangle: coverage and depth from both sides' Id pictures,
         // then the colours inside triangles within the shading family's bar (compareSmooth).
-        RenderJob idJob = passes.front();
-        idJob.shading = Shading::Flat;
+        const RenderJob idJob = idJobOf(passes.front());
         const RenderResult theirIds = gl.render(req.soup(), idColors_, idJob);
         const CompareGeometry idGeometry{&req.scene->soup, ColorMode::Id, idJob};
         bar.colorTolerance = 1;
