@@ -112,6 +112,7 @@ find_package(Threads REQUIRED)
 add_library(zbuf_renderer STATIC
   render/software_renderer.cpp
   render/pass_kernel_dispatch.cpp
+  render/stripe_balance.cpp
   render/worker_pool.cpp
   ${zbuf_kernels}
 )

@@ -37,6 +37,7 @@ zbuf_add_suite(test_pipeline
   pipeline/test_smooth_shading.cpp
   render/test_worker_pool.cpp
   render/test_worker_allocations.cpp
+  render/test_stripe_balance.cpp
   LIBS zbuf::renderer)
 zbuf_add_suite(test_assimp_models scene/test_assimp_models.cpp scene/test_import_sandbox.cpp LIBS zbuf::assimp)
 target_compile_definitions(test_assimp_models PRIVATE ZBUF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -93,22 +93,37 @@ struct alignas(64) RasterBatch {  // a line of its own: threads fill neighbourin
   }
 };
 
-// The multi-thread raster's bins: stripe k is rows [k rows, (k + 1) rows), drawn whole by
-// one thread; ofRow[y] is row y's stripe (a table: a division per triangle cost a fifth of
-// W1's raster).
+// The multi-thread raster's bins: stripe k is rows [first(k), end(k)), drawn whole by one
+// thread; ofRow[y] is row y's stripe (a table: a division per triangle cost a fifth of W1's
+// raster).
 struct RowStripes {
-  int rows = 1, count = 1;
+  int count = 1;
   std::vector<std::int32_t> ofRow;
+  std::vector<int> starts{0, 0};  // count + 1 rows: stripe k starts at starts[k]; the last is the height
 
+  // Stripes of rowsPerStripe rows (the last one maybe fewer).
   void plan(int height, int rowsPerStripe) {
-    rows = std::max(1, rowsPerStripe);
+    const int rows = std::max(1, rowsPerStripe);
     count = std::max(1, (height + rows - 1) / rows);
-    ofRow.resize(std::size_t(height));
-    for (int y = 0; y < height; ++y) ofRow[std::size_t(y)] = y / rows;
+    starts.resize(std::size_t(count) + 1);
+    for (int k = 0; k <= count; ++k) starts[std::size_t(k)] = std::min(height, k * rows);
+    fillRows();
   }
-  // Stripe k's rows, [first(k), end(k)).
-  int first(std::size_t k) const { return int(k) * rows; }
-  int end(std::size_t k) const { return std::min(int(ofRow.size()), first(k) + rows); }
+  // Stripes that start at the given rows: 0 first, increasing, the height last.
+  void plan(const std::vector<int>& at) {
+    starts = at;
+    count = int(starts.size()) - 1;
+    fillRows();
+  }
+  int first(std::size_t k) const { return starts[k]; }
+  int end(std::size_t k) const { return starts[k + 1]; }
+
+ private:
+  void fillRows() {
+    ofRow.resize(std::size_t(starts.back()));
+    for (int k = 0; k < count; ++k)
+      std::fill(ofRow.begin() + starts[std::size_t(k)], ofRow.begin() + starts[std::size_t(k) + 1], std::int32_t(k));
+  }
 };
 
 inline namespace ZBUF_KERNEL_ABI {

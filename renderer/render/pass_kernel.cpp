@@ -25,6 +25,7 @@
 #include "renderer/raster/rasterize_smooth.h"
 #include "renderer/raster/rasterize_triangle.h"
 #include "renderer/render/pass_kernel.h"
+#include "renderer/render/stripe_balance.h"
 #include "renderer/render/worker_pool.h"
 #include "renderer/io/stopwatch.h"
 
@@ -300,8 +301,19 @@ Counts renderPass(const TriangleSoup& soup, std::span<const std::uint32_t> color
   const std::size_t planeBytes = std::size_t(job.width) * (sizeof(std::uint32_t) + sizeof(float));
   const int rows = std::max(kMinStripeRows, int(kStripeBytes / planeBytes));
   // Several threads clear each stripe in phase 3, by the thread that draws it, just before.
-  if (pool) planStripes(std::min(rows, job.height / (kStripesPerThread * threads)));
-  else fb.clearRows(0, job.height);
+  // Where each thread has only kStripesPerThread stripes (a small canvas), they are balanced by
+  // the last pass's work; where the canvas has more, a thread done with its own helps with the
+  // others', and no balance is needed (balanced, a 1080p canvas's dense rows took more and
+  // narrower stripes, its triangles more records).
+  const int rowsPerThreadsStripe = job.height / (kStripesPerThread * threads);
+  const bool balance = pool && rowsPerThreadsStripe <= rows;
+  if (pool) {
+    planStripes(std::min(rows, rowsPerThreadsStripe));
+    const std::vector<int>& balanced = scratch.nextStripeStarts;
+    if (balance && balanced.size() == stripes + 1 && balanced.back() == job.height) scratch.stripes.plan(balanced);
+  } else {
+    fb.clearRows(0, job.height);
+  }
   clock.lap(&StageTimes::clear);
 
   // Phase 1: a soup's shared form (every distinct position once) to raster space and snapped
@@ -431,6 +443,18 @@ Counts renderPass(const TriangleSoup& soup, std::span<const std::uint32_t> color
   RowRange drawn;
   for (const RowRange& rows : scratch.stripeRows) drawn.add(rows);
   fb.finishPass(drawn);
+  // The next pass's stripes, from this one's work in each (binned only: unbinned, the stripes
+  // are one a thread, and every one read every record).
+  scratch.nextStripeStarts.clear();
+  if (balance && binned) {
+    std::vector<double> work(stripes, 0.0);
+    for (std::size_t k = 0; k < stripes; ++k) {
+      std::size_t records = 0;
+      for (std::size_t run = 0; run < runs; ++run) records += scratch.bins[run * stripes + k].triangles.size();
+      work[k] = double(scratch.stripeCounts[k].fragmentsTested + kRecordWeightInFragments * records);
+    }
+    scratch.nextStripeStarts = balancedStripeStarts(scratch.stripes.starts, work, kMinBalancedStripeRows);
+  }
   clock.lap(&StageTimes::raster);
   if (scratch.times) scratch.times->rasterThreads += sum(scratch.stripeMs);
 

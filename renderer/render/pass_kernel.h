@@ -12,7 +12,9 @@
 // thread, through every run's bin in order. A pixel belongs to one stripe and sees its
 // triangles in the order they were submitted, so the picture is the same for any number of
 // threads. Each thread takes the same part of every phase's work redraw after redraw
-// (WorkerPool::forEachAffine), so its stripes and chunks are still in its own cache.
+// (WorkerPool::forEachAffine), so its stripes and chunks are still in its own cache. On a
+// small canvas (two stripes a thread) the stripes' rows follow the last pass's work
+// (stripe_balance.h), so that each thread's part holds about the same.
 #pragma once
 
 #include <chrono>
@@ -102,6 +104,9 @@ struct PassScratch {
   // Several threads: bins[run * stripes.count + k] holds the triangles of a run of chunks
   // (set up side by side) that meet stripe k, in draw order.
   RowStripes stripes;
+  // The starts of the next pass's stripes, balanced by this pass's work (stripe_balance.h);
+  // empty, or another count or height than the next pass plans: stripes of equal rows.
+  std::vector<int> nextStripeStarts;
   std::vector<RasterBatch> bins;
   std::vector<Counts> runCounts, stripeCounts;
   std::vector<double> runMs, stripeMs;  // timed: each run's and stripe's thread time
@@ -118,6 +123,8 @@ struct PassScratch {
 // balanced worse; docs/performance-history.md).
 constexpr std::size_t kStripeBytes = 256 * 1024;
 constexpr int kMinStripeRows = 16, kStripesPerThread = 2;
+// The fewest rows a stripe balanced by the last pass's work (stripe_balance.h) is given.
+constexpr int kMinBalancedStripeRows = 8;
 // Several threads: the stripe bins' memory budget (pass_kernel.cpp).
 constexpr std::size_t kBinSlack = std::size_t(8) << 20, kBinRecordsPerTriangle = 2;
 constexpr std::size_t kRunsPerThread = 8;  // runs of chunks set up (and binned), per thread: enough to share them out evenly

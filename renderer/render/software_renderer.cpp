@@ -54,6 +54,10 @@ void SoftwareRenderer::prepare(const TriangleSoup& soup, std::span<const std::ui
       lastRedrawEnd_ = {};
     };
     redrawThenRest();
+    // A small canvas's stripes are planned by the last pass's work (stripe_balance.h): drawn
+    // again while they move (twice at most), so that the first redraw finds its bins grown
+    // for the rows it will give each stripe.
+    for (int i = 0; i < 2 && !stripesSettled(); ++i) redrawThenRest();
     // By that rule a small pass's first redraw is drawn by one thread, whose scratch (its
     // batch, its vertex arrays) the shared redraw above left untouched: draw it so too, or
     // the first redraw pays for them.

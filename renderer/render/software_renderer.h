@@ -47,6 +47,12 @@ class SoftwareRenderer {
   // Passes so far whose stripe bins outgrew their budget and were drawn unbinned (a scene
   // of long slivers: render/pass_kernel.cpp).
   std::size_t binOverflows() const { return scratch_.binOverflows; }
+  // The rows where the last pass's stripes started (0 first, the height last; one stripe with
+  // one thread), and whether the next pass will plan them the same (stripe_balance.h).
+  const std::vector<int>& stripeStarts() const { return scratch_.stripes.starts; }
+  bool stripesSettled() const {
+    return scratch_.nextStripeStarts.empty() || scratch_.nextStripeStarts == scratch_.stripes.starts;
+  }
   static constexpr std::size_t kShareTriangles = 2000;
   static constexpr long kSharePixels = 1000000;
   static constexpr std::uint64_t kColdShareFragments = 50000;

@@ -183,6 +183,37 @@ TEST_CASE("the picture and the counts are identical for 1, 2, 4 and 8 threads, a
   }
 }
 
+TEST_CASE("a small canvas's stripes move to where the last redraw's work was, and the picture stays the same", "[raster][threads][stripes]") {
+  // W1's scene at 300 x 300: its triangles crowd the middle rows, so four stripes of 75 rows
+  // hold very different work; balanced, the middle ones narrow.
+  const TriangleSoup soup = triangulate(generateScene("random:10000:seed=1"));
+  const std::vector<std::uint32_t> colors = triangleColors(soup, ColorMode::Random);
+  ViewParams first, second;
+  first.width = second.width = first.height = second.height = 300;
+  second.rx = 40, second.ry = 25;  // a turned view: its work elsewhere
+  for (const ViewParams* view : {&first, &second}) {
+    CAPTURE(view == &second);
+    const RenderJob job = samplePasses(*view, std::nullopt, 1, DepthFormat::Z24)[0];
+    SoftwareRenderer one(1);
+    one.redraw(soup, colors, job);
+    SoftwareRenderer two(2);
+    const std::vector<int> uniform{0, 75, 150, 225, 300};
+    two.redraw(soup, colors, job);
+    CHECK(two.stripeStarts() == uniform);  // the first redraw has nothing to go by
+    for (int redraw = 0; redraw < 3; ++redraw) {
+      CAPTURE(redraw);
+      two.redraw(soup, colors, job);
+      CHECK(two.stripeStarts() != uniform);
+      CHECK(two.rgb() == one.rgb());
+      CHECK(two.framebuffer().depthZ24 == one.framebuffer().depthZ24);
+      CHECK(two.result().counts == one.result().counts);
+    }
+    CHECK(two.stripesSettled());  // the same view planned the same way from the third redraw on
+    const std::vector<int>& s = two.stripeStarts();
+    CHECK(s[2] - s[1] < 75);  // a middle stripe narrowed
+  }
+}
+
 TEST_CASE("a scene of long slivers that outgrows the stripe bins is drawn by one thread, to the same picture and counts", "[raster][threads]") {
   // A cone of 100,000 slices seen from the side: each side triangle is a sliver from the base
   // to the apex across most of the ten stripes, binned in each.
