@@ -18,9 +18,11 @@
 
 namespace zbuf {
 
-// A stripe's work as the balance weighs it: its covered pixels, and for each triangle record
-// in its bins as many pixels again as its fixed cost (the record's row loop and its set-up in
-// the raster), which is what a stripe of many small triangles spends most on.
+// A stripe's work as the balance weighs it: its covered pixels, and eight more for each
+// triangle record in its bins (a rough price of a record's own part of the raster, its row
+// loop and set-up, in covered pixels; most of what a stripe of tiny triangles spends). Counts,
+// not the stripes' times: the plan is then the same from run to run, and a stripe whose thread
+// was preempted is not taken for a heavy one.
 constexpr std::uint64_t kRecordWeightInFragments = 8;
 
 // The starts (0 first, the height last, increasing) of as many stripes as `starts` has, so
