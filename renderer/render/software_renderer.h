@@ -47,8 +47,9 @@ class SoftwareRenderer {
   // Passes so far whose stripe bins outgrew their budget and were drawn unbinned (a scene
   // of long slivers: render/pass_kernel.cpp).
   std::size_t binOverflows() const { return scratch_.binOverflows; }
-  // The rows where the last pass's stripes started (0 first, the height last; one stripe with
-  // one thread), and whether the next pass will plan them the same (stripe_balance.h).
+  // The rows where the last pass shared among threads started its stripes (0 first, the
+  // height last; {0, 0} before any such pass), and whether the next one will plan them the
+  // same (stripe_balance.h).
   const std::vector<int>& stripeStarts() const { return scratch_.stripes.starts; }
   bool stripesSettled() const {
     return scratch_.nextStripeStarts.empty() || scratch_.nextStripeStarts == scratch_.stripes.starts;
