@@ -325,6 +325,17 @@ inline void loadRecords(const float* records, const std::uint32_t* corners, int 
 
 }  // namespace vertex_detail
 
+// The positions 1 KiB ahead of the eight being transformed, fetched now (two lines, since an
+// eight is 96 bytes). Why: a batch's positions are read once, front to back, and the
+// hardware's prefetchers stop at every 4 KiB page; W4's vertex stage waited on them
+// (docs/performance.md). The address is an integer: it may lie past the array's end (a
+// prefetch never faults), and no pointer is formed there.
+inline void prefetchPositionsAhead(const glm::vec3* eight) {
+  const std::uintptr_t ahead = reinterpret_cast<std::uintptr_t>(eight) + 1024;
+  __builtin_prefetch(reinterpret_cast<const void*>(ahead));
+  __builtin_prefetch(reinterpret_cast<const void*>(ahead + 64));
+}
+
 // Vertices [first, last) of `positions`; `out` (VertexRasterArrays or VertexRecords) holds at
 // least `last` of each.
 template <typename Out>
@@ -333,9 +344,11 @@ void rasterizeVertices(const glm::mat4& clipFromWorld, const RasterFromNdc& rast
   std::size_t v = first;
 #ifdef __AVX2__
   static_assert(sizeof(glm::vec3) == 3 * sizeof(float));
-  for (; v + 8 <= last; v += 8)
+  for (; v + 8 <= last; v += 8) {
+    prefetchPositionsAhead(positions + v);
     vertex_detail::store(vertex_detail::eight(clipFromWorld, rasterFromNdc, reinterpret_cast<const float*>(positions + v)),
                          v, out);
+  }
 #endif
   for (; v < last; ++v) vertex_detail::store(vertex_detail::one(clipFromWorld, rasterFromNdc, positions[v]), v, out);
 }
@@ -349,10 +362,12 @@ inline void clipVertices([[maybe_unused]] const glm::mat4& clipFromWorld,
                          [[maybe_unused]] const glm::vec3* positions, [[maybe_unused]] std::size_t first,
                          [[maybe_unused]] std::size_t last, [[maybe_unused]] VertexRasterArrays& out) {
 #ifdef __AVX2__
-  for (std::size_t v = first; v + 8 <= last; v += 8)
+  for (std::size_t v = first; v + 8 <= last; v += 8) {
+    prefetchPositionsAhead(positions + v);
     vertex_detail::store(vertex_detail::eightClipped(clipFromWorld, rasterFromNdc,
                                                      reinterpret_cast<const float*>(positions + v)),
                          v, out);
+  }
 #endif
 }
 
@@ -362,10 +377,12 @@ inline void clipVertexRecords(const glm::mat4& clipFromWorld, const RasterFromNd
                               const glm::vec3* positions, std::size_t first, std::size_t last, VertexRecords& out) {
   std::size_t v = first;
 #ifdef __AVX2__
-  for (; v + 8 <= last; v += 8)
+  for (; v + 8 <= last; v += 8) {
+    prefetchPositionsAhead(positions + v);
     vertex_detail::store(vertex_detail::eightClipped(clipFromWorld, rasterFromNdc,
                                                      reinterpret_cast<const float*>(positions + v)),
                          v, out);
+  }
 #endif
   for (; v < last; ++v) vertex_detail::store(vertex_detail::oneClipped(clipFromWorld, rasterFromNdc, positions[v]), v, out);
 }
