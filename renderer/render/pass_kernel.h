@@ -116,12 +116,16 @@ struct PassScratch {
   WorkerPool* pool = nullptr;  // null: this thread alone
 };
 
-// Several threads: a stripe's two planes fill about kStripeBytes (inside a core's
-// second-level cache), in at least kMinStripeRows rows, and each thread has at least
-// kStripesPerThread of them to draw (two, since each thread keeps its own part of the
-// stripes and helps with the others' when done: fewer triangles straddle two stripes. One
-// balanced worse; docs/performance-history.md).
-constexpr std::size_t kStripeBytes = 256 * 1024;
+// Several threads: a stripe's two planes fill about kStripeBytes, in at least kMinStripeRows
+// rows, and each thread has at least kStripesPerThread of them to draw (two, since each
+// thread keeps its own part of the stripes and helps with the others' when done: fewer
+// triangles straddle two stripes. One balanced worse; docs/performance-history.md).
+// Why 1 MiB, where a stripe once had to fit a core's second-level cache (256 KiB): fewer
+// stripes give fewer records (a triangle's record goes into every stripe it meets) and fewer
+// bins for each run's setup to write into, and that measured more than the cache's fit:
+// stripes of 2 and 4 MiB drew W3 and W4 as fast as 1 MiB, 512 KiB and 256 KiB slower
+// (docs/performance.md, "Big scenes").
+constexpr std::size_t kStripeBytes = 1024 * 1024;
 constexpr int kMinStripeRows = 16, kStripesPerThread = 2;
 // The fewest rows a stripe balanced by the last pass's work (stripe_balance.h) is given.
 constexpr int kMinBalancedStripeRows = 8;

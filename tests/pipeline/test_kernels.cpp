@@ -214,9 +214,35 @@ TEST_CASE("a small canvas's stripes move to where the last redraw's work was, an
   }
 }
 
+
+TEST_CASE("a 1080p canvas shared in more stripes than two a thread draws the one-thread picture, depth and counts", "[raster][threads][stripes]") {
+  // W3's scene: at 1920 x 1080 a stripe holds about kStripeBytes of the planes, so each thread
+  // has several stripes of equal rows, unbalanced, and takes the others' when done with its
+  // own; many triangles straddle two stripes.
+  const TriangleSoup soup = triangulate(generateScene("random:100000:seed=3:size=0.03"));
+  const std::vector<std::uint32_t> colors = triangleColors(soup, ColorMode::Random);
+  ViewParams view;
+  view.width = 1920, view.height = 1080;
+  const RenderJob job = samplePasses(view, std::nullopt, 1, DepthFormat::Z24)[0];
+  SoftwareRenderer one(1);
+  one.redraw(soup, colors, job);
+  for (int threads : {2, 3}) {
+    CAPTURE(threads);
+    SoftwareRenderer many(threads);
+    for (int redraw = 0; redraw < 2; ++redraw) {
+      many.redraw(soup, colors, job);
+      const std::vector<int>& starts = many.stripeStarts();
+      CHECK(int(starts.size()) - 1 > kStripesPerThread * threads);
+      CHECK(starts[1] == starts[2] - starts[1]);  // equal rows: not balanced
+      CHECK(many.rgb() == one.rgb());
+      CHECK(many.framebuffer().depthZ24 == one.framebuffer().depthZ24);
+      CHECK(many.result().counts == one.result().counts);
+    }
+  }
+}
 TEST_CASE("a scene of long slivers that outgrows the stripe bins is drawn by one thread, to the same picture and counts", "[raster][threads]") {
   // A cone of 100,000 slices seen from the side: each side triangle is a sliver from the base
-  // to the apex across most of the ten stripes, binned in each.
+  // to the apex across most of the stripes, binned in each.
   const TriangleSoup slivers = triangulate(generateScene("cone:1,2,100000x1"));
   const TriangleSoup ordinary = triangulate(generateScene("random:30000:seed=8"));
   ViewParams view;
