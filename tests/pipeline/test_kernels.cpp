@@ -242,11 +242,14 @@ TEST_CASE("a 1080p canvas shared in more stripes than two a thread draws the one
 }
 TEST_CASE("a scene of long slivers that outgrows the stripe bins is drawn by one thread, to the same picture and counts", "[raster][threads]") {
   // A cone of 100,000 slices seen from the side: each side triangle is a sliver from the base
-  // to the apex across most of the stripes, binned in each.
+  // to the apex across most of the ten stripes, binned in each. The canvas is as wide as makes
+  // a stripe 64 rows (kStripeBytes of the two planes), so that it has ten whatever that size:
+  // with fewer, the slivers' records come near the budget, and whether a check before some
+  // batch finds them over it depends on how the two threads' setups interleave.
   const TriangleSoup slivers = triangulate(generateScene("cone:1,2,100000x1"));
   const TriangleSoup ordinary = triangulate(generateScene("random:30000:seed=8"));
   ViewParams view;
-  view.width = 517, view.height = 601, view.rx = 80;
+  view.width = int(kStripeBytes / (64 * (sizeof(std::uint32_t) + sizeof(float)))), view.height = 601, view.rx = 80;
   const RenderJob job = samplePasses(view, std::nullopt, 1, DepthFormat::Z24)[0];
   for (const TriangleSoup* soup : {&slivers, &ordinary}) {
     const bool fan = soup == &slivers;
@@ -265,12 +268,14 @@ TEST_CASE("a scene of long slivers that outgrows the stripe bins is drawn by one
 
 TEST_CASE("a redraw leaves nothing of the one before it, binned or not, on one to three threads", "[raster][threads]") {
   // Each stripe is cleared by the thread that draws it, in the raster phase: a stripe left
-  // uncleared would keep the first view's pixels and depths. The slivers overflow the bins,
-  // so their stripes are planned a second time.
+  // uncleared would keep the first view's pixels and depths. The slivers overflow the bins
+  // (on a canvas of ten stripes, as in the test above), so their stripes are planned a second
+  // time.
   const TriangleSoup slivers = triangulate(generateScene("cone:1,2,100000x1"));
   const TriangleSoup ordinary = triangulate(generateScene("random:30000:seed=8"));
   ViewParams first, second;
-  first.width = second.width = 517, first.height = second.height = 601;
+  first.width = second.width = int(kStripeBytes / (64 * (sizeof(std::uint32_t) + sizeof(float))));
+  first.height = second.height = 601;
   first.rx = 80, second.rx = 10, second.ry = 70;
   const RenderJob a = samplePasses(first, std::nullopt, 1, DepthFormat::Z24)[0];
   const RenderJob b = samplePasses(second, std::nullopt, 1, DepthFormat::Z24)[0];
@@ -289,6 +294,8 @@ TEST_CASE("a redraw leaves nothing of the one before it, binned or not, on one t
       CHECK(r.rgb() == fresh.rgb());
       CHECK(r.framebuffer().depthZ24 == fresh.framebuffer().depthZ24);
       CHECK(r.counts() == fresh.counts());
+      // The first view's pass at least (the side view of the test above) was drawn unbinned.
+      if (threads > 1) CHECK((soup == &slivers ? r.binOverflows() >= 1 : r.binOverflows() == 0));
     }
   }
 }
