@@ -21,13 +21,13 @@
 #include <cstring>
 #include <type_traits>
 
-#include <cpuid.h>
 #include <immintrin.h>
 
 #include "renderer/pipeline/clip_triangle.h"
 #include "renderer/pipeline/counts.h"
 #include "renderer/pipeline/raster_batch.h"
 #include "renderer/pipeline/kernel_abi.h"
+#include "renderer/pipeline/prefetch.h"
 #include "renderer/pipeline/triangle_setup.h"
 #include "renderer/pipeline/vertex_raster.h"
 
@@ -124,24 +124,6 @@ ZBUF_ALWAYS_INLINE inline void areaSigns(__m256i dx1, __m256i dy2, __m256i dy1, 
     negative |= _mm256_movemask_pd(_mm256_cmp_pd(area, _mm256_setzero_pd(), _CMP_LT_OQ)) << (4 * half);
     zero |= _mm256_movemask_pd(_mm256_cmp_pd(area, _mm256_setzero_pd(), _CMP_EQ_OQ)) << (4 * half);
   }
-}
-
-// Whether the CPU has PREFETCHW (CPUID 0x80000001, ECX bit 8: every AMD CPU of this kernel's
-// level, Intel's from Broadwell on). x86-64-v3 does not promise it, and without it gcc makes
-// __builtin_prefetch(p, 1) a read prefetch.
-inline const bool kHasPrefetchW = [] {
-  unsigned a = 0, b = 0, c = 0, d = 0;
-  return __get_cpuid(0x80000001u, &a, &b, &c, &d) != 0 && (c & bit_PRFCHW) != 0;
-}();
-
-// The line at `address`, fetched for writing. Why not a read prefetch: a bin's line was last
-// read by the thread that drew its stripe, often on the other core; fetched for reading it
-// came shared, and the store then asked that core for it a second time (measured on two
-// threads: docs/performance-history.md). The address is an integer: four records ahead may lie past the bin's end (a prefetch never
-// faults), and no pointer is formed there.
-inline void prefetchForWrite(std::uintptr_t address) {
-  if (kHasPrefetchW) asm volatile("prefetchw (%0)" : : "r"(address));
-  else __builtin_prefetch(reinterpret_cast<const void*>(address), 1);
 }
 
 inline int laneBits(__m256i mask) { return _mm256_movemask_ps(_mm256_castsi256_ps(mask)); }

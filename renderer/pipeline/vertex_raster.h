@@ -29,6 +29,7 @@
 #include "renderer/pipeline/clip_triangle.h"
 #include "renderer/pipeline/frustum_rule.h"
 #include "renderer/pipeline/kernel_abi.h"
+#include "renderer/pipeline/prefetch.h"
 #include "renderer/pipeline/vertex_transform.h"
 #include "renderer/pipeline/viewport.h"
 
@@ -326,14 +327,11 @@ inline void loadRecords(const float* records, const std::uint32_t* corners, int 
 }  // namespace vertex_detail
 
 // The positions 1 KiB ahead of the eight being transformed, fetched now (two lines, since an
-// eight is 96 bytes). Why: a batch's positions are read once, front to back, and the
-// hardware's prefetchers stop at every 4 KiB page; W4's vertex stage waited on them
-// (docs/performance.md). The address is an integer: it may lie past the array's end (a
-// prefetch never faults), and no pointer is formed there.
+// eight is 96 bytes): a batch's positions are read once, front to back (prefetch.h).
 inline void prefetchPositionsAhead(const glm::vec3* eight) {
   const std::uintptr_t ahead = reinterpret_cast<std::uintptr_t>(eight) + 1024;
-  __builtin_prefetch(reinterpret_cast<const void*>(ahead));
-  __builtin_prefetch(reinterpret_cast<const void*>(ahead + 64));
+  prefetchForRead(ahead);
+  prefetchForRead(ahead + 64);
 }
 
 // Vertices [first, last) of `positions`; `out` (VertexRasterArrays or VertexRecords) holds at

@@ -16,10 +16,10 @@
 #include "renderer/framebuffer/framebuffer.h"
 #include "renderer/pipeline/counts.h"
 #include "renderer/pipeline/kernel_abi.h"
+#include "renderer/pipeline/prefetch.h"
 #include "renderer/pipeline/raster_batch.h"
 #include "renderer/pipeline/triangle_setup.h"
 #include "renderer/pipeline/viewport.h"
-#include "renderer/pipeline/kernel_abi.h"
 
 namespace zbuf {
 
@@ -540,10 +540,6 @@ void rasterizeBatch(const RasterBatch& batch, int width, int limitX, std::uint32
 // records (1 KiB) ahead: 4 and 8 measured nearly as well, 32 no better (docs/performance.md).
 constexpr std::size_t kRecordsAhead = 16;
 
-// The address is an integer: records ahead may lie past the bin's end (a prefetch never
-// faults), and no pointer is formed there.
-inline void prefetchRecord(std::uintptr_t address) { __builtin_prefetch(reinterpret_cast<const void*>(address)); }
-
 // One stripe of rows, [y0, y1], drawn by one thread: batches[0 .. runs) at `stride` apart hold
 // its triangles (BatchSink) in draw order, and maybe others (unbinned, they hold all); each
 // triangle's part in the stripe, clipped to it. Adds the rows of those parts' boxes to `drawn`.
@@ -569,7 +565,7 @@ void rasterizeStripe(const RasterBatch* batches, std::size_t runs, std::size_t s
   for (std::size_t run = 0; run < runs; ++run) {
     const RasterBatch& batch = batches[run * stride];
     for (const RasterTriangle& r : batch.triangles) {
-      prefetchRecord(reinterpret_cast<std::uintptr_t>(&r) + kRecordsAhead * sizeof(RasterTriangle));
+      prefetchForRead(reinterpret_cast<std::uintptr_t>(&r) + kRecordsAhead * sizeof(RasterTriangle));
       if (!r.large()) {
         const int minY = r.minY, maxY = r.minY + r.height() - 1;
         if (maxY < y0 || minY > y1) continue;
