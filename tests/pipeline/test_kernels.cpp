@@ -214,7 +214,6 @@ TEST_CASE("a small canvas's stripes move to where the last redraw's work was, an
   }
 }
 
-
 TEST_CASE("a 1080p canvas shared in more stripes than two a thread draws the one-thread picture, depth and counts", "[raster][threads][stripes]") {
   // W3's scene: at 1920 x 1080 a stripe holds about kStripeBytes of the planes, so each thread
   // has several stripes of equal rows, unbalanced, and takes the others' when done with its
@@ -240,16 +239,20 @@ TEST_CASE("a 1080p canvas shared in more stripes than two a thread draws the one
     }
   }
 }
+
+// A canvas as wide as makes a stripe 64 rows (kStripeBytes of the two planes), so that one 601
+// rows high has ten stripes whatever that size: the sliver tests below need them.
+constexpr int kTenStripesWidth = int(kStripeBytes / (64 * (sizeof(std::uint32_t) + sizeof(float))));
+
 TEST_CASE("a scene of long slivers that outgrows the stripe bins is drawn by one thread, to the same picture and counts", "[raster][threads]") {
   // A cone of 100,000 slices seen from the side: each side triangle is a sliver from the base
-  // to the apex across most of the ten stripes, binned in each. The canvas is as wide as makes
-  // a stripe 64 rows (kStripeBytes of the two planes), so that it has ten whatever that size:
-  // with fewer, the slivers' records come near the budget, and whether a check before some
-  // batch finds them over it depends on how the two threads' setups interleave.
+  // to the apex across most of the ten stripes, binned in each. With fewer stripes the slivers'
+  // records come near the budget, and whether a check before some batch finds them over it
+  // depends on how the two threads' setups interleave.
   const TriangleSoup slivers = triangulate(generateScene("cone:1,2,100000x1"));
   const TriangleSoup ordinary = triangulate(generateScene("random:30000:seed=8"));
   ViewParams view;
-  view.width = int(kStripeBytes / (64 * (sizeof(std::uint32_t) + sizeof(float)))), view.height = 601, view.rx = 80;
+  view.width = kTenStripesWidth, view.height = 601, view.rx = 80;
   const RenderJob job = samplePasses(view, std::nullopt, 1, DepthFormat::Z24)[0];
   for (const TriangleSoup* soup : {&slivers, &ordinary}) {
     const bool fan = soup == &slivers;
@@ -274,8 +277,7 @@ TEST_CASE("a redraw leaves nothing of the one before it, binned or not, on one t
   const TriangleSoup slivers = triangulate(generateScene("cone:1,2,100000x1"));
   const TriangleSoup ordinary = triangulate(generateScene("random:30000:seed=8"));
   ViewParams first, second;
-  first.width = second.width = int(kStripeBytes / (64 * (sizeof(std::uint32_t) + sizeof(float))));
-  first.height = second.height = 601;
+  first.width = second.width = kTenStripesWidth, first.height = second.height = 601;
   first.rx = 80, second.rx = 10, second.ry = 70;
   const RenderJob a = samplePasses(first, std::nullopt, 1, DepthFormat::Z24)[0];
   const RenderJob b = samplePasses(second, std::nullopt, 1, DepthFormat::Z24)[0];
